@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(rotochute VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(ROTOCHUTE_WERROR "Treat warnings as errors" OFF)
+option(ROTOCHUTE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROTOCHUTE_WITH_MPI "Spread sweeps over MPI ranks when MPI is found" ON)
+
+# The warning set (documented in README "Building"): -Wconversion is on for
+# our own code; -Wdouble-promotion is off (float<->double is deliberate in GL).
+set(RC_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes
+    -Wmissing-prototypes -Wpointer-arith -Wvla -Wformat=2 -Wundef)
+if(ROTOCHUTE_WERROR)
+  list(APPEND RC_WARNINGS -Werror)
+endif()
+add_compile_definitions(_POSIX_C_SOURCE=200809L _DEFAULT_SOURCE)
+# Bit-for-bit determinism: no contraction of a*b+c into FMA behind our back.
+add_compile_options(-ffp-contract=off)
+if(ROTOCHUTE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+
+set(RC_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets" CACHE PATH "Where the hull assets live")
+
+enable_testing()
+
+# One-way layering, as CMake facts:
+#   rc_snapshot  <- rc_engine            (engine: no graphics, video or PDF)
+#   rc_snapshot  <- rc_render            (render never links rc_engine)
+#                   rc_reports           (reports never links rc_engine)
+#   rotochute (cli) links all of them.
+add_subdirectory(engine)
+add_subdirectory(render)
+add_subdirectory(reports)
+add_subdirectory(cli)
+add_subdirectory(assets)
+add_subdirectory(tests)
+add_subdirectory(bench)

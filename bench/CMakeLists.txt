@@ -1,0 +1,6 @@
+# Benchmarks: programs that print figures (median of several runs); not tests.
+foreach(module engine render reports studies)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

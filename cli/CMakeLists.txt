@@ -1,0 +1,13 @@
+file(GLOB RC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+add_executable(rotochute ${RC_CLI_SOURCES})
+target_compile_options(rotochute PRIVATE ${RC_WARNINGS})
+target_include_directories(rotochute PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rotochute PRIVATE rc_engine)
+if(TARGET rc_render)
+  target_link_libraries(rotochute PRIVATE rc_render)
+endif()
+if(TARGET rc_reports)
+  target_link_libraries(rotochute PRIVATE rc_reports)
+endif()
+# build/rotochute, as the README promises
+set_target_properties(rotochute PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,50 @@
+/* main.c - `rotochute COMMAND ...`: dispatches to the subcommands. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rotochute.h"
+
+static const struct {
+    const char *name;
+    int (*fn)(int, char **);
+    const char *help;
+} commands[] = {
+    {"run", cmd_run, "simulate a scene: summary.json, history.csv, snapshots (and --video)"},
+    {"render", cmd_render, "render a snapshot stream to MP4 / PNG frames"},
+    {"report", cmd_report, "build the design-review PDF"},
+    {"sweep", cmd_sweep, "run a study file over its swept parameters"},
+    {"validate", cmd_validate, "compare the model with the published numbers"},
+    {"calibrate", cmd_calibrate, "fit the rotor, power and current curves"},
+};
+
+static void usage(FILE *fp)
+{
+    fprintf(fp, "usage: rotochute COMMAND [ARGS...]\n\ncommands:\n");
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(fp, "  %-10s %s\n", commands[i].name, commands[i].help);
+    fprintf(fp, "\n`rotochute COMMAND --help` describes each. Version %s.\n", RC_VERSION_STRING);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+        usage(stdout);
+        return 0;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("rotochute %s (engine %d)\n", RC_VERSION_STRING, RC_ENGINE_VERSION);
+        return 0;
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (!strcmp(argv[1], commands[i].name))
+            return commands[i].fn(argc - 1, argv + 1);
+    fprintf(stderr, "rotochute: unknown command '%s'; expected one of run, render, report, "
+                    "sweep, validate, calibrate\n",
+            argv[1]);
+    return 2;
+}

@@ -1,0 +1,15 @@
+# The snapshot stream: the one interface between engine and consumers.
+add_library(rc_snapshot STATIC snapshot.c)
+target_include_directories(rc_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(rc_snapshot PRIVATE ${RC_WARNINGS})
+target_link_libraries(rc_snapshot PUBLIC m)
+
+file(GLOB RC_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+list(REMOVE_ITEM RC_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.c)
+add_library(rc_engine STATIC ${RC_ENGINE_SOURCES})
+target_include_directories(rc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(rc_engine PRIVATE ${RC_WARNINGS})
+target_compile_definitions(rc_engine PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}")
+# Only the C library, libm, libyaml and the snapshot module: no OSMesa,
+# FFmpeg, cairo or libpng may appear here (tests/check_layering.cmake checks).
+target_link_libraries(rc_engine PUBLIC rc_snapshot m PRIVATE PkgConfig::YAML)

@@ -1,0 +1,119 @@
+/*
+ * rotochute.h - public API of the engine library (librc_engine).
+ *
+ * Scene in, results out.  A scene is a resolved parameter set loaded from a
+ * YAML file (docs/scene.md) and optionally overridden key by key; rc_run()
+ * simulates it and fills an rc_summary, optionally writing summary.json,
+ * history.csv and snapshots.rcs into a directory.  Nothing here knows about
+ * rendering or reports.
+ */
+#ifndef ROTOCHUTE_H
+#define ROTOCHUTE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define RC_VERSION_STRING "0.1.0"
+/* Bumped whenever a change can alter simulated numbers; sweep caches key on it. */
+#define RC_ENGINE_VERSION 1
+
+/* Exit / return codes shared by the library and the command line. */
+enum { RC_OK = 0, RC_ERR_RUNTIME = 1, RC_ERR_INPUT = 2, RC_ERR_DIVERGED = 3 };
+
+typedef struct rc_error {
+    int code;       /* RC_ERR_* */
+    char msg[1024]; /* one line: "file:line: key: what is wrong; expected ..." */
+} rc_error;
+
+typedef struct rc_scene rc_scene;
+
+/* Loading.  Both return NULL and fill *err (code RC_ERR_INPUT) on bad input. */
+rc_scene *rc_scene_load(const char *path, rc_error *err);
+rc_scene *rc_scene_load_string(const char *yaml, const char *display_name, rc_error *err);
+rc_scene *rc_scene_clone(const rc_scene *s);
+void rc_scene_free(rc_scene *s);
+
+/* Override one key, as `--set KEY=VALUE` does ("rotor.speed_rpm", "3500").
+ * Lists and tables are given in YAML flow syntax ("[[0, 0], [1, 3000]]"). */
+int rc_scene_set(rc_scene *s, const char *key, const char *value, rc_error *err);
+/* Parse "KEY=VALUE" and call rc_scene_set. */
+int rc_scene_set_arg(rc_scene *s, const char *key_eq_value, rc_error *err);
+const char *rc_scene_name(const rc_scene *s);
+const char *rc_scene_path(const rc_scene *s); /* NULL for string scenes */
+
+/* All resolved parameters as canonical "key = value" lines, sorted, with
+ * numbers printed round-trip exact (%.17g).  Identical text <=> identical run:
+ * the sweep cache hashes it together with RC_ENGINE_VERSION. */
+char *rc_scene_canonical(const rc_scene *s); /* malloc'd */
+
+/* Per-hop figures of merit (MODEL.md section 8). */
+typedef struct rc_hop_summary {
+    double t_on_s;             /* power on */
+    double t_rest_s;           /* at rest again (or end of run) */
+    double launch_pitch_deg;   /* pitch at rest before the pulse */
+    double launch_x_m, launch_y_m, launch_alt_m;
+    double max_altitude_m;     /* CG above its launch height */
+    double t_max_altitude_s;
+    double range_m;            /* signed, inertial x, launch to rest */
+    double cross_range_m;      /* signed, inertial y */
+    double distance_m;         /* horizontal distance launch to rest */
+    double touchdown_x_m, touchdown_y_m, touchdown_t_s;
+    double touchdown_speed_mps, touchdown_vertical_mps, touchdown_horizontal_mps;
+    double flight_time_s;      /* lift-off to first touchdown */
+    double peak_thrust_N, t_peak_thrust_s;
+    double peak_power_W;
+    double charge_mAh;         /* integral of current over the hop */
+    double hops_per_battery;   /* capacity / charge */
+    double total_range_m;      /* hops x distance */
+    double min_pitch_deg, max_pitch_deg;           /* over the hop */
+    double min_pitch_powered_deg, max_pitch_powered_deg;
+    double max_forward_velocity_mps;              /* body-heading horizontal, max over flight */
+    double min_forward_velocity_mps;
+    double max_climb_rate_mps;                    /* max of -vz_inertial */
+    double climb_rate_at_power_off_mps;
+    double yaw_change_deg;                        /* rest to rest */
+    int landed_upright;                           /* |tilt| < 30 deg at rest */
+    int rested;                                   /* came to rest before t_end */
+} rc_hop_summary;
+
+#define RC_MAX_HOPS 16
+
+typedef struct rc_summary {
+    int n_hops;
+    rc_hop_summary hop[RC_MAX_HOPS];
+    double sim_time_s;
+    double wall_time_s;        /* not written to files: not deterministic */
+    long steps;
+    int max_contacts;
+    double min_obstacle_clearance_m; /* min hull-vertex distance to any declared obstacle
+                                        (not the ground), +inf when none */
+    int obstacle_contact;            /* any contact with a declared obstacle */
+} rc_summary;
+
+typedef struct rc_run_options {
+    const char *out_dir;     /* NULL: write nothing */
+    int write_history;       /* history.csv (default on when out_dir) */
+    int write_snapshots;     /* snapshots.rcs */
+    double history_hz;       /* 0: scene's sim.history_hz */
+    double snapshot_hz;      /* 0: scene's sim.snapshot_hz (default 240) */
+    int quiet;
+} rc_run_options;
+
+/* Simulate.  Returns RC_OK, or RC_ERR_* with *err filled.  With out_dir,
+ * every file is written under a temporary name and renamed when complete;
+ * on failure nothing that looks complete is left. */
+int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_error *err);
+
+/* Summary fields by name, for CSV/JSON writers: hop-1 values of
+ * rc_hop_summary under the names of docs/formats.md ("max_altitude_m", ...). */
+typedef struct rc_summary_field {
+    const char *name;
+    size_t offset; /* into rc_hop_summary; doubles unless is_int */
+    int is_int;
+} rc_summary_field;
+const rc_summary_field *rc_summary_fields(size_t *n);
+
+/* JSON text of a summary plus the scene's resolved parameters. malloc'd. */
+char *rc_summary_json(const rc_scene *s, const rc_summary *sum);
+
+#endif

@@ -1,0 +1,127 @@
+/*
+ * snapshot.h - the one interface between the engine and its consumers.
+ *
+ * A snapshot stream is a versioned little-endian binary file that holds
+ * everything a renderer or report needs to redraw a hop, sampled at a fixed
+ * rate.  The engine writes it; render/ and reports/ read it.  This module
+ * depends on nothing but the C library, so that both sides can link it
+ * without linking each other.  The byte layout is documented in
+ * docs/formats.md ("Snapshot stream"); bump RC_SNAP_VERSION on any change.
+ */
+#ifndef RC_SNAPSHOT_H
+#define RC_SNAPSHOT_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#define RC_SNAP_MAGIC "RCSNAP\r\n" /* 8 bytes; the CR LF catches text-mode mangling */
+#define RC_SNAP_VERSION 1u
+#define RC_SNAP_END_MAGIC "RCSNEND\n" /* trailer: a stream without it is truncated */
+#define RC_SNAP_NAME_LEN 64
+#define RC_SNAP_MAX_OBSTACLES 64
+
+/* Obstacle kinds, as declared by the scene (all inertial frame, z down). */
+enum rc_snap_obstacle_kind {
+    RC_OBS_PLANE = 1,    /* p[0..2] point on the face, p[3..5] outward unit normal,
+                            p[6] half-extent (m) for drawing, 0 = infinite */
+    RC_OBS_BOX = 2,      /* p[0..2] centre, p[3..5] half sizes along x, y, z */
+    RC_OBS_CYLINDER = 3  /* vertical: p[0..1] axis x, y; p[2] radius; p[3] height;
+                            p[4] z of its base (usually 0) */
+};
+
+typedef struct rc_snap_obstacle {
+    uint32_t kind;
+    double p[10];
+} rc_snap_obstacle;
+
+/* Stream header: constant for the whole run. Lengths in metres, body points
+ * as (SL, BL, WL) from point F along (I_B, J_B, K_B). */
+typedef struct rc_snap_header {
+    uint32_t version;
+    char scene_name[RC_SNAP_NAME_LEN]; /* NUL-terminated */
+    double rate_hz;                    /* snapshot rate */
+    double dt_s;                       /* integrator step */
+    double vehicle_height_m;           /* F to cushion bottom, 0.254 */
+    double cage_diameter_m;            /* 0.248 */
+    double rotor_radius_m;             /* 0.106 */
+    double rotor_hub_F_m[3];           /* hub position from F, body */
+    double im_pivot_F_m[3];            /* IM pivot S from F, body */
+    double wind_mps[3];                /* inertial wind vector (blowing toward) */
+    double gravity_mps2;
+    uint32_t n_obstacles;              /* <= RC_SNAP_MAX_OBSTACLES; the ground
+                                          plane z = 0 is implicit, not listed */
+    rc_snap_obstacle obstacles[RC_SNAP_MAX_OBSTACLES];
+} rc_snap_header;
+
+enum rc_snap_contact_state { RC_CONTACT_STICK = 0, RC_CONTACT_SLIP = 1, RC_CONTACT_SEPARATING = 2 };
+
+typedef struct rc_snap_contact {
+    double point_m[3];      /* inertial position of the contact point (on the face) */
+    double normal_N[3];     /* normal force on the body, inertial vector */
+    double friction_N[3];   /* friction force on the body, inertial vector */
+    uint32_t state;         /* enum rc_snap_contact_state */
+    uint32_t face;          /* 0 = ground plane, k = obstacle k-1 */
+} rc_snap_contact;
+
+/* Frame flags */
+#define RC_SNAP_POWERED 1u  /* motor powered */
+#define RC_SNAP_AIRBORNE 2u /* no contact point carries load */
+
+typedef struct rc_snap_frame {
+    double t_s;
+    double cg_m[3];           /* inertial CG position (z down) */
+    double quat[4];           /* body-to-inertial attitude, (w, x, y, z), unit */
+    double cg_F_m[3];         /* CG from F in body axes (moves with the IM) */
+    double vel_mps[3];        /* inertial CG velocity */
+    double omega_rps[3];      /* body rates p, q, r (rad/s) */
+    double rotor_tilt_rad[2]; /* phi_R, theta_R: tip-path plane relative to body */
+    double blade_angle_rad[2];/* upper, lower rotor blade azimuths (counter-rotating) */
+    double rotor_speed_rpm;
+    double thrust_N;
+    double power_W;
+    double charge_mAh;        /* drawn so far */
+    double im_F_m[3];         /* IM position from F, body axes */
+    uint32_t flags;           /* RC_SNAP_* */
+    uint32_t hop;             /* 0-based hop index in the scene's pulse list */
+    uint32_t n_contacts;
+    rc_snap_contact *contacts; /* n_contacts entries (reader-owned) */
+} rc_snap_frame;
+
+/* ---- writer -------------------------------------------------------------
+ * Writes to PATH.part and renames to PATH in rc_snap_writer_close(), so an
+ * incomplete stream never carries the final name. */
+typedef struct rc_snap_writer rc_snap_writer;
+
+rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, char *err,
+                                    size_t errlen);
+int rc_snap_writer_frame(rc_snap_writer *w, const rc_snap_frame *f);
+/* commit != 0: write the trailer and rename into place; 0: delete the part file. */
+int rc_snap_writer_close(rc_snap_writer *w, int commit, char *err, size_t errlen);
+
+/* ---- reader ------------------------------------------------------------- */
+typedef struct rc_snap_reader rc_snap_reader;
+
+/* Validates magic, version, sizes and the trailer (so a truncated file is
+ * rejected up front); returns NULL and fills err otherwise. */
+rc_snap_reader *rc_snap_reader_open(const char *path, char *err, size_t errlen);
+const rc_snap_header *rc_snap_reader_header(const rc_snap_reader *r);
+uint64_t rc_snap_reader_count(const rc_snap_reader *r);
+/* Reads frame i (random access via an index built at open) into *f; the
+ * contact array stays valid until the next call. Returns 0 or -1 with err. */
+int rc_snap_reader_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, char *err,
+                         size_t errlen);
+void rc_snap_reader_close(rc_snap_reader *r);
+
+/* Interpolated pose at time t (clamped to the stream): lerp of positions and
+ * scalars, slerp of the attitude; contacts are those of the nearest earlier
+ * frame. */
+int rc_snap_reader_sample(rc_snap_reader *r, double t_s, rc_snap_frame *f, char *err,
+                          size_t errlen);
+
+/* Helpers shared by both sides. */
+void rc_quat_slerp(const double a[4], const double b[4], double u, double out[4]);
+void rc_quat_to_dcm(const double q[4], double T_IB[9]); /* row-major, body->inertial */
+void rc_quat_to_euler321(const double q[4], double *phi, double *theta, double *psi);
+
+#endif

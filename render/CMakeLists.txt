@@ -1,0 +1,1 @@
+# render/: owned by the renderer (issue 5)

@@ -1,0 +1,1 @@
+# reports/: owned by the reports layer (issue 6)

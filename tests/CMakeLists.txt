@@ -1,0 +1,7 @@
+# One subdirectory per module; each owns its tests (cmocka) and goldens.
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+foreach(module engine render reports studies calib)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
