@@ -1,10 +1,128 @@
-/* Placeholder until the sweep subcommand lands; replaced by its owner. */
+/* cmd_sweep.c - `rotochute sweep STUDY [--jobs N] [--out DIR] ...` and
+ * `rotochute sweep --shape around|over ...` (docs/studies.md). */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
 #include "cli.h"
+#include "shape.h"
+#include "studies.h"
+
+static void usage(FILE *f)
+{
+    fputs("usage: rotochute sweep STUDY.yaml [--jobs N] [--out DIR] [--no-cache] [--quiet] [--progress lines]\n"
+          "       rotochute sweep --shape around|over [--base SCENE] [--out SCENE.yaml] [--evals N] [--jobs N]\n"
+          "Runs every case of a study (scenes/studies/*.yaml) into DIR/results.csv (default\n"
+          "out/studies/NAME), reusing DIR/cache; identical bytes for any --jobs and under mpirun.\n"
+          "--shape searches rotor-speed and IM histories that take the vehicle around / over the\n"
+          "cylinder of scenes/shaping_*.yaml and writes the shaped scene.\n",
+          f);
+}
+
+static int parse_long(const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    long v = strtol(s, &end, 10);
+    if (!*s || *end || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
 int cmd_sweep(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "rotochute sweep: not built yet\n");
-    return 1;
+    const char *study_path = NULL, *out = NULL, *shape = NULL, *base = NULL;
+    long jobs = sysconf(_SC_NPROCESSORS_ONLN), max_new = 0, evals = 0;
+    int use_cache = 1, progress = 0;
+    if (jobs < 1)
+        jobs = 1;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        int has_val = i + 1 < argc;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            usage(stdout);
+            return 0;
+        } else if ((!strcmp(a, "--jobs") || !strcmp(a, "-j")) && has_val) {
+            if (parse_long(argv[++i], 1, 1024, &jobs)) {
+                fprintf(stderr, "rotochute sweep: --jobs: '%s' is not a count; expected 1..1024\n", argv[i]);
+                return 2;
+            }
+        } else if (!strcmp(a, "--out") && has_val) {
+            out = argv[++i];
+        } else if (!strcmp(a, "--no-cache")) {
+            use_cache = 0;
+        } else if (!strcmp(a, "--quiet")) {
+            progress = -1;
+        } else if (!strcmp(a, "--progress") && has_val) {
+            const char *m = argv[++i];
+            progress = !strcmp(m, "lines") ? 1 : !strcmp(m, "auto") ? 0 : !strcmp(m, "none") ? -1 : 99;
+            if (progress == 99) {
+                fprintf(stderr, "rotochute sweep: --progress: '%s'; expected auto, lines or none\n", m);
+                return 2;
+            }
+        } else if (!strcmp(a, "--max-new") && has_val) {
+            if (parse_long(argv[++i], 1, 1000000000L, &max_new)) {
+                fprintf(stderr, "rotochute sweep: --max-new: '%s'; expected a positive count\n", argv[i]);
+                return 2;
+            }
+        } else if (!strcmp(a, "--shape") && has_val) {
+            shape = argv[++i];
+        } else if (!strcmp(a, "--base") && has_val) {
+            base = argv[++i];
+        } else if (!strcmp(a, "--evals") && has_val) {
+            if (parse_long(argv[++i], 1, 1000000L, &evals)) {
+                fprintf(stderr, "rotochute sweep: --evals: '%s'; expected a positive count\n", argv[i]);
+                return 2;
+            }
+        } else if (a[0] == '-') {
+            fprintf(stderr, "rotochute sweep: unknown or incomplete option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        } else if (!study_path) {
+            study_path = a;
+        } else {
+            fprintf(stderr, "rotochute sweep: one study only; '%s' is extra\n", a);
+            return 2;
+        }
+    }
+    rc_error err = {0};
+    if (shape) {
+        rc_shape_options so = {0};
+        so.kind = shape;
+        so.base = base;
+        so.out = out;
+        so.max_evals = (int)evals;
+        so.verbose = progress >= 0;
+        int rc = rc_shape_run(&so, &err);
+        if (rc != RC_OK)
+            fprintf(stderr, "rotochute sweep --shape: %s\n", err.msg);
+        return rc;
+    }
+    if (!study_path) {
+        usage(stderr);
+        return 2;
+    }
+    rc_study *st = rc_study_load(study_path, &err);
+    if (!st) {
+        fprintf(stderr, "%s\n", err.msg);
+        return 2;
+    }
+    char dflt[1024];
+    if (!out) {
+        snprintf(dflt, sizeof dflt, "out/studies/%s", rc_study_name(st));
+        out = dflt;
+    }
+    rc_sweep_options opt = {0};
+    opt.jobs = (int)jobs;
+    opt.out_dir = out;
+    opt.use_cache = use_cache;
+    opt.max_new = max_new;
+    opt.progress = progress;
+    int rc = rc_sweep_run(st, &opt, &err);
+    if (rc != RC_OK)
+        fprintf(stderr, "rotochute sweep: %s\n", err.msg);
+    rc_study_free(st);
+    rc_studies_finalize();
+    return rc == RC_OK ? 0 : rc == RC_ERR_INPUT ? 2 : 1;
 }

@@ -1,0 +1,31 @@
+# librc_studies: study files, the sweep runner, fits and optimisers (docs/studies.md).
+add_library(rc_studies STATIC study.c sweep.c fit.c optim.c shape.c)
+target_include_directories(rc_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(rc_studies PRIVATE ${RC_WARNINGS})
+find_package(Threads REQUIRED)
+target_link_libraries(rc_studies PUBLIC rc_engine Threads::Threads m PRIVATE PkgConfig::YAML)
+
+set(RC_STUDIES_MPI OFF)
+if(ROTOCHUTE_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND)
+    target_link_libraries(rc_studies PUBLIC MPI::MPI_C)
+    target_compile_definitions(rc_studies PRIVATE RC_HAVE_MPI=1)
+    set(RC_STUDIES_MPI ON)
+  endif()
+endif()
+set(RC_STUDIES_MPI ${RC_STUDIES_MPI} CACHE INTERNAL "rc_studies built with MPI")
+message(STATUS "rc_studies: MPI ${RC_STUDIES_MPI}")
+
+# The command line (cli/, not ours) calls cmd_sweep from cli/cmd_sweep.c, which
+# needs this library.  Until cli/CMakeLists.txt links it, link it from here once
+# every directory has been read.
+function(rc_studies_link_cli)
+  if(TARGET rotochute)
+    get_target_property(_libs rotochute LINK_LIBRARIES)
+    if(NOT "rc_studies" IN_LIST _libs)
+      target_link_libraries(rotochute PRIVATE rc_studies)
+    endif()
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL rc_studies_link_cli)
