@@ -1,3 +1,120 @@
+/* cmd_run.c - `rotochute run SCENE [--set KEY=VALUE]... [--out DIR] [--video FILE [render options]]` */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
 #include "cli.h"
-int cmd_run(int argc, char **argv) { (void)argc; (void)argv; fprintf(stderr, "run: not yet\n"); return 1; }
+#include "rotochute.h"
+
+char *rc_schema_markdown(void);
+
+static void usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: rotochute run SCENE.yaml [--set KEY=VALUE]... [--out DIR] [--no-history]\n"
+            "                     [--no-snapshots] [--snapshot-hz HZ] [--video FILE [RENDER OPTIONS]]\n"
+            "       rotochute run --schema     (print every scene key as a Markdown table)\n"
+            "Writes DIR/summary.json, DIR/history.csv and DIR/snapshots.rcs (default DIR:\n"
+            "out/SCENE-NAME). Exit status: 0 ok, 2 bad input, 3 diverged.\n");
+}
+
+int cmd_run(int argc, char **argv)
+{
+    const char *scene_path = NULL, *out = NULL, *video = NULL;
+    int hist = 1, snaps = 1, video_argi = argc;
+    double snap_hz = 0;
+    const char *sets[256];
+    int nsets = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (!strcmp(a, "--schema")) {
+            char *md = rc_schema_markdown();
+            fputs(md, stdout);
+            free(md);
+            return 0;
+        } else if (!strcmp(a, "--set") && i + 1 < argc) {
+            if (nsets < 256)
+                sets[nsets++] = argv[++i];
+        } else if (!strncmp(a, "--set=", 6)) {
+            if (nsets < 256)
+                sets[nsets++] = a + 6;
+        } else if (!strcmp(a, "--out") && i + 1 < argc) {
+            out = argv[++i];
+        } else if (!strcmp(a, "--no-history")) {
+            hist = 0;
+        } else if (!strcmp(a, "--no-snapshots")) {
+            snaps = 0;
+        } else if (!strcmp(a, "--snapshot-hz") && i + 1 < argc) {
+            char *end;
+            snap_hz = strtod(argv[++i], &end);
+            if (*end || !(snap_hz > 0)) {
+                fprintf(stderr, "rotochute run: --snapshot-hz %s: expected a rate > 0 in Hz\n", argv[i]);
+                return 2;
+            }
+        } else if (!strcmp(a, "--video") && i + 1 < argc) {
+            video = argv[++i];
+            video_argi = i + 1; /* the rest are render options */
+            break;
+        } else if (a[0] == '-') {
+            fprintf(stderr, "rotochute run: unknown option '%s'; expected --set, --out, --video, "
+                            "--no-history, --no-snapshots, --snapshot-hz\n", a);
+            return 2;
+        } else if (!scene_path) {
+            scene_path = a;
+        } else {
+            fprintf(stderr, "rotochute run: unexpected argument '%s'; expected one SCENE file\n", a);
+            return 2;
+        }
+    }
+    if (!scene_path) {
+        usage(stderr);
+        return 2;
+    }
+    rc_error err;
+    rc_scene *s = rc_scene_load(scene_path, &err);
+    if (!s) {
+        fprintf(stderr, "rotochute: %s\n", err.msg);
+        return 2;
+    }
+    for (int i = 0; i < nsets; i++)
+        if (rc_scene_set_arg(s, sets[i], &err)) {
+            fprintf(stderr, "rotochute: %s\n", err.msg);
+            rc_scene_free(s);
+            return 2;
+        }
+    char outbuf[1024];
+    if (!out) {
+        mkdir("out", 0777);
+        snprintf(outbuf, sizeof outbuf, "out/%s", rc_scene_name(s));
+        out = outbuf;
+    }
+    if (video)
+        snaps = 1;
+    rc_run_options opt = {.out_dir = out, .write_history = hist, .write_snapshots = snaps,
+                          .snapshot_hz = snap_hz};
+    rc_summary sum;
+    int rc = rc_run(s, &opt, &sum, &err);
+    if (rc) {
+        fprintf(stderr, "rotochute: %s\n", err.msg);
+        rc_scene_free(s);
+        return rc;
+    }
+    const rc_hop_summary *h = &sum.hop[0];
+    fprintf(stderr,
+            "%s: %d hop%s; hop 1: max altitude %.3f m, range %.3f m, distance %.3f m, launch pitch "
+            "%.2f deg, %.1f hops per battery; %ld steps in %.1f ms -> %s/\n",
+            rc_scene_name(s), sum.n_hops, sum.n_hops == 1 ? "" : "s", h->max_altitude_m,
+            h->range_m, h->distance_m, h->launch_pitch_deg, h->hops_per_battery, sum.steps,
+            sum.wall_time_s * 1e3, out);
+    rc_scene_free(s);
+    if (video) {
+        char snap[1100];
+        snprintf(snap, sizeof snap, "%s/snapshots.rcs", out);
+        return cli_render_video(snap, video, argc - video_argi, argv + video_argi);
+    }
+    return 0;
+}

@@ -13,3 +13,11 @@ target_compile_definitions(rc_engine PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}")
 # Only the C library, libm, libyaml and the snapshot module: no OSMesa,
 # FFmpeg, cairo or libpng may appear here (tests/check_layering.cmake checks).
 target_link_libraries(rc_engine PUBLIC rc_snapshot m PRIVATE PkgConfig::YAML)
+
+# Sweep runner and studies (their own library: they may link MPI; the engine does not).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
+  add_subdirectory(studies)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/calib/CMakeLists.txt)
+  add_subdirectory(calib)
+endif()

@@ -1,10 +1,738 @@
-/* temporary: replaced by the engine proper within the hour */
-#include "rotochute.h"
+/*
+ * run.c - one simulation: model set-up, the hop state machine (settle, pulse,
+ * flight, landing, rest; repeated per pulse), figures of merit and outputs.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "model.h"
+
+#define DEG (180.0 / M_PI)
+
+char *rc_scene_params_json(const rc_scene *s, const char *indent);
+void rc_im_position(const rc_model *m, double offset_m, double az, double pitch, double r[3]);
+
+static int set_error(rc_error *e, int code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static int set_error(rc_error *e, int code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+    va_end(ap);
+    e->code = code;
+    return code;
+}
+
+/* ---- model set-up ------------------------------------------------------- */
+static int model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err)
+{
+    memset(m, 0, sizeof *m);
+    m->p = p;
+    char path[2048];
+    const char *env = getenv("ROTOCHUTE_ASSETS");
+    if (p->hull[0]) {
+        if (p->hull[0] == '/' || !scene_file)
+            snprintf(path, sizeof path, "%s", p->hull);
+        else {
+            const char *slash = strrchr(scene_file, '/');
+            if (slash)
+                snprintf(path, sizeof path, "%.*s/%s", (int)(slash - scene_file), scene_file,
+                         p->hull);
+            else
+                snprintf(path, sizeof path, "%s", p->hull);
+        }
+    } else
+        snprintf(path, sizeof path, "%s/hull_contact.csv", env && *env ? env : RC_ASSET_DIR);
+    if (rc_hull_load(m, path, err))
+        return RC_ERR_INPUT;
+    m->hub_F[2] = p->hub_wl_cm * 0.01;
+    m->pivot_F[2] = p->pivot_wl_cm * 0.01;
+    m->D = p->ref_diameter_cm * 0.01;
+    m->S = M_PI * m->D * m->D / 4;
+    m->R = p->rotor_radius_cm * 0.01;
+    double az = p->wind_azimuth_deg / DEG;
+    m->wind[0] = p->wind_speed_mps * cos(az);
+    m->wind[1] = p->wind_speed_mps * sin(az);
+    m->wind[2] = p->wind_down_mps;
+    m->n_faces = 1 + p->n_obstacles;
+    if (p->pulses.n > 0) {
+        m->n_hops = p->pulses.n;
+        for (int i = 0; i < p->pulses.n; i++) {
+            m->hop_speed_rpm[i] = p->pulses.t[i];
+            m->hop_pulse_s[i] = p->pulses.v[i];
+        }
+    } else {
+        m->n_hops = 1;
+        m->hop_speed_rpm[0] = p->speed_rpm;
+        m->hop_pulse_s[0] = p->pulse_s;
+    }
+    err->code = 0;
+    rc_mass_setup(m, p, err);
+    if (err->code)
+        return err->code;
+    if (!(m->base_m > 0))
+        return set_error(err, RC_ERR_INPUT, "vehicle: the base vehicle mass is %g g; expected > 0",
+                         m->base_m * 1e3);
+    return 0;
+}
+
+static void compose_at(const rc_model *m, rc_data *d, double t)
+{
+    const rc_params *p = m->p;
+    double tau = t - d->t_on;
+    if (!(tau > 0))
+        tau = 0;
+    double az = rc_series_eval(&p->im_azimuth_deg, tau) / DEG;
+    double pitch = rc_series_eval(&p->im_pitch_deg, tau) / DEG;
+    rc_mass_compose(m, p->im_mass_g * 1e-3 * p->mass_scale, p->im_offset_cm * 0.01, az, pitch,
+                    &d->mass);
+}
+
+/* ---- outputs ------------------------------------------------------------- */
+typedef struct outputs {
+    char dir[1024];
+    FILE *hist;
+    rc_snap_writer *snap;
+    char hist_part[1100], hist_path[1100];
+    double next_snap_t;
+    double snap_dt;
+    long hist_every;
+    rc_snap_contact *sc; /* scratch */
+} outputs;
+
+static const char *hist_header =
+    "t_s,hop,x_m,y_m,z_m,altitude_m,phi_deg,theta_deg,psi_deg,u_mps,v_mps,w_mps,vx_mps,vy_mps,"
+    "vz_mps,p_dps,q_dps,r_dps,rotor_speed_rpm,thrust_N,power_W,current_A,charge_mAh,"
+    "ground_effect,rotor_phi_deg,rotor_theta_deg,im_azimuth_deg,im_pitch_deg,im_offset_cm,"
+    "im_mass_g,cg_sl_cm,cg_wl_cm,n_contacts,n_slip,contact_force_N,powered\n";
+
+/* Evaluates outputs (forces, contact states) at the current state. */
+static void evaluate(const rc_model *m, rc_data *d, double *scratch)
+{
+    rc_derivative(m, d, d->t, d->x, scratch);
+    double q[4] = {d->x[3], d->x[4], d->x[5], d->x[6]}, T[9];
+    rc_quat_to_dcm(q, T);
+    double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
+    rc_contact_forces(m, d, d->x, scratch, T, d->mass.cg_F, F, M, &d->f, d->contact);
+}
+
+static void write_history_row(FILE *fp, const rc_model *m, const rc_data *d)
+{
+    const double *x = d->x;
+    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], phi, th, psi, vi[3];
+    rc_quat_to_dcm(q, T);
+    rc_quat_to_euler321(q, &phi, &th, &psi);
+    rc_mv(T, x + 7, vi);
+    const rc_params *p = m->p;
+    double tau = d->t - d->t_on;
+    if (!(tau > 0))
+        tau = 0;
+    double Fc = sqrt(rc_dot(d->f.Fc_inertial, d->f.Fc_inertial));
+    fprintf(fp,
+            "%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
+            "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,"
+            "%.9g,%d\n",
+            d->t, d->hop, x[0], x[1], x[2], -x[2], phi * DEG, th * DEG, psi * DEG, x[7], x[8],
+            x[9], vi[0], vi[1], vi[2], x[10] * DEG, x[11] * DEG, x[12] * DEG, d->omega_rpm,
+            d->f.thrust, d->f.power, d->f.current, x[16], d->f.ge, d->f.rotor_tilt[0] * DEG,
+            d->f.rotor_tilt[1] * DEG, rc_series_eval(&p->im_azimuth_deg, tau),
+            rc_series_eval(&p->im_pitch_deg, tau), p->im_offset_cm, p->im_mass_g * p->mass_scale,
+            d->mass.cg_F[0] * 100, d->mass.cg_F[2] * 100, (int)d->f.n_loaded, (int)d->f.n_slip,
+            Fc, d->powered);
+}
+
+static void make_frame(const rc_model *m, const rc_data *d, rc_snap_frame *f,
+                       rc_snap_contact *sc)
+{
+    const double *x = d->x;
+    memset(f, 0, sizeof *f);
+    f->t_s = d->t;
+    memcpy(f->cg_m, x, 3 * sizeof(double));
+    memcpy(f->quat, x + 3, 4 * sizeof(double));
+    memcpy(f->cg_F_m, d->mass.cg_F, 3 * sizeof(double));
+    double T[9];
+    rc_quat_to_dcm(f->quat, T);
+    rc_mv(T, x + 7, f->vel_mps);
+    memcpy(f->omega_rps, x + 10, 3 * sizeof(double));
+    f->rotor_tilt_rad[0] = d->f.rotor_tilt[0];
+    f->rotor_tilt_rad[1] = d->f.rotor_tilt[1];
+    f->blade_angle_rad[0] = fmod(d->blade_angle, 2 * M_PI);
+    f->blade_angle_rad[1] = fmod(-d->blade_angle, 2 * M_PI);
+    f->rotor_speed_rpm = d->omega_rpm;
+    f->thrust_N = d->f.thrust;
+    f->power_W = d->f.power;
+    f->charge_mAh = x[16];
+    memcpy(f->im_F_m, d->mass.im_F, 3 * sizeof(double));
+    f->flags = (d->powered ? RC_SNAP_POWERED : 0) | (d->f.n_loaded == 0 ? RC_SNAP_AIRBORNE : 0);
+    f->hop = (uint32_t)d->hop;
+    uint32_t n = 0;
+    for (int i = 0; i < d->nc; i++) {
+        const rc_contact *c = &d->contact[i];
+        if (c->state == RC_CONTACT_SEPARATING)
+            continue;
+        memcpy(sc[n].point_m, c->point, sizeof c->point);
+        memcpy(sc[n].normal_N, c->Fn, sizeof c->Fn);
+        memcpy(sc[n].friction_N, c->Ft, sizeof c->Ft);
+        sc[n].state = (uint32_t)c->state;
+        sc[n].face = (uint32_t)c->face;
+        n++;
+    }
+    f->n_contacts = n;
+    f->contacts = sc;
+}
+
+static void lerp_frame(const rc_snap_frame *a, rc_snap_frame *b, double t)
+{
+    /* b := frame at time t between a and b (contacts stay those of b) */
+    double u = (t - a->t_s) / (b->t_s - a->t_s);
+    if (!(u >= 0))
+        u = 0;
+    if (u > 1)
+        u = 1;
+#define L(f) b->f = a->f + (b->f - a->f) * u
+    for (int k = 0; k < 3; k++) {
+        L(cg_m[k]);
+        L(cg_F_m[k]);
+        L(vel_mps[k]);
+        L(omega_rps[k]);
+        L(im_F_m[k]);
+    }
+    for (int k = 0; k < 2; k++) {
+        L(rotor_tilt_rad[k]);
+        double dd = remainder(b->blade_angle_rad[k] - a->blade_angle_rad[k], 2 * M_PI);
+        b->blade_angle_rad[k] = fmod(a->blade_angle_rad[k] + dd * u, 2 * M_PI);
+    }
+    L(rotor_speed_rpm);
+    L(thrust_N);
+    L(power_W);
+    L(charge_mAh);
+#undef L
+    double q[4];
+    rc_quat_slerp(a->quat, b->quat, u, q);
+    memcpy(b->quat, q, sizeof q);
+    b->t_s = t;
+}
+
+static int outputs_open(outputs *o, const rc_model *m, const rc_params *p, const rc_run_options *opt,
+                        rc_error *err)
+{
+    memset(o, 0, sizeof *o);
+    if (!opt || !opt->out_dir)
+        return 0;
+    snprintf(o->dir, sizeof o->dir, "%s", opt->out_dir);
+    if (mkdir(o->dir, 0777) != 0 && errno != EEXIST)
+        return set_error(err, RC_ERR_RUNTIME, "%s: cannot create output directory: %s", o->dir,
+                         strerror(errno));
+    double hz = opt->history_hz > 0 ? opt->history_hz : p->history_hz;
+    o->hist_every = lround(1.0 / (hz * p->dt_s));
+    if (o->hist_every < 1)
+        o->hist_every = 1;
+    if (opt->write_history) {
+        snprintf(o->hist_path, sizeof o->hist_path, "%s/history.csv", o->dir);
+        snprintf(o->hist_part, sizeof o->hist_part, "%s/history.csv.part", o->dir);
+        o->hist = fopen(o->hist_part, "w");
+        if (!o->hist)
+            return set_error(err, RC_ERR_RUNTIME, "%s: cannot create: %s", o->hist_part,
+                             strerror(errno));
+        fputs(hist_header, o->hist);
+    }
+    if (opt->write_snapshots) {
+        rc_snap_header h;
+        memset(&h, 0, sizeof h);
+        snprintf(h.scene_name, sizeof h.scene_name, "%s", p->name);
+        h.rate_hz = opt->snapshot_hz > 0 ? opt->snapshot_hz : p->snapshot_hz;
+        h.dt_s = p->dt_s;
+        h.vehicle_height_m = p->height_cm * 0.01;
+        h.cage_diameter_m = p->cage_diameter_cm * 0.01;
+        h.rotor_radius_m = p->rotor_radius_cm * 0.01;
+        memcpy(h.rotor_hub_F_m, m->hub_F, sizeof m->hub_F);
+        memcpy(h.im_pivot_F_m, m->pivot_F, sizeof m->pivot_F);
+        memcpy(h.wind_mps, m->wind, sizeof m->wind);
+        h.gravity_mps2 = p->gravity;
+        h.n_obstacles = (uint32_t)p->n_obstacles;
+        for (int i = 0; i < p->n_obstacles; i++) {
+            h.obstacles[i].kind = (uint32_t)p->obstacles[i].kind;
+            memcpy(h.obstacles[i].p, p->obstacles[i].p, sizeof h.obstacles[i].p);
+        }
+        char path[1100], e2[512];
+        snprintf(path, sizeof path, "%s/snapshots.rcs", o->dir);
+        o->snap = rc_snap_writer_open(path, &h, e2, sizeof e2);
+        if (!o->snap)
+            return set_error(err, RC_ERR_RUNTIME, "%s", e2);
+        o->snap_dt = 1.0 / h.rate_hz;
+        o->next_snap_t = 0;
+        o->sc = malloc(2 * RC_MAX_CONTACTS * sizeof *o->sc);
+    }
+    return 0;
+}
+
+static void outputs_abort(outputs *o)
+{
+    if (o->hist) {
+        fclose(o->hist);
+        remove(o->hist_part);
+        o->hist = NULL;
+    }
+    if (o->snap) {
+        rc_snap_writer_close(o->snap, 0, NULL, 0);
+        o->snap = NULL;
+    }
+    free(o->sc);
+    o->sc = NULL;
+}
+
+/* ---- figures of merit ------------------------------------------------------ */
+typedef struct hop_track {
+    int airborne_seen, touched;
+    double t_liftoff;
+    double rest_since;
+} hop_track;
+
+static double horiz_heading_speed(const double vi[3], double psi)
+{
+    return vi[0] * cos(psi) + vi[1] * sin(psi);
+}
+
+static void hop_begin(rc_hop_summary *h, const rc_data *d)
+{
+    const double *x = d->x;
+    double q[4] = {x[3], x[4], x[5], x[6]}, phi, th, psi;
+    rc_quat_to_euler321(q, &phi, &th, &psi);
+    memset(h, 0, sizeof *h);
+    h->t_on_s = d->t_on;
+    h->launch_pitch_deg = th * DEG;
+    h->launch_x_m = x[0];
+    h->launch_y_m = x[1];
+    h->launch_alt_m = -x[2];
+    h->min_pitch_deg = h->max_pitch_deg = th * DEG;
+    h->min_pitch_powered_deg = h->max_pitch_powered_deg = th * DEG;
+    h->max_forward_velocity_mps = -INFINITY;
+    h->min_forward_velocity_mps = INFINITY;
+    h->max_climb_rate_mps = -INFINITY;
+    h->yaw_change_deg = psi * DEG; /* initial yaw; difference taken at the end */
+    h->touchdown_x_m = h->touchdown_y_m = h->touchdown_t_s = NAN;
+    h->touchdown_speed_mps = h->touchdown_vertical_mps = h->touchdown_horizontal_mps = NAN;
+    h->climb_rate_at_power_off_mps = NAN;
+}
+
+static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d)
+{
+    const double *x = d->x;
+    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], phi, th, psi, vi[3];
+    rc_quat_to_dcm(q, T);
+    rc_quat_to_euler321(q, &phi, &th, &psi);
+    rc_mv(T, x + 7, vi);
+    double alt = -x[2] - h->launch_alt_m;
+    if (alt > h->max_altitude_m) {
+        h->max_altitude_m = alt;
+        h->t_max_altitude_s = d->t;
+    }
+    if (d->f.thrust > h->peak_thrust_N) {
+        h->peak_thrust_N = d->f.thrust;
+        h->t_peak_thrust_s = d->t;
+    }
+    if (d->f.power > h->peak_power_W)
+        h->peak_power_W = d->f.power;
+    double pd = th * DEG;
+    if (!k->touched) {
+        h->min_pitch_deg = fmin(h->min_pitch_deg, pd);
+        h->max_pitch_deg = fmax(h->max_pitch_deg, pd);
+    }
+    if (d->powered) {
+        h->min_pitch_powered_deg = fmin(h->min_pitch_powered_deg, pd);
+        h->max_pitch_powered_deg = fmax(h->max_pitch_powered_deg, pd);
+    } else if (isnan(h->climb_rate_at_power_off_mps) && d->t > d->t_on) {
+        h->climb_rate_at_power_off_mps = -vi[2];
+    }
+    int airborne = d->f.n_loaded == 0;
+    if (airborne && !k->airborne_seen) {
+        k->airborne_seen = 1;
+        k->t_liftoff = d->t;
+    }
+    if (k->airborne_seen && !k->touched) {
+        double fwd = vi[0];
+        h->max_forward_velocity_mps = fmax(h->max_forward_velocity_mps, fwd);
+        h->min_forward_velocity_mps = fmin(h->min_forward_velocity_mps, fwd);
+        h->max_climb_rate_mps = fmax(h->max_climb_rate_mps, -vi[2]);
+        if (!airborne && d->t > k->t_liftoff) {
+            k->touched = 1;
+            h->touchdown_t_s = d->t;
+            h->touchdown_x_m = x[0];
+            h->touchdown_y_m = x[1];
+            h->touchdown_speed_mps = sqrt(rc_dot(vi, vi));
+            h->touchdown_vertical_mps = vi[2];
+            h->touchdown_horizontal_mps = hypot(vi[0], vi[1]);
+            h->flight_time_s = d->t - k->t_liftoff;
+        }
+    }
+    (void)horiz_heading_speed;
+}
+
+static void hop_end(rc_hop_summary *h, const rc_data *d, const rc_params *p, double charge0,
+                    int rested)
+{
+    const double *x = d->x;
+    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], phi, th, psi;
+    rc_quat_to_dcm(q, T);
+    rc_quat_to_euler321(q, &phi, &th, &psi);
+    h->t_rest_s = d->t;
+    h->range_m = x[0] - h->launch_x_m;
+    h->cross_range_m = x[1] - h->launch_y_m;
+    h->distance_m = hypot(h->range_m, h->cross_range_m);
+    h->charge_mAh = x[16] - charge0;
+    h->hops_per_battery = h->charge_mAh > 0 ? p->battery_mAh / h->charge_mAh : 0;
+    h->total_range_m = h->hops_per_battery * h->distance_m;
+    h->yaw_change_deg = remainder(psi * DEG - h->yaw_change_deg, 360.0);
+    h->landed_upright = T[8] > cos(30 / DEG);
+    h->rested = rested;
+    if (!isfinite(h->max_forward_velocity_mps))
+        h->max_forward_velocity_mps = h->min_forward_velocity_mps = 0;
+    if (!isfinite(h->max_climb_rate_mps))
+        h->max_climb_rate_mps = 0;
+}
+
+/* ---- the run --------------------------------------------------------------- */
+static const char *state_name(int i)
+{
+    static const char *names[RC_NX_BODY] = {"x",  "y",  "z",  "q0", "q1", "q2",
+                                            "q3", "u",  "v",  "w",  "p",  "q",
+                                            "r",  "disc_x", "disc_y", "disc_z", "charge"};
+    if (i < RC_NX_BODY)
+        return names[i];
+    static const char *cn[RC_NX_CONTACT] = {"s1n", "s2n", "s1t_x", "s1t_y", "s1t_z",
+                                             "s2t_x", "s2t_y", "s2t_z"};
+    return cn[(i - RC_NX_BODY) % RC_NX_CONTACT];
+}
+
+static double obstacle_clearance(const rc_model *m, const rc_data *d)
+{
+    double best = INFINITY;
+    if (m->n_faces <= 1)
+        return best;
+    double q[4] = {d->x[3], d->x[4], d->x[5], d->x[6]}, T[9];
+    rc_quat_to_dcm(q, T);
+    for (int face = 1; face < m->n_faces; face++) {
+        double n[3];
+        double cdist = rc_face_distance(m, face, d->x, n);
+        if (cdist > m->hull_radius + best && isfinite(best))
+            continue;
+        if (cdist - m->hull_radius > 0.5) { /* far: the centre bound is enough */
+            best = fmin(best, cdist - m->hull_radius);
+            continue;
+        }
+        for (int iv = 0; iv < m->nv; iv++) {
+            double rb[3] = {m->vert_F[iv][0] - d->mass.cg_F[0], m->vert_F[iv][1] - d->mass.cg_F[1],
+                            m->vert_F[iv][2] - d->mass.cg_F[2]};
+            double ri[3], pt[3];
+            rc_mv(T, rb, ri);
+            for (int k = 0; k < 3; k++)
+                pt[k] = d->x[k] + ri[k];
+            best = fmin(best, rc_face_distance(m, face, pt, n));
+        }
+    }
+    return best;
+}
+
 int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_error *err)
 {
-    (void)s; (void)opt; (void)sum;
-    snprintf(err->msg, sizeof err->msg, "engine not built yet");
-    err->code = RC_ERR_RUNTIME;
-    return RC_ERR_RUNTIME;
+    const rc_params *p = &s->p;
+    rc_model *m = malloc(sizeof *m);
+    rc_data d;
+    memset(&d, 0, sizeof d);
+    memset(sum, 0, sizeof *sum);
+    err->code = 0;
+    err->msg[0] = 0;
+    struct timespec w0, w1;
+    clock_gettime(CLOCK_MONOTONIC, &w0);
+    outputs o;
+    memset(&o, 0, sizeof o);
+    int rc = model_setup(m, p, rc_scene_path(s), err);
+    if (rc) {
+        free(m);
+        return rc;
+    }
+    int nmax = RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS;
+    double *buf = calloc((size_t)nmax * 8, sizeof(double));
+    d.x = buf;
+    d.k1 = buf + nmax;
+    d.k2 = buf + 2 * nmax;
+    d.k3 = buf + 3 * nmax;
+    d.k4 = buf + 4 * nmax;
+    d.xt = buf + 5 * nmax;
+    double *scratch = buf + 6 * nmax, *xgood = buf + 7 * nmax;
+    d.contact = calloc(RC_MAX_CONTACTS, sizeof *d.contact);
+    d.cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d.cidx);
+    for (int i = 0; i < m->nv * m->n_faces; i++)
+        d.cidx[i] = -1;
+    d.t_on = INFINITY;
+    d.hop = 0;
+
+    /* initial state: at rest, given attitude, lowest vertex settle_height above ground */
+    double e[3] = {p->initial_roll_deg / DEG, p->initial_pitch_deg / DEG, p->initial_yaw_deg / DEG};
+    double c0 = cos(e[0] / 2), s0 = sin(e[0] / 2), c1 = cos(e[1] / 2), s1 = sin(e[1] / 2),
+           c2 = cos(e[2] / 2), s2 = sin(e[2] / 2);
+    double *x = d.x;
+    x[3] = c0 * c1 * c2 + s0 * s1 * s2;
+    x[4] = s0 * c1 * c2 - c0 * s1 * s2;
+    x[5] = c0 * s1 * c2 + s0 * c1 * s2;
+    x[6] = c0 * c1 * s2 - s0 * s1 * c2;
+    compose_at(m, &d, 0);
+    double T[9];
+    rc_quat_to_dcm(x + 3, T);
+    double zmax = -INFINITY;
+    m->hull_radius = 0;
+    for (int iv = 0; iv < m->nv; iv++) {
+        double rb[3] = {m->vert_F[iv][0] - d.mass.cg_F[0], m->vert_F[iv][1] - d.mass.cg_F[1],
+                        m->vert_F[iv][2] - d.mass.cg_F[2]};
+        m->hull_radius = fmax(m->hull_radius, sqrt(rc_dot(rb, rb)));
+        zmax = fmax(zmax, T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2]);
+    }
+    m->hull_radius += 0.13; /* the IM can move the CG by several cm */
+    x[0] = p->initial_x_m;
+    x[1] = p->initial_y_m;
+    x[2] = -zmax - p->settle_height_cm * 0.01;
+    x[13] = T[2];
+    x[14] = T[5];
+    x[15] = T[8];
+
+    rc = outputs_open(&o, m, p, opt, err);
+    if (rc)
+        goto fail;
+
+    rc_snap_frame fprev, fcur;
+    rc_snap_contact *sc_prev = o.sc, *sc_cur = o.sc ? o.sc + RC_MAX_CONTACTS : NULL;
+    long step = 0;
+    double dt = p->dt_s;
+    d.t = 0;
+    evaluate(m, &d, scratch);
+    if (o.hist)
+        write_history_row(o.hist, m, &d);
+    if (o.snap) {
+        make_frame(m, &d, &fcur, sc_cur);
+        rc_snap_writer_frame(o.snap, &fcur);
+        o.next_snap_t = o.snap_dt;
+    }
+    enum { SETTLE, HOP, DONE } phase = SETTLE;
+    double rest_since = -1;
+    hop_track track;
+    memset(&track, 0, sizeof track);
+    double charge0 = 0;
+    double last_good_t = 0;
+    double min_clear = INFINITY;
+    int obstacle_contact = 0;
+    int max_steps_guard = 0;
+    (void)max_steps_guard;
+
+    while (phase != DONE) {
+        if (d.t >= p->t_end_s - 1e-12) {
+            if (phase == HOP && sum->n_hops < RC_MAX_HOPS) {
+                hop_end(&sum->hop[sum->n_hops], &d, p, charge0, 0);
+                sum->n_hops++;
+            }
+            break;
+        }
+        compose_at(m, &d, d.t);
+        rc_contact_detect(m, &d);
+        if (d.nc > sum->max_contacts)
+            sum->max_contacts = d.nc;
+        int n = RC_NX_BODY + RC_NX_CONTACT * d.nc;
+        memcpy(xgood, d.x, (size_t)n * sizeof(double));
+        if (o.snap) {
+            fprev = fcur;
+            memcpy(sc_prev, sc_cur, fcur.n_contacts * sizeof *sc_cur);
+            fprev.contacts = sc_prev;
+        }
+        rc_step(m, &d, dt);
+        step++;
+        d.t = (double)step * dt;
+        /* divergence checks */
+        for (int i = 0; i < n; i++) {
+            int bad = !isfinite(d.x[i]);
+            if (!bad && i >= RC_NX_BODY && fabs(d.x[i]) > p->height_cm * 0.01)
+                bad = 2;
+            if (bad) {
+                char st[600];
+                int k = snprintf(st, sizeof st, "pos (%.6g, %.6g, %.6g) m, vel (%.6g, %.6g, %.6g) m/s, rates (%.6g, %.6g, %.6g) rad/s",
+                                 xgood[0], xgood[1], xgood[2], xgood[7], xgood[8], xgood[9],
+                                 xgood[10], xgood[11], xgood[12]);
+                (void)k;
+                rc = set_error(err, RC_ERR_DIVERGED,
+                               "%s: simulation diverged at t = %.6f s: state %s%s%d%s is %s "
+                               "(%.6g); last good state at t = %.6f s: %s; try a smaller sim.dt_s",
+                               p->name, d.t, state_name(i), i >= RC_NX_BODY ? " of contact " : "",
+                               i >= RC_NX_BODY ? (i - RC_NX_BODY) / RC_NX_CONTACT : 0,
+                               "", bad == 2 ? "a deflection beyond the hull's size" : "not finite",
+                               d.x[i], last_good_t, st);
+                goto fail;
+            }
+        }
+        last_good_t = d.t;
+        d.blade_angle += d.omega_rpm * (2 * M_PI / 60) * dt;
+        /* outputs at the new state */
+        evaluate(m, &d, scratch);
+        if (m->n_faces > 1) {
+            for (int i = 0; i < d.nc; i++)
+                if (d.contact[i].face > 0 && d.contact[i].state != RC_CONTACT_SEPARATING)
+                    obstacle_contact = 1;
+            if (step % 10 == 0)
+                min_clear = fmin(min_clear, obstacle_clearance(m, &d));
+        }
+        if (o.hist && step % o.hist_every == 0)
+            write_history_row(o.hist, m, &d);
+        if (o.snap && d.t >= o.next_snap_t - 1e-12) {
+            make_frame(m, &d, &fcur, sc_cur);
+            while (d.t >= o.next_snap_t - 1e-12) {
+                rc_snap_frame fi = fcur;
+                lerp_frame(&fprev, &fi, o.next_snap_t);
+                rc_snap_writer_frame(o.snap, &fi);
+                o.next_snap_t += o.snap_dt;
+            }
+        } else if (o.snap) {
+            make_frame(m, &d, &fcur, sc_cur);
+        }
+
+        /* state machine */
+        double vi[3];
+        rc_quat_to_dcm(d.x + 3, T);
+        rc_mv(T, d.x + 7, vi);
+        double speed = sqrt(rc_dot(vi, vi));
+        double rate = sqrt(rc_dot(d.x + 10, d.x + 10)) * DEG;
+        int still = speed < p->rest_speed_mps && rate < p->rest_rate_dps && d.omega_rpm == 0 &&
+                    !d.powered && d.f.n_loaded > 0;
+        if (still) {
+            if (rest_since < 0)
+                rest_since = d.t;
+        } else
+            rest_since = -1;
+        int at_rest = rest_since >= 0 && d.t - rest_since >= p->rest_time_s - 1e-12;
+
+        if (phase == HOP) {
+            hop_update(&sum->hop[sum->n_hops], &track, &d);
+            if (at_rest && d.t > d.t_on + 0.05) {
+                hop_end(&sum->hop[sum->n_hops], &d, p, charge0, 1);
+                sum->n_hops++;
+                if (d.hop + 1 >= m->n_hops || sum->n_hops >= RC_MAX_HOPS) {
+                    phase = DONE;
+                    break;
+                }
+                d.hop++;
+                phase = SETTLE;
+                d.t_on = INFINITY;
+                rest_since = d.t - p->rest_time_s; /* stays at rest */
+            }
+        }
+        if (phase == SETTLE && at_rest) {
+            double earliest = d.hop == 0 ? p->t_on_s : d.t + p->hop_wait_s;
+            long on_step = (long)ceil(fmax(earliest, d.t) / dt - 1e-9);
+            if (p->sleep_at_rest && on_step > step) {
+                /* asleep: the state is held; emit the samples the wait covers */
+                evaluate(m, &d, scratch);
+                if (o.snap)
+                    make_frame(m, &d, &fcur, sc_cur);
+                while (step < on_step) {
+                    step++;
+                    d.t = (double)step * dt;
+                    if (o.hist && step % o.hist_every == 0)
+                        write_history_row(o.hist, m, &d);
+                    if (o.snap) {
+                        while (d.t >= o.next_snap_t - 1e-12) {
+                            rc_snap_frame fi = fcur;
+                            fi.t_s = o.next_snap_t;
+                            rc_snap_writer_frame(o.snap, &fi);
+                            o.next_snap_t += o.snap_dt;
+                        }
+                        fcur.t_s = d.t;
+                    }
+                }
+            }
+            if (step >= on_step) {
+                d.t_on = (double)on_step * dt;
+                charge0 = d.x[16];
+                hop_begin(&sum->hop[sum->n_hops], &d);
+                memset(&track, 0, sizeof track);
+                phase = HOP;
+                rest_since = -1;
+            }
+        }
+    }
+    sum->sim_time_s = d.t;
+    sum->steps = step;
+    sum->min_obstacle_clearance_m = min_clear;
+    sum->obstacle_contact = obstacle_contact;
+    if (sum->n_hops == 0) {
+        rc = set_error(err, RC_ERR_RUNTIME,
+                       "%s: the vehicle never came to rest before sim.t_end_s = %g s, so no hop "
+                       "started; expected a larger sim.t_end_s or a stable initial attitude",
+                       p->name, p->t_end_s);
+        goto fail;
+    }
+    clock_gettime(CLOCK_MONOTONIC, &w1);
+    sum->wall_time_s = (double)(w1.tv_sec - w0.tv_sec) + 1e-9 * (double)(w1.tv_nsec - w0.tv_nsec);
+
+    /* commit outputs */
+    if (o.dir[0]) {
+        if (o.hist) {
+            int bad = ferror(o.hist);
+            if (fclose(o.hist) != 0 || bad) {
+                o.hist = NULL;
+                rc = set_error(err, RC_ERR_RUNTIME, "%s: write failed", o.hist_part);
+                goto fail;
+            }
+            o.hist = NULL;
+        }
+        char e2[512];
+        if (o.snap) {
+            rc_snap_writer *sw = o.snap;
+            o.snap = NULL;
+            if (rc_snap_writer_close(sw, 1, e2, sizeof e2)) {
+                rc = set_error(err, RC_ERR_RUNTIME, "%s", e2);
+                goto fail;
+            }
+        }
+        char *json = rc_summary_json(s, sum);
+        char part[1100], path[1100];
+        snprintf(part, sizeof part, "%s/summary.json.part", o.dir);
+        snprintf(path, sizeof path, "%s/summary.json", o.dir);
+        FILE *fp = fopen(part, "w");
+        int ok = fp && fputs(json, fp) >= 0;
+        if (fp && fclose(fp) != 0)
+            ok = 0;
+        free(json);
+        if (!ok || (o.hist_path[0] && rename(o.hist_part, o.hist_path) != 0) ||
+            rename(part, path) != 0) {
+            remove(part);
+            rc = set_error(err, RC_ERR_RUNTIME, "%s: cannot write outputs: %s", o.dir,
+                           strerror(errno));
+            goto fail;
+        }
+    }
+    free(o.sc);
+    free(buf);
+    free(d.contact);
+    free(d.cidx);
+    free(m);
+    return RC_OK;
+fail:
+    outputs_abort(&o);
+    if (o.dir[0]) {
+        /* a failed run leaves nothing that looks complete */
+        char path[1100];
+        const char *names[] = {"history.csv", "snapshots.rcs", "summary.json"};
+        for (int i = 0; i < 3; i++) {
+            snprintf(path, sizeof path, "%s/%s", o.dir, names[i]);
+            remove(path);
+        }
+    }
+    free(buf);
+    free(d.contact);
+    free(d.cidx);
+    free(m);
+    return rc ? rc : RC_ERR_RUNTIME;
 }

@@ -1,0 +1,280 @@
+/*
+ * contact.c - collision detection and the Goyal soft contact (MODEL.md 6).
+ *
+ * Faces: 0 is the ground plane z = 0 (normal up, -z); then each obstacle.
+ * Each vertex touching a face carries 8 states (s1n, s2n, s1t[3], s2t[3])
+ * after the body states in the RK4 vector.  Sign convention: u is the
+ * velocity of the body point, u_n = -(u . n) its speed into the face, u_t
+ * its tangential part; the tangential deflections grow along u_t, so the
+ * tangential force on the body is -F_t (it opposes the deflection), and the
+ * normal force on the body is +F_n n.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "model.h"
+
+/* Signed distance of p from face (negative = penetrating) and the face's
+ * outward normal at the closest point. */
+double rc_face_distance(const rc_model *m, int face, const double p[3], double n[3])
+{
+    if (face == 0) {
+        n[0] = 0;
+        n[1] = 0;
+        n[2] = -1;
+        return -p[2];
+    }
+    const rc_obstacle *o = &m->p->obstacles[face - 1];
+    const double *q = o->p;
+    switch (o->kind) {
+    case RC_OBS_PLANE: {
+        memcpy(n, q + 3, 3 * sizeof(double));
+        double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+        double dist = rc_dot(d, n);
+        if (q[6] > 0) { /* finite face: outside its extent counts as clear */
+            double lat[3] = {d[0] - dist * n[0], d[1] - dist * n[1], d[2] - dist * n[2]};
+            if (rc_dot(lat, lat) > q[6] * q[6])
+                return fabs(dist) + 1.0;
+        }
+        return dist;
+    }
+    case RC_OBS_BOX: {
+        double d[3], out = 0, best = -INFINITY;
+        int axis = 0;
+        for (int i = 0; i < 3; i++) {
+            d[i] = p[i] - q[i];
+            double e = fabs(d[i]) - q[3 + i]; /* >0 outside along i */
+            if (e > 0)
+                out += e * e;
+            if (e > best) {
+                best = e;
+                axis = i;
+            }
+        }
+        n[0] = n[1] = n[2] = 0;
+        n[axis] = d[axis] >= 0 ? 1 : -1;
+        return out > 0 ? sqrt(out) : best;
+    }
+    case RC_OBS_CYLINDER: {
+        double dx = p[0] - q[0], dy = p[1] - q[1];
+        double rho = sqrt(dx * dx + dy * dy);
+        double ztop = q[4] - q[3]; /* z is down: the top is at base - height */
+        double e_side = rho - q[2];
+        double e_top = ztop - p[2];   /* >0 above the top */
+        double e_bot = p[2] - q[4];   /* >0 below the base (under ground) */
+        double e_v = fmax(e_top, e_bot);
+        if (e_side > 0 && e_v > 0) {
+            double nn = sqrt(e_side * e_side + e_v * e_v);
+            n[0] = dx / rho * e_side / nn;
+            n[1] = dy / rho * e_side / nn;
+            n[2] = (e_top > e_bot ? -1 : 1) * e_v / nn;
+            return nn;
+        }
+        if (e_side >= e_v) {
+            if (rho > 1e-12) {
+                n[0] = dx / rho;
+                n[1] = dy / rho;
+            } else {
+                n[0] = 1;
+                n[1] = 0;
+            }
+            n[2] = 0;
+            return e_side;
+        }
+        n[0] = n[1] = 0;
+        n[2] = e_top > e_bot ? -1 : 1;
+        return e_v;
+    }
+    }
+    n[0] = n[1] = 0;
+    n[2] = -1;
+    return INFINITY;
+}
+
+/* Cheap reject: can any vertex of a hull of radius rad about c touch face? */
+static int broad_phase(const rc_model *m, int face, const double c[3], double rad)
+{
+    if (face == 0)
+        return -c[2] < rad;
+    double n[3];
+    return rc_face_distance(m, face, c, n) < rad;
+}
+
+void rc_contact_detect(const rc_model *m, rc_data *d)
+{
+    const double *x = d->x;
+    double q[4] = {x[3], x[4], x[5], x[6]}, T[9];
+    rc_quat_to_dcm(q, T);
+    const double *cg = d->mass.cg_F;
+    double rad = m->hull_radius + 0.01;
+    /* 1. drop contacts that are clear and relaxed */
+    int w = 0;
+    for (int i = 0; i < d->nc; i++) {
+        rc_contact *c = &d->contact[i];
+        double *s = d->x + RC_NX_BODY + RC_NX_CONTACT * i;
+        double rb[3] = {m->vert_F[c->iv][0] - cg[0], m->vert_F[c->iv][1] - cg[1],
+                        m->vert_F[c->iv][2] - cg[2]};
+        double ri[3], p[3], n[3];
+        rc_mv(T, rb, ri);
+        for (int k = 0; k < 3; k++)
+            p[k] = x[k] + ri[k];
+        double dist = rc_face_distance(m, c->face, p, n);
+        double mag = 0;
+        for (int k = 0; k < RC_NX_CONTACT; k++)
+            mag += fabs(s[k]);
+        if (dist > 0 && mag < 1e-7) {
+            d->cidx[c->iv * m->n_faces + c->face] = -1;
+            continue;
+        }
+        if (w != i) {
+            d->contact[w] = *c;
+            memmove(d->x + RC_NX_BODY + RC_NX_CONTACT * w, s, RC_NX_CONTACT * sizeof(double));
+            d->cidx[c->iv * m->n_faces + c->face] = w;
+        }
+        w++;
+    }
+    d->nc = w;
+    /* 2. new contacts start with zero deflections */
+    for (int face = 0; face < m->n_faces; face++) {
+        double cgi[3] = {x[0], x[1], x[2]};
+        if (!broad_phase(m, face, cgi, rad))
+            continue;
+        for (int iv = 0; iv < m->nv; iv++) {
+            if (d->cidx[iv * m->n_faces + face] >= 0)
+                continue;
+            double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
+                            m->vert_F[iv][2] - cg[2]};
+            double p[3], n[3];
+            if (face == 0) {
+                p[2] = x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
+                if (p[2] <= 0)
+                    continue;
+            } else {
+                double ri[3];
+                rc_mv(T, rb, ri);
+                for (int k = 0; k < 3; k++)
+                    p[k] = x[k] + ri[k];
+                if (rc_face_distance(m, face, p, n) >= 0)
+                    continue;
+            }
+            if (d->nc >= RC_MAX_CONTACTS)
+                return;
+            rc_contact *c = &d->contact[d->nc];
+            memset(c, 0, sizeof *c);
+            c->iv = iv;
+            c->face = face;
+            memset(d->x + RC_NX_BODY + RC_NX_CONTACT * d->nc, 0, RC_NX_CONTACT * sizeof(double));
+            d->cidx[iv * m->n_faces + face] = d->nc;
+            d->nc++;
+        }
+    }
+}
+
+/* Forces of all active contacts at state x; fills the deflection rates in dx
+ * and adds the body-axis force and moment about the CG. With out != NULL,
+ * also stores each contact's point, forces and stick/slip state. */
+void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, double *dx,
+                       const double T[9], const double cg_F[3], double F_body[3],
+                       double M_body[3], rc_forces *f, rc_contact *out)
+{
+    const rc_params *p = m->p;
+    const double *v = x + 7, *w = x + 10;
+    double c1n = p->c1n, c2n = p->c2n, k1n = p->k1n, k2n = p->k2n;
+    double c1t = p->c1t, c2t = p->c2t, k1t = p->k1t, k2t = p->k2t;
+    double cn = c1n + c2n, ct = c1t + c2t, cser = c1t * c2t / ct;
+    double Fi[3] = {0, 0, 0};
+    int loaded = 0, slip = 0;
+    for (int i = 0; i < d->nc; i++) {
+        const rc_contact *c = &d->contact[i];
+        const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
+        double *ds = dx + RC_NX_BODY + RC_NX_CONTACT * i;
+        double rb[3] = {m->vert_F[c->iv][0] - cg_F[0], m->vert_F[c->iv][1] - cg_F[1],
+                        m->vert_F[c->iv][2] - cg_F[2]};
+        double ri[3], pt[3], n[3], wr[3], vb[3], u[3];
+        rc_mv(T, rb, ri);
+        for (int k = 0; k < 3; k++)
+            pt[k] = x[k] + ri[k];
+        double dist = rc_face_distance(m, c->face, pt, n);
+        rc_cross(w, rb, wr);
+        for (int k = 0; k < 3; k++)
+            vb[k] = v[k] + wr[k];
+        rc_mv(T, vb, u);
+        double un = -rc_dot(u, n);
+        double ut[3] = {u[0] + un * n[0], u[1] + un * n[1], u[2] + un * n[2]};
+        /* deflections projected into the current face plane */
+        double s1t[3], s2t[3];
+        double a1 = rc_dot(s + 2, n), a2 = rc_dot(s + 5, n);
+        for (int k = 0; k < 3; k++) {
+            s1t[k] = s[2 + k] - a1 * n[k];
+            s2t[k] = s[5 + k] - a2 * n[k];
+        }
+        double s1n = s[0], s2n = s[1];
+        double bn = (c2n * k1n * s1n + c1n * k2n * s2n + c1n * c2n * un) / cn;
+        double Fn = 0, Ft[3] = {0, 0, 0};
+        int state;
+        if (bn <= 0) {
+            /* separating: no force, each spring relaxes through its own damper */
+            ds[0] = -k1n * s1n / c1n;
+            ds[1] = -k2n * s2n / c2n;
+            for (int k = 0; k < 3; k++) {
+                ds[2 + k] = -k1t * s1t[k] / c1t;
+                ds[5 + k] = -k2t * s2t[k] / c2t;
+            }
+            state = RC_CONTACT_SEPARATING;
+            (void)dist;
+        } else {
+            Fn = bn;
+            ds[0] = (c2n * un - k1n * s1n + k2n * s2n) / cn;
+            ds[1] = (c1n * un + k1n * s1n - k2n * s2n) / cn;
+            double bt[3];
+            for (int k = 0; k < 3; k++)
+                bt[k] = (c2t * k1t * s1t[k] + c1t * k2t * s2t[k] + c1t * c2t * ut[k]) / ct;
+            double btm = sqrt(rc_dot(bt, bt));
+            double wt[3] = {0, 0, 0};
+            if (btm <= p->mu * bn) {
+                memcpy(Ft, bt, sizeof Ft);
+                state = RC_CONTACT_STICK;
+            } else {
+                double lam = (btm - p->mu * bn) / (cser * p->mu * bn);
+                for (int k = 0; k < 3; k++) {
+                    Ft[k] = bt[k] / (1 + lam * cser);
+                    wt[k] = lam * Ft[k];
+                }
+                state = RC_CONTACT_SLIP;
+                slip++;
+            }
+            for (int k = 0; k < 3; k++) {
+                double rel = ut[k] - wt[k];
+                ds[2 + k] = (c2t * rel - k1t * s1t[k] + k2t * s2t[k]) / ct;
+                ds[5 + k] = (c1t * rel + k1t * s1t[k] - k2t * s2t[k]) / ct;
+            }
+            loaded++;
+        }
+        /* force on the body (inertial), then body axes and moment */
+        double F[3] = {Fn * n[0] - Ft[0], Fn * n[1] - Ft[1], Fn * n[2] - Ft[2]};
+        double Fb[3], Mb[3];
+        rc_mtv(T, F, Fb);
+        rc_cross(rb, Fb, Mb);
+        for (int k = 0; k < 3; k++) {
+            F_body[k] += Fb[k];
+            M_body[k] += Mb[k];
+            Fi[k] += F[k];
+        }
+        if (out) {
+            rc_contact *o = &out[i];
+            for (int k = 0; k < 3; k++) {
+                o->point[k] = pt[k] - (dist < 0 ? dist : 0) * n[k];
+                o->n[k] = n[k];
+                o->Fn[k] = Fn * n[k];
+                o->Ft[k] = -Ft[k];
+            }
+            o->state = state;
+        }
+    }
+    if (f) {
+        f->n_contacts = d->nc;
+        f->n_loaded = loaded;
+        f->n_slip = slip;
+        memcpy(f->Fc_inertial, Fi, sizeof Fi);
+    }
+}

@@ -1,0 +1,220 @@
+/*
+ * model.h - engine internals: the parameter set (scene), the model built from
+ * it (constants, SI units) and the data of one run (changing state).  MuJoCo's
+ * split: functions take (const rc_model *, rc_data *).
+ */
+#ifndef RC_MODEL_H
+#define RC_MODEL_H
+
+#include <stddef.h>
+
+#include "rotochute.h"
+#include "snapshot.h"
+
+#define RC_SERIES_MAX 64
+#define RC_MAX_OBSTACLES 32
+#define RC_MAX_VERTICES 1024
+#define RC_MAX_CONTACTS 1024
+#define RC_STR_MAX 256
+
+/* A quantity that is either constant (n == 0: value) or a piecewise-linear
+ * table of (t, value) rows, t in seconds from the current hop's power-on. */
+typedef struct rc_series {
+    double value;
+    int n;
+    double t[RC_SERIES_MAX];
+    double v[RC_SERIES_MAX];
+} rc_series;
+
+typedef struct rc_obstacle {
+    int kind;      /* RC_OBS_* of snapshot.h */
+    double p[10];  /* as in snapshot.h */
+} rc_obstacle;
+
+/* Every scene key lives here, in the unit its name says. NAN = "not given". */
+typedef struct rc_params {
+    char name[RC_STR_MAX];
+    /* vehicle */
+    double mass_g, cg_sl_cm, cg_bl_cm, cg_wl_cm;
+    double ixx, iyy, izz, ixy, ixz, iyz; /* g cm^2, tensor elements as published */
+    double ref_battery_mAh, ref_im_mass_g, ref_im_offset_cm, ref_im_azimuth_deg,
+        ref_im_pitch_deg; /* configuration the composite values describe */
+    double battery_mAh, battery_mass_g, battery_voltage_V;
+    double im_mass_g, im_offset_cm;
+    rc_series im_azimuth_deg, im_pitch_deg;
+    double mass_scale;
+    double height_cm, cage_diameter_cm;
+    double pivot_wl_cm, hub_wl_cm, cp_powered_wl_cm, cp_unpowered_wl_cm;
+    char hull[RC_STR_MAX];
+    /* base vehicle (composition model, no IM, no battery) */
+    double base_mass_g, base_cg_sl_cm, base_cg_wl_cm;
+    double base_ixx, base_iyy, base_izz, base_ixz;
+    double battery_sl_cm, battery_wl_cm;
+    double battery_kxx_cm2, battery_kyy_cm2, battery_kzz_cm2; /* own inertia / mass */
+    /* aero */
+    double rho, gravity, ref_diameter_cm;
+    double cd_powered, cd_unpowered, clp, cmq, cnr;
+    /* rotor */
+    double speed_rpm, pulse_s, ramp_rpm_per_s, lag_tau_s, rotor_radius_cm;
+    char pulse_definition[RC_STR_MAX]; /* "profile" or "powered" */
+    rc_series speed_table; /* n > 0 replaces the trapezoid */
+    rc_series pulses;      /* multi-hop: t = speed_rpm, v = pulse_s per hop */
+    double thrust_coeff, ge_gain, ge_length; /* T = k Omega^2 (1 + a exp(-h/(b R))) */
+    double power_coeff_W, power_exp, power_ge_gain, power_ge_length;
+    double current_coeff_A, current_exp; /* I = k_I (Omega/1000)^n_I; k_I = 0 -> P/V */
+    int rotor_gyro;
+    /* wind */
+    double wind_speed_mps, wind_azimuth_deg, wind_down_mps;
+    /* contact */
+    double k1n, k1t, k2n, k2t, c1n, c1t, c2n, c2t, mu;
+    /* obstacles */
+    int n_obstacles;
+    rc_obstacle obstacles[RC_MAX_OBSTACLES];
+    /* sim */
+    double dt_s, t_on_s, t_end_s, hop_wait_s, settle_height_cm;
+    double rest_speed_mps, rest_rate_dps, rest_time_s;
+    double snapshot_hz, history_hz;
+    double initial_pitch_deg, initial_roll_deg, initial_yaw_deg;
+    double initial_x_m, initial_y_m;
+    int sleep_at_rest;
+} rc_params;
+
+struct rc_scene {
+    char path[1024]; /* "" for string scenes */
+    rc_params p;
+    unsigned char given[256]; /* per schema entry: set by file or --set */
+};
+
+/* Schema entry (scene.c). */
+typedef enum { RC_T_NUM, RC_T_INT, RC_T_STR, RC_T_SERIES, RC_T_TABLE, RC_T_OBSTACLES } rc_type;
+typedef struct rc_key {
+    const char *key;
+    rc_type type;
+    size_t offset;
+    double def; /* NAN = no default (derived or optional) */
+    double min, max;
+    const char *unit;
+    const char *doc;
+} rc_key;
+const rc_key *rc_schema(size_t *n);
+
+/* ---- the model: constants of one run, SI units, body axes about F ---- */
+typedef struct rc_mass {
+    double m;          /* kg */
+    double cg_F[3];    /* CG from F, body, m */
+    double I[9];       /* inertia tensor about the CG, kg m^2, row-major */
+    double Iinv[9];
+    double im_F[3];    /* IM position from F */
+} rc_mass;
+
+typedef struct rc_model {
+    const rc_params *p;
+    int nv;
+    double vert_F[RC_MAX_VERTICES][3]; /* contact vertices from F, m */
+    double hull_radius; /* max vertex distance from F, m (for broad phase) */
+    double hub_F[3], pivot_F[3];
+    double S, D, R; /* aero reference area, length, rotor radius */
+    /* base for composition, SI, body about F */
+    double base_m, base_cg_F[3], base_I[9]; /* base inertia about its own CG */
+    double batt_m, batt_F[3], batt_I[9];
+    double wind[3];
+    int n_hops;
+    double hop_speed_rpm[RC_MAX_HOPS], hop_pulse_s[RC_MAX_HOPS];
+    int n_faces; /* 0 ground, then obstacles */
+} rc_model;
+
+/* A contact point: vertex iv against face (0 ground, k obstacle k-1). */
+typedef struct rc_contact {
+    int iv, face; /* its deflections live in rc_data.x (RC_NX_CONTACT each) */
+    /* outputs of the last force evaluation */
+    double point[3], n[3], Fn[3], Ft[3];
+    int state; /* RC_CONTACT_* */
+} rc_contact;
+
+/* Continuous state, flattened for RK4: [pos3 q4 v3 w3 disc3 charge] + 8 per contact. */
+#define RC_NX_BODY 17
+#define RC_NX_CONTACT 8
+
+typedef struct rc_forces {
+    double F[3], M[3]; /* body axes, about CG */
+    double thrust, power, current, ge;
+    double rotor_tilt[2];
+    double n_contacts, n_slip, n_loaded;
+    double Fc_inertial[3];
+    double min_clear; /* min vertex clearance to obstacles (not ground) */
+} rc_forces;
+
+typedef struct rc_data {
+    double t;
+    double *x;  /* state, RC_NX_BODY + RC_NX_CONTACT * nc */
+    int nc;
+    rc_contact *contact;
+    int *cidx; /* nv x n_faces: index into contact[] or -1 */
+    /* scratch for RK4 (no allocation inside the step) */
+    double *k1, *k2, *k3, *k4, *xt;
+    /* rotor and IM schedule of the current hop */
+    int hop;
+    double t_on;      /* power-on time of the current hop, +inf before */
+    double t_off;     /* power-off time */
+    double omega_rpm; /* rotor speed at t */
+    int powered;
+    double blade_angle;
+    rc_mass mass;
+    rc_forces f;
+} rc_data;
+
+/* scene.c */
+void rc_params_defaults(rc_params *p);
+
+/* mass.c */
+void rc_mass_setup(rc_model *m, const rc_params *p, rc_error *err);
+void rc_mass_compose(const rc_model *m, double im_mass_kg, double im_offset_m, double az_rad,
+                     double pitch_rad, rc_mass *out);
+int rc_mat3_inverse(const double A[9], double out[9]);
+
+/* hull.c */
+int rc_hull_load(rc_model *m, const char *path, rc_error *err);
+
+/* rotor.c */
+double rc_series_eval(const rc_series *s, double t);
+void rc_rotor_schedule(const rc_model *m, rc_data *d, double t);
+void rc_rotor_curves(const rc_params *p, double omega_rpm, double h_m, double *thrust,
+                     double *power, double *current, double *ge);
+
+/* dynamics.c */
+void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx);
+void rc_step(const rc_model *m, rc_data *d, double dt);
+void rc_quat_normalize(double q[4]);
+
+/* contact.c */
+void rc_contact_detect(const rc_model *m, rc_data *d);
+void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, double *dx,
+                       const double T[9], const double cg_F[3], double F_body[3],
+                       double M_body[3], rc_forces *f, rc_contact *out);
+double rc_face_distance(const rc_model *m, int face, const double p[3], double n[3]);
+
+/* vector helpers */
+static inline void rc_cross(const double a[3], const double b[3], double o[3])
+{
+    o[0] = a[1] * b[2] - a[2] * b[1];
+    o[1] = a[2] * b[0] - a[0] * b[2];
+    o[2] = a[0] * b[1] - a[1] * b[0];
+}
+static inline double rc_dot(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+static inline void rc_mv(const double M[9], const double v[3], double o[3])
+{
+    o[0] = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
+    o[1] = M[3] * v[0] + M[4] * v[1] + M[5] * v[2];
+    o[2] = M[6] * v[0] + M[7] * v[1] + M[8] * v[2];
+}
+static inline void rc_mtv(const double M[9], const double v[3], double o[3])
+{
+    o[0] = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
+    o[1] = M[1] * v[0] + M[4] * v[1] + M[7] * v[2];
+    o[2] = M[2] * v[0] + M[5] * v[1] + M[8] * v[2];
+}
+
+#endif

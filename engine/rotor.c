@@ -1,0 +1,95 @@
+/*
+ * rotor.c - rotor speed schedule, thrust, power and current (MODEL.md 5).
+ *
+ * Pulse: power on at t_on; Omega ramps at +ramp to Omega_max and holds; power
+ * off; Omega ramps down at -ramp to 0.  rotor.pulse_definition "profile"
+ * (default) makes pulse_s the whole profile, so power is cut at
+ * t_on + pulse - Omega_max / ramp (CALIBRATION.md "Known tensions": the
+ * published altitudes favour it); "powered" makes pulse_s the powered time.
+ * A pulse too short for both ramps is a triangle.  With rotor.speed_table the
+ * motor is powered while the table's speed is above zero.
+ *
+ * Curves: T = k_T Omega^2 G(h), G = 1 + a exp(-h / (b R)) (smooth, bounded by
+ * 1 + a, unlike Cheeseman-Bennett); P = k_P (Omega/1000)^n_P G_P(h);
+ * I = k_I (Omega/1000)^n_I, or P / V when k_I = 0.  h is the hub height above
+ * the ground plane.
+ */
+#include <math.h>
+
+#include "model.h"
+
+double rc_series_eval(const rc_series *s, double t)
+{
+    if (s->n == 0)
+        return s->value;
+    if (t <= s->t[0])
+        return s->v[0];
+    for (int i = 1; i < s->n; i++)
+        if (t < s->t[i]) {
+            double u = (t - s->t[i - 1]) / (s->t[i] - s->t[i - 1]);
+            return s->v[i - 1] + (s->v[i] - s->v[i - 1]) * u;
+        }
+    return s->v[s->n - 1];
+}
+
+/* Sets d->omega_rpm, d->powered and (once per hop) d->t_off for time t. */
+void rc_rotor_schedule(const rc_model *m, rc_data *d, double t)
+{
+    const rc_params *p = m->p;
+    d->powered = 0;
+    d->omega_rpm = 0;
+    if (!(t >= d->t_on))
+        return;
+    double tau = t - d->t_on;
+    if (p->speed_table.n > 0) {
+        double w = rc_series_eval(&p->speed_table, tau);
+        d->omega_rpm = w > 0 ? w : 0;
+        d->powered = w > 0 && tau <= p->speed_table.t[p->speed_table.n - 1];
+        if (tau > p->speed_table.t[p->speed_table.n - 1]) {
+            /* past the table: coast down from its last value */
+            double w_end = p->speed_table.v[p->speed_table.n - 1];
+            double tw = tau - p->speed_table.t[p->speed_table.n - 1];
+            d->omega_rpm = fmax(0, w_end - p->ramp_rpm_per_s * tw);
+        }
+        return;
+    }
+    double wmax = m->hop_speed_rpm[d->hop], pulse = m->hop_pulse_s[d->hop];
+    double ramp = p->ramp_rpm_per_s;
+    double t_up = wmax / ramp;
+    double t_off; /* powered time */
+    double w_off;
+    if (p->pulse_definition[0] == 'p' && p->pulse_definition[1] == 'o') { /* "powered" */
+        t_off = pulse;
+    } else {
+        t_off = pulse - t_up;
+        if (t_off < t_up)
+            t_off = 0.5 * pulse; /* triangle */
+    }
+    if (t_off < 0)
+        t_off = 0;
+    w_off = fmin(wmax, ramp * t_off);
+    if (tau < t_off) {
+        d->powered = 1;
+        d->omega_rpm = fmin(wmax, ramp * tau);
+    } else {
+        d->omega_rpm = fmax(0, w_off - ramp * (tau - t_off));
+    }
+}
+
+void rc_rotor_curves(const rc_params *p, double w, double h, double *T, double *P, double *I,
+                     double *ge)
+{
+    double R = p->rotor_radius_cm * 0.01;
+    if (h < 0)
+        h = 0;
+    double G = 1 + p->ge_gain * exp(-h / (p->ge_length * R));
+    double GP = 1 + p->power_ge_gain * exp(-h / (p->power_ge_length * R));
+    double x = w / 1000.0;
+    *ge = G;
+    *T = p->thrust_coeff * w * w * G;
+    *P = w > 0 ? p->power_coeff_W * pow(x, p->power_exp) * GP : 0;
+    if (p->current_coeff_A > 0)
+        *I = w > 0 ? p->current_coeff_A * pow(x, p->current_exp) : 0;
+    else
+        *I = *P / p->battery_voltage_V;
+}

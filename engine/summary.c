@@ -1,0 +1,95 @@
+/* summary.c - figures of merit by name, and summary.json (docs/formats.md). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model.h"
+
+char *rc_scene_params_json(const rc_scene *s, const char *indent);
+
+#define F(name) {#name, offsetof(rc_hop_summary, name), 0}
+#define FI(name) {#name, offsetof(rc_hop_summary, name), 1}
+static const rc_summary_field fields[] = {
+    F(max_altitude_m), F(t_max_altitude_s), F(range_m), F(cross_range_m), F(distance_m),
+    F(touchdown_x_m), F(touchdown_y_m), F(touchdown_t_s), F(touchdown_speed_mps),
+    F(touchdown_vertical_mps), F(touchdown_horizontal_mps), F(launch_pitch_deg),
+    F(flight_time_s), F(peak_thrust_N), F(t_peak_thrust_s), F(peak_power_W), F(charge_mAh),
+    F(hops_per_battery), F(total_range_m), F(min_pitch_deg), F(max_pitch_deg),
+    F(min_pitch_powered_deg), F(max_pitch_powered_deg), F(max_forward_velocity_mps),
+    F(min_forward_velocity_mps), F(max_climb_rate_mps), F(climb_rate_at_power_off_mps),
+    F(yaw_change_deg), FI(landed_upright), FI(rested), F(t_on_s), F(t_rest_s), F(launch_x_m),
+    F(launch_y_m), F(launch_alt_m),
+};
+
+const rc_summary_field *rc_summary_fields(size_t *n)
+{
+    *n = sizeof fields / sizeof fields[0];
+    return fields;
+}
+
+static void num(char **b, size_t *n, size_t *cap, const char *fmt, ...)
+{
+    va_list ap;
+    for (;;) {
+        va_start(ap, fmt);
+        int k = vsnprintf(*b + *n, *cap - *n, fmt, ap);
+        va_end(ap);
+        if (k >= 0 && *n + (size_t)k < *cap) {
+            *n += (size_t)k;
+            return;
+        }
+        *cap = *cap * 2 + (size_t)k;
+        *b = realloc(*b, *cap);
+    }
+}
+
+static void hop_json(char **b, size_t *n, size_t *cap, const rc_hop_summary *h,
+                     const char *ind)
+{
+    size_t nf = sizeof fields / sizeof fields[0];
+    for (size_t i = 0; i < nf; i++) {
+        const char *base = (const char *)h + fields[i].offset;
+        if (fields[i].is_int)
+            num(b, n, cap, "%s\"%s\": %d,\n", ind, fields[i].name, *(const int *)base);
+        else {
+            double v = *(const double *)base;
+            if (isfinite(v))
+                num(b, n, cap, "%s\"%s\": %.9g,\n", ind, fields[i].name, v);
+            else
+                num(b, n, cap, "%s\"%s\": null,\n", ind, fields[i].name);
+        }
+    }
+}
+
+char *rc_summary_json(const rc_scene *s, const rc_summary *sum)
+{
+    size_t cap = 8192, n = 0;
+    char *b = malloc(cap);
+    b[0] = 0;
+    num(&b, &n, &cap, "{\n  \"rotochute_version\": \"%s\",\n  \"engine_version\": %d,\n",
+        RC_VERSION_STRING, RC_ENGINE_VERSION);
+    num(&b, &n, &cap, "  \"scene\": \"%s\",\n  \"scene_file\": \"%s\",\n", rc_scene_name(s),
+        rc_scene_path(s) ? rc_scene_path(s) : "");
+    if (sum->n_hops > 0)
+        hop_json(&b, &n, &cap, &sum->hop[0], "  ");
+    num(&b, &n, &cap, "  \"n_hops\": %d,\n  \"hops\": [\n", sum->n_hops);
+    for (int i = 0; i < sum->n_hops; i++) {
+        num(&b, &n, &cap, "    {\n");
+        hop_json(&b, &n, &cap, &sum->hop[i], "      ");
+        num(&b, &n, &cap, "      \"hop\": %d\n    }%s\n", i, i + 1 < sum->n_hops ? "," : "");
+    }
+    num(&b, &n, &cap, "  ],\n  \"sim_time_s\": %.9g,\n  \"steps\": %ld,\n", sum->sim_time_s,
+        sum->steps);
+    num(&b, &n, &cap, "  \"max_contacts\": %d,\n", sum->max_contacts);
+    if (isfinite(sum->min_obstacle_clearance_m))
+        num(&b, &n, &cap, "  \"min_obstacle_clearance_m\": %.9g,\n", sum->min_obstacle_clearance_m);
+    else
+        num(&b, &n, &cap, "  \"min_obstacle_clearance_m\": null,\n");
+    num(&b, &n, &cap, "  \"obstacle_contact\": %d,\n", sum->obstacle_contact);
+    char *pj = rc_scene_params_json(s, "  ");
+    num(&b, &n, &cap, "  \"parameters\": %s\n}\n", pj);
+    free(pj);
+    return b;
+}
