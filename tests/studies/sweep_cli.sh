@@ -1,0 +1,48 @@
+#!/bin/sh
+# sweep_cli.sh ROTOCHUTE SOURCE_DIR WORK_DIR [MPIRUN]
+# `rotochute sweep` end to end: --jobs 1, --jobs 2 and mpirun -np 2 write the
+# same bytes; bad input exits 2 and leaves no results.csv; a sweep killed
+# mid-way resumes from its cache to the same bytes.
+set -u
+RC=$1 SRC=$2 WORK=$3 MPIRUN=${4:-}
+T=$SRC/tests/studies/data
+fail() { echo "FAIL: $*" >&2; exit 1; }
+rm -rf "$WORK" && mkdir -p "$WORK" || fail "cannot create $WORK"
+
+"$RC" sweep "$T/tiny.yaml" --jobs 1 --no-cache --out "$WORK/j1" --progress lines 2>"$WORK/j1.log" || fail "jobs 1 ($(cat "$WORK/j1.log"))"
+"$RC" sweep "$T/tiny.yaml" --jobs 2 --out "$WORK/j2" --quiet || fail "jobs 2"
+cmp "$WORK/j1/results.csv" "$WORK/j2/results.csv" || fail "jobs 1 and jobs 2 differ"
+cmp "$WORK/j1/derived.csv" "$WORK/j2/derived.csv" || fail "derived.csv differs"
+grep -q "cases" "$WORK/j1.log" || fail "no progress lines"
+# second run: every case from the cache, same bytes
+"$RC" sweep "$T/tiny.yaml" --jobs 2 --out "$WORK/j2" --progress lines 2>"$WORK/j2b.log" || fail "cached rerun"
+grep -q "cached 4" "$WORK/j2b.log" || fail "rerun did not hit the cache: $(tail -1 "$WORK/j2b.log")"
+cmp "$WORK/j1/results.csv" "$WORK/j2/results.csv" || fail "cached rerun differs"
+
+if [ -n "$MPIRUN" ]; then
+  "$MPIRUN" --allow-run-as-root --oversubscribe -np 2 "$RC" sweep "$T/tiny.yaml" --jobs 1 --no-cache \
+      --out "$WORK/mpi" --quiet || fail "mpirun"
+  cmp "$WORK/j1/results.csv" "$WORK/mpi/results.csv" || fail "mpirun -np 2 differs from serial"
+  cmp "$WORK/j1/derived.csv" "$WORK/mpi/derived.csv" || fail "mpirun derived.csv differs"
+fi
+
+# bad input: one line, exit 2, nothing written
+"$RC" sweep "$T/bad_key.yaml" --out "$WORK/bad" 2>"$WORK/bad.log"
+st=$?
+[ $st -eq 2 ] || fail "bad study exit $st, expected 2"
+[ "$(wc -l <"$WORK/bad.log")" -eq 1 ] || fail "bad study message is not one line"
+grep -q "bad_key.yaml:4: rotor.no_such_key:" "$WORK/bad.log" || fail "message: $(cat "$WORK/bad.log")"
+[ ! -e "$WORK/bad/results.csv" ] || fail "results.csv left after bad input"
+
+# interrupted for real (SIGKILL) then resumed
+"$RC" sweep "$T/medium.yaml" --jobs 2 --no-cache --out "$WORK/fresh" --quiet || fail "fresh medium"
+"$RC" sweep "$T/medium.yaml" --jobs 1 --out "$WORK/killed" --quiet &
+pid=$!
+sleep 0.3
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+n=$(ls "$WORK/killed/cache" 2>/dev/null | grep -c '\.sum$')
+echo "killed after $n cached cases"
+"$RC" sweep "$T/medium.yaml" --jobs 2 --out "$WORK/killed" --quiet || fail "resume"
+cmp "$WORK/fresh/results.csv" "$WORK/killed/results.csv" || fail "resumed sweep differs"
+echo "sweep_cli: all checks passed"

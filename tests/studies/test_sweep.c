@@ -1,0 +1,199 @@
+/* test_sweep.c - the sweep runner: identical bytes for any --jobs, error rows,
+ * cache hits and resume after an interrupted sweep. */
+#include <dirent.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "studies.h"
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = malloc((size_t)n + 1);
+    size_t got = fread(b, 1, (size_t)n, f);
+    b[got] = '\0';
+    fclose(f);
+    return b;
+}
+
+static void rm_rf(const char *dir)
+{
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
+static size_t count_files(const char *dir)
+{
+    DIR *d = opendir(dir);
+    size_t n = 0;
+    if (!d)
+        return 0;
+    for (struct dirent *e; (e = readdir(d));)
+        if (strstr(e->d_name, ".sum") && !strstr(e->d_name, ".tmp"))
+            n++;
+    closedir(d);
+    return n;
+}
+
+static size_t count(const char *s, const char *needle)
+{
+    size_t n = 0;
+    for (const char *p = s; (p = strstr(p, needle)); p++)
+        n++;
+    return n;
+}
+
+static rc_study *load(const char *name)
+{
+    char path[2048];
+    snprintf(path, sizeof path, "%s/tests/studies/data/%s", RC_SOURCE_DIR, name);
+    rc_error err = {0};
+    rc_study *st = rc_study_load(path, &err);
+    if (!st)
+        fail_msg("%s", err.msg);
+    return st;
+}
+
+static int run(const rc_study *st, const char *dir, int jobs, int cache, long max_new)
+{
+    rc_sweep_options o = {.jobs = jobs, .out_dir = dir, .use_cache = cache, .max_new = max_new, .progress = -1};
+    rc_error err = {0};
+    return rc_sweep_run(st, &o, &err);
+}
+
+static void test_expansion(void **state)
+{
+    (void)state;
+    rc_study *st = load("tiny.yaml");
+    assert_int_equal(rc_study_n_cases(st), 6);
+    assert_int_equal(rc_study_n_keys(st), 2);
+    assert_string_equal(rc_study_key(st, 0), "rotor.speed_rpm");
+    assert_string_equal(rc_study_value(st, 0, 0), "2500"); /* first key slowest */
+    assert_string_equal(rc_study_value(st, 2, 1), "999");
+    assert_string_equal(rc_study_value(st, 3, 0), "3500");
+    assert_string_equal(rc_study_value(st, 3, 1), "250");
+    rc_study_free(st);
+    st = load("medium.yaml");
+    assert_int_equal(rc_study_n_cases(st), 24);
+    assert_string_equal(rc_study_value(st, 22, 0), "3600");
+    rc_study_free(st);
+}
+
+static void test_bad_key(void **state)
+{
+    (void)state;
+    char path[2048];
+    snprintf(path, sizeof path, "%s/tests/studies/data/bad_key.yaml", RC_SOURCE_DIR);
+    rc_error err = {0};
+    assert_null(rc_study_load(path, &err));
+    assert_int_equal(err.code, RC_ERR_INPUT);
+    assert_non_null(strstr(err.msg, "bad_key.yaml:4: rotor.no_such_key:"));
+}
+
+static void test_jobs_identical_and_errors(void **state)
+{
+    (void)state;
+    rc_study *st = load("tiny.yaml");
+    char a[2048], b[2048], fa[2100], fb[2100];
+    snprintf(a, sizeof a, "%s/sweep_j1", RC_WORK_DIR);
+    snprintf(b, sizeof b, "%s/sweep_j2", RC_WORK_DIR);
+    rm_rf(a);
+    rm_rf(b);
+    assert_int_equal(run(st, a, 1, 0, 0), RC_OK);
+    assert_int_equal(run(st, b, 2, 0, 0), RC_OK);
+    const char *files[] = {"results.csv", "derived.csv"};
+    for (int i = 0; i < 2; i++) {
+        snprintf(fa, sizeof fa, "%s/%s", a, files[i]);
+        snprintf(fb, sizeof fb, "%s/%s", b, files[i]);
+        char *ta = slurp(fa), *tb = slurp(fb);
+        assert_non_null(ta);
+        assert_non_null(tb);
+        assert_string_equal(ta, tb);
+        if (i == 0) {
+            /* header by name, 4 ok rows, 2 error rows with the message */
+            assert_true(strncmp(ta, "case,rotor.speed_rpm,vehicle.battery_mAh,status,error,", 54) == 0);
+            assert_int_equal(count(ta, ",ok,"), 4);
+            assert_int_equal(count(ta, ",error,"), 2);
+            assert_non_null(strstr(ta, "\n2,2500,999,error,"));
+            assert_non_null(strstr(ta, "\n5,3500,999,error,"));
+            assert_non_null(strstr(ta, "\n3,3500,250,ok,,"));
+        }
+        free(ta);
+        free(tb);
+    }
+    rc_study_free(st);
+}
+
+static void test_cache_and_resume(void **state)
+{
+    (void)state;
+    rc_study *st = load("medium.yaml");
+    char fresh[2048], resumed[2048], cache[2100], f1[2100], f2[2100];
+    snprintf(fresh, sizeof fresh, "%s/sweep_fresh", RC_WORK_DIR);
+    snprintf(resumed, sizeof resumed, "%s/sweep_resumed", RC_WORK_DIR);
+    rm_rf(fresh);
+    rm_rf(resumed);
+    assert_int_equal(run(st, fresh, 2, 0, 0), RC_OK);
+    /* interrupted after 5 new cases: no results.csv, 5 (or 6 in flight) cached */
+    assert_int_equal(run(st, resumed, 1, 1, 5), RC_ERR_RUNTIME);
+    snprintf(f2, sizeof f2, "%s/results.csv", resumed);
+    assert_null(fopen(f2, "rb"));
+    snprintf(cache, sizeof cache, "%s/cache", resumed);
+    assert_int_equal(count_files(cache), 5);
+    /* resume: the rest is computed, the bytes equal the fresh run */
+    assert_int_equal(run(st, resumed, 2, 1, 0), RC_OK);
+    assert_int_equal(count_files(cache), 24);
+    snprintf(f1, sizeof f1, "%s/results.csv", fresh);
+    char *t1 = slurp(f1), *t2 = slurp(f2);
+    assert_non_null(t1);
+    assert_non_null(t2);
+    assert_string_equal(t1, t2);
+    free(t1);
+    free(t2);
+    /* a cache hit returns the exact numbers of a fresh run */
+    rc_error err = {0};
+    rc_scene *sc = rc_study_case_scene(st, 7, &err);
+    assert_non_null(sc);
+    rc_case_result hit, miss;
+    rc_eval_scene(sc, cache, &hit);
+    rc_eval_scene(sc, NULL, &miss);
+    assert_true(hit.cached);
+    assert_false(miss.cached);
+    assert_int_equal(hit.code, miss.code);
+    if (hit.code == RC_OK)
+        assert_memory_equal(hit.vals, miss.vals, rc_result_n_columns() * sizeof(double));
+    /* another parameter value is another cache entry */
+    assert_int_equal(rc_scene_set(sc, "rotor.speed_rpm", "2550", &err), RC_OK);
+    rc_case_result other;
+    rc_eval_scene(sc, cache, &other);
+    assert_false(other.cached);
+    rc_case_result_clear(&hit);
+    rc_case_result_clear(&miss);
+    rc_case_result_clear(&other);
+    rc_scene_free(sc);
+    rc_study_free(st);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_expansion),
+        cmocka_unit_test(test_bad_key),
+        cmocka_unit_test(test_jobs_identical_and_errors),
+        cmocka_unit_test(test_cache_and_resume),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
