@@ -1,16 +1,206 @@
-/* Placeholder until the render subcommand lands; replaced by its owner. */
+/* cmd_render.c - `rotochute render SNAPSHOTS --out hop.mp4 [options]` and the
+ * `rotochute run SCENE --video FILE` hook.  Options are described in
+ * docs/render.md; bad usage is one line on stderr and exit status 2. */
+#include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "cli.h"
+#include "rc_render.h"
+
+#define MAX_TIMES 256
+
+static const char *USAGE =
+    "usage: rotochute render SNAPSHOTS [--out hop.mp4] [--camera follow|side|top|orbit|contact"
+    "[,...]] [--size WxH] [--fps N] [--speed X] [--frames DIR] [--frame-times t1,t2,...] "
+    "[--contact-sheet FILE.png] [--crf N] [--preset P] [--threads N] [--msaa N] "
+    "[--shadow-size N] [--no-hud] [--quiet]";
+
+static int bad(const char *msg, const char *arg)
+{
+    if (arg)
+        fprintf(stderr, "rotochute render: %s '%s' (try --help)\n", msg, arg);
+    else
+        fprintf(stderr, "rotochute render: %s (try --help)\n", msg);
+    return 2;
+}
+
+static int parse_int(const char *s, long lo, long hi, int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (errno || end == s || *end || v < lo || v > hi)
+        return -1;
+    *out = (int)v;
+    return 0;
+}
+
+static int parse_double(const char *s, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (errno || end == s || *end)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+/* Parses render options from argv[i0..argc); snapshots/out may be preset. */
+static int parse(int argc, char **argv, int i0, rc_render_opts *o, const char **snap,
+                 double *times)
+{
+    for (int i = i0; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v = (i + 1 < argc) ? argv[i + 1] : NULL;
+#define NEED_ARG                                                                              \
+    do {                                                                                      \
+        if (!v)                                                                               \
+            return bad("missing value after", a);                                             \
+        i++;                                                                                  \
+    } while (0)
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            printf("%s\n", USAGE);
+            return 1;
+        } else if (!strcmp(a, "--out") || !strcmp(a, "-o")) {
+            NEED_ARG;
+            o->video = v;
+        } else if (!strcmp(a, "--camera")) {
+            NEED_ARG;
+            if (rc_render_parse_cameras(v, o) != 0)
+                return bad("unknown camera list (follow, side, top, orbit, contact; up to 4)", v);
+        } else if (!strcmp(a, "--size")) {
+            NEED_ARG;
+            int w, h;
+            char x;
+            if (sscanf(v, "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 16 ||
+                h < 16 || w > 7680 || h > 4320)
+                return bad("bad --size (WxH, 16x16 .. 7680x4320)", v);
+            if ((w & 1) || (h & 1)) {
+                fprintf(stderr,
+                        "rotochute render: --size %s: width and height must be even for H.264 "
+                        "yuv420p; use %dx%d\n",
+                        v, w + (w & 1), h + (h & 1));
+                return 2;
+            }
+            o->width = w;
+            o->height = h;
+        } else if (!strcmp(a, "--fps")) {
+            NEED_ARG;
+            if (parse_int(v, 1, 240, &o->fps) != 0)
+                return bad("bad --fps (1..240)", v);
+        } else if (!strcmp(a, "--speed")) {
+            NEED_ARG;
+            if (parse_double(v, &o->speed) != 0 || !(o->speed > 0) || o->speed > 1000)
+                return bad("bad --speed (> 0)", v);
+        } else if (!strcmp(a, "--frames")) {
+            NEED_ARG;
+            o->frames_dir = v;
+        } else if (!strcmp(a, "--frame-times")) {
+            NEED_ARG;
+            char buf[4096];
+            snprintf(buf, sizeof buf, "%s", v);
+            int n = 0;
+            for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok;
+                 tok = strtok_r(NULL, ",", &save)) {
+                if (n >= MAX_TIMES || parse_double(tok, &times[n]) != 0)
+                    return bad("bad --frame-times (comma-separated seconds)", v);
+                n++;
+            }
+            if (n == 0)
+                return bad("bad --frame-times (comma-separated seconds)", v);
+            o->frame_times = times;
+            o->n_frame_times = n;
+        } else if (!strcmp(a, "--contact-sheet")) {
+            NEED_ARG;
+            o->contact_sheet = v;
+        } else if (!strcmp(a, "--crf")) {
+            NEED_ARG;
+            if (parse_int(v, 0, 51, &o->crf) != 0)
+                return bad("bad --crf (0..51)", v);
+        } else if (!strcmp(a, "--preset")) {
+            NEED_ARG;
+            static const char *const presets[] = {"ultrafast", "superfast", "veryfast",
+                                                  "faster",    "fast",      "medium",
+                                                  "slow",      "slower",    "veryslow"};
+            int ok = 0;
+            for (size_t k = 0; k < sizeof presets / sizeof presets[0]; k++)
+                ok |= !strcmp(v, presets[k]);
+            if (!ok)
+                return bad("unknown --preset (ultrafast .. veryslow)", v);
+            o->preset = v;
+        } else if (!strcmp(a, "--threads")) {
+            NEED_ARG;
+            if (parse_int(v, 1, 64, &o->threads) != 0)
+                return bad("bad --threads (1..64)", v);
+        } else if (!strcmp(a, "--msaa")) {
+            NEED_ARG;
+            if (parse_int(v, 0, 16, &o->msaa) != 0)
+                return bad("bad --msaa (0..16)", v);
+        } else if (!strcmp(a, "--shadow-size")) {
+            NEED_ARG;
+            if (parse_int(v, 0, 8192, &o->shadow_size) != 0)
+                return bad("bad --shadow-size (0 = off .. 8192)", v);
+        } else if (!strcmp(a, "--no-hud")) {
+            o->hud = 0;
+        } else if (!strcmp(a, "--quiet")) {
+            o->verbose = 0;
+        } else if (a[0] == '-' && a[1]) {
+            return bad("unknown option", a);
+        } else if (snap && !*snap) {
+            *snap = a;
+        } else {
+            return bad("unexpected argument", a);
+        }
+#undef NEED_ARG
+    }
+    if (o->n_frame_times > 0 && !o->frames_dir)
+        return bad("--frame-times needs --frames DIR", NULL);
+    return 0;
+}
+
+static int run(const char *snap, const rc_render_opts *o)
+{
+    char err[1024] = "";
+    int rc = rc_render(snap, o, err, sizeof err);
+    if (rc != 0)
+        fprintf(stderr, "rotochute render: %s\n", err[0] ? err : "failed");
+    return rc;
+}
+
 int cmd_render(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "rotochute render: not built yet\n");
-    return 1;
+    rc_render_opts o;
+    rc_render_opts_init(&o);
+    o.verbose = 1;
+    double times[MAX_TIMES];
+    const char *snap = NULL;
+    int r = parse(argc, argv, 1, &o, &snap, times);
+    if (r == 1)
+        return 0; /* --help */
+    if (r != 0)
+        return r;
+    if (!snap)
+        return bad("missing SNAPSHOTS file", NULL);
+    if (!o.video && !o.frames_dir && !o.contact_sheet)
+        return bad("nothing to write: give --out FILE.mp4, --frames DIR or --contact-sheet FILE",
+                   NULL);
+    return run(snap, &o);
 }
+
 int cli_render_video(const char *snapshots, const char *video, int argc, char **argv)
 {
-    (void)snapshots; (void)video; (void)argc; (void)argv;
-    fprintf(stderr, "rotochute: --video: renderer not built yet\n");
-    return 1;
+    rc_render_opts o;
+    rc_render_opts_init(&o);
+    o.verbose = 1;
+    double times[MAX_TIMES];
+    int r = parse(argc, argv, 0, &o, NULL, times);
+    if (r == 1)
+        return 0;
+    if (r != 0)
+        return r;
+    o.video = video;
+    return run(snapshots, &o);
 }

@@ -1,0 +1,46 @@
+/* rc_render.h - public API of the renderer: snapshot stream -> MP4 / PNG.
+ * Links rc_snapshot, OSMesa, FFmpeg, libpng and cairo; never the engine. */
+#ifndef RC_RENDER_H
+#define RC_RENDER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define RC_RENDER_MAX_CAMERAS 4
+
+typedef struct rc_render_opts {
+    const char *video;         /* MP4 output, or NULL */
+    const char *frames_dir;    /* PNG frames into this directory, or NULL */
+    const double *frame_times; /* with frames_dir: only these snapshot times */
+    int n_frame_times;
+    const char *contact_sheet; /* PNG of launch, apex, touchdown, rest, or NULL */
+    int width, height;         /* default 1280x720; even */
+    int fps;                   /* default 30 */
+    double speed;              /* playback speed, default 1 (0.25 = slow motion) */
+    int cameras[RC_RENDER_MAX_CAMERAS]; /* rr_cam_kind values; several = split screen */
+    int n_cameras;
+    int crf;            /* default 20 */
+    const char *preset; /* default "veryfast" */
+    int threads;        /* x264 threads, default 1 (the bytes depend on it) */
+    int msaa;           /* samples, default 4 */
+    int shadow_size;    /* default 2048; 0 = no shadows */
+    int hud;            /* default 1 */
+    int verbose;        /* progress on stderr */
+    uint64_t max_frames;/* 0 = all (benchmarks) */
+    /* called after each video/every-frame frame is complete (tests: RSS) */
+    void (*on_frame)(void *user, uint64_t i, uint64_t n);
+    void *user;
+} rc_render_opts;
+
+void rc_render_opts_init(rc_render_opts *o);
+/* Video frames for a stream of this duration: round(duration * fps / speed), >= 1. */
+uint64_t rc_render_frame_count(double duration_s, int fps, double speed);
+/* Parses "follow" or "side,top,..." into o->cameras; -1 on an unknown name. */
+int rc_render_parse_cameras(const char *list, rc_render_opts *o);
+/* Renders; returns 0, 1 on a runtime failure (OSMesa, encoder, I/O) or 2 on
+ * bad input (unreadable, truncated or wrong-version snapshots, bad options);
+ * err holds one line.  Outputs appear under their final names only when
+ * complete. */
+int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,32 @@
+/* rr_camera.h - the cameras: follow, side, top, orbit, contact. */
+#ifndef RR_CAMERA_H
+#define RR_CAMERA_H
+
+#include "rr_math.h"
+#include "rr_track.h"
+
+typedef enum rr_cam_kind {
+    RR_CAM_FOLLOW = 0,
+    RR_CAM_SIDE,
+    RR_CAM_TOP,
+    RR_CAM_ORBIT,
+    RR_CAM_CONTACT,
+    RR_CAM_COUNT
+} rr_cam_kind;
+
+/* A view: a viewport in image pixels (top-left origin) and its matrices. */
+typedef struct rr_view {
+    int x, y, w, h;
+    rr_cam_kind kind;
+    double eye[3], at[3], up[3];
+    double fovy; /* rad */
+    rr_mat4 view, proj, vp;
+} rr_view;
+
+/* Parses "follow" etc.; -1 if unknown. */
+int rr_cam_parse(const char *name);
+const char *rr_cam_name(rr_cam_kind k);
+/* Fills v (viewport already set) for the vehicle CG at time t. */
+void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg[3], double t);
+
+#endif

@@ -1,0 +1,134 @@
+/* rr_gl.c - OSMesa context creation (no X, no EGL, no GPU). */
+#include "rr_gl.h"
+
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct rr_gl {
+    OSMesaContext ctx;
+    unsigned char *buf; /* default framebuffer; we draw into FBOs */
+    char desc[256];
+};
+
+static OSMesaContext try_context(int profile, int major, int minor)
+{
+    const int attribs[] = {OSMESA_FORMAT,        OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,    24,
+                           OSMESA_STENCIL_BITS,  0,
+                           OSMESA_ACCUM_BITS,    0,
+                           OSMESA_PROFILE,       profile,
+                           OSMESA_CONTEXT_MAJOR_VERSION, major,
+                           OSMESA_CONTEXT_MINOR_VERSION, minor,
+                           0};
+    return OSMesaCreateContextAttribs(attribs, NULL);
+}
+
+rr_gl *rr_gl_create(char *err, size_t errlen)
+{
+    const char *fail = getenv("ROTOCHUTE_TEST_OSMESA_FAIL");
+    if (fail && *fail && strcmp(fail, "0") != 0) {
+        snprintf(err, errlen,
+                 "cannot create an OSMesa OpenGL context (ROTOCHUTE_TEST_OSMESA_FAIL is set); "
+                 "the renderer needs Mesa's OSMesa (Debian: libosmesa6) with llvmpipe");
+        return NULL;
+    }
+    rr_gl *g = calloc(1, sizeof *g);
+    if (!g) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    const char *prof = "core";
+    g->ctx = try_context(OSMESA_CORE_PROFILE, 3, 3);
+    if (!g->ctx) {
+        prof = "compatibility";
+        g->ctx = try_context(OSMESA_COMPAT_PROFILE, 3, 3);
+    }
+    if (!g->ctx) {
+        snprintf(err, errlen,
+                 "cannot create an OSMesa OpenGL 3.3 context (core or compatibility): "
+                 "is Mesa's OSMesa with the llvmpipe driver installed (Debian: libosmesa6)?");
+        free(g);
+        return NULL;
+    }
+    g->buf = calloc(16 * 16 * 4, 1);
+    if (!g->buf || !OSMesaMakeCurrent(g->ctx, g->buf, GL_UNSIGNED_BYTE, 16, 16)) {
+        snprintf(err, errlen, "OSMesaMakeCurrent failed");
+        rr_gl_destroy(g);
+        return NULL;
+    }
+    GLint maj = 0, min = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &maj);
+    glGetIntegerv(GL_MINOR_VERSION, &min);
+    if (maj * 10 + min < 33) {
+        snprintf(err, errlen, "OSMesa gave OpenGL %d.%d; the renderer needs 3.3", maj, min);
+        rr_gl_destroy(g);
+        return NULL;
+    }
+    const char *rend = (const char *)glGetString(GL_RENDERER);
+    snprintf(g->desc, sizeof g->desc, "OpenGL %d.%d %s (%s)", maj, min, prof,
+             rend ? rend : "?");
+    return g;
+}
+
+void rr_gl_destroy(rr_gl *g)
+{
+    if (!g)
+        return;
+    if (g->ctx) {
+        OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+        OSMesaDestroyContext(g->ctx);
+    }
+    free(g->buf);
+    free(g);
+}
+
+const char *rr_gl_describe(const rr_gl *g) { return g->desc; }
+
+static GLuint compile(GLenum type, const char *src, char *err, size_t errlen)
+{
+    GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &src, NULL);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetShaderInfoLog(s, sizeof log, NULL, log);
+        snprintf(err, errlen, "shader compile failed: %s", log);
+        glDeleteShader(s);
+        return 0;
+    }
+    return s;
+}
+
+GLuint rr_gl_program(const char *vs, const char *fs, char *err, size_t errlen)
+{
+    GLuint v = compile(GL_VERTEX_SHADER, vs, err, errlen);
+    if (!v)
+        return 0;
+    GLuint f = compile(GL_FRAGMENT_SHADER, fs, err, errlen);
+    if (!f) {
+        glDeleteShader(v);
+        return 0;
+    }
+    GLuint p = glCreateProgram();
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glBindAttribLocation(p, 0, "a_pos");
+    glBindAttribLocation(p, 1, "a_nrm");
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[1024];
+        glGetProgramInfoLog(p, sizeof log, NULL, log);
+        snprintf(err, errlen, "shader link failed: %s", log);
+        glDeleteProgram(p);
+        return 0;
+    }
+    return p;
+}

@@ -1,0 +1,26 @@
+/* rr_math.h - small column-major 4x4 float matrices for GL, double vectors. */
+#ifndef RR_MATH_H
+#define RR_MATH_H
+
+typedef struct { float m[16]; } rr_mat4; /* column-major, m[col*4+row] */
+
+rr_mat4 rr_mat4_identity(void);
+rr_mat4 rr_mat4_mul(rr_mat4 a, rr_mat4 b); /* a*b */
+rr_mat4 rr_mat4_perspective(double fovy_rad, double aspect, double znear, double zfar);
+rr_mat4 rr_mat4_ortho(double l, double r, double b, double t, double n, double f);
+/* View matrix from eye, target and up (right-handed, camera looks along -z). */
+rr_mat4 rr_mat4_lookat(const double eye[3], const double at[3], const double up[3]);
+/* Model matrix: x -> R*(s.*x) + t, R row-major 3x3 (may be NULL = identity). */
+rr_mat4 rr_mat4_model(const double R[9], const double t[3], const double s[3]);
+/* Transform a point: out = M*(p,1), returns clip w. */
+double rr_mat4_apply(rr_mat4 M, const double p[3], double out[3]);
+
+void rr_v3_sub(const double a[3], const double b[3], double o[3]);
+void rr_v3_cross(const double a[3], const double b[3], double o[3]);
+double rr_v3_dot(const double a[3], const double b[3]);
+double rr_v3_norm(const double a[3]);
+void rr_v3_normalize(double a[3]);
+/* Orthonormal basis (R row-major: columns e1, e2, dir) with third column = dir. */
+void rr_basis_from_z(const double dir[3], double R[9]);
+
+#endif

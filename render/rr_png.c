@@ -1,0 +1,99 @@
+/* rr_png.c - libpng writer and a small reader for tests. */
+#include "rr_png.h"
+
+#include <errno.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int rr_png_write(const char *path, const uint8_t *bgra, int w, int h, int stride, char *err,
+                 size_t errlen)
+{
+    size_t plen = strlen(path) + 6;
+    char *part = malloc(plen);
+    uint8_t *row = malloc((size_t)w * 3);
+    FILE *volatile fp = NULL;
+    png_structp png = NULL;
+    png_infop info = NULL;
+    int rc = -1;
+    if (!part || !row) {
+        snprintf(err, errlen, "out of memory");
+        goto end;
+    }
+    snprintf(part, plen, "%s.part", path);
+    fp = fopen(part, "wb");
+    if (!fp) {
+        snprintf(err, errlen, "%s: cannot create: %s", part, strerror(errno));
+        goto end;
+    }
+    png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info) {
+        snprintf(err, errlen, "libpng initialisation failed");
+        goto end;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        snprintf(err, errlen, "%s: libpng write failed", part);
+        goto end;
+    }
+    png_init_io(png, fp);
+    png_set_compression_level(png, 3);
+    png_set_filter(png, 0, PNG_FILTER_SUB);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    png_write_info(png, info);
+    for (int y = 0; y < h; y++) {
+        const uint8_t *s = bgra + (size_t)y * (size_t)stride;
+        for (int x = 0; x < w; x++) {
+            row[3 * x + 0] = s[4 * x + 2];
+            row[3 * x + 1] = s[4 * x + 1];
+            row[3 * x + 2] = s[4 * x + 0];
+        }
+        png_write_row(png, row);
+    }
+    png_write_end(png, info);
+    rc = 0;
+end:
+    if (png)
+        png_destroy_write_struct(&png, info ? &info : NULL);
+    if (fp && fclose(fp) != 0 && rc == 0) {
+        snprintf(err, errlen, "%s: write failed", part);
+        rc = -1;
+    }
+    if (part) {
+        if (rc == 0 && rename(part, path) != 0) {
+            snprintf(err, errlen, "%s: cannot rename into place: %s", path, strerror(errno));
+            rc = -1;
+        }
+        if (rc != 0)
+            remove(part);
+    }
+    free(part);
+    free(row);
+    return rc;
+}
+
+int rr_png_read_rgb(const char *path, uint8_t **rgb, int *w, int *h, char *err, size_t errlen)
+{
+    png_image img;
+    memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&img, path)) {
+        snprintf(err, errlen, "%s: %s", path, img.message);
+        return -1;
+    }
+    img.format = PNG_FORMAT_RGB;
+    *rgb = malloc(PNG_IMAGE_SIZE(img));
+    if (!*rgb || !png_image_finish_read(&img, NULL, *rgb, 0, NULL)) {
+        snprintf(err, errlen, "%s: %s", path, img.message);
+        free(*rgb);
+        *rgb = NULL;
+        png_image_free(&img);
+        return -1;
+    }
+    *w = (int)img.width;
+    *h = (int)img.height;
+    return 0;
+}

@@ -1,0 +1,724 @@
+/* rr_scene.c - the 3-D picture (see rr_scene.h). Inertial frame, z down. */
+#include "rr_scene.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rr_gl.h"
+#include "rr_math.h"
+#include "rr_mesh.h"
+
+enum { M_LIT = 0, M_UNLIT = 1, M_GROUND = 2 };
+
+static const char *VS_LIT =
+    "#version 330 core\n"
+    "layout(location=0) in vec3 a_pos;\n"
+    "layout(location=1) in vec3 a_nrm;\n"
+    "uniform mat4 u_model; uniform mat3 u_nmat; uniform mat4 u_vp; uniform mat4 u_light;\n"
+    "out vec3 v_w; out vec3 v_n; out vec4 v_l;\n"
+    "void main(){ vec4 w = u_model*vec4(a_pos,1.0); v_w = w.xyz; v_n = u_nmat*a_nrm;\n"
+    "  v_l = u_light*w; gl_Position = u_vp*w; }\n";
+
+static const char *FS_LIT =
+    "#version 330 core\n"
+    "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
+    "uniform vec4 u_color; uniform vec3 u_ldir; uniform vec3 u_eye; uniform int u_mode;\n"
+    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow; uniform float u_texel;\n"
+    "out vec4 o;\n"
+    "const vec3 HORIZON = vec3(0.80, 0.86, 0.93);\n"
+    "float shadowf(){\n"
+    "  if (u_shadow_on == 0) return 1.0;\n"
+    "  vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
+    "  if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;\n"
+    "  p.z -= 0.0008;\n"
+    "  float s = texture(u_shadow, vec3(p.xy + vec2(-0.5,-0.5)*u_texel, p.z));\n"
+    "  s += texture(u_shadow, vec3(p.xy + vec2( 0.5,-0.5)*u_texel, p.z));\n"
+    "  s += texture(u_shadow, vec3(p.xy + vec2(-0.5, 0.5)*u_texel, p.z));\n"
+    "  s += texture(u_shadow, vec3(p.xy + vec2( 0.5, 0.5)*u_texel, p.z));\n"
+    "  return 0.25*s;\n"
+    "}\n"
+    "void main(){\n"
+    "  if (u_mode == 1) { o = u_color; return; }\n"
+    "  vec3 V = normalize(u_eye - v_w);\n"
+    "  vec3 n = normalize(v_n); if (dot(n, V) < 0.0) n = -n;\n"
+    "  vec3 base = u_color.rgb; float spec_k = 0.25;\n"
+    "  if (u_mode == 2) {\n"
+    "    vec2 g = v_w.xy; vec2 fw = max(fwidth(g), vec2(1e-5));\n"
+    "    vec2 f1 = abs(fract(g + 0.5) - 0.5) / fw;\n"
+    "    float l1 = 1.0 - min(min(f1.x, f1.y) / 1.5, 1.0);\n"
+    "    vec2 g10 = g * 10.0; vec2 fw10 = max(fwidth(g10), vec2(1e-5));\n"
+    "    vec2 f2 = abs(fract(g10 + 0.5) - 0.5) / fw10;\n"
+    "    float l2 = (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 2.0*max(fw10.x, fw10.y), 0.0, 1.0);\n"
+    "    base = mix(base, base * 0.80, l2 * 0.6);\n"
+    "    base = mix(base, vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
+    "    spec_k = 0.0;\n"
+    "  }\n"
+    "  float sh = shadowf();\n"
+    "  float diff = max(dot(n, u_ldir), 0.0);\n"
+    "  vec3 H = normalize(V + u_ldir);\n"
+    "  float spec = spec_k * pow(max(dot(n, H), 0.0), 40.0);\n"
+    "  float hemi = 0.5 - 0.5 * n.z;\n"
+    "  vec3 amb = mix(vec3(0.30, 0.28, 0.25), vec3(0.42, 0.46, 0.54), hemi);\n"
+    "  vec3 c = base * (amb + vec3(1.0, 0.97, 0.90) * (0.80 * diff * sh)) + vec3(spec * sh);\n"
+    "  float fog = clamp((length(u_eye - v_w) - 25.0) / 100.0, 0.0, 1.0);\n"
+    "  o = vec4(mix(c, HORIZON, fog), u_color.a);\n"
+    "}\n";
+
+static const char *VS_DEPTH = "#version 330 core\n"
+                              "layout(location=0) in vec3 a_pos;\n"
+                              "uniform mat4 u_model; uniform mat4 u_light;\n"
+                              "void main(){ gl_Position = u_light*u_model*vec4(a_pos,1.0); }\n";
+static const char *FS_DEPTH = "#version 330 core\nvoid main(){}\n";
+
+static const char *VS_SKY =
+    "#version 330 core\n"
+    "out vec2 v_ndc;\n"
+    "void main(){ vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);\n"
+    "  v_ndc = p; gl_Position = vec4(p, 0.999999, 1.0); }\n";
+static const char *FS_SKY =
+    "#version 330 core\n"
+    "in vec2 v_ndc; uniform vec3 u_f; uniform vec3 u_r; uniform vec3 u_u; uniform vec2 u_t;\n"
+    "out vec4 o;\n"
+    "void main(){ vec3 d = normalize(u_f + v_ndc.x*u_t.x*u_r + v_ndc.y*u_t.y*u_u);\n"
+    "  float e = clamp(-d.z, 0.0, 1.0);\n"
+    "  vec3 c = mix(vec3(0.80, 0.86, 0.93), vec3(0.30, 0.50, 0.82), pow(e, 0.55));\n"
+    "  o = vec4(c, 1.0); }\n";
+
+typedef struct prog_lit {
+    GLuint id;
+    GLint model, nmat, vp, light, color, ldir, eye, mode, shadow_on, shadow, texel;
+} prog_lit;
+
+struct rr_scene {
+    rr_scene_opts o;
+    int samples;
+    const rc_snap_header *h;
+    const rr_track *tr;
+    prog_lit lit;
+    GLuint depth_prog, dp_model, dp_light;
+    GLuint sky_prog, sky_vao;
+    GLint sky_f, sky_r, sky_u, sky_t;
+    GLuint fbo_ms, rb_color, rb_depth, fbo_res, rb_res;
+    GLuint fbo_shadow, tex_shadow;
+    rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, ground, path;
+    int have_path;
+    rr_mat4 light_vp;
+    double ldir[3];
+    uint8_t *pixels;
+    /* per-frame vehicle pose */
+    double R[9], t[3];
+};
+
+static void lit_locs(prog_lit *p)
+{
+    p->model = glGetUniformLocation(p->id, "u_model");
+    p->nmat = glGetUniformLocation(p->id, "u_nmat");
+    p->vp = glGetUniformLocation(p->id, "u_vp");
+    p->light = glGetUniformLocation(p->id, "u_light");
+    p->color = glGetUniformLocation(p->id, "u_color");
+    p->ldir = glGetUniformLocation(p->id, "u_ldir");
+    p->eye = glGetUniformLocation(p->id, "u_eye");
+    p->mode = glGetUniformLocation(p->id, "u_mode");
+    p->shadow_on = glGetUniformLocation(p->id, "u_shadow_on");
+    p->shadow = glGetUniformLocation(p->id, "u_shadow");
+    p->texel = glGetUniformLocation(p->id, "u_texel");
+}
+
+static int upload(rr_mesh *g, rr_cpu_mesh *m)
+{
+    int r = rr_mesh_upload(g, m);
+    rr_cpu_free(m);
+    return r;
+}
+
+static int fbo_complete(char *err, size_t errlen, const char *what)
+{
+    GLenum st = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (st != GL_FRAMEBUFFER_COMPLETE) {
+        snprintf(err, errlen, "%s framebuffer incomplete (0x%x)", what, (unsigned)st);
+        return -1;
+    }
+    return 0;
+}
+
+rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_scene_opts *o,
+                          char *err, size_t errlen)
+{
+    rr_scene *s = calloc(1, sizeof *s);
+    rr_hull hull;
+    int hull_ok = 0;
+    if (!s) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    s->o = *o;
+    s->h = h;
+    s->tr = tr;
+    s->pixels = malloc((size_t)o->width * (size_t)o->height * 4);
+    if (!s->pixels) {
+        snprintf(err, errlen, "out of memory");
+        goto fail;
+    }
+    s->lit.id = rr_gl_program(VS_LIT, FS_LIT, err, errlen);
+    if (!s->lit.id)
+        goto fail;
+    lit_locs(&s->lit);
+    s->depth_prog = rr_gl_program(VS_DEPTH, FS_DEPTH, err, errlen);
+    if (!s->depth_prog)
+        goto fail;
+    s->dp_model = (GLuint)glGetUniformLocation(s->depth_prog, "u_model");
+    s->dp_light = (GLuint)glGetUniformLocation(s->depth_prog, "u_light");
+    s->sky_prog = rr_gl_program(VS_SKY, FS_SKY, err, errlen);
+    if (!s->sky_prog)
+        goto fail;
+    s->sky_f = glGetUniformLocation(s->sky_prog, "u_f");
+    s->sky_r = glGetUniformLocation(s->sky_prog, "u_r");
+    s->sky_u = glGetUniformLocation(s->sky_prog, "u_u");
+    s->sky_t = glGetUniformLocation(s->sky_prog, "u_t");
+    glGenVertexArrays(1, &s->sky_vao);
+
+    /* meshes */
+    char path[4096];
+    snprintf(path, sizeof path, "%s/hull_visual.obj", rr_asset_dir());
+    if (rr_hull_load(path, 0.0018, &hull, err, errlen) != 0)
+        goto fail;
+    hull_ok = 1;
+    upload(&s->base, &hull.base);
+    upload(&s->cushion, &hull.cushion);
+    upload(&s->cage, &hull.cage);
+    hull_ok = 0;
+    rr_cpu_mesh m;
+    memset(&m, 0, sizeof m);
+    rr_prim_cylinder(&m, 16, 1);
+    upload(&s->cyl, &m);
+    rr_prim_cone(&m, 16);
+    upload(&s->cone, &m);
+    rr_prim_sphere(&m, 20, 12);
+    upload(&s->sphere, &m);
+    rr_prim_box(&m);
+    upload(&s->box, &m);
+    rr_prim_disc(&m, 48);
+    upload(&s->disc, &m);
+    {
+        const double n[3] = {0, 0, -1};
+        double cx = tr->launch_xyz[0], cy = tr->launch_xyz[1], E = 150;
+        const double p[4][3] = {{cx - E, cy - E, 0}, {cx + E, cy - E, 0}, {cx + E, cy + E, 0},
+                                {cx - E, cy + E, 0}};
+        uint32_t q[4];
+        for (int k = 0; k < 4; k++)
+            q[k] = rr_cpu_vertex(&m, p[k], n);
+        rr_cpu_tri(&m, q[0], q[1], q[2]);
+        rr_cpu_tri(&m, q[0], q[2], q[3]);
+        upload(&s->ground, &m);
+    }
+    if (tr->n >= 2) {
+        rr_prim_tube(&m, tr->pos, tr->n, 0.004, 6);
+        upload(&s->path, &m);
+        s->have_path = 1;
+    }
+
+    /* multisampled colour + depth, and a single-sample resolve target */
+    GLint maxs = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxs);
+    s->samples = o->msaa > 1 ? (o->msaa < maxs ? o->msaa : maxs) : 0;
+    glGenFramebuffers(1, &s->fbo_ms);
+    glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
+    glGenRenderbuffers(1, &s->rb_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, s->rb_color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s->samples, GL_RGBA8, o->width, o->height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rb_color);
+    glGenRenderbuffers(1, &s->rb_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, s->rb_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s->samples, GL_DEPTH_COMPONENT24, o->width,
+                                     o->height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s->rb_depth);
+    if (fbo_complete(err, errlen, "multisampled") != 0)
+        goto fail;
+    glGenFramebuffers(1, &s->fbo_res);
+    glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_res);
+    glGenRenderbuffers(1, &s->rb_res);
+    glBindRenderbuffer(GL_RENDERBUFFER, s->rb_res);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, o->width, o->height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rb_res);
+    if (fbo_complete(err, errlen, "resolve") != 0)
+        goto fail;
+    if (o->shadow_size > 0) {
+        glGenTextures(1, &s->tex_shadow);
+        glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, o->shadow_size, o->shadow_size, 0,
+                     GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        glGenFramebuffers(1, &s->fbo_shadow);
+        glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_shadow);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, s->tex_shadow,
+                               0);
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+        if (fbo_complete(err, errlen, "shadow") != 0)
+            goto fail;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    /* the sun: high, from behind-right of the side camera */
+    s->ldir[0] = -0.35;
+    s->ldir[1] = 0.45;
+    s->ldir[2] = -1.0;
+    rr_v3_normalize(s->ldir);
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        snprintf(err, errlen, "OpenGL error 0x%x while setting up the scene", (unsigned)e);
+        goto fail;
+    }
+    return s;
+fail:
+    if (hull_ok)
+        rr_hull_free(&hull);
+    rr_scene_destroy(s);
+    return NULL;
+}
+
+void rr_scene_destroy(rr_scene *s)
+{
+    if (!s)
+        return;
+    rr_mesh *ms[] = {&s->base, &s->cushion, &s->cage, &s->cyl,    &s->cone,
+                     &s->sphere, &s->box,   &s->disc, &s->ground, &s->path};
+    for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
+        rr_mesh_free(ms[i]);
+    if (s->lit.id)
+        glDeleteProgram(s->lit.id);
+    if (s->depth_prog)
+        glDeleteProgram(s->depth_prog);
+    if (s->sky_prog)
+        glDeleteProgram(s->sky_prog);
+    if (s->sky_vao)
+        glDeleteVertexArrays(1, &s->sky_vao);
+    GLuint fb[] = {s->fbo_ms, s->fbo_res, s->fbo_shadow};
+    GLuint rb[] = {s->rb_color, s->rb_depth, s->rb_res};
+    for (int i = 0; i < 3; i++) {
+        if (fb[i])
+            glDeleteFramebuffers(1, &fb[i]);
+        if (rb[i])
+            glDeleteRenderbuffers(1, &rb[i]);
+    }
+    if (s->tex_shadow)
+        glDeleteTextures(1, &s->tex_shadow);
+    free(s->pixels);
+    free(s);
+}
+
+int rr_scene_samples(const rr_scene *s) { return s->samples; }
+
+/* ---- drawing helpers ---------------------------------------------------- */
+static void mat3_mul(const double A[9], const double B[9], double C[9])
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            C[i * 3 + j] = A[i * 3] * B[j] + A[i * 3 + 1] * B[3 + j] + A[i * 3 + 2] * B[6 + j];
+}
+static void mat3_vec(const double A[9], const double v[3], double o[3])
+{
+    for (int i = 0; i < 3; i++)
+        o[i] = A[i * 3] * v[0] + A[i * 3 + 1] * v[1] + A[i * 3 + 2] * v[2];
+}
+
+typedef struct draw_ctx {
+    rr_scene *s;
+    int depth_pass;
+} draw_ctx;
+
+/* Draws mesh g with x -> R*(s.*x) + t in the current pass. */
+static void draw(draw_ctx *c, const rr_mesh *g, const double R[9], const double t[3],
+                 const double sc[3], const float rgba[4], int mode)
+{
+    rr_mat4 M = rr_mat4_model(R, t, sc);
+    if (c->depth_pass) {
+        glUniformMatrix4fv((GLint)c->s->dp_model, 1, GL_FALSE, M.m);
+    } else {
+        float nm[9];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) {
+                double v = R ? R[i * 3 + j] : (i == j ? 1.0 : 0.0);
+                double k = sc ? sc[j] : 1.0;
+                nm[j * 3 + i] = (float)(v / (k != 0 ? k : 1.0));
+            }
+        glUniformMatrix4fv(c->s->lit.model, 1, GL_FALSE, M.m);
+        glUniformMatrix3fv(c->s->lit.nmat, 1, GL_FALSE, nm);
+        glUniform4fv(c->s->lit.color, 1, rgba);
+        glUniform1i(c->s->lit.mode, mode);
+    }
+    rr_mesh_draw(g);
+}
+
+/* Body-fixed part: local rotation Rl, offset tl (body), scale sc. */
+static void draw_body(draw_ctx *c, const rr_mesh *g, const double Rl[9], const double tl[3],
+                      const double sc[3], const float rgba[4])
+{
+    double R[9], t[3];
+    if (Rl)
+        mat3_mul(c->s->R, Rl, R);
+    else
+        memcpy(R, c->s->R, sizeof R);
+    double tb[3] = {0, 0, 0};
+    if (tl)
+        mat3_vec(c->s->R, tl, tb);
+    for (int i = 0; i < 3; i++)
+        t[i] = c->s->t[i] + tb[i];
+    draw(c, g, R, t, sc, rgba, M_LIT);
+}
+
+/* A cylinder from a to b (world) of radius r. */
+static void draw_segment(draw_ctx *c, const double a[3], const double b[3], double r,
+                         const float rgba[4], int mode)
+{
+    double d[3], R[9];
+    rr_v3_sub(b, a, d);
+    double L = rr_v3_norm(d);
+    if (L < 1e-6)
+        return;
+    rr_basis_from_z(d, R);
+    const double sc[3] = {r, r, L};
+    draw(c, &c->s->cyl, R, a, sc, rgba, mode);
+}
+
+static void draw_arrow(draw_ctx *c, const double a[3], const double vec[3], double r,
+                       const float rgba[4])
+{
+    double L = rr_v3_norm(vec);
+    if (L < 1e-4)
+        return;
+    double head = fmin(0.3 * L, 5 * r);
+    double b[3], R[9];
+    for (int i = 0; i < 3; i++)
+        b[i] = a[i] + vec[i] * (L - head) / L;
+    draw_segment(c, a, b, r, rgba, M_LIT);
+    rr_basis_from_z(vec, R);
+    const double sc[3] = {2.2 * r, 2.2 * r, head};
+    draw(c, &c->s->cone, R, b, sc, rgba, M_LIT);
+}
+
+static void rot_z(double a, double R[9])
+{
+    double cz = cos(a), sz = sin(a);
+    const double m[9] = {cz, -sz, 0, sz, cz, 0, 0, 0, 1};
+    memcpy(R, m, sizeof m);
+}
+
+static const float C_FOAM[4] = {0.90f, 0.90f, 0.86f, 1};
+static const float C_CUSHION[4] = {0.93f, 0.45f, 0.16f, 1};
+static const float C_CAGE[4] = {0.12f, 0.12f, 0.13f, 1};
+static const float C_BLADE[4] = {0.08f, 0.08f, 0.09f, 1};
+static const float C_HUB[4] = {0.35f, 0.35f, 0.38f, 1};
+static const float C_IM[4] = {0.85f, 0.68f, 0.20f, 1};
+static const float C_GROUND[4] = {0.45f, 0.56f, 0.36f, 1};
+static const float C_OBST[4] = {0.68f, 0.64f, 0.58f, 1};
+static const float C_PATH[4] = {0.95f, 0.15f, 0.55f, 1};
+static const float C_TD[4] = {0.85f, 0.10f, 0.10f, 1};
+static const float C_LAUNCH[4] = {0.25f, 0.25f, 0.80f, 1};
+static const float C_WIND[4] = {0.10f, 0.75f, 0.85f, 1};
+static const float C_STICK[4] = {0.10f, 0.85f, 0.20f, 1};
+static const float C_SLIP[4] = {0.95f, 0.12f, 0.10f, 1};
+static const float C_SEP[4] = {0.95f, 0.85f, 0.10f, 1};
+static const float C_NORMAL[4] = {0.15f, 0.35f, 1.00f, 1};
+static const float C_FRICTION[4] = {1.00f, 0.55f, 0.00f, 1};
+
+static void draw_obstacles(draw_ctx *c)
+{
+    const rc_snap_header *h = c->s->h;
+    for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++) {
+        const rc_snap_obstacle *ob = &h->obstacles[i];
+        const double *p = ob->p;
+        if (ob->kind == RC_OBS_PLANE) {
+            double R[9], t[3];
+            rr_basis_from_z(p + 3, R);
+            double ext = p[6] > 0 ? p[6] : 40.0, th = 0.01;
+            for (int k = 0; k < 3; k++)
+                t[k] = p[k] - p[3 + k] * th; /* slab behind the face */
+            const double sc[3] = {ext, ext, th};
+            draw(c, &c->s->box, R, t, sc, C_OBST, M_LIT);
+        } else if (ob->kind == RC_OBS_BOX) {
+            const double sc[3] = {p[3], p[4], p[5]};
+            draw(c, &c->s->box, NULL, p, sc, C_OBST, M_LIT);
+        } else if (ob->kind == RC_OBS_CYLINDER) {
+            const double t[3] = {p[0], p[1], p[4] - p[3]};
+            const double sc[3] = {p[2], p[2], p[3]};
+            draw(c, &c->s->cyl, NULL, t, sc, C_OBST, M_LIT);
+        }
+    }
+}
+
+/* Solid parts of the vehicle (shadow casters). */
+static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
+{
+    const rc_snap_header *h = c->s->h;
+    draw_body(c, &c->s->base, NULL, NULL, NULL, C_FOAM);
+    draw_body(c, &c->s->cushion, NULL, NULL, NULL, C_CUSHION);
+    draw_body(c, &c->s->cage, NULL, NULL, NULL, C_CAGE);
+    /* internal mass on its rod from the pivot */
+    double a[3], b[3];
+    const double scm[3] = {0.013, 0.013, 0.013};
+    draw_body(c, &c->s->sphere, NULL, f->im_F_m, scm, C_IM);
+    mat3_vec(c->s->R, h->im_pivot_F_m, a);
+    mat3_vec(c->s->R, f->im_F_m, b);
+    for (int i = 0; i < 3; i++) {
+        a[i] += c->s->t[i];
+        b[i] += c->s->t[i];
+    }
+    draw_segment(c, a, b, 0.0025, C_HUB, M_LIT);
+    /* rotor shaft and hubs; blades solid only when slow */
+    double rt[9], Rx[9], Ry[9];
+    double cp = cos(f->rotor_tilt_rad[0]), sp = sin(f->rotor_tilt_rad[0]);
+    double ct = cos(f->rotor_tilt_rad[1]), st = sin(f->rotor_tilt_rad[1]);
+    const double mx[9] = {1, 0, 0, 0, cp, -sp, 0, sp, cp};
+    const double my[9] = {ct, 0, st, 0, 1, 0, -st, 0, ct};
+    memcpy(Rx, mx, sizeof Rx);
+    memcpy(Ry, my, sizeof Ry);
+    mat3_mul(Rx, Ry, rt);
+    const double *hub = h->rotor_hub_F_m;
+    double sh0[3] = {hub[0], hub[1], hub[2] - 0.02};
+    const double ssh[3] = {0.004, 0.004, 0.05};
+    draw_body(c, &c->s->cyl, NULL, sh0, ssh, C_HUB);
+    if (fabs(f->rotor_speed_rpm) < 600) {
+        for (int j = 0; j < 2; j++) {
+            double Rz[9], Rb[9], off[3], hp[3];
+            rot_z(f->blade_angle_rad[j], Rz);
+            mat3_mul(rt, Rz, Rb);
+            const double local[3] = {0, 0, j == 0 ? -0.011 : 0.011};
+            mat3_vec(rt, local, off);
+            for (int i = 0; i < 3; i++)
+                hp[i] = hub[i] + off[i];
+            const double sb[3] = {h->rotor_radius_m, 0.010, 0.0012};
+            draw_body(c, &c->s->box, Rb, hp, sb, C_BLADE);
+        }
+    }
+}
+
+static void draw_translucent_rotors(draw_ctx *c, const rc_snap_frame *f)
+{
+    double rpm = fabs(f->rotor_speed_rpm);
+    if (rpm < 600)
+        return;
+    const rc_snap_header *h = c->s->h;
+    double cp = cos(f->rotor_tilt_rad[0]), sp = sin(f->rotor_tilt_rad[0]);
+    double ct = cos(f->rotor_tilt_rad[1]), st = sin(f->rotor_tilt_rad[1]);
+    const double Rx[9] = {1, 0, 0, 0, cp, -sp, 0, sp, cp};
+    const double Ry[9] = {ct, 0, st, 0, 1, 0, -st, 0, ct};
+    double rt[9];
+    mat3_mul(Rx, Ry, rt);
+    float k = (float)fmin(1.0, (rpm - 600) / 2400.0);
+    const float cdisc[4] = {0.15f, 0.15f, 0.18f, 0.10f + 0.22f * k};
+    const float cblade[4] = {0.08f, 0.08f, 0.09f, 0.55f - 0.25f * k};
+    for (int j = 0; j < 2; j++) {
+        double Rz[9], Rb[9], off[3], hp[3];
+        const double local[3] = {0, 0, j == 0 ? -0.011 : 0.011};
+        mat3_vec(rt, local, off);
+        for (int i = 0; i < 3; i++)
+            hp[i] = h->rotor_hub_F_m[i] + off[i];
+        rot_z(f->blade_angle_rad[j], Rz);
+        mat3_mul(rt, Rz, Rb);
+        const double sb[3] = {h->rotor_radius_m, 0.010, 0.0012};
+        draw_body(c, &c->s->box, Rb, hp, sb, cblade);
+        const double sd[3] = {h->rotor_radius_m, h->rotor_radius_m, 1};
+        draw_body(c, &c->s->disc, rt, hp, sd, cdisc);
+    }
+}
+
+static void set_pose(rr_scene *s, const rc_snap_frame *f)
+{
+    rc_quat_to_dcm(f->quat, s->R);
+    double off[3];
+    mat3_vec(s->R, f->cg_F_m, off);
+    for (int i = 0; i < 3; i++)
+        s->t[i] = f->cg_m[i] - off[i];
+}
+
+void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
+{
+    set_pose(s, f);
+    if (!s->o.shadow_size)
+        return;
+    /* light frustum: a box around the vehicle's ground point, along the sun */
+    double sm[3];
+    rr_track_smooth_at(s->tr, f->t_s, sm);
+    double ctr[3] = {sm[0], sm[1], 0}, eye[3];
+    for (int i = 0; i < 3; i++)
+        eye[i] = ctr[i] + 30 * s->ldir[i];
+    const double up[3] = {1, 0, 0};
+    rr_mat4 V = rr_mat4_lookat(eye, ctr, up);
+    const double E = 3.5;
+    rr_mat4 P = rr_mat4_ortho(-E, E, -E, E, 1, 60);
+    s->light_vp = rr_mat4_mul(P, V);
+    glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_shadow);
+    glViewport(0, 0, s->o.shadow_size, s->o.shadow_size);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 2.0f);
+    glUseProgram(s->depth_prog);
+    glUniformMatrix4fv((GLint)s->dp_light, 1, GL_FALSE, s->light_vp.m);
+    draw_ctx c = {s, 1};
+    draw_obstacles(&c);
+    draw_vehicle(&c, f);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
+{
+    set_pose(s, f);
+    glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
+    glViewport(v->x, v->y, v->w, v->h);
+    glScissor(v->x, v->y, v->w, v->h);
+    glEnable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    glClearColor(0.8f, 0.86f, 0.93f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFrontFace(GL_CW); /* the projection flips y */
+    glDisable(GL_BLEND);
+
+    /* sky: a full-screen triangle at the far plane */
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(s->sky_prog);
+    double fw[3], rt[3], up[3];
+    rr_v3_sub(v->at, v->eye, fw);
+    rr_v3_normalize(fw);
+    rr_v3_cross(fw, v->up, rt);
+    if (rr_v3_norm(rt) < 1e-9) {
+        const double alt[3] = {1, 0, 0};
+        rr_v3_cross(fw, alt, rt);
+    }
+    rr_v3_normalize(rt);
+    rr_v3_cross(rt, fw, up);
+    double ty = tan(v->fovy / 2), tx = ty * v->w / (double)v->h;
+    glUniform3f(s->sky_f, (float)fw[0], (float)fw[1], (float)fw[2]);
+    glUniform3f(s->sky_r, (float)rt[0], (float)rt[1], (float)rt[2]);
+    glUniform3f(s->sky_u, (float)up[0], (float)up[1], (float)up[2]);
+    glUniform2f(s->sky_t, (float)tx, (float)-ty); /* image rows top-first */
+    glBindVertexArray(s->sky_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    prog_lit *p = &s->lit;
+    glUseProgram(p->id);
+    glUniformMatrix4fv(p->vp, 1, GL_FALSE, v->vp.m);
+    glUniformMatrix4fv(p->light, 1, GL_FALSE, s->light_vp.m);
+    glUniform3f(p->ldir, (float)s->ldir[0], (float)s->ldir[1], (float)s->ldir[2]);
+    glUniform3f(p->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
+    glUniform1i(p->shadow_on, s->o.shadow_size > 0);
+    glUniform1i(p->shadow, 0);
+    glUniform1f(p->texel, s->o.shadow_size > 0 ? 1.0f / (float)s->o.shadow_size : 0.0f);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
+    draw_ctx c = {s, 0};
+
+    glDisable(GL_CULL_FACE); /* thin or open shapes: two-sided */
+    draw(&c, &s->ground, NULL, NULL, NULL, C_GROUND, M_GROUND);
+    draw_obstacles(&c);
+    /* ground markers: launch point, touchdown point (once reached) */
+    const rr_track *tr = s->tr;
+    const double up_n[3] = {0, 0, -1};
+    double Rg[9];
+    rr_basis_from_z(up_n, Rg);
+    {
+        const double t0[3] = {tr->launch_xyz[0], tr->launch_xyz[1], -0.002};
+        const double sc[3] = {0.035, 0.035, 1};
+        draw(&c, &s->disc, Rg, t0, sc, C_LAUNCH, M_LIT);
+    }
+    if (tr->has_touchdown && f->t_s >= tr->t_touchdown) {
+        const double t1[3] = {tr->touchdown_xyz[0], tr->touchdown_xyz[1], -0.003};
+        const double sc[3] = {0.06, 0.06, 1};
+        draw(&c, &s->disc, Rg, t1, sc, C_TD, M_LIT);
+        const double a[3] = {t1[0], t1[1], 0}, b[3] = {t1[0], t1[1], -0.35};
+        draw_segment(&c, a, b, 0.003, C_TD, M_LIT);
+    }
+    /* the CG path so far */
+    if (s->have_path) {
+        size_t k = rr_track_count_at(tr, f->t_s);
+        if (k >= 2) {
+            const float pc[4] = {C_PATH[0], C_PATH[1], C_PATH[2], 1};
+            rr_mat4 I = rr_mat4_identity();
+            const float nm[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+            glUniformMatrix4fv(p->model, 1, GL_FALSE, I.m);
+            glUniformMatrix3fv(p->nmat, 1, GL_FALSE, nm);
+            glUniform4fv(p->color, 1, pc);
+            glUniform1i(p->mode, M_LIT);
+            glBindVertexArray(s->path.vao);
+            GLsizei cnt = (GLsizei)((k - 1) * 36);
+            if (cnt > s->path.count)
+                cnt = s->path.count;
+            glDrawElements(GL_TRIANGLES, cnt, GL_UNSIGNED_INT, (void *)0);
+        }
+    }
+    draw_vehicle(&c, f);
+    /* wind: an arrow beside the vehicle at 1 m altitude */
+    double wn = rr_v3_norm(s->h->wind_mps);
+    if (wn > 0.01) {
+        double sm[3];
+        rr_track_smooth_at(tr, f->t_s, sm);
+        const double a[3] = {sm[0] - 0.6 * tr->dir[1] * -1.0, sm[1] - 0.6 * tr->dir[0], -1.0};
+        double L = fmin(0.12 * wn, 0.8) / wn, w[3];
+        for (int i = 0; i < 3; i++)
+            w[i] = s->h->wind_mps[i] * L;
+        draw_arrow(&c, a, w, 0.006, C_WIND);
+    }
+    /* contacts: always visible (drawn over the hull), coloured by state */
+    if (f->n_contacts > 0) {
+        glClear(GL_DEPTH_BUFFER_BIT);
+        for (uint32_t i = 0; i < f->n_contacts; i++) {
+            const rc_snap_contact *ct = &f->contacts[i];
+            const float *col = ct->state == RC_CONTACT_STICK  ? C_STICK
+                               : ct->state == RC_CONTACT_SLIP ? C_SLIP
+                                                              : C_SEP;
+            const double sc[3] = {0.007, 0.007, 0.007};
+            draw(&c, &s->sphere, NULL, ct->point_m, sc, col, M_LIT);
+            double vn[3], vf[3];
+            const double k = 0.05; /* m per N */
+            for (int j = 0; j < 3; j++) {
+                vn[j] = ct->normal_N[j] * k;
+                vf[j] = ct->friction_N[j] * k;
+            }
+            double ln = rr_v3_norm(vn), lf = rr_v3_norm(vf);
+            if (ln > 0.5)
+                for (int j = 0; j < 3; j++)
+                    vn[j] *= 0.5 / ln;
+            if (lf > 0.5)
+                for (int j = 0; j < 3; j++)
+                    vf[j] *= 0.5 / lf;
+            draw_arrow(&c, ct->point_m, vn, 0.0025, C_NORMAL);
+            draw_arrow(&c, ct->point_m, vf, 0.0025, C_FRICTION);
+        }
+    }
+    /* translucent rotor discs last */
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glDepthMask(GL_FALSE);
+    draw_translucent_rotors(&c, f);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+}
+
+uint8_t *rr_scene_finish(rr_scene *s, int *stride)
+{
+    int w = s->o.width, h = s->o.height;
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_ms);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s->fbo_res);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_res);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, s->pixels);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    *stride = 4 * w;
+    return s->pixels;
+}

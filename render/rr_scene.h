@@ -1,0 +1,36 @@
+/* rr_scene.h - drawing one frame of the hop into an off-screen MSAA FBO:
+ * sky, ground grid, obstacles, vehicle, rotors, IM, path, touchdown, wind,
+ * contacts; a directional light with a shadow map. */
+#ifndef RR_SCENE_H
+#define RR_SCENE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "rr_camera.h"
+#include "rr_track.h"
+#include "snapshot.h"
+
+typedef struct rr_scene rr_scene;
+
+typedef struct rr_scene_opts {
+    int width, height; /* image size */
+    int msaa;          /* samples; <= 1 = no anti-aliasing */
+    int shadow_size;   /* shadow map texels a side; 0 = no shadows */
+} rr_scene_opts;
+
+/* Needs a current GL context (rr_gl_create). */
+rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_scene_opts *o,
+                          char *err, size_t errlen);
+void rr_scene_destroy(rr_scene *s);
+/* Per frame: the shadow pass for frame f. */
+void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f);
+/* Draws frame f (prepared) into the view's viewport. */
+void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v);
+/* Resolves the multisampled image and reads it back: BGRA, top row first,
+ * stride = 4 * width.  The buffer belongs to the scene. */
+uint8_t *rr_scene_finish(rr_scene *s, int *stride);
+/* Samples actually used. */
+int rr_scene_samples(const rr_scene *s);
+
+#endif

@@ -1,0 +1,132 @@
+/* rr_track.c - one pass over the stream before rendering. */
+#include "rr_track.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
+{
+    memset(tr, 0, sizeof *tr);
+    const rc_snap_header *h = rc_snap_reader_header(r);
+    uint64_t nf = rc_snap_reader_count(r);
+    double rate = h->rate_hz > 0 ? h->rate_hz : 100;
+    uint64_t step = (uint64_t)fmax(1.0, floor(rate / 100.0 + 0.5));
+    tr->dt = (double)step / rate;
+    tr->n = (size_t)((nf - 1) / step + 1);
+    tr->pos = calloc(3 * tr->n, sizeof(double));
+    tr->smooth = calloc(3 * tr->n, sizeof(double));
+    if (!tr->pos || !tr->smooth) {
+        snprintf(err, errlen, "out of memory");
+        rr_track_free(tr);
+        return -1;
+    }
+    tr->t_launch = tr->t_apex = tr->t_touchdown = tr->t_rest = -1;
+    double best_alt = -INFINITY;
+    int airborne_seen = 0;
+    rc_snap_frame f;
+    for (uint64_t i = 0; i < nf; i++) {
+        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
+            rr_track_free(tr);
+            return -1;
+        }
+        if (i == 0) {
+            tr->t0 = f.t_s;
+            memcpy(tr->lo, f.cg_m, sizeof tr->lo);
+            memcpy(tr->hi, f.cg_m, sizeof tr->hi);
+            memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
+        }
+        tr->t1 = f.t_s;
+        for (int k = 0; k < 3; k++) {
+            tr->lo[k] = fmin(tr->lo[k], f.cg_m[k]);
+            tr->hi[k] = fmax(tr->hi[k], f.cg_m[k]);
+        }
+        if (i % step == 0 && i / step < tr->n)
+            memcpy(tr->pos + 3 * (i / step), f.cg_m, 3 * sizeof(double));
+        int air = (f.flags & RC_SNAP_AIRBORNE) != 0;
+        if (air && !airborne_seen) {
+            airborne_seen = 1;
+            tr->t_launch = f.t_s;
+            memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
+        }
+        if (airborne_seen && tr->t_touchdown < 0) {
+            if (-f.cg_m[2] > best_alt) {
+                best_alt = -f.cg_m[2];
+                tr->t_apex = f.t_s;
+            }
+            if (!air) {
+                tr->t_touchdown = f.t_s;
+                memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
+                tr->has_touchdown = 1;
+            }
+        }
+    }
+    tr->t_rest = tr->t1;
+    if (tr->t_launch < 0)
+        tr->t_launch = tr->t0;
+    if (tr->t_apex < 0)
+        tr->t_apex = tr->t0 + 0.5 * (tr->t1 - tr->t0);
+    if (tr->t_touchdown < 0)
+        tr->t_touchdown = tr->t1;
+    /* direction of travel: first to last point, default +x */
+    double dx = tr->pos[3 * (tr->n - 1)] - tr->pos[0], dy = tr->pos[3 * (tr->n - 1) + 1] - tr->pos[1];
+    double d = hypot(dx, dy);
+    tr->dir[0] = d > 0.05 ? dx / d : 1;
+    tr->dir[1] = d > 0.05 ? dy / d : 0;
+    /* smoothing: two passes of a centred box of +-0.25 s (a triangle window) */
+    long half = (long)floor(0.25 / tr->dt + 0.5);
+    double *tmp = malloc(3 * tr->n * sizeof(double));
+    if (!tmp) {
+        snprintf(err, errlen, "out of memory");
+        rr_track_free(tr);
+        return -1;
+    }
+    memcpy(tr->smooth, tr->pos, 3 * tr->n * sizeof(double));
+    for (int pass = 0; pass < 2; pass++) {
+        for (long k = 0; k < (long)tr->n; k++)
+            for (int c = 0; c < 3; c++) {
+                double s = 0;
+                for (long j = k - half; j <= k + half; j++) {
+                    long jj = j < 0 ? 0 : j >= (long)tr->n ? (long)tr->n - 1 : j;
+                    s += tr->smooth[3 * jj + c];
+                }
+                tmp[3 * k + c] = s / (double)(2 * half + 1);
+            }
+        memcpy(tr->smooth, tmp, 3 * tr->n * sizeof(double));
+    }
+    free(tmp);
+    return 0;
+}
+
+void rr_track_free(rr_track *tr)
+{
+    free(tr->pos);
+    free(tr->smooth);
+    tr->pos = tr->smooth = NULL;
+    tr->n = 0;
+}
+
+void rr_track_smooth_at(const rr_track *tr, double t, double out[3])
+{
+    double x = (t - tr->t0) / tr->dt;
+    if (!(x > 0))
+        x = 0;
+    size_t i = (size_t)floor(x);
+    if (i + 1 >= tr->n) {
+        memcpy(out, tr->smooth + 3 * (tr->n - 1), 3 * sizeof(double));
+        return;
+    }
+    double u = x - (double)i;
+    for (int c = 0; c < 3; c++)
+        out[c] = tr->smooth[3 * i + (size_t)c] * (1 - u) + tr->smooth[3 * (i + 1) + (size_t)c] * u;
+}
+
+size_t rr_track_count_at(const rr_track *tr, double t)
+{
+    double x = (t - tr->t0) / tr->dt;
+    if (x < 0)
+        return 0;
+    size_t i = (size_t)floor(x + 1e-9) + 1;
+    return i > tr->n ? tr->n : i;
+}
