@@ -398,6 +398,92 @@ static void hop_end(rc_hop_summary *h, const rc_data *d, const rc_params *p, dou
         h->max_climb_rate_mps = 0;
 }
 
+/* ---- rest attitude ----------------------------------------------------------
+ * Where the vehicle comes to rest on flat ground: the minimum of the
+ * potential of gravity plus the series contact springs (frictionless
+ * statics of MODEL.md 6) over roll, pitch and sink.  The dynamic settle that
+ * follows starts from it; friction in the stuck contact patch would
+ * otherwise freeze the settle anywhere in a band of a degree or more. */
+static void euler_quat(double phi, double th, double psi, double q[4])
+{
+    double c0 = cos(phi / 2), s0 = sin(phi / 2), c1 = cos(th / 2), s1 = sin(th / 2),
+           c2 = cos(psi / 2), s2 = sin(psi / 2);
+    q[0] = c0 * c1 * c2 + s0 * s1 * s2;
+    q[1] = s0 * c1 * c2 - c0 * s1 * s2;
+    q[2] = c0 * s1 * c2 + s0 * c1 * s2;
+    q[3] = c0 * c1 * s2 - s0 * s1 * c2;
+}
+
+static double rest_energy(const rc_model *m, const rc_mass *ms, double phi, double th)
+{
+    const rc_params *p = m->p;
+    double q[4], T[9];
+    euler_quat(phi, th, 0, q);
+    rc_quat_to_dcm(q, T);
+    double k = p->k1n * p->k2n / (p->k1n + p->k2n), W = ms->m * p->gravity;
+    double zr[RC_MAX_VERTICES], zmax = -INFINITY;
+    for (int i = 0; i < m->nv; i++) {
+        double rb[3] = {m->vert_F[i][0] - ms->cg_F[0], m->vert_F[i][1] - ms->cg_F[1],
+                        m->vert_F[i][2] - ms->cg_F[2]};
+        zr[i] = T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
+        zmax = fmax(zmax, zr[i]);
+    }
+    /* CG z (down) where the springs carry the weight: bisection on the sink */
+    double lo = -zmax, hi = -zmax + 0.05;
+    for (int it = 0; it < 60; it++) {
+        double zc = 0.5 * (lo + hi), F = 0;
+        for (int i = 0; i < m->nv; i++)
+            F += k * fmax(0, zc + zr[i]);
+        if (F > W)
+            hi = zc;
+        else
+            lo = zc;
+    }
+    double zc = 0.5 * (lo + hi), U = -W * zc;
+    for (int i = 0; i < m->nv; i++) {
+        double pen = fmax(0, zc + zr[i]);
+        U += 0.5 * k * pen * pen;
+    }
+    return U;
+}
+
+static double golden(const rc_model *m, const rc_mass *ms, double a, double b, double other,
+                     int which)
+{
+    const double g = 0.5 * (sqrt(5.0) - 1);
+    double c = b - g * (b - a), d = a + g * (b - a);
+#define E(v) (which ? rest_energy(m, ms, other, v) : rest_energy(m, ms, v, other))
+    double fc = E(c), fd = E(d);
+    for (int it = 0; it < 60; it++) {
+        if (fc < fd) {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = E(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = E(d);
+        }
+    }
+#undef E
+    return 0.5 * (a + b);
+}
+
+static void rest_attitude(const rc_model *m, const rc_mass *ms, double *phi, double *th)
+{
+    const double lim = 30 / DEG;
+    *phi = 0;
+    *th = 0;
+    for (int round = 0; round < 3; round++) {
+        *th = golden(m, ms, -lim, lim, *phi, 1);
+        *phi = golden(m, ms, -lim, lim, *th, 0);
+    }
+}
+
 /* ---- the run --------------------------------------------------------------- */
 static const char *state_name(int i)
 {
@@ -475,15 +561,18 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     d.hop = 0;
 
     /* initial state: at rest, given attitude, lowest vertex settle_height above ground */
-    double e[3] = {p->initial_roll_deg / DEG, p->initial_pitch_deg / DEG, p->initial_yaw_deg / DEG};
-    double c0 = cos(e[0] / 2), s0 = sin(e[0] / 2), c1 = cos(e[1] / 2), s1 = sin(e[1] / 2),
-           c2 = cos(e[2] / 2), s2 = sin(e[2] / 2);
     double *x = d.x;
-    x[3] = c0 * c1 * c2 + s0 * s1 * s2;
-    x[4] = s0 * c1 * c2 - c0 * s1 * s2;
-    x[5] = c0 * s1 * c2 + s0 * c1 * s2;
-    x[6] = c0 * c1 * s2 - s0 * s1 * c2;
     compose_at(m, &d, 0);
+    double phi0 = p->initial_roll_deg / DEG, th0 = p->initial_pitch_deg / DEG;
+    if (isnan(phi0) || isnan(th0)) {
+        double rp, rt;
+        rest_attitude(m, &d.mass, &rp, &rt);
+        if (isnan(phi0))
+            phi0 = rp;
+        if (isnan(th0))
+            th0 = rt;
+    }
+    euler_quat(phi0, th0, p->initial_yaw_deg / DEG, x + 3);
     double T[9];
     rc_quat_to_dcm(x + 3, T);
     double zmax = -INFINITY;
