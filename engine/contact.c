@@ -100,8 +100,9 @@ static int broad_phase(const rc_model *m, int face, const double c[3], double ra
     return rc_face_distance(m, face, c, n) < rad;
 }
 
-void rc_contact_detect(const rc_model *m, rc_data *d)
+int rc_contact_detect(const rc_model *m, rc_data *d)
 {
+    int nc0 = d->nc, changed = 0;
     const double *x = d->x;
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9];
     rc_quat_to_dcm(q, T);
@@ -124,6 +125,7 @@ void rc_contact_detect(const rc_model *m, rc_data *d)
             mag += fabs(s[k]);
         if (dist > 0 && mag < 1e-7) {
             d->cidx[c->iv * m->n_faces + c->face] = -1;
+            changed = 1;
             continue;
         }
         if (w != i) {
@@ -144,30 +146,41 @@ void rc_contact_detect(const rc_model *m, rc_data *d)
                 continue;
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
                             m->vert_F[iv][2] - cg[2]};
-            double p[3], n[3];
+            double p[3], n[3], pen;
             if (face == 0) {
                 p[2] = x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
                 if (p[2] <= 0)
                     continue;
+                pen = p[2];
             } else {
                 double ri[3];
                 rc_mv(T, rb, ri);
                 for (int k = 0; k < 3; k++)
                     p[k] = x[k] + ri[k];
-                if (rc_face_distance(m, face, p, n) >= 0)
+                pen = -rc_face_distance(m, face, p, n);
+                if (pen <= 0)
                     continue;
             }
             if (d->nc >= RC_MAX_CONTACTS)
-                return;
+                return 1;
             rc_contact *c = &d->contact[d->nc];
             memset(c, 0, sizeof *c);
             c->iv = iv;
             c->face = face;
-            memset(d->x + RC_NX_BODY + RC_NX_CONTACT * d->nc, 0, RC_NX_CONTACT * sizeof(double));
+            /* The vertex crossed the face during the last step; the springs have
+             * been compressed since the crossing by the depth it reached, shared
+             * in the series ratio (k1 s1 = k2 s2). Starting from zero instead
+             * would lose up to v dt of deflection at impact: an O(dt) error. */
+            double *s = d->x + RC_NX_BODY + RC_NX_CONTACT * d->nc;
+            memset(s, 0, RC_NX_CONTACT * sizeof(double));
+            const rc_params *pp = m->p;
+            s[0] = pen * pp->k2n / (pp->k1n + pp->k2n);
+            s[1] = pen * pp->k1n / (pp->k1n + pp->k2n);
             d->cidx[iv * m->n_faces + face] = d->nc;
             d->nc++;
         }
     }
+    return changed || d->nc != nc0;
 }
 
 /* Forces of all active contacts at state x; fills the deflection rates in dx

@@ -29,7 +29,8 @@ static void disc_tilt(const double kb[3], double tilt[2])
     tilt[1] = atan2(kb[0], kb[2]);
 }
 
-void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx)
+void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
+                   rc_contact *out)
 {
     const rc_params *p = m->p;
     const rc_mass *ms = &d->mass;
@@ -112,7 +113,7 @@ void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, dou
     }
 
     /* contact */
-    rc_contact_forces(m, d, x, dx, T, ms->cg_F, F, M, f, NULL);
+    rc_contact_forces(m, d, x, dx, T, ms->cg_F, F, M, f, out);
 
     /* kinematics and dynamics */
     double vi[3];
@@ -139,21 +140,22 @@ void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, dou
     memcpy(f->M, M, sizeof M);
 }
 
-void rc_step(const rc_model *m, rc_data *d, double dt)
+void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready)
 {
     int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
     double *x = d->x, *xt = d->xt;
     double t = d->t;
-    rc_derivative(m, d, t, x, d->k1);
+    if (!k1_ready)
+        rc_derivative(m, d, t, x, d->k1, NULL);
     for (int i = 0; i < n; i++)
         xt[i] = x[i] + 0.5 * dt * d->k1[i];
-    rc_derivative(m, d, t + 0.5 * dt, xt, d->k2);
+    rc_derivative(m, d, t + 0.5 * dt, xt, d->k2, NULL);
     for (int i = 0; i < n; i++)
         xt[i] = x[i] + 0.5 * dt * d->k2[i];
-    rc_derivative(m, d, t + 0.5 * dt, xt, d->k3);
+    rc_derivative(m, d, t + 0.5 * dt, xt, d->k3, NULL);
     for (int i = 0; i < n; i++)
         xt[i] = x[i] + dt * d->k3[i];
-    rc_derivative(m, d, t + dt, xt, d->k4);
+    rc_derivative(m, d, t + dt, xt, d->k4, NULL);
     for (int i = 0; i < n; i++)
         x[i] += dt / 6.0 * (d->k1[i] + 2 * d->k2[i] + 2 * d->k3[i] + d->k4[i]);
     rc_quat_normalize(x + 3);

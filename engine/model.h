@@ -182,12 +182,14 @@ void rc_rotor_curves(const rc_params *p, double omega_rpm, double h_m, double *t
                      double *power, double *current, double *ge);
 
 /* dynamics.c */
-void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx);
-void rc_step(const rc_model *m, rc_data *d, double dt);
+void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
+                   rc_contact *out);
+/* k1_ready: d->k1 already holds the derivative at (t, x) with this contact set */
+void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready);
 void rc_quat_normalize(double q[4]);
 
 /* contact.c */
-void rc_contact_detect(const rc_model *m, rc_data *d);
+int rc_contact_detect(const rc_model *m, rc_data *d); /* 1 if the set changed */
 void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, double *dx,
                        const double T[9], const double cg_F[3], double F_body[3],
                        double M_body[3], rc_forces *f, rc_contact *out);

@@ -114,13 +114,10 @@ static const char *hist_header =
     "im_mass_g,cg_sl_cm,cg_wl_cm,n_contacts,n_slip,contact_force_N,powered\n";
 
 /* Evaluates outputs (forces, contact states) at the current state. */
-static void evaluate(const rc_model *m, rc_data *d, double *scratch)
+static void evaluate(const rc_model *m, rc_data *d)
 {
-    rc_derivative(m, d, d->t, d->x, scratch);
-    double q[4] = {d->x[3], d->x[4], d->x[5], d->x[6]}, T[9];
-    rc_quat_to_dcm(q, T);
-    double F[3] = {0, 0, 0}, M[3] = {0, 0, 0};
-    rc_contact_forces(m, d, d->x, scratch, T, d->mass.cg_F, F, M, &d->f, d->contact);
+    /* into k1: the next step reuses it when neither contacts nor mass change */
+    rc_derivative(m, d, d->t, d->x, d->k1, d->contact);
 }
 
 static void write_history_row(FILE *fp, const rc_model *m, const rc_data *d)
@@ -148,8 +145,7 @@ static void write_history_row(FILE *fp, const rc_model *m, const rc_data *d)
             Fc, d->powered);
 }
 
-static void make_frame(const rc_model *m, const rc_data *d, rc_snap_frame *f,
-                       rc_snap_contact *sc)
+static void make_frame(const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
 {
     const double *x = d->x;
     memset(f, 0, sizeof *f);
@@ -552,7 +548,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     d.k3 = buf + 3 * nmax;
     d.k4 = buf + 4 * nmax;
     d.xt = buf + 5 * nmax;
-    double *scratch = buf + 6 * nmax, *xgood = buf + 7 * nmax;
+    double *xgood = buf + 7 * nmax;
     d.contact = calloc(RC_MAX_CONTACTS, sizeof *d.contact);
     d.cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d.cidx);
     for (int i = 0; i < m->nv * m->n_faces; i++)
@@ -600,11 +596,11 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     long step = 0;
     double dt = p->dt_s;
     d.t = 0;
-    evaluate(m, &d, scratch);
+    evaluate(m, &d);
     if (o.hist)
         write_history_row(o.hist, m, &d);
     if (o.snap) {
-        make_frame(m, &d, &fcur, sc_cur);
+        make_frame(&d, &fcur, sc_cur);
         rc_snap_writer_frame(o.snap, &fcur);
         o.next_snap_t = o.snap_dt;
     }
@@ -619,6 +615,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     int max_steps_guard = 0;
     (void)max_steps_guard;
 
+    int force_k1 = 1; /* the state machine changed the schedule: recompute k1 */
     while (phase != DONE) {
         if (d.t >= p->t_end_s - 1e-12) {
             if (phase == HOP && sum->n_hops < RC_MAX_HOPS) {
@@ -627,8 +624,14 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             }
             break;
         }
-        compose_at(m, &d, d.t);
-        rc_contact_detect(m, &d);
+        int k1_ready = !force_k1;
+        force_k1 = 0;
+        if (p->im_azimuth_deg.n || p->im_pitch_deg.n) {
+            compose_at(m, &d, d.t);
+            k1_ready = 0;
+        }
+        if (rc_contact_detect(m, &d))
+            k1_ready = 0;
         if (d.nc > sum->max_contacts)
             sum->max_contacts = d.nc;
         int n = RC_NX_BODY + RC_NX_CONTACT * d.nc;
@@ -638,7 +641,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             memcpy(sc_prev, sc_cur, fcur.n_contacts * sizeof *sc_cur);
             fprev.contacts = sc_prev;
         }
-        rc_step(m, &d, dt);
+        rc_step(m, &d, dt, k1_ready);
         step++;
         d.t = (double)step * dt;
         /* divergence checks */
@@ -665,7 +668,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         last_good_t = d.t;
         d.blade_angle += d.omega_rpm * (2 * M_PI / 60) * dt;
         /* outputs at the new state */
-        evaluate(m, &d, scratch);
+        evaluate(m, &d);
         if (m->n_faces > 1) {
             for (int i = 0; i < d.nc; i++)
                 if (d.contact[i].face > 0 && d.contact[i].state != RC_CONTACT_SEPARATING)
@@ -676,7 +679,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         if (o.hist && step % o.hist_every == 0)
             write_history_row(o.hist, m, &d);
         if (o.snap && d.t >= o.next_snap_t - 1e-12) {
-            make_frame(m, &d, &fcur, sc_cur);
+            make_frame(&d, &fcur, sc_cur);
             while (d.t >= o.next_snap_t - 1e-12) {
                 rc_snap_frame fi = fcur;
                 lerp_frame(&fprev, &fi, o.next_snap_t);
@@ -684,7 +687,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
                 o.next_snap_t += o.snap_dt;
             }
         } else if (o.snap) {
-            make_frame(m, &d, &fcur, sc_cur);
+            make_frame(&d, &fcur, sc_cur);
         }
 
         /* state machine */
@@ -712,6 +715,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
                     break;
                 }
                 d.hop++;
+                force_k1 = 1;
                 phase = SETTLE;
                 d.t_on = INFINITY;
                 rest_since = d.t - p->rest_time_s; /* stays at rest */
@@ -722,9 +726,9 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             long on_step = (long)ceil(fmax(earliest, d.t) / dt - 1e-9);
             if (p->sleep_at_rest && on_step > step) {
                 /* asleep: the state is held; emit the samples the wait covers */
-                evaluate(m, &d, scratch);
+                evaluate(m, &d);
                 if (o.snap)
-                    make_frame(m, &d, &fcur, sc_cur);
+                    make_frame(&d, &fcur, sc_cur);
                 while (step < on_step) {
                     step++;
                     d.t = (double)step * dt;
@@ -743,6 +747,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             }
             if (step >= on_step) {
                 d.t_on = (double)on_step * dt;
+                force_k1 = 1;
                 charge0 = d.x[16];
                 hop_begin(&sum->hop[sum->n_hops], &d);
                 memset(&track, 0, sizeof track);

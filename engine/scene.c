@@ -689,12 +689,12 @@ int rc_scene_set(rc_scene *s, const char *key, const char *value, rc_error *err)
         rc = apply_value(&c, &doc, key, root);
         if (rc) {
             /* re-prefix the message with the --set label */
-            char m[1024];
+            char m[sizeof err->msg];
             const char *msg = err->msg;
             if (!strncmp(msg, "-: ", 3))
                 msg += 3;
-            snprintf(m, sizeof m, "--set %s", msg);
-            snprintf(err->msg, sizeof err->msg, "%s", m);
+            snprintf(m, sizeof m, "%s", msg);
+            snprintf(err->msg, sizeof err->msg, "--set %.*s", (int)(sizeof err->msg - 8), m);
         } else
             *s = tmp;
     }

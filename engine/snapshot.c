@@ -114,7 +114,7 @@ rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, c
     p = put_u32(p, FRAME_BYTES);
     p = put_u32(p, CONTACT_BYTES);
     char name[RC_SNAP_NAME_LEN] = {0};
-    strncpy(name, h->scene_name, RC_SNAP_NAME_LEN - 1);
+    memcpy(name, h->scene_name, strnlen(h->scene_name, RC_SNAP_NAME_LEN - 1));
     memcpy(p, name, RC_SNAP_NAME_LEN);
     p += RC_SNAP_NAME_LEN;
     p = put_f64(p, h->rate_hz);

@@ -1,11 +1,369 @@
-/* shape.c - trajectory shaping (placeholder until the engine runs). */
+/*
+ * shape.c - trajectory shaping (CALIBRATION.md C6).
+ *
+ * Unknowns (6): rotor speed at two knots, the pulse length T, and the IM angle
+ * (azimuth for "around", pitch for "over") at t = 0, T/3, 2T/3 and T, all
+ * piecewise linear from power-on.  The speed history ramps up at the scene's
+ * 12,000 r/min/s, moves linearly from the first to the second level over the
+ * pulse, and coasts down after T (engine/rotor.c).
+ *
+ * Objective (minimised by rc_nelder_mead; penalties are exact, linear):
+ *   J = charge_mAh
+ *     + 1000 * [obstacle contact] + 200 * max(0, margin - clearance)
+ *     + 50 * max(0, x_beyond - x_rest)           land beyond the cylinder
+ *     + 20 * max(0, |y_rest| - y_tol)            ... behind it, not beside it
+ * "around" evaluates the clearance against the same cylinder made 1000 m tall,
+ * so positive clearance means the path never passes over the cylinder's
+ * footprint; "over" uses the real cylinder.  Several starts run on threads;
+ * the best point is written as a scene.
+ */
 #include "shape.h"
+#include "optim.h"
+#include "snapshot.h"
+
+#include <limits.h>
+#include <math.h>
+#include <pthread.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NPAR 7
+#define MARGIN_M 0.3
+
+typedef struct shape_ctx {
+    const rc_scene *base; /* with the real cylinder */
+    rc_shape_geometry cyl;
+    int around;
+    int evals;
+    double best_j;
+    double best_x[NPAR];
+} shape_ctx;
+
+int rc_shape_cylinder(const rc_scene *sc, rc_shape_geometry *g)
+{
+    char *c = rc_scene_canonical(sc);
+    if (!c)
+        return -1;
+    char tag[32];
+    snprintf(tag, sizeof tag, "{type: %d, p: [", (int)RC_OBS_CYLINDER);
+    const char *o = strstr(c, "\nobstacles = ");
+    const char *p = o ? strstr(o, tag) : NULL;
+    const char *eol = o ? strchr(o + 1, '\n') : NULL;
+    int rc = -1;
+    if (p && (!eol || p < eol)) {
+        p += strlen(tag);
+        double v[4];
+        int k = 0;
+        for (; k < 4; k++) {
+            char *end;
+            v[k] = strtod(p, &end);
+            if (end == p)
+                break;
+            p = end;
+            while (*p == ',' || *p == ' ')
+                p++;
+        }
+        if (k == 4) {
+            g->x_m = v[0];
+            g->y_m = v[1];
+            g->radius_m = v[2];
+            g->height_m = v[3];
+            rc = 0;
+        }
+    }
+    free(c);
+    return rc;
+}
+
+/* Path of `target` relative to the directory of `from_file` (both resolved
+ * with realpath; the absolute path when that fails). */
+static void relative_path(const char *target, const char *from_file, char *out, size_t n)
+{
+    char t[PATH_MAX], d[PATH_MAX], dir[PATH_MAX];
+    snprintf(dir, sizeof dir, "%s", from_file);
+    char *sl = strrchr(dir, '/');
+    if (sl)
+        *sl = '\0';
+    else
+        snprintf(dir, sizeof dir, ".");
+    if (!realpath(target, t) || !realpath(dir, d)) {
+        snprintf(out, n, "%s", target);
+        return;
+    }
+    size_t i = 0, common = 0;
+    while (t[i] && d[i] && t[i] == d[i]) {
+        if (t[i] == '/')
+            common = i;
+        i++;
+    }
+    if (d[i] == '\0' && t[i] == '/')
+        common = i;
+    out[0] = '\0';
+    size_t len = 0;
+    for (const char *c = d + common; *c; c++)
+        if (*c == '/')
+            len += (size_t)snprintf(out + len, len < n ? n - len : 0, "../");
+    snprintf(out + len, len < n ? n - len : 0, "%s", t + common + 1);
+}
+
+static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* Decode the unknowns into the two history tables (flow syntax). */
+static void decode(const double *x, int around, char *speed, size_t ns, char *angle, size_t na, double *pulse)
+{
+    double w1 = 1000.0 * clampd(x[0], 1.5, 6.0), w2 = 1000.0 * clampd(x[1], 1.0, 6.0);
+    double T = clampd(x[2], 0.6, 8.0);
+    double ramp = 12000.0, tr = w1 / ramp;
+    if (tr > 0.5 * T)
+        tr = 0.5 * T;
+    snprintf(speed, ns, "[[0, 0], [%.6g, %.6g], [%.6g, %.6g]]", tr, w1, T, w2);
+    double lim = around ? 360.0 : 85.0;
+    snprintf(angle, na, "[[0, %.6g], [%.6g, %.6g], [%.6g, %.6g], [%.6g, %.6g]]", clampd(x[3], -lim, lim),
+             T / 3.0, clampd(x[4], -lim, lim), 2.0 * T / 3.0, clampd(x[5], -lim, lim), T,
+             clampd(x[6], -lim, lim));
+    *pulse = T;
+}
+
+typedef struct shape_eval {
+    double j, clearance, charge, x_rest, y_rest, max_alt;
+    int contact, code;
+    char msg[256];
+} shape_eval;
+
+static rc_scene *make_scene(const rc_scene *base, const double *x, int around, int tall, const rc_shape_geometry *g,
+                            rc_error *err)
+{
+    char speed[256], angle[512];
+    double T;
+    decode(x, around, speed, sizeof speed, angle, sizeof angle, &T);
+    rc_scene *sc = rc_scene_clone(base);
+    if (!sc)
+        return NULL;
+    if (rc_scene_set(sc, "rotor.speed_table", speed, err) ||
+        rc_scene_set(sc, around ? "vehicle.im_azimuth_deg" : "vehicle.im_pitch_deg", angle, err)) {
+        rc_scene_free(sc);
+        return NULL;
+    }
+    if (tall) {
+        char obs[256];
+        snprintf(obs, sizeof obs, "[{type: cylinder, x_m: %.17g, y_m: %.17g, radius_m: %.17g, height_m: 1000}]",
+                 g->x_m, g->y_m, g->radius_m);
+        if (rc_scene_set(sc, "obstacles", obs, err)) {
+            rc_scene_free(sc);
+            return NULL;
+        }
+    }
+    return sc;
+}
+
+static void evaluate(const rc_scene *base, const rc_shape_geometry *g, int around, const double *x, shape_eval *e)
+{
+    memset(e, 0, sizeof *e);
+    rc_error err = {0};
+    rc_scene *sc = make_scene(base, x, around, around, g, &err);
+    if (!sc) {
+        e->j = 1e9;
+        e->code = RC_ERR_INPUT;
+        snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
+        return;
+    }
+    rc_summary sum;
+    memset(&sum, 0, sizeof sum);
+    rc_run_options o = {0};
+    o.quiet = 1;
+    e->code = rc_run(sc, &o, &sum, &err);
+    rc_scene_free(sc);
+    if (e->code != RC_OK) {
+        e->j = 1e8;
+        snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
+        return;
+    }
+    const rc_hop_summary *h = &sum.hop[0];
+    e->clearance = sum.min_obstacle_clearance_m;
+    e->contact = sum.obstacle_contact;
+    e->charge = h->charge_mAh;
+    e->x_rest = h->launch_x_m + h->range_m;
+    e->y_rest = h->launch_y_m + h->cross_range_m;
+    e->max_alt = h->max_altitude_m;
+    double beyond = g->x_m + g->radius_m + MARGIN_M + 0.5;
+    double ytol = 0.5 * g->radius_m;
+    double c = isfinite(e->clearance) ? e->clearance : 100.0;
+    e->j = e->charge + 1000.0 * e->contact + 200.0 * fmax(0.0, MARGIN_M - c) +
+           50.0 * fmax(0.0, beyond - e->x_rest) + 20.0 * fmax(0.0, fabs(e->y_rest - g->y_m) - ytol);
+}
+
+static double objective(const double *x, void *vctx)
+{
+    shape_ctx *c = vctx;
+    shape_eval e;
+    evaluate(c->base, &c->cyl, c->around, x, &e);
+    c->evals++;
+    if (e.j < c->best_j) {
+        c->best_j = e.j;
+        memcpy(c->best_x, x, sizeof c->best_x);
+    }
+    return e.j;
+}
+
+typedef struct start {
+    shape_ctx ctx;
+    double x[NPAR];
+    int max_evals;
+    rc_nm_result res;
+} start;
+
+static void *run_start(void *arg)
+{
+    start *s = arg;
+    double step[NPAR] = {0.4, 0.4, 0.8, 30, 30, 30, 30};
+    if (!s->ctx.around)
+        for (int i = 3; i < NPAR; i++)
+            step[i] = 15;
+    rc_nm_options o = {.max_evals = s->max_evals, .ftol = 1e-4, .xtol = 1e-4};
+    rc_nelder_mead(objective, &s->ctx, NPAR, s->x, step, &o, &s->res);
+    return NULL;
+}
 
 int rc_shape_run(const rc_shape_options *o, rc_error *err)
 {
-    (void)o;
+    int around;
+    if (o->kind && !strcmp(o->kind, "around"))
+        around = 1;
+    else if (o->kind && !strcmp(o->kind, "over"))
+        around = 0;
+    else {
+        err->code = RC_ERR_INPUT;
+        snprintf(err->msg, sizeof err->msg, "--shape: '%s'; expected around or over", o->kind ? o->kind : "");
+        return RC_ERR_INPUT;
+    }
+    const char *base_path = o->base ? o->base : "scenes/studies/base_shaping.yaml";
+    char out_dflt[256];
+    snprintf(out_dflt, sizeof out_dflt, "scenes/shaping_%s.yaml", around ? "around" : "over");
+    const char *out = o->out ? o->out : out_dflt;
+    rc_scene *base = rc_scene_load(base_path, err);
+    if (!base)
+        return RC_ERR_INPUT;
+    rc_shape_geometry g;
+    if (rc_shape_cylinder(base, &g)) {
+        rc_scene_free(base);
+        err->code = RC_ERR_INPUT;
+        snprintf(err->msg, sizeof err->msg, "%.900s: no cylinder obstacle; expected obstacles: [{type: cylinder, ...}]",
+                 base_path);
+        return RC_ERR_INPUT;
+    }
+    /* starts: [w1 krpm, w2 krpm, T s, angle knots...] */
+    static const double starts_around[][NPAR] = {
+        {3.2, 2.6, 4.0, 60, 45, -20, -60},
+        {3.0, 2.8, 5.0, -70, -50, 10, 60},
+        {3.4, 2.5, 3.5, 80, 60, 0, -45},
+        {2.9, 2.9, 6.0, 50, 30, -30, -90},
+    };
+    static const double starts_over[][NPAR] = {
+        {3.2, 3.0, 4.0, 0, 0, 0, 0},
+        {3.5, 2.8, 5.0, 20, 20, 20, 20},
+        {3.0, 3.0, 6.0, -20, -20, -20, -20},
+        {3.8, 2.6, 3.0, 40, 30, 20, 10},
+    };
+    enum { NS = 4 };
+    start st[NS];
+    memset(st, 0, sizeof st);
+    for (int i = 0; i < NS; i++) {
+        st[i].ctx.base = base;
+        st[i].ctx.cyl = g;
+        st[i].ctx.around = around;
+        st[i].ctx.best_j = HUGE_VAL;
+        memcpy(st[i].x, around ? starts_around[i] : starts_over[i], sizeof st[i].x);
+        st[i].max_evals = o->max_evals > 0 ? o->max_evals : 300;
+    }
+    pthread_t th[NS];
+    int started[NS] = {0};
+    for (int i = 0; i < NS; i++)
+        started[i] = pthread_create(&th[i], NULL, run_start, &st[i]) == 0;
+    for (int i = 0; i < NS; i++) {
+        if (started[i])
+            pthread_join(th[i], NULL);
+        else
+            run_start(&st[i]);
+    }
+    int b = 0, total = 0;
+    for (int i = 0; i < NS; i++) {
+        total += st[i].ctx.evals;
+        if (o->verbose)
+            fprintf(stderr, "shape %s: start %d: J = %.6g after %d evaluations\n", o->kind, i, st[i].ctx.best_j,
+                    st[i].ctx.evals);
+        if (st[i].ctx.best_j < st[b].ctx.best_j)
+            b = i;
+    }
+    const double *x = st[b].ctx.best_x;
+    shape_eval real, opt;
+    rc_error e2 = {0};
+    evaluate(base, &g, around, x, &opt);
+    /* the committed scene has the real cylinder: report its figures too */
+    rc_scene *fin = make_scene(base, x, around, 0, &g, &e2);
+    memset(&real, 0, sizeof real);
+    if (fin) {
+        rc_summary sum;
+        memset(&sum, 0, sizeof sum);
+        rc_run_options ro = {0};
+        ro.quiet = 1;
+        real.code = rc_run(fin, &ro, &sum, &e2);
+        real.clearance = sum.min_obstacle_clearance_m;
+        real.contact = sum.obstacle_contact;
+        real.charge = sum.hop[0].charge_mAh;
+        real.x_rest = sum.hop[0].launch_x_m + sum.hop[0].range_m;
+        real.y_rest = sum.hop[0].launch_y_m + sum.hop[0].cross_range_m;
+        real.max_alt = sum.hop[0].max_altitude_m;
+        rc_scene_free(fin);
+    }
+    char speed[256], angle[512];
+    double T;
+    decode(x, around, speed, sizeof speed, angle, sizeof angle, &T);
+    /* include path of the base relative to the output file's directory */
+    char inc[2048];
+    relative_path(base_path, out, inc, sizeof inc);
+    char part[1100];
+    snprintf(part, sizeof part, "%.1000s.part", out);
+    FILE *f = fopen(part, "wb");
+    if (!f) {
+        rc_scene_free(base);
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg, "%.900s: cannot create", part);
+        return RC_ERR_RUNTIME;
+    }
+    fprintf(f,
+            "# Trajectory shaping (CALIBRATION.md C6%s): %s the %g m x %g m cylinder with\n"
+            "# rotor-speed and IM-%s histories.  GENERATED by\n"
+            "#   build/rotochute sweep --shape %s%s%s   (from the repository root)\n"
+            "# (Nelder-Mead over 7 knots, %d evaluations from 4 starts, objective in\n"
+            "# engine/studies/shape.c and docs/studies.md).  Do not edit by hand.\n"
+            "# Result: J = %.6g; clearance %.3f m (optimised against the %s cylinder: %.3f m),\n"
+            "# obstacle contact %d, rest at (%.2f, %.2f) m, max altitude %.2f m, charge %.3f mAh.\n",
+            around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g.radius_m, g.height_m,
+            around ? "azimuth" : "pitch", around ? "around" : "over", o->base ? " --base " : "",
+            o->base ? o->base : "", total, opt.j, real.clearance, around ? "1000 m tall" : "real", opt.clearance,
+            real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
+    fprintf(f, "name: shaping_%s\ninclude: %s\nrotor:\n  speed_table: %s\nvehicle:\n  %s: %s\n",
+            around ? "around" : "over", inc, speed, around ? "im_azimuth_deg" : "im_pitch_deg", angle);
+    int bad = fclose(f) != 0;
+    if (bad || rename(part, out) != 0) {
+        remove(part);
+        rc_scene_free(base);
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg, "%.900s: cannot write", out);
+        return RC_ERR_RUNTIME;
+    }
+    if (o->verbose)
+        fprintf(stderr,
+                "shape %s: wrote %s: clearance %.3f m, contact %d, rest (%.2f, %.2f) m, alt %.2f m, charge %.3f mAh\n",
+                o->kind, out, real.clearance, real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
+    rc_scene_free(base);
+    if (real.code == RC_OK && !real.contact && real.clearance > 0)
+        return RC_OK;
     err->code = RC_ERR_RUNTIME;
-    snprintf(err->msg, sizeof err->msg, "shaping not built yet");
+    snprintf(err->msg, sizeof err->msg,
+             "%.600s written, but the best path found does not clear the cylinder (clearance %.3f m, contact %d); "
+             "try more --evals",
+             out, real.clearance, real.contact);
     return RC_ERR_RUNTIME;
 }
