@@ -1,10 +1,461 @@
-/* Placeholder until the report subcommand lands; replaced by its owner. */
+/* cmd_report.c - `rotochute report SCENE|RUNDIR... --out report.pdf` and
+ * `rotochute report paper --out report.pdf`: runs what is not cached (engine
+ * API, sweep, validate, render), then hands the files to rc_reports. */
+#include <dirent.h>
+#include <errno.h>
+#include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
 #include "cli.h"
+#include "rotochute.h"
+#include "rp_json.h"
+#include "rp_report.h"
+
+#define PATHMAX 4096
+
+/* snprintf through vsnprintf: paths are checked by length where it matters,
+ * and the compiler's truncation guesses about PATHMAX buffers are noise. */
+static int pfmt(char *dst, size_t cap, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static int pfmt(char *dst, size_t cap, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(dst, cap, fmt, ap);
+    va_end(ap);
+    return n;
+}
+
+typedef struct report_args {
+    const char *out, *figures, *formats, *work;
+    const char *sets[64];
+    int nsets;
+    int rerun, render, jobs;
+    const char *inputs[64];
+    int ninputs;
+    int paper;
+} report_args;
+
+static void usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: rotochute report SCENE.yaml|RUNDIR... --out report.pdf [options]\n"
+            "       rotochute report paper --out report.pdf [options]\n"
+            "Builds the design-review PDF. A SCENE is run into WORK/NAME/ unless a result for\n"
+            "the same engine version, newer than the scene file, is there; a RUNDIR (holding\n"
+            "summary.json and history.csv) is used as is. `paper` gathers systems 1 and 2,\n"
+            "the 2009 validation hop and hop sequence, the shaped trajectories, every study\n"
+            "of scenes/studies/ (WORK/studies/NAME/results.csv, swept when missing) and the\n"
+            "validation table (WORK/validation/validation.csv).\n"
+            "options:\n"
+            "  --out FILE          the PDF (written as FILE.part, renamed when complete)\n"
+            "  --figures DIR       also export every figure on its own\n"
+            "  --formats LIST      figure formats, comma-separated: pdf,svg,png (default all)\n"
+            "  --work DIR          where runs and studies are cached (default report-work)\n"
+            "  --set KEY=VALUE     override a scene key for every scene run\n"
+            "  --rerun             run the scenes even when cached\n"
+            "  --no-render         do not call the renderer for key frames\n"
+            "  --jobs N            passed to `rotochute sweep` in paper mode\n"
+            "With SOURCE_DATE_EPOCH set, the same inputs give a byte-identical PDF.\n"
+            "Exit status: 0 ok, 1 runtime failure, 2 bad input (missing or malformed files).\n");
+}
+
+/* "A/B" into dst; -1 when it does not fit (cap is not known to the
+ * compiler here, so no truncation warnings at the call sites). */
+static int pjoin(char *dst, size_t cap, const char *a, const char *b)
+{
+    int n = pfmt(dst, cap, "%s/%s", a, b);
+    return n < 0 || (size_t)n >= cap ? -1 : 0;
+}
+
+static int pcopy(char *dst, size_t cap, const char *a)
+{
+    int n = pfmt(dst, cap, "%s", a);
+    return n < 0 || (size_t)n >= cap ? -1 : 0;
+}
+
+static int is_dir(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static int is_file(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+static int mkdirs(const char *path)
+{
+    char tmp[PATHMAX];
+    pfmt(tmp, sizeof tmp, "%s", path);
+    for (char *p = tmp + 1; *p; p++) {
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+                return -1;
+            *p = '/';
+        }
+    }
+    if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+        return -1;
+    return 0;
+}
+
+static double mtime_of(const char *p)
+{
+    struct stat st;
+    if (stat(p, &st) != 0)
+        return -1;
+    return (double)st.st_mtim.tv_sec + 1e-9 * (double)st.st_mtim.tv_nsec;
+}
+
+/* A cached run is usable when both files are there, the engine version
+ * matches and the summary is newer than the scene file. */
+static int cached(const char *dir, const char *scene_path)
+{
+    char sj[PATHMAX], hc[PATHMAX];
+    pfmt(sj, sizeof sj, "%s/summary.json", dir);
+    pfmt(hc, sizeof hc, "%s/history.csv", dir);
+    if (!is_file(sj) || !is_file(hc))
+        return 0;
+    if (scene_path && mtime_of(scene_path) > mtime_of(sj))
+        return 0;
+    rp_error e;
+    rp_json *j = rp_json_load(sj, &e);
+    if (!j)
+        return 0;
+    int ok = (int)rp_json_num(j, "engine_version", -1) == RC_ENGINE_VERSION;
+    rp_json_free(j);
+    return ok;
+}
+
+/* Run SCENE into WORK/NAME (or reuse it); dir receives the directory. */
+static int run_scene(const report_args *a, const char *scene_path, char *dir, size_t cap)
+{
+    rc_error err;
+    rc_scene *s = rc_scene_load(scene_path, &err);
+    if (!s) {
+        fprintf(stderr, "rotochute report: %s\n", err.msg);
+        return 2;
+    }
+    for (int k = 0; k < a->nsets; k++) {
+        if (rc_scene_set_arg(s, a->sets[k], &err) != RC_OK) {
+            fprintf(stderr, "rotochute report: --set %s: %s\n", a->sets[k], err.msg);
+            rc_scene_free(s);
+            return 2;
+        }
+    }
+    pfmt(dir, cap, "%s/%s", a->work, rc_scene_name(s));
+    if (!a->rerun && a->nsets == 0 && cached(dir, scene_path)) {
+        fprintf(stderr, "rotochute report: %s: using the cached run in %s\n", scene_path, dir);
+        rc_scene_free(s);
+        return 0;
+    }
+    if (mkdirs(dir) != 0) {
+        fprintf(stderr, "rotochute report: %s: cannot create: %s\n", dir, strerror(errno));
+        rc_scene_free(s);
+        return 1;
+    }
+    fprintf(stderr, "rotochute report: running %s into %s\n", scene_path, dir);
+    rc_run_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_dir = dir;
+    opt.write_history = 1;
+    opt.write_snapshots = 1;
+    opt.quiet = 1;
+    rc_summary sum;
+    int rc = rc_run(s, &opt, &sum, &err);
+    rc_scene_free(s);
+    if (rc != RC_OK) {
+        fprintf(stderr, "rotochute report: %s: %s\n", scene_path, err.msg);
+        return rc;
+    }
+    return 0;
+}
+
+/* Key frames: embed DIR/keyframes/\*.png; otherwise ask the renderer for a
+ * contact sheet once (failure only leaves a note on the page). */
+static void ensure_keyframes(const report_args *a, const char *dir)
+{
+    char kd[PATHMAX], snaps[PATHMAX], sheet[PATHMAX];
+    pfmt(kd, sizeof kd, "%s/keyframes", dir);
+    pfmt(snaps, sizeof snaps, "%s/snapshots.rcs", dir);
+    if (!a->render || !is_file(snaps))
+        return;
+    DIR *dp = opendir(kd);
+    if (dp) {
+        struct dirent *de;
+        int any = 0;
+        while ((de = readdir(dp)))
+            if (strstr(de->d_name, ".png"))
+                any = 1;
+        closedir(dp);
+        if (any)
+            return;
+    }
+    if (mkdirs(kd) != 0)
+        return;
+    pjoin(sheet, sizeof sheet, kd, "contact_sheet.png");
+    char *argv[] = {"render", snaps, "--contact-sheet", sheet, NULL};
+    fprintf(stderr, "rotochute report: rendering key frames: rotochute render %s --contact-sheet %s\n",
+            snaps, sheet);
+    if (cmd_render(4, argv) != 0)
+        fprintf(stderr, "rotochute report: key frames not rendered; the report notes it\n");
+}
+
+static int parse_args(int argc, char **argv, report_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->work = "report-work";
+    a->render = 1;
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!strcmp(s, "--help") || !strcmp(s, "-h")) {
+            usage(stdout);
+            return -1;
+        } else if (!strcmp(s, "--out") && i + 1 < argc) {
+            a->out = argv[++i];
+        } else if (!strcmp(s, "--figures") && i + 1 < argc) {
+            a->figures = argv[++i];
+        } else if (!strcmp(s, "--formats") && i + 1 < argc) {
+            a->formats = argv[++i];
+        } else if (!strcmp(s, "--work") && i + 1 < argc) {
+            a->work = argv[++i];
+        } else if (!strcmp(s, "--set") && i + 1 < argc) {
+            if (a->nsets < 64)
+                a->sets[a->nsets++] = argv[++i];
+        } else if (!strcmp(s, "--jobs") && i + 1 < argc) {
+            a->jobs = atoi(argv[++i]);
+        } else if (!strcmp(s, "--rerun")) {
+            a->rerun = 1;
+        } else if (!strcmp(s, "--no-render")) {
+            a->render = 0;
+        } else if (s[0] == '-') {
+            fprintf(stderr, "rotochute report: unknown option '%s'; expected --out, --figures, "
+                            "--formats, --work, --set, --rerun, --no-render, --jobs\n", s);
+            return 2;
+        } else if (a->ninputs < 64) {
+            a->inputs[a->ninputs++] = s;
+        }
+    }
+    if (!a->out) {
+        fprintf(stderr, "rotochute report: --out FILE.pdf is required\n");
+        return 2;
+    }
+    if (a->ninputs == 0) {
+        fprintf(stderr, "rotochute report: expected SCENE files, run directories or `paper`\n");
+        return 2;
+    }
+    if (a->ninputs == 1 && !strcmp(a->inputs[0], "paper"))
+        a->paper = 1;
+    if (a->formats) {
+        char tmp[128];
+        pfmt(tmp, sizeof tmp, "%s", a->formats);
+        for (char *t = strtok(tmp, ","); t; t = strtok(NULL, ","))
+            if (strcmp(t, "pdf") && strcmp(t, "svg") && strcmp(t, "png")) {
+                fprintf(stderr, "rotochute report: --formats: '%s' is not pdf, svg or png\n", t);
+                return 2;
+            }
+    }
+    return 0;
+}
+
+static void command_line(int argc, char **argv, char *buf, size_t cap)
+{
+    size_t used = (size_t)pfmt(buf, cap, "rotochute");
+    for (int i = 0; i < argc && used + 2 < cap; i++) {
+        int w = pfmt(buf + used, cap - used, " %s", argv[i]);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}
+
+/* ---- paper mode ------------------------------------------------------------ */
+/* The study file for one of CALIBRATION.md's studies: scenes/studies/<prefix>*.yaml */
+static int find_study(const char *prefix, char *name, size_t cap)
+{
+    DIR *dp = opendir("scenes/studies");
+    if (!dp)
+        return 0;
+    struct dirent *de;
+    char best[256] = "";
+    while ((de = readdir(dp))) {
+        size_t n = strlen(de->d_name);
+        if (n > 5 && !strcmp(de->d_name + n - 5, ".yaml") &&
+            !strncmp(de->d_name, prefix, strlen(prefix)) && (n - 5) < sizeof best) {
+            if (!best[0] || strcmp(de->d_name, best) < 0) {
+                memcpy(best, de->d_name, n - 5);
+                best[n - 5] = '\0';
+            }
+        }
+    }
+    closedir(dp);
+    if (!best[0])
+        return 0;
+    pfmt(name, cap, "%s", best);
+    return 1;
+}
+
+static int ensure_study(const report_args *a, const char *prefix, char *results, size_t cap,
+                        char *outdir, size_t ocap, char *notes, size_t ncap)
+{
+    char name[256];
+    results[0] = '\0';
+    if (!find_study(prefix, name, sizeof name)) {
+        size_t used = strlen(notes);
+        pfmt(notes + used, ncap - used,
+                 "No study file scenes/studies/%s*.yaml: its figures are skipped.\n", prefix);
+        return 0;
+    }
+    pfmt(outdir, ocap, "%s/studies/%s", a->work, name);
+    pjoin(results, cap, outdir, "results.csv");
+    if (is_file(results))
+        return 0;
+    char study[PATHMAX], jobs[32];
+    pfmt(study, sizeof study, "scenes/studies/%s.yaml", name);
+    pfmt(jobs, sizeof jobs, "%d", a->jobs > 0 ? a->jobs : 2);
+    char *argv[] = {"sweep", study, "--out", outdir, "--jobs", jobs, NULL};
+    fprintf(stderr, "rotochute report: %s missing; running rotochute sweep %s --out %s --jobs %s\n",
+            results, study, outdir, jobs);
+    int rc = cmd_sweep(6, argv);
+    if (rc != 0 || !is_file(results)) {
+        fprintf(stderr, "rotochute report: %s: missing and the sweep failed (status %d); run "
+                        "`rotochute sweep %s --out %s` and retry\n", results, rc, study, outdir);
+        return 2;
+    }
+    return 0;
+}
+
+static int paper_mode(const report_args *a, const rp_options *base)
+{
+    static const char *const scene_names[6] = {"system1", "system2", "jgcd_validation",
+                                               "hop_sequence", "shaping_around", "shaping_over"};
+    char dirs[6][PATHMAX];
+    const char *dirp[6] = {0};
+    char notes[4096] = "";
+    for (int k = 0; k < 6; k++) {
+        char scene[PATHMAX];
+        pfmt(scene, sizeof scene, "scenes/%s.yaml", scene_names[k]);
+        if (!is_file(scene)) {
+            size_t used = strlen(notes);
+            pfmt(notes + used, sizeof notes - used, "No scene file %s: skipped.\n", scene);
+            continue;
+        }
+        int rc = run_scene(a, scene, dirs[k], sizeof dirs[k]);
+        if (rc)
+            return rc;
+        ensure_keyframes(a, dirs[k]);
+        dirp[k] = dirs[k];
+    }
+    char res[5][PATHMAX], outd[5][PATHMAX];
+    static const char *const prefixes[5] = {"c2", "c3", "c4", "c5", "c7"};
+    for (int k = 0; k < 5; k++) {
+        int rc = ensure_study(a, prefixes[k], res[k], sizeof res[k], outd[k], sizeof outd[k], notes,
+                              sizeof notes);
+        if (rc)
+            return rc;
+    }
+    char ell[PATHMAX] = "", be[PATHMAX] = "";
+    if (res[3][0]) {
+        pjoin(ell, sizeof ell, outd[3], "ellipses.csv");
+        pjoin(be, sizeof be, outd[3], "breakeven.csv");
+        if (!is_file(ell)) {
+            fprintf(stderr, "rotochute report: %s: missing (the C5 sweep writes it); run "
+                            "`rotochute sweep` on the C5 study again\n", ell);
+            return 2;
+        }
+    }
+    char vdir[PATHMAX], vcsv[PATHMAX];
+    pfmt(vdir, sizeof vdir, "%s/validation", a->work);
+    pjoin(vcsv, sizeof vcsv, vdir, "validation.csv");
+    if (!is_file(vcsv)) {
+        char *argv[] = {"validate", "--out", vdir, NULL};
+        fprintf(stderr, "rotochute report: running rotochute validate --out %s\n", vdir);
+        int rc = cmd_validate(3, argv);
+        /* validate exits 1 when a quantity fails: the table is still written */
+        if (!is_file(vcsv)) {
+            fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` "
+                            "failed (status %d); run it and retry\n", vcsv, vdir, rc);
+            return 2;
+        }
+    }
+    rp_paper_inputs in;
+    memset(&in, 0, sizeof in);
+    in.system1 = dirp[0];
+    in.system2 = dirp[1];
+    in.jgcd_validation = dirp[2];
+    in.hop_sequence = dirp[3];
+    in.shaping_around = dirp[4];
+    in.shaping_over = dirp[5];
+    in.c2_results = res[0][0] ? res[0] : NULL;
+    in.c3_results = res[1][0] ? res[1] : NULL;
+    in.c4_results = res[2][0] ? res[2] : NULL;
+    in.c5_results = res[3][0] ? res[3] : NULL;
+    in.c7_results = res[4][0] ? res[4] : NULL;
+    in.c5_ellipses = ell[0] ? ell : NULL;
+    in.c5_breakeven = be[0] && is_file(be) ? be : NULL;
+    in.validation_csv = vcsv;
+    rp_options opt = *base;
+    opt.notes = notes;
+    rp_error err;
+    if (rp_report_paper(&opt, &in, &err) < 0) {
+        fprintf(stderr, "rotochute report: %s\n", err.msg);
+        return 2;
+    }
+    return 0;
+}
+
 int cmd_report(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "rotochute report: not built yet\n");
-    return 1;
+    report_args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc)
+        return rc < 0 ? 0 : rc;
+    char cmdline[1024];
+    command_line(argc, argv, cmdline, sizeof cmdline);
+    rp_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_pdf = a.out;
+    opt.figures_dir = a.figures;
+    opt.formats = a.formats;
+    opt.version = RC_VERSION_STRING;
+    opt.command = cmdline;
+    if (mkdirs(a.work) != 0) {
+        fprintf(stderr, "rotochute report: %s: cannot create: %s\n", a.work, strerror(errno));
+        return 1;
+    }
+    if (a.paper)
+        return paper_mode(&a, &opt);
+
+    static char dirs[64][PATHMAX];
+    const char *dirp[64];
+    for (int i = 0; i < a.ninputs; i++) {
+        char sj[PATHMAX];
+        pfmt(sj, sizeof sj, "%s/summary.json", a.inputs[i]);
+        if (is_dir(a.inputs[i]) && is_file(sj)) {
+            pcopy(dirs[i], sizeof dirs[i], a.inputs[i]);
+        } else if (is_file(a.inputs[i])) {
+            rc = run_scene(&a, a.inputs[i], dirs[i], sizeof dirs[i]);
+            if (rc)
+                return rc;
+        } else {
+            fprintf(stderr, "rotochute report: %s: neither a scene file nor a run directory "
+                            "with summary.json\n", a.inputs[i]);
+            return 2;
+        }
+        ensure_keyframes(&a, dirs[i]);
+        dirp[i] = dirs[i];
+    }
+    rp_error err;
+    if (rp_report_scenes(&opt, dirp, (size_t)a.ninputs, &err) < 0) {
+        fprintf(stderr, "rotochute report: %s\n", err.msg);
+        return 2;
+    }
+    fprintf(stderr, "rotochute report: wrote %s\n", a.out);
+    return 0;
 }

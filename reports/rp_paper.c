@@ -1,0 +1,757 @@
+/* rp_paper.c - `rotochute report paper`: every figure of CALIBRATION.md
+ * section C from the sweep results, plus the validation table. */
+#include "rp_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAXU 256
+
+typedef struct filter {
+    const char *key;
+    double value; /* NaN: no filter */
+} filter;
+
+static int near(double a, double b)
+{
+    return fabs(a - b) <= 1e-6 * (1.0 + fabs(b));
+}
+
+static int row_passes(const rp_table *t, size_t r, const filter *f, size_t nf)
+{
+    if (!rp_table_row_ok(t, r))
+        return 0;
+    for (size_t k = 0; k < nf; k++) {
+        int c = rp_table_col(t, f[k].key);
+        if (c < 0 || isnan(f[k].value))
+            continue;
+        if (!near(rp_table_num(t, r, c), f[k].value))
+            return 0;
+    }
+    return 1;
+}
+
+/* distinct values of key over rows passing the filters */
+static size_t uniq(const rp_table *t, const char *key, const filter *f, size_t nf, double *out)
+{
+    int c = rp_table_col(t, key);
+    size_t n = 0;
+    if (c < 0)
+        return 0;
+    for (size_t r = 0; r < t->nrows; r++) {
+        if (!row_passes(t, r, f, nf))
+            continue;
+        double v = rp_table_num(t, r, c);
+        if (isnan(v))
+            continue;
+        size_t k = 0;
+        while (k < n && !near(out[k], v))
+            k++;
+        if (k == n && n < MAXU)
+            out[n++] = v;
+    }
+    for (size_t i = 1; i < n; i++) /* insertion sort */
+        for (size_t j = i; j > 0 && out[j - 1] > out[j]; j--) {
+            double tmp = out[j];
+            out[j] = out[j - 1];
+            out[j - 1] = tmp;
+        }
+    return n;
+}
+
+/* The study value closest to `want` (NaN when the key is not swept). */
+static double pick(const rp_table *t, const char *key, double want)
+{
+    double u[MAXU];
+    size_t n = uniq(t, key, NULL, 0, u);
+    if (n == 0)
+        return NAN;
+    double best = u[0];
+    for (size_t k = 1; k < n; k++)
+        if (fabs(u[k] - want) < fabs(best - want))
+            best = u[k];
+    return best;
+}
+
+/* z(x, y) on the grid of distinct x and y; cells without a row are NaN. */
+typedef struct grid {
+    double x[MAXU], y[MAXU];
+    size_t nx, ny;
+    double *z;
+} grid;
+
+static int make_grid(const rp_table *t, const char *xk, const char *yk, const char *zk,
+                     const filter *f, size_t nf, grid *g)
+{
+    memset(g, 0, sizeof *g);
+    g->nx = uniq(t, xk, f, nf, g->x);
+    g->ny = uniq(t, yk, f, nf, g->y);
+    int cx = rp_table_col(t, xk), cy = rp_table_col(t, yk), cz = rp_table_col(t, zk);
+    if (g->nx == 0 || g->ny == 0 || cz < 0)
+        return -1;
+    g->z = malloc(g->nx * g->ny * sizeof *g->z);
+    if (!g->z)
+        return -1;
+    for (size_t k = 0; k < g->nx * g->ny; k++)
+        g->z[k] = NAN;
+    for (size_t r = 0; r < t->nrows; r++) {
+        if (!row_passes(t, r, f, nf))
+            continue;
+        double xv = rp_table_num(t, r, cx), yv = rp_table_num(t, r, cy);
+        size_t i = 0, j = 0;
+        while (i < g->nx && !near(g->x[i], xv))
+            i++;
+        while (j < g->ny && !near(g->y[j], yv))
+            j++;
+        if (i < g->nx && j < g->ny)
+            g->z[j * g->nx + i] = rp_table_num(t, r, cz);
+    }
+    return 0;
+}
+
+static void heat_panel(rp_fig *fig, int idx, const rp_table *t, const char *xk, const char *xl,
+                       const char *yk, const char *yl, const char *zk, const char *zl,
+                       const char *title, const filter *f, size_t nf, int cmap)
+{
+    rp_axes *ax = rp_fig_axes(fig, idx);
+    rp_axes_title(ax, title);
+    rp_axes_xlabel(ax, xl);
+    rp_axes_ylabel(ax, yl);
+    grid g;
+    if (make_grid(t, xk, yk, zk, f, nf, &g) < 0 || g.nx < 2 || g.ny < 2) {
+        rp_axes_text(ax, 0.5, 0.5, "not enough cases for a map", 9, RP_CENTER, RP_MIDDLE);
+        rp_axes_xlim(ax, 0, 1);
+        rp_axes_ylim(ax, 0, 1);
+    } else {
+        rp_axes_heatmap(ax, g.x, g.nx, g.y, g.ny, g.z, cmap, 8, 0, 0, zl);
+    }
+    free(g.z);
+}
+
+/* y(x) along one swept key, one line per value of a grouping key */
+static void line_family(rp_axes *ax, const rp_table *t, const char *xk, const char *yk,
+                        const char *gk, const char *gfmt, const filter *f, size_t nf)
+{
+    double gv[MAXU];
+    size_t ng = gk ? uniq(t, gk, f, nf, gv) : 0;
+    if (ng == 0) {
+        gv[0] = NAN;
+        ng = 1;
+    }
+    int cx = rp_table_col(t, xk), cy = rp_table_col(t, yk);
+    for (size_t g = 0; g < ng; g++) {
+        filter ff[8];
+        size_t n = 0;
+        for (; n < nf && n < 7; n++)
+            ff[n] = f[n];
+        if (gk && !isnan(gv[g]))
+            ff[n++] = (filter){gk, gv[g]};
+        double xs[MAXU];
+        size_t nx = uniq(t, xk, ff, n, xs);
+        double ys[MAXU];
+        for (size_t i = 0; i < nx; i++) {
+            ys[i] = NAN;
+            for (size_t r = 0; r < t->nrows; r++)
+                if (row_passes(t, r, ff, n) && near(rp_table_num(t, r, cx), xs[i])) {
+                    ys[i] = rp_table_num(t, r, cy);
+                    break;
+                }
+        }
+        char label[96] = "";
+        if (gk && !isnan(gv[g]))
+            snprintf(label, sizeof label, "%g%s", gv[g], gfmt);
+        rp_style st = rp_line_style((int)g, RP_SOLID);
+        st.marker = RP_MARK_CIRCLE + (int)(g % 5);
+        st.marker_size = 4;
+        rp_axes_line(ax, xs, ys, nx, st, label[0] ? label : NULL);
+    }
+}
+
+static int load_study(rp_table *t, const char *path, const char *const *need, size_t nneed,
+                      rp_error *err)
+{
+    if (rp_table_load(t, path, err) < 0)
+        return -1;
+    if (rp_table_require(t, (const char *const[]){"status"}, 1, err) < 0 ||
+        rp_table_require_numeric(t, need, nneed, err) < 0) {
+        rp_table_free(t);
+        return -1;
+    }
+    size_t ok = 0;
+    for (size_t r = 0; r < t->nrows; r++)
+        ok += (size_t)rp_table_row_ok(t, r);
+    if (ok == 0) {
+        rp_error_set(err, "%s: no case with status ok (%zu rows)", path, t->nrows);
+        rp_table_free(t);
+        return -1;
+    }
+    return 0;
+}
+
+static void count_note(rp_ctx *c, const rp_table *t)
+{
+    size_t bad = 0;
+    for (size_t r = 0; r < t->nrows; r++)
+        bad += (size_t)!rp_table_row_ok(t, r);
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s: %zu cases, %zu failed (skipped in the figures).", t->path,
+             t->nrows, bad);
+    cairo_set_source_rgb(rp_doc_cr(c->doc), 0.2, 0.2, 0.2);
+    rp_doc_paragraph(c->doc, buf, 8.5);
+}
+
+#define K_RPM "rotor.speed_rpm"
+#define K_OFF "vehicle.im_offset_cm"
+#define K_IMM "vehicle.im_mass_g"
+#define K_BAT "vehicle.battery_mAh"
+#define K_WS "wind.speed_mps"
+#define K_WAZ "wind.azimuth_deg"
+#define K_PULSE "rotor.pulse_s"
+#define K_MS "vehicle.mass_scale"
+#define L_RPM "rotor speed (r/min)"
+#define L_OFF "IM offset (cm)"
+
+/* ---- C2: battery / IM ----------------------------------------------------- */
+static void c2_section(rp_ctx *c, const rp_table *t)
+{
+    count_note(c, t);
+    double bat = pick(t, K_BAT, 250), imm = pick(t, K_IMM, 6), off6 = pick(t, K_OFF, 6);
+    filter f[2] = {{K_BAT, bat}, {K_IMM, imm}};
+    char title[200], cap[400];
+    snprintf(title, sizeof title, "Single hop: %g mAh, %g g IM", bat, imm);
+    rpi_subsection(c, title);
+    rp_fig *fig = rp_fig_new(2, 2);
+    heat_panel(fig, 0, t, K_OFF, L_OFF, K_RPM, L_RPM, "distance_m", "single-hop range (m)",
+               "single-hop range", f, 2, RP_CMAP_VIRIDIS);
+    heat_panel(fig, 1, t, K_OFF, L_OFF, K_RPM, L_RPM, "launch_pitch_deg", "launch pitch (deg)",
+               "launch pitch angle", f, 2, RP_CMAP_COOLWARM);
+    heat_panel(fig, 2, t, K_OFF, L_OFF, K_RPM, L_RPM, "max_altitude_m", "max altitude (m)",
+               "max altitude", f, 2, RP_CMAP_VIRIDIS);
+    heat_panel(fig, 3, t, K_OFF, L_OFF, K_RPM, L_RPM, "total_range_m", "total range (m)",
+               "total range", f, 2, RP_CMAP_MAGMA);
+    snprintf(cap, sizeof cap,
+             "C2: single-hop range, launch pitch, max altitude and total range vs IM offset and "
+             "rotor speed (%g mAh battery, %g g IM, 1 s pulse). Filled contours, bilinear between cases.",
+             bat, imm);
+    rpi_emit(c, fig, "c2_maps", 0, cap);
+
+    rp_doc_new_page(c->doc);
+    rpi_subsection(c, "Hops per battery and the optimum per IM mass");
+    fig = rp_fig_new(2, 2);
+    rp_axes *a = rp_fig_axes(fig, 0);
+    rp_axes_title(a, "hops vs rotor speed, per battery");
+    rp_axes_xlabel(a, L_RPM);
+    rp_axes_ylabel(a, "hops per battery");
+    filter fh[2] = {{K_IMM, imm}, {K_OFF, off6}};
+    line_family(a, t, K_RPM, "hops_per_battery", K_BAT, " mAh", fh, 2);
+    /* optimum per IM mass at the chosen battery */
+    double ms[MAXU];
+    filter fb[1] = {{K_BAT, bat}};
+    size_t nm = uniq(t, K_IMM, fb, 1, ms);
+    double best_rpm[MAXU], best_tr[MAXU], best_off[MAXU];
+    int cr = rp_table_col(t, K_RPM), ctr = rp_table_col(t, "total_range_m"), co = rp_table_col(t, K_OFF);
+    for (size_t k = 0; k < nm; k++) {
+        best_rpm[k] = best_tr[k] = best_off[k] = NAN;
+        filter fm[2] = {{K_BAT, bat}, {K_IMM, ms[k]}};
+        for (size_t r = 0; r < t->nrows; r++) {
+            if (!row_passes(t, r, fm, 2))
+                continue;
+            double tr = rp_table_num(t, r, ctr);
+            if (isnan(best_tr[k]) || tr > best_tr[k]) {
+                best_tr[k] = tr;
+                best_rpm[k] = rp_table_num(t, r, cr);
+                best_off[k] = rp_table_num(t, r, co);
+            }
+        }
+    }
+    rp_axes *b = rp_fig_axes(fig, 1);
+    rp_axes_title(b, "optimum rotor speed per IM mass");
+    rp_axes_xlabel(b, "IM mass (g)");
+    rp_axes_ylabel(b, "optimum rotor speed (r/min)");
+    rp_style st = rp_line_style(0, RP_SOLID);
+    st.marker = RP_MARK_CIRCLE;
+    rp_axes_line(b, ms, best_rpm, nm, st, NULL);
+    rp_axes *d = rp_fig_axes(fig, 2);
+    rp_axes_title(d, "best total range per IM mass");
+    rp_axes_xlabel(d, "IM mass (g)");
+    rp_axes_ylabel(d, "total range (m)");
+    st = rp_line_style(1, RP_SOLID);
+    st.marker = RP_MARK_SQUARE;
+    rp_axes_line(d, ms, best_tr, nm, st, "at the optimum");
+    for (size_t k = 0; k < nm; k++) {
+        char lab[32];
+        snprintf(lab, sizeof lab, "%g cm", best_off[k]);
+        if (isfinite(best_tr[k]))
+            rp_axes_text(d, ms[k], best_tr[k], lab, 7, RP_CENTER, RP_BOTTOM);
+    }
+    rp_axes *e = rp_fig_axes(fig, 3);
+    double r4000 = pick(t, K_RPM, 4000);
+    snprintf(title, sizeof title, "total range per battery at %g r/min", r4000);
+    rp_axes_title(e, title);
+    rp_axes_xlabel(e, L_OFF);
+    rp_axes_ylabel(e, "total range (m)");
+    filter fr[2] = {{K_RPM, r4000}, {K_IMM, imm}};
+    line_family(e, t, K_OFF, "total_range_m", K_BAT, " mAh", fr, 2);
+    snprintf(cap, sizeof cap,
+             "C2: number of hops vs rotor speed for each battery (%g g IM at %g cm); the rotor "
+             "speed maximising total range, and that range, per IM mass (%g mAh, optimum over "
+             "offsets and speeds; labels: the optimum offset); total range per battery at %g r/min.",
+             imm, off6, bat, r4000);
+    rpi_emit(c, fig, "c2_lines", 0, cap);
+}
+
+/* ---- C3: mass ----------------------------------------------------------------- */
+static void c3_section(rp_ctx *c, const rp_table *t)
+{
+    count_note(c, t);
+    double m[MAXU];
+    size_t nm = uniq(t, K_MS, NULL, 0, m);
+    if (nm == 0) {
+        m[0] = NAN;
+        nm = 1;
+    }
+    size_t shown = nm > 6 ? 6 : nm;
+    rpi_subsection(c, "Total range vs IM offset and rotor speed, per mass");
+    rp_fig *fig = rp_fig_new(3, 2);
+    for (size_t k = 0; k < shown; k++) {
+        filter f[1] = {{K_MS, m[k]}};
+        char title[96];
+        double pct = m[k] <= 2 ? m[k] * 100 : m[k];
+        snprintf(title, sizeof title, "%.0f %% mass", pct);
+        heat_panel(fig, (int)k, t, K_OFF, L_OFF, K_RPM, L_RPM, "total_range_m", "total range (m)",
+                   isnan(m[k]) ? "total range" : title, f, 1, RP_CMAP_MAGMA);
+    }
+    rpi_emit(c, fig, "c3_maps", 0, "C3: total range vs IM offset and rotor speed for each mass fraction (vehicle and IM scaled together).");
+    rp_doc_new_page(c->doc);
+    rpi_subsection(c, "Optimum per mass");
+    double pct[MAXU], best[MAXU], brpm[MAXU];
+    int cr = rp_table_col(t, K_RPM), ctr = rp_table_col(t, "total_range_m");
+    for (size_t k = 0; k < nm; k++) {
+        pct[k] = m[k] <= 2 ? m[k] * 100 : m[k];
+        best[k] = brpm[k] = NAN;
+        filter f[1] = {{K_MS, m[k]}};
+        for (size_t r = 0; r < t->nrows; r++) {
+            if (!row_passes(t, r, f, 1))
+                continue;
+            double v = rp_table_num(t, r, ctr);
+            if (isnan(best[k]) || v > best[k]) {
+                best[k] = v;
+                brpm[k] = rp_table_num(t, r, cr);
+            }
+        }
+    }
+    fig = rp_fig_new(1, 2);
+    rp_axes *a = rp_fig_axes(fig, 0), *b = rp_fig_axes(fig, 1);
+    rp_axes_xlabel(a, "mass (% of the 250 mAh, 6 g IM system)");
+    rp_axes_ylabel(a, "best total range (m)");
+    rp_axes_xlabel(b, "mass (% of the 250 mAh, 6 g IM system)");
+    rp_axes_ylabel(b, "optimum rotor speed (r/min)");
+    rp_style st = rp_line_style(0, RP_SOLID);
+    st.marker = RP_MARK_CIRCLE;
+    rp_axes_line(a, pct, best, nm, st, NULL);
+    st = rp_line_style(1, RP_DASHED);
+    st.marker = RP_MARK_SQUARE;
+    rp_axes_line(b, pct, brpm, nm, st, NULL);
+    rpi_emit(c, fig, "c3_optimum", 260, "C3: the optimum (over IM offset and rotor speed) per mass.");
+}
+
+/* ---- C4: pulse width ----------------------------------------------------------- */
+static void c4_section(rp_ctx *c, const rp_table *t)
+{
+    count_note(c, t);
+    double imm = pick(t, K_IMM, 6);
+    filter f[1] = {{K_IMM, imm}};
+    char title[160], cap[400];
+    snprintf(title, sizeof title, "Pulse width vs rotor speed, %g g IM at 6 cm", imm);
+    rpi_subsection(c, title);
+    rp_fig *fig = rp_fig_new(2, 2);
+    heat_panel(fig, 0, t, K_PULSE, "pulse width (s)", K_RPM, L_RPM, "hops_per_battery",
+               "hops per battery", "number of hops", f, 1, RP_CMAP_VIRIDIS);
+    heat_panel(fig, 1, t, K_PULSE, "pulse width (s)", K_RPM, L_RPM, "total_range_m",
+               "total range (m)", "total range", f, 1, RP_CMAP_MAGMA);
+    heat_panel(fig, 2, t, K_PULSE, "pulse width (s)", K_RPM, L_RPM, "max_altitude_m",
+               "max altitude (m)", "max altitude", f, 1, RP_CMAP_VIRIDIS);
+    rp_axes *a = rp_fig_axes(fig, 3);
+    double p2 = pick(t, K_PULSE, 2);
+    snprintf(title, sizeof title, "total range vs max altitude, %g s pulse", p2);
+    rp_axes_title(a, title);
+    rp_axes_xlabel(a, "max altitude (m)");
+    rp_axes_ylabel(a, "total range (m)");
+    filter fp[1] = {{K_PULSE, p2}};
+    double mm[MAXU];
+    size_t nm = uniq(t, K_IMM, fp, 1, mm);
+    int ca = rp_table_col(t, "max_altitude_m"), ctr = rp_table_col(t, "total_range_m"),
+        cr = rp_table_col(t, K_RPM);
+    for (size_t k = 0; k < (nm ? nm : 1); k++) {
+        filter fm[2] = {{K_PULSE, p2}, {K_IMM, nm ? mm[k] : NAN}};
+        double rpm[MAXU];
+        size_t nr = uniq(t, K_RPM, fm, 2, rpm);
+        double xs[MAXU], ys[MAXU];
+        for (size_t i = 0; i < nr; i++) {
+            xs[i] = ys[i] = NAN;
+            for (size_t r = 0; r < t->nrows; r++)
+                if (row_passes(t, r, fm, 2) && near(rp_table_num(t, r, cr), rpm[i])) {
+                    xs[i] = rp_table_num(t, r, ca);
+                    ys[i] = rp_table_num(t, r, ctr);
+                    break;
+                }
+        }
+        char label[64];
+        snprintf(label, sizeof label, "%g g IM", nm ? mm[k] : imm);
+        rp_style st = rp_line_style((int)k, RP_SOLID);
+        st.marker = RP_MARK_CIRCLE + (int)(k % 5);
+        rp_axes_line(a, xs, ys, nr, st, label);
+    }
+    snprintf(cap, sizeof cap,
+             "C4: number of hops, total range and max altitude vs pulse width and rotor speed "
+             "(250 mAh, %g g IM at 6 cm); total range vs max altitude at a %g s pulse (points "
+             "along rotor speed), per IM mass.", imm, p2);
+    rpi_emit(c, fig, "c4_pulse", 0, cap);
+}
+
+/* ---- C5: wind ---------------------------------------------------------------- */
+static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const rp_table *be)
+{
+    count_note(c, t);
+    rpi_subsection(c, "Landing points and dispersion ellipses");
+    rp_fig *fig = rp_fig_new(1, 1);
+    rp_axes *ax = rp_fig_axes(fig, 0);
+    rp_axes_xlabel(ax, "x (m), initial heading");
+    rp_axes_ylabel(ax, "y (m)");
+    rp_axes_equal(ax, 1);
+    double ws[MAXU];
+    size_t nw = uniq(t, K_WS, NULL, 0, ws);
+    int cx = rp_table_col(t, "touchdown_x_m"), cy = rp_table_col(t, "touchdown_y_m");
+    double maxr = 0;
+    for (size_t k = 0; k < nw; k++) {
+        filter f[1] = {{K_WS, ws[k]}};
+        double *xs = malloc((t->nrows + 1) * sizeof *xs), *ys = malloc((t->nrows + 1) * sizeof *ys);
+        size_t n = 0;
+        for (size_t r = 0; xs && ys && r < t->nrows; r++)
+            if (row_passes(t, r, f, 1)) {
+                xs[n] = rp_table_num(t, r, cx);
+                ys[n] = rp_table_num(t, r, cy);
+                if (isfinite(xs[n]) && isfinite(ys[n]))
+                    maxr = fmax(maxr, hypot(xs[n], ys[n]));
+                n++;
+            }
+        char label[64];
+        snprintf(label, sizeof label, "%g m/s", ws[k]);
+        if (xs && ys)
+            rp_axes_scatter(ax, xs, ys, n, RP_MARK_CIRCLE, rp_cycle((int)k), 3.2, label);
+        free(xs);
+        free(ys);
+    }
+    if (ell) {
+        int e_ws = rp_table_col(ell, "wind_speed_mps"), e_cx = rp_table_col(ell, "center_x_m"),
+            e_cy = rp_table_col(ell, "center_y_m"), e_a = rp_table_col(ell, "semi_major_m"),
+            e_b = rp_table_col(ell, "semi_minor_m"), e_ang = rp_table_col(ell, "angle_deg");
+        for (size_t r = 0; r < ell->nrows; r++) {
+            double w = rp_table_num(ell, r, e_ws);
+            size_t k = 0;
+            while (k < nw && !near(ws[k], w))
+                k++;
+            rp_style st = rp_line_style((int)k, RP_SOLID);
+            st.width = 1.2;
+            rp_axes_ellipse(ax, rp_table_num(ell, r, e_cx), rp_table_num(ell, r, e_cy),
+                            rp_table_num(ell, r, e_a), rp_table_num(ell, r, e_b),
+                            rp_table_num(ell, r, e_ang), st, NULL);
+        }
+    }
+    /* start point and wind directions (azimuth from +x toward +y) */
+    double zx = 0, zy = 0;
+    rp_axes_scatter(ax, &zx, &zy, 1, RP_MARK_DIAMOND, rp_rgb(0, 0, 0), 8, "start");
+    double azs[MAXU];
+    size_t na = uniq(t, K_WAZ, NULL, 0, azs);
+    double L = maxr > 0 ? maxr * 0.25 : 0.5;
+    rp_style ast;
+    memset(&ast, 0, sizeof ast);
+    ast.color = rp_rgb(0.4, 0.4, 0.4);
+    ast.width = 0.8;
+    int first = 1;
+    for (size_t k = 0; k < na; k++) {
+        if (fmod(azs[k] + 360.0, 90.0) > 1e-6)
+            continue;
+        double a = azs[k] * 3.14159265358979323846 / 180;
+        rp_axes_arrow(ax, 0, 0, L * cos(a), L * sin(a), ast, first ? "wind azimuth 0/90/180/270" : NULL);
+        first = 0;
+    }
+    rpi_emit(c, fig, "c5_dispersion", 470,
+             "C5: landing points for each wind speed (all azimuths), the least-squares dispersion "
+             "ellipse of each wind speed drawn from its fitted centre, semi-axes and orientation, "
+             "the start point and the wind directions (arrows at azimuths 0, 90, 180, 270 deg). "
+             "250 mAh, 10 g IM at 6 cm, 1 s at 4000 r/min.");
+    if (be) {
+        rp_fig *f2 = rp_fig_new(1, 1);
+        rp_axes *b = rp_fig_axes(f2, 0);
+        rp_axes_title(b, "break-even head wind");
+        rp_axes_xlabel(b, "IM mass (g), at 6 cm");
+        rp_axes_ylabel(b, "head wind to land at the start (m/s)");
+        int cm = rp_table_col(be, "im_mass_g"), ch = rp_table_col(be, "head_wind_mps");
+        double xs[MAXU], ys[MAXU];
+        size_t n = 0;
+        for (size_t r = 0; r < be->nrows && n < MAXU; r++) {
+            xs[n] = rp_table_num(be, r, cm);
+            ys[n] = rp_table_num(be, r, ch);
+            n++;
+        }
+        rp_style st = rp_line_style(3, RP_SOLID);
+        st.marker = RP_MARK_CIRCLE;
+        rp_axes_line(b, xs, ys, n, st, NULL);
+        rpi_emit(c, f2, "c5_breakeven", 220,
+                 "C5: the head wind at which the vehicle lands where it started, per IM mass (root "
+                 "search on the wind speed).");
+    }
+}
+
+/* ---- C7: 2009 altitude study ---------------------------------------------- */
+static void c7_study(rp_ctx *c, const rp_table *t)
+{
+    count_note(c, t);
+    rp_fig *fig = rp_fig_new(1, 1);
+    rp_axes *a = rp_fig_axes(fig, 0);
+    rp_axes_title(a, "max altitude vs rotor speed and pulse width");
+    rp_axes_xlabel(a, L_RPM);
+    rp_axes_ylabel(a, "max altitude (m)");
+    line_family(a, t, K_RPM, "max_altitude_m", K_PULSE, " s pulse", NULL, 0);
+    rpi_emit(c, fig, "c7_altitude", 300, "C7: max altitude vs rotor speed, one line per pulse width (validation vehicle).");
+}
+
+/* ---- validation table ------------------------------------------------------- */
+typedef struct vctx {
+    const rp_table *t;
+    int cpass;
+} vctx;
+
+static int vcolor(const void *ctx, size_t row, size_t col, rp_color *c)
+{
+    const vctx *v = ctx;
+    (void)col;
+    const char *p = rp_table_str(v->t, row, v->cpass);
+    if (!strcmp(p, "1")) {
+        *c = rp_rgb(0.80, 0.93, 0.80);
+        return 1;
+    }
+    if (!strcmp(p, "0")) {
+        *c = rp_rgb(0.98, 0.78, 0.76);
+        return 1;
+    }
+    return 0;
+}
+
+static void validation_section(rp_ctx *c, const rp_table *t)
+{
+    static const char *const cols[] = {"case", "quantity", "unit", "published", "simulated",
+                                       "error", "tolerance", "pass", "note"};
+    double wid[] = {1.2, 2.0, 0.6, 0.8, 0.8, 0.7, 0.8, 0.5, 2.0};
+    int ci[9];
+    for (int k = 0; k < 9; k++)
+        ci[k] = rp_table_col(t, cols[k]);
+    size_t pass = 0, fail = 0;
+    char **cells = calloc(t->nrows * 9 + 1, sizeof *cells);
+    if (!cells)
+        return;
+    for (size_t r = 0; r < t->nrows; r++) {
+        for (int k = 0; k < 9; k++) {
+            const char *s = rp_table_str(t, r, ci[k]);
+            double v = rp_table_num(t, r, ci[k]);
+            char buf[128];
+            if (k >= 3 && k <= 6 && !isnan(v))
+                snprintf(buf, sizeof buf, "%.4g", v);
+            else if (k == 7)
+                snprintf(buf, sizeof buf, "%s", !strcmp(s, "1") ? "PASS" : !strcmp(s, "0") ? "FAIL" : s);
+            else
+                snprintf(buf, sizeof buf, "%s", s);
+            cells[r * 9 + (size_t)k] = rp_strdup(buf);
+        }
+        const char *p = rp_table_str(t, r, ci[7]);
+        pass += !strcmp(p, "1");
+        fail += !strcmp(p, "0");
+    }
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s: %zu quantities, %zu pass, %zu fail (green pass, red fail).",
+             t->path, t->nrows, pass, fail);
+    rp_doc_paragraph(c->doc, buf, 9);
+    vctx v = {t, ci[7]};
+    rp_doc_table(c->doc, 9, wid, cols, (const char *const *)cells, t->nrows, 7, vcolor, &v);
+    for (size_t k = 0; k < t->nrows * 9; k++)
+        free(cells[k]);
+    free(cells);
+}
+
+/* ---- the paper report ------------------------------------------------------ */
+typedef struct paper {
+    rp_run runs[6];
+    int have[6];
+    rp_table c2, c3, c4, c5, c7, ell, be, val;
+    int hc2, hc3, hc4, hc5, hc7, hell, hbe, hval;
+} paper;
+
+static void paper_free(paper *p)
+{
+    for (int k = 0; k < 6; k++)
+        if (p->have[k])
+            rp_run_free(&p->runs[k]);
+    if (p->hc2) rp_table_free(&p->c2);
+    if (p->hc3) rp_table_free(&p->c3);
+    if (p->hc4) rp_table_free(&p->c4);
+    if (p->hc5) rp_table_free(&p->c5);
+    if (p->hc7) rp_table_free(&p->c7);
+    if (p->hell) rp_table_free(&p->ell);
+    if (p->hbe) rp_table_free(&p->be);
+    if (p->hval) rp_table_free(&p->val);
+}
+
+static int load_plain(rp_table *t, const char *path, const char *const *need, size_t n,
+                      rp_error *err)
+{
+    if (rp_table_load(t, path, err) < 0)
+        return -1;
+    if (rp_table_require_numeric(t, need, n, err) < 0) {
+        rp_table_free(t);
+        return -1;
+    }
+    return 0;
+}
+
+static void missing(rp_ctx *c, const char *what)
+{
+    char buf[512];
+    snprintf(buf, sizeof buf, "Not available: %s.", what);
+    rpi_note(c, buf);
+}
+
+int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *err)
+{
+    paper p;
+    memset(&p, 0, sizeof p);
+    const char *dirs[6] = {in->system1, in->system2, in->jgcd_validation, in->hop_sequence,
+                           in->shaping_around, in->shaping_over};
+    for (int k = 0; k < 6; k++) {
+        if (!dirs[k])
+            continue;
+        if (rp_run_load(&p.runs[k], dirs[k], err) < 0)
+            goto fail;
+        p.have[k] = 1;
+    }
+    static const char *const need_c2[] = {K_RPM, K_OFF, "distance_m", "launch_pitch_deg",
+                                          "max_altitude_m", "total_range_m", "hops_per_battery"};
+    static const char *const need_c3[] = {K_RPM, K_OFF, "total_range_m"};
+    static const char *const need_c4[] = {K_RPM, K_PULSE, "hops_per_battery", "total_range_m",
+                                          "max_altitude_m"};
+    static const char *const need_c5[] = {K_WS, K_WAZ, "touchdown_x_m", "touchdown_y_m"};
+    static const char *const need_c7[] = {K_RPM, "max_altitude_m"};
+    static const char *const need_ell[] = {"wind_speed_mps", "center_x_m", "center_y_m",
+                                           "semi_major_m", "semi_minor_m", "angle_deg"};
+    static const char *const need_be[] = {"im_mass_g", "head_wind_mps"};
+    static const char *const need_val[] = {"case", "quantity", "published", "simulated", "pass"};
+    if (in->c2_results && !(p.hc2 = !load_study(&p.c2, in->c2_results, need_c2, 7, err))) goto fail;
+    if (in->c3_results && !(p.hc3 = !load_study(&p.c3, in->c3_results, need_c3, 3, err))) goto fail;
+    if (in->c4_results && !(p.hc4 = !load_study(&p.c4, in->c4_results, need_c4, 5, err))) goto fail;
+    if (in->c5_results && !(p.hc5 = !load_study(&p.c5, in->c5_results, need_c5, 4, err))) goto fail;
+    if (in->c7_results && !(p.hc7 = !load_study(&p.c7, in->c7_results, need_c7, 2, err))) goto fail;
+    if (in->c5_ellipses && !(p.hell = !load_plain(&p.ell, in->c5_ellipses, need_ell, 6, err))) goto fail;
+    if (in->c5_breakeven && !(p.hbe = !load_plain(&p.be, in->c5_breakeven, need_be, 2, err))) goto fail;
+    if (in->validation_csv && !(p.hval = !load_plain(&p.val, in->validation_csv, need_val, 1, err))) goto fail;
+
+    rp_ctx c;
+    if (rpi_begin(&c, opt, "Hopping rotochute: the papers' figures", err) < 0)
+        goto fail;
+    rp_run list[6];
+    size_t nl = 0;
+    for (int k = 0; k < 6; k++)
+        if (p.have[k])
+            list[nl++] = p.runs[k];
+    rpi_title_page(&c, "Hopping rotochute: the papers' figures",
+                   "Beyer & Costello: performance paper and JGCD 2009, regenerated", list, nl);
+
+    rpi_section(&c, "Validation against the published numbers");
+    if (p.hval)
+        validation_section(&c, &p.val);
+    else
+        missing(&c, "the validation table (rotochute validate --out WORK/validation)");
+
+    rpi_section(&c, "C1. Example trajectories: systems 1 and 2");
+    rp_run *sys[2];
+    size_t ns = 0;
+    if (p.have[0])
+        sys[ns++] = &p.runs[0];
+    if (p.have[1])
+        sys[ns++] = &p.runs[1];
+    if (ns) {
+        rpi_summary_table(&c, sys, ns);
+        rpi_param_tables(&c, ns == 2 || p.have[0] ? &p.runs[0] : &p.runs[1], 1);
+        if (ns == 2)
+            rpi_param_tables(&c, &p.runs[1], 1);
+        rp_doc_new_page(c.doc);
+        rpi_trajectories(&c, sys, ns, "c1", "Systems 1 (solid) and 2 (dashed)");
+    } else {
+        missing(&c, "the system 1 and system 2 runs");
+    }
+
+    rpi_section(&c, "C2. Battery and internal-mass study");
+    if (p.hc2)
+        c2_section(&c, &p.c2);
+    else
+        missing(&c, "C2 results");
+    rpi_section(&c, "C3. Mass study");
+    if (p.hc3)
+        c3_section(&c, &p.c3);
+    else
+        missing(&c, "C3 results");
+    rpi_section(&c, "C4. Pulse-width study");
+    if (p.hc4)
+        c4_section(&c, &p.c4);
+    else
+        missing(&c, "C4 results");
+    rpi_section(&c, "C5. Wind sensitivity");
+    if (p.hc5)
+        c5_section(&c, &p.c5, p.hell ? &p.ell : NULL, p.hbe ? &p.be : NULL);
+    else
+        missing(&c, "C5 results");
+    rpi_section(&c, "C6. Trajectory shaping around and over a cylinder");
+    if (p.have[4])
+        rpi_shaping(&c, &p.runs[4], "c6_around");
+    else
+        missing(&c, "the shaping_around run");
+    if (p.have[5]) {
+        rp_doc_new_page(c.doc);
+        rpi_shaping(&c, &p.runs[5], "c6_over");
+    } else {
+        missing(&c, "the shaping_over run");
+    }
+    rpi_section(&c, "C7. JGCD 2009: validation hop and hop sequence");
+    if (p.have[2]) {
+        rp_run *v[1] = {&p.runs[2]};
+        rpi_summary_table(&c, v, 1);
+        rp_doc_new_page(c.doc);
+        rpi_trajectories(&c, v, 1, "c7_validation", "Validation hop");
+    } else {
+        missing(&c, "the jgcd_validation run");
+    }
+    if (p.have[3]) {
+        rp_doc_new_page(c.doc);
+        rp_run *v[1] = {&p.runs[3]};
+        rpi_trajectories(&c, v, 1, "c7_sequence", "Hop sequence");
+    } else {
+        missing(&c, "the hop_sequence run");
+    }
+    if (p.hc7) {
+        rp_doc_new_page(c.doc);
+        rpi_subsection(&c, "Max altitude vs rotor speed and pulse width");
+        c7_study(&c, &p.c7);
+    }
+    rpi_section(&c, "Key frames");
+    rp_run *kl[6];
+    for (size_t k = 0; k < nl; k++)
+        kl[k] = &list[k];
+    rpi_keyframes(&c, kl, nl);
+    int rc = rpi_end(&c);
+    paper_free(&p);
+    return rc;
+fail:
+    paper_free(&p);
+    return -1;
+}

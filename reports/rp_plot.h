@@ -1,0 +1,130 @@
+/* rp_plot.h - the plotting layer: matplotlib-grade 2-D axes, heat maps with
+ * contour lines and a colour bar, oblique 3-D trajectory boxes, and figures
+ * (grids of axes) that draw into any cairo context: a PDF page, an SVG or a
+ * PNG.  Retained mode: series are copied in, everything is laid out and
+ * drawn by rp_fig_draw, so the same figure can be drawn many times. */
+#ifndef RP_PLOT_H
+#define RP_PLOT_H
+
+#include <stddef.h>
+#include <cairo.h>
+#include "rp_util.h"
+
+/* ---- ticks ------------------------------------------------------------ */
+/* "Nice number" ticks covering [lo, hi]: the smallest step of the form
+ * {1, 2, 2.5, 5} x 10^k giving at most max_intervals intervals, the first
+ * and last tick on or outside the data (0..3.2 -> 0, 0.5, ..., 3.5).
+ * Writes up to cap ticks, returns the count (0 on bad input). */
+int rp_nice_ticks(double lo, double hi, int max_intervals, double *ticks, int cap, double *step);
+/* Tick label with as many decimals as the step needs ("0.5", "2500", "-1"). */
+void rp_tick_label(double v, double step, char *buf, size_t cap);
+
+/* ---- style -------------------------------------------------------------- */
+typedef struct rp_color {
+    double r, g, b, a;
+} rp_color;
+
+enum rp_dash { RP_SOLID = 0, RP_DASHED, RP_DOTTED, RP_DASHDOT, RP_NOLINE };
+enum rp_marker { RP_MARK_NONE = 0, RP_MARK_CIRCLE, RP_MARK_SQUARE, RP_MARK_TRIANGLE,
+                 RP_MARK_CROSS, RP_MARK_PLUS, RP_MARK_DIAMOND };
+
+typedef struct rp_style {
+    rp_color color;
+    double width;       /* line width, pt (0: 1.5) */
+    int dash;           /* enum rp_dash */
+    int marker;         /* enum rp_marker */
+    double marker_size; /* pt (0: 4) */
+    int fill;           /* closed shapes: fill with color at alpha 0.25 */
+} rp_style;
+
+/* The matplotlib "tab10" cycle. */
+rp_color rp_cycle(int i);
+rp_style rp_line_style(int i, int dash);
+rp_color rp_rgb(double r, double g, double b);
+
+enum rp_cmap { RP_CMAP_VIRIDIS = 0, RP_CMAP_COOLWARM, RP_CMAP_MAGMA };
+rp_color rp_cmap_eval(int cmap, double t); /* t in [0, 1], clamped */
+
+/* ---- text -------------------------------------------------------------- */
+enum rp_align { RP_LEFT = 0, RP_CENTER = 1, RP_RIGHT = 2, RP_TOP = 0, RP_MIDDLE = 1,
+                RP_BOTTOM = 2, RP_BASELINE = 3 };
+/* Draw UTF-8 text (DejaVu Sans) anchored at (x, y); angle in degrees,
+ * counter-clockwise. Returns the advance width. */
+double rp_text(cairo_t *cr, double x, double y, const char *s, double size_pt, int halign,
+               int valign, double angle_deg, int bold);
+double rp_text_width(cairo_t *cr, const char *s, double size_pt, int bold);
+
+/* ---- 2-D axes ---------------------------------------------------------- */
+typedef struct rp_axes rp_axes;
+
+enum rp_legend_loc { RP_LEGEND_BEST = 0, RP_LEGEND_NE, RP_LEGEND_NW, RP_LEGEND_SE,
+                     RP_LEGEND_SW, RP_LEGEND_NONE };
+
+void rp_axes_title(rp_axes *ax, const char *title);
+void rp_axes_xlabel(rp_axes *ax, const char *label);
+void rp_axes_ylabel(rp_axes *ax, const char *label);
+void rp_axes_xlim(rp_axes *ax, double lo, double hi); /* fixed limits, no tick rounding */
+void rp_axes_ylim(rp_axes *ax, double lo, double hi);
+void rp_axes_equal(rp_axes *ax, int on);              /* one data unit = same length */
+void rp_axes_grid(rp_axes *ax, int on);               /* default on */
+void rp_axes_legend(rp_axes *ax, int loc);
+/* Series. Data are copied. NaN points break a line. Returns 0 or -1 (OOM). */
+int rp_axes_line(rp_axes *ax, const double *x, const double *y, size_t n, rp_style st,
+                 const char *label);
+int rp_axes_scatter(rp_axes *ax, const double *x, const double *y, size_t n, int marker,
+                    rp_color c, double size_pt, const char *label);
+/* Ellipse: centre, semi-axes, major axis at angle_deg from +x toward +y. */
+int rp_axes_ellipse(rp_axes *ax, double cx, double cy, double a, double b, double angle_deg,
+                    rp_style st, const char *label);
+/* Arrow from (x0,y0) to (x1,y1) in data units. */
+int rp_axes_arrow(rp_axes *ax, double x0, double y0, double x1, double y1, rp_style st,
+                  const char *label);
+int rp_axes_text(rp_axes *ax, double x, double y, const char *s, double size_pt, int halign,
+                 int valign);
+/* Heat map / filled contours of gridded data z[j * nx + i] at (x[i], y[j]),
+ * x and y increasing. Bilinear between nodes; NaN cells grey. levels > 1:
+ * filled bands with contour lines; 0: continuous. A colour bar is drawn at
+ * the right with the label. zlo >= zhi: range from the data. */
+int rp_axes_heatmap(rp_axes *ax, const double *x, size_t nx, const double *y, size_t ny,
+                    const double *z, int cmap, int levels, double zlo, double zhi,
+                    const char *cbar_label);
+
+/* ---- oblique 3-D axes -------------------------------------------------- */
+typedef struct rp_axes3d rp_axes3d;
+void rp_axes3d_title(rp_axes3d *ax, const char *title);
+void rp_axes3d_labels(rp_axes3d *ax, const char *x, const char *y, const char *z);
+void rp_axes3d_equal_xy(rp_axes3d *ax, int on);
+void rp_axes3d_legend(rp_axes3d *ax, int loc);
+int rp_axes3d_line(rp_axes3d *ax, const double *x, const double *y, const double *z, size_t n,
+                   rp_style st, const char *label);
+/* Vertical cylinder: axis (cx, cy), radius, base altitude z0, height h. */
+int rp_axes3d_cylinder(rp_axes3d *ax, double cx, double cy, double r, double z0, double h,
+                       rp_color c, const char *label);
+/* Axis-aligned box from (x0,y0,z0) to (x1,y1,z1). */
+int rp_axes3d_box(rp_axes3d *ax, const double lo[3], const double hi[3], rp_color c,
+                  const char *label);
+
+/* ---- figures ----------------------------------------------------------- */
+typedef struct rp_fig rp_fig;
+rp_fig *rp_fig_new(int rows, int cols);
+void rp_fig_free(rp_fig *f);
+void rp_fig_title(rp_fig *f, const char *title);
+/* Panel i (row-major) as 2-D or 3-D axes; the first call decides its kind. */
+rp_axes *rp_fig_axes(rp_fig *f, int i);
+rp_axes3d *rp_fig_axes3d(rp_fig *f, int i);
+/* Let panel i span `cols` columns (for a wide panel). */
+void rp_fig_span(rp_fig *f, int i, int cols);
+/* Draw the whole figure into the rectangle (x, y, w, h) of cr (points). */
+void rp_fig_draw(rp_fig *f, cairo_t *cr, double x, double y, double w, double h);
+/* Map of the last drawing of a 2-D panel: data -> device (for tests). */
+int rp_axes_data_to_device(const rp_axes *ax, double x, double y, double *dx, double *dy);
+
+/* Export on its own: format "pdf", "svg" or "png" (png at dpi). */
+int rp_fig_export(rp_fig *f, const char *path, const char *format, double w_pt, double h_pt,
+                  double dpi, rp_error *err);
+
+/* With SOURCE_DATE_EPOCH set, stamp a PDF surface's creation and
+ * modification dates with it (reproducible output). */
+void rp_pdf_apply_epoch(cairo_surface_t *pdf);
+
+#endif

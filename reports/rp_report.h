@@ -1,0 +1,39 @@
+/* rp_report.h - the design-review PDF: public entry points of rc_reports.
+ *
+ * The reports layer reads files only: run directories (summary.json,
+ * history.csv, snapshots.rcs header, keyframes/\*.png), sweep results
+ * (results.csv, ellipses.csv, breakeven.csv) and the validation table.
+ * It never links the engine; the command line (cli/cmd_report.c) runs what
+ * is missing and passes the directories in.  See docs/reports.md. */
+#ifndef RP_REPORT_H
+#define RP_REPORT_H
+
+#include <stddef.h>
+#include "rp_util.h"
+
+typedef struct rp_options {
+    const char *out_pdf;      /* written as OUT.part, renamed when complete */
+    const char *figures_dir;  /* NULL: no per-figure export */
+    const char *formats;      /* comma list of pdf,svg,png (NULL: "pdf,svg,png") */
+    const char *version;      /* program version for the title page */
+    const char *command;      /* command line shown on the title page, or NULL */
+    const char *notes;        /* extra lines for the title page (what was skipped), or NULL */
+} rp_options;
+
+/* `rotochute report SCENE...`: one report over the given run directories
+ * (system 1 solid, system 2 dashed, ... in the order given). */
+int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t n, rp_error *err);
+
+/* `rotochute report paper`: every input optional (NULL: the section says so
+ * and names the note); a path that is given must exist and parse. */
+typedef struct rp_paper_inputs {
+    const char *system1, *system2, *jgcd_validation, *hop_sequence; /* run dirs */
+    const char *shaping_around, *shaping_over;                       /* run dirs */
+    const char *c2_results, *c3_results, *c4_results, *c5_results, *c7_results;
+    const char *c5_ellipses, *c5_breakeven;
+    const char *validation_csv;
+} rp_paper_inputs;
+
+int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *err);
+
+#endif
