@@ -72,7 +72,7 @@ typedef struct rc_params {
     rc_obstacle obstacles[RC_MAX_OBSTACLES];
     /* sim */
     double dt_s, t_on_s, t_end_s, hop_wait_s, settle_height_cm;
-    double rest_speed_mps, rest_rate_dps, rest_time_s;
+    double rest_speed_mps, rest_rate_dps, rest_time_s, rest_kinetic_J, rest_window_s;
     double snapshot_hz, history_hz;
     double initial_pitch_deg, initial_roll_deg, initial_yaw_deg;
     double initial_x_m, initial_y_m;

@@ -426,7 +426,7 @@ static double rest_energy(const rc_model *m, const rc_mass *ms, double phi, doub
     }
     /* CG z (down) where the springs carry the weight: bisection on the sink */
     double lo = -zmax, hi = -zmax + 0.05;
-    for (int it = 0; it < 60; it++) {
+    for (int it = 0; it < 40; it++) {
         double zc = 0.5 * (lo + hi), F = 0;
         for (int i = 0; i < m->nv; i++)
             F += k * fmax(0, zc + zr[i]);
@@ -450,7 +450,7 @@ static double golden(const rc_model *m, const rc_mass *ms, double a, double b, d
     double c = b - g * (b - a), d = a + g * (b - a);
 #define E(v) (which ? rest_energy(m, ms, other, v) : rest_energy(m, ms, v, other))
     double fc = E(c), fd = E(d);
-    for (int it = 0; it < 60; it++) {
+    for (int it = 0; it < 45; it++) {
         if (fc < fd) {
             b = d;
             d = c;
@@ -605,7 +605,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         o.next_snap_t = o.snap_dt;
     }
     enum { SETTLE, HOP, DONE } phase = SETTLE;
-    double rest_since = -1;
+    double rest_since = -1, last_lively = 0;
     hop_track track;
     memset(&track, 0, sizeof track);
     double charge0 = 0;
@@ -704,10 +704,19 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         } else
             rest_since = -1;
         int at_rest = rest_since >= 0 && d.t - rest_since >= p->rest_time_s - 1e-12;
+        /* A hop ends when the rocking has died down: the kinetic energy stayed
+         * below sim.rest_kinetic_J for sim.rest_window_s (longer than a rocking
+         * period, so it bounds the energy left in the rocking). */
+        double Iw[3];
+        rc_mv(d.mass.I, d.x + 10, Iw);
+        double ke = 0.5 * d.mass.m * speed * speed + 0.5 * rc_dot(d.x + 10, Iw);
+        if (ke >= p->rest_kinetic_J || d.omega_rpm > 0 || d.f.n_loaded == 0)
+            last_lively = d.t;
+        int hop_over = d.t - last_lively >= p->rest_window_s - 1e-12;
 
         if (phase == HOP) {
             hop_update(&sum->hop[sum->n_hops], &track, &d);
-            if (at_rest && d.t > d.t_on + 0.05) {
+            if ((at_rest || hop_over) && d.t > d.t_on + 0.05) {
                 hop_end(&sum->hop[sum->n_hops], &d, p, charge0, 1);
                 sum->n_hops++;
                 if (d.hop + 1 >= m->n_hops || sum->n_hops >= RC_MAX_HOPS) {
