@@ -75,7 +75,7 @@ typedef struct rc_params {
     double rest_speed_mps, rest_rate_dps, rest_time_s, rest_kinetic_J, rest_window_s;
     double snapshot_hz, history_hz;
     double initial_pitch_deg, initial_roll_deg, initial_yaw_deg;
-    double initial_x_m, initial_y_m;
+    double initial_x_m, initial_y_m, initial_z_m;
     int sleep_at_rest;
 } rc_params;
 
@@ -151,7 +151,7 @@ typedef struct rc_data {
     rc_contact *contact;
     int *cidx; /* nv x n_faces: index into contact[] or -1 */
     /* scratch for RK4 (no allocation inside the step) */
-    double *k1, *k2, *k3, *k4, *xt;
+    double *k1, *k2, *k3, *k4, *xt, *xgood;
     /* rotor and IM schedule of the current hop */
     int hop;
     double t_on;      /* power-on time of the current hop, +inf before */
@@ -165,6 +165,12 @@ typedef struct rc_data {
 
 /* scene.c */
 void rc_params_defaults(rc_params *p);
+
+/* run.c: set-up, also used by tests and tools */
+int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err);
+void rc_data_init(rc_data *d, const rc_model *m); /* allocates; state at rest, level */
+void rc_data_free(rc_data *d);
+void rc_compose_at(const rc_model *m, rc_data *d, double t); /* mass properties at t */
 
 /* mass.c */
 void rc_mass_setup(rc_model *m, const rc_params *p, rc_error *err);

@@ -31,7 +31,7 @@ static int set_error(rc_error *e, int code, const char *fmt, ...)
 }
 
 /* ---- model set-up ------------------------------------------------------- */
-static int model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err)
+int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err)
 {
     memset(m, 0, sizeof *m);
     m->p = p;
@@ -52,6 +52,17 @@ static int model_setup(rc_model *m, const rc_params *p, const char *scene_file, 
         snprintf(path, sizeof path, "%s/hull_contact.csv", env && *env ? env : RC_ASSET_DIR);
     if (rc_hull_load(m, path, err))
         return RC_ERR_INPUT;
+    /* broad-phase radius about the CG: the CG lies inside the hull, so twice
+     * the largest distance from the vertex centroid bounds every vertex */
+    double c[3] = {0, 0, 0}, r2 = 0;
+    for (int i = 0; i < m->nv; i++)
+        for (int k = 0; k < 3; k++)
+            c[k] += m->vert_F[i][k] / m->nv;
+    for (int i = 0; i < m->nv; i++) {
+        double dv[3] = {m->vert_F[i][0] - c[0], m->vert_F[i][1] - c[1], m->vert_F[i][2] - c[2]};
+        r2 = fmax(r2, rc_dot(dv, dv));
+    }
+    m->hull_radius = 2 * sqrt(r2);
     m->hub_F[2] = p->hub_wl_cm * 0.01;
     m->pivot_F[2] = p->pivot_wl_cm * 0.01;
     m->D = p->ref_diameter_cm * 0.01;
@@ -83,7 +94,36 @@ static int model_setup(rc_model *m, const rc_params *p, const char *scene_file, 
     return 0;
 }
 
-static void compose_at(const rc_model *m, rc_data *d, double t)
+void rc_data_init(rc_data *d, const rc_model *m)
+{
+    memset(d, 0, sizeof *d);
+    int nmax = RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS;
+    double *buf = calloc((size_t)nmax * 7, sizeof(double));
+    d->x = buf;
+    d->k1 = buf + nmax;
+    d->k2 = buf + 2 * nmax;
+    d->k3 = buf + 3 * nmax;
+    d->k4 = buf + 4 * nmax;
+    d->xt = buf + 5 * nmax;
+    d->xgood = buf + 6 * nmax;
+    d->contact = calloc(RC_MAX_CONTACTS, sizeof *d->contact);
+    d->cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d->cidx);
+    for (int i = 0; i < m->nv * m->n_faces; i++)
+        d->cidx[i] = -1;
+    d->t_on = INFINITY;
+    d->x[3] = 1;
+    d->x[15] = 1;
+}
+
+void rc_data_free(rc_data *d)
+{
+    free(d->x);
+    free(d->contact);
+    free(d->cidx);
+    memset(d, 0, sizeof *d);
+}
+
+void rc_compose_at(const rc_model *m, rc_data *d, double t)
 {
     const rc_params *p = m->p;
     double tau = t - d->t_on;
@@ -535,30 +575,17 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     clock_gettime(CLOCK_MONOTONIC, &w0);
     outputs o;
     memset(&o, 0, sizeof o);
-    int rc = model_setup(m, p, rc_scene_path(s), err);
+    int rc = rc_model_setup(m, p, rc_scene_path(s), err);
     if (rc) {
         free(m);
         return rc;
     }
-    int nmax = RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS;
-    double *buf = calloc((size_t)nmax * 8, sizeof(double));
-    d.x = buf;
-    d.k1 = buf + nmax;
-    d.k2 = buf + 2 * nmax;
-    d.k3 = buf + 3 * nmax;
-    d.k4 = buf + 4 * nmax;
-    d.xt = buf + 5 * nmax;
-    double *xgood = buf + 7 * nmax;
-    d.contact = calloc(RC_MAX_CONTACTS, sizeof *d.contact);
-    d.cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d.cidx);
-    for (int i = 0; i < m->nv * m->n_faces; i++)
-        d.cidx[i] = -1;
-    d.t_on = INFINITY;
-    d.hop = 0;
+    rc_data_init(&d, m);
+    double *xgood = d.xgood;
 
     /* initial state: at rest, given attitude, lowest vertex settle_height above ground */
     double *x = d.x;
-    compose_at(m, &d, 0);
+    rc_compose_at(m, &d, 0);
     double phi0 = p->initial_roll_deg / DEG, th0 = p->initial_pitch_deg / DEG;
     if (isnan(phi0) || isnan(th0)) {
         double rp, rt;
@@ -572,17 +599,14 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     double T[9];
     rc_quat_to_dcm(x + 3, T);
     double zmax = -INFINITY;
-    m->hull_radius = 0;
     for (int iv = 0; iv < m->nv; iv++) {
         double rb[3] = {m->vert_F[iv][0] - d.mass.cg_F[0], m->vert_F[iv][1] - d.mass.cg_F[1],
                         m->vert_F[iv][2] - d.mass.cg_F[2]};
-        m->hull_radius = fmax(m->hull_radius, sqrt(rc_dot(rb, rb)));
         zmax = fmax(zmax, T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2]);
     }
-    m->hull_radius += 0.13; /* the IM can move the CG by several cm */
     x[0] = p->initial_x_m;
     x[1] = p->initial_y_m;
-    x[2] = -zmax - p->settle_height_cm * 0.01;
+    x[2] = isnan(p->initial_z_m) ? -zmax - p->settle_height_cm * 0.01 : p->initial_z_m;
     x[13] = T[2];
     x[14] = T[5];
     x[15] = T[8];
@@ -627,7 +651,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         int k1_ready = !force_k1;
         force_k1 = 0;
         if (p->im_azimuth_deg.n || p->im_pitch_deg.n) {
-            compose_at(m, &d, d.t);
+            rc_compose_at(m, &d, d.t);
             k1_ready = 0;
         }
         if (rc_contact_detect(m, &d))
@@ -817,9 +841,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         }
     }
     free(o.sc);
-    free(buf);
-    free(d.contact);
-    free(d.cidx);
+    rc_data_free(&d);
     free(m);
     return RC_OK;
 fail:
@@ -833,9 +855,7 @@ fail:
             remove(path);
         }
     }
-    free(buf);
-    free(d.contact);
-    free(d.cidx);
+    rc_data_free(&d);
     free(m);
     return rc ? rc : RC_ERR_RUNTIME;
 }

@@ -74,6 +74,7 @@ static const rc_key schema[] = {
     {"sim.initial_roll_deg", RC_T_NUM, P(initial_roll_deg), NO, -180, 180, "deg", "initial roll; default: the elastic rest attitude"},
     {"sim.initial_x_m", RC_T_NUM, P(initial_x_m), 0, -1e6, 1e6, "m", "initial CG x"},
     {"sim.initial_y_m", RC_T_NUM, P(initial_y_m), 0, -1e6, 1e6, "m", "initial CG y"},
+    {"sim.initial_z_m", RC_T_NUM, P(initial_z_m), NO, -1e6, 1e6, "m", "initial CG z (down); default: lowest vertex settle_height_cm above the ground"},
     {"sim.initial_yaw_deg", RC_T_NUM, P(initial_yaw_deg), 0, -360, 360, "deg", "initial heading of I_B from +x"},
     {"sim.rest_kinetic_J", RC_T_NUM, P(rest_kinetic_J), 2e-5, 0, 1e3, "J", "a hop is over when the kinetic energy stays below this (about 1 deg of rocking left)"},
     {"sim.rest_rate_dps", RC_T_NUM, P(rest_rate_dps), 2.0, 0, 1e4, "deg/s", "at rest (before a pulse): body rate below this"},
