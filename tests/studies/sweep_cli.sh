@@ -16,7 +16,7 @@ cmp "$WORK/j1/derived.csv" "$WORK/j2/derived.csv" || fail "derived.csv differs"
 grep -q "cases" "$WORK/j1.log" || fail "no progress lines"
 # second run: every case from the cache, same bytes
 "$RC" sweep "$T/tiny.yaml" --jobs 2 --out "$WORK/j2" --progress lines 2>"$WORK/j2b.log" || fail "cached rerun"
-grep -q "cached 4" "$WORK/j2b.log" || fail "rerun did not hit the cache: $(tail -1 "$WORK/j2b.log")"
+grep -q "6/6 cases.*cached 6" "$WORK/j2b.log" || fail "rerun did not hit the cache: $(cat "$WORK/j2b.log")"
 cmp "$WORK/j1/results.csv" "$WORK/j2/results.csv" || fail "cached rerun differs"
 
 if [ -n "$MPIRUN" ]; then
@@ -38,11 +38,19 @@ grep -q "bad_key.yaml:4: rotor.no_such_key:" "$WORK/bad.log" || fail "message: $
 "$RC" sweep "$T/medium.yaml" --jobs 2 --no-cache --out "$WORK/fresh" --quiet || fail "fresh medium"
 "$RC" sweep "$T/medium.yaml" --jobs 1 --out "$WORK/killed" --quiet &
 pid=$!
-sleep 0.3
+i=0
+while [ $i -lt 300 ]; do   # kill it once a few cases are in the cache (30 s at most)
+  n=$(ls "$WORK/killed/cache" 2>/dev/null | grep -c '\.sum$')
+  [ "$n" -ge 3 ] && break
+  sleep 0.1
+  i=$((i + 1))
+done
 kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
 n=$(ls "$WORK/killed/cache" 2>/dev/null | grep -c '\.sum$')
 echo "killed after $n cached cases"
+[ "$n" -ge 3 ] && [ "$n" -lt 24 ] || fail "kill came too late or too early ($n cases cached)"
+[ ! -e "$WORK/killed/results.csv" ] || fail "results.csv exists after the kill"
 "$RC" sweep "$T/medium.yaml" --jobs 2 --out "$WORK/killed" --quiet || fail "resume"
 cmp "$WORK/fresh/results.csv" "$WORK/killed/results.csv" || fail "resumed sweep differs"
 echo "sweep_cli: all checks passed"

@@ -31,7 +31,7 @@ static char *slurp(const char *path)
 static void rm_rf(const char *dir)
 {
     char cmd[2048];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    snprintf(cmd, sizeof cmd, "rm -rf '%.2000s'", dir);
     assert_int_equal(system(cmd), 0);
 }
 
@@ -126,7 +126,7 @@ static void test_jobs_identical_and_errors(void **state)
             /* header by name, 4 ok rows, 2 error rows with the message */
             assert_true(strncmp(ta, "case,rotor.speed_rpm,vehicle.battery_mAh,status,error,", 54) == 0);
             assert_int_equal(count(ta, ",ok,"), 4);
-            assert_int_equal(count(ta, ",error,"), 2);
+            assert_int_equal(count(ta, ",999,error,"), 2);
             assert_non_null(strstr(ta, "\n2,2500,999,error,"));
             assert_non_null(strstr(ta, "\n5,3500,999,error,"));
             assert_non_null(strstr(ta, "\n3,3500,250,ok,,"));
