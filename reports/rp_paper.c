@@ -654,7 +654,13 @@ int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *
     if (in->c7_results && !(p.hc7 = !load_study(&p.c7, in->c7_results, need_c7, 2, err))) goto fail;
     if (in->c5_ellipses && !(p.hell = !load_plain(&p.ell, in->c5_ellipses, need_ell, 6, err))) goto fail;
     if (in->c5_breakeven && !(p.hbe = !load_plain(&p.be, in->c5_breakeven, need_be, 2, err))) goto fail;
-    if (in->validation_csv && !(p.hval = !load_plain(&p.val, in->validation_csv, need_val, 1, err))) goto fail;
+    if (in->validation_csv) {
+        if (rp_table_load(&p.val, in->validation_csv, err) < 0)
+            goto fail;
+        p.hval = 1;
+        if (rp_table_require(&p.val, need_val, 5, err) < 0)
+            goto fail;
+    }
 
     rp_ctx c;
     if (rpi_begin(&c, opt, "Hopping rotochute: the papers' figures", err) < 0)

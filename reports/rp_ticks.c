@@ -52,6 +52,8 @@ int rp_nice_ticks(double lo, double hi, int max_intervals, double *ticks, int ca
 
 void rp_tick_label(double v, double step, char *buf, size_t cap)
 {
+    if (step > 0 && fabs(v) < step * 1e-6)
+        v = 0.0;
     double av = fabs(v);
     if (av != 0 && (av >= 1e6 || av < 1e-4 || step < 1e-5)) {
         snprintf(buf, cap, "%.3g", v);

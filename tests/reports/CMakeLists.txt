@@ -1,0 +1,16 @@
+# tests/reports: the plotting layer and the report (issue 6).
+# Golden images live in golden/; re-bless after an intended change with
+#   RC_BLESS=1 ctest -R report_golden   (then review and commit the PNGs)
+set(RP_TEST_DEFS RP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                 RP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+foreach(t ticks csv golden ellipse build)
+  add_executable(test_reports_${t} test_reports_${t}.c)
+  target_compile_options(test_reports_${t} PRIVATE ${RC_WARNINGS})
+  target_compile_definitions(test_reports_${t} PRIVATE ${RP_TEST_DEFS})
+  target_link_libraries(test_reports_${t} PRIVATE rc_reports PkgConfig::CMOCKA)
+  add_test(NAME report_${t} COMMAND test_reports_${t})
+endforeach()
+# The command line: a missing or malformed input gives exit 2 and no PDF.
+add_test(NAME report_cli_errors
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:rotochute>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)

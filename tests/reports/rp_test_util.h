@@ -1,0 +1,80 @@
+/* rp_test_util.h - helpers for the reports tests: image comparison with
+ * golden PNGs (RC_BLESS=1 rewrites them) and synthetic run directories. */
+#ifndef RP_TEST_UTIL_H
+#define RP_TEST_UTIL_H
+
+#include <cairo.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Compare an image surface with golden/NAME.png exactly. Returns the number
+ * of differing pixels (0: match); -1 when the golden is missing. With
+ * RC_BLESS=1 the golden is (re)written and 0 returned. A mismatch leaves
+ * RP_TEST_TMP/NAME.out.png for inspection. */
+static inline long rp_golden_compare(cairo_surface_t *img, const char *name)
+{
+    char gold[4096], out[4096];
+    snprintf(gold, sizeof gold, "%s/%s.png", RP_GOLDEN_DIR, name);
+    snprintf(out, sizeof out, "%s/%s.out.png", RP_TEST_TMP, name);
+    cairo_surface_flush(img);
+    const char *bless = getenv("RC_BLESS");
+    if (bless && !strcmp(bless, "1")) {
+        cairo_surface_write_to_png(img, gold);
+        fprintf(stderr, "blessed %s\n", gold);
+        return 0;
+    }
+    cairo_surface_t *ref = cairo_image_surface_create_from_png(gold);
+    if (cairo_surface_status(ref) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(ref);
+        cairo_surface_write_to_png(img, out);
+        fprintf(stderr, "%s: missing golden (RC_BLESS=1 writes it); actual in %s\n", gold, out);
+        return -1;
+    }
+    int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
+    if (w != cairo_image_surface_get_width(ref) || h != cairo_image_surface_get_height(ref)) {
+        cairo_surface_destroy(ref);
+        cairo_surface_write_to_png(img, out);
+        return (long)w * h;
+    }
+    /* compare through a common format: the PNG loader gives RGB24 or ARGB32 */
+    cairo_surface_t *a = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+    cairo_surface_t *b = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+    cairo_t *ca = cairo_create(a), *cb = cairo_create(b);
+    cairo_set_source_surface(ca, img, 0, 0);
+    cairo_paint(ca);
+    cairo_set_source_surface(cb, ref, 0, 0);
+    cairo_paint(cb);
+    cairo_destroy(ca);
+    cairo_destroy(cb);
+    cairo_surface_flush(a);
+    cairo_surface_flush(b);
+    long diff = 0;
+    int sa = cairo_image_surface_get_stride(a), sb = cairo_image_surface_get_stride(b);
+    const unsigned char *pa = cairo_image_surface_get_data(a), *pb = cairo_image_surface_get_data(b);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            if (memcmp(pa + (size_t)y * (size_t)sa + 4 * (size_t)x,
+                       pb + (size_t)y * (size_t)sb + 4 * (size_t)x, 4))
+                diff++;
+    cairo_surface_destroy(a);
+    cairo_surface_destroy(b);
+    cairo_surface_destroy(ref);
+    if (diff) {
+        cairo_surface_write_to_png(img, out);
+        fprintf(stderr, "%s: %ld pixels differ; actual in %s (RC_BLESS=1 to accept)\n", gold,
+                diff, out);
+    }
+    return diff;
+}
+
+static inline cairo_surface_t *rp_test_canvas(int w, int h, cairo_t **cr)
+{
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    *cr = cairo_create(s);
+    cairo_set_source_rgb(*cr, 1, 1, 1);
+    cairo_paint(*cr);
+    return s;
+}
+
+#endif
