@@ -119,10 +119,11 @@ void rp_doc_heading(rp_doc *d, const char *text, double size)
     d->y += size * 1.9;
 }
 
-void rp_doc_paragraph(rp_doc *d, const char *text, double size)
+/* Greedy word wrap; draws when draw != 0, returns the height used. */
+static double paragraph(rp_doc *d, const char *text, double size, int draw)
 {
-    cairo_t *cr = rp_doc_cr(d);
-    double maxw = RP_PAGE_W - 2 * RP_MARGIN, lh = size * 1.35;
+    cairo_t *cr = d->cr;
+    double maxw = RP_PAGE_W - 2 * RP_MARGIN, lh = size * 1.35, used = 0;
     const char *p = text;
     char line[1024];
     while (*p) {
@@ -146,18 +147,32 @@ void rp_doc_paragraph(rp_doc *d, const char *text, double size)
         }
         memcpy(line, p, best);
         line[best] = '\0';
-        rp_doc_need(d, lh);
-        cr = rp_doc_cr(d);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        rp_text(cr, RP_MARGIN, d->y + size, line, size, RP_LEFT, RP_BASELINE, 0, 0);
-        d->y += lh;
+        if (draw) {
+            rp_doc_need(d, lh);
+            cr = rp_doc_cr(d);
+            rp_text(cr, RP_MARGIN, d->y + size, line, size, RP_LEFT, RP_BASELINE, 0, 0);
+            d->y += lh;
+        }
+        used += lh;
         p += best;
         while (*p == ' ')
             p++;
         if (*p == '\n')
             p++;
     }
-    d->y += size * 0.5;
+    if (draw)
+        d->y += size * 0.5;
+    return used + size * 0.5;
+}
+
+void rp_doc_paragraph(rp_doc *d, const char *text, double size)
+{
+    paragraph(d, text, size, 1);
+}
+
+double rp_doc_text_height(rp_doc *d, const char *text, double size)
+{
+    return paragraph(d, text, size, 0);
 }
 
 static void table_row(rp_doc *d, size_t ncols, const double *x, const double *w,
@@ -229,11 +244,12 @@ void rp_doc_table(rp_doc *d, size_t ncols, const double *widths, const char *con
 
 void rp_doc_figure(rp_doc *d, rp_fig *f, double h, const char *caption)
 {
-    double avail = RP_PAGE_H - RP_MARGIN - d->y - (caption ? 30 : 6);
+    double caph = (caption ? rp_doc_text_height(d, caption, 8.5) : 0) + 6;
+    double avail = RP_PAGE_H - RP_MARGIN - d->y - caph;
     if (h <= 0) {
         if (avail < 300)
             rp_doc_new_page(d);
-        h = RP_PAGE_H - RP_MARGIN - d->y - (caption ? 30 : 6);
+        h = RP_PAGE_H - RP_MARGIN - d->y - caph;
     } else if (h > avail) {
         rp_doc_new_page(d);
     }

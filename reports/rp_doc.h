@@ -28,6 +28,8 @@ void rp_doc_need(rp_doc *d, double h);
 void rp_doc_heading(rp_doc *d, const char *text, double size);
 /* Wrapped paragraph. */
 void rp_doc_paragraph(rp_doc *d, const char *text, double size);
+/* Height the paragraph would take (points). */
+double rp_doc_text_height(rp_doc *d, const char *text, double size);
 /* Table: ncols columns with relative widths (NULL: equal), header row,
  * cells row-major; row_color (may be NULL) colours a cell: return 1 and fill *c. */
 typedef int (*rp_cell_color_fn)(const void *ctx, size_t row, size_t col, rp_color *c);

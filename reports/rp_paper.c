@@ -418,12 +418,13 @@ static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const 
     rpi_subsection(c, "Landing points and dispersion ellipses");
     rp_fig *fig = rp_fig_new(1, 1);
     rp_axes *ax = rp_fig_axes(fig, 0);
-    rp_axes_xlabel(ax, "x (m), initial heading");
-    rp_axes_ylabel(ax, "y (m)");
+    rp_axes_xlabel(ax, "range x (m), initial heading");
+    rp_axes_ylabel(ax, "cross range y (m)");
     rp_axes_equal(ax, 1);
     double ws[MAXU];
     size_t nw = uniq(t, K_WS, NULL, 0, ws);
-    int cx = rp_table_col(t, "touchdown_x_m"), cy = rp_table_col(t, "touchdown_y_m");
+    /* landing = rest point from the origin launch, as the ellipses are fitted */
+    int cx = rp_table_col(t, "range_m"), cy = rp_table_col(t, "cross_range_m");
     double maxr = 0;
     for (size_t k = 0; k < nw; k++) {
         filter f[1] = {{K_WS, ws[k]}};
@@ -475,7 +476,7 @@ static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const 
         if (fmod(azs[k] + 360.0, 90.0) > 1e-6)
             continue;
         double a = azs[k] * 3.14159265358979323846 / 180;
-        rp_axes_arrow(ax, 0, 0, L * cos(a), L * sin(a), ast, first ? "wind azimuth 0/90/180/270" : NULL);
+        rp_axes_arrow(ax, 0, 0, L * cos(a), L * sin(a), ast, first ? "wind toward 0/90/180/270 deg" : NULL);
         first = 0;
     }
     rpi_emit(c, fig, "c5_dispersion", 470,
@@ -641,7 +642,7 @@ int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *
     static const char *const need_c3[] = {K_RPM, K_OFF, "total_range_m"};
     static const char *const need_c4[] = {K_RPM, K_PULSE, "hops_per_battery", "total_range_m",
                                           "max_altitude_m"};
-    static const char *const need_c5[] = {K_WS, K_WAZ, "touchdown_x_m", "touchdown_y_m"};
+    static const char *const need_c5[] = {K_WS, K_WAZ, "range_m", "cross_range_m"};
     static const char *const need_c7[] = {K_RPM, "max_altitude_m"};
     static const char *const need_ell[] = {"wind_speed_mps", "center_x_m", "center_y_m",
                                            "semi_major_m", "semi_minor_m", "angle_deg"};

@@ -49,9 +49,13 @@ void rpi_emit(rp_ctx *c, rp_fig *f, const char *name, double h, const char *capt
         return;
     double y0 = rp_doc_y(c->doc);
     rp_doc_figure(c->doc, f, h, caption);
-    double used = h > 0 ? h : RP_PAGE_H - RP_MARGIN - y0 - (caption ? 30 : 6);
-    if (used < 200)
-        used = 400;
+    double used = h;
+    if (h <= 0) { /* what rp_doc_figure took: the rest of the page */
+        double caph = (caption ? rp_doc_text_height(c->doc, caption, 8.5) : 0) + 6;
+        used = RP_PAGE_H - RP_MARGIN - y0 - caph;
+        if (used < 300)
+            used = RP_PAGE_H - 2 * RP_MARGIN - caph;
+    }
     c->nfig++;
     if (c->opt->figures_dir && !c->failed) {
         const char *fmts = c->opt->formats ? c->opt->formats : "pdf,svg,png";

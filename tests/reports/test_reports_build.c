@@ -109,7 +109,7 @@ static void make_studies(void)
                         300.0 / pw * pw * rpm / 3000.0, pw * rpm / 1000.0);
     fclose(fp);
     fp = create("studies/c5.csv");
-    fprintf(fp, "case,wind.speed_mps,wind.azimuth_deg,status,error,touchdown_x_m,touchdown_y_m\n");
+    fprintf(fp, "case,wind.speed_mps,wind.azimuth_deg,status,error,range_m,cross_range_m\n");
     k = 0;
     for (int w = 1; w <= 2; w++)
         for (int az = 0; az < 360; az += 30, k++) {
