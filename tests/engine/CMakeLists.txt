@@ -1,0 +1,18 @@
+# Engine tests: physics against analytic cases and invariants, bad input,
+# outputs and the snapshot format.
+foreach(t kinematics physics scene outputs snapshot)
+  add_executable(test_engine_${t} test_${t}.c)
+  target_link_libraries(test_engine_${t} PRIVATE rc_engine PkgConfig::CMOCKA m)
+  target_compile_options(test_engine_${t} PRIVATE ${RC_WARNINGS} -Wno-missing-prototypes)
+  target_compile_definitions(test_engine_${t} PRIVATE
+    RC_TEST_ASSETS="${RC_ASSET_DIR}" RC_TEST_SOURCE="${CMAKE_SOURCE_DIR}"
+    RC_TEST_BIN="$<TARGET_FILE:rotochute>" RC_TEST_HULLGEN="$<TARGET_FILE:hullgen>")
+  add_test(NAME engine_${t} COMMAND test_engine_${t})
+  set_tests_properties(engine_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endforeach()
+add_dependencies(test_engine_scene rotochute)
+add_dependencies(test_engine_outputs rotochute hullgen)
+
+# Layering as a test: the engine library references no graphics, video or PDF symbol.
+add_test(NAME engine_links_no_graphics
+  COMMAND sh -c "! nm -u $<TARGET_FILE:rc_engine> | grep -E -i 'osmesa|cairo|av_|avcodec|avformat|sws_|png_|glClear|pango'")

@@ -1,0 +1,209 @@
+/* Physics against analytic cases and invariants (MODEL.md 3, 4, 6). */
+#include "common.h"
+
+static const char *body90 =
+    "vehicle: {mass_g: 90, cg_sl_cm: 0, cg_wl_cm: 20, ixx_gcm2: 4000, iyy_gcm2: 4300,"
+    " izz_gcm2: 1000, ixy_gcm2: 0, ixz_gcm2: 0, iyz_gcm2: 0, battery_mAh: 250}\n"
+    "rotor: {speed_rpm: 0}\n";
+
+static rc_scene *body_scene(const char *extra)
+{
+    char buf[2048];
+    snprintf(buf, sizeof buf, "%s%s", body90, extra);
+    return scene_from(buf);
+}
+
+/* No aero, no contact: the CG follows the parabola exactly (RK4 is exact for
+ * a quadratic) and the mechanical energy is conserved. */
+static void test_free_flight_parabola(void **state)
+{
+    (void)state;
+    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_z_m: -100, initial_pitch_deg: 0, initial_roll_deg: 0}\n");
+    sim *k = sim_new(s);
+    double *x = k->d.x;
+    x[2] = -100;
+    x[7] = 2.0;  /* u */
+    x[8] = -1.0; /* v */
+    x[9] = -5.0; /* w: climbing */
+    double g = s->p.gravity, m = k->d.mass.m;
+    double E0 = 0.5 * m * (4 + 1 + 25) + m * g * 100;
+    double dt = 1e-3;
+    for (int i = 1; i <= 2000; i++) {
+        sim_steps(k, dt, 1);
+        double t = i * dt;
+        if (i % 250)
+            continue;
+        assert_near(x[0], 2.0 * t, 1e-9);
+        assert_near(x[1], -1.0 * t, 1e-9);
+        assert_near(x[2], -100 - 5.0 * t + 0.5 * g * t * t, 1e-9);
+        double v2 = x[7] * x[7] + x[8] * x[8] + x[9] * x[9];
+        assert_near(0.5 * m * v2 - m * g * x[2], E0, 1e-9 * E0);
+    }
+    sim_free(k);
+    rc_scene_free(s);
+}
+
+/* Falling along the axis with drag: v(t) = v_t tanh(g t / v_t),
+ * v_t = sqrt(2 m g / (rho S C_D)). */
+static void test_terminal_velocity(void **state)
+{
+    (void)state;
+    rc_scene *s = body_scene("sim: {initial_z_m: -1000, initial_pitch_deg: 0, initial_roll_deg: 0}\n");
+    sim *k = sim_new(s);
+    double *x = k->d.x;
+    x[2] = -1000;
+    double m = k->d.mass.m, g = s->p.gravity;
+    double vt = sqrt(2 * m * g / (s->p.rho * k->m.S * s->p.cd_unpowered));
+    double dt = 1e-3;
+    sim_steps(k, dt, 1000);
+    assert_near(x[9], vt * tanh(g * 1.0 / vt), 1e-7);
+    sim_steps(k, dt, 9000);
+    assert_near(x[9], vt, 1e-6);
+    assert_near(x[7], 0, 1e-12); /* no sideways force, no moment */
+    assert_near(x[11], 0, 1e-12);
+    sim_free(k);
+    rc_scene_free(s);
+}
+
+/* A flat-bottomed hull at rest: every bottom vertex carries W / N, so its
+ * deflection is W / (N k) with k = k1 k2 / (k1 + k2), split k1 s1 = k2 s2. */
+static void test_resting_deflection(void **state)
+{
+    (void)state;
+    char path[] = "/tmp/rc_test_box_XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    write_box_hull(path, 5, 2.0, 25.4);
+    char extra[512];
+    snprintf(extra, sizeof extra,
+             "vehicle.hull: %s\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0, settle_height_cm: 0.1}\n",
+             path);
+    rc_scene *s = body_scene(extra);
+    sim *k = sim_new(s);
+    double *x = k->d.x;
+    x[2] = -(0.254 - 0.20) - 0.001; /* bottom 1 mm above the ground */
+    double dt = 5e-4;
+    sim_steps(k, dt, 8000);
+    const rc_params *p = &s->p;
+    double ks = p->k1n * p->k2n / (p->k1n + p->k2n);
+    double W = k->d.mass.m * p->gravity;
+    int n_bottom = 0;
+    for (int i = 0; i < k->d.nc; i++) {
+        const double *st = x + RC_NX_BODY + RC_NX_CONTACT * i;
+        assert_true(k->d.contact[i].iv < 25); /* only bottom vertices touch */
+        assert_near(st[0] + st[1], W / (25 * ks), 1e-4 * W / (25 * ks));
+        assert_near(p->k1n * st[0], p->k2n * st[1], 1e-4 * W / 25);
+        n_bottom++;
+    }
+    assert_int_equal(n_bottom, 25);
+    /* the CG sank by the same amount */
+    assert_near(x[2], -(0.254 - 0.20) + W / (25 * ks), 1e-6);
+    sim_free(k);
+    rc_scene_free(s);
+    remove(path);
+}
+
+/* A flat hull on a slope of angle alpha with friction mu sticks below
+ * atan(mu) and slides above it, at about g (sin a - mu cos a). */
+static double slope_run(double alpha_deg, double mu, double seconds, double *speed)
+{
+    char path[] = "/tmp/rc_test_slope_XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    write_box_hull(path, 5, 2.0, 25.4);
+    double a = alpha_deg * M_PI / 180;
+    char extra[1024];
+    snprintf(extra, sizeof extra,
+             "vehicle.hull: %s\naero: {rho_kgpm3: 0}\ncontact: {mu: %g}\n"
+             "sim: {initial_pitch_deg: %.17g, initial_roll_deg: 0}\n"
+             "obstacles: [{type: plane, point_m: [0, 0, -1], normal: [%.17g, 0, %.17g]}]\n",
+             path, mu, -alpha_deg, sin(a), -cos(a));
+    rc_scene *s = body_scene(extra);
+    sim *k = sim_new(s);
+    double *x = k->d.x;
+    double c = cos(-a / 2), sn = sin(-a / 2);
+    x[3] = c;
+    x[4] = 0;
+    x[5] = sn;
+    x[6] = 0;
+    double n[3] = {sin(a), 0, -cos(a)}, h = 0.054 + 0.0005;
+    x[0] = n[0] * h;
+    x[1] = 0;
+    x[2] = -1 + n[2] * h;
+    double x0[3] = {x[0], x[1], x[2]};
+    double dt = 5e-4;
+    sim_steps(k, dt, (long)(seconds / dt));
+    double d[3] = {x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]};
+    double T[9], vi[3];
+    rc_quat_to_dcm(x + 3, T);
+    rc_mv(T, x + 7, vi);
+    *speed = sqrt(rc_dot(vi, vi));
+    sim_free(k);
+    rc_scene_free(s);
+    remove(path);
+    return sqrt(rc_dot(d, d));
+}
+
+static void test_slope_stick_and_slide(void **state)
+{
+    (void)state;
+    double mu = 0.5, v; /* atan(0.5) = 26.6 deg */
+    double d_stick = slope_run(20, mu, 2.0, &v);
+    assert_true(d_stick < 2e-3);
+    assert_true(v < 1e-3);
+    double d_slide = slope_run(35, mu, 1.0, &v);
+    double a = 35 * M_PI / 180, acc = 9.81 * (sin(a) - mu * cos(a));
+    assert_true(d_slide > 0.3);
+    assert_near(v, acc * 1.0, 0.15 * acc); /* spring and damper transients at the start */
+}
+
+/* The real hull rights itself from any landing attitude. */
+static void righting(double pitch_deg, double roll_deg)
+{
+    rc_error err;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/scenes/system1.yaml", RC_TEST_SOURCE);
+    rc_scene *s = rc_scene_load(path, &err);
+    if (!s)
+        fail_msg("%s", err.msg);
+    char kv[128];
+    set_or_fail(s, "rotor.speed_rpm=0");
+    set_or_fail(s, "sim.t_on_s=0");
+    set_or_fail(s, "sim.t_end_s=60");
+    snprintf(kv, sizeof kv, "sim.initial_pitch_deg=%g", pitch_deg);
+    set_or_fail(s, kv);
+    snprintf(kv, sizeof kv, "sim.initial_roll_deg=%g", roll_deg);
+    set_or_fail(s, kv);
+    rc_summary sum;
+    rc_run_options opt = {0};
+    int rc = rc_run(s, &opt, &sum, &err);
+    if (rc)
+        fail_msg("pitch %g roll %g: %s", pitch_deg, roll_deg, err.msg);
+    assert_int_equal(sum.n_hops, 1);
+    if (!sum.hop[0].landed_upright || fabs(sum.hop[0].launch_pitch_deg) > 5)
+        fail_msg("from pitch %g roll %g: came to rest at pitch %g deg (upright %d)", pitch_deg,
+                 roll_deg, sum.hop[0].launch_pitch_deg, sum.hop[0].landed_upright);
+    rc_scene_free(s);
+}
+
+static void test_self_righting(void **state)
+{
+    (void)state;
+    const double angles[] = {0, 45, 90, 135, 180};
+    for (int i = 0; i < 5; i++)
+        righting(angles[i], 0);
+    righting(0, 90); /* on its side */
+    righting(0, -135);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_free_flight_parabola),
+        cmocka_unit_test(test_terminal_velocity),
+        cmocka_unit_test(test_resting_deflection),
+        cmocka_unit_test(test_slope_stick_and_slide),
+        cmocka_unit_test(test_self_righting),
+    };
+    return cmocka_run_group_tests_name("physics", tests, NULL, NULL);
+}
