@@ -12,6 +12,7 @@
 static void usage(FILE *f)
 {
     fputs("usage: rotochute sweep STUDY.yaml [--jobs N] [--out DIR] [--no-cache] [--quiet] [--progress lines]\n"
+          "                       [--dry-run] [--max-new N]\n"
           "       rotochute sweep --shape around|over [--base SCENE] [--out SCENE.yaml] [--evals N] [--jobs N]\n"
           "Runs every case of a study (scenes/studies/*.yaml) into DIR/results.csv (default\n"
           "out/studies/NAME), reusing DIR/cache; identical bytes for any --jobs and under mpirun.\n"
@@ -34,7 +35,7 @@ int cmd_sweep(int argc, char **argv)
 {
     const char *study_path = NULL, *out = NULL, *shape = NULL, *base = NULL;
     long jobs = sysconf(_SC_NPROCESSORS_ONLN), max_new = 0, evals = 0;
-    int use_cache = 1, progress = 0;
+    int use_cache = 1, progress = 0, dry_run = 0;
     if (jobs < 1)
         jobs = 1;
     for (int i = 1; i < argc; i++) {
@@ -50,6 +51,8 @@ int cmd_sweep(int argc, char **argv)
             }
         } else if (!strcmp(a, "--out") && has_val) {
             out = argv[++i];
+        } else if (!strcmp(a, "--dry-run")) {
+            dry_run = 1;
         } else if (!strcmp(a, "--no-cache")) {
             use_cache = 0;
         } else if (!strcmp(a, "--quiet")) {
@@ -107,6 +110,13 @@ int cmd_sweep(int argc, char **argv)
     if (!st) {
         fprintf(stderr, "%s\n", err.msg);
         return 2;
+    }
+    if (dry_run) {
+        printf("%s: %zu cases\n", rc_study_name(st), rc_study_n_cases(st));
+        for (size_t k = 0; k < rc_study_n_keys(st); k++)
+            printf("  %s\n", rc_study_key(st, k));
+        rc_study_free(st);
+        return 0;
     }
     char dflt[1024];
     if (!out) {
