@@ -1,0 +1,144 @@
+/* bench_reports.c - `bench_reports WORK [RUNS]`: the paper report from the
+ * results cached in WORK (as `rotochute report paper --work WORK` leaves
+ * them), median wall time of RUNS builds and the PDF size; then the same
+ * figures drawn by matplotlib (bench/reports/mpl_figures.py) from the same
+ * files, median of 3, and the ratio. */
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "rp_report.h"
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static int exists(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0;
+}
+
+static char bufs[16][4096];
+static int nb;
+
+static const char *in_work(const char *work, const char *rel)
+{
+    char *b = bufs[nb++];
+    snprintf(b, 4096, "%s/%s", work, rel);
+    return exists(b) ? b : NULL;
+}
+
+/* WORK/studies/<prefix>*\/FILE */
+static const char *study(const char *work, const char *prefix, const char *file)
+{
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s/studies", work);
+    DIR *dp = opendir(dir);
+    if (!dp)
+        return NULL;
+    struct dirent *de;
+    const char *found = NULL;
+    while ((de = readdir(dp)) && !found) {
+        if (strncmp(de->d_name, prefix, strlen(prefix)))
+            continue;
+        char rel[1024];
+        snprintf(rel, sizeof rel, "studies/%.200s/%s", de->d_name, file);
+        found = in_work(work, rel);
+    }
+    closedir(dp);
+    return found;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fprintf(stderr, "usage: bench_reports WORK [RUNS]\n"
+                        "WORK as left by `rotochute report paper --work WORK`\n");
+        return 2;
+    }
+    const char *work = argv[1];
+    int runs = argc > 2 ? atoi(argv[2]) : 5;
+    if (runs < 1)
+        runs = 1;
+    rp_paper_inputs in;
+    memset(&in, 0, sizeof in);
+    in.system1 = in_work(work, "system1");
+    in.system2 = in_work(work, "system2");
+    in.jgcd_validation = in_work(work, "jgcd_validation");
+    in.hop_sequence = in_work(work, "hop_sequence");
+    in.shaping_around = in_work(work, "shaping_around");
+    in.shaping_over = in_work(work, "shaping_over");
+    in.c2_results = study(work, "c2", "results.csv");
+    in.c3_results = study(work, "c3", "results.csv");
+    in.c4_results = study(work, "c4", "results.csv");
+    in.c5_results = study(work, "c5", "results.csv");
+    in.c5_ellipses = study(work, "c5", "ellipses.csv");
+    in.c5_breakeven = study(work, "c5", "breakeven.csv");
+    in.c7_results = study(work, "c7", "results.csv");
+    in.validation_csv = in_work(work, "validation/validation.csv");
+    char out[4096];
+    snprintf(out, sizeof out, "%s/bench_report.pdf", work);
+    rp_options opt = {out, NULL, NULL, "bench", NULL, NULL};
+    double *t = calloc((size_t)runs, sizeof *t);
+    for (int i = 0; i < runs; i++) {
+        rp_error e;
+        double t0 = now_s();
+        if (rp_report_paper(&opt, &in, &e) != 0) {
+            fprintf(stderr, "bench_reports: %s\n", e.msg);
+            return 1;
+        }
+        t[i] = now_s() - t0;
+    }
+    qsort(t, (size_t)runs, sizeof *t, cmp);
+    struct stat st;
+    stat(out, &st);
+    double med = t[runs / 2];
+    printf("report (cairo, from cache): median %.3f s over %d runs (min %.3f, max %.3f); PDF %.1f kB\n",
+           med, runs, t[0], t[runs - 1], (double)st.st_size / 1024.0);
+    free(t);
+
+    /* matplotlib: the same figures from the same files */
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd, "/usr/bin/python3 %s %s %s/bench_mpl.pdf > %s/bench_mpl.log 2>&1",
+             RP_MPL_SCRIPT, work, work, work);
+    double m[3];
+    for (int i = 0; i < 3; i++) {
+        double t0 = now_s();
+        int rc = system(cmd);
+        m[i] = now_s() - t0;
+        if (rc != 0) {
+            fprintf(stderr, "bench_reports: matplotlib run failed (see %s/bench_mpl.log)\n", work);
+            return 1;
+        }
+    }
+    qsort(m, 3, sizeof *m, cmp);
+    snprintf(cmd, sizeof cmd, "%s/bench_mpl.pdf", work);
+    stat(cmd, &st);
+    printf("matplotlib (same figures, same CSVs): median %.3f s over 3 runs; PDF %.1f kB\n", m[1],
+           (double)st.st_size / 1024.0);
+    printf("ratio matplotlib / cairo: %.1fx\n", m[1] / med);
+    snprintf(cmd, sizeof cmd, "%s/bench_mpl.log", work);
+    FILE *fp = fopen(cmd, "r");
+    char line[256];
+    double draw = 0;
+    while (fp && fgets(line, sizeof line, fp))
+        if (sscanf(line, "mpl_draw_s %lf", &draw) == 1)
+            printf("matplotlib drawing alone (after its imports, last run): %.3f s; ratio %.1fx\n",
+                   draw, draw / med);
+    if (fp)
+        fclose(fp);
+    return 0;
+}
