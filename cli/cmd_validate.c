@@ -1,10 +1,58 @@
-/* Placeholder until the validate subcommand lands; replaced by its owner. */
+/* cmd_validate.c - `rotochute validate`: the model against every published
+ * number of CALIBRATION.md B1-B4 it predicts (engine/calib, docs/calibration.md). */
 #include <stdio.h>
+#include <string.h>
+
+#include "calib.h"
 #include "cli.h"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: rotochute validate [--out DIR] [--scenes DIR]\n"
+            "Runs systems 1 and 2, the 2009 validation hop and the 2009 hop sequence (scenes in\n"
+            "DIR, default: scenes), prints quantity, published, simulated, error, tolerance and\n"
+            "pass/fail, and writes DIR/validation.csv (default out/validation) with the runs in\n"
+            "DIR/<case>/.  Exit status 1 when a quantity that is not informational is outside\n"
+            "its tolerance.\n");
+}
+
 int cmd_validate(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "rotochute validate: not built yet\n");
-    return 1;
+    const char *out = "out/validation", *scenes = "scenes";
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--out") && i + 1 < argc)
+            out = argv[++i];
+        else if (!strcmp(argv[i], "--scenes") && i + 1 < argc)
+            scenes = argv[++i];
+        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+            usage(stdout);
+            return 0;
+        } else {
+            fprintf(stderr, "rotochute validate: unknown argument '%s'\n", argv[i]);
+            usage(stderr);
+            return 2;
+        }
+    }
+    rc_calib_table t = {0};
+    rc_error err = {0};
+    int rc = rc_calib_validate(scenes, out, &t, &err);
+    if (rc) {
+        fprintf(stderr, "rotochute validate: %s\n", err.msg);
+        rc_calib_table_free(&t);
+        return rc;
+    }
+    rc_calib_table_print(&t, stdout);
+    char path[4096];
+    snprintf(path, sizeof path, "%s/validation.csv", out);
+    rc = rc_calib_table_write_csv(&t, path, &err);
+    if (rc)
+        fprintf(stderr, "rotochute validate: %s\n", err.msg);
+    else
+        printf("wrote %s\n", path);
+    int fail = t.n_fail;
+    rc_calib_table_free(&t);
+    if (rc)
+        return rc;
+    return fail ? 1 : 0;
 }

@@ -1,0 +1,181 @@
+/* validate.c - every CALIBRATION.md B1-B4 number the model predicts, against
+ * the scenes as committed (docs/calibration.md lists the choices).
+ *
+ * Tolerances: launch pitch 0.3 deg; max altitude 10 %; range / distance 20 %;
+ * hops per battery and total range 15 %; peak thrust 15 %; climb rates 15 %;
+ * touchdown speed 15 %; pitch and forward-velocity extremes 25 % (shapes of
+ * the lagged rotor response).  Informational rows (shown, not counted):
+ *  - quantities in a Known tension (the sim-vs-measured pairs of B3 that
+ *    disagree with each other by more than a tolerance);
+ *  - B4 per-hop values other than the fitted altitudes (B4: "trend checks
+ *    only"); B4's trends themselves are counted. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "calib_internal.h"
+
+static const char *case_file[4] = {"system1.yaml", "system2.yaml", "jgcd_validation.yaml",
+                                   "hop_sequence.yaml"};
+static const char *case_label[4] = {"system1", "system2", "jgcd2009", "hop_sequence"};
+
+static int mkdir_p(const char *d)
+{
+    char b[4096];
+    snprintf(b, sizeof b, "%s", d);
+    for (char *p = b + 1; *p; p++)
+        if (*p == '/') {
+            *p = 0;
+            mkdir(b, 0777);
+            *p = '/';
+        }
+    return mkdir(b, 0777) && errno != EEXIST ? -1 : 0;
+}
+
+#define ADD rc_calib_table_add
+
+int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table *t,
+                      rc_error *err)
+{
+    rc_case_run c[4];
+    char dirs[4][4096];
+    memset(c, 0, sizeof c);
+    if (mkdir_p(out_dir)) {
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg, "%.900s: cannot create: %s", out_dir, strerror(errno));
+        return err->code;
+    }
+    for (int i = 0; i < 4; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", scene_dir, case_file[i]);
+        c[i].scene = rc_scene_load(path, err);
+        if (!c[i].scene) {
+            for (int j = 0; j < i; j++)
+                rc_scene_free(c[j].scene);
+            return err->code ? err->code : RC_ERR_INPUT;
+        }
+        snprintf(dirs[i], sizeof dirs[i], "%s/%s", out_dir, case_label[i]);
+        c[i].opt.out_dir = dirs[i];
+        c[i].opt.write_history = 1;
+        c[i].opt.write_snapshots = 0;
+        c[i].opt.quiet = 1;
+    }
+    rc_calib_run_many(c, 4, 2);
+    int rc = 0;
+    for (int i = 0; i < 4; i++)
+        if (c[i].rc && !rc) {
+            *err = c[i].err;
+            rc = c[i].rc;
+        }
+    rc_hist_hop h[4][RC_CALIB_NSEQ];
+    memset(h, 0, sizeof h);
+    for (int i = 0; i < 4 && !rc; i++)
+        if (rc_calib_history(dirs[i], &c[i].sum, h[i], i == 3 ? RC_CALIB_NSEQ : 1)) {
+            err->code = rc = RC_ERR_RUNTIME;
+            snprintf(err->msg, sizeof err->msg, "%.900s/history.csv: cannot read", dirs[i]);
+        }
+    if (rc) {
+        for (int i = 0; i < 4; i++)
+            rc_scene_free(c[i].scene);
+        return rc;
+    }
+
+    /* B1: system 1 */
+    const rc_hop_summary *s = &c[0].sum.hop[0];
+    const rc_hist_hop *hh = &h[0][0];
+    const char *cs = "system1";
+    ADD(t, cs, "launch pitch", "deg", -0.8, s->launch_pitch_deg, 0.3, 0, 0, "hull geometry and mass properties; not fitted");
+    ADD(t, cs, "max altitude", "m", 3.2, s->max_altitude_m, 0.10, 1, 0, "fit target");
+    ADD(t, cs, "range", "m", 0.9, s->range_m, 0.20, 1, 0, "fit target (weight 0.3); launch to rest");
+    ADD(t, cs, "min pitch while powered", "deg", -7.6, s->min_pitch_powered_deg, 0.25, 1, 0, "");
+    ADD(t, cs, "pitch reverses before impact", "1=yes", 1,
+        (hh->pitch_touchdown - hh->pitch_min_flight) > 1.0 ? 1 : 0, 0, 0, 0,
+        "pitch at touchdown at least 1 deg above its flight minimum");
+    ADD(t, cs, "max forward velocity (body u)", "m/s", 0.58, hh->u_max_flight, 0.25, 1, 0, "body-axis u over the flight");
+    ADD(t, cs, "max climb rate while powered", "m/s", 5.35, s->max_climb_rate_mps, 0.15, 1, 0, "fit target");
+    ADD(t, cs, "touchdown speed", "m/s", 5.9, s->touchdown_speed_mps, 0.15, 1, 0, "");
+    ADD(t, cs, "peak thrust", "N", 2.6, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
+    ADD(t, cs, "time of peak thrust after power-on", "s", 0.33, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "B1 tension note: peak at 2.33 s, power on at 2.0 s");
+    ADD(t, cs, "peak power", "W", 111, s->peak_power_W, 0.15, 1, 0, "tension: a ground-effect peak; fitted with its own power law, current fitted separately");
+    ADD(t, cs, "hops per battery", "-", 228, s->hops_per_battery, 0.15, 1, 0, "fit target (current law)");
+    ADD(t, cs, "total range", "m", 205, s->total_range_m, 0.15, 1, 0, "hops x distance");
+
+    /* B2: system 2 */
+    s = &c[1].sum.hop[0];
+    hh = &h[1][0];
+    cs = "system2";
+    ADD(t, cs, "launch pitch", "deg", -2.4, s->launch_pitch_deg, 0.3, 0, 0, "hull geometry and mass properties; not fitted");
+    ADD(t, cs, "max altitude", "m", 17.4, s->max_altitude_m, 0.10, 1, 0, "fit target");
+    ADD(t, cs, "range", "m", 11.9, s->range_m, 0.20, 1, 0, "fit target (weight 0.3); launch to rest");
+    ADD(t, cs, "max forward velocity while climbing (body u)", "m/s", 2.49, hh->u_max_climb, 0.25, 1, 0, "");
+    ADD(t, cs, "forward velocity at touchdown (body u)", "m/s", 2.86, hh->u_touchdown, 0.25, 1, 0, "");
+    ADD(t, cs, "max climb rate while powered", "m/s", 3.6, s->max_climb_rate_mps, 0.15, 1, 0, "fit target; the plateau");
+    ADD(t, cs, "touchdown speed", "m/s", 6.2, s->touchdown_speed_mps, 0.15, 1, 0, "");
+    ADD(t, cs, "peak thrust", "N", 1.61, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
+    ADD(t, cs, "time of peak thrust after power-on", "s", 0.25, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "B1 tension note: peak at 2.25 s");
+    ADD(t, cs, "peak power", "W", 39, s->peak_power_W, 0.15, 1, 0, "fit target (power law)");
+    ADD(t, cs, "hops per battery", "-", 33, s->hops_per_battery, 0.15, 1, 0, "fit target (current law)");
+    ADD(t, cs, "total range", "m", 391, s->total_range_m, 0.15, 1, 0, "hops x distance");
+
+    /* B3: the 2009 validation hop */
+    s = &c[2].sum.hop[0];
+    hh = &h[2][0];
+    cs = "jgcd2009";
+    ADD(t, cs, "max altitude (measured)", "m", 0.77, s->max_altitude_m, 0.10, 1, 0, "fit target (sets the unpublished power-off time)");
+    ADD(t, cs, "distance (paper's sim)", "m", 1.57, s->distance_m, 0.20, 1, 0, "fit target (weight 0.3); the vehicle flies aft (IM aft)");
+    ADD(t, cs, "distance (measured)", "m", 1.73, s->distance_m, 0.20, 1, 0, "");
+    ADD(t, cs, "max pitch in flight (paper's sim)", "deg", 14.5, hh->pitch_max_flight, 0.25, 1, 0, "");
+    ADD(t, cs, "max pitch in flight (measured)", "deg", 8.5, hh->pitch_max_flight, 0.25, 1, 1, "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim");
+    ADD(t, cs, "min forward velocity (body u, sim)", "m/s", -1.66, hh->u_min_flight, 0.25, 1, 0, "");
+    ADD(t, cs, "min forward velocity (body u, measured)", "m/s", -1.6, hh->u_min_flight, 0.25, 1, 0, "");
+    ADD(t, cs, "climb-rate plateau while powered", "m/s", 0.9, s->max_climb_rate_mps, 0.15, 1, 0, "fit target");
+    ADD(t, cs, "peak thrust", "N", 1.17, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
+    ADD(t, cs, "time of peak thrust after power-on", "s", 0.26, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "");
+    ADD(t, cs, "peak power", "W", 22.2, s->peak_power_W, 0.15, 1, 0, "fit target (power law)");
+    ADD(t, cs, "hops per battery", "-", 289, s->hops_per_battery, 0.15, 1, 0, "fit target (current law)");
+    ADD(t, cs, "total range", "m", 237, s->total_range_m, 0.15, 1, 0, "hops x distance");
+
+    /* B4: hop sequence */
+    cs = "hop_sequence";
+    static const double alt[4] = {1.07, 1.83, 2.55, 3.11}, dist[4] = {0.82, 1.00, 1.20, 1.31},
+                        hops[4] = {289, 245, 214, 191}, tr[4] = {237, 245, 257, 250};
+    const rc_summary *q = &c[3].sum;
+    int nh = q->n_hops < RC_CALIB_NSEQ ? q->n_hops : RC_CALIB_NSEQ;
+    int up_alt = nh == 4, up_dist = nh == 4, down_hops = nh == 4;
+    double yaw = 0;
+    for (int i = 0; i < 4; i++) {
+        char name[64];
+        const rc_hop_summary *hs = i < nh ? &q->hop[i] : NULL;
+        double nan = NAN;
+        snprintf(name, sizeof name, "hop %d max altitude", i + 1);
+        ADD(t, cs, name, "m", alt[i], hs ? hs->max_altitude_m : nan, 0.10, 1, 0, "fitted by this hop's rotor speed");
+        snprintf(name, sizeof name, "hop %d distance", i + 1);
+        ADD(t, cs, name, "m", dist[i], hs ? hs->distance_m : nan, 0.20, 1, 1, "B4: trend checks only");
+        snprintf(name, sizeof name, "hop %d hops per battery", i + 1);
+        ADD(t, cs, name, "-", hops[i], hs ? hs->hops_per_battery : nan, 0.15, 1, 1, "B4: trend checks only");
+        snprintf(name, sizeof name, "hop %d total range", i + 1);
+        ADD(t, cs, name, "m", tr[i], hs ? hs->total_range_m : nan, 0.15, 1, 1, "B4: trend checks only");
+        if (hs && i > 0) {
+            if (!(hs->max_altitude_m > q->hop[i - 1].max_altitude_m))
+                up_alt = 0;
+            if (!(hs->distance_m > q->hop[i - 1].distance_m))
+                up_dist = 0;
+            if (!(hs->hops_per_battery < q->hop[i - 1].hops_per_battery))
+                down_hops = 0;
+        }
+        if (hs)
+            yaw += fabs(hs->yaw_change_deg);
+    }
+    ADD(t, cs, "altitude rises hop to hop", "1=yes", 1, up_alt, 0, 0, 0, "B4 trend");
+    ADD(t, cs, "distance rises hop to hop", "1=yes", 1, up_dist, 0, 0, 0, "B4 trend");
+    ADD(t, cs, "hops per battery fall hop to hop", "1=yes", 1, down_hops, 0, 0, 0, "B4 trend");
+    ADD(t, cs, "mean |yaw| per hop", "deg", 1.32, nh ? yaw / nh : NAN, 0.5, 1, 1,
+        "B4: trend checks only; the model has no rotor torque (MODEL.md 5)");
+
+    for (int i = 0; i < 4; i++)
+        rc_scene_free(c[i].scene);
+    return 0;
+}

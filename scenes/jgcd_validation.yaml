@@ -1,0 +1,31 @@
+# The validation vehicle and hop of "Performance of a Hopping Rotochute", JGCD
+# 2009 (CALIBRATION.md A1, B3): 250 mAh battery, six markers, 6 g IM 6 cm aft
+# of S (azimuth 180 deg), rotor ramped to 2540 r/min (the paper's sim value).
+# The pulse width is not published: params/jgcd2009.yaml holds the fitted one
+# (written by `rotochute calibrate`, docs/calibration.md).
+name: jgcd_validation
+include: params/jgcd2009.yaml
+vehicle:
+  mass_g: 91.1
+  cg_sl_cm: -0.33
+  cg_bl_cm: 0.0
+  cg_wl_cm: 20.0
+  ixx_gcm2: 4011
+  iyy_gcm2: 4292
+  izz_gcm2: 1013
+  ixy_gcm2: 0
+  # The extraction lost the sign of Ixz = 70 g cm^2.  Composing with the IM aft
+  # decides it: about the composite CG the IM alone gives
+  # -m (x - x_cg)(z - z_cg) = -6 (-6 + 0.33)(22.0 - 20.0) = +68 g cm^2, the base
+  # (64.6 g at SL 0, WL 19.3) +15, the battery (13.7 g at WL 24.4) -20, the
+  # base's own +3: about +66 before the markers, so +70 in the tensor-element
+  # convention of engine/mass.c (Table 2's -32 / -92 with the IM forward are the
+  # mirror image).  docs/calibration.md.
+  ixz_gcm2: 70
+  iyz_gcm2: 0
+  battery_mAh: 250
+  im_mass_g: 6
+  im_offset_cm: 6
+  im_azimuth_deg: 180
+rotor:
+  speed_rpm: 2540

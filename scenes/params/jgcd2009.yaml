@@ -1,0 +1,4 @@
+# placeholder until `rotochute calibrate` writes it
+include: fitted.yaml
+rotor:
+  pulse_s: 1.3
