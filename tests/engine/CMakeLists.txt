@@ -16,3 +16,7 @@ add_dependencies(test_engine_outputs rotochute hullgen)
 # Layering as a test: the engine library references no graphics, video or PDF symbol.
 add_test(NAME engine_links_no_graphics
   COMMAND sh -c "! nm -u $<TARGET_FILE:rc_engine> | grep -E -i 'osmesa|cairo|av_|avcodec|avformat|sws_|png_|glClear|pango'")
+
+# docs/scene.md carries the schema table: it must match the code.
+add_test(NAME engine_schema_doc_current
+  COMMAND sh -c "$<TARGET_FILE:rotochute> run --schema | while IFS= read -r l; do grep -qxF -- \"$l\" '${CMAKE_SOURCE_DIR}/docs/scene.md' || { echo \"docs/scene.md lacks: $l (regenerate with rotochute run --schema)\"; exit 1; }; done")
