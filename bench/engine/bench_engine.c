@@ -1,0 +1,73 @@
+/*
+ * bench_engine - wall time of whole hops (settle, pulse, flight, landing,
+ * rest) on one core: median of N runs per scene, plus steps and time per
+ * step.  Target (issue 2): system 1 under 20 ms per hop.
+ *
+ *   bench_engine [--runs N] [SCENE...]     (default: scenes/system1.yaml scenes/system2.yaml)
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "rotochute.h"
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+int main(int argc, char **argv)
+{
+    int runs = 5;
+    const char *scenes[64];
+    int ns = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--runs") && i + 1 < argc)
+            runs = atoi(argv[++i]);
+        else if (ns < 64)
+            scenes[ns++] = argv[i];
+    }
+    if (runs < 1 || runs > 1000)
+        runs = 5;
+    if (ns == 0) {
+        scenes[ns++] = RC_BENCH_SOURCE "/scenes/system1.yaml";
+        scenes[ns++] = RC_BENCH_SOURCE "/scenes/system2.yaml";
+    }
+    printf("%-14s %6s %10s %10s %10s %12s %10s\n", "scene", "runs", "median_ms", "min_ms",
+           "max_ms", "steps", "ns/step");
+    for (int k = 0; k < ns; k++) {
+        rc_error err;
+        rc_scene *s = rc_scene_load(scenes[k], &err);
+        if (!s) {
+            fprintf(stderr, "bench_engine: %s\n", err.msg);
+            return 2;
+        }
+        double *t = malloc((size_t)runs * sizeof *t);
+        rc_summary sum;
+        rc_run_options opt = {0};
+        for (int r = 0; r < runs; r++) {
+            double t0 = now();
+            if (rc_run(s, &opt, &sum, &err)) {
+                fprintf(stderr, "bench_engine: %s\n", err.msg);
+                return 1;
+            }
+            t[r] = now() - t0;
+        }
+        qsort(t, (size_t)runs, sizeof *t, cmp);
+        double med = t[runs / 2];
+        printf("%-14s %6d %10.2f %10.2f %10.2f %12ld %10.0f\n", rc_scene_name(s), runs, med * 1e3,
+               t[0] * 1e3, t[runs - 1] * 1e3, sum.steps, med / (double)sum.steps * 1e9);
+        free(t);
+        rc_scene_free(s);
+    }
+    return 0;
+}
