@@ -8,9 +8,9 @@
 
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/cpu.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 
 struct rr_encoder {
     char *path, *part;
@@ -19,7 +19,6 @@ struct rr_encoder {
     AVStream *st;
     AVFrame *frame;
     AVPacket *pkt;
-    struct SwsContext *sws;
     int64_t next_pts;
     int header_written;
 };
@@ -35,7 +34,6 @@ static void free_encoder(rr_encoder *e)
 {
     if (!e)
         return;
-    sws_freeContext(e->sws);
     av_frame_free(&e->frame);
     av_packet_free(&e->pkt);
     avcodec_free_context(&e->cc);
@@ -47,6 +45,39 @@ static void free_encoder(rr_encoder *e)
     free(e->path);
     free(e->part);
     free(e);
+}
+
+/* x264 (core 164, Debian 12) AVX-512 code reads uninitialised memory in its
+ * macroblock-tree pass: the output bytes then change from run to run
+ * (reproduced with MALLOC_PERTURB_ and with the ffmpeg CLI).  We therefore
+ * hand x264 the CPU's features without AVX-512.  Returns 0 if not x86. */
+static int x264_asm_flags(char *out, size_t n)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    int f = av_get_cpu_flags();
+    out[0] = 0;
+    struct {
+        int flag;
+        const char *name;
+    } const map[] = {{AV_CPU_FLAG_MMXEXT, "MMX2"}, {AV_CPU_FLAG_SSE3, "SSE3"},
+                     {AV_CPU_FLAG_SSSE3, "SSSE3"}, {AV_CPU_FLAG_SSE4, "SSE4.1"},
+                     {AV_CPU_FLAG_SSE42, "SSE4.2"}, {AV_CPU_FLAG_AVX, "AVX"},
+                     {AV_CPU_FLAG_XOP, "XOP"},     {AV_CPU_FLAG_FMA4, "FMA4"},
+                     {AV_CPU_FLAG_FMA3, "FMA3"},   {AV_CPU_FLAG_BMI2, "BMI2"},
+                     {AV_CPU_FLAG_AVX2, "AVX2"}};
+    if (f & AV_CPU_FLAG_SSE2)
+        snprintf(out, n, "%s", (f & AV_CPU_FLAG_SSE2SLOW) ? "SSE2Slow" : "SSE2Fast");
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (f & map[i].flag) {
+            size_t l = strlen(out);
+            snprintf(out + l, n - l, "%s%s", l ? "," : "", map[i].name);
+        }
+    return out[0] != 0;
+#else
+    (void)out;
+    (void)n;
+    return 0;
+#endif
 }
 
 rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *err,
@@ -115,6 +146,12 @@ rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *er
     }
     av_opt_set_double(c->priv_data, "crf", (double)o->crf, 0);
     av_opt_set(c->priv_data, "profile", "high", 0);
+    char asm_flags[160];
+    if (x264_asm_flags(asm_flags, sizeof asm_flags)) {
+        char xp[200];
+        snprintf(xp, sizeof xp, "asm=%s", asm_flags);
+        av_opt_set(c->priv_data, "x264-params", xp, 0);
+    }
     r = avcodec_open2(c, codec, NULL);
     if (r < 0) {
         av_err(err, errlen, "cannot open the libx264 encoder", r);
@@ -140,17 +177,10 @@ rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *er
         av_err(err, errlen, "frame buffer", r);
         goto fail;
     }
-    e->sws = sws_getContext(o->width, o->height, AV_PIX_FMT_BGRA, o->width, o->height,
-                            AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_ACCURATE_RND |
-                            SWS_BITEXACT, NULL, NULL, NULL);
-    if (!e->sws) {
-        snprintf(err, errlen, "cannot create the BGRA -> yuv420p converter");
-        goto fail;
-    }
-    /* full-range RGB in, BT.709 limited-range YUV out */
-    sws_setColorspaceDetails(e->sws, sws_getCoefficients(SWS_CS_ITU709), 1,
-                             sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
-
+    /* zero the planes, padding included: nothing uninitialised reaches x264 */
+    for (int pl = 0; pl < 3; pl++)
+        memset(e->frame->data[pl], 0,
+               (size_t)e->frame->linesize[pl] * (size_t)(pl ? (c->height + 1) / 2 : c->height));
     r = avio_open(&e->oc->pb, e->part, AVIO_FLAG_WRITE);
     if (r < 0) {
         av_err(err, errlen, e->part, r);
@@ -173,6 +203,34 @@ fail:
     }
     free_encoder(e);
     return NULL;
+}
+
+/* BGRA (full range) -> BT.709 limited-range Y'CbCr 4:2:0, chroma from the
+ * 2x2 mean.  Our own integer code rather than libswscale: sws with
+ * sws_setColorspaceDetails was seen to read uninitialised memory (output
+ * bytes changed with MALLOC_PERTURB_), which broke run-to-run identity. */
+void rr_bgra_to_yuv420_bt709(const uint8_t *bgra, int stride, int w, int h, uint8_t *const dst[3],
+                             const int ls[3])
+{
+    for (int y = 0; y < h; y++) {
+        const uint8_t *s = bgra + (size_t)y * (size_t)stride;
+        uint8_t *Y = dst[0] + (size_t)y * (size_t)ls[0];
+        for (int x = 0; x < w; x++) {
+            int32_t b = s[4 * x], g = s[4 * x + 1], r = s[4 * x + 2];
+            Y[x] = (uint8_t)((11966 * r + 40254 * g + 4064 * b + (16 << 16) + 32768) >> 16);
+        }
+    }
+    for (int y = 0; y < h / 2; y++) {
+        const uint8_t *s0 = bgra + (size_t)(2 * y) * (size_t)stride, *s1 = s0 + stride;
+        uint8_t *U = dst[1] + (size_t)y * (size_t)ls[1], *V = dst[2] + (size_t)y * (size_t)ls[2];
+        for (int x = 0; x < w / 2; x++) {
+            const uint8_t *a = s0 + 8 * x, *c = s1 + 8 * x;
+            int32_t b = a[0] + a[4] + c[0] + c[4], g = a[1] + a[5] + c[1] + c[5],
+                    r = a[2] + a[6] + c[2] + c[6];
+            U[x] = (uint8_t)((-6596 * r - 22189 * g + 28785 * b + (128 << 18) + (1 << 17)) >> 18);
+            V[x] = (uint8_t)((28785 * r - 26146 * g - 2639 * b + (128 << 18) + (1 << 17)) >> 18);
+        }
+    }
 }
 
 /* Drain every packet the encoder has ready (frame may be NULL to flush). */
@@ -209,9 +267,8 @@ int rr_encoder_frame(rr_encoder *e, const uint8_t *bgra, int stride, char *err, 
         av_err(err, errlen, "frame not writable", r);
         return -1;
     }
-    const uint8_t *src[1] = {bgra};
-    const int ss[1] = {stride};
-    sws_scale(e->sws, src, ss, 0, e->cc->height, e->frame->data, e->frame->linesize);
+    rr_bgra_to_yuv420_bt709(bgra, stride, e->cc->width, e->cc->height, e->frame->data,
+                            e->frame->linesize);
     e->frame->pts = e->next_pts++;
     return encode(e, e->frame, err, errlen);
 }

@@ -21,6 +21,9 @@ rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *er
                             size_t errlen);
 /* One BGRA frame, top row first. */
 int rr_encoder_frame(rr_encoder *e, const uint8_t *bgra, int stride, char *err, size_t errlen);
+/* The colour conversion used (exposed for tests). */
+void rr_bgra_to_yuv420_bt709(const uint8_t *bgra, int stride, int w, int h, uint8_t *const dst[3],
+                             const int linesize[3]);
 /* commit: flush, write the trailer, rename PATH.part to PATH; else delete. */
 int rr_encoder_close(rr_encoder *e, int commit, char *err, size_t errlen);
 

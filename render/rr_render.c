@@ -150,6 +150,7 @@ static int render_at(job *j, double t, uint8_t **px, int *stride, char *err, siz
         hud_info(j, &j->f, &hi);
         rr_hud_draw(*px, o->width, o->height, *stride, &hi, views, o->n_cameras, &j->tr);
     }
+
     return 0;
 }
 

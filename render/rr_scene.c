@@ -83,7 +83,7 @@ static const char *FS_SKY =
     "out vec4 o;\n"
     "void main(){ vec3 d = normalize(u_f + v_ndc.x*u_t.x*u_r + v_ndc.y*u_t.y*u_u);\n"
     "  float e = clamp(-d.z, 0.0, 1.0);\n"
-    "  vec3 c = mix(vec3(0.80, 0.86, 0.93), vec3(0.30, 0.50, 0.82), pow(e, 0.55));\n"
+    "  vec3 c = mix(vec3(0.80, 0.86, 0.93), vec3(0.30, 0.50, 0.82), sqrt(e));\n"
     "  o = vec4(c, 1.0); }\n";
 
 typedef struct prog_lit {
@@ -584,27 +584,6 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     glFrontFace(GL_CW); /* the projection flips y */
     glDisable(GL_BLEND);
 
-    /* sky: a full-screen triangle at the far plane */
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(s->sky_prog);
-    double fw[3], rt[3], up[3];
-    rr_v3_sub(v->at, v->eye, fw);
-    rr_v3_normalize(fw);
-    rr_v3_cross(fw, v->up, rt);
-    if (rr_v3_norm(rt) < 1e-9) {
-        const double alt[3] = {1, 0, 0};
-        rr_v3_cross(fw, alt, rt);
-    }
-    rr_v3_normalize(rt);
-    rr_v3_cross(rt, fw, up);
-    double ty = tan(v->fovy / 2), tx = ty * v->w / (double)v->h;
-    glUniform3f(s->sky_f, (float)fw[0], (float)fw[1], (float)fw[2]);
-    glUniform3f(s->sky_r, (float)rt[0], (float)rt[1], (float)rt[2]);
-    glUniform3f(s->sky_u, (float)up[0], (float)up[1], (float)up[2]);
-    glUniform2f(s->sky_t, (float)tx, (float)-ty); /* image rows top-first */
-    glBindVertexArray(s->sky_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glEnable(GL_CULL_FACE);
@@ -661,6 +640,34 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
         }
     }
     draw_vehicle(&c, f);
+    /* sky: a full-screen triangle at the far plane */
+    /* last of the opaque passes, at the far plane: early depth rejection
+     * skips every pixel already covered by the ground or the scene */
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glUseProgram(s->sky_prog);
+    double fw[3], rt[3], up[3];
+    rr_v3_sub(v->at, v->eye, fw);
+    rr_v3_normalize(fw);
+    rr_v3_cross(fw, v->up, rt);
+    if (rr_v3_norm(rt) < 1e-9) {
+        const double alt[3] = {1, 0, 0};
+        rr_v3_cross(fw, alt, rt);
+    }
+    rr_v3_normalize(rt);
+    rr_v3_cross(rt, fw, up);
+    double ty = tan(v->fovy / 2), tx = ty * v->w / (double)v->h;
+    glUniform3f(s->sky_f, (float)fw[0], (float)fw[1], (float)fw[2]);
+    glUniform3f(s->sky_r, (float)rt[0], (float)rt[1], (float)rt[2]);
+    glUniform3f(s->sky_u, (float)up[0], (float)up[1], (float)up[2]);
+    glUniform2f(s->sky_t, (float)tx, (float)-ty); /* image rows top-first */
+    glBindVertexArray(s->sky_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glUseProgram(p->id);
     /* wind: an arrow beside the vehicle at 1 m altitude */
     double wn = rr_v3_norm(s->h->wind_mps);
     if (wn > 0.01) {

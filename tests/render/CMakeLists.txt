@@ -8,3 +8,16 @@ target_compile_options(rt_synth PRIVATE ${RC_WARNINGS})
 add_executable(rr_synth rt_synth_main.c)
 target_link_libraries(rr_synth PRIVATE rt_synth)
 target_compile_options(rr_synth PRIVATE ${RC_WARNINGS})
+
+pkg_check_modules(RT_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+add_executable(test_render test_render.c ${CMAKE_CURRENT_SOURCE_DIR}/../../cli/cmd_render.c)
+target_include_directories(test_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../cli)
+target_compile_definitions(test_render PRIVATE
+  RT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_link_libraries(test_render PRIVATE rc_render rt_synth PkgConfig::CMOCKA PkgConfig::RT_AV m)
+target_compile_options(test_render PRIVATE ${RC_WARNINGS})
+foreach(t golden mp4 frame_count deterministic bad_snapshots osmesa_fail memory_flat
+          contact_sheet cli)
+  add_test(NAME render_${t} COMMAND test_render test_${t})
+  set_tests_properties(render_${t} PROPERTIES TIMEOUT 120 LABELS render)
+endforeach()

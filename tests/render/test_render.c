@@ -1,0 +1,462 @@
+/* test_render.c - renderer tests (issue 5).  One executable, one ctest entry
+ * per test (argv[1] selects it with cmocka's test filter).
+ * Golden images: tests/render/golden/; re-bless with RC_BLESS=1 (see
+ * docs/render.md, "Golden images"). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+
+#include "cli.h"
+#include "rc_render.h"
+#include "rr_png.h"
+#include "rt_synth.h"
+
+#ifndef RT_GOLDEN_DIR
+#define RT_GOLDEN_DIR "golden"
+#endif
+
+static char tmpdir[512];
+
+static void tpath(char *out, size_t n, const char *name)
+{
+    snprintf(out, n, "%s/%s", tmpdir, name);
+}
+
+static int exists(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(tmpdir, sizeof tmpdir, "%s/rr_test_XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    if (!mkdtemp(tmpdir))
+        return -1;
+    char p[600];
+    tpath(p, sizeof p, "hop.rcs");
+    return rt_synth_write(p, 3.0, 200.0);
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    char cmd[700];
+    if (!getenv("RC_KEEP_TMP")) {
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        if (system(cmd) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+static unsigned char *slurp(const char *p, size_t *n)
+{
+    FILE *fp = fopen(p, "rb");
+    if (!fp)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    long len = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    unsigned char *b = malloc((size_t)len + 1);
+    *n = fread(b, 1, (size_t)len, fp);
+    fclose(fp);
+    return b;
+}
+
+static void small_opts(rc_render_opts *o)
+{
+    rc_render_opts_init(o);
+    o->width = 320;
+    o->height = 180;
+    o->shadow_size = 1024;
+    o->fps = 15;
+}
+
+/* ---- golden image of a known pose ------------------------------------- */
+static void test_golden(void **state)
+{
+    (void)state;
+    char snap[600], dir[600], got[700], gold[700], err[512];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(dir, sizeof dir, "golden_frames");
+    rc_render_opts o;
+    small_opts(&o);
+    o.width = 480;
+    o.height = 270;
+    const double t[1] = {1.6};
+    o.frames_dir = dir;
+    o.frame_times = t;
+    o.n_frame_times = 1;
+    rc_render_parse_cameras("follow,side,top,contact", &o);
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    snprintf(got, sizeof got, "%s/t_0001.6000.png", dir);
+    snprintf(gold, sizeof gold, "%s/pose_t1.6_split.png", RT_GOLDEN_DIR);
+    assert_true(exists(got));
+    if (getenv("RC_BLESS") && strcmp(getenv("RC_BLESS"), "0") != 0) {
+        size_t n;
+        unsigned char *b = slurp(got, &n);
+        FILE *fp = fopen(gold, "wb");
+        assert_non_null(fp);
+        assert_int_equal(fwrite(b, 1, n, fp), n);
+        fclose(fp);
+        free(b);
+        fprintf(stderr, "blessed %s\n", gold);
+        return;
+    }
+    uint8_t *a = NULL, *b = NULL;
+    int wa, ha, wb, hb;
+    if (rr_png_read_rgb(gold, &b, &wb, &hb, err, sizeof err) != 0)
+        fail_msg("no golden image (%s); create it with RC_BLESS=1", err);
+    assert_int_equal(rr_png_read_rgb(got, &a, &wa, &ha, err, sizeof err), 0);
+    assert_int_equal(wa, wb);
+    assert_int_equal(ha, hb);
+    /* exact on the build that blessed it; elsewhere RC_GOLDEN_TOL (per-channel
+     * levels) and RC_GOLDEN_FRAC (fraction of pixels allowed beyond it) */
+    int tol = getenv("RC_GOLDEN_TOL") ? atoi(getenv("RC_GOLDEN_TOL")) : 0;
+    double frac = getenv("RC_GOLDEN_FRAC") ? atof(getenv("RC_GOLDEN_FRAC")) : 0.0;
+    long bad = 0, npx = (long)wa * ha;
+    int maxd = 0;
+    for (long i = 0; i < npx; i++) {
+        int d = 0;
+        for (int c = 0; c < 3; c++) {
+            int e = abs((int)a[3 * i + c] - (int)b[3 * i + c]);
+            d = e > d ? e : d;
+        }
+        maxd = d > maxd ? d : maxd;
+        if (d > tol)
+            bad++;
+    }
+    free(a);
+    free(b);
+    if ((double)bad > frac * (double)npx)
+        fail_msg("%ld of %ld pixels differ by more than %d (max %d) from %s", bad, npx, tol, maxd,
+                 gold);
+}
+
+/* ---- MP4 checks via libavformat ------------------------------------------ */
+static void probe(const char *path, int w, int h, int fps, int64_t frames)
+{
+    AVFormatContext *fc = NULL;
+    assert_int_equal(avformat_open_input(&fc, path, NULL, NULL), 0);
+    assert_true(avformat_find_stream_info(fc, NULL) >= 0);
+    assert_int_equal(fc->nb_streams, 1);
+    AVStream *st = fc->streams[0];
+    AVCodecParameters *cp = st->codecpar;
+    assert_int_equal(cp->codec_id, AV_CODEC_ID_H264);
+    assert_int_equal(cp->width, w);
+    assert_int_equal(cp->height, h);
+    assert_int_equal(cp->format, AV_PIX_FMT_YUV420P);
+    assert_int_equal(cp->color_primaries, AVCOL_PRI_BT709);
+    assert_int_equal(cp->color_trc, AVCOL_TRC_BT709);
+    assert_int_equal(cp->color_space, AVCOL_SPC_BT709);
+    assert_int_equal(cp->color_range, AVCOL_RANGE_MPEG);
+    assert_int_equal(st->nb_frames, frames);
+    double dur = (double)st->duration * av_q2d(st->time_base);
+    assert_true(fabs(dur - (double)frames / fps) < 1e-6);
+    assert_int_equal(st->avg_frame_rate.num * 1, fps * st->avg_frame_rate.den);
+    int64_t n = 0;
+    AVPacket *pkt = av_packet_alloc();
+    while (av_read_frame(fc, pkt) >= 0) {
+        n++;
+        av_packet_unref(pkt);
+    }
+    av_packet_free(&pkt);
+    assert_int_equal(n, frames);
+    avformat_close_input(&fc);
+    /* faststart: the moov box comes before mdat */
+    size_t len;
+    unsigned char *b = slurp(path, &len);
+    assert_non_null(b);
+    long moov = -1, mdat = -1;
+    for (size_t i = 0; i + 4 < len && (moov < 0 || mdat < 0); i++) {
+        if (moov < 0 && !memcmp(b + i, "moov", 4))
+            moov = (long)i;
+        if (mdat < 0 && !memcmp(b + i, "mdat", 4))
+            mdat = (long)i;
+    }
+    free(b);
+    assert_true(moov > 0 && mdat > 0 && moov < mdat);
+}
+
+static void test_mp4(void **state)
+{
+    (void)state;
+    char snap[600], mp4[600], part[700], err[512];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(mp4, sizeof mp4, "probe.mp4");
+    rc_render_opts o;
+    small_opts(&o);
+    o.width = 160;
+    o.height = 90;
+    o.fps = 24;
+    o.speed = 2.0; /* 3 s at 2x, 24 fps: 36 frames */
+    o.video = mp4;
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    snprintf(part, sizeof part, "%s.part", mp4);
+    assert_false(exists(part));
+    probe(mp4, 160, 90, 24, 36);
+    /* slow motion: 0.25x at 10 fps: round(3 * 10 / 0.25) = 120 frames */
+    o.speed = 0.25;
+    o.fps = 10;
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    probe(mp4, 160, 90, 10, 120);
+}
+
+static void test_frame_count(void **state)
+{
+    (void)state;
+    assert_int_equal(rc_render_frame_count(10.0, 30, 1.0), 300);
+    assert_int_equal(rc_render_frame_count(10.0, 30, 0.25), 1200);
+    assert_int_equal(rc_render_frame_count(3.0, 24, 2.0), 36);
+    assert_int_equal(rc_render_frame_count(1.01, 30, 1.0), 30);
+    assert_int_equal(rc_render_frame_count(0.0, 30, 1.0), 1);
+}
+
+/* ---- identical bytes on two runs -------------------------------------- */
+static void same_files(const char *a, const char *b)
+{
+    size_t na, nb;
+    unsigned char *x = slurp(a, &na), *y = slurp(b, &nb);
+    assert_non_null(x);
+    assert_non_null(y);
+    assert_int_equal(na, nb);
+    assert_memory_equal(x, y, na);
+    free(x);
+    free(y);
+}
+
+static void test_deterministic(void **state)
+{
+    (void)state;
+    char snap[600], m1[600], m2[600], d1[600], d2[600], p1[700], p2[700], err[512];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(m1, sizeof m1, "det1.mp4");
+    tpath(m2, sizeof m2, "det2.mp4");
+    tpath(d1, sizeof d1, "det1");
+    tpath(d2, sizeof d2, "det2");
+    rc_render_opts o;
+    small_opts(&o);
+    o.speed = 3.0;
+    rc_render_parse_cameras("follow,orbit", &o);
+    o.video = m1;
+    o.frames_dir = d1;
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    o.video = m2;
+    o.frames_dir = d2;
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    same_files(m1, m2);
+    for (int i = 0; i < 15; i += 7) {
+        snprintf(p1, sizeof p1, "%s/frame_%06d.png", d1, i);
+        snprintf(p2, sizeof p2, "%s/frame_%06d.png", d2, i);
+        same_files(p1, p2);
+    }
+}
+
+/* ---- bad inputs -------------------------------------------------------- */
+static void test_bad_snapshots(void **state)
+{
+    (void)state;
+    char snap[600], bad[600], mp4[600], part[700], err[512];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(bad, sizeof bad, "bad.rcs");
+    tpath(mp4, sizeof mp4, "bad.mp4");
+    snprintf(part, sizeof part, "%s.part", mp4);
+    size_t n;
+    unsigned char *b = slurp(snap, &n);
+    assert_non_null(b);
+    rc_render_opts o;
+    small_opts(&o);
+    o.video = mp4;
+    /* truncated: the end trailer and part of the last frame missing */
+    FILE *fp = fopen(bad, "wb");
+    assert_int_equal(fwrite(b, 1, n - 100, fp), n - 100);
+    fclose(fp);
+    err[0] = 0;
+    assert_int_equal(rc_render(bad, &o, err, sizeof err), 2);
+    assert_non_null(strstr(err, "truncated"));
+    assert_false(exists(mp4));
+    assert_false(exists(part));
+    /* wrong version */
+    b[8] = 7;
+    fp = fopen(bad, "wb");
+    assert_int_equal(fwrite(b, 1, n, fp), n);
+    fclose(fp);
+    err[0] = 0;
+    assert_int_equal(rc_render(bad, &o, err, sizeof err), 2);
+    assert_non_null(strstr(err, "version"));
+    assert_false(exists(mp4));
+    /* missing file */
+    assert_int_equal(rc_render("/nonexistent/x.rcs", &o, err, sizeof err), 2);
+    assert_non_null(strstr(err, "cannot open"));
+    free(b);
+}
+
+static void test_osmesa_fail(void **state)
+{
+    (void)state;
+    char snap[600], mp4[600], part[700], err[512];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(mp4, sizeof mp4, "nogl.mp4");
+    snprintf(part, sizeof part, "%s.part", mp4);
+    rc_render_opts o;
+    small_opts(&o);
+    o.video = mp4;
+    setenv("ROTOCHUTE_TEST_OSMESA_FAIL", "1", 1);
+    err[0] = 0;
+    int rc = rc_render(snap, &o, err, sizeof err);
+    unsetenv("ROTOCHUTE_TEST_OSMESA_FAIL");
+    assert_int_equal(rc, 1);
+    assert_non_null(strstr(err, "OSMesa"));
+    assert_false(exists(mp4));
+    assert_false(exists(part));
+}
+
+/* ---- memory stays flat over a long render ------------------------------ */
+static long rss_kb(void)
+{
+    FILE *fp = fopen("/proc/self/statm", "r");
+    long pages = 0, res = 0;
+    if (!fp)
+        return -1;
+    if (fscanf(fp, "%ld %ld", &pages, &res) != 2)
+        res = -1;
+    fclose(fp);
+    return res * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+typedef struct mem_probe {
+    long at100, at1000, peak;
+} mem_probe;
+
+static void on_frame(void *user, uint64_t i, uint64_t n)
+{
+    (void)n;
+    mem_probe *m = user;
+    long r = rss_kb();
+    if (r > m->peak)
+        m->peak = r;
+    if (i == 100)
+        m->at100 = r;
+    if (i == 1000)
+        m->at1000 = r;
+}
+
+static void test_memory_flat(void **state)
+{
+    (void)state;
+    char snap[600], mp4[600], err[512];
+    tpath(snap, sizeof snap, "long.rcs");
+    tpath(mp4, sizeof mp4, "long.mp4");
+    assert_int_equal(rt_synth_write(snap, 36.0, 100.0), 0); /* 1080 frames at 30 fps */
+    rc_render_opts o;
+    rc_render_opts_init(&o);
+    o.width = 128;
+    o.height = 72;
+    o.shadow_size = 256;
+    o.video = mp4;
+    o.preset = "ultrafast";
+    mem_probe m = {0, 0, 0};
+    o.on_frame = on_frame;
+    o.user = &m;
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    fprintf(stderr, "RSS: frame 100 %ld kB, frame 1000 %ld kB, peak %ld kB\n", m.at100,
+            m.at1000, m.peak);
+    assert_true(m.at100 > 0 && m.at1000 > 0);
+    assert_true(m.at1000 - m.at100 < 2048); /* < 2 MB growth over 900 frames */
+}
+
+/* ---- contact sheet and CLI usage ---------------------------------------- */
+static void test_contact_sheet(void **state)
+{
+    (void)state;
+    char snap[600], png[600], err[512];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(png, sizeof png, "sheet.png");
+    rc_render_opts o;
+    small_opts(&o);
+    o.contact_sheet = png;
+    rc_render_parse_cameras("side", &o);
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    uint8_t *px;
+    int w, h;
+    assert_int_equal(rr_png_read_rgb(png, &px, &w, &h, err, sizeof err), 0);
+    assert_int_equal(w, 320);
+    assert_int_equal(h, 180);
+    free(px);
+}
+
+static int cli(const char *a0, ...)
+{
+    char *argv[32];
+    int argc = 0;
+    va_list ap;
+    va_start(ap, a0);
+    for (const char *a = a0; a && argc < 31; a = va_arg(ap, const char *))
+        argv[argc++] = (char *)(uintptr_t)a;
+    va_end(ap);
+    argv[argc] = NULL;
+    return cmd_render(argc, argv);
+}
+
+static void test_cli(void **state)
+{
+    (void)state;
+    char snap[600], mp4[600], part[700];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(mp4, sizeof mp4, "cli.mp4");
+    snprintf(part, sizeof part, "%s.part", mp4);
+    assert_int_equal(cli("render", NULL), 2);
+    assert_int_equal(cli("render", snap, NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "321x180", NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "abc", NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", mp4, "--camera", "drone", NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", mp4, "--fps", "0", NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", mp4, "--speed", "-1", NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", mp4, "--bogus", NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", mp4, "--preset", "warp", NULL), 2);
+    assert_int_equal(cli("render", snap, "--out", NULL), 2);
+    assert_false(exists(mp4));
+    assert_false(exists(part));
+    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "160x90", "--fps", "10",
+                         "--speed", "3", "--camera", "side,top", "--quiet", NULL),
+                     0);
+    assert_true(exists(mp4));
+    probe(mp4, 160, 90, 10, 10);
+    /* the `run --video` hook */
+    remove(mp4);
+    char *opts[] = {"--size", "160x90", "--fps", "5", "--speed", "3"};
+    assert_int_equal(cli_render_video(snap, mp4, 6, opts), 0);
+    probe(mp4, 160, 90, 5, 5);
+    char *badopts[] = {"--size", "7x7"};
+    assert_int_equal(cli_render_video(snap, mp4, 2, badopts), 2);
+}
+
+int main(int argc, char **argv)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_golden),        cmocka_unit_test(test_mp4),
+        cmocka_unit_test(test_frame_count),   cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_bad_snapshots), cmocka_unit_test(test_osmesa_fail),
+        cmocka_unit_test(test_memory_flat),   cmocka_unit_test(test_contact_sheet),
+        cmocka_unit_test(test_cli),
+    };
+    if (argc > 1)
+        cmocka_set_test_filter(argv[1]);
+    return cmocka_run_group_tests_name("render", tests, setup, teardown);
+}
