@@ -196,6 +196,82 @@ static void test_self_righting(void **state)
     righting(0, -135);
 }
 
+
+static rc_scene *system1(void)
+{
+    rc_error err;
+    char path[1024];
+    snprintf(path, sizeof path, "%s/scenes/system1.yaml", RC_TEST_SOURCE);
+    rc_scene *s = rc_scene_load(path, &err);
+    if (!s)
+        fail_msg("%s", err.msg);
+    return s;
+}
+
+static void run_ok(rc_scene *s, rc_summary *sum)
+{
+    rc_error err;
+    rc_run_options opt = {0};
+    if (rc_run(s, &opt, sum, &err))
+        fail_msg("%s", err.msg);
+}
+
+/* A table that traces the trapezoid gives the trapezoid's hop. */
+static void test_speed_table_equals_trapezoid(void **state)
+{
+    (void)state;
+    rc_scene *a = system1(), *b = system1();
+    set_or_fail(b, "rotor.speed_table=[[0, 0], [0.33333333333333333, 4000], [0.66666666666666667, 4000]]");
+    rc_summary sa, sb;
+    run_ok(a, &sa);
+    run_ok(b, &sb);
+    assert_near(sb.hop[0].max_altitude_m, sa.hop[0].max_altitude_m, 1e-6);
+    assert_near(sb.hop[0].charge_mAh, sa.hop[0].charge_mAh, 1e-6 * sa.hop[0].charge_mAh);
+    assert_near(sb.hop[0].peak_thrust_N, sa.hop[0].peak_thrust_N, 1e-9);
+    rc_scene_free(a);
+    rc_scene_free(b);
+}
+
+/* Two pulses: two hops, the second launched where the first came to rest. */
+static void test_hop_sequence(void **state)
+{
+    (void)state;
+    rc_scene *s = system1();
+    set_or_fail(s, "rotor.pulses=[[3000, 1], [3600, 1]]");
+    rc_summary sum;
+    run_ok(s, &sum);
+    assert_int_equal(sum.n_hops, 2);
+    const rc_hop_summary *h0 = &sum.hop[0], *h1 = &sum.hop[1];
+    /* the first hop ends at sub-degree rocking; the second waits for strict rest */
+    assert_near(h1->launch_x_m, h0->launch_x_m + h0->range_m, 1e-3);
+    assert_true(h1->t_on_s >= h0->t_rest_s + s->p.hop_wait_s - 1e-9);
+    assert_true(h1->max_altitude_m > h0->max_altitude_m); /* faster rotor, higher hop */
+    assert_true(h0->rested && h1->rested);
+    rc_scene_free(s);
+}
+
+/* Wind toward +y carries the hop to +y; more mass IM forward, more range. */
+static void test_wind_and_im_trends(void **state)
+{
+    (void)state;
+    rc_scene *s = system1();
+    set_or_fail(s, "wind.speed_mps=1.0");
+    set_or_fail(s, "wind.azimuth_deg=90");
+    rc_summary w;
+    run_ok(s, &w);
+    assert_true(w.hop[0].cross_range_m > 0.2);
+    rc_scene_free(s);
+    rc_scene *a = system1(), *b = system1();
+    set_or_fail(b, "vehicle.im_offset_cm=6");
+    rc_summary sa, sb;
+    run_ok(a, &sa);
+    run_ok(b, &sb);
+    assert_true(sb.hop[0].launch_pitch_deg < sa.hop[0].launch_pitch_deg); /* tilts further */
+    assert_true(sb.hop[0].touchdown_x_m > sa.hop[0].touchdown_x_m);
+    rc_scene_free(a);
+    rc_scene_free(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -204,6 +280,9 @@ int main(void)
         cmocka_unit_test(test_resting_deflection),
         cmocka_unit_test(test_slope_stick_and_slide),
         cmocka_unit_test(test_self_righting),
+        cmocka_unit_test(test_speed_table_equals_trapezoid),
+        cmocka_unit_test(test_hop_sequence),
+        cmocka_unit_test(test_wind_and_im_trends),
     };
     return cmocka_run_group_tests_name("physics", tests, NULL, NULL);
 }
