@@ -464,18 +464,23 @@ static double rest_energy(const rc_model *m, const rc_mass *ms, double phi, doub
         zr[i] = T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
         zmax = fmax(zmax, zr[i]);
     }
-    /* CG z (down) where the springs carry the weight: bisection on the sink */
-    double lo = -zmax, hi = -zmax + 0.05;
-    for (int it = 0; it < 40; it++) {
-        double zc = 0.5 * (lo + hi), F = 0;
+    /* CG z (down) where the springs carry the weight. The spring force is
+     * convex and piecewise linear in the sink, so Newton's method started
+     * where the lowest vertex alone carries W converges from above. */
+    double zc = -zmax + W / k;
+    for (int it = 0; it < 50; it++) {
+        double F = 0, dF = 0;
         for (int i = 0; i < m->nv; i++)
-            F += k * fmax(0, zc + zr[i]);
-        if (F > W)
-            hi = zc;
-        else
-            lo = zc;
+            if (zc + zr[i] > 0) {
+                F += k * (zc + zr[i]);
+                dF += k;
+            }
+        double step = (F - W) / dF;
+        zc -= step;
+        if (step < 1e-13)
+            break;
     }
-    double zc = 0.5 * (lo + hi), U = -W * zc;
+    double U = -W * zc;
     for (int i = 0; i < m->nv; i++) {
         double pen = fmax(0, zc + zr[i]);
         U += 0.5 * k * pen * pen;
@@ -490,7 +495,7 @@ static double golden(const rc_model *m, const rc_mass *ms, double a, double b, d
     double c = b - g * (b - a), d = a + g * (b - a);
 #define E(v) (which ? rest_energy(m, ms, other, v) : rest_energy(m, ms, v, other))
     double fc = E(c), fd = E(d);
-    for (int it = 0; it < 45; it++) {
+    for (int it = 0; it < 32; it++) {
         if (fc < fd) {
             b = d;
             d = c;
