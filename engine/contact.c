@@ -195,7 +195,7 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
     double c1n = p->c1n, c2n = p->c2n, k1n = p->k1n, k2n = p->k2n;
     double c1t = p->c1t, c2t = p->c2t, k1t = p->k1t, k2t = p->k2t;
     double cn = c1n + c2n, ct = c1t + c2t, cser = c1t * c2t / ct;
-    double Fi[3] = {0, 0, 0};
+    double Fi[3] = {0, 0, 0}, Msum[3] = {0, 0, 0};
     int loaded = 0, slip = 0;
     for (int i = 0; i < d->nc; i++) {
         const rc_contact *c = &d->contact[i];
@@ -207,7 +207,13 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
         rc_mv(T, rb, ri);
         for (int k = 0; k < 3; k++)
             pt[k] = x[k] + ri[k];
-        double dist = rc_face_distance(m, c->face, pt, n);
+        double dist;
+        if (c->face == 0) { /* the ground plane, by far the most common face */
+            n[0] = n[1] = 0;
+            n[2] = -1;
+            dist = -pt[2];
+        } else
+            dist = rc_face_distance(m, c->face, pt, n);
         rc_cross(w, rb, wr);
         for (int k = 0; k < 3; k++)
             vb[k] = v[k] + wr[k];
@@ -263,15 +269,13 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
             }
             loaded++;
         }
-        /* force on the body (inertial), then body axes and moment */
-        double F[3] = {Fn * n[0] - Ft[0], Fn * n[1] - Ft[1], Fn * n[2] - Ft[2]};
-        double Fb[3], Mb[3];
-        rc_mtv(T, F, Fb);
-        rc_cross(rb, Fb, Mb);
+        /* force on the body and its moment about the CG, summed in inertial
+         * axes and turned into body axes once below */
+        double F[3] = {Fn * n[0] - Ft[0], Fn * n[1] - Ft[1], Fn * n[2] - Ft[2]}, Mi[3];
+        rc_cross(ri, F, Mi);
         for (int k = 0; k < 3; k++) {
-            F_body[k] += Fb[k];
-            M_body[k] += Mb[k];
             Fi[k] += F[k];
+            Msum[k] += Mi[k];
         }
         if (out) {
             rc_contact *o = &out[i];
@@ -283,6 +287,13 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
             }
             o->state = state;
         }
+    }
+    double Fb[3], Mb[3];
+    rc_mtv(T, Fi, Fb);
+    rc_mtv(T, Msum, Mb);
+    for (int k = 0; k < 3; k++) {
+        F_body[k] += Fb[k];
+        M_body[k] += Mb[k];
     }
     if (f) {
         f->n_contacts = d->nc;
