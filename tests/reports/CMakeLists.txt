@@ -14,3 +14,7 @@ endforeach()
 add_test(NAME report_cli_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:rotochute>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
+# fontconfig's process-lifetime caches are not ours (-DROTOCHUTE_SANITIZE=ON)
+set_tests_properties(report_ticks report_csv report_golden report_ellipse report_build
+                     report_cli_errors PROPERTIES
+                     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
