@@ -10,8 +10,8 @@ add_library(rc_engine STATIC ${RC_ENGINE_SOURCES})
 target_include_directories(rc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_engine PRIVATE ${RC_WARNINGS})
 target_compile_definitions(rc_engine PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}")
-# Only the C library, libm, libyaml and the snapshot module: no OSMesa,
-# FFmpeg, cairo or libpng may appear here (tests/check_layering.cmake checks).
+# Only the C library, libm, libyaml and the snapshot module: no graphics,
+# video or PDF library may appear here (test engine_links_no_graphics checks).
 target_link_libraries(rc_engine PUBLIC rc_snapshot m PRIVATE PkgConfig::YAML)
 
 # Sweep runner and studies (their own library: they may link MPI; the engine does not).
