@@ -282,7 +282,7 @@ static int outputs_open(outputs *o, const rc_model *m, const rc_params *p, const
     if (opt->write_snapshots) {
         rc_snap_header h;
         memset(&h, 0, sizeof h);
-        snprintf(h.scene_name, sizeof h.scene_name, "%s", p->name);
+        snprintf(h.scene_name, sizeof h.scene_name, "%.*s", RC_SNAP_NAME_LEN - 1, p->name);
         h.rate_hz = opt->snapshot_hz > 0 ? opt->snapshot_hz : p->snapshot_hz;
         h.dt_s = p->dt_s;
         h.vehicle_height_m = p->height_cm * 0.01;
