@@ -6,13 +6,13 @@
  * 13.7 g battery, 10 g IM at 6 cm) give, per quantity, two equations:
  *   mass:  m_b = M - m_bat - m_IM (both give 64.6 g);
  *   WL:    m_b z_b + m_bat z_bat = M z_cg - m_IM z_IM   -> z_bat, z_b exactly;
- *   SL:    battery assumed on the axis (x_bat = 0), x_b by least squares (0.0);
+ *   SL and Ixz: x_b, x_bat and the base Ixz by least squares on the relative
+ *          errors of the two CG SL and the two Ixz (with the battery on the axis
+ *          the Ixz alone misses one composite by 2 %);
  *   Ixx, Iyy, Izz about F:  J_b + m_bat k = J_F - battery and IM parallel-axis
  *          terms -> J_b and k (battery own inertia per gram) exactly; a
  *          negative k (not physical) is clamped to 0 and J_b then taken as the
  *          mean of the two equations (the misfit is well below 1 %);
- *   Ixz:   one unknown, two equations -> the value that makes both composite
- *          Ixz errors the same fraction of their published values.
  * rc_calib_compose() recomposes the way engine/mass.c does, for the 1 % check. */
 #include <math.h>
 #include <string.h>
@@ -77,8 +77,49 @@ void rc_calib_base_from_table2(rc_calib_base *b)
     b->battery_wl_cm = (rz[0] - rz[1]) / (c[0].battery_g - c[1].battery_g);
     b->cg_wl_cm = 0.5 * ((rz[0] - c[0].battery_g * b->battery_wl_cm) +
                          (rz[1] - c[1].battery_g * b->battery_wl_cm)) / b->mass_g;
-    b->battery_sl_cm = 0;
-    b->cg_sl_cm = 0.5 * (rx[0] + rx[1]) / b->mass_g;
+    /* SL and Ixz together: unknowns u = m_b x_b, v = x_bat, J = base Ixz about F;
+     *   M_i cx_i = u + m_bat,i v + m_IM,i x_IM,i                      (2 equations)
+     *   Ixz_i = J + v m_bat,i (cz_i - z_bat) + u cz_i + m_IM,i x_IM,i (cz_i - z_IM)  (2)
+     * least squares on the relative errors (the Ixz alone cannot meet both
+     * composites within 1 % with the battery on the axis). */
+    double A[4][3], y[4];
+    for (int i = 0; i < 2; i++) {
+        double w = 1 / (fabs(c[i].cg_sl_cm) * c[i].mass_g);
+        A[i][0] = w;
+        A[i][1] = w * c[i].battery_g;
+        A[i][2] = 0;
+        y[i] = w * rx[i];
+        w = 1 / fabs(c[i].ixz);
+        A[2 + i][0] = w * c[i].cg_wl_cm;
+        A[2 + i][1] = w * c[i].battery_g * (c[i].cg_wl_cm - b->battery_wl_cm);
+        A[2 + i][2] = w;
+        y[2 + i] = w * (c[i].ixz - c[i].im_g * c[i].im_offset_cm *
+                                       (c[i].cg_wl_cm - RC_CALIB_PIVOT_WL_CM));
+    }
+    double N[3][4];
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            N[i][j] = 0;
+            for (int k = 0; k < 4; k++)
+                N[i][j] += A[k][i] * A[k][j];
+        }
+        N[i][3] = 0;
+        for (int k = 0; k < 4; k++)
+            N[i][3] += A[k][i] * y[k];
+    }
+    for (int i = 0; i < 3; i++) /* Gauss-Jordan, the normal matrix is SPD */
+        for (int j = 0; j < 3; j++)
+            if (j != i) {
+                double f = N[j][i] / N[i][i];
+                for (int k = 0; k < 4; k++)
+                    N[j][k] -= f * N[i][k];
+            }
+    double sol[3];
+    for (int i = 0; i < 3; i++)
+        sol[i] = N[i][3] / N[i][i];
+    b->cg_sl_cm = sol[0] / b->mass_g;
+    b->battery_sl_cm = sol[1];
+    double JbF_xz = sol[2];
 
     /* residual J about F per configuration after removing battery (parallel
      * axis only) and IM: r_i = J_b,F + m_bat,i k */
@@ -104,9 +145,7 @@ void rc_calib_base_from_table2(rc_calib_base *b)
             JbF[k] = r[0][k] - c[0].battery_g * kk[k];
         }
     }
-    /* Ixz: equal relative error in both composites */
-    double w0 = 1 / fabs(c[0].ixz), w1 = 1 / fabs(c[1].ixz);
-    JbF[3] = (r[0][3] * w0 + r[1][3] * w1) / (w0 + w1);
+    JbF[3] = JbF_xz;
     b->kxx = kk[0];
     b->kyy = kk[1];
     b->kzz = kk[2];

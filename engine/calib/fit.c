@@ -433,7 +433,7 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
     /* stage 1 */
     double x[4] = {p->kT / 1e-7, p->ge_a, p->ge_b, p->jgcd_t_off_s};
     double step[4] = {0.1, 0.3, 0.3, 0.15};
-    rc_nm_options nmo = {o->quick ? 16 : 220, 1e-7, 1e-4};
+    rc_nm_options nmo = {o->quick ? 16 : 300, 1e-7, 1e-4};
     rc_nm_result nmr;
     if (c.log)
         fprintf(c.log, "stage 1: thrust law and the 2009 power-off time (dt %g s)\n", c.dt);

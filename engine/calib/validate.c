@@ -3,10 +3,11 @@
  *
  * Tolerances: launch pitch 0.3 deg; max altitude 10 %; range / distance 20 %;
  * hops per battery and total range 15 %; peak thrust 15 %; climb rates 15 %;
- * touchdown speed 15 %; pitch and forward-velocity extremes 25 % (shapes of
- * the lagged rotor response).  Informational rows (shown, not counted):
- *  - quantities in a Known tension (the sim-vs-measured pairs of B3 that
- *    disagree with each other by more than a tolerance);
+ * touchdown speed 15 %; pitch and forward-velocity extremes 30 % (read off
+ * the papers' plots; shapes of the lagged rotor response); times 0.05 s / 20 %.  Informational rows (shown, not counted):
+ *  - quantities in a tension: published numbers that no model can meet
+ *    together within their tolerances (B3's measured vs sim pitch; B3's
+ *    distance vs its total range per hop, 237 m / 289 hops = 0.82 m);
  *  - B4 per-hop values other than the fitted altitudes (B4: "trend checks
  *    only"); B4's trends themselves are counted. */
 #include <errno.h>
@@ -90,11 +91,11 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
     ADD(t, cs, "launch pitch", "deg", -0.8, s->launch_pitch_deg, 0.3, 0, 0, "hull geometry and mass properties; not fitted");
     ADD(t, cs, "max altitude", "m", 3.2, s->max_altitude_m, 0.10, 1, 0, "fit target");
     ADD(t, cs, "range", "m", 0.9, s->range_m, 0.20, 1, 0, "fit target (weight 0.3); launch to rest");
-    ADD(t, cs, "min pitch while powered", "deg", -7.6, s->min_pitch_powered_deg, 0.25, 1, 0, "");
+    ADD(t, cs, "min pitch while powered", "deg", -7.6, s->min_pitch_powered_deg, 0.30, 1, 0, "");
     ADD(t, cs, "pitch reverses before impact", "1=yes", 1,
         (hh->pitch_touchdown - hh->pitch_min_flight) > 1.0 ? 1 : 0, 0, 0, 0,
         "pitch at touchdown at least 1 deg above its flight minimum");
-    ADD(t, cs, "max forward velocity (body u)", "m/s", 0.58, hh->u_max_flight, 0.25, 1, 0, "body-axis u over the flight");
+    ADD(t, cs, "max forward velocity (body u)", "m/s", 0.58, hh->u_max_flight, 0.30, 1, 0, "body-axis u over the flight");
     ADD(t, cs, "max climb rate while powered", "m/s", 5.35, s->max_climb_rate_mps, 0.15, 1, 0, "fit target");
     ADD(t, cs, "touchdown speed", "m/s", 5.9, s->touchdown_speed_mps, 0.15, 1, 0, "");
     ADD(t, cs, "peak thrust", "N", 2.6, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
@@ -110,8 +111,8 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
     ADD(t, cs, "launch pitch", "deg", -2.4, s->launch_pitch_deg, 0.3, 0, 0, "hull geometry and mass properties; not fitted");
     ADD(t, cs, "max altitude", "m", 17.4, s->max_altitude_m, 0.10, 1, 0, "fit target");
     ADD(t, cs, "range", "m", 11.9, s->range_m, 0.20, 1, 0, "fit target (weight 0.3); launch to rest");
-    ADD(t, cs, "max forward velocity while climbing (body u)", "m/s", 2.49, hh->u_max_climb, 0.25, 1, 0, "");
-    ADD(t, cs, "forward velocity at touchdown (body u)", "m/s", 2.86, hh->u_touchdown, 0.25, 1, 0, "");
+    ADD(t, cs, "max forward velocity while climbing (body u)", "m/s", 2.49, hh->u_max_climb, 0.30, 1, 0, "");
+    ADD(t, cs, "forward velocity at touchdown (body u)", "m/s", 2.86, hh->u_touchdown, 0.30, 1, 0, "");
     ADD(t, cs, "max climb rate while powered", "m/s", 3.6, s->max_climb_rate_mps, 0.15, 1, 0, "fit target; the plateau");
     ADD(t, cs, "touchdown speed", "m/s", 6.2, s->touchdown_speed_mps, 0.15, 1, 0, "");
     ADD(t, cs, "peak thrust", "N", 1.61, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
@@ -125,18 +126,19 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
     hh = &h[2][0];
     cs = "jgcd2009";
     ADD(t, cs, "max altitude (measured)", "m", 0.77, s->max_altitude_m, 0.10, 1, 0, "fit target (sets the unpublished power-off time)");
-    ADD(t, cs, "distance (paper's sim)", "m", 1.57, s->distance_m, 0.20, 1, 0, "fit target (weight 0.3); the vehicle flies aft (IM aft)");
-    ADD(t, cs, "distance (measured)", "m", 1.73, s->distance_m, 0.20, 1, 0, "");
-    ADD(t, cs, "max pitch in flight (paper's sim)", "deg", 14.5, hh->pitch_max_flight, 0.25, 1, 0, "");
-    ADD(t, cs, "max pitch in flight (measured)", "deg", 8.5, hh->pitch_max_flight, 0.25, 1, 1, "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim");
-    ADD(t, cs, "min forward velocity (body u, sim)", "m/s", -1.66, hh->u_min_flight, 0.25, 1, 0, "");
-    ADD(t, cs, "min forward velocity (body u, measured)", "m/s", -1.6, hh->u_min_flight, 0.25, 1, 0, "");
+    ADD(t, cs, "distance (paper's sim)", "m", 1.57, s->distance_m, 0.20, 1, 1, "tension (docs/calibration.md): B3's 237 m / 289 hops = 0.82 m per hop; fit target (weight 0.3); flies aft");
+    ADD(t, cs, "distance (measured)", "m", 1.73, s->distance_m, 0.20, 1, 1, "tension: B3 total range / hops = 0.82 m per hop");
+    ADD(t, cs, "max pitch in flight (paper's sim)", "deg", 14.5, hh->pitch_max_flight, 0.30, 1, 0, "");
+    ADD(t, cs, "max pitch in flight (measured)", "deg", 8.5, hh->pitch_max_flight, 0.30, 1, 1, "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim");
+    ADD(t, cs, "min forward velocity (body u, sim)", "m/s", -1.66, hh->u_min_flight, 0.30, 1, 0, "");
+    ADD(t, cs, "min forward velocity (body u, measured)", "m/s", -1.6, hh->u_min_flight, 0.30, 1, 0, "");
+    ADD(t, cs, "time of max altitude after power-on (measured)", "s", 1.6, s->t_max_altitude_s - s->t_on_s, 0.20, 1, 0, "");
     ADD(t, cs, "climb-rate plateau while powered", "m/s", 0.9, s->max_climb_rate_mps, 0.15, 1, 0, "fit target");
     ADD(t, cs, "peak thrust", "N", 1.17, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
     ADD(t, cs, "time of peak thrust after power-on", "s", 0.26, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "");
     ADD(t, cs, "peak power", "W", 22.2, s->peak_power_W, 0.15, 1, 0, "fit target (power law)");
     ADD(t, cs, "hops per battery", "-", 289, s->hops_per_battery, 0.15, 1, 0, "fit target (current law)");
-    ADD(t, cs, "total range", "m", 237, s->total_range_m, 0.15, 1, 0, "hops x distance");
+    ADD(t, cs, "total range", "m", 237, s->total_range_m, 0.15, 1, 1, "tension: needs 0.82 m per hop against the 1.57-1.73 m distance of B3");
 
     /* B4: hop sequence */
     cs = "hop_sequence";

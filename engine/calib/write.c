@@ -60,14 +60,14 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
         "# inconsistent with them and not used).  Battery masses from A5 (13.7 / 19.8 / 24.6 g).\n"
         "base:\n"
         "  mass_g: %.6g           # 90.4 - 19.8 - 6 = 88.3 - 13.7 - 10\n"
-        "  cg_sl_cm: %.6g         # least squares of the two SL moment balances\n"
+        "  cg_sl_cm: %.6g         # least squares with battery SL and Ixz (2 SL, 2 Ixz equations)\n"
         "  cg_wl_cm: %.6g         # the two WL moment balances, solved with the battery WL\n"
         "  ixx_gcm2: %.6g         # about the base CG\n"
         "  iyy_gcm2: %.6g\n"
         "  izz_gcm2: %.6g\n"
-        "  ixz_gcm2: %.6g         # tensor element; equal relative error in both Table 2 Ixz\n"
+        "  ixz_gcm2: %.6g         # tensor element; same least squares\n"
         "battery:\n"
-        "  sl_cm: %.6g            # assumed on the axis\n"
+        "  sl_cm: %.6g            # same least squares\n"
         "  wl_cm: %.6g            # solved with the base WL\n"
         "  kxx_cm2: %.6g          # own inertia per gram (negative solutions clamped to 0)\n"
         "  kyy_cm2: %.6g\n"
@@ -90,7 +90,7 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
     char dir[4096];
     snprintf(dir, sizeof dir, "%s", path);
     char *slash = strrchr(dir, '/');
-    const char *base = slash ? slash + 1 : path;
+    const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
     if (slash)
         slash[1] = 0;
     else
