@@ -23,10 +23,11 @@ typedef struct rc_render_opts {
     const char *preset; /* default "veryfast" */
     int threads;        /* x264 threads, default 1 (the bytes depend on it) */
     int msaa;           /* samples, default 4 */
-    int shadow_size;    /* default 2048; 0 = no shadows */
+    int shadow_size;    /* default 1024 (a 7 m square); 0 = none */
     int hud;            /* default 1 */
     int verbose;        /* progress on stderr */
     uint64_t max_frames;/* 0 = all (benchmarks) */
+    int render_only;    /* benchmarks: draw every video frame, write nothing */
     /* called after each video/every-frame frame is complete (tests: RSS) */
     void (*on_frame)(void *user, uint64_t i, uint64_t n);
     void *user;

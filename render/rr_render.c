@@ -33,7 +33,7 @@ void rc_render_opts_init(rc_render_opts *o)
     o->preset = "veryfast";
     o->threads = 1;
     o->msaa = 4;
-    o->shadow_size = 2048;
+    o->shadow_size = 1024;
     o->hud = 1;
 }
 
@@ -215,7 +215,7 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
         snprintf(err, errlen, "bad fps (1..240), speed (>0) or camera list");
         return 2;
     }
-    if (!o->video && !o->frames_dir && !o->contact_sheet) {
+    if (!o->video && !o->frames_dir && !o->contact_sheet && !o->render_only) {
         snprintf(err, errlen, "nothing to write: give a video, a frames directory or a contact sheet");
         return 2;
     }
@@ -240,7 +240,7 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
         goto end;
 
     int every_frame_png = o->frames_dir && o->n_frame_times == 0;
-    if (o->video || every_frame_png) {
+    if (o->video || every_frame_png || o->render_only) {
         uint64_t n = rc_render_frame_count(J.tr.t1 - J.tr.t0, o->fps, o->speed);
         if (o->max_frames && n > o->max_frames)
             n = o->max_frames;

@@ -33,11 +33,7 @@ static const char *FS_LIT =
     "  vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
     "  if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;\n"
     "  p.z -= 0.0008;\n"
-    "  float s = texture(u_shadow, vec3(p.xy + vec2(-0.5,-0.5)*u_texel, p.z));\n"
-    "  s += texture(u_shadow, vec3(p.xy + vec2( 0.5,-0.5)*u_texel, p.z));\n"
-    "  s += texture(u_shadow, vec3(p.xy + vec2(-0.5, 0.5)*u_texel, p.z));\n"
-    "  s += texture(u_shadow, vec3(p.xy + vec2( 0.5, 0.5)*u_texel, p.z));\n"
-    "  return 0.25*s;\n"
+    "  return texture(u_shadow, p);\n"  /* GL_LINEAR compare: 2x2 PCF in one fetch */
     "}\n"
     "void main(){\n"
     "  if (u_mode == 1) { o = u_color; return; }\n"

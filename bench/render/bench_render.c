@@ -1,0 +1,103 @@
+/* bench_render.c - renderer speed at 1280x720, shadows (2048) and 4x MSAA,
+ * follow camera with HUD: render only, and render + H.264 encode (veryfast,
+ * CRF 20, 1 x264 thread); the median of RUNS runs of FRAMES frames each;
+ * peak RSS.  usage: bench_render [frames=150] [runs=3] [WxH=1280x720] */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "rc_render.h"
+#include "rt_synth.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int main(int argc, char **argv)
+{
+    int frames = argc > 1 ? atoi(argv[1]) : 150, runs = argc > 2 ? atoi(argv[2]) : 3;
+    int W = 1280, H = 720;
+    if (argc > 3 && sscanf(argv[3], "%dx%d", &W, &H) != 2) {
+        fprintf(stderr, "usage: bench_render [frames] [runs] [WxH]\n");
+        return 2;
+    }
+    if (frames < 1 || runs < 1 || runs > 50) {
+        fprintf(stderr, "usage: bench_render [frames] [runs] [WxH]\n");
+        return 2;
+    }
+    char dir[] = "/tmp/rr_bench_XXXXXX";
+    if (!mkdtemp(dir))
+        return 1;
+    char snap[64], mp4[64], err[512];
+    snprintf(snap, sizeof snap, "%s/hop.rcs", dir);
+    snprintf(mp4, sizeof mp4, "%s/hop.mp4", dir);
+    if (rt_synth_write(snap, 10.0, 500.0) != 0)
+        return 1;
+    double fr[50], fe[50];
+    for (int pass = 0; pass < 2; pass++)
+        for (int r = 0; r < runs; r++) {
+            rc_render_opts o;
+            rc_render_opts_init(&o);
+            o.width = W;
+            o.height = H;
+            o.max_frames = (uint64_t)frames;
+            if (pass == 0)
+                o.render_only = 1;
+            else
+                o.video = mp4;
+            /* time only the frames: subtract a 1-frame run (setup, scan, JIT) */
+            rc_render_opts o1 = o;
+            o1.max_frames = 1;
+            double t0 = now();
+            if (rc_render(snap, &o1, err, sizeof err) != 0) {
+                fprintf(stderr, "bench_render: %s\n", err);
+                return 1;
+            }
+            double t1 = now();
+            if (rc_render(snap, &o, err, sizeof err) != 0) {
+                fprintf(stderr, "bench_render: %s\n", err);
+                return 1;
+            }
+            double t2 = now();
+            double per = ((t2 - t1) - (t1 - t0)) / (frames - 1 > 0 ? frames - 1 : 1);
+            (pass == 0 ? fr : fe)[r] = per > 0 ? 1.0 / per : 0;
+        }
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    double load[1] = {0};
+    FILE *fp = fopen("/proc/loadavg", "r");
+    if (fp) {
+        if (fscanf(fp, "%lf", &load[0]) != 1)
+            load[0] = -1;
+        fclose(fp);
+    }
+    printf("bench_render: %dx%d, shadows 2048, MSAA 4x, HUD, follow camera; %d frames x %d runs\n",
+           W, H, frames, runs);
+    printf("render only:     %.1f fps (median)\n", median(fr, runs));
+    printf("render + encode: %.1f fps (median; x264 veryfast crf 20, 1 thread)\n",
+           median(fe, runs));
+    printf("peak RSS:        %.1f MB\n", (double)ru.ru_maxrss / 1024.0);
+    printf("load average at end: %.2f on %ld cores\n", load[0], sysconf(_SC_NPROCESSORS_ONLN));
+    remove(mp4);
+    remove(snap);
+    rmdir(dir);
+    return 0;
+}
