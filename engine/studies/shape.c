@@ -12,10 +12,14 @@
  *     + 1000 * [obstacle contact] + 200 * max(0, margin - clearance)
  *     + 50 * max(0, x_beyond - x_rest)           land beyond the cylinder
  *     + 20 * max(0, |y_rest| - y_tol)            ... behind it, not beside it
- * "around" evaluates the clearance against the same cylinder made 1000 m tall,
- * so positive clearance means the path never passes over the cylinder's
- * footprint; "over" uses the real cylinder.  Several starts run on threads;
- * the best point is written as a scene.
+ * "around" is optimised on the free flight (obstacle removed, so no contact
+ * discontinuities) with the clearance taken as the horizontal distance of the
+ * cage (radius 12.7 cm) from the cylinder's footprint along the CG path
+ * (history.csv at 50 Hz), with 0.2 m extra margin: positive means the path
+ * never passes over or through the footprint.  "over" uses the real cylinder
+ * and the engine's min_obstacle_clearance_m.  Four starts run on threads; the
+ * best point is written as a scene and rerun with the real cylinder, whose
+ * clearance and contact flag are what the header of the scene reports.
  */
 #include "shape.h"
 #include "optim.h"
@@ -27,9 +31,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define NPAR 7
 #define MARGIN_M 0.3
+#define CAGE_RADIUS_M 0.127 /* half the 25.4 cm cage diameter */
 
 typedef struct shape_ctx {
     const rc_scene *base; /* with the real cylinder */
@@ -157,10 +163,102 @@ static rc_scene *make_scene(const rc_scene *base, const double *x, int around, i
     return sc;
 }
 
+/* Horizontal clearance of the cage from the cylinder's footprint along the CG
+ * path of history.csv in dir (negative inside, continuous in the unknowns). */
+static double path_clearance(const char *dir, const rc_shape_geometry *g)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/history.csv", dir);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return NAN;
+    char line[8192];
+    int ix = -1, iy = -1;
+    if (fgets(line, sizeof line, f)) {
+        int col = 0;
+        for (char *tok = strtok(line, ",\n"); tok; tok = strtok(NULL, ",\n"), col++) {
+            if (!strcmp(tok, "x_m"))
+                ix = col;
+            if (!strcmp(tok, "y_m"))
+                iy = col;
+        }
+    }
+    double best = HUGE_VAL;
+    while (ix >= 0 && iy >= 0 && fgets(line, sizeof line, f)) {
+        double xv = NAN, yv = NAN;
+        int col = 0;
+        for (char *p = line; p && *p; col++) {
+            if (col == ix)
+                xv = strtod(p, NULL);
+            if (col == iy)
+                yv = strtod(p, NULL);
+            p = strchr(p, ',');
+            if (p)
+                p++;
+        }
+        double d = hypot(xv - g->x_m, yv - g->y_m) - g->radius_m - CAGE_RADIUS_M;
+        if (d < best)
+            best = d;
+    }
+    fclose(f);
+    remove(path);
+    return best;
+}
+
 static void evaluate(const rc_scene *base, const rc_shape_geometry *g, int around, const double *x, shape_eval *e)
 {
     memset(e, 0, sizeof *e);
     rc_error err = {0};
+    if (around) {
+        /* around: optimise on the free path (no obstacle: no contact jumps) and
+         * the horizontal clearance of its footprint; verified on the real scene */
+        rc_scene *sc = make_scene(base, x, around, 0, g, &err);
+        if (!sc || rc_scene_set(sc, "obstacles", "[]", &err)) {
+            if (sc)
+                rc_scene_free(sc);
+            e->j = 1e9;
+            e->code = RC_ERR_INPUT;
+            snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
+            return;
+        }
+        char dir[] = "/tmp/rc_shape_XXXXXX";
+        if (!mkdtemp(dir)) {
+            rc_scene_free(sc);
+            e->j = 1e9;
+            e->code = RC_ERR_RUNTIME;
+            return;
+        }
+        rc_summary sum;
+        memset(&sum, 0, sizeof sum);
+        rc_run_options o = {0};
+        o.out_dir = dir;
+        o.write_history = 1;
+        o.history_hz = 50;
+        o.quiet = 1;
+        e->code = rc_run(sc, &o, &sum, &err);
+        rc_scene_free(sc);
+        double d = e->code == RC_OK ? path_clearance(dir, g) : NAN;
+        char junk[4200];
+        snprintf(junk, sizeof junk, "%s/summary.json", dir);
+        remove(junk);
+        rmdir(dir);
+        if (e->code != RC_OK || isnan(d)) {
+            e->j = 1e8;
+            snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
+            return;
+        }
+        const rc_hop_summary *h = &sum.hop[0];
+        e->clearance = d;
+        e->charge = h->charge_mAh;
+        e->x_rest = h->launch_x_m + h->range_m;
+        e->y_rest = h->launch_y_m + h->cross_range_m;
+        e->max_alt = h->max_altitude_m;
+        double beyond = g->x_m + g->radius_m + MARGIN_M + 0.5;
+        double ytol = 0.5 * g->radius_m;
+        e->j = e->charge + 200.0 * fmax(0.0, MARGIN_M + 0.2 - d) + 50.0 * fmax(0.0, beyond - e->x_rest) +
+               20.0 * fmax(0.0, fabs(e->y_rest - g->y_m) - ytol);
+        return;
+    }
     rc_scene *sc = make_scene(base, x, around, around, g, &err);
     if (!sc) {
         e->j = 1e9;
@@ -254,10 +352,10 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
     }
     /* starts: [w1 krpm, w2 krpm, T s, angle knots...] */
     static const double starts_around[][NPAR] = {
-        {3.2, 2.6, 4.0, 60, 45, -20, -60},
-        {3.0, 2.8, 5.0, -70, -50, 10, 60},
-        {3.4, 2.5, 3.5, 80, 60, 0, -45},
-        {2.9, 2.9, 6.0, 50, 30, -30, -90},
+        {2.9, 2.9, 7.0, 100, 60, -20, -80},
+        {2.9, 2.9, 7.0, -100, -60, 20, 80},
+        {3.2, 3.0, 6.0, 120, 80, 0, -60},
+        {3.0, 2.8, 7.5, 90, 90, -30, -90},
     };
     static const double starts_over[][NPAR] = {
         {3.2, 3.0, 4.0, 0, 0, 0, 0},
@@ -337,11 +435,11 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
             "#   build/rotochute sweep --shape %s%s%s   (from the repository root)\n"
             "# (Nelder-Mead over 7 knots, %d evaluations from 4 starts, objective in\n"
             "# engine/studies/shape.c and docs/studies.md).  Do not edit by hand.\n"
-            "# Result: J = %.6g; clearance %.3f m (optimised against the %s cylinder: %.3f m),\n"
+            "# Result: J = %.6g; clearance %.3f m (optimised on the %s: %.3f m),\n"
             "# obstacle contact %d, rest at (%.2f, %.2f) m, max altitude %.2f m, charge %.3f mAh.\n",
             around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g.radius_m, g.height_m,
             around ? "azimuth" : "pitch", around ? "around" : "over", o->base ? " --base " : "",
-            o->base ? o->base : "", total, opt.j, real.clearance, around ? "1000 m tall" : "real", opt.clearance,
+            o->base ? o->base : "", total, opt.j, real.clearance, around ? "footprint path" : "real cylinder", opt.clearance,
             real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
     fprintf(f, "name: shaping_%s\ninclude: %s\nrotor:\n  speed_table: %s\nvehicle:\n  %s: %s\n",
             around ? "around" : "over", inc, speed, around ? "im_azimuth_deg" : "im_pitch_deg", angle);

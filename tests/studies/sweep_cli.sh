@@ -20,7 +20,10 @@ grep -q "6/6 cases.*cached 6" "$WORK/j2b.log" || fail "rerun did not hit the cac
 cmp "$WORK/j1/results.csv" "$WORK/j2/results.csv" || fail "cached rerun differs"
 
 if [ -n "$MPIRUN" ]; then
-  "$MPIRUN" --allow-run-as-root --oversubscribe -np 2 "$RC" sweep "$T/tiny.yaml" --jobs 1 --no-cache \
+  # leak checks off under mpirun only: Open MPI's dlopen'ed plugins leak at exit
+  # (sanitizer builds); our code is leak-checked by the serial runs above
+  "$MPIRUN" --allow-run-as-root --oversubscribe -np 2 -x ASAN_OPTIONS=detect_leaks=0 \
+      "$RC" sweep "$T/tiny.yaml" --jobs 1 --no-cache \
       --out "$WORK/mpi" --quiet || fail "mpirun"
   cmp "$WORK/j1/results.csv" "$WORK/mpi/results.csv" || fail "mpirun -np 2 differs from serial"
   cmp "$WORK/j1/derived.csv" "$WORK/mpi/derived.csv" || fail "mpirun derived.csv differs"
