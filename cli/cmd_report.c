@@ -32,7 +32,7 @@ typedef struct report_args {
     const char *out, *figures, *formats, *work;
     const char *sets[64];
     int nsets;
-    int rerun, render, jobs;
+    int rerun, render, jobs, partial;
     const char *inputs[64];
     int ninputs;
     int paper;
@@ -58,6 +58,8 @@ static void usage(FILE *fp)
             "  --rerun             run the scenes even when cached\n"
             "  --no-render         do not call the renderer for key frames\n"
             "  --jobs N            passed to `rotochute sweep` in paper mode\n"
+            "  --partial           paper mode: a study or table that cannot be produced\n"
+            "                      becomes a note in the report instead of an error\n"
             "With SOURCE_DATE_EPOCH set, the same inputs give a byte-identical PDF.\n"
             "Exit status: 0 ok, 1 runtime failure, 2 bad input (missing or malformed files).\n");
 }
@@ -232,6 +234,8 @@ static int parse_args(int argc, char **argv, report_args *a)
             a->jobs = atoi(argv[++i]);
         } else if (!strcmp(s, "--rerun")) {
             a->rerun = 1;
+        } else if (!strcmp(s, "--partial")) {
+            a->partial = 1;
         } else if (!strcmp(s, "--no-render")) {
             a->render = 0;
         } else if (s[0] == '-') {
@@ -326,6 +330,12 @@ static int ensure_study(const report_args *a, const char *prefix, char *results,
     if (rc != 0 || !is_file(results)) {
         fprintf(stderr, "rotochute report: %s: missing and the sweep failed (status %d); run "
                         "`rotochute sweep %s --out %s` and retry\n", results, rc, study, outdir);
+        if (a->partial) {
+            size_t used = strlen(notes);
+            pfmt(notes + used, ncap - used, "%s: missing (sweep failed): skipped.\n", results);
+            results[0] = '\0';
+            return 0;
+        }
         return 2;
     }
     return 0;
@@ -367,7 +377,9 @@ static int paper_mode(const report_args *a, const rp_options *base)
         if (!is_file(ell)) {
             fprintf(stderr, "rotochute report: %s: missing (the C5 sweep writes it); run "
                             "`rotochute sweep` on the C5 study again\n", ell);
-            return 2;
+            if (!a->partial)
+                return 2;
+            ell[0] = '\0';
         }
     }
     char vdir[PATHMAX], vcsv[PATHMAX];
@@ -381,7 +393,11 @@ static int paper_mode(const report_args *a, const rp_options *base)
         if (!is_file(vcsv)) {
             fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` "
                             "failed (status %d); run it and retry\n", vcsv, vdir, rc);
-            return 2;
+            if (!a->partial)
+                return 2;
+            size_t used = strlen(notes);
+            pfmt(notes + used, sizeof notes - used,
+                 "%s: missing (rotochute validate failed): the validation table is skipped.\n", vcsv);
         }
     }
     rp_paper_inputs in;
@@ -399,7 +415,7 @@ static int paper_mode(const report_args *a, const rp_options *base)
     in.c7_results = res[4][0] ? res[4] : NULL;
     in.c5_ellipses = ell[0] ? ell : NULL;
     in.c5_breakeven = be[0] && is_file(be) ? be : NULL;
-    in.validation_csv = vcsv;
+    in.validation_csv = is_file(vcsv) ? vcsv : NULL;
     rp_options opt = *base;
     opt.notes = notes;
     rp_error err;
