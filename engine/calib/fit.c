@@ -482,7 +482,7 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
         rc_nelder_mead(pow_obj, &pw, 3, y, st, &po, &pr);
         p->kP = y[0];
         p->nP = y[1];
-        p->aP = y[2];
+        p->aP = y[2] < 1e-9 ? 0 : y[2]; /* at its bound: no power ground effect */
         p->f_pow = pr.fmin;
         residual_text(&c, p, &pw);
         if (c.log)

@@ -109,7 +109,7 @@ int rc_calib_table_write_csv(const rc_calib_table *t, const char *path, rc_error
 
 void rc_calib_table_print(const rc_calib_table *t, FILE *f)
 {
-    fprintf(f, "%-14s %-40s %-6s %10s %10s %9s %8s  %s\n", "case", "quantity", "unit", "published",
+    fprintf(f, "%-14s %-48s %-6s %10s %10s %9s %8s  %s\n", "case", "quantity", "unit", "published",
             "simulated", "error", "tol", "result");
     for (int i = 0; i < t->n; i++) {
         const rc_vrow *r = &t->rows[i];
@@ -121,7 +121,7 @@ void rc_calib_table_print(const rc_calib_table *t, FILE *f)
             snprintf(e, sizeof e, "%+.3g", r->error);
             snprintf(tol, sizeof tol, "%.3g", r->tolerance);
         }
-        fprintf(f, "%-14s %-40s %-6s %10.4g %10.4g %9s %8s  %s%s%s\n", r->case_name, r->quantity,
+        fprintf(f, "%-14s %-48s %-6s %10.4g %10.4g %9s %8s  %s%s%s\n", r->case_name, r->quantity,
                 r->unit, r->published, r->simulated, e, tol,
                 r->pass ? "pass" : (r->informational ? "info-out" : "FAIL"),
                 r->informational ? " (informational)" : "", "");

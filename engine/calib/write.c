@@ -77,7 +77,7 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
         m->cg_wl_cm, m->ixx, m->iyy, m->izz, m->ixz, m->battery_sl_cm, m->battery_wl_cm, m->kxx,
         m->kyy, m->kzz);
     if (residuals && n < cap) {
-        n += (size_t)snprintf(b + n, cap - n, "# Residuals at the default step (sim - published):\n");
+        n += (size_t)snprintf(b + n, cap - n, "# Residuals of the fit (at the fit step; `rotochute validate` gives the full table at\n# the scenes' step): case, quantity, published, fitted, error.\n");
         for (const char *s = residuals; *s && n + 4 < cap;) {
             const char *e = strchr(s, '\n');
             size_t len = e ? (size_t)(e - s) : strlen(s);

@@ -2,22 +2,22 @@
 # Written by `rotochute calibrate` (engine/calib, docs/calibration.md); do not edit by
 # hand: re-run it.  Fixed start, deterministic; fit integration step 0.001 s.
 rotor:
-  # Stage 1 (Nelder-Mead, 300 engine evaluations of systems 1, 2 and the 2009 hop):
+  # Stage 1 (Nelder-Mead, 274 engine evaluations of systems 1, 2 and the 2009 hop):
   # max altitude, climb-rate plateau, peak thrust (in ground effect) and range of
-  # CALIBRATION.md B1-B3, weights 1 / 1 / 0.5 / 0.3; objective 0.008764.
-  thrust_coeff_N_per_rpm2: 1.42325e-07   # k_T, out of ground effect
-  ge_gain: 0.712072                   # a in G = 1 + a exp(-h / (b R))
-  ge_length: 1.33824                 # b, rotor radii
+  # CALIBRATION.md B1-B3, weights 1 / 1 / 0.5 / 0.3; objective 0.01082.
+  thrust_coeff_N_per_rpm2: 1.43394e-07   # k_T, out of ground effect
+  ge_gain: 0.802557                   # a in G = 1 + a exp(-h / (b R))
+  ge_length: 1.14988                 # b, rotor radii
   # Stage 2: the three published power peaks (111, 39, 22.2 W; B1-B3) on the fitted
   # motion; same decay length as the thrust.  Objective 0.0004581.
-  power_coeff_W: 0.798917             # k_P at 1000 r/min
-  power_exp: 3.5545                 # n_P
-  power_ge_gain: 3.62396e-15             # a_P
-  power_ge_length: 1.33824
+  power_coeff_W: 0.79866             # k_P at 1000 r/min
+  power_exp: 3.5548                 # n_P
+  power_ge_gain: 0             # a_P
+  power_ge_length: 1.14988
   # Current law fitted to the hop counts (228, 33, 289 hops; B1-B3), not to the power
-  # (Known tensions: the 111 W peak is not the level during the pulse).  Objective 2.516e-05.
-  current_coeff_A: 0.194789           # k_I at 1000 r/min
-  current_exp: 2.93227               # n_I
+  # (Known tensions: the 111 W peak is not the level during the pulse).  Objective 6.935e-05.
+  current_coeff_A: 0.190902           # k_I at 1000 r/min
+  current_exp: 2.94823               # n_I
   pulse_definition: profile           # docs/calibration.md: the published numbers favour it
 # Base vehicle (no IM, no battery) and battery, in closed form from the two composite
 # configurations of the performance paper's Table 2 (CALIBRATION.md A3/A4; A2 is
@@ -36,22 +36,23 @@ battery:
   kxx_cm2: 0          # own inertia per gram (negative solutions clamped to 0)
   kyy_cm2: 0
   kzz_cm2: 1.38935
-# Residuals at the default step (sim - published):
-#   system1   max altitude m             3.2       3.3   +3.1%
-#   system1   max climb rate m/s        5.35     5.468   +2.2%
-#   system1   peak thrust N              2.6     2.675   +2.9%
-#   system1   range m                    0.9     0.911   +1.2%
-#   system1   hops per battery           228     227.6   -0.2%
+# Residuals of the fit (at the fit step; `rotochute validate` gives the full table at
+# the scenes' step): case, quantity, published, fitted, error.
+#   system1   max altitude m             3.2     3.307   +3.3%
+#   system1   max climb rate m/s        5.35     5.487   +2.6%
+#   system1   peak thrust N              2.6     2.653   +2.1%
+#   system1   range m                    0.9    0.8883   -1.3%
+#   system1   hops per battery           228     227.3   -0.3%
 #   system1   peak power W               111     110.3   -0.6%
-#   system2   max altitude m            17.4     17.39   -0.0%
-#   system2   max climb rate m/s         3.6     3.571   -0.8%
+#   system2   max altitude m            17.4      17.6   +1.2%
+#   system2   max climb rate m/s         3.6     3.618   +0.5%
 #   system2   peak thrust N             1.61     1.634   +1.5%
-#   system2   range m                   11.9     12.74   +7.0%
-#   system2   hops per battery            33     33.13   +0.4%
+#   system2   range m                   11.9     12.73   +7.0%
+#   system2   hops per battery            33     33.22   +0.7%
 #   system2   peak power W                39     39.67   +1.7%
-#   jgcd2009  max altitude m            0.77    0.7835   +1.8%
-#   jgcd2009  max climb rate m/s         0.9    0.8708   -3.2%
-#   jgcd2009  peak thrust N             1.17     1.184   +1.2%
-#   jgcd2009  distance m                1.57     1.196  -23.9%
-#   jgcd2009  hops per battery           289     288.3   -0.2%
+#   jgcd2009  max altitude m            0.77    0.7745   +0.6%
+#   jgcd2009  max climb rate m/s         0.9    0.8465   -5.9%
+#   jgcd2009  peak thrust N             1.17     1.186   +1.3%
+#   jgcd2009  distance m                1.57     1.213  -22.7%
+#   jgcd2009  hops per battery           289     287.9   -0.4%
 #   jgcd2009  peak power W              22.2     21.95   -1.1%
