@@ -45,8 +45,8 @@ void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg
         /* the papers' range-altitude view: fixed, framing the whole hop */
         v->fovy = 30 * M_PI / 180;
         double xc = 0.5 * (tr->lo[0] + tr->hi[0]), yc = 0.5 * (tr->lo[1] + tr->hi[1]);
-        double alt_hi = -tr->lo[2] + 0.35, alt_lo = 0.0;
-        double wx = (tr->hi[0] - tr->lo[0]) + 1.2, hz = (alt_hi - alt_lo) + 0.3;
+        double alt_hi = -tr->lo[2] * 1.1 + 0.45, alt_lo = -0.3;
+        double wx = (tr->hi[0] - tr->lo[0]) + 1.2, hz = alt_hi - alt_lo;
         double tv = tan(v->fovy / 2), th = tv * aspect;
         double D = fmax(wx / (2 * th), hz / (2 * tv));
         D = fmax(D, 1.5);
@@ -66,6 +66,7 @@ void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg
         double wx = (tr->hi[0] - tr->lo[0]) + 1.5, wy = (tr->hi[1] - tr->lo[1]) + 1.5;
         double tv = tan(v->fovy / 2), th = tv * aspect;
         double D = fmax(fmax(wx / (2 * th), wy / (2 * tv)), 2.0);
+        D = fmax(D, -tr->lo[2] + 1.5); /* stay above the apex */
         v->at[0] = xc;
         v->at[1] = yc;
         v->at[2] = 0;

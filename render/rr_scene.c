@@ -19,7 +19,7 @@ static const char *VS_LIT =
     "uniform mat4 u_model; uniform mat3 u_nmat; uniform mat4 u_vp; uniform mat4 u_light;\n"
     "out vec3 v_w; out vec3 v_n; out vec4 v_l;\n"
     "void main(){ vec4 w = u_model*vec4(a_pos,1.0); v_w = w.xyz; v_n = u_nmat*a_nrm;\n"
-    "  v_l = u_light*w; gl_Position = u_vp*w; }\n";
+    "  v_l = u_light*(w + vec4(0.008*normalize(v_n), 0.0)); gl_Position = u_vp*w; }\n";
 
 static const char *FS_LIT =
     "#version 330 core\n"
@@ -614,8 +614,6 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
         const double t1[3] = {tr->touchdown_xyz[0], tr->touchdown_xyz[1], -0.003};
         const double sc[3] = {0.06, 0.06, 1};
         draw(&c, &s->disc, Rg, t1, sc, C_TD, M_LIT);
-        const double a[3] = {t1[0], t1[1], 0}, b[3] = {t1[0], t1[1], -0.35};
-        draw_segment(&c, a, b, 0.003, C_TD, M_LIT);
     }
     /* the CG path so far */
     if (s->have_path) {

@@ -23,8 +23,9 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
         return -1;
     }
     tr->t_launch = tr->t_apex = tr->t_touchdown = tr->t_rest = -1;
+    /* pass 1: bounds, path samples, apex (highest CG of the run) */
     double best_alt = -INFINITY;
-    int airborne_seen = 0;
+    uint64_t i_apex = 0;
     rc_snap_frame f;
     for (uint64_t i = 0; i < nf; i++) {
         if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
@@ -44,29 +45,40 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
         }
         if (i % step == 0 && i / step < tr->n)
             memcpy(tr->pos + 3 * (i / step), f.cg_m, 3 * sizeof(double));
-        int air = (f.flags & RC_SNAP_AIRBORNE) != 0;
-        if (air && !airborne_seen) {
-            airborne_seen = 1;
+        if (-f.cg_m[2] > best_alt) {
+            best_alt = -f.cg_m[2];
+            i_apex = i;
+            tr->t_apex = f.t_s;
+        }
+    }
+    /* pass 2: launch = the last frame on the ground before the apex, touchdown =
+     * the first frame on the ground after it (RC_SNAP_AIRBORNE clear) */
+    for (uint64_t i = i_apex + 1; i-- > 0;) {
+        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
+            rr_track_free(tr);
+            return -1;
+        }
+        if (!(f.flags & RC_SNAP_AIRBORNE) || i == 0) {
             tr->t_launch = f.t_s;
             memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
+            break;
         }
-        if (airborne_seen && tr->t_touchdown < 0) {
-            if (-f.cg_m[2] > best_alt) {
-                best_alt = -f.cg_m[2];
-                tr->t_apex = f.t_s;
-            }
-            if (!air) {
-                tr->t_touchdown = f.t_s;
-                memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
-                tr->has_touchdown = 1;
-            }
+    }
+    for (uint64_t i = i_apex; i < nf; i++) {
+        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
+            rr_track_free(tr);
+            return -1;
+        }
+        if (!(f.flags & RC_SNAP_AIRBORNE)) {
+            tr->t_touchdown = f.t_s;
+            memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
+            tr->has_touchdown = 1;
+            break;
         }
     }
     tr->t_rest = tr->t1;
     if (tr->t_launch < 0)
         tr->t_launch = tr->t0;
-    if (tr->t_apex < 0)
-        tr->t_apex = tr->t0 + 0.5 * (tr->t1 - tr->t0);
     if (tr->t_touchdown < 0)
         tr->t_touchdown = tr->t1;
     /* direction of travel: first to last point, default +x */
