@@ -547,12 +547,20 @@ static int max_intervals(double len_pt, double per_tick)
 /* Ticks inside fixed limits. */
 static int ticks_within(double lo, double hi, int maxi, double *t, int cap, double *step)
 {
-    double tmp[64];
-    int n = rp_nice_ticks(lo, hi, maxi, tmp, 64, step), m = 0;
-    double eps = (hi - lo) * 1e-9;
-    for (int i = 0; i < n && m < cap; i++)
-        if (tmp[i] >= lo - eps && tmp[i] <= hi + eps)
-            t[m++] = tmp[i];
+    /* fixed limits cut outer ticks away: allow denser steps until at least
+     * three ticks fall inside (1..10 gets 2, 4, 6, 8, 10, not 5, 10) */
+    int m = 0;
+    for (int tries = maxi; tries <= maxi + 3 && tries <= 9; tries++) {
+        double tmp[64];
+        int n = rp_nice_ticks(lo, hi, tries, tmp, 64, step);
+        double eps = (hi - lo) * 1e-9;
+        m = 0;
+        for (int i = 0; i < n && m < cap; i++)
+            if (tmp[i] >= lo - eps && tmp[i] <= hi + eps)
+                t[m++] = tmp[i];
+        if (m >= 3)
+            break;
+    }
     return m;
 }
 
@@ -949,7 +957,7 @@ static void axes_draw(rp_axes *ax, cairo_t *cr, double x, double y, double w, do
 
     double dxlo, dxhi, dylo, dyhi;
     data_bounds(ax, &dxlo, &dxhi, &dylo, &dyhi);
-    int mx = max_intervals(ax->pw, 45), my = max_intervals(ax->ph, 28);
+    int mx = max_intervals(ax->pw, 36), my = max_intervals(ax->ph, 28);
     double xt[64], yt[64], xstep = 1, ystep = 1;
     int nxt, nyt;
     int xfixed = ax->xfixed || heat, yfixed = ax->yfixed || heat;
