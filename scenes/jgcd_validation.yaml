@@ -14,13 +14,13 @@ vehicle:
   iyy_gcm2: 4292
   izz_gcm2: 1013
   ixy_gcm2: 0
-  # The extraction lost the sign of Ixz = 70 g cm^2.  Composing with the IM aft
-  # decides it: about the composite CG the IM alone gives
-  # -m (x - x_cg)(z - z_cg) = -6 (-6 + 0.33)(22.0 - 20.0) = +68 g cm^2, the base
-  # (64.6 g at SL 0, WL 19.3) +15, the battery (13.7 g at WL 24.4) -20, the
-  # base's own +3: about +66 before the markers, so +70 in the tensor-element
-  # convention of engine/mass.c (Table 2's -32 / -92 with the IM forward are the
-  # mirror image).  docs/calibration.md.
+  # The extraction lost the sign of Ixz = 70 g cm^2.  Composing decides it:
+  # the fitted base (params/fitted.yaml) + the 250 mAh battery + the 6 g IM 6 cm
+  # aft, with engine/mass.c (tensor elements, Ixz = -sum m (x - x_cg)(z - z_cg)),
+  # gives +64.1 g cm^2 before the six markers (6.8 g, not modelled); the IM
+  # alone gives -6 (-6 + 0.43)(22.0 - 20.3) = +56.  So +70 in the engine's
+  # convention (Table 2's -32 / -92 with the IM forward are the mirror image);
+  # CALIBRATION.md's "most likely -70" holds in the +sum m x z convention.
   ixz_gcm2: 70
   iyz_gcm2: 0
   battery_mAh: 250
