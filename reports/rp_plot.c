@@ -1343,6 +1343,41 @@ static void draw_box3(cairo_t *cr, const rp_axes3d *ax, const series3 *s)
     cairo_restore(cr);
 }
 
+/* Is data point (px, py, pz) hidden behind (or inside) a cylinder of the
+ * axes?  The oblique projection keeps u, v fixed along the view direction
+ * d = (-L1 cos / L0, 1, -L1 sin / L2) in normalised units (toward +y is away
+ * from the viewer); the point is hidden when the ray back toward the viewer,
+ * P - t d with t > 0, passes through a cylinder. */
+static int hidden3d(const rp_axes3d *ax, double px, double py, double pz)
+{
+    double dx = -ax->L[1] * ax->cth / ax->L[0] * (ax->hi[0] - ax->lo[0]);
+    double dy = ax->hi[1] - ax->lo[1];
+    double dz = -ax->L[1] * ax->sth / ax->L[2] * (ax->hi[2] - ax->lo[2]);
+    for (size_t i = 0; i < ax->ns; i++) {
+        const series3 *s = &ax->s[i];
+        if (s->kind != S3_CYL)
+            continue;
+        double cx = s->p[0], cy = s->p[1], r = s->p[2], z0 = s->p[3], z1 = s->p[3] + s->p[4];
+        /* |(P - t d - c)_xy|^2 = r^2 */
+        double ox = px - cx, oy = py - cy;
+        double A = dx * dx + dy * dy, B = -2 * (ox * dx + oy * dy), C = ox * ox + oy * oy - r * r;
+        double disc = B * B - 4 * A * C;
+        if (A <= 0 || disc < 0)
+            continue;
+        double sq = sqrt(disc), t1 = (-B - sq) / (2 * A), t2 = (-B + sq) / (2 * A);
+        if (t1 < 0)
+            t1 = 0;
+        if (t2 <= t1)
+            continue;
+        /* z along the ray within [z0, z1] */
+        double za = pz - t1 * dz, zb = pz - t2 * dz;
+        double zlo = fmin(za, zb), zhi = fmax(za, zb);
+        if (zhi >= z0 && zlo <= z1)
+            return 1;
+    }
+    return 0;
+}
+
 static void axes3d_draw(rp_axes3d *ax, cairo_t *cr, double x, double y, double w, double h)
 {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -1547,22 +1582,44 @@ static void axes3d_draw(rp_axes3d *ax, cairo_t *cr, double x, double y, double w
             pen = 1;
         }
         cairo_stroke(cr);
+        /* visible parts in the line's colour, parts behind an obstacle faded */
         apply_line(cr, &s->st);
-        set_color(cr, s->st.color);
-        pen = 0;
-        for (size_t k = 0; k < s->n; k++) {
-            if (!isfinite(s->x[k]) || !isfinite(s->y[k]) || !isfinite(s->z[k])) {
-                pen = 0;
-                continue;
+        for (int pass = 0; pass < 2; pass++) {
+            rp_color col = s->st.color;
+            if (pass == 1)
+                col.a *= 0.3;
+            set_color(cr, col);
+            pen = 0;
+            int prev_h = -1;
+            for (size_t k = 0; k < s->n; k++) {
+                if (!isfinite(s->x[k]) || !isfinite(s->y[k]) || !isfinite(s->z[k])) {
+                    pen = 0;
+                    continue;
+                }
+                int hid = hidden3d(ax, s->x[k], s->y[k], s->z[k]);
+                proj(ax, s->x[k], s->y[k], s->z[k], &X, &Y);
+                if (hid != pass) { /* end the run here (drawn up to this point) */
+                    if (pen && prev_h == pass)
+                        cairo_line_to(cr, X, Y);
+                    pen = 0;
+                    prev_h = hid;
+                    continue;
+                }
+                if (!pen && k > 0 && prev_h == !pass && isfinite(s->x[k - 1])) {
+                    double X0, Y0; /* start from the previous point: no gap */
+                    proj(ax, s->x[k - 1], s->y[k - 1], s->z[k - 1], &X0, &Y0);
+                    cairo_move_to(cr, X0, Y0);
+                    pen = 1;
+                }
+                if (pen)
+                    cairo_line_to(cr, X, Y);
+                else
+                    cairo_move_to(cr, X, Y);
+                pen = 1;
+                prev_h = hid;
             }
-            proj(ax, s->x[k], s->y[k], s->z[k], &X, &Y);
-            if (pen)
-                cairo_line_to(cr, X, Y);
-            else
-                cairo_move_to(cr, X, Y);
-            pen = 1;
+            cairo_stroke(cr);
         }
-        cairo_stroke(cr);
     }
     legend_entry le[32];
     int nle = 0;

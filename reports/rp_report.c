@@ -334,8 +334,6 @@ static void path_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char *ta
     rp_axes_xlabel(top, "range x (m)");
     rp_axes_ylabel(top, "cross range y (m)");
     rp_axes_equal(top, 1);
-    if (equal)
-        rp_axes_equal(side, 1);
     int labelled = 0;
     for (size_t i = 0; i < n; i++) {
         size_t nx;
