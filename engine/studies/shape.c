@@ -1,25 +1,25 @@
 /*
  * shape.c - trajectory shaping (CALIBRATION.md C6).
  *
- * Unknowns (6): rotor speed at two knots, the pulse length T, and the IM angle
- * (azimuth for "around", pitch for "over") at t = 0, T/3, 2T/3 and T, all
- * piecewise linear from power-on.  The speed history ramps up at the scene's
- * 12,000 r/min/s, moves linearly from the first to the second level over the
- * pulse, and coasts down after T (engine/rotor.c).
+ * Unknowns (7): rotor speed at the end of the ramp-up and at power-off
+ * (linear in between), the pulse length T, and the IM angle (azimuth for
+ * "around", pitch for "over") at t = 0, T/3, 2T/3 and T, all piecewise linear
+ * from power-on.  The speed history ramps up at 12,000 r/min/s and coasts down
+ * after T (engine/rotor.c).
  *
- * Objective (minimised by rc_nelder_mead; penalties are exact, linear):
- *   J = charge_mAh
- *     + 1000 * [obstacle contact] + 200 * max(0, margin - clearance)
- *     + 50 * max(0, x_beyond - x_rest)           land beyond the cylinder
- *     + 20 * max(0, |y_rest| - y_tol)            ... behind it, not beside it
- * "around" is optimised on the free flight (obstacle removed, so no contact
- * discontinuities) with the clearance taken as the horizontal distance of the
- * cage (radius 12.7 cm) from the cylinder's footprint along the CG path
- * (history.csv at 50 Hz), with 0.2 m extra margin: positive means the path
- * never passes over or through the footprint.  "over" uses the real cylinder
- * and the engine's min_obstacle_clearance_m.  Four starts run on threads; the
- * best point is written as a scene and rerun with the real cylinder, whose
- * clearance and contact flag are what the header of the scene reports.
+ * Each candidate is flown with the obstacle removed (no contact jumps) and
+ * scored on its CG path (history.csv at 50 Hz), the vehicle taken as a sphere
+ * of 0.2 m about the CG: d = the smallest distance from the cylinder's
+ * footprint ("around": the cylinder as if infinitely tall, so the path may not
+ * pass over it) or from the solid cylinder ("over"), negative inside.
+ * Objective (minimised by rc_nelder_mead; exact linear penalties):
+ *   J = charge_mAh + 200 max(0, 0.3 m - d)
+ *     + 50 max(0, x_c + r + 0.8 m - x_rest)       land beyond the cylinder
+ *     + 20 max(0, |y_rest - y_c| - r / 2)        ... behind it, not beside it
+ * Four starts run on threads; the best point is written as a scene and flown
+ * again with the real cylinder: its min_obstacle_clearance_m and contact flag
+ * (real contacts in the engine) are what the scene's header reports and what
+ * tests/studies/test_shape.c checks.
  */
 #include "shape.h"
 #include "optim.h"
@@ -35,7 +35,7 @@
 
 #define NPAR 7
 #define MARGIN_M 0.3
-#define CAGE_RADIUS_M 0.127 /* half the 25.4 cm cage diameter */
+#define BODY_RADIUS_M 0.2 /* CG to the farthest hull point (F, 20 cm above it), rounded up */
 
 typedef struct shape_ctx {
     const rc_scene *base; /* with the real cylinder */
@@ -137,11 +137,12 @@ typedef struct shape_eval {
     char msg[256];
 } shape_eval;
 
-static rc_scene *make_scene(const rc_scene *base, const double *x, int around, int tall, const rc_shape_geometry *g,
+static rc_scene *make_scene(const rc_scene *base, const double *x, int around, const rc_shape_geometry *g,
                             rc_error *err)
 {
     char speed[256], angle[512];
     double T;
+    (void)g;
     decode(x, around, speed, sizeof speed, angle, sizeof angle, &T);
     rc_scene *sc = rc_scene_clone(base);
     if (!sc)
@@ -151,21 +152,15 @@ static rc_scene *make_scene(const rc_scene *base, const double *x, int around, i
         rc_scene_free(sc);
         return NULL;
     }
-    if (tall) {
-        char obs[256];
-        snprintf(obs, sizeof obs, "[{type: cylinder, x_m: %.17g, y_m: %.17g, radius_m: %.17g, height_m: 1000}]",
-                 g->x_m, g->y_m, g->radius_m);
-        if (rc_scene_set(sc, "obstacles", obs, err)) {
-            rc_scene_free(sc);
-            return NULL;
-        }
-    }
     return sc;
 }
 
-/* Horizontal clearance of the cage from the cylinder's footprint along the CG
- * path of history.csv in dir (negative inside, continuous in the unknowns). */
-static double path_clearance(const char *dir, const rc_shape_geometry *g)
+/* Clearance of the vehicle from the cylinder along the CG path of history.csv
+ * in dir, the vehicle taken as a sphere of BODY_RADIUS_M about its CG:
+ * "around": horizontal distance from the footprint (the cylinder as if
+ * infinitely tall); "over": signed distance from the solid cylinder.  Negative
+ * inside, continuous in the unknowns (unlike contact). */
+static double path_clearance(const char *dir, const rc_shape_geometry *g, int around)
 {
     char path[4200];
     snprintf(path, sizeof path, "%s/history.csv", dir);
@@ -173,7 +168,7 @@ static double path_clearance(const char *dir, const rc_shape_geometry *g)
     if (!f)
         return NAN;
     char line[8192];
-    int ix = -1, iy = -1;
+    int ix = -1, iy = -1, ia = -1, it = -1;
     if (fgets(line, sizeof line, f)) {
         int col = 0;
         for (char *tok = strtok(line, ",\n"); tok; tok = strtok(NULL, ",\n"), col++) {
@@ -181,22 +176,42 @@ static double path_clearance(const char *dir, const rc_shape_geometry *g)
                 ix = col;
             if (!strcmp(tok, "y_m"))
                 iy = col;
+            if (!strcmp(tok, "altitude_m"))
+                ia = col;
+            if (!strcmp(tok, "t_s"))
+                it = col;
         }
     }
     double best = HUGE_VAL;
-    while (ix >= 0 && iy >= 0 && fgets(line, sizeof line, f)) {
-        double xv = NAN, yv = NAN;
+    while (ix >= 0 && iy >= 0 && ia >= 0 && it >= 0 && fgets(line, sizeof line, f)) {
+        double xv = NAN, yv = NAN, av = NAN, tv = NAN;
         int col = 0;
         for (char *p = line; p && *p; col++) {
             if (col == ix)
                 xv = strtod(p, NULL);
             if (col == iy)
                 yv = strtod(p, NULL);
+            if (col == ia)
+                av = strtod(p, NULL);
+            if (col == it)
+                tv = strtod(p, NULL);
             p = strchr(p, ',');
             if (p)
                 p++;
         }
-        double d = hypot(xv - g->x_m, yv - g->y_m) - g->radius_m - CAGE_RADIUS_M;
+        (void)tv;
+        double dr = hypot(xv - g->x_m, yv - g->y_m) - g->radius_m;
+        double d;
+        if (around) {
+            d = dr;
+        } else {
+            double dz = av - g->height_m;
+            if (dr < 0 && dz < 0)
+                d = fmax(dr, dz); /* inside: minus the depth */
+            else
+                d = hypot(fmax(dr, 0.0), fmax(dz, 0.0));
+        }
+        d -= BODY_RADIUS_M;
         if (d < best)
             best = d;
     }
@@ -209,86 +224,53 @@ static void evaluate(const rc_scene *base, const rc_shape_geometry *g, int aroun
 {
     memset(e, 0, sizeof *e);
     rc_error err = {0};
-    if (around) {
-        /* around: optimise on the free path (no obstacle: no contact jumps) and
-         * the horizontal clearance of its footprint; verified on the real scene */
-        rc_scene *sc = make_scene(base, x, around, 0, g, &err);
-        if (!sc || rc_scene_set(sc, "obstacles", "[]", &err)) {
-            if (sc)
-                rc_scene_free(sc);
-            e->j = 1e9;
-            e->code = RC_ERR_INPUT;
-            snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
-            return;
-        }
-        char dir[] = "/tmp/rc_shape_XXXXXX";
-        if (!mkdtemp(dir)) {
+    /* optimised on the free flight (obstacle removed: no contact jumps) and the
+     * path's geometric clearance; the result is verified on the real scene */
+    rc_scene *sc = make_scene(base, x, around, g, &err);
+    if (!sc || rc_scene_set(sc, "obstacles", "[]", &err)) {
+        if (sc)
             rc_scene_free(sc);
-            e->j = 1e9;
-            e->code = RC_ERR_RUNTIME;
-            return;
-        }
-        rc_summary sum;
-        memset(&sum, 0, sizeof sum);
-        rc_run_options o = {0};
-        o.out_dir = dir;
-        o.write_history = 1;
-        o.history_hz = 50;
-        o.quiet = 1;
-        e->code = rc_run(sc, &o, &sum, &err);
-        rc_scene_free(sc);
-        double d = e->code == RC_OK ? path_clearance(dir, g) : NAN;
-        char junk[4200];
-        snprintf(junk, sizeof junk, "%s/summary.json", dir);
-        remove(junk);
-        rmdir(dir);
-        if (e->code != RC_OK || isnan(d)) {
-            e->j = 1e8;
-            snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
-            return;
-        }
-        const rc_hop_summary *h = &sum.hop[0];
-        e->clearance = d;
-        e->charge = h->charge_mAh;
-        e->x_rest = h->launch_x_m + h->range_m;
-        e->y_rest = h->launch_y_m + h->cross_range_m;
-        e->max_alt = h->max_altitude_m;
-        double beyond = g->x_m + g->radius_m + MARGIN_M + 0.5;
-        double ytol = 0.5 * g->radius_m;
-        e->j = e->charge + 200.0 * fmax(0.0, MARGIN_M + 0.2 - d) + 50.0 * fmax(0.0, beyond - e->x_rest) +
-               20.0 * fmax(0.0, fabs(e->y_rest - g->y_m) - ytol);
-        return;
-    }
-    rc_scene *sc = make_scene(base, x, around, around, g, &err);
-    if (!sc) {
         e->j = 1e9;
         e->code = RC_ERR_INPUT;
         snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
         return;
     }
+    char dir[] = "/tmp/rc_shape_XXXXXX";
+    if (!mkdtemp(dir)) {
+        rc_scene_free(sc);
+        e->j = 1e9;
+        e->code = RC_ERR_RUNTIME;
+        return;
+    }
     rc_summary sum;
     memset(&sum, 0, sizeof sum);
     rc_run_options o = {0};
+    o.out_dir = dir;
+    o.write_history = 1;
+    o.history_hz = 50;
     o.quiet = 1;
     e->code = rc_run(sc, &o, &sum, &err);
     rc_scene_free(sc);
-    if (e->code != RC_OK) {
+    double d = e->code == RC_OK ? path_clearance(dir, g, around) : NAN;
+    char junk[4200];
+    snprintf(junk, sizeof junk, "%s/summary.json", dir);
+    remove(junk);
+    rmdir(dir);
+    if (e->code != RC_OK || isnan(d)) {
         e->j = 1e8;
         snprintf(e->msg, sizeof e->msg, "%.250s", err.msg);
         return;
     }
     const rc_hop_summary *h = &sum.hop[0];
-    e->clearance = sum.min_obstacle_clearance_m;
-    e->contact = sum.obstacle_contact;
+    e->clearance = d;
     e->charge = h->charge_mAh;
     e->x_rest = h->launch_x_m + h->range_m;
     e->y_rest = h->launch_y_m + h->cross_range_m;
     e->max_alt = h->max_altitude_m;
     double beyond = g->x_m + g->radius_m + MARGIN_M + 0.5;
     double ytol = 0.5 * g->radius_m;
-    double c = isfinite(e->clearance) ? e->clearance : 100.0;
-    e->j = e->charge + 1000.0 * e->contact + 200.0 * fmax(0.0, MARGIN_M - c) +
-           50.0 * fmax(0.0, beyond - e->x_rest) + 20.0 * fmax(0.0, fabs(e->y_rest - g->y_m) - ytol);
+    e->j = e->charge + 200.0 * fmax(0.0, MARGIN_M - d) + 50.0 * fmax(0.0, beyond - e->x_rest) +
+           20.0 * fmax(0.0, fabs(e->y_rest - g->y_m) - ytol);
 }
 
 static double objective(const double *x, void *vctx)
@@ -398,7 +380,7 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
     rc_error e2 = {0};
     evaluate(base, &g, around, x, &opt);
     /* the committed scene has the real cylinder: report its figures too */
-    rc_scene *fin = make_scene(base, x, around, 0, &g, &e2);
+    rc_scene *fin = make_scene(base, x, around, &g, &e2);
     memset(&real, 0, sizeof real);
     if (fin) {
         rc_summary sum;
@@ -439,7 +421,7 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
             "# obstacle contact %d, rest at (%.2f, %.2f) m, max altitude %.2f m, charge %.3f mAh.\n",
             around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g.radius_m, g.height_m,
             around ? "azimuth" : "pitch", around ? "around" : "over", o->base ? " --base " : "",
-            o->base ? o->base : "", total, opt.j, real.clearance, around ? "footprint path" : "real cylinder", opt.clearance,
+            o->base ? o->base : "", total, opt.j, real.clearance, around ? "free path vs the footprint" : "free path vs the solid", opt.clearance,
             real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
     fprintf(f, "name: shaping_%s\ninclude: %s\nrotor:\n  speed_table: %s\nvehicle:\n  %s: %s\n",
             around ? "around" : "over", inc, speed, around ? "im_azimuth_deg" : "im_pitch_deg", angle);
