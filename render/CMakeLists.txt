@@ -4,6 +4,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(Threads REQUIRED)
 
 add_library(rc_render STATIC
   rr_gl.c rr_math.c rr_mesh.c rr_track.c rr_camera.c rr_scene.c rr_hud.c
@@ -12,4 +13,4 @@ target_include_directories(rc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_render PRIVATE ${RC_WARNINGS})
 target_compile_definitions(rc_render PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}")
 target_link_libraries(rc_render PUBLIC rc_snapshot
-  PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::PNG PkgConfig::CAIRO m)
+  PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::PNG PkgConfig::CAIRO m Threads::Threads)

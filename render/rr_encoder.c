@@ -2,6 +2,7 @@
 #include "rr_encoder.h"
 
 #include <errno.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +14,17 @@
 #include <libavutil/opt.h>
 
 struct rr_encoder {
+    /* the worker thread converts and encodes while the caller renders the
+     * next frame; two slots hold frames handed over but not yet encoded */
+    pthread_t th;
+    int th_started;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    uint8_t *slot[2];
+    int w, h;
+    uint64_t submitted, done;
+    int stop, failed, sync_init;
+    char werr[512];
     char *path, *part;
     AVFormatContext *oc;
     AVCodecContext *cc;
@@ -30,10 +42,29 @@ static void av_err(char *err, size_t errlen, const char *what, int e)
     snprintf(err, errlen, "%s: %s", what, buf);
 }
 
+static void stop_worker(rr_encoder *e)
+{
+    if (!e->th_started)
+        return;
+    pthread_mutex_lock(&e->mu);
+    e->stop = 1;
+    pthread_cond_broadcast(&e->cv);
+    pthread_mutex_unlock(&e->mu);
+    pthread_join(e->th, NULL);
+    e->th_started = 0;
+}
+
 static void free_encoder(rr_encoder *e)
 {
     if (!e)
         return;
+    stop_worker(e);
+    if (e->sync_init) {
+        pthread_mutex_destroy(&e->mu);
+        pthread_cond_destroy(&e->cv);
+    }
+    free(e->slot[0]);
+    free(e->slot[1]);
     av_frame_free(&e->frame);
     av_packet_free(&e->pkt);
     avcodec_free_context(&e->cc);
@@ -46,6 +77,8 @@ static void free_encoder(rr_encoder *e)
     free(e->part);
     free(e);
 }
+
+static void *worker(void *arg);
 
 /* x264 (core 164, Debian 12) AVX-512 code reads uninitialised memory in its
  * macroblock-tree pass: the output bytes then change from run to run
@@ -194,6 +227,22 @@ rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *er
         goto fail;
     }
     e->header_written = 1;
+    e->w = o->width;
+    e->h = o->height;
+    e->slot[0] = malloc((size_t)o->width * (size_t)o->height * 4);
+    e->slot[1] = malloc((size_t)o->width * (size_t)o->height * 4);
+    if (!e->slot[0] || !e->slot[1]) {
+        snprintf(err, errlen, "out of memory");
+        goto fail;
+    }
+    pthread_mutex_init(&e->mu, NULL);
+    pthread_cond_init(&e->cv, NULL);
+    e->sync_init = 1;
+    if (pthread_create(&e->th, NULL, worker, e) != 0) {
+        snprintf(err, errlen, "cannot start the encoder thread");
+        goto fail;
+    }
+    e->th_started = 1;
     return e;
 fail:
     av_dict_free(&opts);
@@ -260,7 +309,7 @@ static int encode(rr_encoder *e, AVFrame *frame, char *err, size_t errlen)
     }
 }
 
-int rr_encoder_frame(rr_encoder *e, const uint8_t *bgra, int stride, char *err, size_t errlen)
+static int encode_bgra(rr_encoder *e, const uint8_t *bgra, int stride, char *err, size_t errlen)
 {
     int r = av_frame_make_writable(e->frame);
     if (r < 0) {
@@ -273,12 +322,64 @@ int rr_encoder_frame(rr_encoder *e, const uint8_t *bgra, int stride, char *err, 
     return encode(e, e->frame, err, errlen);
 }
 
+static void *worker(void *arg)
+{
+    rr_encoder *e = arg;
+    pthread_mutex_lock(&e->mu);
+    for (;;) {
+        while (e->done == e->submitted && !e->stop)
+            pthread_cond_wait(&e->cv, &e->mu);
+        if (e->done == e->submitted || e->failed)
+            break; /* stopped and drained */
+        const uint8_t *px = e->slot[e->done % 2];
+        pthread_mutex_unlock(&e->mu);
+        char err[512] = "";
+        int r = encode_bgra(e, px, 4 * e->w, err, sizeof err);
+        pthread_mutex_lock(&e->mu);
+        if (r != 0) {
+            e->failed = 1;
+            snprintf(e->werr, sizeof e->werr, "%s", err);
+        }
+        e->done++;
+        pthread_cond_broadcast(&e->cv);
+    }
+    pthread_mutex_unlock(&e->mu);
+    return NULL;
+}
+
+int rr_encoder_frame(rr_encoder *e, const uint8_t *bgra, int stride, char *err, size_t errlen)
+{
+    pthread_mutex_lock(&e->mu);
+    while (e->submitted - e->done >= 2 && !e->failed)
+        pthread_cond_wait(&e->cv, &e->mu);
+    if (e->failed) {
+        snprintf(err, errlen, "%s", e->werr);
+        pthread_mutex_unlock(&e->mu);
+        return -1;
+    }
+    uint8_t *dst = e->slot[e->submitted % 2];
+    pthread_mutex_unlock(&e->mu);
+    for (int y = 0; y < e->h; y++)
+        memcpy(dst + (size_t)y * 4 * (size_t)e->w, bgra + (size_t)y * (size_t)stride,
+               4 * (size_t)e->w);
+    pthread_mutex_lock(&e->mu);
+    e->submitted++;
+    pthread_cond_broadcast(&e->cv);
+    pthread_mutex_unlock(&e->mu);
+    return 0;
+}
+
 int rr_encoder_close(rr_encoder *e, int commit, char *err, size_t errlen)
 {
     if (!e)
         return 0;
     int rc = 0;
-    if (commit) {
+    stop_worker(e); /* encodes what was handed over */
+    if (e->failed && commit) {
+        snprintf(err, errlen, "%s", e->werr);
+        rc = -1;
+    }
+    if (commit && rc == 0) {
         if (encode(e, NULL, err, errlen) != 0)
             rc = -1;
         if (rc == 0) {

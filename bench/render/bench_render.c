@@ -19,6 +19,14 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static double cpu(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+           (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
 static int cmp(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -51,7 +59,7 @@ int main(int argc, char **argv)
     snprintf(mp4, sizeof mp4, "%s/hop.mp4", dir);
     if (rt_synth_write(snap, 10.0, 500.0) != 0)
         return 1;
-    double fr[50], fe[50];
+    double fr[50], fe[50], cr[50], ce[50];
     for (int pass = 0; pass < 2; pass++)
         for (int r = 0; r < runs; r++) {
             rc_render_opts o;
@@ -66,19 +74,21 @@ int main(int argc, char **argv)
             /* time only the frames: subtract a 1-frame run (setup, scan, JIT) */
             rc_render_opts o1 = o;
             o1.max_frames = 1;
-            double t0 = now();
+            double c0 = cpu(), t0 = now();
             if (rc_render(snap, &o1, err, sizeof err) != 0) {
                 fprintf(stderr, "bench_render: %s\n", err);
                 return 1;
             }
-            double t1 = now();
+            double t1 = now(), c1 = cpu();
             if (rc_render(snap, &o, err, sizeof err) != 0) {
                 fprintf(stderr, "bench_render: %s\n", err);
                 return 1;
             }
-            double t2 = now();
+            double t2 = now(), c2 = cpu();
             double per = ((t2 - t1) - (t1 - t0)) / (frames - 1 > 0 ? frames - 1 : 1);
             (pass == 0 ? fr : fe)[r] = per > 0 ? 1.0 / per : 0;
+            (pass == 0 ? cr : ce)[r] =
+                1e3 * ((c2 - c1) - (c1 - c0)) / (frames - 1 > 0 ? frames - 1 : 1);
         }
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
@@ -94,6 +104,8 @@ int main(int argc, char **argv)
     printf("render only:     %.1f fps (median)\n", median(fr, runs));
     printf("render + encode: %.1f fps (median; x264 veryfast crf 20, 1 thread)\n",
            median(fe, runs));
+    printf("CPU time per frame (all threads): render %.1f ms, render + encode %.1f ms\n",
+           median(cr, runs), median(ce, runs));
     printf("peak RSS:        %.1f MB\n", (double)ru.ru_maxrss / 1024.0);
     printf("load average at end: %.2f on %ld cores\n", load[0], sysconf(_SC_NPROCESSORS_ONLN));
     remove(mp4);
