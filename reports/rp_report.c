@@ -140,6 +140,29 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
             free(cells[k]);
         free(cells);
     }
+    if (n) {
+        static const char *const keys[] = {"rotor.speed_rpm", "rotor.pulse_s", "vehicle.im_mass_g",
+                                           "vehicle.im_offset_cm", "vehicle.battery_mAh",
+                                           "wind.speed_mps"};
+        const char *hdr[] = {"scene", "speed (r/min)", "pulse (s)", "IM mass (g)",
+                             "IM offset (cm)", "battery (mAh)", "wind (m/s)"};
+        char **cells = calloc(n * 7, sizeof *cells);
+        for (size_t i = 0; i < n && cells; i++) {
+            const rp_json *p = rp_json_get(runs[i].summary, "parameters");
+            cells[i * 7] = rp_strdup(runs[i].name);
+            for (int k = 0; k < 6; k++) {
+                char v[128];
+                rp_json_format(rp_json_get(p, keys[k]), v, sizeof v);
+                cells[i * 7 + 1 + (size_t)k] = rp_strdup(v[0] ? v : "-");
+            }
+        }
+        rp_doc_heading(d, "Key parameters (every key: the parameter tables)", 11.5);
+        if (cells)
+            rp_doc_table(d, 7, NULL, hdr, (const char *const *)cells, n, 8, NULL, NULL);
+        for (size_t k = 0; cells && k < n * 7; k++)
+            free(cells[k]);
+        free(cells);
+    }
     if (c->opt->notes && *c->opt->notes) {
         rp_doc_heading(d, "Notes", 11.5);
         rp_doc_paragraph(d, c->opt->notes, 9);

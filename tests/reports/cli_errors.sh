@@ -27,4 +27,22 @@ grep -q "nothing: neither a scene file nor a run directory" "$work/err.txt" || f
 # no --out
 "$bin" report "$work/run" 2> "$work/err.txt"
 [ $? -eq 2 ] || fail "no --out should exit 2"
+# a good run directory: the report builds, byte-identical under SOURCE_DATE_EPOCH
+mkdir -p "$work/good"
+printf '{"scene": "good", "engine_version": 1, "max_altitude_m": 1.5, "parameters": {"rotor.speed_rpm": 3000}}\n' > "$work/good/summary.json"
+{
+  echo "t_s,x_m,y_m,altitude_m,theta_deg,vx_mps,vy_mps,vz_mps,rotor_speed_rpm,thrust_N,power_W"
+  i=0
+  while [ $i -le 50 ]; do
+    echo "$i,$((i * 2)),0,$((i * (50 - i))),0,1,0,0,3000,1,20"
+    i=$((i + 1))
+  done
+} > "$work/good/history.csv"
+for k in 1 2; do
+  # same command line (it is printed on the title page), copied aside
+  SOURCE_DATE_EPOCH=1700000000 "$bin" report "$work/good" --out "$work/good.pdf" --no-render \
+      --work "$work/w" 2> "$work/err.txt" || fail "good report: $(cat "$work/err.txt")"
+  mv "$work/good.pdf" "$work/good$k.pdf"
+done
+cmp -s "$work/good1.pdf" "$work/good2.pdf" || fail "PDFs differ under SOURCE_DATE_EPOCH"
 echo "ok"
