@@ -7,32 +7,32 @@ rotor:
   # CALIBRATION.md B1-B3, weights 1 / 1 / 0.5 / 0.3; objective 0.01082.
   thrust_coeff_N_per_rpm2: 1.43394e-07   # k_T, out of ground effect
   ge_gain: 0.802557                   # a in G = 1 + a exp(-h / (b R))
-  ge_length: 1.14988                 # b, rotor radii
+  ge_length: 1.14988                  # b, rotor radii
   # Stage 2: the three published power peaks (111, 39, 22.2 W; B1-B3) on the fitted
   # motion; same decay length as the thrust.  Objective 0.0004581.
   power_coeff_W: 0.79866             # k_P at 1000 r/min
-  power_exp: 3.5548                 # n_P
-  power_ge_gain: 0             # a_P
+  power_exp: 3.5548                   # n_P
+  power_ge_gain: 0                    # a_P
   power_ge_length: 1.14988
   # Current law fitted to the hop counts (228, 33, 289 hops; B1-B3), not to the power
   # (Known tensions: the 111 W peak is not the level during the pulse).  Objective 6.935e-05.
   current_coeff_A: 0.190902           # k_I at 1000 r/min
-  current_exp: 2.94823               # n_I
+  current_exp: 2.94823                # n_I
   pulse_definition: profile           # docs/calibration.md: the published numbers favour it
 # Base vehicle (no IM, no battery) and battery, in closed form from the two composite
 # configurations of the performance paper's Table 2 (CALIBRATION.md A3/A4; A2 is
 # inconsistent with them and not used).  Battery masses from A5 (13.7 / 19.8 / 24.6 g).
 base:
-  mass_g: 64.6           # 90.4 - 19.8 - 6 = 88.3 - 13.7 - 10
-  cg_sl_cm: -0.0252978         # least squares with battery SL and Ixz (2 SL, 2 Ixz equations)
-  cg_wl_cm: 19.3012         # the two WL moment balances, solved with the battery WL
+  mass_g: 64.6                        # 90.4 - 19.8 - 6 = 88.3 - 13.7 - 10
+  cg_sl_cm: -0.0252978                # least squares with battery SL and Ixz (2 SL, 2 Ixz equations)
+  cg_wl_cm: 19.3012                   # the two WL moment balances, solved with the battery WL
   ixx_gcm2: 3041.08         # about the base CG
   iyy_gcm2: 3219.51
   izz_gcm2: 736.657
   ixz_gcm2: 10.125         # tensor element; same least squares
 battery:
-  sl_cm: 0.0843114            # same least squares
-  wl_cm: 24.4131            # solved with the base WL
+  sl_cm: 0.0843114                    # same least squares
+  wl_cm: 24.4131                      # solved with the base WL
   kxx_cm2: 0          # own inertia per gram (negative solutions clamped to 0)
   kyy_cm2: 0
   kzz_cm2: 1.38935
