@@ -363,9 +363,33 @@ static void path_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char *ta
         double *x = rp_run_col(runs[i], "x_m", &nx), *y = rp_run_col(runs[i], "y_m", &nx),
                *z = rp_run_col(runs[i], "altitude_m", &nx);
         rp_style st = rp_line_style((int)i, run_dash(i));
-        rp_axes3d_line(a3, x, y, z, nx, st, runs[i]->name);
-        rp_axes_line(side, x, z, nx, st, runs[i]->name);
-        rp_axes_line(top, x, y, nx, st, NULL);
+        size_t nh;
+        double *hop = n == 1 ? rp_run_col(runs[i], "hop", &nh) : NULL;
+        double maxhop = 0;
+        for (size_t k = 0; hop && k < nh; k++)
+            maxhop = fmax(maxhop, hop[k]);
+        if (hop && maxhop >= 1 && maxhop < 16) {
+            /* one scene of several hops: a colour per hop, joined at the boundaries */
+            size_t a = 0;
+            while (a < nx) {
+                size_t b = a;
+                while (b + 1 < nx && hop[b + 1] == hop[a])
+                    b++;
+                size_t len = b + 2 <= nx ? b - a + 2 : b - a + 1;
+                char lab[64];
+                snprintf(lab, sizeof lab, "%s, hop %d", runs[i]->name, (int)hop[a] + 1);
+                rp_style hs = rp_line_style((int)hop[a], RP_SOLID);
+                rp_axes3d_line(a3, x + a, y + a, z + a, len, hs, lab);
+                rp_axes_line(side, x + a, z + a, len, hs, lab);
+                rp_axes_line(top, x + a, y + a, len, hs, NULL);
+                a = b + 1;
+            }
+        } else {
+            rp_axes3d_line(a3, x, y, z, nx, st, runs[i]->name);
+            rp_axes_line(side, x, z, nx, st, runs[i]->name);
+            rp_axes_line(top, x, y, nx, st, NULL);
+        }
+        free(hop);
         add_obstacles_3d(a3, runs[i], &labelled);
         add_obstacles_2d(side, runs[i], 1);
         add_obstacles_2d(top, runs[i], 0);
@@ -378,7 +402,7 @@ static void path_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char *ta
     rpi_emit(c, f, name, 0,
              "CG path: oblique 3-D view (altitude vs cross range vs range) with its ground track "
              "(grey), side view and top view (equal scales). Line styles: first scene solid, second "
-             "dashed, third dotted.");
+             "dashed, third dotted; a single scene of several hops gets a colour per hop.");
 }
 
 typedef struct hist_panel {
