@@ -5,6 +5,9 @@
 #include "rc_render.h"
 
 #include <errno.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -219,6 +222,17 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
         snprintf(err, errlen, "nothing to write: give a video, a frames directory or a contact sheet");
         return 2;
     }
+#ifdef __GLIBC__
+    /* llvmpipe allocates and frees multi-megabyte blocks every frame; with
+     * glibc's defaults each one is a fresh mmap and page faults (30 % of the
+     * CPU time at 640x360).  Keep such blocks in the heap instead: memory
+     * stays flat, at its working-set size. */
+    if (!getenv("MALLOC_MMAP_THRESHOLD_") && !getenv("MALLOC_TRIM_THRESHOLD_")) {
+        mallopt(M_MMAP_THRESHOLD, 64 << 20);
+        mallopt(M_TRIM_THRESHOLD, 256 << 20);
+        mallopt(M_TOP_PAD, 16 << 20);
+    }
+#endif
     J.rd = rc_snap_reader_open(snapshots, err, errlen);
     if (!J.rd)
         return 2;
