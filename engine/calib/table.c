@@ -86,8 +86,18 @@ int rc_calib_table_write_csv(const rc_calib_table *t, const char *path, rc_error
     for (int i = 0; i < t->n; i++) {
         const rc_vrow *r = &t->rows[i];
         char note[400];
-        snprintf(note, sizeof note, "%s%s%s%s", r->relative ? "relative" : "absolute",
-                 r->informational ? "; informational" : "", r->note[0] ? "; " : "", r->note);
+        const char *rest = r->note;
+        const char *info = "";
+        if (r->informational && !strncmp(rest, "tension", 7)) {
+            info = "; informational (tension)";
+            rest += 7;
+            while (*rest == ':' || *rest == ' ')
+                rest++;
+        } else if (r->informational) {
+            info = "; informational";
+        }
+        snprintf(note, sizeof note, "%s%s%s%s", r->relative ? "relative" : "absolute", info,
+                 rest[0] ? "; " : "", rest);
         csv_str(f, r->case_name);
         fputc(',', f);
         csv_str(f, r->quantity);
@@ -123,7 +133,7 @@ void rc_calib_table_print(const rc_calib_table *t, FILE *f)
         }
         fprintf(f, "%-14s %-48s %-6s %10.4g %10.4g %9s %8s  %s%s%s\n", r->case_name, r->quantity,
                 r->unit, r->published, r->simulated, e, tol,
-                r->pass ? "pass" : (r->informational ? "info-out" : "FAIL"),
+                r->pass ? "pass" : (r->informational ? "outside" : "FAIL"),
                 r->informational ? " (informational)" : "", "");
     }
     int np = 0;

@@ -126,7 +126,7 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
     hh = &h[2][0];
     cs = "jgcd2009";
     ADD(t, cs, "max altitude (measured)", "m", 0.77, s->max_altitude_m, 0.10, 1, 0, "fit target (sets the unpublished power-off time)");
-    ADD(t, cs, "distance (paper's sim)", "m", 1.57, s->distance_m, 0.20, 1, 1, "tension (docs/calibration.md): B3's 237 m / 289 hops = 0.82 m per hop; fit target (weight 0.3); flies aft");
+    ADD(t, cs, "distance (paper's sim)", "m", 1.57, s->distance_m, 0.20, 1, 1, "tension: B3's 237 m / 289 hops = 0.82 m per hop (docs/calibration.md); fit target (weight 0.3); flies aft");
     ADD(t, cs, "distance (measured)", "m", 1.73, s->distance_m, 0.20, 1, 1, "tension: B3 total range / hops = 0.82 m per hop");
     ADD(t, cs, "max pitch in flight (paper's sim)", "deg", 14.5, hh->pitch_max_flight, 0.30, 1, 0, "");
     ADD(t, cs, "max pitch in flight (measured)", "deg", 8.5, hh->pitch_max_flight, 0.30, 1, 1, "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim");
@@ -175,7 +175,7 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
     ADD(t, cs, "distance rises hop to hop", "1=yes", 1, up_dist, 0, 0, 0, "B4 trend");
     ADD(t, cs, "hops per battery fall hop to hop", "1=yes", 1, down_hops, 0, 0, 0, "B4 trend");
     ADD(t, cs, "mean |yaw| per hop", "deg", 1.32, nh ? yaw / nh : NAN, 0.5, 1, 1,
-        "B4: trend checks only; the model has no rotor torque (MODEL.md 5)");
+        "B4: trend checks only; no rotor torque in the model (MODEL.md 5); the yaw comes from the landing");
 
     for (int i = 0; i < 4; i++)
         rc_scene_free(c[i].scene);

@@ -61,7 +61,7 @@ static void table_counts(void **st)
     assert_non_null(fgets(line, sizeof line, f));
     assert_non_null(strstr(line, ",0,relative"));
     assert_non_null(fgets(line, sizeof line, f));
-    assert_non_null(strstr(line, ",0,relative; informational; tension"));
+    assert_non_null(strstr(line, ",0,relative; informational (tension)"));
     fclose(f);
     rc_calib_table_free(&t);
 }
