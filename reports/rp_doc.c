@@ -42,16 +42,21 @@ rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp
         rp_error_set(err, "%s: out of memory", path);
         return NULL;
     }
-    d->path = rp_strdup(path);
-    size_t n = strlen(path) + 6;
-    d->part = malloc(n);
-    snprintf(d->part, n, "%s.part", path);
-    d->surf = cairo_pdf_surface_create(d->part, RP_PAGE_W, RP_PAGE_H);
+    if (!path) { /* dry run: lay the document out, write nothing */
+        d->surf = cairo_pdf_surface_create_for_stream(NULL, NULL, RP_PAGE_W, RP_PAGE_H);
+    } else {
+        d->path = rp_strdup(path);
+        size_t n = strlen(path) + 6;
+        d->part = malloc(n);
+        snprintf(d->part, n, "%s.part", path);
+        d->surf = cairo_pdf_surface_create(d->part, RP_PAGE_W, RP_PAGE_H);
+    }
     if (cairo_surface_status(d->surf) != CAIRO_STATUS_SUCCESS) {
-        rp_error_set(err, "%s: cannot create: %s", d->part,
+        rp_error_set(err, "%s: cannot create: %s", d->part ? d->part : "(dry run)",
                      cairo_status_to_string(cairo_surface_status(d->surf)));
         cairo_surface_destroy(d->surf);
-        remove(d->part);
+        if (d->part)
+            remove(d->part);
         free(d->path);
         free(d->part);
         free(d);
@@ -77,6 +82,36 @@ cairo_t *rp_doc_cr(rp_doc *d)
 }
 
 int rp_doc_page_number(const rp_doc *d) { return d->page; }
+
+void rp_doc_contents_line(rp_doc *d, int level, const char *title, int page)
+{
+    double size = level == 0 ? 10 : 9, lh = size * 1.6;
+    rp_doc_need(d, lh);
+    cairo_t *cr = rp_doc_cr(d);
+    char link[64], num[16];
+    snprintf(link, sizeof link, "page=%d", page);
+    snprintf(num, sizeof num, "%d", page);
+    double x = RP_MARGIN + (level ? 16 : 0), base = d->y + size;
+    cairo_tag_begin(cr, CAIRO_TAG_LINK, link);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    double tw = rp_text(cr, x, base, title, size, RP_LEFT, RP_BASELINE, 0, level == 0);
+    double nw = rp_text_width(cr, num, size, 0);
+    rp_text(cr, RP_PAGE_W - RP_MARGIN, base, num, size, RP_RIGHT, RP_BASELINE, 0, 0);
+    /* dotted leader */
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    double dash[2] = {0.8, 2.5};
+    cairo_save(cr);
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_line_width(cr, 0.8);
+    if (x + tw + 6 < RP_PAGE_W - RP_MARGIN - nw - 6) {
+        cairo_move_to(cr, x + tw + 6, base);
+        cairo_line_to(cr, RP_PAGE_W - RP_MARGIN - nw - 6, base);
+        cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+    cairo_tag_end(cr, CAIRO_TAG_LINK);
+    d->y += lh;
+}
 double rp_doc_y(const rp_doc *d) { return d->y; }
 void rp_doc_set_y(rp_doc *d, double y) { d->y = y; }
 
@@ -254,7 +289,8 @@ void rp_doc_figure(rp_doc *d, rp_fig *f, double h, const char *caption)
         rp_doc_new_page(d);
     }
     cairo_t *cr = rp_doc_cr(d);
-    rp_fig_draw(f, cr, RP_MARGIN - 6, d->y, RP_PAGE_W - 2 * RP_MARGIN + 12, h);
+    if (d->path) /* a dry run only needs the layout */
+        rp_fig_draw(f, cr, RP_MARGIN - 6, d->y, RP_PAGE_W - 2 * RP_MARGIN + 12, h);
     d->y += h + 4;
     if (caption) {
         cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
@@ -276,12 +312,14 @@ int rp_doc_image(rp_doc *d, const char *png_path, double max_h, const char *capt
         s = max_h / ih;
     rp_doc_need(d, ih * s + (caption ? 24 : 4));
     cairo_t *cr = rp_doc_cr(d);
-    cairo_save(cr);
-    cairo_translate(cr, RP_MARGIN + (maxw - iw * s) / 2, d->y);
-    cairo_scale(cr, s, s);
-    cairo_set_source_surface(cr, img, 0, 0);
-    cairo_paint(cr);
-    cairo_restore(cr);
+    if (d->path) {
+        cairo_save(cr);
+        cairo_translate(cr, RP_MARGIN + (maxw - iw * s) / 2, d->y);
+        cairo_scale(cr, s, s);
+        cairo_set_source_surface(cr, img, 0, 0);
+        cairo_paint(cr);
+        cairo_restore(cr);
+    }
     cairo_surface_destroy(img);
     d->y += ih * s + 4;
     if (caption)
@@ -308,10 +346,16 @@ int rp_doc_close(rp_doc *d, rp_error *err)
         st = cairo_surface_status(d->surf);
     cairo_surface_destroy(d->surf);
     if (st != CAIRO_STATUS_SUCCESS) {
-        rp_error_set(err, "%s: cannot write the PDF: %s", d->part, cairo_status_to_string(st));
-        remove(d->part);
+        rp_error_set(err, "%s: cannot write the PDF: %s", d->part ? d->part : "(dry run)",
+                     cairo_status_to_string(st));
+        if (d->part)
+            remove(d->part);
         doc_free(d);
         return -1;
+    }
+    if (!d->path) {
+        doc_free(d);
+        return 0;
     }
     if (rename(d->part, d->path) != 0) {
         rp_error_set(err, "%s: cannot rename to %s", d->part, d->path);
@@ -330,6 +374,7 @@ void rp_doc_abort(rp_doc *d)
     cairo_destroy(d->cr);
     cairo_surface_finish(d->surf);
     cairo_surface_destroy(d->surf);
-    remove(d->part);
+    if (d->part)
+        remove(d->part);
     doc_free(d);
 }

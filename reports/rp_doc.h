@@ -13,7 +13,10 @@
 
 typedef struct rp_doc rp_doc;
 
+/* path NULL: a dry run that lays the pages out and writes nothing. */
 rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp_error *err);
+/* One line of a table of contents, linked to the page. */
+void rp_doc_contents_line(rp_doc *d, int level, const char *title, int page);
 /* Current page's context; a page is begun implicitly. */
 cairo_t *rp_doc_cr(rp_doc *d);
 /* Bookmark at the current page: level 0 section, 1 subsection. */

@@ -6,16 +6,31 @@
 #include "rp_report.h"
 #include "rp_run.h"
 
+#define RP_MAX_TOC 200
+
+typedef struct rp_toc {
+    char title[160];
+    int level, page;
+} rp_toc;
+
 typedef struct rp_ctx {
     rp_doc *doc;
     const rp_options *opt;
     rp_error *err;
     int failed; /* first export error; reported at the end */
     int nfig;
+    int dry;    /* layout pass: no file, no figure export */
+    rp_toc toc[RP_MAX_TOC]; /* sections as laid out by this pass */
+    int ntoc;
+    const rp_toc *prev;     /* the layout pass's sections, for the contents page */
+    int nprev;
 } rp_ctx;
 
-int rpi_begin(rp_ctx *c, const rp_options *opt, const char *title, rp_error *err);
-int rpi_end(rp_ctx *c);
+/* Lay the document out once (dry), then write it with a contents page that
+ * knows every section's page. body draws everything after rpi_begin. */
+typedef void (*rpi_body_fn)(rp_ctx *c, void *arg);
+int rpi_two_pass(const rp_options *opt, const char *title, rp_error *err, rpi_body_fn body,
+                 void *arg);
 /* Draw a figure into the document (h <= 0: rest of the page), export it when
  * --figures is set, free it. */
 void rpi_emit(rp_ctx *c, rp_fig *f, const char *name, double h, const char *caption);

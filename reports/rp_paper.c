@@ -624,6 +624,100 @@ static void missing(rp_ctx *c, const char *what)
     rpi_note(c, buf);
 }
 
+static void paper_body(rp_ctx *c, void *arg)
+{
+    paper *p = arg;
+    rp_run list[6];
+    size_t nl = 0;
+    for (int k = 0; k < 6; k++)
+        if (p->have[k])
+            list[nl++] = p->runs[k];
+    rpi_title_page(c, "Hopping rotochute: the papers' figures",
+                   "Beyer & Costello: performance paper and JGCD 2009, regenerated", list, nl);
+
+    rpi_section(c, "Validation against the published numbers");
+    if (p->hval)
+        validation_section(c, &p->val);
+    else
+        missing(c, "the validation table (rotochute validate --out WORK/validation)");
+
+    rpi_section(c, "C1. Example trajectories: systems 1 and 2");
+    rp_run *sys[2];
+    size_t ns = 0;
+    if (p->have[0])
+        sys[ns++] = &p->runs[0];
+    if (p->have[1])
+        sys[ns++] = &p->runs[1];
+    if (ns) {
+        rpi_summary_table(c, sys, ns);
+        rpi_param_tables(c, ns == 2 || p->have[0] ? &p->runs[0] : &p->runs[1], 1);
+        if (ns == 2)
+            rpi_param_tables(c, &p->runs[1], 1);
+        rp_doc_new_page(c->doc);
+        rpi_trajectories(c, sys, ns, "c1", "Systems 1 (solid) and 2 (dashed)");
+    } else {
+        missing(c, "the system 1 and system 2 runs");
+    }
+
+    rpi_section(c, "C2. Battery and internal-mass study");
+    if (p->hc2)
+        c2_section(c, &p->c2);
+    else
+        missing(c, "C2 results");
+    rpi_section(c, "C3. Mass study");
+    if (p->hc3)
+        c3_section(c, &p->c3);
+    else
+        missing(c, "C3 results");
+    rpi_section(c, "C4. Pulse-width study");
+    if (p->hc4)
+        c4_section(c, &p->c4);
+    else
+        missing(c, "C4 results");
+    rpi_section(c, "C5. Wind sensitivity");
+    if (p->hc5)
+        c5_section(c, &p->c5, p->hell ? &p->ell : NULL, p->hbe ? &p->be : NULL);
+    else
+        missing(c, "C5 results");
+    rpi_section(c, "C6. Trajectory shaping around and over a cylinder");
+    if (p->have[4])
+        rpi_shaping(c, &p->runs[4], "c6_around");
+    else
+        missing(c, "the shaping_around run");
+    if (p->have[5]) {
+        rp_doc_new_page(c->doc);
+        rpi_shaping(c, &p->runs[5], "c6_over");
+    } else {
+        missing(c, "the shaping_over run");
+    }
+    rpi_section(c, "C7. JGCD 2009: validation hop and hop sequence");
+    if (p->have[2]) {
+        rp_run *v[1] = {&p->runs[2]};
+        rpi_summary_table(c, v, 1);
+        rp_doc_new_page(c->doc);
+        rpi_trajectories(c, v, 1, "c7_validation", "Validation hop");
+    } else {
+        missing(c, "the jgcd_validation run");
+    }
+    if (p->have[3]) {
+        rp_doc_new_page(c->doc);
+        rp_run *v[1] = {&p->runs[3]};
+        rpi_trajectories(c, v, 1, "c7_sequence", "Hop sequence");
+    } else {
+        missing(c, "the hop_sequence run");
+    }
+    if (p->hc7) {
+        rp_doc_new_page(c->doc);
+        rpi_subsection(c, "Max altitude vs rotor speed and pulse width");
+        c7_study(c, &p->c7);
+    }
+    rpi_section(c, "Key frames");
+    rp_run *kl[6];
+    for (size_t k = 0; k < nl; k++)
+        kl[k] = &list[k];
+    rpi_keyframes(c, kl, nl);
+}
+
 int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *err)
 {
     paper p;
@@ -663,99 +757,7 @@ int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *
             goto fail;
     }
 
-    rp_ctx c;
-    if (rpi_begin(&c, opt, "Hopping rotochute: the papers' figures", err) < 0)
-        goto fail;
-    rp_run list[6];
-    size_t nl = 0;
-    for (int k = 0; k < 6; k++)
-        if (p.have[k])
-            list[nl++] = p.runs[k];
-    rpi_title_page(&c, "Hopping rotochute: the papers' figures",
-                   "Beyer & Costello: performance paper and JGCD 2009, regenerated", list, nl);
-
-    rpi_section(&c, "Validation against the published numbers");
-    if (p.hval)
-        validation_section(&c, &p.val);
-    else
-        missing(&c, "the validation table (rotochute validate --out WORK/validation)");
-
-    rpi_section(&c, "C1. Example trajectories: systems 1 and 2");
-    rp_run *sys[2];
-    size_t ns = 0;
-    if (p.have[0])
-        sys[ns++] = &p.runs[0];
-    if (p.have[1])
-        sys[ns++] = &p.runs[1];
-    if (ns) {
-        rpi_summary_table(&c, sys, ns);
-        rpi_param_tables(&c, ns == 2 || p.have[0] ? &p.runs[0] : &p.runs[1], 1);
-        if (ns == 2)
-            rpi_param_tables(&c, &p.runs[1], 1);
-        rp_doc_new_page(c.doc);
-        rpi_trajectories(&c, sys, ns, "c1", "Systems 1 (solid) and 2 (dashed)");
-    } else {
-        missing(&c, "the system 1 and system 2 runs");
-    }
-
-    rpi_section(&c, "C2. Battery and internal-mass study");
-    if (p.hc2)
-        c2_section(&c, &p.c2);
-    else
-        missing(&c, "C2 results");
-    rpi_section(&c, "C3. Mass study");
-    if (p.hc3)
-        c3_section(&c, &p.c3);
-    else
-        missing(&c, "C3 results");
-    rpi_section(&c, "C4. Pulse-width study");
-    if (p.hc4)
-        c4_section(&c, &p.c4);
-    else
-        missing(&c, "C4 results");
-    rpi_section(&c, "C5. Wind sensitivity");
-    if (p.hc5)
-        c5_section(&c, &p.c5, p.hell ? &p.ell : NULL, p.hbe ? &p.be : NULL);
-    else
-        missing(&c, "C5 results");
-    rpi_section(&c, "C6. Trajectory shaping around and over a cylinder");
-    if (p.have[4])
-        rpi_shaping(&c, &p.runs[4], "c6_around");
-    else
-        missing(&c, "the shaping_around run");
-    if (p.have[5]) {
-        rp_doc_new_page(c.doc);
-        rpi_shaping(&c, &p.runs[5], "c6_over");
-    } else {
-        missing(&c, "the shaping_over run");
-    }
-    rpi_section(&c, "C7. JGCD 2009: validation hop and hop sequence");
-    if (p.have[2]) {
-        rp_run *v[1] = {&p.runs[2]};
-        rpi_summary_table(&c, v, 1);
-        rp_doc_new_page(c.doc);
-        rpi_trajectories(&c, v, 1, "c7_validation", "Validation hop");
-    } else {
-        missing(&c, "the jgcd_validation run");
-    }
-    if (p.have[3]) {
-        rp_doc_new_page(c.doc);
-        rp_run *v[1] = {&p.runs[3]};
-        rpi_trajectories(&c, v, 1, "c7_sequence", "Hop sequence");
-    } else {
-        missing(&c, "the hop_sequence run");
-    }
-    if (p.hc7) {
-        rp_doc_new_page(c.doc);
-        rpi_subsection(&c, "Max altitude vs rotor speed and pulse width");
-        c7_study(&c, &p.c7);
-    }
-    rpi_section(&c, "Key frames");
-    rp_run *kl[6];
-    for (size_t k = 0; k < nl; k++)
-        kl[k] = &list[k];
-    rpi_keyframes(&c, kl, nl);
-    int rc = rpi_end(&c);
+    int rc = rpi_two_pass(opt, "Hopping rotochute: the papers' figures", err, paper_body, &p);
     paper_free(&p);
     return rc;
 fail:

@@ -18,29 +18,67 @@ const char *rpi_date(char *buf, size_t cap)
     return buf;
 }
 
-int rpi_begin(rp_ctx *c, const rp_options *opt, const char *title, rp_error *err)
+static int rpi_begin(rp_ctx *c, const rp_options *opt, const char *title, int dry,
+                     rp_error *err)
 {
     memset(c, 0, sizeof *c);
     c->opt = opt;
     c->err = err;
-    if (opt->figures_dir) {
+    c->dry = dry;
+    if (opt->figures_dir && !dry) {
         struct stat st;
         if (stat(opt->figures_dir, &st) != 0 && mkdir(opt->figures_dir, 0777) != 0) {
             rp_error_set(err, "%s: cannot create the figures directory", opt->figures_dir);
             return -1;
         }
     }
-    c->doc = rp_doc_open(opt->out_pdf, title, "hopping rotochute design review", err);
+    c->doc = rp_doc_open(dry ? NULL : opt->out_pdf, title, "hopping rotochute design review", err);
     return c->doc ? 0 : -1;
 }
 
-int rpi_end(rp_ctx *c)
+static int rpi_end(rp_ctx *c)
 {
     if (c->failed) {
         rp_doc_abort(c->doc);
         return -1;
     }
     return rp_doc_close(c->doc, c->err);
+}
+
+int rpi_two_pass(const rp_options *opt, const char *title, rp_error *err, rpi_body_fn body,
+                 void *arg)
+{
+    rp_ctx *lay = malloc(sizeof *lay), *out = malloc(sizeof *out);
+    int rc = -1;
+    if (!lay || !out) {
+        rp_error_set(err, "%s: out of memory", opt->out_pdf);
+        goto done;
+    }
+    if (rpi_begin(lay, opt, title, 1, err) < 0)
+        goto done;
+    body(lay, arg);
+    if (rpi_end(lay) < 0)
+        goto done;
+    if (rpi_begin(out, opt, title, 0, err) < 0)
+        goto done;
+    out->prev = lay->toc;
+    out->nprev = lay->ntoc;
+    body(out, arg);
+    rc = rpi_end(out);
+done:
+    free(lay);
+    free(out);
+    return rc;
+}
+
+static void toc_add(rp_ctx *c, int level, const char *title)
+{
+    if (c->ntoc >= RP_MAX_TOC)
+        return;
+    rp_toc *t = &c->toc[c->ntoc++];
+    snprintf(t->title, sizeof t->title, "%s", title);
+    t->level = level;
+    t->page = rp_doc_page_number(c->doc);
 }
 
 void rpi_emit(rp_ctx *c, rp_fig *f, const char *name, double h, const char *caption)
@@ -57,7 +95,7 @@ void rpi_emit(rp_ctx *c, rp_fig *f, const char *name, double h, const char *capt
             used = RP_PAGE_H - 2 * RP_MARGIN - caph;
     }
     c->nfig++;
-    if (c->opt->figures_dir && !c->failed) {
+    if (c->opt->figures_dir && !c->failed && !c->dry) {
         const char *fmts = c->opt->formats ? c->opt->formats : "pdf,svg,png";
         char list[64];
         snprintf(list, sizeof list, "%s", fmts);
@@ -86,6 +124,7 @@ void rpi_section(rp_ctx *c, const char *title)
     if (rp_doc_y(c->doc) > RP_MARGIN + 1)
         rp_doc_new_page(c->doc);
     rp_doc_bookmark(c->doc, 0, title);
+    toc_add(c, 0, title);
     rp_doc_heading(c->doc, title, 15);
 }
 
@@ -93,6 +132,7 @@ void rpi_subsection(rp_ctx *c, const char *title)
 {
     rp_doc_need(c->doc, 120);
     rp_doc_bookmark(c->doc, 1, title);
+    toc_add(c, 1, title);
     rp_doc_heading(c->doc, title, 11.5);
 }
 
@@ -166,6 +206,19 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
     if (c->opt->notes && *c->opt->notes) {
         rp_doc_heading(d, "Notes", 11.5);
         rp_doc_paragraph(d, c->opt->notes, 9);
+    }
+    /* contents on a page of its own, filled from the layout pass */
+    rp_doc_new_page(d);
+    rp_doc_bookmark(d, 0, "Contents");
+    rp_doc_heading(d, "Contents", 15);
+    /* one page, always (the layout pass counted on it): subsections go when
+     * there are too many lines */
+    int lines_fit = (int)((RP_PAGE_H - 2 * RP_MARGIN - 40) / 16.0), top_only = c->nprev > lines_fit;
+    for (int i = 0, shown = 0; i < c->nprev && shown < lines_fit; i++) {
+        if (top_only && c->prev[i].level > 0)
+            continue;
+        rp_doc_contents_line(d, c->prev[i].level, c->prev[i].title, c->prev[i].page);
+        shown++;
     }
 }
 
@@ -533,6 +586,51 @@ void rpi_keyframes(rp_ctx *c, rp_run *const *runs, size_t n)
 }
 
 /* ---- `rotochute report SCENE...` ----------------------------------------- */
+typedef struct scenes_arg {
+    rp_run *runs;
+    rp_run **ptr;
+    size_t n;
+    const char *sub;
+} scenes_arg;
+
+static void scenes_body(rp_ctx *c, void *argp)
+{
+    const scenes_arg *a = argp;
+    rp_run *runs = a->runs;
+    size_t n = a->n;
+    rpi_title_page(c, "Hopping rotochute: design review", a->sub, runs, n);
+    rpi_section(c, "Parameters");
+    rpi_param_tables(c, runs, n);
+    rpi_section(c, "Figures of merit");
+    for (size_t g = 0; g < n; g += 4)
+        rpi_summary_table(c, a->ptr + g, n - g < 4 ? n - g : 4);
+    rpi_section(c, "Trajectories");
+    /* scenes with obstacles get the shaping pages; the others share figures */
+    rp_run **plain = calloc(n, sizeof *plain);
+    size_t np = 0;
+    for (size_t i = 0; plain && i < n; i++)
+        if (runs[i].n_obs == 0)
+            plain[np++] = &runs[i];
+    for (size_t g = 0; g < np; g += 4) {
+        char tag[64];
+        snprintf(tag, sizeof tag, "scenes%zu", g / 4 + 1);
+        rpi_trajectories(c, plain + g, np - g < 4 ? np - g : 4, tag, np > 4 ? "Group" : "Scenes");
+        if (g + 4 < np)
+            rp_doc_new_page(c->doc);
+    }
+    free(plain);
+    for (size_t i = 0; i < n; i++) {
+        if (runs[i].n_obs == 0)
+            continue;
+        rp_doc_new_page(c->doc);
+        char tag[128];
+        snprintf(tag, sizeof tag, "%s", runs[i].name);
+        rpi_shaping(c, &runs[i], tag);
+    }
+    rpi_section(c, "Key frames");
+    rpi_keyframes(c, a->ptr, n);
+}
+
 int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t n, rp_error *err)
 {
     if (n == 0) {
@@ -552,45 +650,12 @@ int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t 
             goto done;
         ptr[loaded] = &runs[loaded];
     }
-    rp_ctx c;
     char sub[512] = "";
     size_t used = 0;
     for (size_t i = 0; i < n && used + 80 < sizeof sub; i++)
         used += (size_t)snprintf(sub + used, sizeof sub - used, "%s%s", i ? ", " : "", runs[i].name);
-    if (rpi_begin(&c, opt, "Hopping rotochute: design review", err) < 0)
-        goto done;
-    rpi_title_page(&c, "Hopping rotochute: design review", sub, runs, n);
-    rpi_section(&c, "Parameters");
-    rpi_param_tables(&c, runs, n);
-    rpi_section(&c, "Figures of merit");
-    for (size_t g = 0; g < n; g += 4)
-        rpi_summary_table(&c, ptr + g, n - g < 4 ? n - g : 4);
-    rpi_section(&c, "Trajectories");
-    /* scenes with obstacles get the shaping pages; the others share figures */
-    rp_run **plain = calloc(n, sizeof *plain);
-    size_t np = 0;
-    for (size_t i = 0; plain && i < n; i++)
-        if (runs[i].n_obs == 0)
-            plain[np++] = &runs[i];
-    for (size_t g = 0; g < np; g += 4) {
-        char tag[64];
-        snprintf(tag, sizeof tag, "scenes%zu", g / 4 + 1);
-        rpi_trajectories(&c, plain + g, np - g < 4 ? np - g : 4, tag, np > 4 ? "Group" : "Scenes");
-        if (g + 4 < np)
-            rp_doc_new_page(c.doc);
-    }
-    free(plain);
-    for (size_t i = 0; i < n; i++) {
-        if (runs[i].n_obs == 0)
-            continue;
-        rp_doc_new_page(c.doc);
-        char tag[128];
-        snprintf(tag, sizeof tag, "%s", runs[i].name);
-        rpi_shaping(&c, &runs[i], tag);
-    }
-    rpi_section(&c, "Key frames");
-    rpi_keyframes(&c, ptr, n);
-    rc = rpi_end(&c);
+    scenes_arg a = {runs, ptr, n, sub};
+    rc = rpi_two_pass(opt, "Hopping rotochute: design review", err, scenes_body, &a);
 done:
     for (size_t i = 0; i < loaded; i++)
         rp_run_free(&runs[i]);
