@@ -40,17 +40,6 @@ static const char *FS_LIT =
     "  vec3 V = normalize(u_eye - v_w);\n"
     "  vec3 n = normalize(v_n); if (dot(n, V) < 0.0) n = -n;\n"
     "  vec3 base = u_color.rgb; float spec_k = 0.25;\n"
-    "  if (u_mode == 2) {\n"
-    "    vec2 g = v_w.xy; vec2 fw = max(fwidth(g), vec2(1e-5));\n"
-    "    vec2 f1 = abs(fract(g + 0.5) - 0.5) / fw;\n"
-    "    float l1 = 1.0 - min(min(f1.x, f1.y) / 1.5, 1.0);\n"
-    "    vec2 g10 = g * 10.0; vec2 fw10 = max(fwidth(g10), vec2(1e-5));\n"
-    "    vec2 f2 = abs(fract(g10 + 0.5) - 0.5) / fw10;\n"
-    "    float l2 = (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 2.0*max(fw10.x, fw10.y), 0.0, 1.0);\n"
-    "    base = mix(base, base * 0.80, l2 * 0.6);\n"
-    "    base = mix(base, vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
-    "    spec_k = 0.0;\n"
-    "  }\n"
     "  float sh = shadowf();\n"
     "  float diff = max(dot(n, u_ldir), 0.0);\n"
     "  vec3 H = normalize(V + u_ldir);\n"
@@ -60,6 +49,36 @@ static const char *FS_LIT =
     "  vec3 c = base * (amb + vec3(1.0, 0.97, 0.90) * (0.80 * diff * sh)) + vec3(spec * sh);\n"
     "  float fog = clamp((length(u_eye - v_w) - 25.0) / 100.0, 0.0, 1.0);\n"
     "  o = vec4(mix(c, HORIZON, fog), u_color.a);\n"
+    "}\n";
+
+/* The ground: constant normal (up), so the lighting is two uniforms; the
+ * metre grid and 10 cm lines are procedural (anti-aliased with fwidth). */
+static const char *FS_GROUND =
+    "#version 330 core\n"
+    "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
+    "uniform vec4 u_color; uniform vec3 u_eye; uniform vec3 u_amb; uniform float u_diff;\n"
+    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow;\n"
+    "out vec4 o;\n"
+    "void main(){\n"
+    "  vec2 g = v_w.xy; vec2 fw = max(fwidth(g), vec2(1e-5)); float fm = max(fw.x, fw.y);\n"
+    "  vec2 f1 = abs(fract(g + 0.5) - 0.5) / fw;\n"
+    "  float l1 = (1.0 - min(min(f1.x, f1.y) / 1.5, 1.0)) * clamp((0.12 - fm) / 0.08, 0.0, 1.0);\n"
+    "  vec3 base = u_color.rgb;\n"
+    "  if (fm < 0.06) {\n"
+    "    vec2 f2 = abs(fract(g * 10.0 + 0.5) - 0.5) / (10.0 * fw);\n"
+    "    float l2 = (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 20.0 * fm, 0.0, 1.0);\n"
+    "    base = mix(base, base * 0.80, l2 * 0.6);\n"
+    "  }\n"
+    "  base = mix(base, vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
+    "  float sh = 1.0;\n"
+    "  if (u_shadow_on != 0) {\n"
+    "    vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
+    "    if (p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0 && p.z < 1.0)\n"
+    "      sh = texture(u_shadow, vec3(p.xy, p.z - 0.0008));\n"
+    "  }\n"
+    "  vec3 c = base * (u_amb + vec3(1.0, 0.97, 0.90) * (u_diff * sh));\n"
+    "  float fog = clamp((length(u_eye - v_w) - 25.0) / 100.0, 0.0, 1.0);\n"
+    "  o = vec4(mix(c, vec3(0.80, 0.86, 0.93), fog), 1.0);\n"
     "}\n";
 
 static const char *VS_DEPTH = "#version 330 core\n"
@@ -92,7 +111,8 @@ struct rr_scene {
     int samples;
     const rc_snap_header *h;
     const rr_track *tr;
-    prog_lit lit;
+    prog_lit lit, grd;
+    GLint grd_amb, grd_diff;
     GLuint depth_prog, dp_model, dp_light;
     GLuint sky_prog, sky_vao;
     GLint sky_f, sky_r, sky_u, sky_t;
@@ -161,6 +181,12 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     if (!s->lit.id)
         goto fail;
     lit_locs(&s->lit);
+    s->grd.id = rr_gl_program(VS_LIT, FS_GROUND, err, errlen);
+    if (!s->grd.id)
+        goto fail;
+    lit_locs(&s->grd);
+    s->grd_amb = glGetUniformLocation(s->grd.id, "u_amb");
+    s->grd_diff = glGetUniformLocation(s->grd.id, "u_diff");
     s->depth_prog = rr_gl_program(VS_DEPTH, FS_DEPTH, err, errlen);
     if (!s->depth_prog)
         goto fail;
@@ -289,6 +315,8 @@ void rr_scene_destroy(rr_scene *s)
         rr_mesh_free(ms[i]);
     if (s->lit.id)
         glDeleteProgram(s->lit.id);
+    if (s->grd.id)
+        glDeleteProgram(s->grd.id);
     if (s->depth_prog)
         glDeleteProgram(s->depth_prog);
     if (s->sky_prog)
@@ -387,7 +415,7 @@ static void draw_arrow(draw_ctx *c, const double a[3], const double vec[3], doub
                        const float rgba[4])
 {
     double L = rr_v3_norm(vec);
-    if (L < 1e-4)
+    if (L < 0.004) /* below ~0.1 N: not worth a draw call */
         return;
     double head = fmin(0.3 * L, 5 * r);
     double b[3], R[9];
@@ -598,7 +626,25 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     draw_ctx c = {s, 0};
 
     glDisable(GL_CULL_FACE); /* thin or open shapes: two-sided */
-    draw(&c, &s->ground, NULL, NULL, NULL, C_GROUND, M_GROUND);
+    {
+        prog_lit *g = &s->grd;
+        glUseProgram(g->id);
+        rr_mat4 I = rr_mat4_identity();
+        const float nm[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        glUniformMatrix4fv(g->model, 1, GL_FALSE, I.m);
+        glUniformMatrix3fv(g->nmat, 1, GL_FALSE, nm);
+        glUniformMatrix4fv(g->vp, 1, GL_FALSE, v->vp.m);
+        glUniformMatrix4fv(g->light, 1, GL_FALSE, s->light_vp.m);
+        glUniform4fv(g->color, 1, C_GROUND);
+        glUniform3f(g->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
+        glUniform1i(g->shadow_on, s->o.shadow_size > 0);
+        glUniform1i(g->shadow, 0);
+        /* up normal (0,0,-1): hemisphere term 1 -> sky ambient */
+        glUniform3f(s->grd_amb, 0.42f, 0.46f, 0.54f);
+        glUniform1f(s->grd_diff, (float)(0.80 * fmax(-s->ldir[2], 0.0)));
+        rr_mesh_draw(&s->ground);
+        glUseProgram(p->id);
+    }
     draw_obstacles(&c);
     /* ground markers: launch point, touchdown point (once reached) */
     const rr_track *tr = s->tr;

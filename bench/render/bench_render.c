@@ -99,7 +99,7 @@ int main(int argc, char **argv)
             load[0] = -1;
         fclose(fp);
     }
-    printf("bench_render: %dx%d, shadows 2048, MSAA 4x, HUD, follow camera; %d frames x %d runs\n",
+    printf("bench_render: %dx%d, shadows 1024, MSAA 4x, HUD, follow camera; %d frames x %d runs\n",
            W, H, frames, runs);
     printf("render only:     %.1f fps (median)\n", median(fr, runs));
     printf("render + encode: %.1f fps (median; x264 veryfast crf 20, 1 thread)\n",
