@@ -96,7 +96,7 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
         (hh->pitch_touchdown - hh->pitch_min_flight) > 1.0 ? 1 : 0, 0, 0, 0,
         "pitch at touchdown at least 1 deg above its flight minimum");
     ADD(t, cs, "max forward velocity (body u)", "m/s", 0.58, hh->u_max_flight, 0.30, 1, 0, "body-axis u over the flight");
-    ADD(t, cs, "max climb rate while powered", "m/s", 5.35, s->max_climb_rate_mps, 0.15, 1, 0, "fit target");
+    ADD(t, cs, "max climb rate", "m/s", 5.35, s->max_climb_rate_mps, 0.15, 1, 0, "fit target; B1: -5.35 m/s while powered; max over the hop");
     ADD(t, cs, "touchdown speed", "m/s", 5.9, s->touchdown_speed_mps, 0.15, 1, 0, "");
     ADD(t, cs, "peak thrust", "N", 2.6, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
     ADD(t, cs, "time of peak thrust after power-on", "s", 0.33, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "B1 tension note: peak at 2.33 s, power on at 2.0 s");
@@ -113,7 +113,7 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
     ADD(t, cs, "range", "m", 11.9, s->range_m, 0.20, 1, 0, "fit target (weight 0.3); launch to rest");
     ADD(t, cs, "max forward velocity while climbing (body u)", "m/s", 2.49, hh->u_max_climb, 0.30, 1, 0, "");
     ADD(t, cs, "forward velocity at touchdown (body u)", "m/s", 2.86, hh->u_touchdown, 0.30, 1, 0, "");
-    ADD(t, cs, "max climb rate while powered", "m/s", 3.6, s->max_climb_rate_mps, 0.15, 1, 0, "fit target; the plateau");
+    ADD(t, cs, "max climb rate", "m/s", 3.6, s->max_climb_rate_mps, 0.15, 1, 0, "fit target; B2: about -3.6 m/s, nearly constant while powered");
     ADD(t, cs, "touchdown speed", "m/s", 6.2, s->touchdown_speed_mps, 0.15, 1, 0, "");
     ADD(t, cs, "peak thrust", "N", 1.61, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
     ADD(t, cs, "time of peak thrust after power-on", "s", 0.25, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "B1 tension note: peak at 2.25 s");
@@ -133,7 +133,7 @@ int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table
     ADD(t, cs, "min forward velocity (body u, sim)", "m/s", -1.66, hh->u_min_flight, 0.30, 1, 0, "");
     ADD(t, cs, "min forward velocity (body u, measured)", "m/s", -1.6, hh->u_min_flight, 0.30, 1, 0, "");
     ADD(t, cs, "time of max altitude after power-on (measured)", "s", 1.6, s->t_max_altitude_s - s->t_on_s, 0.20, 1, 0, "");
-    ADD(t, cs, "climb-rate plateau while powered", "m/s", 0.9, s->max_climb_rate_mps, 0.15, 1, 0, "fit target");
+    ADD(t, cs, "climb-rate plateau while powered", "m/s", 0.9, s->max_climb_rate_mps, 0.15, 1, 0, "fit target; max over the hop");
     ADD(t, cs, "peak thrust", "N", 1.17, s->peak_thrust_N, 0.15, 1, 0, "fit target (weight 0.5), in ground effect");
     ADD(t, cs, "time of peak thrust after power-on", "s", 0.26, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "");
     ADD(t, cs, "peak power", "W", 22.2, s->peak_power_W, 0.15, 1, 0, "fit target (power law)");
