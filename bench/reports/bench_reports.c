@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <time.h>
 
@@ -92,23 +93,29 @@ int main(int argc, char **argv)
     char out[4096];
     snprintf(out, sizeof out, "%s/bench_report.pdf", work);
     rp_options opt = {out, NULL, NULL, "bench", NULL, NULL};
-    double *t = calloc((size_t)runs, sizeof *t);
+    double *t = calloc((size_t)runs, sizeof *t), *cpu = calloc((size_t)runs, sizeof *cpu);
     for (int i = 0; i < runs; i++) {
         rp_error e;
+        double c0 = (double)clock() / CLOCKS_PER_SEC;
         double t0 = now_s();
         if (rp_report_paper(&opt, &in, &e) != 0) {
             fprintf(stderr, "bench_reports: %s\n", e.msg);
             return 1;
         }
         t[i] = now_s() - t0;
+        cpu[i] = (double)clock() / CLOCKS_PER_SEC - c0;
     }
     qsort(t, (size_t)runs, sizeof *t, cmp);
+    qsort(cpu, (size_t)runs, sizeof *cpu, cmp);
     struct stat st;
     stat(out, &st);
     double med = t[runs / 2];
     printf("report (cairo, from cache): median %.3f s over %d runs (min %.3f, max %.3f); PDF %.1f kB\n",
            med, runs, t[0], t[runs - 1], (double)st.st_size / 1024.0);
+    double cpu_med = cpu[runs / 2];
+    printf("report CPU time (this process): median %.3f s\n", cpu_med);
     free(t);
+    free(cpu);
 
     /* matplotlib: the same figures from the same files */
     char cmd[8192];
@@ -125,11 +132,16 @@ int main(int argc, char **argv)
         }
     }
     qsort(m, 3, sizeof *m, cmp);
+    struct rusage ru;
+    getrusage(RUSAGE_CHILDREN, &ru);
+    double mcpu = ((double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+                   (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec) / 3.0;
     snprintf(cmd, sizeof cmd, "%s/bench_mpl.pdf", work);
     stat(cmd, &st);
     printf("matplotlib (same figures, same CSVs): median %.3f s over 3 runs; PDF %.1f kB\n", m[1],
            (double)st.st_size / 1024.0);
-    printf("ratio matplotlib / cairo: %.1fx\n", m[1] / med);
+    printf("ratio matplotlib / cairo: %.1fx wall; CPU time %.3f s vs %.3f s: %.1fx\n", m[1] / med,
+           mcpu, cpu_med, mcpu / cpu_med);
     snprintf(cmd, sizeof cmd, "%s/bench_mpl.log", work);
     FILE *fp = fopen(cmd, "r");
     char line[256];
