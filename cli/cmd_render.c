@@ -14,7 +14,7 @@
 static const char *USAGE =
     "usage: rotochute render SNAPSHOTS [--out hop.mp4] [--camera follow|side|top|orbit|contact"
     "[,...]] [--size WxH] [--fps N] [--speed X] [--frames DIR] [--frame-times t1,t2,...] "
-    "[--contact-sheet FILE.png] [--crf N] [--preset P] [--threads N] [--msaa N] "
+    "[--contact-sheet FILE.png] [--crf N] [--preset P] [--threads N] [--aa msaa|fxaa|none] [--msaa N] "
     "[--shadow-size N] [--no-hud] [--quiet]";
 
 static int bad(const char *msg, const char *arg)
@@ -139,6 +139,20 @@ static int parse(int argc, char **argv, int i0, rc_render_opts *o, const char **
             NEED_ARG;
             if (parse_int(v, 0, 16, &o->msaa) != 0)
                 return bad("bad --msaa (0..16)", v);
+        } else if (!strcmp(a, "--aa")) {
+            NEED_ARG;
+            if (!strcmp(v, "msaa")) {
+                o->msaa = o->msaa > 1 ? o->msaa : 4;
+                o->fxaa = 0;
+            } else if (!strcmp(v, "fxaa")) {
+                o->msaa = 0;
+                o->fxaa = 1;
+            } else if (!strcmp(v, "none")) {
+                o->msaa = 0;
+                o->fxaa = 0;
+            } else {
+                return bad("unknown --aa (msaa, fxaa, none)", v);
+            }
         } else if (!strcmp(a, "--shadow-size")) {
             NEED_ARG;
             if (parse_int(v, 0, 8192, &o->shadow_size) != 0)

@@ -23,6 +23,7 @@ typedef struct rc_render_opts {
     const char *preset; /* default "veryfast" */
     int threads;        /* x264 threads, default 1 (the bytes depend on it) */
     int msaa;           /* samples, default 4 */
+    int fxaa;           /* with msaa 0: FXAA post-process (faster) */
     int shadow_size;    /* default 1024 (a 7 m square); 0 = none */
     int hud;            /* default 1 */
     int verbose;        /* progress on stderr */

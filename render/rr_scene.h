@@ -17,6 +17,7 @@ typedef struct rr_scene_opts {
     int width, height; /* image size */
     int msaa;          /* samples; <= 1 = no anti-aliasing */
     int shadow_size;   /* shadow map texels a side; 0 = no shadows */
+    int fxaa;          /* with msaa <= 1: FXAA post-process instead */
 } rr_scene_opts;
 
 /* Needs a current GL context (rr_gl_create). */
