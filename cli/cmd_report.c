@@ -13,6 +13,7 @@
 #include "rotochute.h"
 #include "rp_json.h"
 #include "rp_report.h"
+#include "rp_util.h"
 
 #define PATHMAX 4096
 
@@ -107,32 +108,66 @@ static int mkdirs(const char *path)
     return 0;
 }
 
-static double mtime_of(const char *p)
-{
-    struct stat st;
-    if (stat(p, &st) != 0)
-        return -1;
-    return (double)st.st_mtim.tv_sec + 1e-9 * (double)st.st_mtim.tv_nsec;
-}
-
 /* A cached run is usable when both files are there, the engine version
- * matches and the summary is newer than the scene file. */
-static int cached(const char *dir, const char *scene_path)
+ * matches and the scene resolves to the same parameters as when it ran
+ * (WORK/NAME/scene.canonical, rc_scene_canonical: includes and --set count). */
+static int cached(const char *dir, const char *canonical)
 {
-    char sj[PATHMAX], hc[PATHMAX];
+    char sj[PATHMAX], hc[PATHMAX], cf[PATHMAX];
     pfmt(sj, sizeof sj, "%s/summary.json", dir);
     pfmt(hc, sizeof hc, "%s/history.csv", dir);
-    if (!is_file(sj) || !is_file(hc))
-        return 0;
-    if (scene_path && mtime_of(scene_path) > mtime_of(sj))
+    pfmt(cf, sizeof cf, "%s/scene.canonical", dir);
+    if (!is_file(sj) || !is_file(hc) || !is_file(cf))
         return 0;
     rp_error e;
+    size_t n;
+    char *old = rp_read_file(cf, &n, &e);
+    int same = old && canonical && !strcmp(old, canonical);
+    free(old);
+    if (!same)
+        return 0;
     rp_json *j = rp_json_load(sj, &e);
     if (!j)
         return 0;
     int ok = (int)rp_json_num(j, "engine_version", -1) == RC_ENGINE_VERSION;
     rp_json_free(j);
     return ok;
+}
+
+/* Key frames of an earlier run of the scene are stale once it runs again. */
+static void clear_keyframes(const char *dir)
+{
+    char kd[PATHMAX];
+    pfmt(kd, sizeof kd, "%s/keyframes", dir);
+    DIR *dp = opendir(kd);
+    if (!dp)
+        return;
+    struct dirent *de;
+    while ((de = readdir(dp))) {
+        size_t n = strlen(de->d_name);
+        if (n > 4 && !strcmp(de->d_name + n - 4, ".png")) {
+            char f[PATHMAX];
+            if (pjoin(f, sizeof f, kd, de->d_name) == 0)
+                remove(f);
+        }
+    }
+    closedir(dp);
+}
+
+static void write_canonical(const char *dir, const char *canonical)
+{
+    char cf[PATHMAX], part[PATHMAX];
+    pfmt(cf, sizeof cf, "%s/scene.canonical", dir);
+    pfmt(part, sizeof part, "%s/scene.canonical.part", dir);
+    FILE *fp = fopen(part, "w");
+    if (!fp)
+        return;
+    int ok = fputs(canonical, fp) >= 0;
+    ok = (fclose(fp) == 0) && ok;
+    if (ok)
+        rename(part, cf);
+    else
+        remove(part);
 }
 
 /* Run SCENE into WORK/NAME (or reuse it); dir receives the directory. */
@@ -152,13 +187,20 @@ static int run_scene(const report_args *a, const char *scene_path, char *dir, si
         }
     }
     pfmt(dir, cap, "%s/%s", a->work, rc_scene_name(s));
-    if (!a->rerun && a->nsets == 0 && cached(dir, scene_path)) {
+    char *canonical = rc_scene_canonical(s);
+    if (!a->rerun && cached(dir, canonical)) {
         fprintf(stderr, "rotochute report: %s: using the cached run in %s\n", scene_path, dir);
+        free(canonical);
         rc_scene_free(s);
         return 0;
     }
+    /* a stale marker must not survive a failed re-run */
+    char cf[PATHMAX];
+    pfmt(cf, sizeof cf, "%s/scene.canonical", dir);
+    remove(cf);
     if (mkdirs(dir) != 0) {
         fprintf(stderr, "rotochute report: %s: cannot create: %s\n", dir, strerror(errno));
+        free(canonical);
         rc_scene_free(s);
         return 1;
     }
@@ -174,8 +216,13 @@ static int run_scene(const report_args *a, const char *scene_path, char *dir, si
     rc_scene_free(s);
     if (rc != RC_OK) {
         fprintf(stderr, "rotochute report: %s: %s\n", scene_path, err.msg);
+        free(canonical);
         return rc;
     }
+    clear_keyframes(dir);
+    if (canonical)
+        write_canonical(dir, canonical);
+    free(canonical);
     return 0;
 }
 
