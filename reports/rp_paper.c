@@ -546,7 +546,7 @@ static void validation_section(rp_ctx *c, const rp_table *t)
 {
     static const char *const cols[] = {"case", "quantity", "unit", "published", "simulated",
                                        "error", "tolerance", "pass", "note"};
-    double wid[] = {1.2, 2.0, 0.6, 0.8, 0.8, 0.7, 0.8, 0.5, 2.0};
+    double wid[] = {1.05, 2.35, 0.5, 0.75, 0.75, 0.7, 0.65, 0.45, 2.6};
     int ci[9];
     for (int k = 0; k < 9; k++)
         ci[k] = rp_table_col(t, cols[k]);
@@ -560,7 +560,7 @@ static void validation_section(rp_ctx *c, const rp_table *t)
             double v = rp_table_num(t, r, ci[k]);
             char buf[128];
             if (k >= 3 && k <= 6 && !isnan(v))
-                snprintf(buf, sizeof buf, "%.4g", v);
+                snprintf(buf, sizeof buf, k == 5 ? "%+.3g" : "%.4g", v);
             else if (k == 7)
                 snprintf(buf, sizeof buf, "%s", !strcmp(s, "1") ? "PASS" : !strcmp(s, "0") ? "FAIL" : s);
             else
@@ -572,11 +572,14 @@ static void validation_section(rp_ctx *c, const rp_table *t)
         fail += !strcmp(p, "0");
     }
     char buf[256];
-    snprintf(buf, sizeof buf, "%s: %zu quantities, %zu pass, %zu fail (green pass, red fail).",
-             t->path, t->nrows, pass, fail);
+    snprintf(buf, sizeof buf, "%s: %zu quantities, %zu pass, %zu fail (green pass, red fail). "
+             "paper: the published value; model: ours; error and tolerance as `rotochute validate` "
+             "states them (the note says absolute or relative).", t->path, t->nrows, pass, fail);
     rp_doc_paragraph(c->doc, buf, 9);
     vctx v = {t, ci[7]};
-    rp_doc_table(c->doc, 9, wid, cols, (const char *const *)cells, t->nrows, 7, vcolor, &v);
+    static const char *const shown[] = {"case", "quantity", "unit", "paper", "model", "error",
+                                        "tol.", "pass", "note"};
+    rp_doc_table(c->doc, 9, wid, shown, (const char *const *)cells, t->nrows, 6.5, vcolor, &v);
     for (size_t k = 0; k < t->nrows * 9; k++)
         free(cells[k]);
     free(cells);
