@@ -307,6 +307,37 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
     for (size_t k = 0; k < nr * nc; k++)
         free(cells[k]);
     free(cells);
+    /* scenes of several hops: one row per hop */
+    for (size_t i = 0; i < n; i++) {
+        const rp_json *hops = rp_json_get(runs[i]->summary, "hops");
+        if (!hops || hops->type != RP_JARR || hops->n < 2)
+            continue;
+        static const char *const keys[] = {"max_altitude_m", "distance_m", "range_m",
+                                           "launch_pitch_deg", "hops_per_battery",
+                                           "total_range_m", "yaw_change_deg"};
+        const char *h2[] = {"hop", "max alt. (m)", "dist. (m)", "range (m)", "launch (deg)",
+                            "hops/batt.", "total (m)", "yaw (deg)"};
+        char **hc = calloc(hops->n * 8, sizeof *hc);
+        if (!hc)
+            continue;
+        for (size_t h = 0; h < hops->n; h++) {
+            char v[64];
+            snprintf(v, sizeof v, "%zu", h + 1);
+            hc[h * 8] = rp_strdup(v);
+            for (int k = 0; k < 7; k++) {
+                double x = rp_json_num(&hops->items[h], keys[k], NAN);
+                snprintf(v, sizeof v, isnan(x) ? "-" : "%.4g", x);
+                hc[h * 8 + 1 + (size_t)k] = rp_strdup(v);
+            }
+        }
+        char title[200];
+        snprintf(title, sizeof title, "Per hop: %s", runs[i]->name);
+        rp_doc_heading(c->doc, title, 10);
+        rp_doc_table(c->doc, 8, NULL, h2, (const char *const *)hc, hops->n, 8, NULL, NULL);
+        for (size_t k = 0; k < hops->n * 8; k++)
+            free(hc[k]);
+        free(hc);
+    }
 }
 
 /* ---- trajectories ------------------------------------------------------- */
