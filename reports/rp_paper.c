@@ -705,6 +705,9 @@ static void paper_body(rp_ctx *c, void *arg)
     if (p->have[3]) {
         rp_doc_new_page(c->doc);
         rp_run *v[1] = {&p->runs[3]};
+        rpi_subsection(c, "Hop sequence: figures of merit per hop");
+        rpi_summary_table(c, v, 1);
+        rp_doc_new_page(c->doc);
         rpi_trajectories(c, v, 1, "c7_sequence", "Hop sequence");
     } else {
         missing(c, "the hop_sequence run");
