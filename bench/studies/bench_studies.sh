@@ -12,7 +12,9 @@ STUDIES=${BENCH_STUDIES:-$(cd "$SRC/scenes/studies" && ls c*.yaml | sed 's/\.yam
 now() { date +%s.%N; }
 mkdir -p "$WORK"
 first=""
-printf '%-16s %5s %7s %9s %9s\n' study jobs cases wall_s cases/s
+printf '%-16s %5s %7s %9s %9s %9s\n' study jobs cases wall_s cases/s cpu_s
+TIME=""
+[ -x /usr/bin/time ] && TIME="/usr/bin/time -f %U+%S -o $WORK/cpu.txt"
 for j in $JOBS; do
   total_cases=0
   t0=$(now)
@@ -20,16 +22,18 @@ for j in $JOBS; do
     out="$WORK/j$j/$s"
     rm -rf "$out"
     a=$(now)
-    "$RC" sweep "$SRC/scenes/studies/$s.yaml" --jobs "$j" --no-cache --quiet --out "$out" || echo "  ($s failed)"
+    echo 0+0 >"$WORK/cpu.txt"
+    $TIME "$RC" sweep "$SRC/scenes/studies/$s.yaml" --jobs "$j" --no-cache --quiet --out "$out" || echo "  ($s failed)"
     b=$(now)
+    cpu=$(awk -F+ 'NR == 1 { print $1 + $2 }' "$WORK/cpu.txt")
     n=$(($(wc -l <"$out/results.csv") - 1))
     if [ -f "$out/breakeven.csv" ]; then
       e=$(awk -F, 'NR > 1 { s += $4 } END { print s + 0 }' "$out/breakeven.csv")
       n=$((n + e))
     fi
     total_cases=$((total_cases + n))
-    awk -v s="$s" -v j="$j" -v n="$n" -v a="$a" -v b="$b" \
-      'BEGIN { printf "%-16s %5d %7d %9.2f %9.1f\n", s, j, n, b - a, n / (b - a) }'
+    awk -v s="$s" -v j="$j" -v n="$n" -v a="$a" -v b="$b" -v c="$cpu" \
+      'BEGIN { printf "%-16s %5d %7d %9.2f %9.1f %9.1f\n", s, j, n, b - a, n / (b - a), c }'
   done
   t1=$(now)
   awk -v j="$j" -v n="$total_cases" -v a="$t0" -v b="$t1" \
