@@ -33,7 +33,7 @@ typedef struct report_args {
     const char *out, *figures, *formats, *work;
     const char *sets[64];
     int nsets;
-    int rerun, render, jobs, partial;
+    int rerun, render, jobs, partial, no_keyframes;
     const char *inputs[64];
     int ninputs;
     int paper;
@@ -58,6 +58,7 @@ static void usage(FILE *fp)
             "  --set KEY=VALUE     override a scene key for every scene run\n"
             "  --rerun             run the scenes even when cached\n"
             "  --no-render         do not call the renderer for key frames\n"
+            "  --no-keyframes      leave key-frame images out of the report\n"
             "  --jobs N            passed to `rotochute sweep` in paper mode\n"
             "  --partial           paper mode: a study or table that cannot be produced\n"
             "                      becomes a note in the report instead of an error\n"
@@ -281,6 +282,9 @@ static int parse_args(int argc, char **argv, report_args *a)
             a->jobs = atoi(argv[++i]);
         } else if (!strcmp(s, "--rerun")) {
             a->rerun = 1;
+        } else if (!strcmp(s, "--no-keyframes")) {
+            a->no_keyframes = 1;
+            a->render = 0;
         } else if (!strcmp(s, "--partial")) {
             a->partial = 1;
         } else if (!strcmp(s, "--no-render")) {
@@ -488,6 +492,7 @@ int cmd_report(int argc, char **argv)
     opt.formats = a.formats;
     opt.version = RC_VERSION_STRING;
     opt.command = cmdline;
+    opt.no_keyframes = a.no_keyframes;
     if (mkdirs(a.work) != 0) {
         fprintf(stderr, "rotochute report: %s: cannot create: %s\n", a.work, strerror(errno));
         return 1;

@@ -2,6 +2,7 @@
 #include "rp_doc.h"
 
 #include <cairo-pdf.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -298,21 +299,45 @@ void rp_doc_figure(rp_doc *d, rp_fig *f, double h, const char *caption)
     }
 }
 
+/* Width and height from a PNG's IHDR chunk, without decoding it. */
+static int png_size(const char *path, double *w, double *h)
+{
+    unsigned char b[24];
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return -1;
+    size_t n = fread(b, 1, sizeof b, fp);
+    fclose(fp);
+    if (n != sizeof b || memcmp(b, "\x89PNG\r\n\x1a\n", 8) || memcmp(b + 12, "IHDR", 4))
+        return -1;
+    *w = (double)((uint32_t)b[16] << 24 | (uint32_t)b[17] << 16 | (uint32_t)b[18] << 8 | b[19]);
+    *h = (double)((uint32_t)b[20] << 24 | (uint32_t)b[21] << 16 | (uint32_t)b[22] << 8 | b[23]);
+    return *w > 0 && *h > 0 ? 0 : -1;
+}
+
 int rp_doc_image(rp_doc *d, const char *png_path, double max_h, const char *caption)
 {
-    cairo_surface_t *img = cairo_image_surface_create_from_png(png_path);
-    if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(img);
-        return -1;
+    cairo_surface_t *img = NULL;
+    double iw, ih;
+    if (!d->path) { /* dry run: the size is enough */
+        if (png_size(png_path, &iw, &ih) < 0)
+            return -1;
+    } else {
+        img = cairo_image_surface_create_from_png(png_path);
+        if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
+            cairo_surface_destroy(img);
+            return -1;
+        }
+        iw = cairo_image_surface_get_width(img);
+        ih = cairo_image_surface_get_height(img);
     }
-    double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
     double maxw = RP_PAGE_W - 2 * RP_MARGIN;
     double s = maxw / iw;
     if (ih * s > max_h)
         s = max_h / ih;
     rp_doc_need(d, ih * s + (caption ? 24 : 4));
     cairo_t *cr = rp_doc_cr(d);
-    if (d->path) {
+    if (img) {
         cairo_save(cr);
         cairo_translate(cr, RP_MARGIN + (maxw - iw * s) / 2, d->y);
         cairo_scale(cr, s, s);
@@ -320,7 +345,8 @@ int rp_doc_image(rp_doc *d, const char *png_path, double max_h, const char *capt
         cairo_paint(cr);
         cairo_restore(cr);
     }
-    cairo_surface_destroy(img);
+    if (img)
+        cairo_surface_destroy(img);
     d->y += ih * s + 4;
     if (caption)
         rp_doc_paragraph(d, caption, 8.5);

@@ -596,6 +596,10 @@ void rpi_keyframes(rp_ctx *c, rp_run *const *runs, size_t n)
         char title[256];
         snprintf(title, sizeof title, "Key frames: %s", runs[i]->name);
         rpi_subsection(c, title);
+        if (c->opt->no_keyframes) {
+            rpi_note(c, "Key frames left out (--no-keyframes).");
+            continue;
+        }
         if (runs[i]->n_keyframes == 0) {
             char note[512];
             snprintf(note, sizeof note,

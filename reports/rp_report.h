@@ -18,6 +18,7 @@ typedef struct rp_options {
     const char *version;      /* program version for the title page */
     const char *command;      /* command line shown on the title page, or NULL */
     const char *notes;        /* extra lines for the title page (what was skipped), or NULL */
+    int no_keyframes;         /* leave the key-frame images out */
 } rp_options;
 
 /* `rotochute report SCENE...`: one report over the given run directories

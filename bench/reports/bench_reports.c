@@ -92,7 +92,32 @@ int main(int argc, char **argv)
     in.validation_csv = in_work(work, "validation/validation.csv");
     char out[4096];
     snprintf(out, sizeof out, "%s/bench_report.pdf", work);
-    rp_options opt = {out, NULL, NULL, "bench", NULL, NULL};
+    rp_options opt = {out, NULL, NULL, "bench", NULL, NULL, 0};
+    /* the full report once more without key frames: the figures alone are
+     * what matplotlib draws below */
+    char out2[4200];
+    snprintf(out2, sizeof out2, "%s/bench_report_figures.pdf", work);
+    rp_options fig_only = {out2, NULL, NULL, "bench", NULL, NULL, 1};
+    double *tf = calloc((size_t)runs, sizeof *tf), *cf = calloc((size_t)runs, sizeof *cf);
+    for (int i = 0; i < runs; i++) {
+        rp_error e;
+        double c0 = (double)clock() / CLOCKS_PER_SEC, t0 = now_s();
+        if (rp_report_paper(&fig_only, &in, &e) != 0) {
+            fprintf(stderr, "bench_reports: %s\n", e.msg);
+            return 1;
+        }
+        tf[i] = now_s() - t0;
+        cf[i] = (double)clock() / CLOCKS_PER_SEC - c0;
+    }
+    qsort(tf, (size_t)runs, sizeof *tf, cmp);
+    qsort(cf, (size_t)runs, sizeof *cf, cmp);
+    struct stat st2;
+    stat(out2, &st2);
+    double fig_wall = tf[runs / 2], fig_cpu = cf[runs / 2];
+    printf("report without key frames (the figures matplotlib also draws): median %.3f s wall, "
+           "%.3f s CPU; PDF %.1f kB\n", fig_wall, fig_cpu, (double)st2.st_size / 1024.0);
+    free(tf);
+    free(cf);
     double *t = calloc((size_t)runs, sizeof *t), *cpu = calloc((size_t)runs, sizeof *cpu);
     for (int i = 0; i < runs; i++) {
         rp_error e;
@@ -140,16 +165,18 @@ int main(int argc, char **argv)
     stat(cmd, &st);
     printf("matplotlib (same figures, same CSVs): median %.3f s over 3 runs; PDF %.1f kB\n", m[1],
            (double)st.st_size / 1024.0);
-    printf("ratio matplotlib / cairo: %.1fx wall; CPU time %.3f s vs %.3f s: %.1fx\n", m[1] / med,
-           mcpu, cpu_med, mcpu / cpu_med);
+    printf("ratio matplotlib / cairo, full report: %.1fx wall; CPU %.3f s vs %.3f s: %.1fx\n",
+           m[1] / med, mcpu, cpu_med, mcpu / cpu_med);
+    printf("ratio matplotlib / cairo, same figures (no key frames): %.1fx wall, %.1fx CPU\n",
+           m[1] / fig_wall, mcpu / fig_cpu);
     snprintf(cmd, sizeof cmd, "%s/bench_mpl.log", work);
     FILE *fp = fopen(cmd, "r");
     char line[256];
     double draw = 0;
     while (fp && fgets(line, sizeof line, fp))
         if (sscanf(line, "mpl_draw_s %lf", &draw) == 1)
-            printf("matplotlib drawing alone (after its imports, last run): %.3f s; ratio %.1fx\n",
-                   draw, draw / med);
+            printf("matplotlib drawing alone (after its imports, last run): %.3f s; ratio to the "
+                   "figures-only report %.1fx\n", draw, draw / fig_wall);
     if (fp)
         fclose(fp);
     return 0;
