@@ -239,6 +239,14 @@ static void test_paper_builds_and_reproducible(void **state)
     assert_int_equal(n1, n2);
     assert_memory_equal(a, b, n1); /* byte-identical under SOURCE_DATE_EPOCH */
     assert_non_null(find_bytes(a, n1, "/Outlines", 9));
+    /* bookmarks per section, and the contents page links to them */
+    assert_non_null(find_bytes(a, n1, "/Title (Contents)", 17));
+    assert_non_null(find_bytes(a, n1, "/Title (C5. Wind sensitivity)", 29));
+    assert_non_null(find_bytes(a, n1, "/Title (C2. Battery and internal-mass study)", 44));
+    int links = 0;
+    for (const char *s = a; (s = find_bytes(s, n1 - (size_t)(s - a), "/Subtype /Link", 14)) != NULL; s++)
+        links++;
+    assert_true(links >= 15);
     assert_non_null(find_bytes(a, n1, "/CreationDate (20231114221320", 29));
     /* pages: many sections */
     int pages = 0;
