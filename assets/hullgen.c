@@ -15,7 +15,7 @@
  * height of the CG above the ground grows monotonically with tilt from
  * upright to upside down: the vehicle rights itself from any attitude.
  * Contact vertices: a hexagonal lattice at 6.9 mm spacing projected on the
- * cushion cap (radius 4.5 cm) plus a Fibonacci lattice on the cage sphere.
+ * cushion cap (radius 4.5 cm) plus mirror-symmetric rings on the cage sphere.
  */
 #include <math.h>
 #include <stdio.h>
@@ -27,7 +27,8 @@
 #define CAGE_C_WL 12.4   /* cage sphere centre: top of the sphere at F */
 #define SPACING_CM 0.69  /* published vertex spacing on the cushion */
 #define CUSHION_A_CM 4.5 /* cushion base radius */
-#define N_CAGE 72        /* cage vertices */
+#define N_RINGS 6        /* cage rings below the top vertex */
+#define RING_DENSITY 8.0 /* half the points of the equatorial ring */
 
 static double Rb = 22.5;
 
@@ -96,21 +97,26 @@ static int write_contact(const char *dir)
             n++;
         }
     }
-    /* Fibonacci lattice on the cage sphere, above the tangent line */
+    /* Rings on the cage sphere from the top down to the tangent line, with
+     * an even number of points per ring at half-step azimuths: the lattice is
+     * mirror-symmetric about the x-z and y-z planes, so a symmetric vehicle
+     * does not roll or yaw by itself on contact. */
     int k = 0;
-    double golden = M_PI * (3 - sqrt(5.0));
-    for (int i = 0; k < N_CAGE && i < 10 * N_CAGE; i++) {
-        /* spread over the sphere cap above tangent_wl */
-        double zmax = (tangent_wl - CAGE_C_WL) / CAGE_R_CM; /* cos from +K */
-        double zc = -1 + (zmax + 1) * (i + 0.5) / N_CAGE;   /* down-positive component */
-        if (zc > zmax)
-            break;
-        double rr = sqrt(fmax(0, 1 - zc * zc));
-        double az = golden * i;
-        double x = CAGE_R_CM * rr * cos(az), y = CAGE_R_CM * rr * sin(az);
-        double wl = CAGE_C_WL + CAGE_R_CM * zc;
-        fprintf(fp, "%.9f,%.9f,%.9f,cage\n", x / 100, y / 100, wl / 100);
-        k++;
+    double amax = acos((CAGE_C_WL - tangent_wl) / CAGE_R_CM); /* polar angle from the top */
+    fprintf(fp, "%.9f,%.9f,%.9f,cage\n", 0.0, 0.0, (CAGE_C_WL - CAGE_R_CM) / 100);
+    k++;
+    for (int ring = 1; ring <= N_RINGS; ring++) {
+        double a = amax * ring / N_RINGS;
+        int npts = 2 * (int)lround(RING_DENSITY * sin(a));
+        if (npts < 4)
+            npts = 4;
+        for (int j = 0; j < npts; j++) {
+            double az = 2 * M_PI * (j + 0.5) / npts;
+            double x = CAGE_R_CM * sin(a) * cos(az), y = CAGE_R_CM * sin(a) * sin(az);
+            double wl = CAGE_C_WL - CAGE_R_CM * cos(a);
+            fprintf(fp, "%.9f,%.9f,%.9f,cage\n", x / 100, y / 100, wl / 100);
+            k++;
+        }
     }
     n += k;
     fclose(fp);

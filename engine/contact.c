@@ -152,6 +152,8 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
                 if (p[2] <= 0)
                     continue;
                 pen = p[2];
+                n[0] = n[1] = 0;
+                n[2] = -1;
             } else {
                 double ri[3];
                 rc_mv(T, rb, ri);
@@ -176,6 +178,22 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
             const rc_params *pp = m->p;
             s[0] = pen * pp->k2n / (pp->k1n + pp->k2n);
             s[1] = pen * pp->k1n / (pp->k1n + pp->k2n);
+            /* likewise the tangential springs: the point slid u_t for the
+             * pen / u_n seconds since it crossed (zero if it did not move in) */
+            double wr[3], vb[3], u[3];
+            rc_cross(x + 10, rb, wr);
+            for (int k = 0; k < 3; k++)
+                vb[k] = x[7 + k] + wr[k];
+            rc_mv(T, vb, u);
+            double un = -rc_dot(u, n);
+            if (un > 1e-9) {
+                double tau = pen / un, kt = pp->k1t + pp->k2t;
+                for (int k = 0; k < 3; k++) {
+                    double ut = u[k] + un * n[k];
+                    s[2 + k] = ut * tau * pp->k2t / kt;
+                    s[5 + k] = ut * tau * pp->k1t / kt;
+                }
+            }
             d->cidx[iv * m->n_faces + face] = d->nc;
             d->nc++;
         }

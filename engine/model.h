@@ -76,7 +76,8 @@ typedef struct rc_params {
     double snapshot_hz, history_hz;
     double initial_pitch_deg, initial_roll_deg, initial_yaw_deg;
     double initial_x_m, initial_y_m, initial_z_m;
-    int sleep_at_rest;
+    int sleep_at_rest, impact_substeps;
+    double impact_speed_mps;
 } rc_params;
 
 struct rc_scene {
@@ -158,6 +159,8 @@ typedef struct rc_data {
     double t_off;     /* power-off time */
     double omega_rpm; /* rotor speed at t */
     int powered;
+    double t_event; /* a schedule event a substep starts or ends at ... */
+    int event_side; /* ... and which side of it times within 1 ps of it are on (-1, +1) */
     double blade_angle;
     rc_mass mass;
     rc_forces f;
@@ -184,6 +187,7 @@ int rc_hull_load(rc_model *m, const char *path, rc_error *err);
 /* rotor.c */
 double rc_series_eval(const rc_series *s, double t);
 void rc_rotor_schedule(const rc_model *m, rc_data *d, double t);
+double rc_rotor_next_event(const rc_model *m, const rc_data *d, double t);
 void rc_rotor_curves(const rc_params *p, double omega_rpm, double h_m, double *thrust,
                      double *power, double *current, double *ge);
 

@@ -41,10 +41,17 @@ void rc_rotor_schedule(const rc_model *m, rc_data *d, double t)
     if (!(t >= d->t_on))
         return;
     double tau = t - d->t_on;
+    /* The powered flag jumps at events. A substep that ends at one sees the
+     * state before it, also at its end point; the next substep, starting
+     * there, sees the state after it. */
+    double tau_p = tau;
+    if (d->event_side && fabs(t - d->t_event) < 1e-12)
+        tau_p = d->t_event - d->t_on + d->event_side * 1e-9;
     if (p->speed_table.n > 0) {
         double w = rc_series_eval(&p->speed_table, tau);
         d->omega_rpm = w > 0 ? w : 0;
-        d->powered = w > 0 && tau <= p->speed_table.t[p->speed_table.n - 1];
+        d->powered = rc_series_eval(&p->speed_table, tau_p) > 0 &&
+                     tau_p < p->speed_table.t[p->speed_table.n - 1];
         if (tau > p->speed_table.t[p->speed_table.n - 1]) {
             /* past the table: coast down from its last value */
             double w_end = p->speed_table.v[p->speed_table.n - 1];
@@ -68,12 +75,11 @@ void rc_rotor_schedule(const rc_model *m, rc_data *d, double t)
     if (t_off < 0)
         t_off = 0;
     w_off = fmin(wmax, ramp * t_off);
-    if (tau < t_off) {
-        d->powered = 1;
+    d->powered = tau_p < t_off;
+    if (tau < t_off)
         d->omega_rpm = fmin(wmax, ramp * tau);
-    } else {
+    else
         d->omega_rpm = fmax(0, w_off - ramp * (tau - t_off));
-    }
 }
 
 void rc_rotor_curves(const rc_params *p, double w, double h, double *T, double *P, double *I,
@@ -92,4 +98,45 @@ void rc_rotor_curves(const rc_params *p, double w, double h, double *T, double *
         *I = w > 0 ? p->current_coeff_A * pow(x, p->current_exp) : 0;
     else
         *I = *P / p->battery_voltage_V;
+}
+
+/* The next time after t at which the rotor schedule is not smooth (power on
+ * or off, the end of a ramp, a table breakpoint), or +inf.  The integrator
+ * ends a step there: RK4 straddling a jump in drag, CP or current, or a kink
+ * in the speed, would be first-order accurate. */
+double rc_rotor_next_event(const rc_model *m, const rc_data *d, double t)
+{
+    const rc_params *p = m->p;
+    double best = INFINITY;
+    if (!isfinite(d->t_on))
+        return best;
+    double ev[RC_SERIES_MAX + 4];
+    int n = 0;
+    ev[n++] = d->t_on;
+    if (p->speed_table.n > 0) {
+        for (int i = 0; i < p->speed_table.n; i++)
+            ev[n++] = d->t_on + p->speed_table.t[i];
+        double w_end = p->speed_table.v[p->speed_table.n - 1];
+        ev[n++] = d->t_on + p->speed_table.t[p->speed_table.n - 1] + w_end / p->ramp_rpm_per_s;
+    } else {
+        double wmax = m->hop_speed_rpm[d->hop], pulse = m->hop_pulse_s[d->hop];
+        double ramp = p->ramp_rpm_per_s, t_up = wmax / ramp, t_off;
+        if (p->pulse_definition[0] == 'p' && p->pulse_definition[1] == 'o')
+            t_off = pulse;
+        else {
+            t_off = pulse - t_up;
+            if (t_off < t_up)
+                t_off = 0.5 * pulse;
+        }
+        if (t_off < 0)
+            t_off = 0;
+        double w_off = fmin(wmax, ramp * t_off);
+        ev[n++] = d->t_on + fmin(t_up, t_off);
+        ev[n++] = d->t_on + t_off;
+        ev[n++] = d->t_on + t_off + w_off / ramp;
+    }
+    for (int i = 0; i < n; i++)
+        if (ev[i] > t && ev[i] < best)
+            best = ev[i];
+    return best;
 }

@@ -450,7 +450,8 @@ static void euler_quat(double phi, double th, double psi, double q[4])
     q[3] = c0 * c1 * s2 - s0 * s1 * c2;
 }
 
-static double rest_energy(const rc_model *m, const rc_mass *ms, double phi, double th)
+static double rest_energy(const rc_model *m, const rc_mass *ms, double phi, double th,
+                          double *zc_out)
 {
     const rc_params *p = m->p;
     double q[4], T[9];
@@ -485,6 +486,8 @@ static double rest_energy(const rc_model *m, const rc_mass *ms, double phi, doub
         double pen = fmax(0, zc + zr[i]);
         U += 0.5 * k * pen * pen;
     }
+    if (zc_out)
+        *zc_out = zc;
     return U;
 }
 
@@ -493,7 +496,7 @@ static double golden(const rc_model *m, const rc_mass *ms, double a, double b, d
 {
     const double g = 0.5 * (sqrt(5.0) - 1);
     double c = b - g * (b - a), d = a + g * (b - a);
-#define E(v) (which ? rest_energy(m, ms, other, v) : rest_energy(m, ms, v, other))
+#define E(v) (which ? rest_energy(m, ms, other, v, NULL) : rest_energy(m, ms, v, other, NULL))
     double fc = E(c), fd = E(d);
     for (int it = 0; it < 32; it++) {
         if (fc < fd) {
@@ -514,7 +517,8 @@ static double golden(const rc_model *m, const rc_mass *ms, double a, double b, d
     return 0.5 * (a + b);
 }
 
-static void rest_attitude(const rc_model *m, const rc_mass *ms, double *phi, double *th)
+static void rest_attitude(const rc_model *m, const rc_mass *ms, double *phi, double *th,
+                          double *zc)
 {
     const double lim = 30 / DEG;
     *phi = 0;
@@ -523,6 +527,7 @@ static void rest_attitude(const rc_model *m, const rc_mass *ms, double *phi, dou
         *th = golden(m, ms, -lim, lim, *phi, 1);
         *phi = golden(m, ms, -lim, lim, *th, 0);
     }
+    rest_energy(m, ms, *phi, *th, zc);
 }
 
 /* ---- the run --------------------------------------------------------------- */
@@ -592,9 +597,15 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     double *x = d.x;
     rc_compose_at(m, &d, 0);
     double phi0 = p->initial_roll_deg / DEG, th0 = p->initial_pitch_deg / DEG;
-    if (isnan(phi0) || isnan(th0)) {
-        double rp, rt;
-        rest_attitude(m, &d.mass, &rp, &rt);
+    double z_rest = NAN;
+    if (isnan(phi0) && isnan(th0)) {
+        /* placed at the elastic rest state, springs already carrying the
+         * weight (each new contact starts with its penetration): no drop, so
+         * the settle and the launch attitude do not depend on dt */
+        rest_attitude(m, &d.mass, &phi0, &th0, &z_rest);
+    } else if (isnan(phi0) || isnan(th0)) {
+        double rp, rt, zr;
+        rest_attitude(m, &d.mass, &rp, &rt, &zr);
         if (isnan(phi0))
             phi0 = rp;
         if (isnan(th0))
@@ -611,7 +622,12 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     }
     x[0] = p->initial_x_m;
     x[1] = p->initial_y_m;
-    x[2] = isnan(p->initial_z_m) ? -zmax - p->settle_height_cm * 0.01 : p->initial_z_m;
+    if (!isnan(p->initial_z_m))
+        x[2] = p->initial_z_m;
+    else if (!isnan(z_rest))
+        x[2] = z_rest;
+    else
+        x[2] = -zmax - p->settle_height_cm * 0.01;
     x[13] = T[2];
     x[14] = T[5];
     x[15] = T[8];
@@ -670,7 +686,54 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             memcpy(sc_prev, sc_cur, fcur.n_contacts * sizeof *sc_cur);
             fprev.contacts = sc_prev;
         }
-        rc_step(m, &d, dt, k1_ready);
+        /* Contact while moving fast (an impact, a bounce, a tumble) switches
+         * vertices between free, stick and slip many times a millisecond; those
+         * switches make RK4 first-order, so such steps are cut into substeps.
+         * Flight and slow rocking keep the full step. */
+        int nsub = 1;
+        if (d.nc > 0 && p->impact_substeps > 1) {
+            double vv = sqrt(rc_dot(d.x + 7, d.x + 7)),
+                   ww = sqrt(rc_dot(d.x + 10, d.x + 10)) * 0.5 * m->hull_radius;
+            if (vv + ww > p->impact_speed_mps)
+                nsub = p->impact_substeps;
+        }
+        double t_ev = rc_rotor_next_event(m, &d, d.t);
+        if (t_ev < d.t + dt - 1e-12) {
+            /* a schedule event inside the step: end a substep exactly there */
+            double t0 = d.t;
+            d.t_event = t_ev;
+            d.event_side = -1;
+            rc_step(m, &d, t_ev - t0, k1_ready);
+            d.t = t_ev;
+            d.event_side = +1;
+            rc_contact_detect(m, &d);
+            rc_step(m, &d, t0 + dt - t_ev, 0);
+            d.event_side = 0;
+            n = RC_NX_BODY + RC_NX_CONTACT * d.nc;
+        } else if (t_ev <= d.t + dt + 1e-12 && nsub == 1) {
+            /* an event at the end of the step: its last stage sees the state before */
+            d.t_event = t_ev;
+            d.event_side = -1;
+            rc_step(m, &d, dt, k1_ready);
+            d.event_side = 0;
+        } else if (nsub > 1) {
+            /* an impact: sim.impact_substeps RK4 substeps (docs/model.md) */
+            double h = dt / nsub, t0 = d.t;
+            for (int k = 0; k < nsub; k++) {
+                if (k > 0) {
+                    rc_contact_detect(m, &d);
+                    k1_ready = 0;
+                }
+                d.t = t0 + k * h;
+                rc_step(m, &d, h, k1_ready);
+                k1_ready = 0;
+            }
+            if (d.nc > sum->max_contacts)
+                sum->max_contacts = d.nc;
+            n = RC_NX_BODY + RC_NX_CONTACT * d.nc;
+        } else {
+            rc_step(m, &d, dt, k1_ready);
+        }
         step++;
         d.t = (double)step * dt;
         /* divergence checks */

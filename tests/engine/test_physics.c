@@ -225,9 +225,13 @@ static void test_speed_table_equals_trapezoid(void **state)
     rc_summary sa, sb;
     run_ok(a, &sa);
     run_ok(b, &sb);
-    assert_near(sb.hop[0].max_altitude_m, sa.hop[0].max_altitude_m, 1e-6);
-    assert_near(sb.hop[0].charge_mAh, sa.hop[0].charge_mAh, 1e-6 * sa.hop[0].charge_mAh);
-    assert_near(sb.hop[0].peak_thrust_N, sa.hop[0].peak_thrust_N, 1e-9);
+    /* The charge depends on the schedule alone (current is a function of the
+     * speed, drawn while powered): it must agree to rounding. The flight
+     * starts from a contact phase whose stick/slip switching amplifies
+     * rounding differences (table lerp vs ramp product), hence 0.1 mm. */
+    assert_near(sb.hop[0].charge_mAh, sa.hop[0].charge_mAh, 1e-10 * sa.hop[0].charge_mAh);
+    assert_near(sb.hop[0].max_altitude_m, sa.hop[0].max_altitude_m, 1e-4);
+    assert_near(sb.hop[0].peak_thrust_N, sa.hop[0].peak_thrust_N, 1e-6);
     rc_scene_free(a);
     rc_scene_free(b);
 }
