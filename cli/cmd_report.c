@@ -44,8 +44,8 @@ static void usage(FILE *fp)
     fprintf(fp,
             "usage: rotochute report SCENE.yaml|RUNDIR... --out report.pdf [options]\n"
             "       rotochute report paper --out report.pdf [options]\n"
-            "Builds the design-review PDF. A SCENE is run into WORK/NAME/ unless a result for\n"
-            "the same engine version, newer than the scene file, is there; a RUNDIR (holding\n"
+            "Builds the design-review PDF. A SCENE is run into WORK/NAME/ unless a run of the\n"
+            "same resolved parameters and engine version is there; a RUNDIR (holding\n"
             "summary.json and history.csv) is used as is. `paper` gathers systems 1 and 2,\n"
             "the 2009 validation hop and hop sequence, the shaped trajectories, every study\n"
             "of scenes/studies/ (WORK/studies/NAME/results.csv, swept when missing) and the\n"
