@@ -40,7 +40,73 @@ static void panel(cairo_t *cr, double x, double y, double w, double h)
     cairo_fill(cr);
 }
 
-static void ground_labels(cairo_t *cr, const rr_view *v, const rr_track *tr, double fs)
+/* Does the segment a->b pass through an obstacle (labels behind walls)? */
+static int occluded(const rc_snap_header *h, const double a[3], const double b[3])
+{
+    if (!h)
+        return 0;
+    double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++) {
+        const double *p = h->obstacles[i].p;
+        uint32_t kind = h->obstacles[i].kind;
+        if (kind == RC_OBS_BOX) {
+            double t0 = 0, t1 = 0.995;
+            int hit = 1;
+            for (int k = 0; k < 3 && hit; k++) {
+                double lo = p[k] - p[3 + k], hi = p[k] + p[3 + k];
+                if (fabs(d[k]) < 1e-12) {
+                    if (a[k] < lo || a[k] > hi)
+                        hit = 0;
+                } else {
+                    double u0 = (lo - a[k]) / d[k], u1 = (hi - a[k]) / d[k];
+                    if (u0 > u1) {
+                        double tmp = u0;
+                        u0 = u1;
+                        u1 = tmp;
+                    }
+                    t0 = fmax(t0, u0);
+                    t1 = fmin(t1, u1);
+                    if (t0 > t1)
+                        hit = 0;
+                }
+            }
+            if (hit)
+                return 1;
+        } else if (kind == RC_OBS_CYLINDER) {
+            /* circle in x, y; z between base - height and base */
+            double ox = a[0] - p[0], oy = a[1] - p[1];
+            double A = d[0] * d[0] + d[1] * d[1], B = 2 * (ox * d[0] + oy * d[1]),
+                   C = ox * ox + oy * oy - p[2] * p[2];
+            double disc = B * B - 4 * A * C;
+            if (A > 1e-12 && disc >= 0) {
+                double sq = sqrt(disc);
+                for (int sgn = -1; sgn <= 1; sgn += 2) {
+                    double u = (-B + sgn * sq) / (2 * A);
+                    double z = a[2] + u * d[2];
+                    if (u > 0 && u < 0.995 && z <= p[4] && z >= p[4] - p[3])
+                        return 1;
+                }
+            }
+        } else if (kind == RC_OBS_PLANE) {
+            const double *n = p + 3;
+            double dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+            if (fabs(dn) < 1e-12)
+                continue;
+            double u = ((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]) / dn;
+            if (u <= 0 || u >= 0.995)
+                continue;
+            double q[3] = {a[0] + u * d[0] - p[0], a[1] + u * d[1] - p[1], a[2] + u * d[2] - p[2]};
+            double ext = p[6] > 0 ? p[6] : 40.0;
+            /* inside the drawn square (basis-free test: distance from the point) */
+            if (sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]) <= ext * 1.4142)
+                return 1;
+        }
+    }
+    return 0;
+}
+
+static void ground_labels(cairo_t *cr, const rr_view *v, const rr_track *tr, double fs,
+                          const rc_snap_header *h)
 {
     cairo_save(cr);
     cairo_rectangle(cr, v->x, v->y, v->w, v->h);
@@ -53,6 +119,8 @@ static void ground_labels(cairo_t *cr, const rr_view *v, const rr_track *tr, dou
         yl += 0.3; /* just in front of the track */
     for (long k = k0; k <= k1; k++) {
         const double p[3] = {(double)k, yl, -0.005};
+        if (occluded(h, v->eye, p))
+            continue;
         double c[3];
         double wc = rr_mat4_apply(v->vp, p, c);
         if (wc <= 0.05)
@@ -77,14 +145,14 @@ static void ground_labels(cairo_t *cr, const rr_view *v, const rr_track *tr, dou
 }
 
 void rr_hud_draw(uint8_t *bgra, int w, int h, int stride, const rr_hud_info *hi,
-                 const rr_view *views, int nviews, const rr_track *tr)
+                 const rr_view *views, int nviews, const rr_track *tr, const rc_snap_header *hdr)
 {
     cairo_surface_t *surf;
     cairo_t *cr = begin(bgra, w, h, stride, &surf);
     double fs = fmax(9.0, h / 48.0);
     for (int i = 0; i < nviews; i++) {
         const rr_view *v = &views[i];
-        ground_labels(cr, v, tr, fmax(8.0, v->h / 50.0));
+        ground_labels(cr, v, tr, fmax(8.0, v->h / 50.0), hdr);
         if (nviews > 1) {
             cairo_set_font_size(cr, fs);
             cairo_text_extents_t te;

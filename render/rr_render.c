@@ -151,7 +151,7 @@ static int render_at(job *j, double t, uint8_t **px, int *stride, char *err, siz
     if (o->hud) {
         rr_hud_info hi;
         hud_info(j, &j->f, &hi);
-        rr_hud_draw(*px, o->width, o->height, *stride, &hi, views, o->n_cameras, &j->tr);
+        rr_hud_draw(*px, o->width, o->height, *stride, &hi, views, o->n_cameras, &j->tr, j->h);
     }
 
     return 0;
@@ -174,7 +174,7 @@ static int contact_sheet(job *j, char *err, size_t errlen)
     }
     int stride;
     uint8_t *px = rr_scene_finish(j->sc, &stride);
-    rr_hud_draw(px, o->width, o->height, stride, NULL, v, 4, &j->tr);
+    rr_hud_draw(px, o->width, o->height, stride, NULL, v, 4, &j->tr, j->h);
     for (int k = 0; k < 4; k++) {
         char cap[128];
         snprintf(cap, sizeof cap, "%s  t = %.3f s  (%s)", names[k], times[k], j->h->scene_name);

@@ -25,7 +25,7 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
     tr->t_launch = tr->t_apex = tr->t_touchdown = tr->t_rest = -1;
     /* pass 1: bounds, path samples, apex (highest CG of the run) */
     double best_alt = -INFINITY;
-    uint64_t i_apex = 0;
+    uint64_t i_apex = 0, i_pow = UINT64_MAX;
     rc_snap_frame f;
     for (uint64_t i = 0; i < nf; i++) {
         if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
@@ -45,35 +45,84 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
         }
         if (i % step == 0 && i / step < tr->n)
             memcpy(tr->pos + 3 * (i / step), f.cg_m, 3 * sizeof(double));
+        if ((f.flags & RC_SNAP_POWERED) && i_pow == UINT64_MAX)
+            i_pow = i;
         if (-f.cg_m[2] > best_alt) {
             best_alt = -f.cg_m[2];
             i_apex = i;
             tr->t_apex = f.t_s;
         }
     }
-    /* pass 2: launch = the last frame on the ground before the apex, touchdown =
-     * the first frame on the ground after it (RC_SNAP_AIRBORNE clear) */
-    for (uint64_t i = i_apex + 1; i-- > 0;) {
-        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
-            rr_track_free(tr);
-            return -1;
+    /* pass 2, the hop: the first airborne stretch after the motor first
+     * powers (RC_SNAP_AIRBORNE set); launch = the last frame on the ground
+     * before it, apex = its highest CG, touchdown = its first frame back on
+     * the ground.  Without power or flight: around the run's highest CG. */
+    uint64_t i_air = UINT64_MAX, i_td = UINT64_MAX;
+    if (i_pow != UINT64_MAX) {
+        double hop_alt = -INFINITY;
+        uint64_t hop_apex = 0;
+        for (uint64_t i = i_pow; i < nf; i++) {
+            if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
+                rr_track_free(tr);
+                return -1;
+            }
+            int air = (f.flags & RC_SNAP_AIRBORNE) != 0;
+            if (i_air == UINT64_MAX) {
+                if (air)
+                    i_air = i;
+                else {
+                    tr->t_launch = f.t_s;
+                    memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
+                }
+            }
+            if (i_air != UINT64_MAX) {
+                if (!air) {
+                    i_td = i;
+                    tr->t_touchdown = f.t_s;
+                    memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
+                    tr->has_touchdown = 1;
+                    break;
+                }
+                if (-f.cg_m[2] > hop_alt) {
+                    hop_alt = -f.cg_m[2];
+                    hop_apex = i;
+                    tr->t_apex = f.t_s;
+                }
+            }
         }
-        if (!(f.flags & RC_SNAP_AIRBORNE) || i == 0) {
-            tr->t_launch = f.t_s;
-            memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
-            break;
-        }
+        (void)hop_apex;
     }
-    for (uint64_t i = i_apex; i < nf; i++) {
-        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
+    if (i_air == UINT64_MAX || i_td == UINT64_MAX) {
+        tr->t_launch = tr->t_touchdown = -1;
+        tr->has_touchdown = 0;
+        rc_snap_frame g;
+        if (rc_snap_reader_frame(r, i_apex, &g, err, errlen) != 0) {
             rr_track_free(tr);
             return -1;
         }
-        if (!(f.flags & RC_SNAP_AIRBORNE)) {
-            tr->t_touchdown = f.t_s;
-            memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
-            tr->has_touchdown = 1;
-            break;
+        tr->t_apex = g.t_s;
+        for (uint64_t i = i_apex + 1; i-- > 0;) {
+            if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
+                rr_track_free(tr);
+                return -1;
+            }
+            if (!(f.flags & RC_SNAP_AIRBORNE) || i == 0) {
+                tr->t_launch = f.t_s;
+                memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
+                break;
+            }
+        }
+        for (uint64_t i = i_apex; i < nf; i++) {
+            if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
+                rr_track_free(tr);
+                return -1;
+            }
+            if (!(f.flags & RC_SNAP_AIRBORNE)) {
+                tr->t_touchdown = f.t_s;
+                memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
+                tr->has_touchdown = 1;
+                break;
+            }
         }
     }
     tr->t_rest = tr->t1;

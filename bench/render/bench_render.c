@@ -1,7 +1,8 @@
 /* bench_render.c - renderer speed at 1280x720, shadows (2048) and 4x MSAA,
  * follow camera with HUD: render only, and render + H.264 encode (veryfast,
  * CRF 20, 1 x264 thread); the median of RUNS runs of FRAMES frames each;
- * peak RSS.  usage: bench_render [frames=150] [runs=3] [WxH=1280x720] */
+ * peak RSS.  usage: bench_render [frames=150] [runs=3] [WxH=1280x720]
+ * [msaa|fxaa|none] [shadow texels, 0 = off] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -47,6 +48,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: bench_render [frames] [runs] [WxH]\n");
         return 2;
     }
+    const char *aa = argc > 4 ? argv[4] : "msaa";
+    int shadow = argc > 5 ? atoi(argv[5]) : 1024;
+    if (strcmp(aa, "msaa") && strcmp(aa, "fxaa") && strcmp(aa, "none")) {
+        fprintf(stderr, "usage: bench_render [frames] [runs] [WxH] [msaa|fxaa|none] [shadow]\n");
+        return 2;
+    }
     if (frames < 1 || runs < 1 || runs > 50) {
         fprintf(stderr, "usage: bench_render [frames] [runs] [WxH]\n");
         return 2;
@@ -67,6 +74,9 @@ int main(int argc, char **argv)
             o.width = W;
             o.height = H;
             o.max_frames = (uint64_t)frames;
+            o.shadow_size = shadow;
+            o.msaa = strcmp(aa, "msaa") ? 0 : 4;
+            o.fxaa = !strcmp(aa, "fxaa");
             if (pass == 0)
                 o.render_only = 1;
             else
@@ -99,8 +109,8 @@ int main(int argc, char **argv)
             load[0] = -1;
         fclose(fp);
     }
-    printf("bench_render: %dx%d, shadows 1024, MSAA 4x, HUD, follow camera; %d frames x %d runs\n",
-           W, H, frames, runs);
+    printf("bench_render: %dx%d, shadows %d, AA %s, HUD, follow camera; %d frames x %d runs\n", W,
+           H, shadow, aa, frames, runs);
     printf("render only:     %.1f fps (median)\n", median(fr, runs));
     printf("render + encode: %.1f fps (median; x264 veryfast crf 20, 1 thread)\n",
            median(fe, runs));

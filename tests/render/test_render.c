@@ -378,7 +378,15 @@ static void test_memory_flat(void **state)
     fprintf(stderr, "RSS: frame 100 %ld kB, frame 1000 %ld kB, peak %ld kB\n", m.at100,
             m.at1000, m.peak);
     assert_true(m.at100 > 0 && m.at1000 > 0);
-    assert_true(m.at1000 - m.at100 < 2048); /* < 2 MB growth over 900 frames */
+    long slack = 2048; /* < 2 MB growth over 900 frames */
+#if defined(__SANITIZE_ADDRESS__)
+    /* ASan's quarantine keeps freed blocks (RSS grows ~8 MB here); the strict
+     * bound holds with ASAN_OPTIONS=quarantine_size_mb=0 */
+    const char *ao = getenv("ASAN_OPTIONS");
+    if (!ao || !strstr(ao, "quarantine_size_mb=0"))
+        slack = 64 * 1024;
+#endif
+    assert_true(m.at1000 - m.at100 < slack);
 }
 
 /* ---- contact sheet and CLI usage ---------------------------------------- */
