@@ -13,6 +13,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
 
 #include "rr_camera.h"
 #include "rr_encoder.h"
@@ -22,6 +24,13 @@
 #include "rr_scene.h"
 #include "rr_track.h"
 #include "snapshot.h"
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 void rc_render_opts_init(rc_render_opts *o)
 {
@@ -264,6 +273,8 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
             if (!enc)
                 goto end;
         }
+        int tty = isatty(2);
+        double t_start = now_s();
         for (uint64_t i = 0; i < n; i++) {
             double t = J.tr.t0 + (double)i * o->speed / o->fps;
             uint8_t *px;
@@ -284,12 +295,17 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
             }
             if (o->on_frame)
                 o->on_frame(o->user, i, n);
-            if (o->verbose && (i % 30 == 0 || i + 1 == n))
+            if (o->verbose && tty && (i % 15 == 0 || i + 1 == n))
                 fprintf(stderr, "\rrotochute render: frame %llu/%llu",
                         (unsigned long long)(i + 1), (unsigned long long)n);
         }
-        if (o->verbose)
-            fprintf(stderr, "\n");
+        if (o->verbose) {
+            double dt = now_s() - t_start;
+            fprintf(stderr, "%srotochute render: %llu frames at %dx%d, %d fps, %.3gx speed in %.1f s "
+                    "(%.1f frames/s)%s%s\n", tty ? "\r" : "", (unsigned long long)n, o->width,
+                    o->height, o->fps, o->speed, dt, dt > 0 ? (double)n / dt : 0.0,
+                    o->video ? " -> " : "", o->video ? o->video : "");
+        }
         if (enc) {
             int r = rr_encoder_close(enc, 1, err, errlen);
             enc = NULL;

@@ -261,6 +261,12 @@ static void test_deterministic(void **state)
     o.frames_dir = d2;
     assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
     same_files(m1, m2);
+    /* every video frame as PNG: 3 s at 3x, 15 fps = 15 frames */
+    snprintf(p1, sizeof p1, "%s/frame_%06d.png", d1, 14);
+    assert_true(exists(p1));
+    snprintf(p1, sizeof p1, "%s/frame_%06d.png", d1, 15);
+    assert_false(exists(p1));
+    probe(m1, 320, 180, 15, 15);
     for (int i = 0; i < 15; i += 7) {
         snprintf(p1, sizeof p1, "%s/frame_%06d.png", d1, i);
         snprintf(p2, sizeof p2, "%s/frame_%06d.png", d2, i);
