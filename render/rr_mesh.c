@@ -13,20 +13,20 @@
 #define RC_ASSET_DIR "assets"
 #endif
 
-static void *grow(void *p, size_t *cap, size_t need, size_t elem)
+/* Grows *p to hold need elements; returns 0, or -1 (p untouched) when out of memory. */
+static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
     if (need <= *cap)
-        return p;
+        return 0;
     size_t c = *cap ? *cap : 256;
     while (c < need)
         c *= 2;
-    void *q = realloc(p, c * elem);
-    if (!q) {
-        fprintf(stderr, "rotochute render: out of memory\n");
-        abort();
-    }
+    void *q = realloc(*p, c * elem);
+    if (!q)
+        return -1;
+    *p = q;
     *cap = c;
-    return q;
+    return 0;
 }
 
 void rr_cpu_free(rr_cpu_mesh *m)
@@ -38,7 +38,10 @@ void rr_cpu_free(rr_cpu_mesh *m)
 
 uint32_t rr_cpu_vertex(rr_cpu_mesh *m, const double p[3], const double n[3])
 {
-    m->v = grow(m->v, &m->capv, m->nv + 1, 6 * sizeof(float));
+    if (m->oom || grow((void **)&m->v, &m->capv, m->nv + 1, 6 * sizeof(float)) != 0) {
+        m->oom = 1;
+        return 0;
+    }
     float *o = m->v + 6 * m->nv;
     for (int i = 0; i < 3; i++) {
         o[i] = (float)p[i];
@@ -49,7 +52,10 @@ uint32_t rr_cpu_vertex(rr_cpu_mesh *m, const double p[3], const double n[3])
 
 void rr_cpu_tri(rr_cpu_mesh *m, uint32_t a, uint32_t b, uint32_t c)
 {
-    m->idx = grow(m->idx, &m->capi, m->ni + 3, sizeof(uint32_t));
+    if (m->oom || grow((void **)&m->idx, &m->capi, m->ni + 3, sizeof(uint32_t)) != 0) {
+        m->oom = 1;
+        return;
+    }
     m->idx[m->ni++] = a;
     m->idx[m->ni++] = b;
     m->idx[m->ni++] = c;
@@ -58,6 +64,10 @@ void rr_cpu_tri(rr_cpu_mesh *m, uint32_t a, uint32_t b, uint32_t c)
 void rr_cpu_smooth_normals(rr_cpu_mesh *m)
 {
     double *acc = calloc(m->nv * 3 + 1, sizeof *acc);
+    if (!acc) {
+        m->oom = 1;
+        return;
+    }
     for (size_t t = 0; t + 2 < m->ni; t += 3) {
         const float *a = m->v + 6 * m->idx[t], *b = m->v + 6 * m->idx[t + 1],
                     *c = m->v + 6 * m->idx[t + 2];
@@ -286,7 +296,10 @@ int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t 
     while (fgets(buf, sizeof buf, fp)) {
         lineno++;
         if (buf[0] == 'v' && buf[1] == ' ') {
-            pos = grow(pos, &capp, np + 1, 3 * sizeof(double));
+            if (grow((void **)&pos, &capp, np + 1, 3 * sizeof(double)) != 0) {
+                snprintf(err, errlen, "out of memory");
+                goto end;
+            }
             if (sscanf(buf + 2, "%lf %lf %lf", &pos[3 * np], &pos[3 * np + 1],
                        &pos[3 * np + 2]) != 3) {
                 snprintf(err, errlen, "%s:%ld: bad vertex", path, lineno);
@@ -355,7 +368,10 @@ int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t 
                     snprintf(err, errlen, "%s:%ld: bad line index", path, lineno);
                     goto end;
                 }
-                line = grow(line, &capl, n + 1, 3 * sizeof(double));
+                if (grow((void **)&line, &capl, n + 1, 3 * sizeof(double)) != 0) {
+                    snprintf(err, errlen, "out of memory");
+                    goto end;
+                }
                 memcpy(line + 3 * n, pos + 3 * (k - 1), 3 * sizeof(double));
                 n++;
             }
@@ -368,6 +384,10 @@ int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t 
     }
     rr_cpu_smooth_normals(&h->base);
     rr_cpu_smooth_normals(&h->cushion);
+    if (h->base.oom || h->cushion.oom || h->cage.oom) {
+        snprintf(err, errlen, "out of memory loading %s", path);
+        goto end;
+    }
     rc = 0;
 end:
     fclose(fp);
@@ -390,6 +410,8 @@ void rr_hull_free(rr_hull *h)
 int rr_mesh_upload(rr_mesh *g, const rr_cpu_mesh *m)
 {
     memset(g, 0, sizeof *g);
+    if (m->oom)
+        return -1;
     glGenVertexArrays(1, &g->vao);
     glBindVertexArray(g->vao);
     glGenBuffers(1, &g->vbo);

@@ -12,6 +12,7 @@ typedef struct rr_cpu_mesh {
     size_t nv, capv; /* vertices */
     uint32_t *idx;
     size_t ni, capi;
+    int oom; /* an allocation failed: the mesh is incomplete (upload refuses it) */
 } rr_cpu_mesh;
 
 typedef struct rr_mesh {
@@ -45,6 +46,7 @@ void rr_hull_free(rr_hull *h);
 /* Directory holding hull_visual.obj: $ROTOCHUTE_ASSETS, else RC_ASSET_DIR. */
 const char *rr_asset_dir(void);
 
+/* Returns -1 (nothing uploaded) if m->oom. */
 int rr_mesh_upload(rr_mesh *g, const rr_cpu_mesh *m);
 void rr_mesh_draw(const rr_mesh *g);
 void rr_mesh_free(rr_mesh *g);

@@ -173,7 +173,7 @@ static int upload(rr_mesh *g, rr_cpu_mesh *m)
 {
     int r = rr_mesh_upload(g, m);
     rr_cpu_free(m);
-    return r;
+    return r != 0;
 }
 
 static int fbo_complete(char *err, size_t errlen, const char *what)
@@ -234,22 +234,23 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     if (rr_hull_load(path, 0.0018, &hull, err, errlen) != 0)
         goto fail;
     hull_ok = 1;
-    upload(&s->base, &hull.base);
-    upload(&s->cushion, &hull.cushion);
-    upload(&s->cage, &hull.cage);
+    int bad = 0;
+    bad |= upload(&s->base, &hull.base);
+    bad |= upload(&s->cushion, &hull.cushion);
+    bad |= upload(&s->cage, &hull.cage);
     hull_ok = 0;
     rr_cpu_mesh m;
     memset(&m, 0, sizeof m);
     rr_prim_cylinder(&m, 16, 1);
-    upload(&s->cyl, &m);
+    bad |= upload(&s->cyl, &m);
     rr_prim_cone(&m, 16);
-    upload(&s->cone, &m);
+    bad |= upload(&s->cone, &m);
     rr_prim_sphere(&m, 20, 12);
-    upload(&s->sphere, &m);
+    bad |= upload(&s->sphere, &m);
     rr_prim_box(&m);
-    upload(&s->box, &m);
+    bad |= upload(&s->box, &m);
     rr_prim_disc(&m, 48);
-    upload(&s->disc, &m);
+    bad |= upload(&s->disc, &m);
     {
         const double n[3] = {0, 0, -1};
         double cx = tr->launch_xyz[0], cy = tr->launch_xyz[1], E = 150;
@@ -260,12 +261,16 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
             q[k] = rr_cpu_vertex(&m, p[k], n);
         rr_cpu_tri(&m, q[0], q[1], q[2]);
         rr_cpu_tri(&m, q[0], q[2], q[3]);
-        upload(&s->ground, &m);
+        bad |= upload(&s->ground, &m);
     }
     if (tr->n >= 2) {
         rr_prim_tube(&m, tr->pos, tr->n, 0.004, 6);
-        upload(&s->path, &m);
+        bad |= upload(&s->path, &m);
         s->have_path = 1;
+    }
+    if (bad) {
+        snprintf(err, errlen, "out of memory building the scene meshes");
+        goto fail;
     }
 
     /* multisampled colour + depth, and a single-sample resolve target */
