@@ -150,6 +150,12 @@ struct rr_scene {
     rr_mat4 light_vp;
     double ldir[3];
     uint8_t *pixels;
+    /* contact markers: CPU-built batches (one per colour), one draw each */
+    rr_cpu_mesh t_sphere, t_cyl, t_cone;
+    rr_cpu_mesh cb[5];
+    GLuint cb_vao[5], cb_vbo[5], cb_ebo[5];
+    double cb_time;
+    int cb_valid;
     /* per-frame vehicle pose */
     double R[9], t[3];
 };
@@ -268,6 +274,25 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         bad |= upload(&s->path, &m);
         s->have_path = 1;
     }
+    rr_prim_sphere(&s->t_sphere, 10, 6);
+    rr_prim_cylinder(&s->t_cyl, 8, 0);
+    rr_prim_cone(&s->t_cone, 8);
+    if (s->t_sphere.oom || s->t_cyl.oom || s->t_cone.oom)
+        bad = 1;
+    glGenVertexArrays(5, s->cb_vao);
+    glGenBuffers(5, s->cb_vbo);
+    glGenBuffers(5, s->cb_ebo);
+    for (int k = 0; k < 5; k++) {
+        glBindVertexArray(s->cb_vao[k]);
+        glBindBuffer(GL_ARRAY_BUFFER, s->cb_vbo[k]);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->cb_ebo[k]);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                              (void *)(3 * sizeof(float)));
+    }
+    glBindVertexArray(0);
     if (bad) {
         snprintf(err, errlen, "out of memory building the scene meshes");
         goto fail;
@@ -389,6 +414,16 @@ void rr_scene_destroy(rr_scene *s)
         glDeleteTextures(1, &s->tex_color);
     if (s->fxaa_prog)
         glDeleteProgram(s->fxaa_prog);
+    if (s->cb_vao[0]) {
+        glDeleteVertexArrays(5, s->cb_vao);
+        glDeleteBuffers(5, s->cb_vbo);
+        glDeleteBuffers(5, s->cb_ebo);
+    }
+    for (int k = 0; k < 5; k++)
+        rr_cpu_free(&s->cb[k]);
+    rr_cpu_free(&s->t_sphere);
+    rr_cpu_free(&s->t_cyl);
+    rr_cpu_free(&s->t_cone);
     free(s->pixels);
     free(s);
 }
@@ -609,6 +644,87 @@ static void draw_translucent_rotors(draw_ctx *c, const rc_snap_frame *f)
     }
 }
 
+/* Appends template tpl transformed by x -> R*(sc.*x) + t to batch b. */
+static void batch_add(rr_cpu_mesh *b, const rr_cpu_mesh *tpl, const double R[9],
+                      const double t[3], const double sc[3])
+{
+    uint32_t base = (uint32_t)b->nv;
+    for (size_t i = 0; i < tpl->nv; i++) {
+        const float *v = tpl->v + 6 * i;
+        double ps[3] = {v[0] * sc[0], v[1] * sc[1], v[2] * sc[2]};
+        double ns[3] = {v[3] / sc[0], v[4] / sc[1], v[5] / sc[2]}, p[3], n[3];
+        mat3_vec(R, ps, p);
+        mat3_vec(R, ns, n);
+        rr_v3_normalize(n);
+        for (int k = 0; k < 3; k++)
+            p[k] += t[k];
+        rr_cpu_vertex(b, p, n);
+    }
+    for (size_t i = 0; i + 2 < tpl->ni; i += 3)
+        rr_cpu_tri(b, base + tpl->idx[i], base + tpl->idx[i + 1], base + tpl->idx[i + 2]);
+}
+
+static void batch_arrow(rr_scene *s, rr_cpu_mesh *b, const double a[3], const double vec[3],
+                        double r)
+{
+    double L = rr_v3_norm(vec);
+    if (L < 0.004) /* below ~0.1 N */
+        return;
+    double head = fmin(0.3 * L, 5 * r), R[9];
+    rr_basis_from_z(vec, R);
+    const double sc1[3] = {r, r, L - head}, sc2[3] = {2.2 * r, 2.2 * r, head};
+    double tip[3];
+    for (int i = 0; i < 3; i++)
+        tip[i] = a[i] + vec[i] * (L - head) / L;
+    batch_add(b, &s->t_cyl, R, a, sc1);
+    batch_add(b, &s->t_cone, R, tip, sc2);
+}
+
+/* Batches: 0 stick, 1 slip, 2 separating spheres, 3 normal, 4 friction arrows. */
+static void build_contacts(rr_scene *s, const rc_snap_frame *f)
+{
+    if (s->cb_valid && s->cb_time == f->t_s)
+        return;
+    for (int k = 0; k < 5; k++) {
+        s->cb[k].nv = s->cb[k].ni = 0;
+        s->cb[k].oom = 0;
+    }
+    const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    for (uint32_t i = 0; i < f->n_contacts; i++) {
+        const rc_snap_contact *ct = &f->contacts[i];
+        int k = ct->state == RC_CONTACT_STICK ? 0 : ct->state == RC_CONTACT_SLIP ? 1 : 2;
+        const double sc[3] = {0.007, 0.007, 0.007};
+        batch_add(&s->cb[k], &s->t_sphere, I, ct->point_m, sc);
+        double vn[3], vf[3];
+        const double kf = 0.05; /* m per N, capped at 0.5 m */
+        for (int j = 0; j < 3; j++) {
+            vn[j] = ct->normal_N[j] * kf;
+            vf[j] = ct->friction_N[j] * kf;
+        }
+        double ln = rr_v3_norm(vn), lf = rr_v3_norm(vf);
+        for (int j = 0; j < 3; j++) {
+            if (ln > 0.5)
+                vn[j] *= 0.5 / ln;
+            if (lf > 0.5)
+                vf[j] *= 0.5 / lf;
+        }
+        batch_arrow(s, &s->cb[3], ct->point_m, vn, 0.0025);
+        batch_arrow(s, &s->cb[4], ct->point_m, vf, 0.0025);
+    }
+    for (int k = 0; k < 5; k++) {
+        glBindBuffer(GL_ARRAY_BUFFER, s->cb_vbo[k]);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(s->cb[k].nv * 6 * sizeof(float)), s->cb[k].v,
+                     GL_STREAM_DRAW);
+        glBindVertexArray(s->cb_vao[k]);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->cb_ebo[k]);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(s->cb[k].ni * sizeof(uint32_t)),
+                     s->cb[k].idx, GL_STREAM_DRAW);
+    }
+    glBindVertexArray(0);
+    s->cb_time = f->t_s;
+    s->cb_valid = 1;
+}
+
 static void set_pose(rr_scene *s, const rc_snap_frame *f)
 {
     rc_quat_to_dcm(f->quat, s->R);
@@ -777,29 +893,20 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     }
     /* contacts: always visible (drawn over the hull), coloured by state */
     if (f->n_contacts > 0) {
+        build_contacts(s, f);
         glClear(GL_DEPTH_BUFFER_BIT);
-        for (uint32_t i = 0; i < f->n_contacts; i++) {
-            const rc_snap_contact *ct = &f->contacts[i];
-            const float *col = ct->state == RC_CONTACT_STICK  ? C_STICK
-                               : ct->state == RC_CONTACT_SLIP ? C_SLIP
-                                                              : C_SEP;
-            const double sc[3] = {0.007, 0.007, 0.007};
-            draw(&c, &s->sphere, NULL, ct->point_m, sc, col, M_LIT);
-            double vn[3], vf[3];
-            const double k = 0.05; /* m per N */
-            for (int j = 0; j < 3; j++) {
-                vn[j] = ct->normal_N[j] * k;
-                vf[j] = ct->friction_N[j] * k;
-            }
-            double ln = rr_v3_norm(vn), lf = rr_v3_norm(vf);
-            if (ln > 0.5)
-                for (int j = 0; j < 3; j++)
-                    vn[j] *= 0.5 / ln;
-            if (lf > 0.5)
-                for (int j = 0; j < 3; j++)
-                    vf[j] *= 0.5 / lf;
-            draw_arrow(&c, ct->point_m, vn, 0.0025, C_NORMAL);
-            draw_arrow(&c, ct->point_m, vf, 0.0025, C_FRICTION);
+        const float *cols[5] = {C_STICK, C_SLIP, C_SEP, C_NORMAL, C_FRICTION};
+        rr_mat4 I = rr_mat4_identity();
+        const float nm[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        glUniformMatrix4fv(p->model, 1, GL_FALSE, I.m);
+        glUniformMatrix3fv(p->nmat, 1, GL_FALSE, nm);
+        glUniform1i(p->mode, M_LIT);
+        for (int k = 0; k < 5; k++) {
+            if (s->cb[k].ni == 0 || s->cb[k].oom)
+                continue;
+            glUniform4fv(p->color, 1, cols[k]);
+            glBindVertexArray(s->cb_vao[k]);
+            glDrawElements(GL_TRIANGLES, (GLsizei)s->cb[k].ni, GL_UNSIGNED_INT, (void *)0);
         }
     }
     /* translucent rotor discs last */
