@@ -57,7 +57,7 @@ static const char *FS_GROUND =
     "#version 330 core\n"
     "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
     "uniform vec4 u_color; uniform vec3 u_eye; uniform vec3 u_amb; uniform float u_diff;\n"
-    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow;\n"
+    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow; uniform float u_texel;\n"
     "out vec4 o;\n"
     "void main(){\n"
     "  vec2 g = v_w.xy; vec2 fw = max(fwidth(g), vec2(1e-5)); float fm = max(fw.x, fw.y);\n"
@@ -74,7 +74,11 @@ static const char *FS_GROUND =
     "  if (u_shadow_on != 0) {\n"
     "    vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
     "    if (p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0 && p.z < 1.0)\n"
-    "      sh = texture(u_shadow, vec3(p.xy, p.z - 0.0008));\n"
+    "    { float z = p.z - 0.0008;\n"   /* 4 bilinear-PCF taps: soft, no dotted cage edges */
+    "      sh = 0.25 * (texture(u_shadow, vec3(p.xy + vec2(-0.75, -0.25) * u_texel, z))\n"
+    "                 + texture(u_shadow, vec3(p.xy + vec2( 0.75,  0.25) * u_texel, z))\n"
+    "                 + texture(u_shadow, vec3(p.xy + vec2(-0.25,  0.75) * u_texel, z))\n"
+    "                 + texture(u_shadow, vec3(p.xy + vec2( 0.25, -0.75) * u_texel, z))); }\n"
     "  }\n"
     "  vec3 c = base * (u_amb + vec3(1.0, 0.97, 0.90) * (u_diff * sh));\n"
     "  float fog = clamp((length(u_eye - v_w) - 25.0) / 100.0, 0.0, 1.0);\n"
@@ -811,6 +815,7 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
         glUniform3f(g->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
         glUniform1i(g->shadow_on, s->o.shadow_size > 0);
         glUniform1i(g->shadow, 0);
+        glUniform1f(g->texel, s->o.shadow_size > 0 ? 1.0f / (float)s->o.shadow_size : 0.0f);
         /* up normal (0,0,-1): hemisphere term 1 -> sky ambient */
         glUniform3f(s->grd_amb, 0.42f, 0.46f, 0.54f);
         glUniform1f(s->grd_diff, (float)(0.80 * fmax(-s->ldir[2], 0.0)));
