@@ -777,7 +777,13 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
     glViewport(v->x, v->y, v->w, v->h);
     glScissor(v->x, v->y, v->w, v->h);
-    glEnable(GL_SCISSOR_TEST);
+    /* a full-image clear stays llvmpipe's fast (per-tile) clear; a scissored
+     * one is drawn sample by sample */
+    int full = v->x == 0 && v->y == 0 && v->w == s->o.width && v->h == s->o.height;
+    if (full)
+        glDisable(GL_SCISSOR_TEST);
+    else
+        glEnable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
     glClearColor(0.8f, 0.86f, 0.93f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
