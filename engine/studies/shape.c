@@ -13,10 +13,11 @@
  * footprint ("around": the cylinder as if infinitely tall, so the path may not
  * pass over it) or from the solid cylinder ("over"), negative inside.
  * Objective (minimised by rc_nelder_mead; exact linear penalties):
- *   J = charge_mAh + 200 max(0, 0.3 m - d)
- *     + 50 max(0, x_c + r + 0.8 m - x_rest)       land beyond the cylinder
+ *   J = charge_mAh + 200 max(0, 0.6 m - d)
+ *     + 50 max(0, x_c + r + 1.1 m - x_rest)       land beyond the cylinder
  *     + 20 max(0, |y_rest - y_c| - r / 2)        ... behind it, not beside it
- * Four starts run on threads; the best point is written as a scene and flown
+ * Four starts run on threads (the last one from the previously written scene,
+ * when there is one); the best point is written as a scene and flown
  * again with the real cylinder: its min_obstacle_clearance_m and contact flag
  * (real contacts in the engine) are what the scene's header reports and what
  * tests/studies/test_shape.c checks.
@@ -34,7 +35,7 @@
 #include <unistd.h>
 
 #define NPAR 7
-#define MARGIN_M 0.3
+#define MARGIN_M 0.6
 #define BODY_RADIUS_M 0.2 /* CG to the farthest hull point (F, 20 cm above it), rounded up */
 
 typedef struct shape_ctx {
@@ -305,6 +306,56 @@ static void *run_start(void *arg)
     return NULL;
 }
 
+/* Numbers of the canonical line "key = [[a, b], ...]" of sc, flattened. */
+static int canonical_numbers(const rc_scene *sc, const char *key, double *v, int max)
+{
+    char *c = rc_scene_canonical(sc);
+    if (!c)
+        return 0;
+    char tag[128];
+    snprintf(tag, sizeof tag, "\n%s = ", key);
+    const char *p = strstr(c, tag);
+    int n = 0;
+    if (p) {
+        p += strlen(tag);
+        const char *eol = strchr(p, '\n');
+        while (n < max && *p && (!eol || p < eol)) {
+            if (strchr("-+.0123456789", *p)) {
+                char *end;
+                v[n++] = strtod(p, &end);
+                p = end;
+            } else {
+                p++;
+            }
+        }
+    }
+    free(c);
+    return n;
+}
+
+/* The unknowns of a previously written shaped scene (a warm start), or -1. */
+static int warm_start(const char *path, int around, double *x)
+{
+    rc_error err = {0};
+    rc_scene *sc = rc_scene_load(path, &err);
+    if (!sc)
+        return -1;
+    double sp[16], an[16];
+    int ns = canonical_numbers(sc, "rotor.speed_table", sp, 16);
+    int na = canonical_numbers(sc, around ? "vehicle.im_azimuth_deg" : "vehicle.im_pitch_deg", an, 16);
+    rc_scene_free(sc);
+    if (ns != 6 || na != 8)
+        return -1;
+    x[0] = sp[3] / 1000.0;
+    x[1] = sp[5] / 1000.0;
+    x[2] = sp[4];
+    x[3] = an[1];
+    x[4] = an[3];
+    x[5] = an[5];
+    x[6] = an[7];
+    return 0;
+}
+
 int rc_shape_run(const rc_shape_options *o, rc_error *err)
 {
     int around;
@@ -356,6 +407,10 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
         memcpy(st[i].x, around ? starts_around[i] : starts_over[i], sizeof st[i].x);
         st[i].max_evals = o->max_evals > 0 ? o->max_evals : 300;
     }
+    /* the scene written last time, if any, replaces the last start */
+    int warm = warm_start(out, around, st[NS - 1].x) == 0;
+    if (warm && o->verbose)
+        fprintf(stderr, "shape %s: warm start from %s\n", o->kind, out);
     pthread_t th[NS];
     int started[NS] = {0};
     for (int i = 0; i < NS; i++)
