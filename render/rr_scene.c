@@ -694,16 +694,24 @@ static void build_contacts(rr_scene *s, const rc_snap_frame *f)
         s->cb[k].oom = 0;
     }
     const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    /* per-point arrows share a length budget (a patch of 100 points stays
+     * readable); the resultant normal and friction forces are drawn thick
+     * from the centroid of the patch at 0.05 m per N */
+    double n = (double)f->n_contacts;
+    double kf = 0.05 / fmax(1.0, n / 4.0), rr = n > 8 ? 0.0012 : 0.0025;
+    double cen[3] = {0, 0, 0}, sn[3] = {0, 0, 0}, sf[3] = {0, 0, 0};
     for (uint32_t i = 0; i < f->n_contacts; i++) {
         const rc_snap_contact *ct = &f->contacts[i];
         int k = ct->state == RC_CONTACT_STICK ? 0 : ct->state == RC_CONTACT_SLIP ? 1 : 2;
         const double sc[3] = {0.007, 0.007, 0.007};
         batch_add(&s->cb[k], &s->t_sphere, I, ct->point_m, sc);
         double vn[3], vf[3];
-        const double kf = 0.05; /* m per N, capped at 0.5 m */
         for (int j = 0; j < 3; j++) {
             vn[j] = ct->normal_N[j] * kf;
             vf[j] = ct->friction_N[j] * kf;
+            cen[j] += ct->point_m[j] / n;
+            sn[j] += ct->normal_N[j];
+            sf[j] += ct->friction_N[j];
         }
         double ln = rr_v3_norm(vn), lf = rr_v3_norm(vf);
         for (int j = 0; j < 3; j++) {
@@ -712,8 +720,23 @@ static void build_contacts(rr_scene *s, const rc_snap_frame *f)
             if (lf > 0.5)
                 vf[j] *= 0.5 / lf;
         }
-        batch_arrow(s, &s->cb[3], ct->point_m, vn, 0.0025);
-        batch_arrow(s, &s->cb[4], ct->point_m, vf, 0.0025);
+        batch_arrow(s, &s->cb[3], ct->point_m, vn, rr);
+        batch_arrow(s, &s->cb[4], ct->point_m, vf, rr);
+    }
+    if (f->n_contacts > 1) {
+        for (int j = 0; j < 3; j++) {
+            sn[j] *= 0.05;
+            sf[j] *= 0.05;
+        }
+        double ln = rr_v3_norm(sn), lf = rr_v3_norm(sf);
+        for (int j = 0; j < 3; j++) {
+            if (ln > 0.8)
+                sn[j] *= 0.8 / ln;
+            if (lf > 0.8)
+                sf[j] *= 0.8 / lf;
+        }
+        batch_arrow(s, &s->cb[3], cen, sn, 0.0045);
+        batch_arrow(s, &s->cb[4], cen, sf, 0.0045);
     }
     for (int k = 0; k < 5; k++) {
         glBindBuffer(GL_ARRAY_BUFFER, s->cb_vbo[k]);
