@@ -808,8 +808,9 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     else
         glEnable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
-    glClearColor(0.8f, 0.86f, 0.93f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* colour needs no clear: the sky, drawn at the far plane behind everything,
+     * covers every pixel the scene leaves */
+    glClear(GL_DEPTH_BUFFER_BIT);
     glFrontFace(GL_CW); /* the projection flips y */
     glDisable(GL_BLEND);
 
