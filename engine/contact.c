@@ -123,7 +123,7 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         double mag = 0;
         for (int k = 0; k < RC_NX_CONTACT; k++)
             mag += fabs(s[k]);
-        if (dist > 0 && mag < 1e-7) {
+        if (dist > 0 && mag < 1e-6) {
             d->cidx[c->iv * m->n_faces + c->face] = -1;
             changed = 1;
             continue;
@@ -142,14 +142,12 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         if (!broad_phase(m, face, cgi, rad))
             continue;
         for (int iv = 0; iv < m->nv; iv++) {
-            if (d->cidx[iv * m->n_faces + face] >= 0)
-                continue;
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
                             m->vert_F[iv][2] - cg[2]};
             double p[3], n[3], pen;
             if (face == 0) {
                 p[2] = x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
-                if (p[2] <= 0)
+                if (p[2] <= 0 || d->cidx[iv * m->n_faces] >= 0)
                     continue;
                 pen = p[2];
                 n[0] = n[1] = 0;
@@ -159,6 +157,8 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
                 rc_mv(T, rb, ri);
                 for (int k = 0; k < 3; k++)
                     p[k] = x[k] + ri[k];
+                if (d->cidx[iv * m->n_faces + face] >= 0)
+                    continue;
                 pen = -rc_face_distance(m, face, p, n);
                 if (pen <= 0)
                     continue;
@@ -213,6 +213,11 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
     double c1n = p->c1n, c2n = p->c2n, k1n = p->k1n, k2n = p->k2n;
     double c1t = p->c1t, c2t = p->c2t, k1t = p->k1t, k2t = p->k2t;
     double cn = c1n + c2n, ct = c1t + c2t, cser = c1t * c2t / ct;
+    /* the series-element coefficients of MODEL.md 6, divided out once */
+    const double icn = 1 / cn, ict = 1 / ct;
+    const double bn1 = c2n * k1n * icn, bn2 = c1n * k2n * icn, bn3 = c1n * c2n * icn;
+    const double bt1 = c2t * k1t * ict, bt2 = c1t * k2t * ict, bt3 = c1t * c2t * ict;
+    const double rn1 = k1n / c1n, rn2 = k2n / c2n, rt1 = k1t / c1t, rt2 = k2t / c2t;
     double Fi[3] = {0, 0, 0}, Msum[3] = {0, 0, 0};
     int loaded = 0, slip = 0;
     for (int i = 0; i < d->nc; i++) {
@@ -246,26 +251,26 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
             s2t[k] = s[5 + k] - a2 * n[k];
         }
         double s1n = s[0], s2n = s[1];
-        double bn = (c2n * k1n * s1n + c1n * k2n * s2n + c1n * c2n * un) / cn;
+        double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
         double Fn = 0, Ft[3] = {0, 0, 0};
         int state;
         if (bn <= 0) {
             /* separating: no force, each spring relaxes through its own damper */
-            ds[0] = -k1n * s1n / c1n;
-            ds[1] = -k2n * s2n / c2n;
+            ds[0] = -rn1 * s1n;
+            ds[1] = -rn2 * s2n;
             for (int k = 0; k < 3; k++) {
-                ds[2 + k] = -k1t * s1t[k] / c1t;
-                ds[5 + k] = -k2t * s2t[k] / c2t;
+                ds[2 + k] = -rt1 * s1t[k];
+                ds[5 + k] = -rt2 * s2t[k];
             }
             state = RC_CONTACT_SEPARATING;
             (void)dist;
         } else {
             Fn = bn;
-            ds[0] = (c2n * un - k1n * s1n + k2n * s2n) / cn;
-            ds[1] = (c1n * un + k1n * s1n - k2n * s2n) / cn;
+            ds[0] = (c2n * un - k1n * s1n + k2n * s2n) * icn;
+            ds[1] = (c1n * un + k1n * s1n - k2n * s2n) * icn;
             double bt[3];
             for (int k = 0; k < 3; k++)
-                bt[k] = (c2t * k1t * s1t[k] + c1t * k2t * s2t[k] + c1t * c2t * ut[k]) / ct;
+                bt[k] = bt1 * s1t[k] + bt2 * s2t[k] + bt3 * ut[k];
             double btm = sqrt(rc_dot(bt, bt));
             double wt[3] = {0, 0, 0};
             if (btm <= p->mu * bn) {
@@ -282,8 +287,8 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
             }
             for (int k = 0; k < 3; k++) {
                 double rel = ut[k] - wt[k];
-                ds[2 + k] = (c2t * rel - k1t * s1t[k] + k2t * s2t[k]) / ct;
-                ds[5 + k] = (c1t * rel + k1t * s1t[k] - k2t * s2t[k]) / ct;
+                ds[2 + k] = (c2t * rel - k1t * s1t[k] + k2t * s2t[k]) * ict;
+                ds[5 + k] = (c1t * rel + k1t * s1t[k] - k2t * s2t[k]) * ict;
             }
             loaded++;
         }
