@@ -493,6 +493,25 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
                 "shape %s: wrote %s: clearance %.3f m, contact %d, rest (%.2f, %.2f) m, alt %.2f m, charge %.3f mAh\n",
                 o->kind, out, real.clearance, real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
     rc_scene_free(base);
+    /* fly the written file itself: it must give the figures reported above
+     * (catches scene-file semantics that differ from rc_scene_set) */
+    rc_scene *back = rc_scene_load(out, &e2);
+    if (back) {
+        rc_summary sum;
+        memset(&sum, 0, sizeof sum);
+        rc_run_options ro = {0};
+        ro.quiet = 1;
+        int rc2 = rc_run(back, &ro, &sum, &e2);
+        rc_scene_free(back);
+        if (rc2 != RC_OK || sum.obstacle_contact != real.contact ||
+            fabs(sum.min_obstacle_clearance_m - real.clearance) > 1e-6) {
+            err->code = RC_ERR_RUNTIME;
+            snprintf(err->msg, sizeof err->msg,
+                     "%.600s: flying the written file gives clearance %.3f m, contact %d, not %.3f m, %d",
+                     out, sum.min_obstacle_clearance_m, sum.obstacle_contact, real.clearance, real.contact);
+            return RC_ERR_RUNTIME;
+        }
+    }
     if (real.code == RC_OK && !real.contact && real.clearance > 0)
         return RC_OK;
     err->code = RC_ERR_RUNTIME;

@@ -6,6 +6,14 @@
 name: base_shaping
 include: ../system2.yaml
 vehicle:
+  # system 2's composite mass, CG and inertia include its own 10 g IM at 6 cm,
+  # azimuth 0, 250 mAh: pin that, or the engine would take the composite to
+  # include this file's IM (6 g) and the shaped scenes' first table angle
+  composite_battery_mAh: 250
+  composite_im_mass_g: 10
+  composite_im_offset_cm: 6
+  composite_im_azimuth_deg: 0
+  composite_im_pitch_deg: 0
   battery_mAh: 250
   im_mass_g: 6
   im_offset_cm: 6
