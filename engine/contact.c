@@ -169,6 +169,7 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
             memset(c, 0, sizeof *c);
             c->iv = iv;
             c->face = face;
+            c->last = -1;
             /* The vertex crossed the face during the last step; the springs have
              * been compressed since the crossing by the depth it reached, shared
              * in the series ratio (k1 s1 = k2 s2). Starting from zero instead
@@ -204,7 +205,7 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
 /* Forces of all active contacts at state x; fills the deflection rates in dx
  * and adds the body-axis force and moment about the CG. With out != NULL,
  * also stores each contact's point, forces and stick/slip state. */
-void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, double *dx,
+void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
                        const double T[9], const double cg_F[3], double F_body[3],
                        double M_body[3], rc_forces *f, rc_contact *out)
 {
@@ -221,7 +222,7 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
     double Fi[3] = {0, 0, 0}, Msum[3] = {0, 0, 0};
     int loaded = 0, slip = 0;
     for (int i = 0; i < d->nc; i++) {
-        const rc_contact *c = &d->contact[i];
+        rc_contact *c = &d->contact[i];
         const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
         double *ds = dx + RC_NX_BODY + RC_NX_CONTACT * i;
         double rb[3] = {m->vert_F[c->iv][0] - cg_F[0], m->vert_F[c->iv][1] - cg_F[1],
@@ -292,6 +293,8 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
             }
             loaded++;
         }
+        c->last = state;
+        c->seen |= 1u << state;
         /* force on the body and its moment about the CG, summed in inertial
          * axes and turned into body axes once below */
         double F[3] = {Fn * n[0] - Ft[0], Fn * n[1] - Ft[1], Fn * n[2] - Ft[2]}, Mi[3];
@@ -324,4 +327,55 @@ void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, dou
         f->n_slip = slip;
         memcpy(f->Fc_inertial, Fi, sizeof Fi);
     }
+}
+
+/* Does a vertex lie inside a face it has no contact with?  The same test as
+ * the additions of rc_contact_detect, without adding. */
+int rc_contact_pending(const rc_model *m, const rc_data *d)
+{
+    const double *x = d->x;
+    double T[9];
+    rc_quat_to_dcm(x + 3, T);
+    const double *cg = d->mass.cg_F;
+    double rad = m->hull_radius + 0.01;
+    for (int face = 0; face < m->n_faces; face++) {
+        double cgi[3] = {x[0], x[1], x[2]};
+        if (!broad_phase(m, face, cgi, rad))
+            continue;
+        for (int iv = 0; iv < m->nv; iv++) {
+            double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
+                            m->vert_F[iv][2] - cg[2]};
+            double ri[3], p[3], n[3];
+            if (face == 0) {
+                if (x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2] > 0 &&
+                    d->cidx[iv * m->n_faces] < 0)
+                    return 1;
+                continue;
+            }
+            if (d->cidx[iv * m->n_faces + face] >= 0)
+                continue;
+            rc_mv(T, rb, ri);
+            for (int k = 0; k < 3; k++)
+                p[k] = x[k] + ri[k];
+            if (rc_face_distance(m, face, p, n) < 0)
+                return 1;
+        }
+    }
+    return 0;
+}
+
+void rc_contact_mark(rc_data *d)
+{
+    for (int i = 0; i < d->nc; i++)
+        d->contact[i].seen = d->contact[i].last >= 0 ? 1u << d->contact[i].last : 0;
+}
+
+int rc_contact_switched(const rc_data *d)
+{
+    for (int i = 0; i < d->nc; i++) {
+        unsigned b = d->contact[i].seen;
+        if (b & (b - 1))
+            return 1;
+    }
+    return 0;
 }

@@ -16,6 +16,7 @@
 #define RC_MAX_VERTICES 1024
 #define RC_MAX_CONTACTS 1024
 #define RC_STR_MAX 256
+#define RC_MAX_REFINE 4
 
 /* A quantity that is either constant (n == 0: value) or a piecewise-linear
  * table of (t, value) rows, t in seconds from the current hop's power-on. */
@@ -76,8 +77,7 @@ typedef struct rc_params {
     double snapshot_hz, history_hz;
     double initial_pitch_deg, initial_roll_deg, initial_yaw_deg;
     double initial_x_m, initial_y_m, initial_z_m;
-    int sleep_at_rest, impact_substeps;
-    double impact_speed_mps;
+    int sleep_at_rest, refine_levels;
 } rc_params;
 
 struct rc_scene {
@@ -127,6 +127,8 @@ typedef struct rc_model {
 /* A contact point: vertex iv against face (0 ground, k obstacle k-1). */
 typedef struct rc_contact {
     int iv, face; /* its deflections live in rc_data.x (RC_NX_CONTACT each) */
+    int last;      /* state at its latest force evaluation, -1 before the first */
+    unsigned seen; /* states met since the current step began (bit per state) */
     /* outputs of the last force evaluation */
     double point[3], n[3], Fn[3], Ft[3];
     int state; /* RC_CONTACT_* */
@@ -153,6 +155,7 @@ typedef struct rc_data {
     int *cidx; /* nv x n_faces: index into contact[] or -1 */
     /* scratch for RK4 (no allocation inside the step) */
     double *k1, *k2, *k3, *k4, *xt, *xgood;
+    double *xsave; /* RC_MAX_REFINE state copies for step refinement */
     /* rotor and IM schedule of the current hop */
     int hop;
     double t_on;      /* power-on time of the current hop, +inf before */
@@ -200,7 +203,10 @@ void rc_quat_normalize(double q[4]);
 
 /* contact.c */
 int rc_contact_detect(const rc_model *m, rc_data *d); /* 1 if the set changed */
-void rc_contact_forces(const rc_model *m, const rc_data *d, const double *x, double *dx,
+int rc_contact_pending(const rc_model *m, const rc_data *d); /* a vertex entered a face */
+void rc_contact_mark(rc_data *d);           /* start watching for state switches */
+int rc_contact_switched(const rc_data *d);  /* a contact switched since the mark */
+void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
                        const double T[9], const double cg_F[3], double F_body[3],
                        double M_body[3], rc_forces *f, rc_contact *out);
 double rc_face_distance(const rc_model *m, int face, const double p[3], double n[3]);

@@ -98,7 +98,7 @@ void rc_data_init(rc_data *d, const rc_model *m)
 {
     memset(d, 0, sizeof *d);
     int nmax = RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS;
-    double *buf = calloc((size_t)nmax * 7, sizeof(double));
+    double *buf = calloc((size_t)nmax * (7 + RC_MAX_REFINE), sizeof(double));
     d->x = buf;
     d->k1 = buf + nmax;
     d->k2 = buf + 2 * nmax;
@@ -106,6 +106,7 @@ void rc_data_init(rc_data *d, const rc_model *m)
     d->k4 = buf + 4 * nmax;
     d->xt = buf + 5 * nmax;
     d->xgood = buf + 6 * nmax;
+    d->xsave = buf + 7 * nmax;
     d->contact = calloc(RC_MAX_CONTACTS, sizeof *d->contact);
     d->cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d->cidx);
     for (int i = 0; i < m->nv * m->n_faces; i++)
@@ -572,6 +573,35 @@ static double obstacle_clearance(const rc_model *m, const rc_data *d)
     return best;
 }
 
+/* Advances the state by h from t0.  Contact makes the right-hand side
+ * non-smooth: a vertex entering a face, or a contact switching between
+ * stick, slip and separating, inside a step makes RK4 first order there.
+ * Such a step is undone and redone as 4 substeps, recursively down to
+ * sim.refine_levels times; smooth stretches (flight, steady rocking) keep
+ * the full step (docs/model.md). */
+static void advance(const rc_model *m, rc_data *d, double t0, double h, int level, int k1_ready)
+{
+    int refine = level < m->p->refine_levels;
+    int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
+    double *save = d->xsave + (size_t)level * (RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS);
+    if (refine) {
+        memcpy(save, d->x, (size_t)n * sizeof(double));
+        rc_contact_mark(d);
+    }
+    d->t = t0;
+    rc_step(m, d, h, k1_ready);
+    if (refine && (rc_contact_switched(d) || rc_contact_pending(m, d))) {
+        memcpy(d->x, save, (size_t)n * sizeof(double)); /* the step left the contact set alone */
+        for (int i = 0; i < d->nc; i++)
+            d->contact[i].last = -1; /* re-learnt by the substeps' first evaluations */
+        for (int k = 0; k < 4; k++) {
+            if (k > 0)
+                rc_contact_detect(m, d);
+            advance(m, d, t0 + k * 0.25 * h, 0.25 * h, level + 1, 0);
+        }
+    }
+}
+
 int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_error *err)
 {
     const rc_params *p = &s->p;
@@ -686,54 +716,29 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             memcpy(sc_prev, sc_cur, fcur.n_contacts * sizeof *sc_cur);
             fprev.contacts = sc_prev;
         }
-        /* Contact while moving fast (an impact, a bounce, a tumble) switches
-         * vertices between free, stick and slip many times a millisecond; those
-         * switches make RK4 first-order, so such steps are cut into substeps.
-         * Flight and slow rocking keep the full step. */
-        int nsub = 1;
-        if (d.nc > 0 && p->impact_substeps > 1) {
-            double vv = sqrt(rc_dot(d.x + 7, d.x + 7)),
-                   ww = sqrt(rc_dot(d.x + 10, d.x + 10)) * 0.5 * m->hull_radius;
-            if (vv + ww > p->impact_speed_mps)
-                nsub = p->impact_substeps;
-        }
         double t_ev = rc_rotor_next_event(m, &d, d.t);
         if (t_ev < d.t + dt - 1e-12) {
             /* a schedule event inside the step: end a substep exactly there */
             double t0 = d.t;
             d.t_event = t_ev;
             d.event_side = -1;
-            rc_step(m, &d, t_ev - t0, k1_ready);
-            d.t = t_ev;
+            advance(m, &d, t0, t_ev - t0, 0, k1_ready);
             d.event_side = +1;
             rc_contact_detect(m, &d);
-            rc_step(m, &d, t0 + dt - t_ev, 0);
+            advance(m, &d, t_ev, t0 + dt - t_ev, 0, 0);
             d.event_side = 0;
-            n = RC_NX_BODY + RC_NX_CONTACT * d.nc;
-        } else if (t_ev <= d.t + dt + 1e-12 && nsub == 1) {
-            /* an event at the end of the step: its last stage sees the state before */
-            d.t_event = t_ev;
-            d.event_side = -1;
-            rc_step(m, &d, dt, k1_ready);
-            d.event_side = 0;
-        } else if (nsub > 1) {
-            /* an impact: sim.impact_substeps RK4 substeps (docs/model.md) */
-            double h = dt / nsub, t0 = d.t;
-            for (int k = 0; k < nsub; k++) {
-                if (k > 0) {
-                    rc_contact_detect(m, &d);
-                    k1_ready = 0;
-                }
-                d.t = t0 + k * h;
-                rc_step(m, &d, h, k1_ready);
-                k1_ready = 0;
-            }
-            if (d.nc > sum->max_contacts)
-                sum->max_contacts = d.nc;
-            n = RC_NX_BODY + RC_NX_CONTACT * d.nc;
         } else {
-            rc_step(m, &d, dt, k1_ready);
+            /* an event at the end of the step: its last stage sees the state before */
+            if (t_ev <= d.t + dt + 1e-12) {
+                d.t_event = t_ev;
+                d.event_side = -1;
+            }
+            advance(m, &d, d.t, dt, 0, k1_ready);
+            d.event_side = 0;
         }
+        if (d.nc > sum->max_contacts)
+            sum->max_contacts = d.nc;
+        n = RC_NX_BODY + RC_NX_CONTACT * d.nc;
         step++;
         d.t = (double)step * dt;
         /* divergence checks */
