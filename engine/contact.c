@@ -100,6 +100,30 @@ static int broad_phase(const rc_model *m, int face, const double c[3], double ra
     return rc_face_distance(m, face, c, n) < rad;
 }
 
+/* Penetration of vertex iv into face (> 0) when it has no contact with it
+ * yet, else 0; also the face normal.  rb: the vertex from the CG, body axes. */
+static double new_contact_depth(const rc_model *m, const rc_data *d, const double T[9], int face,
+                                int iv, const double rb[3], double n[3])
+{
+    const double *x = d->x;
+    if (face == 0) {
+        double z = x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
+        if (z <= 0 || d->cidx[iv * m->n_faces] >= 0)
+            return 0;
+        n[0] = n[1] = 0;
+        n[2] = -1;
+        return z;
+    }
+    if (d->cidx[iv * m->n_faces + face] >= 0)
+        return 0;
+    double ri[3], p[3];
+    rc_mv(T, rb, ri);
+    for (int k = 0; k < 3; k++)
+        p[k] = x[k] + ri[k];
+    double pen = -rc_face_distance(m, face, p, n);
+    return pen > 0 ? pen : 0;
+}
+
 int rc_contact_detect(const rc_model *m, rc_data *d)
 {
     int nc0 = d->nc, changed = 0;
@@ -136,7 +160,7 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         w++;
     }
     d->nc = w;
-    /* 2. new contacts start with zero deflections */
+    /* 2. new contacts: vertices inside a face they had no contact with */
     for (int face = 0; face < m->n_faces; face++) {
         double cgi[3] = {x[0], x[1], x[2]};
         if (!broad_phase(m, face, cgi, rad))
@@ -144,25 +168,9 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         for (int iv = 0; iv < m->nv; iv++) {
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
                             m->vert_F[iv][2] - cg[2]};
-            double p[3], n[3], pen;
-            if (face == 0) {
-                p[2] = x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
-                if (p[2] <= 0 || d->cidx[iv * m->n_faces] >= 0)
-                    continue;
-                pen = p[2];
-                n[0] = n[1] = 0;
-                n[2] = -1;
-            } else {
-                double ri[3];
-                rc_mv(T, rb, ri);
-                for (int k = 0; k < 3; k++)
-                    p[k] = x[k] + ri[k];
-                if (d->cidx[iv * m->n_faces + face] >= 0)
-                    continue;
-                pen = -rc_face_distance(m, face, p, n);
-                if (pen <= 0)
-                    continue;
-            }
+            double n[3], pen = new_contact_depth(m, d, T, face, iv, rb, n);
+            if (pen <= 0)
+                continue;
             if (d->nc >= RC_MAX_CONTACTS)
                 return 1;
             rc_contact *c = &d->contact[d->nc];
@@ -345,19 +353,8 @@ int rc_contact_pending(const rc_model *m, const rc_data *d)
         for (int iv = 0; iv < m->nv; iv++) {
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
                             m->vert_F[iv][2] - cg[2]};
-            double ri[3], p[3], n[3];
-            if (face == 0) {
-                if (x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2] > 0 &&
-                    d->cidx[iv * m->n_faces] < 0)
-                    return 1;
-                continue;
-            }
-            if (d->cidx[iv * m->n_faces + face] >= 0)
-                continue;
-            rc_mv(T, rb, ri);
-            for (int k = 0; k < 3; k++)
-                p[k] = x[k] + ri[k];
-            if (rc_face_distance(m, face, p, n) < 0)
+            double n[3];
+            if (new_contact_depth(m, d, T, face, iv, rb, n) > 0)
                 return 1;
         }
     }

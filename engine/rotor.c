@@ -32,6 +32,27 @@ double rc_series_eval(const rc_series *s, double t)
     return s->v[s->n - 1];
 }
 
+/* The trapezoid of the current hop: time to full speed, powered time (both
+ * from power-on) and the speed at power-off. */
+static void pulse_times(const rc_model *m, const rc_data *d, double *t_up, double *t_off,
+                        double *w_off)
+{
+    const rc_params *p = m->p;
+    double wmax = m->hop_speed_rpm[d->hop], pulse = m->hop_pulse_s[d->hop];
+    double ramp = p->ramp_rpm_per_s;
+    *t_up = wmax / ramp;
+    if (p->pulse_definition[0] == 'p' && p->pulse_definition[1] == 'o') { /* "powered" */
+        *t_off = pulse;
+    } else {
+        *t_off = pulse - *t_up;
+        if (*t_off < *t_up)
+            *t_off = 0.5 * pulse; /* triangle */
+    }
+    if (*t_off < 0)
+        *t_off = 0;
+    *w_off = fmin(wmax, ramp * *t_off);
+}
+
 /* Sets d->omega_rpm, d->powered and (once per hop) d->t_off for time t. */
 void rc_rotor_schedule(const rc_model *m, rc_data *d, double t)
 {
@@ -60,21 +81,8 @@ void rc_rotor_schedule(const rc_model *m, rc_data *d, double t)
         }
         return;
     }
-    double wmax = m->hop_speed_rpm[d->hop], pulse = m->hop_pulse_s[d->hop];
-    double ramp = p->ramp_rpm_per_s;
-    double t_up = wmax / ramp;
-    double t_off; /* powered time */
-    double w_off;
-    if (p->pulse_definition[0] == 'p' && p->pulse_definition[1] == 'o') { /* "powered" */
-        t_off = pulse;
-    } else {
-        t_off = pulse - t_up;
-        if (t_off < t_up)
-            t_off = 0.5 * pulse; /* triangle */
-    }
-    if (t_off < 0)
-        t_off = 0;
-    w_off = fmin(wmax, ramp * t_off);
+    double wmax = m->hop_speed_rpm[d->hop], ramp = p->ramp_rpm_per_s, t_up, t_off, w_off;
+    pulse_times(m, d, &t_up, &t_off, &w_off);
     d->powered = tau_p < t_off;
     if (tau < t_off)
         d->omega_rpm = fmin(wmax, ramp * tau);
@@ -119,18 +127,9 @@ double rc_rotor_next_event(const rc_model *m, const rc_data *d, double t)
         double w_end = p->speed_table.v[p->speed_table.n - 1];
         ev[n++] = d->t_on + p->speed_table.t[p->speed_table.n - 1] + w_end / p->ramp_rpm_per_s;
     } else {
-        double wmax = m->hop_speed_rpm[d->hop], pulse = m->hop_pulse_s[d->hop];
-        double ramp = p->ramp_rpm_per_s, t_up = wmax / ramp, t_off;
-        if (p->pulse_definition[0] == 'p' && p->pulse_definition[1] == 'o')
-            t_off = pulse;
-        else {
-            t_off = pulse - t_up;
-            if (t_off < t_up)
-                t_off = 0.5 * pulse;
-        }
-        if (t_off < 0)
-            t_off = 0;
-        double w_off = fmin(wmax, ramp * t_off);
+        double t_up, t_off, w_off;
+        pulse_times(m, d, &t_up, &t_off, &w_off);
+        double ramp = p->ramp_rpm_per_s;
         ev[n++] = d->t_on + fmin(t_up, t_off);
         ev[n++] = d->t_on + t_off;
         ev[n++] = d->t_on + t_off + w_off / ramp;
