@@ -120,7 +120,7 @@ static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > 
 static void decode(const double *x, int around, char *speed, size_t ns, char *angle, size_t na, double *pulse)
 {
     double w1 = 1000.0 * clampd(x[0], 1.5, 6.0), w2 = 1000.0 * clampd(x[1], 1.0, 6.0);
-    double T = clampd(x[2], 0.6, 8.0);
+    double T = clampd(x[2], 0.6, 10.0);
     double ramp = 12000.0, tr = w1 / ramp;
     if (tr > 0.5 * T)
         tr = 0.5 * T;
@@ -385,9 +385,9 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
     }
     /* starts: [w1 krpm, w2 krpm, T s, angle knots...] */
     static const double starts_around[][NPAR] = {
-        {2.9, 2.9, 7.0, 100, 60, -20, -80},
-        {2.9, 2.9, 7.0, -100, -60, 20, 80},
-        {3.2, 3.0, 6.0, 120, 80, 0, -60},
+        {3.0, 3.0, 9.0, 110, 70, -10, -70},
+        {3.3, 3.0, 8.0, 100, 50, -30, -80},
+        {2.8, 3.1, 9.5, 120, 80, 0, -60},
         {3.0, 2.8, 7.5, 90, 90, -30, -90},
     };
     static const double starts_over[][NPAR] = {
