@@ -15,7 +15,7 @@
 
 #define RC_VERSION_STRING "0.1.0"
 /* Bumped whenever a change can alter simulated numbers; sweep caches key on it. */
-#define RC_ENGINE_VERSION 1
+#define RC_ENGINE_VERSION 2
 
 /* Exit / return codes shared by the library and the command line. */
 enum { RC_OK = 0, RC_ERR_RUNTIME = 1, RC_ERR_INPUT = 2, RC_ERR_DIVERGED = 3 };

@@ -17,15 +17,3 @@ endif()
 set(RC_STUDIES_MPI ${RC_STUDIES_MPI} CACHE INTERNAL "rc_studies built with MPI")
 message(STATUS "rc_studies: MPI ${RC_STUDIES_MPI}")
 
-# The command line (cli/, not ours) calls cmd_sweep from cli/cmd_sweep.c, which
-# needs this library.  Until cli/CMakeLists.txt links it, link it from here once
-# every directory has been read.
-function(rc_studies_link_cli)
-  if(TARGET rotochute)
-    get_target_property(_libs rotochute LINK_LIBRARIES)
-    if(NOT "rc_studies" IN_LIST _libs)
-      target_link_libraries(rotochute PRIVATE rc_studies)
-    endif()
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL rc_studies_link_cli)
