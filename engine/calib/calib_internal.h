@@ -24,6 +24,9 @@ typedef struct rc_hist_hop {
     int ok;
 } rc_hist_hop;
 
+/* The numbers of one comma-separated line (stops at the first non-number field). */
+int rc_calib_csv_numbers(char *line, double *v, int max);
+
 /* Parse DIR/history.csv; fill h[i] for the hops of sum.  0 ok. */
 int rc_calib_history(const char *dir, const rc_summary *sum, rc_hist_hop *h, int nh);
 

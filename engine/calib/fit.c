@@ -297,15 +297,7 @@ static int read_wg(const char *dir, powcase *pc)
     pc->w = pc->g = NULL;
     while (cw >= 0 && cg >= 0 && getline(&line, &cap, f) > 0) {
         double v[64];
-        int k = 0;
-        char *p = line;
-        while (k < 64) {
-            char *e;
-            v[k++] = strtod(p, &e);
-            if (*e != ',')
-                break;
-            p = e + 1;
-        }
+        int k = rc_calib_csv_numbers(line, v, 64);
         if (k <= cw || k <= cg || !(v[cw] > 0))
             continue;
         if (pc->n == ncap) {

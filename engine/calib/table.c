@@ -196,6 +196,20 @@ int rc_calib_setd(rc_scene *s, const char *key, double v, rc_error *err)
 }
 
 /* ---- history.csv ---- */
+int rc_calib_csv_numbers(char *line, double *v, int max)
+{
+    int k = 0;
+    char *p = line;
+    while (k < max) {
+        char *e;
+        v[k++] = strtod(p, &e);
+        if (*e != ',')
+            break;
+        p = e + 1;
+    }
+    return k;
+}
+
 int rc_calib_history(const char *dir, const rc_summary *sum, rc_hist_hop *h, int nh)
 {
     char path[4096];
@@ -233,15 +247,7 @@ int rc_calib_history(const char *dir, const rc_summary *sum, rc_hist_hop *h, int
     }
     while (getline(&line, &cap, f) > 0) {
         double v[64];
-        int k = 0;
-        char *p = line;
-        while (k < 64) {
-            char *e;
-            v[k++] = strtod(p, &e);
-            if (*e != ',')
-                break;
-            p = e + 1;
-        }
+        int k = rc_calib_csv_numbers(line, v, 64);
         if (k <= col[0] || k <= col[1] || k <= col[2] || k <= col[3])
             continue;
         double t = v[col[0]], u = v[col[1]], th = v[col[2]], vz = v[col[3]];
