@@ -10,6 +10,10 @@ add_library(rc_engine STATIC ${RC_ENGINE_SOURCES})
 target_include_directories(rc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_engine PRIVATE ${RC_WARNINGS})
 target_compile_definitions(rc_engine PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}")
+# The step is the hot loop of every sweep: -O3 outside Debug. With
+# -ffp-contract=off and no fast-math it gives the same bytes as -O2 (checked
+# on summary.json, history.csv and snapshots.rcs of system 1), about 25 % faster.
+target_compile_options(rc_engine PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # Only the C library, libm, libyaml and the snapshot module: no graphics,
 # video or PDF library may appear here (test engine_links_no_graphics checks).
 target_link_libraries(rc_engine PUBLIC rc_snapshot m PRIVATE PkgConfig::YAML)

@@ -76,7 +76,7 @@ static void toc_add(rp_ctx *c, int level, const char *title)
     if (c->ntoc >= RP_MAX_TOC)
         return;
     rp_toc *t = &c->toc[c->ntoc++];
-    snprintf(t->title, sizeof t->title, "%s", title);
+    snprintf(t->title, sizeof t->title, "%.*s", (int)sizeof t->title - 1, title);
     t->level = level;
     t->page = rp_doc_page_number(c->doc);
 }
