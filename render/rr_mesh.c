@@ -274,6 +274,24 @@ static long obj_index(const char **s)
     return v;
 }
 
+/* The next vertex index of an f or l record, resolved against np vertices
+ * (negative = relative): 1 and *k in 1..np, 0 at the end of the record,
+ * -1 for a bad index. */
+static int obj_next_index(const char **s, size_t np, long *k)
+{
+    while (**s == ' ' || **s == '\t')
+        (*s)++;
+    if (!**s || **s == '\n' || **s == '\r')
+        return 0;
+    long v = obj_index(s);
+    if (v < 0)
+        v = (long)np + 1 + v;
+    if (v < 1 || (size_t)v > np)
+        return -1;
+    *k = v;
+    return 1;
+}
+
 int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t errlen)
 {
     memset(h, 0, sizeof *h);
@@ -335,14 +353,11 @@ int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t 
             uint32_t vi[64];
             int nvtx = 0;
             for (;;) {
-                while (*s == ' ' || *s == '\t')
-                    s++;
-                if (!*s || *s == '\n' || *s == '\r')
+                long k;
+                int got = obj_next_index(&s, np, &k);
+                if (got == 0)
                     break;
-                long k = obj_index(&s);
-                if (k < 0)
-                    k = (long)np + 1 + k;
-                if (k < 1 || (size_t)k > np || nvtx >= 64) {
+                if (got < 0 || nvtx >= 64) {
                     snprintf(err, errlen, "%s:%ld: bad face index", path, lineno);
                     goto end;
                 }
@@ -357,14 +372,11 @@ int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t 
             const char *s = buf + 2;
             size_t n = 0;
             for (;;) {
-                while (*s == ' ' || *s == '\t')
-                    s++;
-                if (!*s || *s == '\n' || *s == '\r')
+                long k;
+                int got = obj_next_index(&s, np, &k);
+                if (got == 0)
                     break;
-                long k = obj_index(&s);
-                if (k < 0)
-                    k = (long)np + 1 + k;
-                if (k < 1 || (size_t)k > np) {
+                if (got < 0) {
                     snprintf(err, errlen, "%s:%ld: bad line index", path, lineno);
                     goto end;
                 }
