@@ -272,7 +272,6 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
                 ds[5 + k] = -rt2 * s2t[k];
             }
             state = RC_CONTACT_SEPARATING;
-            (void)dist;
         } else {
             Fn = bn;
             ds[0] = (c2n * un - k1n * s1n + k2n * s2n) * icn;

@@ -50,13 +50,6 @@ int rc_mat3_inverse(const double A[9], double o[9])
 }
 
 /* Battery mass from the published table (CALIBRATION.md A5), linear between. */
-static double battery_mass_g(const rc_params *p)
-{
-    if (!isnan(p->battery_mass_g))
-        return p->battery_mass_g;
-    return -1; /* filled by caller */
-}
-
 static int battery_mass_for(double mAh, double *g)
 {
     static const double cap[] = {250, 300, 480}, mass[] = {13.7, 19.8, 24.6};
@@ -113,7 +106,6 @@ void rc_mass_setup(rc_model *m, const rc_params *p, rc_error *err)
         err->code = RC_ERR_INPUT;
         return;
     }
-    (void)battery_mass_g;
     double s = p->mass_scale;
     m->batt_m = bat_g * 1e-3;
     m->batt_F[0] = p->battery_sl_cm * 0.01;

@@ -329,13 +329,7 @@ static void outputs_abort(outputs *o)
 typedef struct hop_track {
     int airborne_seen, touched;
     double t_liftoff;
-    double rest_since;
 } hop_track;
-
-static double horiz_heading_speed(const double vi[3], double psi)
-{
-    return vi[0] * cos(psi) + vi[1] * sin(psi);
-}
 
 static void hop_begin(rc_hop_summary *h, const rc_data *d)
 {
@@ -409,7 +403,6 @@ static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d)
             h->flight_time_s = d->t - k->t_liftoff;
         }
     }
-    (void)horiz_heading_speed;
 }
 
 static void hop_end(rc_hop_summary *h, const rc_data *d, const rc_params *p, double charge0,
@@ -687,8 +680,6 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     double last_good_t = 0;
     double min_clear = INFINITY;
     int obstacle_contact = 0;
-    int max_steps_guard = 0;
-    (void)max_steps_guard;
 
     int force_k1 = 1; /* the state machine changed the schedule: recompute k1 */
     while (phase != DONE) {
@@ -748,10 +739,9 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
                 bad = 2;
             if (bad) {
                 char st[600];
-                int k = snprintf(st, sizeof st, "pos (%.6g, %.6g, %.6g) m, vel (%.6g, %.6g, %.6g) m/s, rates (%.6g, %.6g, %.6g) rad/s",
+                snprintf(st, sizeof st, "pos (%.6g, %.6g, %.6g) m, vel (%.6g, %.6g, %.6g) m/s, rates (%.6g, %.6g, %.6g) rad/s",
                                  xgood[0], xgood[1], xgood[2], xgood[7], xgood[8], xgood[9],
                                  xgood[10], xgood[11], xgood[12]);
-                (void)k;
                 rc = set_error(err, RC_ERR_DIVERGED,
                                "%s: simulation diverged at t = %.6f s: state %s%s%d%s is %s "
                                "(%.6g); last good state at t = %.6f s: %s; try a smaller sim.dt_s",
