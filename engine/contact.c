@@ -100,6 +100,26 @@ static int broad_phase(const rc_model *m, int face, const double c[3], double ra
     return rc_face_distance(m, face, c, n) < rad;
 }
 
+/* The vertices that may be below the ground plane (z down) at position x,
+ * attitude T: a branch-free scan the compiler vectorises, with a margin; the
+ * exact test is new_contact_depth's.  Returns their number, in list. */
+static int ground_candidates(const rc_model *m, const double *x, const double T[9],
+                             const double cg[3], int *list)
+{
+    const double a = T[6], b = T[7], c = T[8];
+    const double z0 = x[2] - a * cg[0] - b * cg[1] - c * cg[2];
+    const double *X = m->vert_soa[0], *Y = m->vert_soa[1], *Z = m->vert_soa[2];
+    double z[RC_MAX_VERTICES];
+    const int nv = m->nv;
+    for (int i = 0; i < nv; i++)
+        z[i] = z0 + a * X[i] + b * Y[i] + c * Z[i];
+    int n = 0;
+    for (int i = 0; i < nv; i++)
+        if (z[i] > -1e-9)
+            list[n++] = i;
+    return n;
+}
+
 /* Penetration of vertex iv into face (> 0) when it has no contact with it
  * yet, else 0; also the face normal.  rb: the vertex from the CG, body axes. */
 static double new_contact_depth(const rc_model *m, const rc_data *d, const double T[9], int face,
@@ -122,6 +142,49 @@ static double new_contact_depth(const rc_model *m, const rc_data *d, const doubl
         p[k] = x[k] + ri[k];
     double pen = -rc_face_distance(m, face, p, n);
     return pen > 0 ? pen : 0;
+}
+
+/* Adds a contact of vertex iv (rb: from the CG, body axes) with face, normal
+ * n, starting with penetration pen >= 0.  Returns 1 when the table is full. */
+static int add_contact(const rc_model *m, rc_data *d, const double T[9], int face, int iv,
+                       const double rb[3], const double n[3], double pen)
+{
+    if (d->nc >= RC_MAX_CONTACTS)
+        return 1;
+    const double *x = d->x;
+    rc_contact *c = &d->contact[d->nc];
+    memset(c, 0, sizeof *c);
+    c->iv = iv;
+    c->face = face;
+    c->last = -1;
+    /* Steps end where a vertex crosses a face (advance() in run.c), so pen
+     * is nearly zero; what is left of it, up to the root-finder's tolerance
+     * or a crossing at a step's very end, is taken up by compressed springs,
+     * shared in the series ratio (k1 s1 = k2 s2). */
+    double *s = d->x + RC_NX_BODY + RC_NX_CONTACT * d->nc;
+    memset(s, 0, RC_NX_CONTACT * sizeof(double));
+    const rc_params *pp = m->p;
+    s[0] = pen * pp->k2n / (pp->k1n + pp->k2n);
+    s[1] = pen * pp->k1n / (pp->k1n + pp->k2n);
+    /* likewise the tangential springs: the point slid u_t for the
+     * pen / u_n seconds since it crossed (zero if it did not move in) */
+    double wr[3], vb[3], u[3];
+    rc_cross(x + 10, rb, wr);
+    for (int k = 0; k < 3; k++)
+        vb[k] = x[7 + k] + wr[k];
+    rc_mv(T, vb, u);
+    double un = -rc_dot(u, n);
+    if (un > 1e-9 && pen > 0) {
+        double tau = pen / un, kt = pp->k1t + pp->k2t;
+        for (int k = 0; k < 3; k++) {
+            double ut = u[k] + un * n[k];
+            s[2 + k] = ut * tau * pp->k2t / kt;
+            s[5 + k] = ut * tau * pp->k1t / kt;
+        }
+    }
+    d->cidx[iv * m->n_faces + face] = d->nc;
+    d->nc++;
+    return 0;
 }
 
 int rc_contact_detect(const rc_model *m, rc_data *d)
@@ -160,53 +223,26 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         w++;
     }
     d->nc = w;
-    /* 2. new contacts: vertices inside a face they had no contact with */
-    for (int face = 0; face < m->n_faces; face++) {
+    /* 2. new contacts: vertices inside a face they had no contact with
+     * (none when the step's own entry check found none at this state) */
+    int list[RC_MAX_VERTICES];
+    for (int face = 0; face < m->n_faces && !d->clear; face++) {
         double cgi[3] = {x[0], x[1], x[2]};
         if (!broad_phase(m, face, cgi, rad))
             continue;
-        for (int iv = 0; iv < m->nv; iv++) {
+        int nl = face == 0 ? ground_candidates(m, x, T, cg, list) : m->nv;
+        for (int j = 0; j < nl; j++) {
+            int iv = face == 0 ? list[j] : j;
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
                             m->vert_F[iv][2] - cg[2]};
             double n[3], pen = new_contact_depth(m, d, T, face, iv, rb, n);
             if (pen <= 0)
                 continue;
-            if (d->nc >= RC_MAX_CONTACTS)
+            if (add_contact(m, d, T, face, iv, rb, n, pen))
                 return 1;
-            rc_contact *c = &d->contact[d->nc];
-            memset(c, 0, sizeof *c);
-            c->iv = iv;
-            c->face = face;
-            c->last = -1;
-            /* The vertex crossed the face during the last step; the springs have
-             * been compressed since the crossing by the depth it reached, shared
-             * in the series ratio (k1 s1 = k2 s2). Starting from zero instead
-             * would lose up to v dt of deflection at impact: an O(dt) error. */
-            double *s = d->x + RC_NX_BODY + RC_NX_CONTACT * d->nc;
-            memset(s, 0, RC_NX_CONTACT * sizeof(double));
-            const rc_params *pp = m->p;
-            s[0] = pen * pp->k2n / (pp->k1n + pp->k2n);
-            s[1] = pen * pp->k1n / (pp->k1n + pp->k2n);
-            /* likewise the tangential springs: the point slid u_t for the
-             * pen / u_n seconds since it crossed (zero if it did not move in) */
-            double wr[3], vb[3], u[3];
-            rc_cross(x + 10, rb, wr);
-            for (int k = 0; k < 3; k++)
-                vb[k] = x[7 + k] + wr[k];
-            rc_mv(T, vb, u);
-            double un = -rc_dot(u, n);
-            if (un > 1e-9) {
-                double tau = pen / un, kt = pp->k1t + pp->k2t;
-                for (int k = 0; k < 3; k++) {
-                    double ut = u[k] + un * n[k];
-                    s[2 + k] = ut * tau * pp->k2t / kt;
-                    s[5 + k] = ut * tau * pp->k1t / kt;
-                }
-            }
-            d->cidx[iv * m->n_faces + face] = d->nc;
-            d->nc++;
         }
     }
+    d->clear = 0;
     return changed || d->nc != nc0;
 }
 
@@ -228,6 +264,9 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
     const double bt1 = c2t * k1t * ict, bt2 = c1t * k2t * ict, bt3 = c1t * c2t * ict;
     const double rn1 = k1n / c1n, rn2 = k2n / c2n, rt1 = k1t / c1t, rt2 = k2t / c2t;
     double Fi[3] = {0, 0, 0}, Msum[3] = {0, 0, 0};
+    double vI[3], wI[3]; /* CG velocity and body rate in inertial axes */
+    rc_mv(T, v, vI);
+    rc_mv(T, w, wI);
     int loaded = 0, slip = 0;
     for (int i = 0; i < d->nc; i++) {
         rc_contact *c = &d->contact[i];
@@ -235,6 +274,83 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
         double *ds = dx + RC_NX_BODY + RC_NX_CONTACT * i;
         double rb[3] = {m->vert_F[c->iv][0] - cg_F[0], m->vert_F[c->iv][1] - cg_F[1],
                         m->vert_F[c->iv][2] - cg_F[2]};
+        if (c->face == 0) {
+            /* The ground plane, by far the most common face, in its own axes:
+             * n = -z, so u_n = u_z and the tangential deflections keep zero z
+             * components (add_contact starts them so; their rates are zero). */
+            double ri[3], u[3];
+            rc_mv(T, rb, ri);
+            rc_cross(wI, ri, u);
+            for (int k = 0; k < 3; k++)
+                u[k] += vI[k];
+            double un = u[2];
+            double s1n = s[0], s2n = s[1];
+            double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
+            double Fn = 0, Ft0 = 0, Ft1 = 0;
+            int state;
+            if (bn <= 0) {
+                ds[0] = -rn1 * s1n;
+                ds[1] = -rn2 * s2n;
+                ds[2] = -rt1 * s[2];
+                ds[3] = -rt1 * s[3];
+                ds[5] = -rt2 * s[5];
+                ds[6] = -rt2 * s[6];
+                state = RC_CONTACT_SEPARATING;
+            } else {
+                Fn = bn;
+                ds[0] = (c2n * un - k1n * s1n + k2n * s2n) * icn;
+                ds[1] = (c1n * un + k1n * s1n - k2n * s2n) * icn;
+                double bt0 = bt1 * s[2] + bt2 * s[5] + bt3 * u[0];
+                double bt1_ = bt1 * s[3] + bt2 * s[6] + bt3 * u[1];
+                double btm2 = bt0 * bt0 + bt1_ * bt1_, lim = p->mu * bn;
+                double wt0 = 0, wt1 = 0;
+                if (btm2 <= lim * lim) {
+                    Ft0 = bt0;
+                    Ft1 = bt1_;
+                    state = RC_CONTACT_STICK;
+                } else {
+                    double lam = (sqrt(btm2) - lim) / (cser * lim), g = 1 / (1 + lam * cser);
+                    Ft0 = bt0 * g;
+                    Ft1 = bt1_ * g;
+                    wt0 = lam * Ft0;
+                    wt1 = lam * Ft1;
+                    state = RC_CONTACT_SLIP;
+                    slip++;
+                }
+                double rel0 = u[0] - wt0, rel1 = u[1] - wt1;
+                ds[2] = (c2t * rel0 - k1t * s[2] + k2t * s[5]) * ict;
+                ds[3] = (c2t * rel1 - k1t * s[3] + k2t * s[6]) * ict;
+                ds[5] = (c1t * rel0 + k1t * s[2] - k2t * s[5]) * ict;
+                ds[6] = (c1t * rel1 + k1t * s[3] - k2t * s[6]) * ict;
+                loaded++;
+            }
+            ds[4] = ds[7] = 0;
+            c->last = state;
+            /* force -Ft + Fn n on the body, n = (0, 0, -1); moment ri x F */
+            double F0 = -Ft0, F1 = -Ft1, F2 = -Fn;
+            Fi[0] += F0;
+            Fi[1] += F1;
+            Fi[2] += F2;
+            Msum[0] += ri[1] * F2 - ri[2] * F1;
+            Msum[1] += ri[2] * F0 - ri[0] * F2;
+            Msum[2] += ri[0] * F1 - ri[1] * F0;
+            if (out) {
+                rc_contact *o = &out[i];
+                double z = x[2] + ri[2]; /* below the ground when > 0 */
+                o->point[0] = x[0] + ri[0];
+                o->point[1] = x[1] + ri[1];
+                o->point[2] = z > 0 ? 0 : z;
+                o->n[0] = o->n[1] = 0;
+                o->n[2] = -1;
+                o->Fn[0] = o->Fn[1] = 0;
+                o->Fn[2] = -Fn;
+                o->Ft[0] = F0;
+                o->Ft[1] = F1;
+                o->Ft[2] = 0;
+                o->state = state;
+            }
+            continue;
+        }
         double ri[3], pt[3], n[3], wr[3], vb[3], u[3];
         rc_mv(T, rb, ri);
         for (int k = 0; k < 3; k++)
@@ -301,7 +417,6 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
             loaded++;
         }
         c->last = state;
-        c->seen |= 1u << state;
         /* force on the body and its moment about the CG, summed in inertial
          * axes and turned into body axes once below */
         double F[3] = {Fn * n[0] - Ft[0], Fn * n[1] - Ft[1], Fn * n[2] - Ft[2]}, Mi[3];
@@ -336,42 +451,105 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
     }
 }
 
-/* Does a vertex lie inside a face it has no contact with?  The same test as
- * the additions of rc_contact_detect, without adding. */
-int rc_contact_pending(const rc_model *m, const rc_data *d)
+/* Gap (> 0 clear) of vertex iv from face at state x, and its rate of change. */
+static double vertex_gap(const rc_model *m, const rc_data *d, const double *x, const double T[9],
+                         int face, int iv, double *rate)
+{
+    const double *cg = d->mass.cg_F;
+    double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1], m->vert_F[iv][2] - cg[2]};
+    double ri[3], p[3], n[3], wr[3], vb[3], u[3];
+    rc_mv(T, rb, ri);
+    for (int k = 0; k < 3; k++)
+        p[k] = x[k] + ri[k];
+    double g = rc_face_distance(m, face, p, n);
+    rc_cross(x + 10, rb, wr);
+    for (int k = 0; k < 3; k++)
+        vb[k] = x[7 + k] + wr[k];
+    rc_mv(T, vb, u);
+    *rate = rc_dot(u, n);
+    return g;
+}
+
+/* Root in (0, 1] of the cubic Hermite through (0, g0, h r0) and (1, g1, h r1),
+ * g0 > 0 >= g1: Newton's method kept inside the shrinking bracket (bisection
+ * when a Newton step would leave it), from the secant's root, to 1e-12. */
+static double hermite_root(double g0, double r0, double g1, double r1, double h)
+{
+    double m0 = h * r0, m1 = h * r1;
+    /* H(s) = g0 + m0 s + c2 s^2 + c3 s^3 */
+    double c2 = -3 * g0 - 2 * m0 + 3 * g1 - m1, c3 = 2 * g0 + m0 - 2 * g1 + m1;
+    double a = 0, b = 1, s = g0 / (g0 - g1);
+    for (int it = 0; it < 50; it++) {
+        double v = g0 + s * (m0 + s * (c2 + s * c3));
+        double dv = m0 + s * (2 * c2 + 3 * s * c3);
+        if (v > 0)
+            a = s;
+        else
+            b = s;
+        double sn = s - v / dv;
+        if (!(sn > a && sn < b))
+            sn = 0.5 * (a + b);
+        if (fabs(sn - s) < 1e-12 || b - a < 1e-12)
+            return sn;
+        s = sn;
+    }
+    return s;
+}
+
+double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
+                        int *face_out, int *iv_out)
 {
     const double *x = d->x;
-    double T[9];
+    double T[9], T0[9];
     rc_quat_to_dcm(x + 3, T);
+    int have_T0 = 0;
     const double *cg = d->mass.cg_F;
-    double rad = m->hull_radius + 0.01;
+    double rad = m->hull_radius + 0.01, best = INFINITY;
+    int list[RC_MAX_VERTICES];
     for (int face = 0; face < m->n_faces; face++) {
         double cgi[3] = {x[0], x[1], x[2]};
         if (!broad_phase(m, face, cgi, rad))
             continue;
-        for (int iv = 0; iv < m->nv; iv++) {
+        int nl = face == 0 ? ground_candidates(m, x, T, cg, list) : m->nv;
+        for (int j = 0; j < nl; j++) {
+            int iv = face == 0 ? list[j] : j;
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
                             m->vert_F[iv][2] - cg[2]};
             double n[3];
-            if (new_contact_depth(m, d, T, face, iv, rb, n) > 0)
-                return 1;
+            if (new_contact_depth(m, d, T, face, iv, rb, n) <= 0)
+                continue;
+            if (!have_T0) {
+                double q0[4] = {x0[3], x0[4], x0[5], x0[6]};
+                rc_quat_normalize(q0);
+                rc_quat_to_dcm(q0, T0);
+                have_T0 = 1;
+            }
+            double r0, r1;
+            double g0 = vertex_gap(m, d, x0, T0, face, iv, &r0);
+            double g1 = vertex_gap(m, d, x, T, face, iv, &r1);
+            double s = g0 > 0 && g1 <= 0 ? hermite_root(g0, r0, g1, r1, h) : 0;
+            if (s < best) {
+                best = s;
+                *face_out = face;
+                *iv_out = iv;
+            }
         }
     }
-    return 0;
+    return best;
 }
 
-void rc_contact_mark(rc_data *d)
+int rc_contact_enter(const rc_model *m, rc_data *d, int face, int iv)
 {
-    for (int i = 0; i < d->nc; i++)
-        d->contact[i].seen = d->contact[i].last >= 0 ? 1u << d->contact[i].last : 0;
-}
-
-int rc_contact_switched(const rc_data *d)
-{
-    for (int i = 0; i < d->nc; i++) {
-        unsigned b = d->contact[i].seen;
-        if (b & (b - 1))
-            return 1;
-    }
-    return 0;
+    if (d->cidx[iv * m->n_faces + face] >= 0)
+        return 0;
+    double T[9];
+    rc_quat_to_dcm(d->x + 3, T);
+    const double *cg = d->mass.cg_F;
+    double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1], m->vert_F[iv][2] - cg[2]};
+    double ri[3], p[3], n[3];
+    rc_mv(T, rb, ri);
+    for (int k = 0; k < 3; k++)
+        p[k] = d->x[k] + ri[k];
+    double pen = -rc_face_distance(m, face, p, n);
+    return add_contact(m, d, T, face, iv, rb, n, pen > 0 ? pen : 0);
 }

@@ -55,8 +55,9 @@ void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, dou
     double hub_i[3];
     rc_mv(T, r_hub, hub_i);
     double h = -(x[2] + hub_i[2]);
-    double thrust, power, current, ge;
-    rc_rotor_curves(p, d->omega_rpm, h, &thrust, &power, &current, &ge);
+    double thrust = 0, power = 0, current = 0, ge = 1;
+    if (d->omega_rpm != 0 || out) /* the curves' exp and pow calls, only when they count */
+        rc_rotor_curves(p, d->omega_rpm, h, &thrust, &power, &current, &ge);
     if (!d->powered) {
         power = 0;
         current = 0;
@@ -88,7 +89,8 @@ void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, dou
     f->power = power;
     f->current = current;
     f->ge = ge;
-    disc_tilt(kb, f->rotor_tilt);
+    if (out)
+        disc_tilt(kb, f->rotor_tilt); /* an output only */
 
     /* body aerodynamics: drag at the CP with wind, damping moments */
     double cp_wl = d->powered ? p->cp_powered_wl_cm : p->cp_unpowered_wl_cm;
@@ -158,6 +160,22 @@ void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready)
     rc_derivative(m, d, t + dt, xt, d->k4, NULL);
     for (int i = 0; i < n; i++)
         x[i] += dt / 6.0 * (d->k1[i] + 2 * d->k2[i] + 2 * d->k3[i] + d->k4[i]);
+    rc_quat_normalize(x + 3);
+    double dn = sqrt(x[13] * x[13] + x[14] * x[14] + x[15] * x[15]);
+    for (int k = 13; k < 16; k++)
+        x[k] /= dn;
+}
+
+void rc_step_dense(rc_data *d, int n, const double *x0, double dt, double th)
+{
+    /* Hairer, Norsett and Wanner, Solving ODEs I, II.6: the continuous
+     * extension of the classical RK4, of order 3 */
+    double th2 = th * th, th3 = th2 * th;
+    double b1 = th - 1.5 * th2 + 2.0 / 3.0 * th3, b23 = th2 - 2.0 / 3.0 * th3,
+           b4 = -0.5 * th2 + 2.0 / 3.0 * th3;
+    double *x = d->x;
+    for (int i = 0; i < n; i++)
+        x[i] = x0[i] + dt * (b1 * d->k1[i] + b23 * (d->k2[i] + d->k3[i]) + b4 * d->k4[i]);
     rc_quat_normalize(x + 3);
     double dn = sqrt(x[13] * x[13] + x[14] * x[14] + x[15] * x[15]);
     for (int k = 13; k < 16; k++)

@@ -16,7 +16,7 @@
 #define RC_MAX_VERTICES 1024
 #define RC_MAX_CONTACTS 1024
 #define RC_STR_MAX 256
-#define RC_MAX_REFINE 4
+#define RC_MAX_ENTRIES 256 /* located vertex entries per step, at most */
 
 /* A quantity that is either constant (n == 0: value) or a piecewise-linear
  * table of (t, value) rows, t in seconds from the current hop's power-on. */
@@ -77,7 +77,7 @@ typedef struct rc_params {
     double snapshot_hz, history_hz;
     double initial_pitch_deg, initial_roll_deg, initial_yaw_deg;
     double initial_x_m, initial_y_m, initial_z_m;
-    int sleep_at_rest, refine_levels;
+    int sleep_at_rest;
 } rc_params;
 
 struct rc_scene {
@@ -112,6 +112,7 @@ typedef struct rc_model {
     const rc_params *p;
     int nv;
     double vert_F[RC_MAX_VERTICES][3]; /* contact vertices from F, m */
+    double vert_soa[3][RC_MAX_VERTICES]; /* the same, one array per axis (vectorised scans) */
     double hull_radius; /* max vertex distance from F, m (for broad phase) */
     double hub_F[3], pivot_F[3];
     double S, D, R; /* aero reference area, length, rotor radius */
@@ -127,8 +128,7 @@ typedef struct rc_model {
 /* A contact point: vertex iv against face (0 ground, k obstacle k-1). */
 typedef struct rc_contact {
     int iv, face; /* its deflections live in rc_data.x (RC_NX_CONTACT each) */
-    int last;      /* state at its latest force evaluation, -1 before the first */
-    unsigned seen; /* states met since the current step began (bit per state) */
+    int last; /* state at its latest force evaluation, -1 before the first */
     /* outputs of the last force evaluation */
     double point[3], n[3], Fn[3], Ft[3];
     int state; /* RC_CONTACT_* */
@@ -151,11 +151,12 @@ typedef struct rc_data {
     double t;
     double *x;  /* state, RC_NX_BODY + RC_NX_CONTACT * nc */
     int nc;
+    int clear; /* set by advance(): no vertex lies in a face it has no contact with */
     rc_contact *contact;
     int *cidx; /* nv x n_faces: index into contact[] or -1 */
     /* scratch for RK4 (no allocation inside the step) */
     double *k1, *k2, *k3, *k4, *xt, *xgood;
-    double *xsave; /* RC_MAX_REFINE state copies for step refinement */
+    double *xsave; /* the state at the start of a step, for redoing it to an entry */
     /* rotor and IM schedule of the current hop */
     int hop;
     double t_on;      /* power-on time of the current hop, +inf before */
@@ -195,17 +196,27 @@ void rc_rotor_curves(const rc_params *p, double omega_rpm, double h_m, double *t
                      double *power, double *current, double *ge);
 
 /* dynamics.c */
+/* dx = f(t, x).  With out != NULL also the outputs: each contact's point,
+ * forces and state into out, and the rotor tilt into d->f (the integrator's
+ * own evaluations skip them). */
 void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
                    rc_contact *out);
 /* k1_ready: d->k1 already holds the derivative at (t, x) with this contact set */
 void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready);
+/* After rc_step from x0 (n states) over dt: the state at t + th dt, 0 <= th <= 1,
+ * from the step's stages (third order), into d->x */
+void rc_step_dense(rc_data *d, int n, const double *x0, double dt, double th);
 void rc_quat_normalize(double q[4]);
 
 /* contact.c */
 int rc_contact_detect(const rc_model *m, rc_data *d); /* 1 if the set changed */
-int rc_contact_pending(const rc_model *m, const rc_data *d); /* a vertex entered a face */
-void rc_contact_mark(rc_data *d);           /* start watching for state switches */
-int rc_contact_switched(const rc_data *d);  /* a contact switched since the mark */
+/* After a step of h from state x0 to d->x: the fraction of the step (0..1]
+ * at which the first vertex not in contact crossed into a face, and which
+ * (cubic Hermite on its gap and gap rate); +inf when none crossed. */
+double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
+                        int *face, int *iv);
+/* Adds the contact of vertex iv with face (if absent), at its penetration. */
+int rc_contact_enter(const rc_model *m, rc_data *d, int face, int iv);
 void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
                        const double T[9], const double cg_F[3], double F_body[3],
                        double M_body[3], rc_forces *f, rc_contact *out);

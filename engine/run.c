@@ -52,6 +52,9 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
         snprintf(path, sizeof path, "%s/hull_contact.csv", env && *env ? env : RC_ASSET_DIR);
     if (rc_hull_load(m, path, err))
         return RC_ERR_INPUT;
+    for (int i = 0; i < m->nv; i++)
+        for (int k = 0; k < 3; k++)
+            m->vert_soa[k][i] = m->vert_F[i][k];
     /* broad-phase radius about the CG: the CG lies inside the hull, so twice
      * the largest distance from the vertex centroid bounds every vertex */
     double c[3] = {0, 0, 0}, r2 = 0;
@@ -98,7 +101,7 @@ void rc_data_init(rc_data *d, const rc_model *m)
 {
     memset(d, 0, sizeof *d);
     int nmax = RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS;
-    double *buf = calloc((size_t)nmax * (7 + RC_MAX_REFINE), sizeof(double));
+    double *buf = calloc((size_t)nmax * 8, sizeof(double));
     d->x = buf;
     d->k1 = buf + nmax;
     d->k2 = buf + 2 * nmax;
@@ -134,6 +137,7 @@ void rc_compose_at(const rc_model *m, rc_data *d, double t)
     double pitch = rc_series_eval(&p->im_pitch_deg, tau) / DEG;
     rc_mass_compose(m, p->im_mass_g * 1e-3 * p->mass_scale, p->im_offset_cm * 0.01, az, pitch,
                     &d->mass);
+    d->clear = 0; /* the vertices moved about the CG */
 }
 
 /* ---- outputs ------------------------------------------------------------- */
@@ -567,31 +571,39 @@ static double obstacle_clearance(const rc_model *m, const rc_data *d)
 }
 
 /* Advances the state by h from t0.  Contact makes the right-hand side
- * non-smooth: a vertex entering a face, or a contact switching between
- * stick, slip and separating, inside a step makes RK4 first order there.
- * Such a step is undone and redone as 4 substeps, recursively down to
- * sim.refine_levels times; smooth stretches (flight, steady rocking) keep
- * the full step (docs/model.md). */
-static void advance(const rc_model *m, rc_data *d, double t0, double h, int level, int k1_ready)
+ * non-smooth in one place only: a vertex entering a face, where its damper
+ * force jumps from zero to c u_n (stick, slip and separation switches are
+ * continuous in the forces, docs/model.md).  A step across an entry is cut
+ * at the crossing time, found on a cubic Hermite of the vertex's gap: the
+ * state there comes from the step's own stages (RK4's third-order dense
+ * output, no new evaluations), the contact is added, and the rest of the
+ * step is taken from it; so the error of an entry is O(h^4), as for RK4's
+ * global error, instead of the O(h) of stepping across it. */
+static void advance(const rc_model *m, rc_data *d, double t0, double h, int k1_ready)
 {
-    int refine = level < m->p->refine_levels;
-    int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
-    double *save = d->xsave + (size_t)level * (RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS);
-    if (refine) {
+    double t = t0, t1 = t0 + h, tiny = 1e-9 * h;
+    double *save = d->xsave;
+    for (int split = 0;; split++) {
+        int n = RC_NX_BODY + RC_NX_CONTACT * d->nc, face, iv;
+        double hs = t1 - t;
         memcpy(save, d->x, (size_t)n * sizeof(double));
-        rc_contact_mark(d);
-    }
-    d->t = t0;
-    rc_step(m, d, h, k1_ready);
-    if (refine && (rc_contact_switched(d) || rc_contact_pending(m, d))) {
-        memcpy(d->x, save, (size_t)n * sizeof(double)); /* the step left the contact set alone */
-        for (int i = 0; i < d->nc; i++)
-            d->contact[i].last = -1; /* re-learnt by the substeps' first evaluations */
-        for (int k = 0; k < 4; k++) {
-            if (k > 0)
-                rc_contact_detect(m, d);
-            advance(m, d, t0 + k * 0.25 * h, 0.25 * h, level + 1, 0);
-        }
+        d->t = t;
+        rc_step(m, d, hs, k1_ready);
+        d->clear = 0;
+        if (split >= RC_MAX_ENTRIES)
+            break;
+        double s = rc_contact_entry(m, d, save, hs, &face, &iv);
+        d->clear = s == INFINITY;
+        if (!(s * hs < hs - tiny))
+            break; /* no entry, or at the very end: the next detection adds it */
+        if (s * hs > tiny) {
+            rc_step_dense(d, n, save, hs, s); /* the state at the crossing, from the stages */
+            t += s * hs;
+        } else
+            memcpy(d->x, save, (size_t)n * sizeof(double));
+        rc_contact_detect(m, d);
+        rc_contact_enter(m, d, face, iv); /* if the detection left it just outside */
+        k1_ready = 0;
     }
 }
 
@@ -713,10 +725,10 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             double t0 = d.t;
             d.t_event = t_ev;
             d.event_side = -1;
-            advance(m, &d, t0, t_ev - t0, 0, k1_ready);
+            advance(m, &d, t0, t_ev - t0, k1_ready);
             d.event_side = +1;
             rc_contact_detect(m, &d);
-            advance(m, &d, t_ev, t0 + dt - t_ev, 0, 0);
+            advance(m, &d, t_ev, t0 + dt - t_ev, 0);
             d.event_side = 0;
         } else {
             /* an event at the end of the step: its last stage sees the state before */
@@ -724,7 +736,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
                 d.t_event = t_ev;
                 d.event_side = -1;
             }
-            advance(m, &d, d.t, dt, 0, k1_ready);
+            advance(m, &d, d.t, dt, k1_ready);
             d.event_side = 0;
         }
         if (d.nc > sum->max_contacts)

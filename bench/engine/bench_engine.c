@@ -3,7 +3,8 @@
  * rest) on one core: median of N runs per scene, plus steps and time per
  * step.  Target (issue 2): system 1 under 20 ms per hop.
  *
- *   bench_engine [--runs N] [SCENE...]     (default: scenes/system1.yaml scenes/system2.yaml)
+ *   bench_engine [--runs N] [--set KEY=VALUE]... [SCENE...]
+ *   (default scenes: scenes/system1.yaml scenes/system2.yaml; --set applies to each)
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,11 +29,13 @@ static double now(void)
 int main(int argc, char **argv)
 {
     int runs = 5;
-    const char *scenes[64];
-    int ns = 0;
+    const char *scenes[64], *sets[64];
+    int ns = 0, nset = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--runs") && i + 1 < argc)
             runs = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--set") && i + 1 < argc && nset < 64)
+            sets[nset++] = argv[++i];
         else if (ns < 64)
             scenes[ns++] = argv[i];
     }
@@ -51,6 +54,11 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench_engine: %s\n", err.msg);
             return 2;
         }
+        for (int j = 0; j < nset; j++)
+            if (rc_scene_set_arg(s, sets[j], &err)) {
+                fprintf(stderr, "bench_engine: %s\n", err.msg);
+                return 2;
+            }
         double *t = malloc((size_t)runs * sizeof *t);
         rc_summary sum;
         rc_run_options opt = {0};
