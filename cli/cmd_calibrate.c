@@ -19,7 +19,7 @@ static void usage(FILE *f)
             "scenes/params/fitted.yaml) plus jgcd2009.yaml and jgcd2009_sequence.yaml next to\n"
             "it (temporary name, then rename).  --scenes: where system1.yaml, system2.yaml and\n"
             "jgcd_validation.yaml are (default: scenes).  --quick: few evaluations (smoke test).\n"
-            "--dt: integration step inside the fit (default 0.001 s).\n");
+            "--dt: integration step inside the fit (default: the engine's, 0.002 s).\n");
 }
 
 int cmd_calibrate(int argc, char **argv)

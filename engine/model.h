@@ -11,6 +11,9 @@
 #include "rotochute.h"
 #include "snapshot.h"
 
+/* Continuous state, flattened for RK4: [pos3 q4 v3 w3 disc3 charge] + 8 per contact. */
+#define RC_NX_BODY 17
+#define RC_NX_CONTACT 8
 #define RC_SERIES_MAX 64
 #define RC_MAX_OBSTACLES 32
 #define RC_MAX_VERTICES 1024
@@ -134,9 +137,6 @@ typedef struct rc_contact {
     int state; /* RC_CONTACT_* */
 } rc_contact;
 
-/* Continuous state, flattened for RK4: [pos3 q4 v3 w3 disc3 charge] + 8 per contact. */
-#define RC_NX_BODY 17
-#define RC_NX_CONTACT 8
 
 typedef struct rc_forces {
     double F[3], M[3]; /* body axes, about CG */
@@ -152,6 +152,8 @@ typedef struct rc_data {
     double *x;  /* state, RC_NX_BODY + RC_NX_CONTACT * nc */
     int nc;
     int clear; /* set by advance(): no vertex lies in a face it has no contact with */
+    double entry_t;               /* the first located vertex entry of the grid step, or NAN */
+    double entry_x[RC_NX_BODY];  /* and the body state there */
     rc_contact *contact;
     int *cidx; /* nv x n_faces: index into contact[] or -1 */
     /* scratch for RK4 (no allocation inside the step) */

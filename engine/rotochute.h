@@ -15,7 +15,9 @@
 
 #define RC_VERSION_STRING "0.1.0"
 /* Bumped whenever a change can alter simulated numbers; sweep caches key on it. */
-#define RC_ENGINE_VERSION 2
+#define RC_ENGINE_VERSION 3
+/* the default RK4 step (sim.dt_s), from the convergence study of docs/model.md */
+#define RC_DEFAULT_DT_S 0.002
 
 /* Exit / return codes shared by the library and the command line. */
 enum { RC_OK = 0, RC_ERR_RUNTIME = 1, RC_ERR_INPUT = 2, RC_ERR_DIVERGED = 3 };

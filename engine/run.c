@@ -397,14 +397,25 @@ static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d)
         h->min_forward_velocity_mps = fmin(h->min_forward_velocity_mps, fwd);
         h->max_climb_rate_mps = fmax(h->max_climb_rate_mps, -vi[2]);
         if (!airborne && d->t > k->t_liftoff) {
+            /* at the located first entry of the step (the instant of contact),
+             * not the step's end, by which the impact has begun */
+            const double *xe = x;
+            double te = d->t;
+            if (!isnan(d->entry_t)) {
+                xe = d->entry_x;
+                te = d->entry_t;
+                double qe[4] = {xe[3], xe[4], xe[5], xe[6]};
+                rc_quat_to_dcm(qe, T);
+                rc_mv(T, xe + 7, vi);
+            }
             k->touched = 1;
-            h->touchdown_t_s = d->t;
-            h->touchdown_x_m = x[0];
-            h->touchdown_y_m = x[1];
+            h->touchdown_t_s = te;
+            h->touchdown_x_m = xe[0];
+            h->touchdown_y_m = xe[1];
             h->touchdown_speed_mps = sqrt(rc_dot(vi, vi));
             h->touchdown_vertical_mps = vi[2];
             h->touchdown_horizontal_mps = hypot(vi[0], vi[1]);
-            h->flight_time_s = d->t - k->t_liftoff;
+            h->flight_time_s = te - k->t_liftoff;
         }
     }
 }
@@ -594,13 +605,22 @@ static void advance(const rc_model *m, rc_data *d, double t0, double h, int k1_r
             break;
         double s = rc_contact_entry(m, d, save, hs, &face, &iv);
         d->clear = s == INFINITY;
-        if (!(s * hs < hs - tiny))
-            break; /* no entry, or at the very end: the next detection adds it */
-        if (s * hs > tiny) {
+        if (s == INFINITY)
+            break;
+        int at_end = !(s * hs < hs - tiny);
+        if (at_end) {
+            /* the next detection adds it */
+        } else if (s * hs > tiny) {
             rc_step_dense(d, n, save, hs, s); /* the state at the crossing, from the stages */
             t += s * hs;
         } else
             memcpy(d->x, save, (size_t)n * sizeof(double));
+        if (isnan(d->entry_t)) { /* for the touchdown figures */
+            d->entry_t = at_end ? t1 : t;
+            memcpy(d->entry_x, d->x, sizeof d->entry_x);
+        }
+        if (at_end)
+            break;
         rc_contact_detect(m, d);
         rc_contact_enter(m, d, face, iv); /* if the detection left it just outside */
         k1_ready = 0;
@@ -719,6 +739,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             memcpy(sc_prev, sc_cur, fcur.n_contacts * sizeof *sc_cur);
             fprev.contacts = sc_prev;
         }
+        d.entry_t = NAN;
         double t_ev = rc_rotor_next_event(m, &d, d.t);
         if (t_ev < d.t + dt - 1e-12) {
             /* a schedule event inside the step: end a substep exactly there */

@@ -66,7 +66,7 @@ static const rc_key schema[] = {
     {"rotor.speed_rpm", RC_T_NUM, P(speed_rpm), 3000, 0, 20000, "r/min", "rotor speed held during the pulse"},
     {"rotor.speed_table", RC_T_SERIES, P(speed_table), NO, 0, 20000, "[s, r/min]", "rotor speed history [[t_s, rpm], ...] from power-on (replaces the trapezoid)"},
     {"rotor.thrust_coeff_N_per_rpm2", RC_T_NUM, P(thrust_coeff), 1.4e-7, 0, 1, "N/(r/min)^2", "thrust out of ground effect T = k_T Omega^2"},
-    {"sim.dt_s", RC_T_NUM, P(dt_s), 0.002, 1e-6, 0.01, "s", "RK4 step; steps also end where a vertex enters a face (convergence study: docs/model.md)"},
+    {"sim.dt_s", RC_T_NUM, P(dt_s), RC_DEFAULT_DT_S, 1e-6, 0.01, "s", "RK4 step; steps also end where a vertex enters a face (convergence study: docs/model.md)"},
     {"sim.gravity_mps2", RC_T_NUM, P(gravity), 9.81, 0, 100, "m/s^2", "gravity"},
     {"sim.history_hz", RC_T_NUM, P(history_hz), 100, 1, 1e5, "Hz", "history.csv sample rate"},
     {"sim.hop_wait_s", RC_T_NUM, P(hop_wait_s), 1.0, 0, 3600, "s", "wait at rest between hops"},

@@ -66,7 +66,7 @@ double rc_calib_pulse_for(const rc_calib_params *p, double rpm, double t_off, do
 typedef struct rc_calib_fit_options {
     const char *scene_dir;   /* where system1.yaml, system2.yaml, jgcd_validation.yaml are */
     int quick;               /* few evaluations (tests, smoke runs) */
-    double dt_s;             /* integration step inside the fit (0: 0.001) */
+    double dt_s;             /* integration step inside the fit (0: RC_DEFAULT_DT_S, the engine's) */
     const char *pulse_definition; /* NULL: "profile" */
     FILE *log;               /* progress (NULL: quiet) */
 } rc_calib_fit_options;

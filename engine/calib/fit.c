@@ -393,7 +393,7 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
 {
     fitctx c;
     memset(&c, 0, sizeof c);
-    c.dt = o->dt_s > 0 ? o->dt_s : 0.001;
+    c.dt = o->dt_s > 0 ? o->dt_s : RC_DEFAULT_DT_S;
     c.log = o->log;
     rc_calib_params *p = &c.p;
     snprintf(p->pulse_definition, sizeof p->pulse_definition, "%s",
