@@ -67,6 +67,7 @@ static int teardown(void **state)
 
 static unsigned char *slurp(const char *p, size_t *n)
 {
+    *n = 0;
     FILE *fp = fopen(p, "rb");
     if (!fp)
         return NULL;
@@ -109,7 +110,7 @@ static void test_golden(void **state)
     snprintf(gold, sizeof gold, "%s/pose_t1.6_split.png", RT_GOLDEN_DIR);
     assert_true(exists(got));
     if (getenv("RC_BLESS") && strcmp(getenv("RC_BLESS"), "0") != 0) {
-        size_t n;
+        size_t n = 0;
         unsigned char *b = slurp(got, &n);
         FILE *fp = fopen(gold, "wb");
         assert_non_null(fp);
@@ -180,7 +181,7 @@ static void probe(const char *path, int w, int h, int fps, int64_t frames)
     assert_int_equal(n, frames);
     avformat_close_input(&fc);
     /* faststart: the moov box comes before mdat */
-    size_t len;
+    size_t len = 0;
     unsigned char *b = slurp(path, &len);
     assert_non_null(b);
     long moov = -1, mdat = -1;
@@ -231,7 +232,7 @@ static void test_frame_count(void **state)
 /* ---- identical bytes on two runs -------------------------------------- */
 static void same_files(const char *a, const char *b)
 {
-    size_t na, nb;
+    size_t na = 0, nb = 0;
     unsigned char *x = slurp(a, &na), *y = slurp(b, &nb);
     assert_non_null(x);
     assert_non_null(y);
@@ -283,7 +284,7 @@ static void test_bad_snapshots(void **state)
     tpath(bad, sizeof bad, "bad.rcs");
     tpath(mp4, sizeof mp4, "bad.mp4");
     snprintf(part, sizeof part, "%s.part", mp4);
-    size_t n;
+    size_t n = 0;
     unsigned char *b = slurp(snap, &n);
     assert_non_null(b);
     rc_render_opts o;
