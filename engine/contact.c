@@ -189,7 +189,7 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
 
 int rc_contact_detect(const rc_model *m, rc_data *d)
 {
-    int nc0 = d->nc, changed = 0;
+    int nc0 = d->nc, changed = 0, forced = 0;
     const double *x = d->x;
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9];
     rc_quat_to_dcm(q, T);
@@ -212,12 +212,18 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
             mag += fabs(s[k]);
         if (dist > 0 && mag < 1e-6) {
             d->cidx[c->iv * m->n_faces + c->face] = -1;
+            /* a separating contact carried no force: the derivative of the
+             * others, d->k1, stays valid once compacted alike */
+            if (c->last != RC_CONTACT_SEPARATING)
+                forced = 1;
             changed = 1;
             continue;
         }
         if (w != i) {
             d->contact[w] = *c;
             memmove(d->x + RC_NX_BODY + RC_NX_CONTACT * w, s, RC_NX_CONTACT * sizeof(double));
+            memmove(d->k1 + RC_NX_BODY + RC_NX_CONTACT * w, d->k1 + RC_NX_BODY + RC_NX_CONTACT * i,
+                    RC_NX_CONTACT * sizeof(double));
             d->cidx[c->iv * m->n_faces + c->face] = w;
         }
         w++;
@@ -243,7 +249,8 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         }
     }
     d->clear = 0;
-    return changed || d->nc != nc0;
+    (void)changed;
+    return forced || d->nc > w ? RC_DETECT_NEW_K1 : d->nc != nc0 ? RC_DETECT_DROPPED : 0;
 }
 
 /* Forces of all active contacts at state x; fills the deflection rates in dx

@@ -211,7 +211,13 @@ void rc_step_dense(rc_data *d, int n, const double *x0, double dt, double th);
 void rc_quat_normalize(double q[4]);
 
 /* contact.c */
-int rc_contact_detect(const rc_model *m, rc_data *d); /* 1 if the set changed */
+/* Drops relaxed contacts that are clear of their face and adds vertices found
+ * inside one.  Returns 0 if the set is unchanged, RC_DETECT_DROPPED if only
+ * contacts that carried no force were dropped (d->k1 is compacted with the
+ * state and stays valid), RC_DETECT_NEW_K1 otherwise. */
+int rc_contact_detect(const rc_model *m, rc_data *d);
+#define RC_DETECT_DROPPED 1
+#define RC_DETECT_NEW_K1 2
 /* After a step of h from state x0 to d->x: the fraction of the step (0..1]
  * at which the first vertex not in contact crossed into a face, and which
  * (cubic Hermite on its gap and gap rate); +inf when none crossed. */

@@ -158,11 +158,12 @@ static const char *hist_header =
     "ground_effect,rotor_phi_deg,rotor_theta_deg,im_azimuth_deg,im_pitch_deg,im_offset_cm,"
     "im_mass_g,cg_sl_cm,cg_wl_cm,n_contacts,n_slip,contact_force_N,powered\n";
 
-/* Evaluates outputs (forces, contact states) at the current state. */
-static void evaluate(const rc_model *m, rc_data *d)
+/* Evaluates forces and contact states at the current state, and with
+ * outputs also what only the files need (contact points, rotor tilt). */
+static void evaluate(const rc_model *m, rc_data *d, int want_out)
 {
     /* into k1: the next step reuses it when neither contacts nor mass change */
-    rc_derivative(m, d, d->t, d->x, d->k1, d->contact);
+    rc_derivative(m, d, d->t, d->x, d->k1, want_out ? d->contact : NULL);
 }
 
 static void write_history_row(FILE *fp, const rc_model *m, const rc_data *d)
@@ -696,7 +697,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     long step = 0;
     double dt = p->dt_s;
     d.t = 0;
-    evaluate(m, &d);
+    evaluate(m, &d, o.hist || o.snap);
     if (o.hist)
         write_history_row(o.hist, m, &d);
     if (o.snap) {
@@ -728,7 +729,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             rc_compose_at(m, &d, d.t);
             k1_ready = 0;
         }
-        if (rc_contact_detect(m, &d))
+        if (rc_contact_detect(m, &d) == RC_DETECT_NEW_K1)
             k1_ready = 0;
         if (d.nc > sum->max_contacts)
             sum->max_contacts = d.nc;
@@ -788,10 +789,10 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         last_good_t = d.t;
         d.blade_angle += d.omega_rpm * (2 * M_PI / 60) * dt;
         /* outputs at the new state */
-        evaluate(m, &d);
+        evaluate(m, &d, o.hist || o.snap);
         if (m->n_faces > 1) {
             for (int i = 0; i < d.nc; i++)
-                if (d.contact[i].face > 0 && d.contact[i].state != RC_CONTACT_SEPARATING)
+                if (d.contact[i].face > 0 && d.contact[i].last != RC_CONTACT_SEPARATING)
                     obstacle_contact = 1;
             if (step % 10 == 0)
                 min_clear = fmin(min_clear, obstacle_clearance(m, &d));
@@ -855,7 +856,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             long on_step = (long)ceil(fmax(earliest, d.t) / dt - 1e-9);
             if (p->sleep_at_rest && on_step > step) {
                 /* asleep: the state is held; emit the samples the wait covers */
-                evaluate(m, &d);
+                evaluate(m, &d, o.hist || o.snap);
                 if (o.snap)
                     make_frame(&d, &fcur, sc_cur);
                 while (step < on_step) {
