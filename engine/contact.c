@@ -275,6 +275,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
     rc_mv(T, v, vI);
     rc_mv(T, w, wI);
     int loaded = 0, slip = 0;
+    double bn_max = -INFINITY;
     for (int i = 0; i < d->nc; i++) {
         rc_contact *c = &d->contact[i];
         const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
@@ -293,6 +294,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
             double un = u[2];
             double s1n = s[0], s2n = s[1];
             double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
+            bn_max = fmax(bn_max, bn);
             double Fn = 0, Ft0 = 0, Ft1 = 0;
             int state;
             if (bn <= 0) {
@@ -384,6 +386,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
         }
         double s1n = s[0], s2n = s[1];
         double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
+        bn_max = fmax(bn_max, bn);
         double Fn = 0, Ft[3] = {0, 0, 0};
         int state;
         if (bn <= 0) {
@@ -454,6 +457,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
         f->n_contacts = d->nc;
         f->n_loaded = loaded;
         f->n_slip = slip;
+        f->bn_max = bn_max;
         memcpy(f->Fc_inertial, Fi, sizeof Fi);
     }
 }

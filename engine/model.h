@@ -145,6 +145,7 @@ typedef struct rc_forces {
     double n_contacts, n_slip, n_loaded;
     double Fc_inertial[3];
     double min_clear; /* min vertex clearance to obstacles (not ground) */
+    double bn_max;    /* largest signed normal series force b_n of the contacts, -inf if none */
 } rc_forces;
 
 typedef struct rc_data {

@@ -358,7 +358,9 @@ static void hop_begin(rc_hop_summary *h, const rc_data *d)
     h->climb_rate_at_power_off_mps = NAN;
 }
 
-static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d)
+/* bn_prev: d->f.bn_max at the previous step's end, h the step */
+static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d, double bn_prev,
+                       double h_step)
 {
     const double *x = d->x;
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9], phi, th, psi, vi[3];
@@ -390,7 +392,12 @@ static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d)
     int airborne = d->f.n_loaded == 0;
     if (airborne && !k->airborne_seen) {
         k->airborne_seen = 1;
-        k->t_liftoff = d->t;
+        /* the last contact unloaded inside the step: where the largest b_n,
+         * positive at its start and not at its end, crosses zero (linear) */
+        double bn = d->f.bn_max, f = 1;
+        if (bn_prev > 0 && isfinite(bn) && bn <= 0)
+            f = bn_prev / (bn_prev - bn);
+        k->t_liftoff = d->t - (1 - f) * h_step;
     }
     if (k->airborne_seen && !k->touched) {
         double fwd = vi[0];
@@ -741,6 +748,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             fprev.contacts = sc_prev;
         }
         d.entry_t = NAN;
+        double bn_prev = d.f.bn_max;
         double t_ev = rc_rotor_next_event(m, &d, d.t);
         if (t_ev < d.t + dt - 1e-12) {
             /* a schedule event inside the step: end a substep exactly there */
@@ -836,7 +844,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         int hop_over = d.t - last_lively >= p->rest_window_s - 1e-12;
 
         if (phase == HOP) {
-            hop_update(&sum->hop[sum->n_hops], &track, &d);
+            hop_update(&sum->hop[sum->n_hops], &track, &d, bn_prev, dt);
             if ((at_rest || hop_over) && d.t > d.t_on + 0.05) {
                 hop_end(&sum->hop[sum->n_hops], &d, p, charge0, 1);
                 sum->n_hops++;

@@ -216,6 +216,30 @@ static void run_ok(rc_scene *s, rc_summary *sum)
         fail_msg("%s", err.msg);
 }
 
+/* MODEL.md 9: halving the default step changes range and max altitude by
+ * < 0.5 %.  The touchdown figures come from the located first contact, so
+ * they agree far closer; the liftoff is interpolated inside its step. */
+static void test_step_convergence(void **state)
+{
+    (void)state;
+    rc_scene *a = system1(), *b = system1();
+    char set[64];
+    snprintf(set, sizeof set, "sim.dt_s=%.17g", RC_DEFAULT_DT_S / 2);
+    set_or_fail(b, set);
+    rc_summary sa, sb;
+    run_ok(a, &sa);
+    run_ok(b, &sb);
+    const rc_hop_summary *ha = &sa.hop[0], *hb = &sb.hop[0];
+    assert_near(ha->distance_m, hb->distance_m, 5e-3 * hb->distance_m);
+    assert_near(ha->max_altitude_m, hb->max_altitude_m, 5e-3 * hb->max_altitude_m);
+    assert_near(ha->touchdown_t_s, hb->touchdown_t_s, 1e-6);
+    assert_near(ha->touchdown_speed_mps, hb->touchdown_speed_mps, 1e-4 * hb->touchdown_speed_mps);
+    assert_near(ha->touchdown_x_m, hb->touchdown_x_m, 1e-5);
+    assert_near(ha->flight_time_s, hb->flight_time_s, 2e-4);
+    rc_scene_free(a);
+    rc_scene_free(b);
+}
+
 /* A table that traces the trapezoid gives the trapezoid's hop. */
 static void test_speed_table_equals_trapezoid(void **state)
 {
@@ -284,6 +308,7 @@ int main(void)
         cmocka_unit_test(test_resting_deflection),
         cmocka_unit_test(test_slope_stick_and_slide),
         cmocka_unit_test(test_self_righting),
+        cmocka_unit_test(test_step_convergence),
         cmocka_unit_test(test_speed_table_equals_trapezoid),
         cmocka_unit_test(test_hop_sequence),
         cmocka_unit_test(test_wind_and_im_trends),
