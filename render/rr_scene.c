@@ -54,7 +54,6 @@ static const char *FS_LIT =
 /* The ground: constant normal (up), so the lighting is two uniforms; the
  * metre grid and 10 cm lines are procedural (anti-aliased with fwidth). */
 static const char *FS_GROUND =
-    "#version 330 core\n"
     "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
     "uniform vec4 u_color; uniform vec3 u_eye; uniform vec3 u_amb; uniform float u_diff;\n"
     "uniform int u_shadow_on; uniform sampler2DShadow u_shadow; uniform float u_texel;\n"
@@ -71,6 +70,7 @@ static const char *FS_GROUND =
     "  }\n"
     "  base = mix(base, vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
     "  float sh = 1.0;\n"
+    "#if SHADOWS\n"
     "  if (u_shadow_on != 0) {\n"
     "    vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
     "    if (p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0 && p.z < 1.0)\n"
@@ -80,6 +80,7 @@ static const char *FS_GROUND =
     "                 + texture(u_shadow, vec3(p.xy + vec2(-0.25,  0.75) * u_texel, z))\n"
     "                 + texture(u_shadow, vec3(p.xy + vec2( 0.25, -0.75) * u_texel, z))); }\n"
     "  }\n"
+    "#endif\n"
     "  vec3 c = base * (u_amb + vec3(1.0, 0.97, 0.90) * (u_diff * sh));\n"
     "  float fog = clamp((length(u_eye - v_w) - 25.0) / 100.0, 0.0, 1.0);\n"
     "  o = vec4(mix(c, vec3(0.80, 0.86, 0.93), fog), 1.0);\n"
@@ -142,6 +143,12 @@ struct rr_scene {
     const rr_track *tr;
     prog_lit lit, grd;
     GLint grd_amb, grd_diff;
+    /* the ground outside the shadow map's footprint: the same shader without
+     * the shadow taps (llvmpipe runs both sides of a branch, so a uniform
+     * switch would still pay for the four texture fetches) */
+    prog_lit grd_ns;
+    GLint grd_ns_amb, grd_ns_diff;
+    GLuint gq_vao, gq_vbo, gq_ebo; /* 8 vertices: inner rectangle, ring around it */
     GLuint depth_prog, dp_model, dp_light;
     GLuint sky_prog, sky_vao;
     GLint sky_f, sky_r, sky_u, sky_t;
@@ -149,7 +156,9 @@ struct rr_scene {
     GLuint fbo_shadow, tex_shadow;
     GLuint tex_color, fxaa_prog;
     GLint fxaa_tex, fxaa_px;
-    rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, ground, path;
+    double gx[2], gy[2]; /* the ground's extent */
+    int n_inner;         /* ground indices drawn with shadows (0 or 6) */
+    rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, path;
     int have_path;
     rr_mat4 light_vp;
     double ldir[3];
@@ -218,12 +227,23 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     if (!s->lit.id)
         goto fail;
     lit_locs(&s->lit);
-    s->grd.id = rr_gl_program(VS_LIT, FS_GROUND, err, errlen);
-    if (!s->grd.id)
-        goto fail;
+    {
+        char src[4096];
+        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 1\n%s", FS_GROUND);
+        s->grd.id = rr_gl_program(VS_LIT, src, err, errlen);
+        if (!s->grd.id)
+            goto fail;
+        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 0\n%s", FS_GROUND);
+        s->grd_ns.id = rr_gl_program(VS_LIT, src, err, errlen);
+        if (!s->grd_ns.id)
+            goto fail;
+    }
     lit_locs(&s->grd);
     s->grd_amb = glGetUniformLocation(s->grd.id, "u_amb");
     s->grd_diff = glGetUniformLocation(s->grd.id, "u_diff");
+    lit_locs(&s->grd_ns);
+    s->grd_ns_amb = glGetUniformLocation(s->grd_ns.id, "u_amb");
+    s->grd_ns_diff = glGetUniformLocation(s->grd_ns.id, "u_diff");
     s->depth_prog = rr_gl_program(VS_DEPTH, FS_DEPTH, err, errlen);
     if (!s->depth_prog)
         goto fail;
@@ -262,16 +282,29 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     rr_prim_disc(&m, 48);
     bad |= upload(&s->disc, &m);
     {
-        const double n[3] = {0, 0, -1};
+        /* the ground, 300 m square around the launch point (vertices per
+         * frame, ground_update): inner rectangle (0-3), the ring to the edge (4-7) */
         double cx = tr->launch_xyz[0], cy = tr->launch_xyz[1], E = 150;
-        const double p[4][3] = {{cx - E, cy - E, 0}, {cx + E, cy - E, 0}, {cx + E, cy + E, 0},
-                                {cx - E, cy + E, 0}};
-        uint32_t q[4];
-        for (int k = 0; k < 4; k++)
-            q[k] = rr_cpu_vertex(&m, p[k], n);
-        rr_cpu_tri(&m, q[0], q[1], q[2]);
-        rr_cpu_tri(&m, q[0], q[2], q[3]);
-        bad |= upload(&s->ground, &m);
+        static const uint32_t qi[30] = {0, 1, 2, 0, 2, 3, 4, 5, 1, 4, 1, 0, 5, 6, 2, 5, 2, 1,
+                                        6, 7, 3, 6, 3, 2, 7, 4, 0, 7, 0, 3};
+        glGenVertexArrays(1, &s->gq_vao);
+        glBindVertexArray(s->gq_vao);
+        glGenBuffers(1, &s->gq_vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
+        glBufferData(GL_ARRAY_BUFFER, 8 * 6 * sizeof(float), NULL, GL_STREAM_DRAW);
+        glGenBuffers(1, &s->gq_ebo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->gq_ebo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof qi, qi, GL_STATIC_DRAW);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                              (void *)(3 * sizeof(float)));
+        glBindVertexArray(0);
+        s->gx[0] = cx - E;
+        s->gx[1] = cx + E;
+        s->gy[0] = cy - E;
+        s->gy[1] = cy + E;
     }
     if (tr->n >= 2) {
         rr_prim_tube(&m, tr->pos, tr->n, 0.004, 6);
@@ -391,13 +424,21 @@ void rr_scene_destroy(rr_scene *s)
     if (!s)
         return;
     rr_mesh *ms[] = {&s->base, &s->cushion, &s->cage, &s->cyl,    &s->cone,
-                     &s->sphere, &s->box,   &s->disc, &s->ground, &s->path};
+                     &s->sphere, &s->box,   &s->disc, &s->path};
     for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
         rr_mesh_free(ms[i]);
     if (s->lit.id)
         glDeleteProgram(s->lit.id);
     if (s->grd.id)
         glDeleteProgram(s->grd.id);
+    if (s->grd_ns.id)
+        glDeleteProgram(s->grd_ns.id);
+    if (s->gq_vao)
+        glDeleteVertexArrays(1, &s->gq_vao);
+    if (s->gq_vbo)
+        glDeleteBuffers(1, &s->gq_vbo);
+    if (s->gq_ebo)
+        glDeleteBuffers(1, &s->gq_ebo);
     if (s->depth_prog)
         glDeleteProgram(s->depth_prog);
     if (s->sky_prog)
@@ -761,11 +802,16 @@ static void set_pose(rr_scene *s, const rc_snap_frame *f)
         s->t[i] = f->cg_m[i] - off[i];
 }
 
+static void ground_update(rr_scene *s, const double ctr[3], double E);
+
 void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
 {
     set_pose(s, f);
-    if (!s->o.shadow_size)
+    if (!s->o.shadow_size) {
+        const double z[3] = {0, 0, 0};
+        ground_update(s, z, 0);
         return;
+    }
     /* light frustum: a box around the vehicle's ground point, along the sun */
     double sm[3];
     rr_track_smooth_at(s->tr, f->t_s, sm);
@@ -777,6 +823,7 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     const double E = 3.5;
     rr_mat4 P = rr_mat4_ortho(-E, E, -E, E, 1, 60);
     s->light_vp = rr_mat4_mul(P, V);
+    ground_update(s, ctr, E);
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_shadow);
     glViewport(0, 0, s->o.shadow_size, s->o.shadow_size);
     glDisable(GL_SCISSOR_TEST);
@@ -794,30 +841,145 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
-void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
+/* Binds fb and sets the view's viewport; a full-image view leaves the
+ * scissor off (llvmpipe's per-tile clears), a tile turns it on. */
+static void bind_view(rr_scene *s, GLuint fb, const rr_view *v)
 {
-    set_pose(s, f);
-    glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
     glViewport(v->x, v->y, v->w, v->h);
     glScissor(v->x, v->y, v->w, v->h);
-    /* a full-image clear stays llvmpipe's fast (per-tile) clear; a scissored
-     * one is drawn sample by sample */
     int full = v->x == 0 && v->y == 0 && v->w == s->o.width && v->h == s->o.height;
     if (full)
         glDisable(GL_SCISSOR_TEST);
     else
         glEnable(GL_SCISSOR_TEST);
+}
+
+static void ground_uniforms(rr_scene *s, const rr_view *v, const prog_lit *g, GLint amb,
+                            GLint diff)
+{
+    glUseProgram(g->id);
+    rr_mat4 I = rr_mat4_identity();
+    const float nm[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    glUniformMatrix4fv(g->model, 1, GL_FALSE, I.m);
+    glUniformMatrix3fv(g->nmat, 1, GL_FALSE, nm);
+    glUniformMatrix4fv(g->vp, 1, GL_FALSE, v->vp.m);
+    glUniformMatrix4fv(g->light, 1, GL_FALSE, s->light_vp.m);
+    glUniform4fv(g->color, 1, C_GROUND);
+    glUniform3f(g->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
+    glUniform1i(g->shadow_on, s->o.shadow_size > 0);
+    glUniform1i(g->shadow, 0);
+    glUniform1f(g->texel, s->o.shadow_size > 0 ? 1.0f / (float)s->o.shadow_size : 0.0f);
+    /* up normal (0,0,-1): hemisphere term 1 -> sky ambient */
+    glUniform3f(amb, 0.42f, 0.46f, 0.54f);
+    glUniform1f(diff, (float)(0.80 * fmax(-s->ldir[2], 0.0)));
+}
+
+/* The ground: the rectangle under the shadow map with the shadowed shader,
+ * the ring around it without (outside the map the shadow term is 1 anyway,
+ * so the picture is the same as one shadowed quad). */
+static void draw_ground(rr_scene *s, const rr_view *v)
+{
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
+    glBindVertexArray(s->gq_vao);
+    if (s->n_inner) {
+        ground_uniforms(s, v, &s->grd, s->grd_amb, s->grd_diff);
+        glDrawElements(GL_TRIANGLES, s->n_inner, GL_UNSIGNED_INT, (void *)0);
+    }
+    ground_uniforms(s, v, &s->grd_ns, s->grd_ns_amb, s->grd_ns_diff);
+    glDrawElements(GL_TRIANGLES, 30 - s->n_inner, GL_UNSIGNED_INT,
+                   (void *)((size_t)s->n_inner * sizeof(uint32_t)));
+}
+
+/* Ground vertices for this frame: inner rectangle = the bounding box of the
+ * shadow map's footprint on z = 0 (slightly enlarged), clamped to the ground. */
+static void ground_update(rr_scene *s, const double ctr[3], double E)
+{
+    double lo[2] = {s->gx[1], s->gy[1]}, hi[2] = {s->gx[0], s->gy[0]};
+    if (s->o.shadow_size > 0) {
+        double f[3] = {-s->ldir[0], -s->ldir[1], -s->ldir[2]}, sx[3], u[3];
+        const double up[3] = {1, 0, 0};
+        rr_v3_cross(f, up, sx);
+        rr_v3_normalize(sx);
+        rr_v3_cross(sx, f, u);
+        for (int k = 0; k < 4; k++) {
+            double a = (k & 1 ? 1.04 : -1.04) * E, b = (k & 2 ? 1.04 : -1.04) * E, p[3];
+            for (int i = 0; i < 3; i++)
+                p[i] = ctr[i] + a * sx[i] + b * u[i];
+            double t = p[2] / s->ldir[2];
+            for (int i = 0; i < 2; i++) {
+                double q = p[i] - t * s->ldir[i];
+                lo[i] = fmin(lo[i], q);
+                hi[i] = fmax(hi[i], q);
+            }
+        }
+        lo[0] = fmax(lo[0], s->gx[0]);
+        hi[0] = fmin(hi[0], s->gx[1]);
+        lo[1] = fmax(lo[1], s->gy[0]);
+        hi[1] = fmin(hi[1], s->gy[1]);
+    }
+    if (!(lo[0] < hi[0] && lo[1] < hi[1])) { /* no shadows: an empty inner rectangle */
+        lo[0] = hi[0] = s->gx[0];
+        lo[1] = hi[1] = s->gy[0];
+        s->n_inner = 0;
+    } else {
+        s->n_inner = 6;
+    }
+    const double xs[8] = {lo[0], hi[0], hi[0], lo[0], s->gx[0], s->gx[1], s->gx[1], s->gx[0]};
+    const double ys[8] = {lo[1], lo[1], hi[1], hi[1], s->gy[0], s->gy[0], s->gy[1], s->gy[1]};
+    float vb[48];
+    for (int k = 0; k < 8; k++) {
+        const float vk[6] = {(float)xs[k], (float)ys[k], 0, 0, 0, -1};
+        memcpy(vb + 6 * k, vk, sizeof vk);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof vb, vb);
+}
+
+/* The sky: a full-screen triangle at the far plane, drawn after the opaque
+ * scene so early depth rejection skips every pixel already covered. */
+static void draw_sky(rr_scene *s, const rr_view *v)
+{
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glUseProgram(s->sky_prog);
+    double fw[3], rt[3], up[3];
+    rr_v3_sub(v->at, v->eye, fw);
+    rr_v3_normalize(fw);
+    rr_v3_cross(fw, v->up, rt);
+    if (rr_v3_norm(rt) < 1e-9) {
+        const double alt[3] = {1, 0, 0};
+        rr_v3_cross(fw, alt, rt);
+    }
+    rr_v3_normalize(rt);
+    rr_v3_cross(rt, fw, up);
+    double ty = tan(v->fovy / 2), tx = ty * v->w / (double)v->h;
+    glUniform3f(s->sky_f, (float)fw[0], (float)fw[1], (float)fw[2]);
+    glUniform3f(s->sky_r, (float)rt[0], (float)rt[1], (float)rt[2]);
+    glUniform3f(s->sky_u, (float)up[0], (float)up[1], (float)up[2]);
+    glUniform2f(s->sky_t, (float)tx, (float)-ty); /* image rows top-first */
+    glBindVertexArray(s->sky_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthMask(GL_TRUE);
-    /* colour needs no clear: the sky, drawn at the far plane behind everything,
-     * covers every pixel the scene leaves */
-    glClear(GL_DEPTH_BUFFER_BIT);
+    glDepthFunc(GL_LESS);
+}
+
+void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
+{
+    set_pose(s, f);
     glFrontFace(GL_CW); /* the projection flips y */
     glDisable(GL_BLEND);
-
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE); /* thin or open shapes: two-sided */
+    bind_view(s, s->fbo_ms, v);
+    /* colour needs no clear: the sky, drawn at the far plane behind
+     * everything, covers every pixel the scene leaves */
+    glClear(GL_DEPTH_BUFFER_BIT);
+    draw_ground(s, v);
     prog_lit *p = &s->lit;
     glUseProgram(p->id);
     glUniformMatrix4fv(p->vp, 1, GL_FALSE, v->vp.m);
@@ -831,27 +993,6 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
     draw_ctx c = {s, 0};
 
-    glDisable(GL_CULL_FACE); /* thin or open shapes: two-sided */
-    {
-        prog_lit *g = &s->grd;
-        glUseProgram(g->id);
-        rr_mat4 I = rr_mat4_identity();
-        const float nm[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-        glUniformMatrix4fv(g->model, 1, GL_FALSE, I.m);
-        glUniformMatrix3fv(g->nmat, 1, GL_FALSE, nm);
-        glUniformMatrix4fv(g->vp, 1, GL_FALSE, v->vp.m);
-        glUniformMatrix4fv(g->light, 1, GL_FALSE, s->light_vp.m);
-        glUniform4fv(g->color, 1, C_GROUND);
-        glUniform3f(g->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
-        glUniform1i(g->shadow_on, s->o.shadow_size > 0);
-        glUniform1i(g->shadow, 0);
-        glUniform1f(g->texel, s->o.shadow_size > 0 ? 1.0f / (float)s->o.shadow_size : 0.0f);
-        /* up normal (0,0,-1): hemisphere term 1 -> sky ambient */
-        glUniform3f(s->grd_amb, 0.42f, 0.46f, 0.54f);
-        glUniform1f(s->grd_diff, (float)(0.80 * fmax(-s->ldir[2], 0.0)));
-        rr_mesh_draw(&s->ground);
-        glUseProgram(p->id);
-    }
     draw_obstacles(&c);
     /* ground markers: launch point, touchdown point (once reached) */
     const rr_track *tr = s->tr;
@@ -887,33 +1028,7 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
         }
     }
     draw_vehicle(&c, f);
-    /* sky: a full-screen triangle at the far plane */
-    /* last of the opaque passes, at the far plane: early depth rejection
-     * skips every pixel already covered by the ground or the scene */
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);
-    glUseProgram(s->sky_prog);
-    double fw[3], rt[3], up[3];
-    rr_v3_sub(v->at, v->eye, fw);
-    rr_v3_normalize(fw);
-    rr_v3_cross(fw, v->up, rt);
-    if (rr_v3_norm(rt) < 1e-9) {
-        const double alt[3] = {1, 0, 0};
-        rr_v3_cross(fw, alt, rt);
-    }
-    rr_v3_normalize(rt);
-    rr_v3_cross(rt, fw, up);
-    double ty = tan(v->fovy / 2), tx = ty * v->w / (double)v->h;
-    glUniform3f(s->sky_f, (float)fw[0], (float)fw[1], (float)fw[2]);
-    glUniform3f(s->sky_r, (float)rt[0], (float)rt[1], (float)rt[2]);
-    glUniform3f(s->sky_u, (float)up[0], (float)up[1], (float)up[2]);
-    glUniform2f(s->sky_t, (float)tx, (float)-ty); /* image rows top-first */
-    glBindVertexArray(s->sky_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
+    draw_sky(s, v);
     glUseProgram(p->id);
     /* wind: an arrow beside the vehicle at 1 m altitude */
     double wn = rr_v3_norm(s->h->wind_mps);

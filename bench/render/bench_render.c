@@ -50,6 +50,7 @@ int main(int argc, char **argv)
     }
     const char *aa = argc > 4 ? argv[4] : "msaa";
     int shadow = argc > 5 ? atoi(argv[5]) : 1024;
+    const char *preset = argc > 6 ? argv[6] : NULL;
     if (strcmp(aa, "msaa") && strcmp(aa, "fxaa") && strcmp(aa, "none")) {
         fprintf(stderr, "usage: bench_render [frames] [runs] [WxH] [msaa|fxaa|none] [shadow]\n");
         return 2;
@@ -77,6 +78,8 @@ int main(int argc, char **argv)
             o.shadow_size = shadow;
             o.msaa = strcmp(aa, "msaa") ? 0 : 4;
             o.fxaa = !strcmp(aa, "fxaa");
+            if (preset)
+                o.preset = preset;
             if (pass == 0)
                 o.render_only = 1;
             else
@@ -112,8 +115,10 @@ int main(int argc, char **argv)
     printf("bench_render: %dx%d, shadows %d, AA %s, HUD, follow camera; %d frames x %d runs\n", W,
            H, shadow, aa, frames, runs);
     printf("render only:     %.1f fps (median)\n", median(fr, runs));
-    printf("render + encode: %.1f fps (median; x264 veryfast crf 20, 1 thread)\n",
-           median(fe, runs));
+    rc_render_opts d;
+    rc_render_opts_init(&d);
+    printf("render + encode: %.1f fps (median; x264 %s crf %d, %d thread)\n", median(fe, runs),
+           preset ? preset : d.preset, d.crf, d.threads);
     printf("CPU time per frame (all threads): render %.1f ms, render + encode %.1f ms\n",
            median(cr, runs), median(ce, runs));
     printf("peak RSS:        %.1f MB\n", (double)ru.ru_maxrss / 1024.0);
