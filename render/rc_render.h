@@ -20,7 +20,7 @@ typedef struct rc_render_opts {
     int cameras[RC_RENDER_MAX_CAMERAS]; /* rr_cam_kind values; several = split screen */
     int n_cameras;
     int crf;            /* default 20 */
-    const char *preset; /* default "veryfast" */
+    const char *preset; /* default "superfast" */
     int threads;        /* x264 threads, default 1 (the bytes depend on it) */
     int msaa;           /* samples, default 4 */
     int fxaa;           /* with msaa 0: FXAA post-process (faster) */

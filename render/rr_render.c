@@ -42,7 +42,7 @@ void rc_render_opts_init(rc_render_opts *o)
     o->cameras[0] = RR_CAM_FOLLOW;
     o->n_cameras = 1;
     o->crf = 20;
-    o->preset = "veryfast";
+    o->preset = "superfast";
     o->threads = 1;
     o->msaa = 4;
     o->shadow_size = 1024;

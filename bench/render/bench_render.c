@@ -1,8 +1,8 @@
-/* bench_render.c - renderer speed at 1280x720, shadows (2048) and 4x MSAA,
- * follow camera with HUD: render only, and render + H.264 encode (veryfast,
+/* bench_render.c - renderer speed at 1280x720, shadows (1024) and 4x MSAA,
+ * follow camera with HUD: render only, and render + H.264 encode (superfast,
  * CRF 20, 1 x264 thread); the median of RUNS runs of FRAMES frames each;
  * peak RSS.  usage: bench_render [frames=150] [runs=3] [WxH=1280x720]
- * [msaa|fxaa|none] [shadow texels, 0 = off] */
+ * [msaa|fxaa|none] [shadow texels, 0 = off] [x264 preset] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
