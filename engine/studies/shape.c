@@ -16,8 +16,12 @@
  *   J = charge_mAh + 200 max(0, 0.6 m - d)
  *     + 50 max(0, x_c + r + 1.1 m - x_rest)       land beyond the cylinder
  *     + 20 max(0, |y_rest - y_c| - r / 2)        ... behind it, not beside it
- * Four starts run on threads (the last one from the previously written scene,
- * when there is one); the best point is written as a scene and flown
+ * The starts: first NSAMPLE points of a Halton sequence over the unknowns'
+ * box are flown (on two threads); Nelder-Mead then runs, four starts on
+ * threads, from one start by hand, the two best samples and the previously
+ * written scene when there is one (else the third best sample).  With four
+ * starts by hand, three of four "over" searches stayed on the penalty
+ * plateau (J ~ 600); the samples took "over" from 30 to 17 mAh.  The best point is written as a scene and flown
  * again with the real cylinder: its min_obstacle_clearance_m and contact flag
  * (real contacts in the engine) are what the scene's header reports and what
  * tests/studies/test_shape.c checks.
@@ -287,6 +291,52 @@ static double objective(const double *x, void *vctx)
     return e.j;
 }
 
+/* The unknowns' box: decode() clamps to it. */
+static void box(int around, double lo[NPAR], double hi[NPAR])
+{
+    const double l[3] = {1.5, 1.0, 0.6}, h[3] = {6.0, 6.0, 10.0};
+    double lim = around ? 360.0 : 85.0;
+    for (int i = 0; i < NPAR; i++) {
+        lo[i] = i < 3 ? l[i] : -lim;
+        hi[i] = i < 3 ? h[i] : lim;
+    }
+}
+
+#define NSAMPLE 256
+static double halton(int index, int base)
+{
+    double f = 1, r = 0;
+    for (int i = index; i > 0; i /= base) {
+        f /= base;
+        r += f * (i % base);
+    }
+    return r;
+}
+
+typedef struct sampler {
+    const rc_scene *base;
+    rc_shape_geometry cyl;
+    int around, first, stride;
+    double x[NSAMPLE][NPAR], j[NSAMPLE];
+} sampler;
+
+typedef struct sample_job {
+    sampler *s;
+    int first;
+} sample_job;
+
+static void *run_samples(void *arg)
+{
+    sample_job *jb = arg;
+    sampler *s = jb->s;
+    for (int i = jb->first; i < NSAMPLE; i += s->stride) {
+        shape_eval e;
+        evaluate(s->base, &s->cyl, s->around, s->x[i], &e);
+        s->j[i] = e.j; /* each index written by one thread: the same whatever the order */
+    }
+    return NULL;
+}
+
 typedef struct start {
     shape_ctx ctx;
     double x[NPAR];
@@ -383,20 +433,59 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
                  base_path);
         return RC_ERR_INPUT;
     }
-    /* starts: [w1 krpm, w2 krpm, T s, angle knots...] */
-    static const double starts_around[][NPAR] = {
-        {3.0, 3.0, 9.0, 110, 70, -10, -70},
-        {3.3, 3.0, 8.0, 100, 50, -30, -80},
-        {2.8, 3.1, 9.5, 120, 80, 0, -60},
-        {3.0, 2.8, 7.5, 90, 90, -30, -90},
-    };
-    static const double starts_over[][NPAR] = {
-        {3.2, 3.0, 4.0, 0, 0, 0, 0},
-        {3.5, 2.8, 5.0, 20, 20, 20, 20},
-        {3.0, 3.0, 6.0, -20, -20, -20, -20},
-        {3.8, 2.6, 3.0, 40, 30, 20, 10},
-    };
+    /* starts: the best points of a quasi-random sample of the box
+     * ([w1 krpm, w2 krpm, T s, angle knots...]) */
+    sampler *smp = calloc(1, sizeof *smp);
+    if (!smp) {
+        rc_scene_free(base);
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg, "out of memory");
+        return RC_ERR_RUNTIME;
+    }
+    smp->base = base;
+    smp->cyl = g;
+    smp->around = around;
+    smp->stride = 2;
+    {
+        static const int primes[NPAR] = {2, 3, 5, 7, 11, 13, 17};
+        double lo[NPAR], hi[NPAR];
+        box(around, lo, hi);
+        for (int i = 0; i < NSAMPLE; i++)
+            for (int k = 0; k < NPAR; k++)
+                smp->x[i][k] = lo[k] + (hi[k] - lo[k]) * halton(i + 20, primes[k]);
+        pthread_t sth[2];
+        sample_job jobs[2] = {{smp, 0}, {smp, 1}};
+        int sok[2];
+        for (int t = 0; t < 2; t++)
+            sok[t] = pthread_create(&sth[t], NULL, run_samples, &jobs[t]) == 0;
+        for (int t = 0; t < 2; t++) {
+            if (sok[t])
+                pthread_join(sth[t], NULL);
+            else
+                run_samples(&jobs[t]);
+        }
+    }
     enum { NS = 4 };
+    /* start 0 by hand, from the physics: an IM azimuth sweeping from ahead-left
+     * to behind curves the path around the back; a forward IM pitch tips the
+     * thrust forward.  (From scratch it is the best start for "around", whose
+     * box of azimuths is too large for 256 samples; the samples are for "over".) */
+    static const double by_hand[2][NPAR] = {{3.5, 2.8, 5.0, 20, 20, 20, 20},
+                                            {2.8, 3.1, 9.5, 120, 80, 0, -60}};
+    int pick[NS];
+    for (int k = 0; k < NS - 1; k++) { /* the best samples, ties to the lower index */
+        int b = -1;
+        for (int i = 0; i < NSAMPLE; i++) {
+            int used = 0;
+            for (int q = 0; q < k; q++)
+                used |= pick[q] == i;
+            if (!used && (b < 0 || smp->j[i] < smp->j[b]))
+                b = i;
+        }
+        pick[k] = b;
+        if (o->verbose)
+            fprintf(stderr, "shape %s: start %d from sample %d, J = %.6g\n", o->kind, k + 1, b, smp->j[b]);
+    }
     start st[NS];
     memset(st, 0, sizeof st);
     for (int i = 0; i < NS; i++) {
@@ -404,9 +493,13 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
         st[i].ctx.cyl = g;
         st[i].ctx.around = around;
         st[i].ctx.best_j = HUGE_VAL;
-        memcpy(st[i].x, around ? starts_around[i] : starts_over[i], sizeof st[i].x);
-        st[i].max_evals = o->max_evals > 0 ? o->max_evals : 300;
+        if (i == 0)
+            memcpy(st[i].x, by_hand[around], sizeof st[i].x);
+        else
+            memcpy(st[i].x, smp->x[pick[i - 1]], sizeof st[i].x);
+        st[i].max_evals = o->max_evals > 0 ? o->max_evals : 800;
     }
+    free(smp);
     /* the scene written last time, if any, replaces the last start */
     int warm = warm_start(out, around, st[NS - 1].x) == 0;
     if (warm && o->verbose)
@@ -470,13 +563,13 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
             "# Trajectory shaping (CALIBRATION.md C6%s): %s the %g m x %g m cylinder with\n"
             "# rotor-speed and IM-%s histories.  GENERATED by\n"
             "#   build/rotochute sweep --shape %s%s%s   (from the repository root)\n"
-            "# (Nelder-Mead over 7 knots, %d evaluations from 4 starts, objective in\n"
+            "# (%d Halton samples, then Nelder-Mead over 7 knots, %d evaluations from 4 starts, objective in\n"
             "# engine/studies/shape.c and docs/studies.md).  Do not edit by hand.\n"
             "# Result: J = %.6g; clearance %.3f m (optimised on the %s: %.3f m),\n"
             "# obstacle contact %d, rest at (%.2f, %.2f) m, max altitude %.2f m, charge %.3f mAh.\n",
             around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g.radius_m, g.height_m,
             around ? "azimuth" : "pitch", around ? "around" : "over", o->base ? " --base " : "",
-            o->base ? o->base : "", total, opt.j, real.clearance, around ? "free path vs the footprint" : "free path vs the solid", opt.clearance,
+            o->base ? o->base : "", NSAMPLE, total, opt.j, real.clearance, around ? "free path vs the footprint" : "free path vs the solid", opt.clearance,
             real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
     fprintf(f, "name: shaping_%s\ninclude: %s\nrotor:\n  speed_table: %s\nvehicle:\n  %s: %s\n",
             around ? "around" : "over", inc, speed, around ? "im_azimuth_deg" : "im_pitch_deg", angle);
