@@ -257,10 +257,16 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
  * and adds the body-axis force and moment about the CG. With out != NULL,
  * also stores each contact's point, forces and stick/slip state. */
 void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
-                       const double T[9], const double cg_F[3], double F_body[3],
+                       const double T_in[9], const double cg_in[3], double F_body[3],
                        double M_body[3], rc_forces *f, rc_contact *out)
 {
     const rc_params *p = m->p;
+    /* local copies: the stores into dx could otherwise alias every input the
+     * loop reads, and the compiler would reload them per contact */
+    double T[9], cg_F[3];
+    memcpy(T, T_in, sizeof T);
+    memcpy(cg_F, cg_in, sizeof cg_F);
+    const double mu = p->mu;
     const double *v = x + 7, *w = x + 10;
     double c1n = p->c1n, c2n = p->c2n, k1n = p->k1n, k2n = p->k2n;
     double c1t = p->c1t, c2t = p->c2t, k1t = p->k1t, k2t = p->k2t;
@@ -311,7 +317,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
                 ds[1] = (c1n * un + k1n * s1n - k2n * s2n) * icn;
                 double bt0 = bt1 * s[2] + bt2 * s[5] + bt3 * u[0];
                 double bt1_ = bt1 * s[3] + bt2 * s[6] + bt3 * u[1];
-                double btm2 = bt0 * bt0 + bt1_ * bt1_, lim = p->mu * bn;
+                double btm2 = bt0 * bt0 + bt1_ * bt1_, lim = mu * bn;
                 double wt0 = 0, wt1 = 0;
                 if (btm2 <= lim * lim) {
                     Ft0 = bt0;
@@ -407,11 +413,11 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
                 bt[k] = bt1 * s1t[k] + bt2 * s2t[k] + bt3 * ut[k];
             double btm = sqrt(rc_dot(bt, bt));
             double wt[3] = {0, 0, 0};
-            if (btm <= p->mu * bn) {
+            if (btm <= mu * bn) {
                 memcpy(Ft, bt, sizeof Ft);
                 state = RC_CONTACT_STICK;
             } else {
-                double lam = (btm - p->mu * bn) / (cser * p->mu * bn);
+                double lam = (btm - mu * bn) / (cser * mu * bn);
                 for (int k = 0; k < 3; k++) {
                     Ft[k] = bt[k] / (1 + lam * cser);
                     wt[k] = lam * Ft[k];
