@@ -202,11 +202,16 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         double *s = d->x + RC_NX_BODY + RC_NX_CONTACT * i;
         double rb[3] = {m->vert_F[c->iv][0] - cg[0], m->vert_F[c->iv][1] - cg[1],
                         m->vert_F[c->iv][2] - cg[2]};
-        double ri[3], p[3], n[3];
-        rc_mv(T, rb, ri);
-        for (int k = 0; k < 3; k++)
-            p[k] = x[k] + ri[k];
-        double dist = rc_face_distance(m, c->face, p, n);
+        double dist;
+        if (c->face == 0) {
+            dist = -(x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2]);
+        } else {
+            double ri[3], p[3], n[3];
+            rc_mv(T, rb, ri);
+            for (int k = 0; k < 3; k++)
+                p[k] = x[k] + ri[k];
+            dist = rc_face_distance(m, c->face, p, n);
+        }
         double mag = 0;
         for (int k = 0; k < RC_NX_CONTACT; k++)
             mag += fabs(s[k]);

@@ -3,6 +3,7 @@
  * flight, landing, rest; repeated per pulse), figures of merit and outputs.
  */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -363,9 +364,10 @@ static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d, double
                        double h_step)
 {
     const double *x = d->x;
-    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], phi, th, psi, vi[3];
+    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], vi[3];
     rc_quat_to_dcm(q, T);
-    rc_quat_to_euler321(q, &phi, &th, &psi);
+    /* the 3-2-1 pitch, as rc_quat_to_euler321 has it (roll and yaw unused) */
+    double th = asin(T[6] > 1 ? -1 : T[6] < -1 ? 1 : -T[6]);
     rc_mv(T, x + 7, vi);
     double alt = -x[2] - h->launch_alt_m;
     if (alt > h->max_altitude_m) {
@@ -775,9 +777,17 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
         step++;
         d.t = (double)step * dt;
         /* divergence checks */
-        for (int i = 0; i < n; i++) {
+        /* one branch-free pass (it vectorises); the loop below only names
+         * the culprit */
+        double lim = p->height_cm * 0.01;
+        int any = 0;
+        for (int i = 0; i < RC_NX_BODY; i++)
+            any |= !(fabs(d.x[i]) <= DBL_MAX);
+        for (int i = RC_NX_BODY; i < n; i++)
+            any |= !(fabs(d.x[i]) <= lim);
+        for (int i = 0; any && i < n; i++) {
             int bad = !isfinite(d.x[i]);
-            if (!bad && i >= RC_NX_BODY && fabs(d.x[i]) > p->height_cm * 0.01)
+            if (!bad && i >= RC_NX_BODY && fabs(d.x[i]) > lim)
                 bad = 2;
             if (bad) {
                 char st[600];
