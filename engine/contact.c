@@ -305,7 +305,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
             double un = u[2];
             double s1n = s[0], s2n = s[1];
             double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
-            bn_max = fmax(bn_max, bn);
+            bn_max = bn > bn_max ? bn : bn_max;
             double Fn = 0, Ft0 = 0, Ft1 = 0;
             int state;
             if (bn <= 0) {
@@ -397,7 +397,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
         }
         double s1n = s[0], s2n = s[1];
         double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
-        bn_max = fmax(bn_max, bn);
+        bn_max = bn > bn_max ? bn : bn_max;
         double Fn = 0, Ft[3] = {0, 0, 0};
         int state;
         if (bn <= 0) {
