@@ -101,10 +101,11 @@ static int broad_phase(const rc_model *m, int face, const double c[3], double ra
 }
 
 /* The vertices that may be below the ground plane (z down) at position x,
- * attitude T: a branch-free scan the compiler vectorises, with a margin; the
- * exact test is new_contact_depth's.  Returns their number, in list. */
-static int ground_candidates(const rc_model *m, const double *x, const double T[9],
-                             const double cg[3], int *list)
+ * attitude T, without a ground contact yet: a branch-free scan the compiler
+ * vectorises, with a margin; the exact test is new_contact_depth's.
+ * Returns their number, in list. */
+static int ground_candidates(const rc_model *m, const rc_data *d, const double *x,
+                             const double T[9], const double cg[3], int *list)
 {
     const double a = T[6], b = T[7], c = T[8];
     const double z0 = x[2] - a * cg[0] - b * cg[1] - c * cg[2];
@@ -113,9 +114,11 @@ static int ground_candidates(const rc_model *m, const double *x, const double T[
     const int nv = m->nv;
     for (int i = 0; i < nv; i++)
         z[i] = z0 + a * X[i] + b * Y[i] + c * Z[i];
+    /* those without a ground contact already (cidx: stride n_faces, face 0) */
+    const int *ci = d->cidx, nf = m->n_faces;
     int n = 0;
     for (int i = 0; i < nv; i++)
-        if (z[i] > -1e-9)
+        if (z[i] > -1e-9 && ci[i * nf] < 0)
             list[n++] = i;
     return n;
 }
@@ -241,7 +244,7 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
         double cgi[3] = {x[0], x[1], x[2]};
         if (!broad_phase(m, face, cgi, rad))
             continue;
-        int nl = face == 0 ? ground_candidates(m, x, T, cg, list) : m->nv;
+        int nl = face == 0 ? ground_candidates(m, d, x, T, cg, list) : m->nv;
         for (int j = 0; j < nl; j++) {
             int iv = face == 0 ? list[j] : j;
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
@@ -532,7 +535,7 @@ double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, d
         double cgi[3] = {x[0], x[1], x[2]};
         if (!broad_phase(m, face, cgi, rad))
             continue;
-        int nl = face == 0 ? ground_candidates(m, x, T, cg, list) : m->nv;
+        int nl = face == 0 ? ground_candidates(m, d, x, T, cg, list) : m->nv;
         for (int j = 0; j < nl; j++) {
             int iv = face == 0 ? list[j] : j;
             double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
