@@ -419,6 +419,15 @@ void rr_hull_free(rr_hull *h)
     rr_cpu_free(&h->cage);
 }
 
+void rr_vertex_layout(void)
+{
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          (void *)(3 * sizeof(float)));
+}
+
 int rr_mesh_upload(rr_mesh *g, const rr_cpu_mesh *m)
 {
     memset(g, 0, sizeof *g);
@@ -433,11 +442,7 @@ int rr_mesh_upload(rr_mesh *g, const rr_cpu_mesh *m)
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(m->ni * sizeof(uint32_t)), m->idx,
                  GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          (void *)(3 * sizeof(float)));
+    rr_vertex_layout();
     glBindVertexArray(0);
     g->count = (GLsizei)m->ni;
     return 0;

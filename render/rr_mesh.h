@@ -47,6 +47,9 @@ void rr_hull_free(rr_hull *h);
 const char *rr_asset_dir(void);
 
 /* Returns -1 (nothing uploaded) if m->oom. */
+/* Attributes 0 (position) and 1 (normal) of interleaved 6-float vertices, for
+ * the bound vertex array and buffer. */
+void rr_vertex_layout(void);
 int rr_mesh_upload(rr_mesh *g, const rr_cpu_mesh *m);
 void rr_mesh_draw(const rr_mesh *g);
 void rr_mesh_free(rr_mesh *g);

@@ -295,11 +295,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         glGenBuffers(1, &s->gq_ebo);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->gq_ebo);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof qi, qi, GL_STATIC_DRAW);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                              (void *)(3 * sizeof(float)));
+        rr_vertex_layout();
         glBindVertexArray(0);
         s->gx[0] = cx - E;
         s->gx[1] = cx + E;
@@ -323,11 +319,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         glBindVertexArray(s->cb_vao[k]);
         glBindBuffer(GL_ARRAY_BUFFER, s->cb_vbo[k]);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->cb_ebo[k]);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                              (void *)(3 * sizeof(float)));
+        rr_vertex_layout();
     }
     glBindVertexArray(0);
     if (bad) {
