@@ -147,6 +147,34 @@ static double new_contact_depth(const rc_model *m, const rc_data *d, const doubl
     return pen > 0 ? pen : 0;
 }
 
+/* The vertices inside face that have no contact with it yet, at d->x
+ * (attitude T): index, offset from the CG, penetration and face normal.
+ * Returns how many, in e. */
+typedef struct entering {
+    int iv;
+    double rb[3], pen, n[3];
+} entering;
+
+static int find_entering(const rc_model *m, const rc_data *d, const double T[9], int face,
+                         entering *e)
+{
+    const double *x = d->x, *cg = d->mass.cg_F;
+    double cgi[3] = {x[0], x[1], x[2]};
+    if (!broad_phase(m, face, cgi, m->hull_radius + 0.01))
+        return 0;
+    int list[RC_MAX_VERTICES];
+    int nl = face == 0 ? ground_candidates(m, d, x, T, cg, list) : m->nv, n = 0;
+    for (int j = 0; j < nl; j++) {
+        entering *q = &e[n];
+        q->iv = face == 0 ? list[j] : j;
+        for (int k = 0; k < 3; k++)
+            q->rb[k] = m->vert_F[q->iv][k] - cg[k];
+        q->pen = new_contact_depth(m, d, T, face, q->iv, q->rb, q->n);
+        n += q->pen > 0;
+    }
+    return n;
+}
+
 /* Adds a contact of vertex iv (rb: from the CG, body axes) with face, normal
  * n, starting with penetration pen >= 0.  Returns 1 when the table is full. */
 static int add_contact(const rc_model *m, rc_data *d, const double T[9], int face, int iv,
@@ -197,7 +225,6 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9];
     rc_quat_to_dcm(q, T);
     const double *cg = d->mass.cg_F;
-    double rad = m->hull_radius + 0.01;
     /* 1. drop contacts that are clear and relaxed */
     int w = 0;
     for (int i = 0; i < d->nc; i++) {
@@ -239,22 +266,12 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
     d->nc = w;
     /* 2. new contacts: vertices inside a face they had no contact with
      * (none when the step's own entry check found none at this state) */
-    int list[RC_MAX_VERTICES];
+    entering e[RC_MAX_VERTICES];
     for (int face = 0; face < m->n_faces && !d->clear; face++) {
-        double cgi[3] = {x[0], x[1], x[2]};
-        if (!broad_phase(m, face, cgi, rad))
-            continue;
-        int nl = face == 0 ? ground_candidates(m, d, x, T, cg, list) : m->nv;
-        for (int j = 0; j < nl; j++) {
-            int iv = face == 0 ? list[j] : j;
-            double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
-                            m->vert_F[iv][2] - cg[2]};
-            double n[3], pen = new_contact_depth(m, d, T, face, iv, rb, n);
-            if (pen <= 0)
-                continue;
-            if (add_contact(m, d, T, face, iv, rb, n, pen))
+        int ne = find_entering(m, d, T, face, e);
+        for (int i = 0; i < ne; i++)
+            if (add_contact(m, d, T, face, e[i].iv, e[i].rb, e[i].n, e[i].pen))
                 return 1;
-        }
     }
     d->clear = 0;
     (void)changed;
@@ -528,21 +545,12 @@ double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, d
     double T[9], T0[9];
     rc_quat_to_dcm(x + 3, T);
     int have_T0 = 0;
-    const double *cg = d->mass.cg_F;
-    double rad = m->hull_radius + 0.01, best = INFINITY;
-    int list[RC_MAX_VERTICES];
+    double best = INFINITY;
+    entering e[RC_MAX_VERTICES];
     for (int face = 0; face < m->n_faces; face++) {
-        double cgi[3] = {x[0], x[1], x[2]};
-        if (!broad_phase(m, face, cgi, rad))
-            continue;
-        int nl = face == 0 ? ground_candidates(m, d, x, T, cg, list) : m->nv;
-        for (int j = 0; j < nl; j++) {
-            int iv = face == 0 ? list[j] : j;
-            double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1],
-                            m->vert_F[iv][2] - cg[2]};
-            double n[3];
-            if (new_contact_depth(m, d, T, face, iv, rb, n) <= 0)
-                continue;
+        int ne = find_entering(m, d, T, face, e);
+        for (int i = 0; i < ne; i++) {
+            int iv = e[i].iv;
             if (!have_T0) {
                 double q0[4] = {x0[3], x0[4], x0[5], x0[6]};
                 rc_quat_normalize(q0);
