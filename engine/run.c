@@ -591,6 +591,15 @@ static double obstacle_clearance(const rc_model *m, const rc_data *d)
     return best;
 }
 
+/* The first entry of the grid step and the state there (the touchdown figures). */
+static void note_entry(rc_data *d, double t)
+{
+    if (isnan(d->entry_t)) {
+        d->entry_t = t;
+        memcpy(d->entry_x, d->x, sizeof d->entry_x);
+    }
+}
+
 /* Advances the state by h from t0.  Contact makes the right-hand side
  * non-smooth in one place only: a vertex entering a face, where its damper
  * force jumps from zero to c u_n (stick, slip and separation switches are
@@ -617,20 +626,16 @@ static void advance(const rc_model *m, rc_data *d, double t0, double h, int k1_r
         d->clear = s == INFINITY;
         if (s == INFINITY)
             break;
-        int at_end = !(s * hs < hs - tiny);
-        if (at_end) {
-            /* the next detection adds it */
-        } else if (s * hs > tiny) {
+        if (!(s * hs < hs - tiny)) { /* at the very end: the next detection adds it */
+            note_entry(d, t1);
+            break;
+        }
+        if (s * hs > tiny) {
             rc_step_dense(d, n, save, hs, s); /* the state at the crossing, from the stages */
             t += s * hs;
         } else
             memcpy(d->x, save, (size_t)n * sizeof(double));
-        if (isnan(d->entry_t)) { /* for the touchdown figures */
-            d->entry_t = at_end ? t1 : t;
-            memcpy(d->entry_x, d->x, sizeof d->entry_x);
-        }
-        if (at_end)
-            break;
+        note_entry(d, t);
         rc_contact_detect(m, d);
         rc_contact_enter(m, d, face, iv); /* if the detection left it just outside */
         k1_ready = 0;
