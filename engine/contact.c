@@ -220,7 +220,7 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
 
 int rc_contact_detect(const rc_model *m, rc_data *d)
 {
-    int nc0 = d->nc, changed = 0, forced = 0;
+    int nc0 = d->nc, forced = 0;
     const double *x = d->x;
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9];
     rc_quat_to_dcm(q, T);
@@ -251,7 +251,6 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
              * others, d->k1, stays valid once compacted alike */
             if (c->last != RC_CONTACT_SEPARATING)
                 forced = 1;
-            changed = 1;
             continue;
         }
         if (w != i) {
@@ -270,11 +269,12 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
     for (int face = 0; face < m->n_faces && !d->clear; face++) {
         int ne = find_entering(m, d, T, face, e);
         for (int i = 0; i < ne; i++)
-            if (add_contact(m, d, T, face, e[i].iv, e[i].rb, e[i].n, e[i].pen))
-                return 1;
+            if (add_contact(m, d, T, face, e[i].iv, e[i].rb, e[i].n, e[i].pen)) {
+                d->clear = 0; /* the table is full: the rest wait */
+                return RC_DETECT_NEW_K1;
+            }
     }
     d->clear = 0;
-    (void)changed;
     return forced || d->nc > w ? RC_DETECT_NEW_K1 : d->nc != nc0 ? RC_DETECT_DROPPED : 0;
 }
 
