@@ -366,8 +366,7 @@ static void hop_update(rc_hop_summary *h, hop_track *k, const rc_data *d, double
     const double *x = d->x;
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9], vi[3];
     rc_quat_to_dcm(q, T);
-    /* the 3-2-1 pitch, as rc_quat_to_euler321 has it (roll and yaw unused) */
-    double th = asin(T[6] > 1 ? -1 : T[6] < -1 ? 1 : -T[6]);
+    double th = rc_dcm_pitch321(T); /* roll and yaw are not needed per step */
     rc_mv(T, x + 7, vi);
     double alt = -x[2] - h->launch_alt_m;
     if (alt > h->max_altitude_m) {

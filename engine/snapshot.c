@@ -516,16 +516,21 @@ void rc_quat_to_dcm(const double q[4], double T[9])
     T[8] = 1 - 2 * (x * x + y * y);
 }
 
-void rc_quat_to_euler321(const double q[4], double *phi, double *theta, double *psi)
+double rc_dcm_pitch321(const double T[9])
 {
-    double T[9];
-    rc_quat_to_dcm(q, T);
     double s = -T[6];
     if (s > 1)
         s = 1;
     if (s < -1)
         s = -1;
-    *theta = asin(s);
+    return asin(s);
+}
+
+void rc_quat_to_euler321(const double q[4], double *phi, double *theta, double *psi)
+{
+    double T[9];
+    rc_quat_to_dcm(q, T);
+    *theta = rc_dcm_pitch321(T);
     *phi = atan2(T[7], T[8]);
     *psi = atan2(T[3], T[0]);
 }

@@ -123,5 +123,6 @@ int rc_snap_reader_sample(rc_snap_reader *r, double t_s, rc_snap_frame *f, char 
 void rc_quat_slerp(const double a[4], const double b[4], double u, double out[4]);
 void rc_quat_to_dcm(const double q[4], double T_IB[9]); /* row-major, body->inertial */
 void rc_quat_to_euler321(const double q[4], double *phi, double *theta, double *psi);
+double rc_dcm_pitch321(const double T_IB[9]); /* the 3-2-1 pitch of a DCM, rad */
 
 #endif

@@ -120,19 +120,32 @@ static void relative_path(const char *target, const char *from_file, char *out, 
 
 static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
 
+/* The unknowns' box (the Halton samples span it; decode() clamps to it):
+ * [w1 krpm, w2 krpm, T s, angle knots deg]. */
+static void box(int around, double lo[NPAR], double hi[NPAR])
+{
+    const double l[3] = {1.5, 1.0, 0.6}, h[3] = {6.0, 6.0, 10.0};
+    double lim = around ? 360.0 : 85.0;
+    for (int i = 0; i < NPAR; i++) {
+        lo[i] = i < 3 ? l[i] : -lim;
+        hi[i] = i < 3 ? h[i] : lim;
+    }
+}
+
 /* Decode the unknowns into the two history tables (flow syntax). */
 static void decode(const double *x, int around, char *speed, size_t ns, char *angle, size_t na, double *pulse)
 {
-    double w1 = 1000.0 * clampd(x[0], 1.5, 6.0), w2 = 1000.0 * clampd(x[1], 1.0, 6.0);
-    double T = clampd(x[2], 0.6, 10.0);
+    double lo[NPAR], hi[NPAR], c[NPAR];
+    box(around, lo, hi);
+    for (int i = 0; i < NPAR; i++)
+        c[i] = clampd(x[i], lo[i], hi[i]);
+    double w1 = 1000.0 * c[0], w2 = 1000.0 * c[1], T = c[2];
     double ramp = 12000.0, tr = w1 / ramp;
     if (tr > 0.5 * T)
         tr = 0.5 * T;
     snprintf(speed, ns, "[[0, 0], [%.6g, %.6g], [%.6g, %.6g]]", tr, w1, T, w2);
-    double lim = around ? 360.0 : 85.0;
-    snprintf(angle, na, "[[0, %.6g], [%.6g, %.6g], [%.6g, %.6g], [%.6g, %.6g]]", clampd(x[3], -lim, lim),
-             T / 3.0, clampd(x[4], -lim, lim), 2.0 * T / 3.0, clampd(x[5], -lim, lim), T,
-             clampd(x[6], -lim, lim));
+    snprintf(angle, na, "[[0, %.6g], [%.6g, %.6g], [%.6g, %.6g], [%.6g, %.6g]]", c[3], T / 3.0, c[4],
+             2.0 * T / 3.0, c[5], T, c[6]);
     *pulse = T;
 }
 
@@ -289,17 +302,6 @@ static double objective(const double *x, void *vctx)
         memcpy(c->best_x, x, sizeof c->best_x);
     }
     return e.j;
-}
-
-/* The unknowns' box: decode() clamps to it. */
-static void box(int around, double lo[NPAR], double hi[NPAR])
-{
-    const double l[3] = {1.5, 1.0, 0.6}, h[3] = {6.0, 6.0, 10.0};
-    double lim = around ? 360.0 : 85.0;
-    for (int i = 0; i < NPAR; i++) {
-        lo[i] = i < 3 ? l[i] : -lim;
-        hi[i] = i < 3 ? h[i] : lim;
-    }
 }
 
 #define NSAMPLE 256
