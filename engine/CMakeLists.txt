@@ -18,6 +18,16 @@ target_compile_options(rc_engine PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # video or PDF library may appear here (test engine_links_no_graphics checks).
 target_link_libraries(rc_engine PUBLIC rc_snapshot m PRIVATE PkgConfig::YAML)
 
+# The same engine without the per-CPU clones of its hot functions (model.h,
+# RC_HOT): only for test engine_clones_agree, which checks that the clones
+# write the same bytes as the baseline build.
+add_library(rc_engine_noclones STATIC EXCLUDE_FROM_ALL ${RC_ENGINE_SOURCES})
+target_include_directories(rc_engine_noclones PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(rc_engine_noclones PRIVATE ${RC_WARNINGS}
+    $<$<NOT:$<CONFIG:Debug>>:-O3>)
+target_compile_definitions(rc_engine_noclones PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}" RC_NO_CLONES)
+target_link_libraries(rc_engine_noclones PUBLIC rc_snapshot m PRIVATE PkgConfig::YAML)
+
 # Sweep runner and studies (their own library: they may link MPI; the engine does not).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
   add_subdirectory(studies)

@@ -92,7 +92,7 @@ double rc_face_distance(const rc_model *m, int face, const double p[3], double n
 }
 
 /* Cheap reject: can any vertex of a hull of radius rad about c touch face? */
-static int broad_phase(const rc_model *m, int face, const double c[3], double rad)
+static RC_INLINE int broad_phase(const rc_model *m, int face, const double c[3], double rad)
 {
     if (face == 0)
         return -c[2] < rad;
@@ -104,7 +104,7 @@ static int broad_phase(const rc_model *m, int face, const double c[3], double ra
  * attitude T, without a ground contact yet: a branch-free scan the compiler
  * vectorises, with a margin; the exact test is new_contact_depth's.
  * Returns their number, in list. */
-static int ground_candidates(const rc_model *m, const rc_data *d, const double *x,
+static RC_INLINE int ground_candidates(const rc_model *m, const rc_data *d, const double *x,
                              const double T[9], const double cg[3], int *list)
 {
     const double a = T[6], b = T[7], c = T[8];
@@ -125,7 +125,7 @@ static int ground_candidates(const rc_model *m, const rc_data *d, const double *
 
 /* Penetration of vertex iv into face (> 0) when it has no contact with it
  * yet, else 0; also the face normal.  rb: the vertex from the CG, body axes. */
-static double new_contact_depth(const rc_model *m, const rc_data *d, const double T[9], int face,
+static RC_INLINE double new_contact_depth(const rc_model *m, const rc_data *d, const double T[9], int face,
                                 int iv, const double rb[3], double n[3])
 {
     const double *x = d->x;
@@ -155,7 +155,7 @@ typedef struct entering {
     double rb[3], pen, n[3];
 } entering;
 
-static int find_entering(const rc_model *m, const rc_data *d, const double T[9], int face,
+static RC_INLINE int find_entering(const rc_model *m, const rc_data *d, const double T[9], int face,
                          entering *e)
 {
     const double *x = d->x, *cg = d->mass.cg_F;
@@ -218,7 +218,7 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
     return 0;
 }
 
-int rc_contact_detect(const rc_model *m, rc_data *d)
+RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
 {
     int nc0 = d->nc, forced = 0;
     const double *x = d->x;
@@ -281,7 +281,7 @@ int rc_contact_detect(const rc_model *m, rc_data *d)
 /* Forces of all active contacts at state x; fills the deflection rates in dx
  * and adds the body-axis force and moment about the CG. With out != NULL,
  * also stores each contact's point, forces and stick/slip state. */
-void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
+RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
                        const double T_in[9], const double cg_in[3], double F_body[3],
                        double M_body[3], rc_forces *f, rc_contact *out)
 {
@@ -494,7 +494,7 @@ void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *d
 }
 
 /* Gap (> 0 clear) of vertex iv from face at state x, and its rate of change. */
-static double vertex_gap(const rc_model *m, const rc_data *d, const double *x, const double T[9],
+static RC_INLINE double vertex_gap(const rc_model *m, const rc_data *d, const double *x, const double T[9],
                          int face, int iv, double *rate)
 {
     const double *cg = d->mass.cg_F;
@@ -515,7 +515,7 @@ static double vertex_gap(const rc_model *m, const rc_data *d, const double *x, c
 /* Root in (0, 1] of the cubic Hermite through (0, g0, h r0) and (1, g1, h r1),
  * g0 > 0 >= g1: Newton's method kept inside the shrinking bracket (bisection
  * when a Newton step would leave it), from the secant's root, to 1e-12. */
-static double hermite_root(double g0, double r0, double g1, double r1, double h)
+static RC_INLINE double hermite_root(double g0, double r0, double g1, double r1, double h)
 {
     double m0 = h * r0, m1 = h * r1;
     /* H(s) = g0 + m0 s + c2 s^2 + c3 s^3 */
@@ -538,7 +538,7 @@ static double hermite_root(double g0, double r0, double g1, double r1, double h)
     return s;
 }
 
-double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
+RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
                         int *face_out, int *iv_out)
 {
     const double *x = d->x;

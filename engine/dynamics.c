@@ -29,7 +29,7 @@ static void disc_tilt(const double kb[3], double tilt[2])
     tilt[1] = atan2(kb[0], kb[2]);
 }
 
-void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
+RC_HOT void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
                    rc_contact *out)
 {
     const rc_params *p = m->p;
@@ -142,7 +142,7 @@ void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, dou
     memcpy(f->M, M, sizeof M);
 }
 
-void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready)
+RC_HOT void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready)
 {
     int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
     double *x = d->x, *xt = d->xt;
@@ -166,7 +166,7 @@ void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready)
         x[k] /= dn;
 }
 
-void rc_step_dense(rc_data *d, int n, const double *x0, double dt, double th)
+RC_HOT void rc_step_dense(rc_data *d, int n, const double *x0, double dt, double th)
 {
     /* Hairer, Norsett and Wanner, Solving ODEs I, II.6: the continuous
      * extension of the classical RK4, of order 3 */

@@ -21,6 +21,23 @@
 #define RC_STR_MAX 256
 #define RC_MAX_ENTRIES 256 /* located vertex entries per step, at most */
 
+/* The integrator's hot functions are built three times, for baseline x86-64,
+ * AVX2 and x86-64-v4 (AVX-512), and the loader picks by CPU (GCC function
+ * multiversioning).  The build keeps -ffp-contract=off and the code calls no
+ * fma(), so every clone does the same IEEE operations in the same order and
+ * writes the same bytes (checked on the four bundled scenes' outputs); the
+ * wider vectors make the system-1 hop 16 % faster (bench/engine).  Test
+ * engine_clones_agree compares against a build without clones (RC_NO_CLONES). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(RC_NO_CLONES)
+#define RC_HOT __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#else
+#define RC_HOT
+#endif
+/* for the static helpers of RC_HOT functions: inlined into each clone (a
+ * plain call would run their baseline build from the AVX2 clone) */
+#define RC_INLINE inline __attribute__((always_inline))
+
 /* A quantity that is either constant (n == 0: value) or a piecewise-linear
  * table of (t, value) rows, t in seconds from the current hop's power-on. */
 typedef struct rc_series {

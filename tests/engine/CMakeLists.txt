@@ -20,3 +20,24 @@ add_test(NAME engine_links_no_graphics
 # docs/scene.md carries the schema table: it must match the code.
 add_test(NAME engine_schema_doc_current
   COMMAND sh -c "$<TARGET_FILE:rotochute> run --schema | while IFS= read -r l; do grep -qxF -- \"$l\" '${CMAKE_SOURCE_DIR}/docs/scene.md' || { echo \"docs/scene.md lacks: $l (regenerate with rotochute run --schema)\"; exit 1; }; done")
+
+# The hot functions' per-CPU clones (model.h, RC_HOT) must write the same
+# bytes as the build without them: same history, snapshots and summary for a
+# scene with flight, landing, rocking and rest, and for one with obstacles
+# and several hops.
+foreach(v cloned noclones)
+  add_executable(run_scene_${v} run_scene.c)
+  target_compile_options(run_scene_${v} PRIVATE ${RC_WARNINGS})
+endforeach()
+target_link_libraries(run_scene_cloned PRIVATE rc_engine)
+target_link_libraries(run_scene_noclones PRIVATE rc_engine_noclones)
+add_test(NAME engine_clones_agree
+  COMMAND sh -c "set -e; d=engine_clones_agree.out; rm -rf $d; \
+for s in system1 hop_sequence; do \
+  for v in cloned noclones; do \
+    mkdir -p $d/$s.$v; \
+    $<TARGET_FILE_DIR:run_scene_cloned>/run_scene_$v '${CMAKE_SOURCE_DIR}/scenes/'$s.yaml $d/$s.$v; \
+  done; \
+  for f in history.csv snapshots.rcs summary.json; do cmp $d/$s.cloned/$f $d/$s.noclones/$f; done; \
+done")
+set_tests_properties(engine_clones_agree PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
