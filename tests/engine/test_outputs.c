@@ -104,6 +104,9 @@ static void test_hull_assets_current(void **state)
     snprintf(a, sizeof a, "%s/hull_visual.obj", RC_TEST_ASSETS);
     if (!same_file(a, "/tmp/rc_test_hull/hull_visual.obj"))
         fail_msg("assets/hull_visual.obj is stale: run build/assets/hullgen assets");
+    snprintf(a, sizeof a, "%s/hull_visual_lod.obj", RC_TEST_ASSETS);
+    if (!same_file(a, "/tmp/rc_test_hull/hull_visual_lod.obj"))
+        fail_msg("assets/hull_visual_lod.obj is stale: run build/assets/hullgen assets");
     /* about 223 contact vertices, dense on the cushion at 6.9 mm */
     FILE *fp = fopen("/tmp/rc_test_hull/hull_contact.csv", "r");
     char line[256];
