@@ -131,6 +131,32 @@ static const char *FS_FXAA =
     "  o = vec4((lB < lMin || lB > lMax) ? a : b, 1.0);\n"
     "}\n";
 
+/* An axis-aligned box in the inertial frame (empty when lo > hi). */
+typedef struct box3 {
+    double lo[3], hi[3];
+} box3;
+
+static void box_empty(box3 *b)
+{
+    for (int i = 0; i < 3; i++) {
+        b->lo[i] = INFINITY;
+        b->hi[i] = -INFINITY;
+    }
+}
+
+static void box_point(box3 *b, const double p[3], double r)
+{
+    for (int i = 0; i < 3; i++) {
+        b->lo[i] = fmin(b->lo[i], p[i] - r);
+        b->hi[i] = fmax(b->hi[i], p[i] + r);
+    }
+}
+
+/* Below this many pixels across, the vehicle is drawn from the level of
+ * detail: 32 steps around its 12.4 cm radius stay within 0.6 mm of the
+ * circle, under a pixel at that size. */
+enum { LOD_PIXELS = 400 };
+
 typedef struct prog_lit {
     GLuint id;
     GLint model, nmat, vp, light, color, ldir, eye, mode, shadow_on, shadow, texel;
@@ -159,7 +185,13 @@ struct rr_scene {
     double gx[2], gy[2]; /* the ground's extent */
     int n_inner;         /* ground indices drawn with shadows (0 or 6) */
     rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, path;
+    rr_mesh lod_base, lod_cushion, lod_cage; /* hull_visual_lod.obj */
     int have_path;
+    /* the shadow casters' bounds, for the ground's shadowed rectangle: the
+     * vehicle's in body axes about its mesh origin (hull, cage, rotors),
+     * each obstacle's in inertial axes */
+    double veh_lo[3], veh_hi[3];
+    box3 obst_box[RC_SNAP_MAX_OBSTACLES];
     rr_mat4 light_vp;
     double ldir[3];
     uint8_t *pixels;
@@ -203,6 +235,42 @@ static int fbo_complete(char *err, size_t errlen, const char *what)
         return -1;
     }
     return 0;
+}
+
+/* Inertial bounds of an obstacle as draw_obstacles draws it. */
+static void obstacle_box(const rc_snap_obstacle *ob, box3 *b)
+{
+    const double *p = ob->p;
+    box_empty(b);
+    if (ob->kind == RC_OBS_PLANE) { /* the slab: a square of half-side ext */
+        double ext = (p[6] > 0 ? p[6] : 40.0) * 1.4143 + 0.02;
+        box_point(b, p, ext);
+    } else if (ob->kind == RC_OBS_BOX) {
+        for (int i = 0; i < 3; i++) {
+            b->lo[i] = p[i] - fabs(p[3 + i]);
+            b->hi[i] = p[i] + fabs(p[3 + i]);
+        }
+    } else if (ob->kind == RC_OBS_CYLINDER) {
+        const double lo[3] = {p[0], p[1], fmin(p[4] - p[3], p[4])};
+        const double hi[3] = {p[0], p[1], fmax(p[4] - p[3], p[4])};
+        box_point(b, lo, fabs(p[2]));
+        box_point(b, hi, fabs(p[2]));
+    }
+}
+
+/* Inertial bounds of the vehicle at its current pose (R, t). */
+static void vehicle_box(const rr_scene *s, box3 *b)
+{
+    box_empty(b);
+    for (int k = 0; k < 8; k++) {
+        const double q[3] = {k & 1 ? s->veh_hi[0] : s->veh_lo[0],
+                             k & 2 ? s->veh_hi[1] : s->veh_lo[1],
+                             k & 4 ? s->veh_hi[2] : s->veh_lo[2]};
+        double p[3];
+        for (int i = 0; i < 3; i++)
+            p[i] = s->t[i] + s->R[3 * i] * q[0] + s->R[3 * i + 1] * q[1] + s->R[3 * i + 2] * q[2];
+        box_point(b, p, 0);
+    }
 }
 
 rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_scene_opts *o,
@@ -264,11 +332,37 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     if (rr_hull_load(path, 0.0018, &hull, err, errlen) != 0)
         goto fail;
     hull_ok = 1;
+    {
+        /* the vehicle's bounds: hull, cage, and the rotor discs about the
+         * hub (any tilt, both rotors) */
+        box3 vb;
+        box_empty(&vb);
+        const rr_cpu_mesh *hm[3] = {&hull.base, &hull.cushion, &hull.cage};
+        for (int k = 0; k < 3; k++)
+            for (size_t i = 0; i < hm[k]->nv; i++) {
+                const float *q = hm[k]->v + 6 * i;
+                const double pq[3] = {q[0], q[1], q[2]};
+                box_point(&vb, pq, 0);
+            }
+        box_point(&vb, h->rotor_hub_F_m, h->rotor_radius_m + 0.02);
+        for (int i = 0; i < 3; i++) {
+            s->veh_lo[i] = vb.lo[i] - 0.005;
+            s->veh_hi[i] = vb.hi[i] + 0.005;
+        }
+    }
+    for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
+        obstacle_box(&h->obstacles[i], &s->obst_box[i]);
     int bad = 0;
     bad |= upload(&s->base, &hull.base);
     bad |= upload(&s->cushion, &hull.cushion);
     bad |= upload(&s->cage, &hull.cage);
     hull_ok = 0;
+    snprintf(path, sizeof path, "%s/hull_visual_lod.obj", rr_asset_dir());
+    if (rr_hull_load(path, 0.0018, &hull, err, errlen) != 0)
+        goto fail;
+    bad |= upload(&s->lod_base, &hull.base);
+    bad |= upload(&s->lod_cushion, &hull.cushion);
+    bad |= upload(&s->lod_cage, &hull.cage);
     rr_cpu_mesh m;
     memset(&m, 0, sizeof m);
     rr_prim_cylinder(&m, 16, 1);
@@ -415,8 +509,9 @@ void rr_scene_destroy(rr_scene *s)
 {
     if (!s)
         return;
-    rr_mesh *ms[] = {&s->base, &s->cushion, &s->cage, &s->cyl,    &s->cone,
-                     &s->sphere, &s->box,   &s->disc, &s->path};
+    rr_mesh *ms[] = {&s->base, &s->cushion, &s->cage,     &s->cyl,         &s->cone,
+                     &s->sphere, &s->box,   &s->disc,     &s->path,        &s->lod_base,
+                     &s->lod_cushion, &s->lod_cage};
     for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
         rr_mesh_free(ms[i]);
     if (s->lit.id)
@@ -483,6 +578,7 @@ static void mat3_vec(const double A[9], const double v[3], double o[3])
 typedef struct draw_ctx {
     rr_scene *s;
     int depth_pass;
+    int lod; /* the vehicle's level of detail */
 } draw_ctx;
 
 /* Draws mesh g with x -> R*(s.*x) + t in the current pass. */
@@ -609,9 +705,10 @@ static void draw_obstacles(draw_ctx *c)
 static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
 {
     const rc_snap_header *h = c->s->h;
-    draw_body(c, &c->s->base, NULL, NULL, NULL, C_FOAM);
-    draw_body(c, &c->s->cushion, NULL, NULL, NULL, C_CUSHION);
-    draw_body(c, &c->s->cage, NULL, NULL, NULL, C_CAGE);
+    rr_scene *s = c->s;
+    draw_body(c, c->lod ? &s->lod_base : &s->base, NULL, NULL, NULL, C_FOAM);
+    draw_body(c, c->lod ? &s->lod_cushion : &s->cushion, NULL, NULL, NULL, C_CUSHION);
+    draw_body(c, c->lod ? &s->lod_cage : &s->cage, NULL, NULL, NULL, C_CAGE);
     /* internal mass on its rod from the pivot */
     double a[3], b[3];
     const double scm[3] = {0.013, 0.013, 0.013};
@@ -827,7 +924,7 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     glPolygonOffset(1.5f, 2.0f);
     glUseProgram(s->depth_prog);
     glUniformMatrix4fv((GLint)s->dp_light, 1, GL_FALSE, s->light_vp.m);
-    draw_ctx c = {s, 1};
+    draw_ctx c = {s, 1, 1}; /* 7 m map, 6.8 mm texels: the LOD is exact enough */
     draw_obstacles(&c);
     draw_vehicle(&c, f);
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -884,12 +981,32 @@ static void draw_ground(rr_scene *s, const rr_view *v)
                    (void *)((size_t)s->n_inner * sizeof(uint32_t)));
 }
 
-/* Ground vertices for this frame: inner rectangle = the bounding box of the
- * shadow map's footprint on z = 0 (slightly enlarged), clamped to the ground. */
+/* Adds to the 2-D box (lo, hi) the shadow on z = 0 of box b (its part above
+ * the ground) along the sun. */
+static void add_shadow(const rr_scene *s, const box3 *b, double lo[2], double hi[2])
+{
+    for (int k = 0; k < 8; k++) {
+        double p[3] = {k & 1 ? b->hi[0] : b->lo[0], k & 2 ? b->hi[1] : b->lo[1],
+                       fmin(k & 4 ? b->hi[2] : b->lo[2], 0.0)};
+        double t = p[2] / s->ldir[2];
+        for (int i = 0; i < 2; i++) {
+            double q = p[i] - t * s->ldir[i];
+            lo[i] = fmin(lo[i], q);
+            hi[i] = fmax(hi[i], q);
+        }
+    }
+}
+
+/* Ground vertices for this frame: inner rectangle = where a shadow can fall:
+ * the shadows on z = 0 of the casters' boxes (vehicle, obstacles), with a
+ * margin for the filter taps, within the shadow map's footprint, clamped to
+ * the ground.  Everywhere else the shadow term is 1, and the shader without
+ * the taps gives the same picture. */
 static void ground_update(rr_scene *s, const double ctr[3], double E)
 {
     double lo[2] = {s->gx[1], s->gy[1]}, hi[2] = {s->gx[0], s->gy[0]};
     if (s->o.shadow_size > 0) {
+        double mlo[2] = {INFINITY, INFINITY}, mhi[2] = {-INFINITY, -INFINITY};
         double f[3] = {-s->ldir[0], -s->ldir[1], -s->ldir[2]}, sx[3], u[3];
         const double up[3] = {1, 0, 0};
         rr_v3_cross(f, up, sx);
@@ -902,14 +1019,20 @@ static void ground_update(rr_scene *s, const double ctr[3], double E)
             double t = p[2] / s->ldir[2];
             for (int i = 0; i < 2; i++) {
                 double q = p[i] - t * s->ldir[i];
-                lo[i] = fmin(lo[i], q);
-                hi[i] = fmax(hi[i], q);
+                mlo[i] = fmin(mlo[i], q);
+                mhi[i] = fmax(mhi[i], q);
             }
         }
-        lo[0] = fmax(lo[0], s->gx[0]);
-        hi[0] = fmin(hi[0], s->gx[1]);
-        lo[1] = fmax(lo[1], s->gy[0]);
-        hi[1] = fmin(hi[1], s->gy[1]);
+        box3 vb;
+        vehicle_box(s, &vb);
+        add_shadow(s, &vb, lo, hi);
+        for (uint32_t i = 0; i < s->h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
+            add_shadow(s, &s->obst_box[i], lo, hi);
+        const double pad = 0.05;
+        lo[0] = fmax(fmax(lo[0] - pad, mlo[0]), s->gx[0]);
+        hi[0] = fmin(fmin(hi[0] + pad, mhi[0]), s->gx[1]);
+        lo[1] = fmax(fmax(lo[1] - pad, mlo[1]), s->gy[0]);
+        hi[1] = fmin(fmin(hi[1] + pad, mhi[1]), s->gy[1]);
     }
     if (!(lo[0] < hi[0] && lo[1] < hi[1])) { /* no shadows: an empty inner rectangle */
         lo[0] = hi[0] = s->gx[0];
@@ -958,6 +1081,27 @@ static void draw_sky(rr_scene *s, const rr_view *v)
     glDepthFunc(GL_LESS);
 }
 
+/* The larger side, in pixels, of the vehicle's box on screen in view v
+ * (the view's size when a corner is behind the eye). */
+static double vehicle_pixels(const rr_scene *s, const rr_view *v)
+{
+    box3 b;
+    vehicle_box(s, &b);
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (int k = 0; k < 8; k++) {
+        const double p[3] = {k & 1 ? b.hi[0] : b.lo[0], k & 2 ? b.hi[1] : b.lo[1],
+                             k & 4 ? b.hi[2] : b.lo[2]};
+        double c[3], w = rr_mat4_apply(v->vp, p, c);
+        if (!(w > 1e-6))
+            return fmax(v->w, v->h);
+        for (int i = 0; i < 2; i++) {
+            lo[i] = fmin(lo[i], c[i] / w);
+            hi[i] = fmax(hi[i], c[i] / w);
+        }
+    }
+    return fmax((hi[0] - lo[0]) * 0.5 * v->w, (hi[1] - lo[1]) * 0.5 * v->h);
+}
+
 void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
 {
     set_pose(s, f);
@@ -983,7 +1127,7 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     glUniform1f(p->texel, s->o.shadow_size > 0 ? 1.0f / (float)s->o.shadow_size : 0.0f);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
-    draw_ctx c = {s, 0};
+    draw_ctx c = {s, 0, vehicle_pixels(s, v) < LOD_PIXELS};
 
     draw_obstacles(&c);
     /* ground markers: launch point, touchdown point (once reached) */
