@@ -97,6 +97,12 @@ static const char *VS_SKY =
     "out vec2 v_ndc;\n"
     "void main(){ vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);\n"
     "  v_ndc = p; gl_Position = vec4(p, 0.999999, 1.0); }\n";
+/* The sky as a polygon of up to 6 NDC vertices (a fan): the part of the
+ * image where a ray can miss the ground (draw_sky). */
+static const char *VS_SKYPOLY =
+    "#version 330 core\n"
+    "uniform vec2 u_poly[6]; out vec2 v_ndc;\n"
+    "void main(){ vec2 p = u_poly[gl_VertexID]; v_ndc = p; gl_Position = vec4(p, 0.999999, 1.0); }\n";
 static const char *FS_SKY =
     "#version 330 core\n"
     "in vec2 v_ndc; uniform vec3 u_f; uniform vec3 u_r; uniform vec3 u_u; uniform vec2 u_t;\n"
@@ -177,7 +183,7 @@ struct rr_scene {
     GLuint gq_vao, gq_vbo, gq_ebo; /* 8 vertices: inner rectangle, ring around it */
     GLuint depth_prog, dp_model, dp_light;
     GLuint sky_prog, sky_vao;
-    GLint sky_f, sky_r, sky_u, sky_t;
+    GLint sky_f, sky_r, sky_u, sky_t, sky_poly;
     GLuint fbo_ms, rb_color, rb_depth, fbo_res, rb_res;
     GLuint fbo_shadow, tex_shadow;
     GLuint tex_color, fxaa_prog;
@@ -317,13 +323,14 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         goto fail;
     s->dp_model = (GLuint)glGetUniformLocation(s->depth_prog, "u_model");
     s->dp_light = (GLuint)glGetUniformLocation(s->depth_prog, "u_light");
-    s->sky_prog = rr_gl_program(VS_SKY, FS_SKY, err, errlen);
+    s->sky_prog = rr_gl_program(VS_SKYPOLY, FS_SKY, err, errlen);
     if (!s->sky_prog)
         goto fail;
     s->sky_f = glGetUniformLocation(s->sky_prog, "u_f");
     s->sky_r = glGetUniformLocation(s->sky_prog, "u_r");
     s->sky_u = glGetUniformLocation(s->sky_prog, "u_u");
     s->sky_t = glGetUniformLocation(s->sky_prog, "u_t");
+    s->sky_poly = glGetUniformLocation(s->sky_prog, "u_poly");
     glGenVertexArrays(1, &s->sky_vao);
 
     /* meshes */
@@ -1052,8 +1059,13 @@ static void ground_update(rr_scene *s, const double ctr[3], double E)
     glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof vb, vb);
 }
 
-/* The sky: a full-screen triangle at the far plane, drawn after the opaque
- * scene so early depth rejection skips every pixel already covered. */
+/* The sky at the far plane, drawn after the opaque scene so early depth
+ * rejection skips the pixels already covered, and only over the part of the
+ * image where a ray can miss the ground: a ray d (z down) hits the ground
+ * square within D of the eye, at height h, when d_z / |d| > sin(delta),
+ * tan(delta) = h / D.  So the sky polygon is the screen clipped to
+ * d_z < sin(delta) |d|max + 0.01, a half-plane in NDC (d is linear in the
+ * NDC position; |d| <= |d|max over the screen). */
 static void draw_sky(rr_scene *s, const rr_view *v)
 {
     glEnable(GL_DEPTH_TEST);
@@ -1075,8 +1087,37 @@ static void draw_sky(rr_scene *s, const rr_view *v)
     glUniform3f(s->sky_r, (float)rt[0], (float)rt[1], (float)rt[2]);
     glUniform3f(s->sky_u, (float)up[0], (float)up[1], (float)up[2]);
     glUniform2f(s->sky_t, (float)tx, (float)-ty); /* image rows top-first */
-    glBindVertexArray(s->sky_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    /* d(x, y) = fw + x tx rt - y ty up; g = d_z - k < 0 is the sky side */
+    double D = fmin(fmin(v->eye[0] - s->gx[0], s->gx[1] - v->eye[0]),
+                    fmin(v->eye[1] - s->gy[0], s->gy[1] - v->eye[1]));
+    double hgt = -v->eye[2];
+    double ax = tx * rt[2], ay = -ty * up[2], c0 = fw[2];
+    double k = INFINITY; /* no clipping */
+    if (D > 1 && hgt > 0)
+        k = hgt / sqrt(hgt * hgt + D * D) * sqrt(1 + tx * tx + ty * ty) + 0.01;
+    const double sq[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    float poly[12];
+    int n = 0;
+    for (int i = 0; i < 4; i++) {
+        const double *a = sq[i], *b = sq[(i + 1) % 4];
+        double ga = ax * a[0] + ay * a[1] + c0 - k, gb = ax * b[0] + ay * b[1] + c0 - k;
+        if (ga < 0) {
+            poly[2 * n] = (float)a[0];
+            poly[2 * n + 1] = (float)a[1];
+            n++;
+        }
+        if ((ga < 0) != (gb < 0)) {
+            double u = ga / (ga - gb);
+            poly[2 * n] = (float)(a[0] + u * (b[0] - a[0]));
+            poly[2 * n + 1] = (float)(a[1] + u * (b[1] - a[1]));
+            n++;
+        }
+    }
+    if (n >= 3) {
+        glUniform2fv(s->sky_poly, n, poly);
+        glBindVertexArray(s->sky_vao);
+        glDrawArrays(GL_TRIANGLE_FAN, 0, n);
+    }
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
 }
@@ -1115,7 +1156,6 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     /* colour needs no clear: the sky, drawn at the far plane behind
      * everything, covers every pixel the scene leaves */
     glClear(GL_DEPTH_BUFFER_BIT);
-    draw_ground(s, v);
     prog_lit *p = &s->lit;
     glUseProgram(p->id);
     glUniformMatrix4fv(p->vp, 1, GL_FALSE, v->vp.m);
@@ -1164,6 +1204,9 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
         }
     }
     draw_vehicle(&c, f);
+    /* the ground after the opaque objects: early depth rejection skips its
+     * shader (grid, fog, shadow taps) wherever they cover it */
+    draw_ground(s, v);
     draw_sky(s, v);
     glUseProgram(p->id);
     /* wind: an arrow beside the vehicle at 1 m altitude */
