@@ -715,7 +715,10 @@ static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
     rr_scene *s = c->s;
     draw_body(c, c->lod ? &s->lod_base : &s->base, NULL, NULL, NULL, C_FOAM);
     draw_body(c, c->lod ? &s->lod_cushion : &s->cushion, NULL, NULL, NULL, C_CUSHION);
-    draw_body(c, c->lod ? &s->lod_cage : &s->cage, NULL, NULL, NULL, C_CAGE);
+    /* the 1.8 mm tubes are a quarter of a shadow-map texel (6.8 mm): cast,
+     * they only speckle the deck and the ground with aliasing noise */
+    if (!c->depth_pass)
+        draw_body(c, c->lod ? &s->lod_cage : &s->cage, NULL, NULL, NULL, C_CAGE);
     /* internal mass on its rod from the pivot */
     double a[3], b[3];
     const double scm[3] = {0.013, 0.013, 0.013};
