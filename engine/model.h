@@ -26,7 +26,7 @@
  * multiversioning).  The build keeps -ffp-contract=off and the code calls no
  * fma(), so every clone does the same IEEE operations in the same order and
  * writes the same bytes (checked on the four bundled scenes' outputs); the
- * wider vectors make the system-1 hop 16 % faster (bench/engine).  Test
+ * wider vectors make the system-1 hop about 20 % faster (bench/engine).  Test
  * engine_clones_agree compares against a build without clones (RC_NO_CLONES). */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(RC_NO_CLONES)
