@@ -162,6 +162,7 @@ static void box_point(box3 *b, const double p[3], double r)
  * detail: 32 steps around its 12.4 cm radius stay within 0.6 mm of the
  * circle, under a pixel at that size. */
 enum { LOD_PIXELS = 400 };
+#define PATH_STEP_M 0.002 /* path samples closer than this are left out of the tube */
 
 typedef struct prog_lit {
     GLuint id;
@@ -193,6 +194,11 @@ struct rr_scene {
     rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, path;
     rr_mesh lod_base, lod_cushion, lod_cage; /* hull_visual_lod.obj */
     int have_path;
+    /* path_kept[k]: how many of the first k path samples the tube keeps (a
+     * sample closer than PATH_STEP_M to the last kept one is left out: the
+     * hundreds of samples of the rocking and rest would otherwise be
+     * thousands of triangles on a few pixels) */
+    size_t *path_kept;
     /* the shadow casters' bounds, for the ground's shadowed rectangle: the
      * vehicle's in body axes about its mesh origin (hull, cage, rotors),
      * each obstacle's in inertial axes */
@@ -404,9 +410,35 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         s->gy[1] = cy + E;
     }
     if (tr->n >= 2) {
-        rr_prim_tube(&m, tr->pos, tr->n, 0.004, 6);
-        bad |= upload(&s->path, &m);
-        s->have_path = 1;
+        double *kept = malloc(3 * tr->n * sizeof *kept);
+        s->path_kept = malloc((tr->n + 1) * sizeof *s->path_kept);
+        if (!kept || !s->path_kept) {
+            free(kept);
+            snprintf(err, errlen, "out of memory");
+            goto fail;
+        }
+        size_t nk = 0;
+        s->path_kept[0] = 0;
+        for (size_t k = 0; k < tr->n; k++) {
+            const double *q = tr->pos + 3 * k;
+            double d2 = INFINITY;
+            if (nk > 0) {
+                const double *l = kept + 3 * (nk - 1);
+                d2 = (q[0] - l[0]) * (q[0] - l[0]) + (q[1] - l[1]) * (q[1] - l[1]) +
+                     (q[2] - l[2]) * (q[2] - l[2]);
+            }
+            if (d2 >= PATH_STEP_M * PATH_STEP_M || k + 1 == tr->n) {
+                memcpy(kept + 3 * nk, q, 3 * sizeof *q);
+                nk++;
+            }
+            s->path_kept[k + 1] = nk;
+        }
+        if (nk >= 2) {
+            rr_prim_tube(&m, kept, nk, 0.004, 6);
+            bad |= upload(&s->path, &m);
+            s->have_path = 1;
+        }
+        free(kept);
     }
     rr_prim_sphere(&s->t_sphere, 10, 6);
     rr_prim_cylinder(&s->t_cyl, 8, 0);
@@ -563,6 +595,7 @@ void rr_scene_destroy(rr_scene *s)
     rr_cpu_free(&s->t_sphere);
     rr_cpu_free(&s->t_cyl);
     rr_cpu_free(&s->t_cone);
+    free(s->path_kept);
     free(s->pixels);
     free(s);
 }
@@ -1190,7 +1223,7 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     }
     /* the CG path so far */
     if (s->have_path) {
-        size_t k = rr_track_count_at(tr, f->t_s);
+        size_t k = s->path_kept[rr_track_count_at(tr, f->t_s)];
         if (k >= 2) {
             const float pc[4] = {C_PATH[0], C_PATH[1], C_PATH[2], 1};
             rr_mat4 I = rr_mat4_identity();
