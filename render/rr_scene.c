@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rr_fxaa.h"
 #include "rr_gl.h"
 #include "rr_math.h"
 #include "rr_mesh.h"
@@ -92,11 +93,6 @@ static const char *VS_DEPTH = "#version 330 core\n"
                               "void main(){ gl_Position = u_light*u_model*vec4(a_pos,1.0); }\n";
 static const char *FS_DEPTH = "#version 330 core\nvoid main(){}\n";
 
-static const char *VS_SKY =
-    "#version 330 core\n"
-    "out vec2 v_ndc;\n"
-    "void main(){ vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);\n"
-    "  v_ndc = p; gl_Position = vec4(p, 0.999999, 1.0); }\n";
 /* The sky as a polygon of up to 6 NDC vertices (a fan): the part of the
  * image where a ray can miss the ground (draw_sky). */
 static const char *VS_SKYPOLY =
@@ -111,31 +107,6 @@ static const char *FS_SKY =
     "  float e = clamp(-d.z, 0.0, 1.0);\n"
     "  vec3 c = mix(vec3(0.80, 0.86, 0.93), vec3(0.30, 0.50, 0.82), sqrt(e));\n"
     "  o = vec4(c, 1.0); }\n";
-
-/* FXAA-style post-process: edge direction from the luma of the four
- * diagonal neighbours, blend along it (one pass, 9 bilinear fetches). */
-static const char *FS_FXAA =
-    "#version 330 core\n"
-    "uniform sampler2D u_tex; uniform vec2 u_px; out vec4 o;\n"
-    "void main(){\n"
-    "  vec2 uv = gl_FragCoord.xy * u_px; const vec3 L = vec3(0.299, 0.587, 0.114);\n"
-    "  vec3 cM = texture(u_tex, uv).rgb;\n"
-    "  float lNW = dot(texture(u_tex, uv + vec2(-1.0, -1.0) * u_px).rgb, L);\n"
-    "  float lNE = dot(texture(u_tex, uv + vec2( 1.0, -1.0) * u_px).rgb, L);\n"
-    "  float lSW = dot(texture(u_tex, uv + vec2(-1.0,  1.0) * u_px).rgb, L);\n"
-    "  float lSE = dot(texture(u_tex, uv + vec2( 1.0,  1.0) * u_px).rgb, L);\n"
-    "  float lM = dot(cM, L);\n"
-    "  float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));\n"
-    "  float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));\n"
-    "  if (lMax - lMin < max(0.0312, lMax * 0.125)) { o = vec4(cM, 1.0); return; }\n"
-    "  vec2 d = vec2(-((lNW + lNE) - (lSW + lSE)), (lNW + lSW) - (lNE + lSE));\n"
-    "  float red = max((lNW + lNE + lSW + lSE) * 0.03125, 1.0 / 128.0);\n"
-    "  d = clamp(d / (min(abs(d.x), abs(d.y)) + red), -8.0, 8.0) * u_px;\n"
-    "  vec3 a = 0.5 * (texture(u_tex, uv - d / 6.0).rgb + texture(u_tex, uv + d / 6.0).rgb);\n"
-    "  vec3 b = 0.5 * a + 0.25 * (texture(u_tex, uv - d * 0.5).rgb + texture(u_tex, uv + d * 0.5).rgb);\n"
-    "  float lB = dot(b, L);\n"
-    "  o = vec4((lB < lMin || lB > lMax) ? a : b, 1.0);\n"
-    "}\n";
 
 /* An axis-aligned box in the inertial frame (empty when lo > hi). */
 typedef struct box3 {
@@ -187,8 +158,7 @@ struct rr_scene {
     GLint sky_f, sky_r, sky_u, sky_t, sky_poly;
     GLuint fbo_ms, rb_color, rb_depth, fbo_res, rb_res;
     GLuint fbo_shadow, tex_shadow;
-    GLuint tex_color, fxaa_prog;
-    GLint fxaa_tex, fxaa_px;
+    uint8_t *raw; /* --aa fxaa: the read-back image before rr_fxaa_bgra */
     double gx[2], gy[2]; /* the ground's extent */
     int n_inner;         /* ground indices drawn with shadows (0 or 6) */
     rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, path;
@@ -466,30 +436,17 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     s->samples = o->msaa > 1 ? (o->msaa < maxs ? o->msaa : maxs) : 0;
     glGenFramebuffers(1, &s->fbo_ms);
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
-    if (s->samples == 0 && o->fxaa) {
-        glGenTextures(1, &s->tex_color);
-        glBindTexture(GL_TEXTURE_2D, s->tex_color);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, o->width, o->height, 0, GL_RGBA,
-                     GL_UNSIGNED_BYTE, NULL);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s->tex_color,
-                               0);
-        s->fxaa_prog = rr_gl_program(VS_SKY, FS_FXAA, err, errlen);
-        if (!s->fxaa_prog)
+    if (s->samples == 0 && o->fxaa) { /* filtered on the CPU after the read-back */
+        s->raw = malloc((size_t)o->width * (size_t)o->height * 4);
+        if (!s->raw) {
+            snprintf(err, errlen, "out of memory");
             goto fail;
-        s->fxaa_tex = glGetUniformLocation(s->fxaa_prog, "u_tex");
-        s->fxaa_px = glGetUniformLocation(s->fxaa_prog, "u_px");
-    } else {
-        glGenRenderbuffers(1, &s->rb_color);
-        glBindRenderbuffer(GL_RENDERBUFFER, s->rb_color);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, s->samples, GL_RGBA8, o->width,
-                                         o->height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                  s->rb_color);
+        }
     }
+    glGenRenderbuffers(1, &s->rb_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, s->rb_color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s->samples, GL_RGBA8, o->width, o->height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rb_color);
     glGenRenderbuffers(1, &s->rb_depth);
     glBindRenderbuffer(GL_RENDERBUFFER, s->rb_depth);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, s->samples, GL_DEPTH_COMPONENT24, o->width,
@@ -581,10 +538,6 @@ void rr_scene_destroy(rr_scene *s)
     }
     if (s->tex_shadow)
         glDeleteTextures(1, &s->tex_shadow);
-    if (s->tex_color)
-        glDeleteTextures(1, &s->tex_color);
-    if (s->fxaa_prog)
-        glDeleteProgram(s->fxaa_prog);
     if (s->cb_vao[0]) {
         glDeleteVertexArrays(5, s->cb_vao);
         glDeleteBuffers(5, s->cb_vbo);
@@ -596,6 +549,7 @@ void rr_scene_destroy(rr_scene *s)
     rr_cpu_free(&s->t_cyl);
     rr_cpu_free(&s->t_cone);
     free(s->path_kept);
+    free(s->raw);
     free(s->pixels);
     free(s);
 }
@@ -1287,27 +1241,15 @@ uint8_t *rr_scene_finish(rr_scene *s, int *stride)
 {
     int w = s->o.width, h = s->o.height;
     glDisable(GL_SCISSOR_TEST);
-    if (s->tex_color) { /* FXAA pass into the resolve target */
-        glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_res);
-        glViewport(0, 0, w, h);
-        glDisable(GL_DEPTH_TEST);
-        glDisable(GL_BLEND);
-        glUseProgram(s->fxaa_prog);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_2D, s->tex_color);
-        glUniform1i(s->fxaa_tex, 0);
-        glUniform2f(s->fxaa_px, 1.0f / (float)w, 1.0f / (float)h);
-        glBindVertexArray(s->sky_vao);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    } else {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_ms);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s->fbo_res);
-        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_ms);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s->fbo_res);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_res);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, s->pixels);
+    glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, s->raw ? s->raw : s->pixels);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (s->raw)
+        rr_fxaa_bgra(s->raw, s->pixels, w, h, 4 * w);
     *stride = 4 * w;
     return s->pixels;
 }

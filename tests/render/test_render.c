@@ -22,6 +22,7 @@
 
 #include "cli.h"
 #include "rc_render.h"
+#include "rr_fxaa.h"
 #include "rr_png.h"
 #include "rt_synth.h"
 
@@ -416,6 +417,96 @@ static void test_contact_sheet(void **state)
     free(px);
 }
 
+/* ---- FXAA on the CPU (--aa fxaa) ---------------------------------------- */
+static void fill(uint8_t *img, int w, int h, int (*dark)(int x, int y))
+{
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            uint8_t v = dark(x, y) ? 20 : 230, *p = img + 4 * (y * w + x);
+            p[0] = v;
+            p[1] = v;
+            p[2] = v;
+            p[3] = (uint8_t)(x + y); /* alpha must pass through */
+        }
+}
+static int flat(int x, int y) { return (void)x, (void)y, 0; }
+static int vertical(int x, int y) { return (void)y, x < 20; }
+static int shallow(int x, int y) { return 5 * y < 2 * x + 30; } /* staircase, slope 0.4 */
+
+static void test_fxaa(void **state)
+{
+    (void)state;
+    enum { W = 48, H = 32 };
+    static uint8_t a[W * H * 4], b[W * H * 4], c[W * H * 4];
+    /* flat image and an axis-aligned edge: nothing to smooth */
+    fill(a, W, H, flat);
+    rr_fxaa_bgra(a, b, W, H, 4 * W);
+    assert_memory_equal(a, b, sizeof a);
+    fill(a, W, H, vertical);
+    rr_fxaa_bgra(a, b, W, H, 4 * W);
+    assert_memory_equal(a, b, sizeof a);
+    /* a staircase: the steps get intermediate levels, within the input's
+     * range; pixels two or more away from the boundary keep their bytes */
+    fill(a, W, H, shallow);
+    rr_fxaa_bgra(a, b, W, H, 4 * W);
+    int blended = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            const uint8_t *p = a + 4 * (y * W + x), *q = b + 4 * (y * W + x);
+            assert_int_equal(p[3], q[3]);
+            assert_true(q[0] >= 20 && q[0] <= 230);
+            int near = 0;
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++) {
+                    int xx = x + dx, yy = y + dy;
+                    if (xx >= 0 && xx < W && yy >= 0 && yy < H)
+                        near |= shallow(xx, yy) != shallow(x, y);
+                }
+            if (!near)
+                assert_memory_equal(p, q, 4);
+            blended += q[0] > 20 && q[0] < 230;
+        }
+    assert_true(blended >= 30); /* about two per step along 48 columns */
+    /* the same bytes again */
+    rr_fxaa_bgra(a, c, W, H, 4 * W);
+    assert_memory_equal(b, c, sizeof b);
+}
+
+/* --aa fxaa through rc_render: the frame differs from --aa none only at
+ * edges (a few per cent of the pixels), and is the same on a second run. */
+static void test_fxaa_render(void **state)
+{
+    (void)state;
+    char snap[600], dn[600], df[600], pn[700], pf[700], err[512];
+    tpath(snap, sizeof snap, "hop.rcs");
+    tpath(dn, sizeof dn, "aa_none");
+    tpath(df, sizeof df, "aa_fxaa");
+    const double t[1] = {1.6};
+    uint8_t *img[3];
+    int w = 0, h = 0;
+    for (int k = 0; k < 3; k++) {
+        rc_render_opts o;
+        small_opts(&o);
+        o.msaa = 0;
+        o.fxaa = k > 0;
+        o.frames_dir = k ? df : dn;
+        o.frame_times = t;
+        o.n_frame_times = 1;
+        rc_render_parse_cameras("follow", &o);
+        assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+        snprintf(k ? pf : pn, 700, "%s/t_0001.6000.png", k ? df : dn);
+        assert_int_equal(rr_png_read_rgb(k ? pf : pn, &img[k], &w, &h, err, sizeof err), 0);
+    }
+    long diff = 0, npx = (long)w * h;
+    for (long i = 0; i < npx; i++)
+        diff += memcmp(img[0] + 3 * i, img[1] + 3 * i, 3) != 0;
+    assert_true(diff > npx / 1000);
+    assert_true(diff < npx / 5);
+    assert_memory_equal(img[1], img[2], (size_t)npx * 3);
+    for (int k = 0; k < 3; k++)
+        free(img[k]);
+}
+
 static int cli(const char *a0, ...)
 {
     char *argv[32];
@@ -469,7 +560,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_frame_count),   cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_bad_snapshots), cmocka_unit_test(test_osmesa_fail),
         cmocka_unit_test(test_memory_flat),   cmocka_unit_test(test_contact_sheet),
-        cmocka_unit_test(test_cli),
+        cmocka_unit_test(test_cli),           cmocka_unit_test(test_fxaa),
+        cmocka_unit_test(test_fxaa_render),
     };
     if (argc > 1)
         cmocka_set_test_filter(argv[1]);
