@@ -129,6 +129,13 @@ static void box_point(box3 *b, const double p[3], double r)
     }
 }
 
+/* Corner k (0..7: bit 0 x, bit 1 y, bit 2 z at hi) of box b. */
+static void box_corner(const box3 *b, int k, double p[3])
+{
+    for (int i = 0; i < 3; i++)
+        p[i] = k & (1 << i) ? b->hi[i] : b->lo[i];
+}
+
 /* Below this many pixels across, the vehicle is drawn from the level of
  * detail: 32 steps around its 12.4 cm radius stay within 0.6 mm of the
  * circle, under a pixel at that size. */
@@ -172,7 +179,7 @@ struct rr_scene {
     /* the shadow casters' bounds, for the ground's shadowed rectangle: the
      * vehicle's in body axes about its mesh origin (hull, cage, rotors),
      * each obstacle's in inertial axes */
-    double veh_lo[3], veh_hi[3];
+    box3 veh_body;
     box3 obst_box[RC_SNAP_MAX_OBSTACLES];
     rr_mat4 light_vp;
     double ldir[3];
@@ -245,10 +252,8 @@ static void vehicle_box(const rr_scene *s, box3 *b)
 {
     box_empty(b);
     for (int k = 0; k < 8; k++) {
-        const double q[3] = {k & 1 ? s->veh_hi[0] : s->veh_lo[0],
-                             k & 2 ? s->veh_hi[1] : s->veh_lo[1],
-                             k & 4 ? s->veh_hi[2] : s->veh_lo[2]};
-        double p[3];
+        double q[3], p[3];
+        box_corner(&s->veh_body, k, q);
         for (int i = 0; i < 3; i++)
             p[i] = s->t[i] + s->R[3 * i] * q[0] + s->R[3 * i + 1] * q[1] + s->R[3 * i + 2] * q[2];
         box_point(b, p, 0);
@@ -329,8 +334,8 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
             }
         box_point(&vb, h->rotor_hub_F_m, h->rotor_radius_m + 0.02);
         for (int i = 0; i < 3; i++) {
-            s->veh_lo[i] = vb.lo[i] - 0.005;
-            s->veh_hi[i] = vb.hi[i] + 0.005;
+            s->veh_body.lo[i] = vb.lo[i] - 0.005;
+            s->veh_body.hi[i] = vb.hi[i] + 0.005;
         }
     }
     for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
@@ -983,8 +988,9 @@ static void draw_ground(rr_scene *s, const rr_view *v)
 static void add_shadow(const rr_scene *s, const box3 *b, double lo[2], double hi[2])
 {
     for (int k = 0; k < 8; k++) {
-        double p[3] = {k & 1 ? b->hi[0] : b->lo[0], k & 2 ? b->hi[1] : b->lo[1],
-                       fmin(k & 4 ? b->hi[2] : b->lo[2], 0.0)};
+        double p[3];
+        box_corner(b, k, p);
+        p[2] = fmin(p[2], 0.0);
         double t = p[2] / s->ldir[2];
         for (int i = 0; i < 2; i++) {
             double q = p[i] - t * s->ldir[i];
@@ -1120,9 +1126,9 @@ static double vehicle_pixels(const rr_scene *s, const rr_view *v)
     vehicle_box(s, &b);
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (int k = 0; k < 8; k++) {
-        const double p[3] = {k & 1 ? b.hi[0] : b.lo[0], k & 2 ? b.hi[1] : b.lo[1],
-                             k & 4 ? b.hi[2] : b.lo[2]};
-        double c[3], w = rr_mat4_apply(v->vp, p, c);
+        double p[3], c[3];
+        box_corner(&b, k, p);
+        double w = rr_mat4_apply(v->vp, p, c);
         if (!(w > 1e-6))
             return fmax(v->w, v->h);
         for (int i = 0; i < 2; i++) {
