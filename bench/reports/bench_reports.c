@@ -26,6 +26,26 @@ static int cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* Runs the report `runs` times; wall and CPU seconds of each, sorted, into
+ * t and cpu. Returns -1 (message printed) if a run fails. */
+static int time_report(const rp_options *opt, const rp_paper_inputs *in, int runs, double *t,
+                       double *cpu)
+{
+    for (int i = 0; i < runs; i++) {
+        rp_error e;
+        double c0 = (double)clock() / CLOCKS_PER_SEC, t0 = now_s();
+        if (rp_report_paper(opt, in, &e) != 0) {
+            fprintf(stderr, "bench_reports: %s\n", e.msg);
+            return -1;
+        }
+        t[i] = now_s() - t0;
+        cpu[i] = (double)clock() / CLOCKS_PER_SEC - c0;
+    }
+    qsort(t, (size_t)runs, sizeof *t, cmp);
+    qsort(cpu, (size_t)runs, sizeof *cpu, cmp);
+    return 0;
+}
+
 static int exists(const char *p)
 {
     struct stat st;
@@ -99,18 +119,8 @@ int main(int argc, char **argv)
     snprintf(out2, sizeof out2, "%s/bench_report_figures.pdf", work);
     rp_options fig_only = {out2, NULL, NULL, "bench", NULL, NULL, 1};
     double *tf = calloc((size_t)runs, sizeof *tf), *cf = calloc((size_t)runs, sizeof *cf);
-    for (int i = 0; i < runs; i++) {
-        rp_error e;
-        double c0 = (double)clock() / CLOCKS_PER_SEC, t0 = now_s();
-        if (rp_report_paper(&fig_only, &in, &e) != 0) {
-            fprintf(stderr, "bench_reports: %s\n", e.msg);
-            return 1;
-        }
-        tf[i] = now_s() - t0;
-        cf[i] = (double)clock() / CLOCKS_PER_SEC - c0;
-    }
-    qsort(tf, (size_t)runs, sizeof *tf, cmp);
-    qsort(cf, (size_t)runs, sizeof *cf, cmp);
+    if (time_report(&fig_only, &in, runs, tf, cf) != 0)
+        return 1;
     struct stat st2;
     stat(out2, &st2);
     double fig_wall = tf[runs / 2], fig_cpu = cf[runs / 2];
@@ -119,19 +129,8 @@ int main(int argc, char **argv)
     free(tf);
     free(cf);
     double *t = calloc((size_t)runs, sizeof *t), *cpu = calloc((size_t)runs, sizeof *cpu);
-    for (int i = 0; i < runs; i++) {
-        rp_error e;
-        double c0 = (double)clock() / CLOCKS_PER_SEC;
-        double t0 = now_s();
-        if (rp_report_paper(&opt, &in, &e) != 0) {
-            fprintf(stderr, "bench_reports: %s\n", e.msg);
-            return 1;
-        }
-        t[i] = now_s() - t0;
-        cpu[i] = (double)clock() / CLOCKS_PER_SEC - c0;
-    }
-    qsort(t, (size_t)runs, sizeof *t, cmp);
-    qsort(cpu, (size_t)runs, sizeof *cpu, cmp);
+    if (time_report(&opt, &in, runs, t, cpu) != 0)
+        return 1;
     struct stat st;
     stat(out, &st);
     double med = t[runs / 2];
