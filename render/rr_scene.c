@@ -26,7 +26,7 @@ static const char *FS_LIT =
     "#version 330 core\n"
     "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
     "uniform vec4 u_color; uniform vec3 u_ldir; uniform vec3 u_eye; uniform int u_mode;\n"
-    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow; uniform float u_texel;\n"
+    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow;\n"
     "out vec4 o;\n"
     "const vec3 HORIZON = vec3(0.80, 0.86, 0.93);\n"
     "float shadowf(){\n"
@@ -57,7 +57,7 @@ static const char *FS_LIT =
 static const char *FS_GROUND =
     "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
     "uniform vec4 u_color; uniform vec3 u_eye; uniform vec3 u_amb; uniform float u_diff;\n"
-    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow; uniform float u_texel;\n"
+    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow;\n"
     "out vec4 o;\n"
     "void main(){\n"
     "  vec2 g = v_w.xy; vec2 fw = max(fwidth(g), vec2(1e-5)); float fm = max(fw.x, fw.y);\n"
@@ -75,11 +75,10 @@ static const char *FS_GROUND =
     "  if (u_shadow_on != 0) {\n"
     "    vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
     "    if (p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0 && p.z < 1.0)\n"
-    "    { float z = p.z - 0.0008;\n"   /* 4 bilinear-PCF taps: soft, no dotted cage edges */
-    "      sh = 0.25 * (texture(u_shadow, vec3(p.xy + vec2(-0.75, -0.25) * u_texel, z))\n"
-    "                 + texture(u_shadow, vec3(p.xy + vec2( 0.75,  0.25) * u_texel, z))\n"
-    "                 + texture(u_shadow, vec3(p.xy + vec2(-0.25,  0.75) * u_texel, z))\n"
-    "                 + texture(u_shadow, vec3(p.xy + vec2( 0.25, -0.75) * u_texel, z))); }\n"
+    /* one hardware 2x2-PCF tap, as on the objects: four (16 texels) cost
+     * 2-4 ms of CPU a frame and served to blur the cage's sub-texel
+     * shadow, which is no longer cast */
+    "      sh = texture(u_shadow, vec3(p.xy, p.z - 0.0008));\n"
     "  }\n"
     "#endif\n"
     "  vec3 c = base * (u_amb + vec3(1.0, 0.97, 0.90) * (u_diff * sh));\n"
@@ -144,7 +143,7 @@ enum { LOD_PIXELS = 400 };
 
 typedef struct prog_lit {
     GLuint id;
-    GLint model, nmat, vp, light, color, ldir, eye, mode, shadow_on, shadow, texel;
+    GLint model, nmat, vp, light, color, ldir, eye, mode, shadow_on, shadow;
 } prog_lit;
 
 struct rr_scene {
@@ -206,7 +205,6 @@ static void lit_locs(prog_lit *p)
     p->mode = glGetUniformLocation(p->id, "u_mode");
     p->shadow_on = glGetUniformLocation(p->id, "u_shadow_on");
     p->shadow = glGetUniformLocation(p->id, "u_shadow");
-    p->texel = glGetUniformLocation(p->id, "u_texel");
 }
 
 static int upload(rr_mesh *g, rr_cpu_mesh *m)
@@ -960,7 +958,6 @@ static void ground_uniforms(rr_scene *s, const rr_view *v, const prog_lit *g, GL
     glUniform3f(g->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
     glUniform1i(g->shadow_on, s->o.shadow_size > 0);
     glUniform1i(g->shadow, 0);
-    glUniform1f(g->texel, s->o.shadow_size > 0 ? 1.0f / (float)s->o.shadow_size : 0.0f);
     /* up normal (0,0,-1): hemisphere term 1 -> sky ambient */
     glUniform3f(amb, 0.42f, 0.46f, 0.54f);
     glUniform1f(diff, (float)(0.80 * fmax(-s->ldir[2], 0.0)));
@@ -1160,7 +1157,6 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     glUniform3f(p->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
     glUniform1i(p->shadow_on, s->o.shadow_size > 0);
     glUniform1i(p->shadow, 0);
-    glUniform1f(p->texel, s->o.shadow_size > 0 ? 1.0f / (float)s->o.shadow_size : 0.0f);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
     draw_ctx c = {s, 0, vehicle_pixels(s, v) < LOD_PIXELS};
