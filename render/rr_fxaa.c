@@ -2,6 +2,7 @@
 #include "rr_fxaa.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -41,21 +42,32 @@ static uint8_t to_u8(float v)
     return (uint8_t)lrintf(v * 255);
 }
 
-void rr_fxaa_bgra(const uint8_t *src, uint8_t *dst, int w, int h, int stride)
+typedef struct job {
+    const uint8_t *src;
+    uint8_t *dst;
+    float *L;
+    uint8_t *edge; /* w bytes */
+    int w, h, stride, y0, y1, phase;
+} job;
+
+/* Phase 0: the luma plane for rows [y0, y1); phase 1: the filter of those
+ * rows (which reads the luma of the rows next to them). */
+static void *run(void *arg)
 {
-    float *L = malloc((size_t)w * (size_t)h * sizeof *L);
-    if (!L) { /* no memory for the luma plane: the image unfiltered */
-        for (int y = 0; y < h; y++)
-            memcpy(dst + (size_t)y * (size_t)stride, src + (size_t)y * (size_t)stride,
-                   4 * (size_t)w);
-        return;
+    const job *j = arg;
+    const uint8_t *src = j->src;
+    uint8_t *dst = j->dst;
+    float *L = j->L;
+    uint8_t *edge = j->edge;
+    int w = j->w, h = j->h, stride = j->stride;
+    if (j->phase == 0) {
+        for (int y = j->y0; y < j->y1; y++)
+            for (int x = 0; x < w; x++)
+                L[(size_t)y * (size_t)w + (size_t)x] =
+                    luma_of(src + (size_t)y * (size_t)stride + 4 * (size_t)x);
+        return NULL;
     }
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-            L[(size_t)y * (size_t)w + (size_t)x] =
-                luma_of(src + (size_t)y * (size_t)stride + 4 * (size_t)x);
-    uint8_t *edge = malloc((size_t)w);
-    for (int y = 0; edge && y < h; y++) {
+    for (int y = j->y0; y < j->y1; y++) {
         const float *Lu = L + (size_t)(y > 0 ? y - 1 : 0) * (size_t)w;
         const float *Lc = L + (size_t)y * (size_t)w;
         const float *Ld = L + (size_t)(y + 1 < h ? y + 1 : h - 1) * (size_t)w;
@@ -100,10 +112,39 @@ void rr_fxaa_bgra(const uint8_t *src, uint8_t *dst, int w, int h, int stride)
                 drow[4 * x + k] = to_u8(o[k]);
         }
     }
-    if (!edge) /* no memory for the mask: the image unfiltered */
+    return NULL;
+}
+
+void rr_fxaa_bgra(const uint8_t *src, uint8_t *dst, int w, int h, int stride)
+{
+    /* two halves on two threads: the filter is the frame's longest serial
+     * step, and the rasteriser's threads wait meanwhile; the rows do not
+     * depend on each other, so the bytes do not depend on the split */
+    float *L = malloc((size_t)w * (size_t)h * sizeof *L);
+    uint8_t *edge = malloc(2 * (size_t)w);
+    if (!L || !edge) { /* no memory: the image unfiltered */
+        free(L);
+        free(edge);
         for (int y = 0; y < h; y++)
             memcpy(dst + (size_t)y * (size_t)stride, src + (size_t)y * (size_t)stride,
                    4 * (size_t)w);
+        return;
+    }
+    job jb[2];
+    for (int k = 0; k < 2; k++) {
+        jb[k] = (job){src, dst, L, edge + (size_t)k * (size_t)w, w, h, stride,
+                      k == 0 ? 0 : h / 2, k == 0 ? h / 2 : h, 0};
+    }
+    for (int phase = 0; phase < 2; phase++) {
+        pthread_t th;
+        jb[0].phase = jb[1].phase = phase;
+        int threaded = pthread_create(&th, NULL, run, &jb[1]) == 0;
+        run(&jb[0]);
+        if (threaded)
+            pthread_join(th, NULL);
+        else
+            run(&jb[1]);
+    }
     free(edge);
     free(L);
 }
