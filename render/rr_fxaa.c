@@ -115,24 +115,46 @@ static void *run(void *arg)
     return NULL;
 }
 
-void rr_fxaa_bgra(const uint8_t *src, uint8_t *dst, int w, int h, int stride)
+struct rr_fxaa {
+    int w, h;
+    float *L;      /* w x h luma plane */
+    uint8_t *edge; /* 2 x w: each thread's contrast-test row */
+};
+
+rr_fxaa *rr_fxaa_create(int w, int h)
+{
+    rr_fxaa *f = calloc(1, sizeof *f);
+    if (!f)
+        return NULL;
+    f->w = w;
+    f->h = h;
+    f->L = malloc((size_t)w * (size_t)h * sizeof *f->L);
+    f->edge = malloc(2 * (size_t)w);
+    if (!f->L || !f->edge) {
+        rr_fxaa_destroy(f);
+        return NULL;
+    }
+    return f;
+}
+
+void rr_fxaa_destroy(rr_fxaa *f)
+{
+    if (!f)
+        return;
+    free(f->L);
+    free(f->edge);
+    free(f);
+}
+
+void rr_fxaa_apply(rr_fxaa *f, const uint8_t *src, uint8_t *dst, int stride)
 {
     /* two halves on two threads: the filter is the frame's longest serial
      * step, and the rasteriser's threads wait meanwhile; the rows do not
      * depend on each other, so the bytes do not depend on the split */
-    float *L = malloc((size_t)w * (size_t)h * sizeof *L);
-    uint8_t *edge = malloc(2 * (size_t)w);
-    if (!L || !edge) { /* no memory: the image unfiltered */
-        free(L);
-        free(edge);
-        for (int y = 0; y < h; y++)
-            memcpy(dst + (size_t)y * (size_t)stride, src + (size_t)y * (size_t)stride,
-                   4 * (size_t)w);
-        return;
-    }
+    int w = f->w, h = f->h;
     job jb[2];
     for (int k = 0; k < 2; k++) {
-        jb[k] = (job){src, dst, L, edge + (size_t)k * (size_t)w, w, h, stride,
+        jb[k] = (job){src, dst, f->L, f->edge + (size_t)k * (size_t)w, w, h, stride,
                       k == 0 ? 0 : h / 2, k == 0 ? h / 2 : h, 0};
     }
     for (int phase = 0; phase < 2; phase++) {
@@ -145,6 +167,4 @@ void rr_fxaa_bgra(const uint8_t *src, uint8_t *dst, int w, int h, int stride)
         else
             run(&jb[1]);
     }
-    free(edge);
-    free(L);
 }

@@ -9,6 +9,12 @@
 
 #include <stdint.h>
 
+/* The filter's buffers for w x h images (a luma plane and two rows), made
+ * once per video; NULL when out of memory. */
+typedef struct rr_fxaa rr_fxaa;
+rr_fxaa *rr_fxaa_create(int w, int h);
+void rr_fxaa_destroy(rr_fxaa *f);
+
 /* Filters src (w x h BGRA, rows stride bytes apart) into dst (same layout;
  * not src).  Per pixel: the luma (0.299 R + 0.587 G + 0.114 B) of it and its
  * four diagonal neighbours (edges clamped); below a contrast of
@@ -18,6 +24,6 @@
  * a = mean of the bilinear samples at -+d/6 and b = a/2 + mean of those at
  * -+d/2 over 2; b is taken unless its luma leaves the neighbourhood's range.
  * Alpha is copied.  Deterministic: the same input gives the same bytes. */
-void rr_fxaa_bgra(const uint8_t *src, uint8_t *dst, int w, int h, int stride);
+void rr_fxaa_apply(rr_fxaa *f, const uint8_t *src, uint8_t *dst, int stride);
 
 #endif

@@ -164,7 +164,8 @@ struct rr_scene {
     GLint sky_f, sky_r, sky_u, sky_t, sky_poly;
     GLuint fbo_ms, rb_color, rb_depth, fbo_res, rb_res;
     GLuint fbo_shadow, tex_shadow;
-    uint8_t *raw; /* --aa fxaa: the read-back image before rr_fxaa_bgra */
+    uint8_t *raw; /* --aa fxaa: the read-back image before the filter */
+    rr_fxaa *fxaa;
     double gx[2], gy[2]; /* the ground's extent */
     int n_inner;         /* ground indices drawn with shadows (0 or 6) */
     rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, path;
@@ -441,7 +442,8 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
     if (s->samples == 0 && o->fxaa) { /* filtered on the CPU after the read-back */
         s->raw = malloc((size_t)o->width * (size_t)o->height * 4);
-        if (!s->raw) {
+        s->fxaa = rr_fxaa_create(o->width, o->height);
+        if (!s->raw || !s->fxaa) {
             snprintf(err, errlen, "out of memory");
             goto fail;
         }
@@ -553,6 +555,7 @@ void rr_scene_destroy(rr_scene *s)
     rr_cpu_free(&s->t_cone);
     free(s->path_kept);
     free(s->raw);
+    rr_fxaa_destroy(s->fxaa);
     free(s->pixels);
     free(s);
 }
@@ -1251,7 +1254,7 @@ uint8_t *rr_scene_finish(rr_scene *s, int *stride)
     glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, s->raw ? s->raw : s->pixels);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (s->raw)
-        rr_fxaa_bgra(s->raw, s->pixels, w, h, 4 * w);
+        rr_fxaa_apply(s->fxaa, s->raw, s->pixels, 4 * w);
     *stride = 4 * w;
     return s->pixels;
 }

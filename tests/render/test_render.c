@@ -438,17 +438,19 @@ static void test_fxaa(void **state)
     (void)state;
     enum { W = 48, H = 32 };
     static uint8_t a[W * H * 4], b[W * H * 4], c[W * H * 4];
+    rr_fxaa *f = rr_fxaa_create(W, H);
+    assert_non_null(f);
     /* flat image and an axis-aligned edge: nothing to smooth */
     fill(a, W, H, flat);
-    rr_fxaa_bgra(a, b, W, H, 4 * W);
+    rr_fxaa_apply(f, a, b, 4 * W);
     assert_memory_equal(a, b, sizeof a);
     fill(a, W, H, vertical);
-    rr_fxaa_bgra(a, b, W, H, 4 * W);
+    rr_fxaa_apply(f, a, b, 4 * W);
     assert_memory_equal(a, b, sizeof a);
     /* a staircase: the steps get intermediate levels, within the input's
      * range; pixels two or more away from the boundary keep their bytes */
     fill(a, W, H, shallow);
-    rr_fxaa_bgra(a, b, W, H, 4 * W);
+    rr_fxaa_apply(f, a, b, 4 * W);
     int blended = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
@@ -468,8 +470,9 @@ static void test_fxaa(void **state)
         }
     assert_true(blended >= 30); /* about two per step along 48 columns */
     /* the same bytes again */
-    rr_fxaa_bgra(a, c, W, H, 4 * W);
+    rr_fxaa_apply(f, a, c, 4 * W);
     assert_memory_equal(b, c, sizeof b);
+    rr_fxaa_destroy(f);
 }
 
 /* --aa fxaa through rc_render: the frame differs from --aa none only at
