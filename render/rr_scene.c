@@ -817,6 +817,15 @@ static void batch_arrow(rr_scene *s, rr_cpu_mesh *b, const double a[3], const do
     batch_add(b, &s->t_cone, R, tip, sc2);
 }
 
+/* Scales v down to length L if it is longer. */
+static void cap_length(double v[3], double L)
+{
+    double n = rr_v3_norm(v);
+    if (n > L)
+        for (int j = 0; j < 3; j++)
+            v[j] *= L / n;
+}
+
 /* Batches: 0 stick, 1 slip, 2 separating spheres, 3 normal, 4 friction arrows. */
 static void build_contacts(rr_scene *s, const rc_snap_frame *f)
 {
@@ -846,13 +855,8 @@ static void build_contacts(rr_scene *s, const rc_snap_frame *f)
             sn[j] += ct->normal_N[j];
             sf[j] += ct->friction_N[j];
         }
-        double ln = rr_v3_norm(vn), lf = rr_v3_norm(vf);
-        for (int j = 0; j < 3; j++) {
-            if (ln > 0.5)
-                vn[j] *= 0.5 / ln;
-            if (lf > 0.5)
-                vf[j] *= 0.5 / lf;
-        }
+        cap_length(vn, 0.5);
+        cap_length(vf, 0.5);
         batch_arrow(s, &s->cb[3], ct->point_m, vn, rr);
         batch_arrow(s, &s->cb[4], ct->point_m, vf, rr);
     }
@@ -861,13 +865,8 @@ static void build_contacts(rr_scene *s, const rc_snap_frame *f)
             sn[j] *= 0.05;
             sf[j] *= 0.05;
         }
-        double ln = rr_v3_norm(sn), lf = rr_v3_norm(sf);
-        for (int j = 0; j < 3; j++) {
-            if (ln > 0.8)
-                sn[j] *= 0.8 / ln;
-            if (lf > 0.8)
-                sf[j] *= 0.8 / lf;
-        }
+        cap_length(sn, 0.8);
+        cap_length(sf, 0.8);
         batch_arrow(s, &s->cb[3], cen, sn, 0.0045);
         batch_arrow(s, &s->cb[4], cen, sf, 0.0045);
     }
