@@ -116,18 +116,19 @@ static void *run(void *arg)
 }
 
 struct rr_fxaa {
-    int w, h;
+    int w, h, threads;
     float *L;      /* w x h luma plane */
     uint8_t *edge; /* 2 x w: each thread's contrast-test row */
 };
 
-rr_fxaa *rr_fxaa_create(int w, int h)
+rr_fxaa *rr_fxaa_create(int w, int h, int threads)
 {
     rr_fxaa *f = calloc(1, sizeof *f);
     if (!f)
         return NULL;
     f->w = w;
     f->h = h;
+    f->threads = threads > 1 ? 2 : 1;
     f->L = malloc((size_t)w * (size_t)h * sizeof *f->L);
     f->edge = malloc(2 * (size_t)w);
     if (!f->L || !f->edge) {
@@ -148,9 +149,8 @@ void rr_fxaa_destroy(rr_fxaa *f)
 
 void rr_fxaa_apply(rr_fxaa *f, const uint8_t *src, uint8_t *dst, int stride)
 {
-    /* two halves on two threads: the filter is the frame's longest serial
-     * step, and the rasteriser's threads wait meanwhile; the rows do not
-     * depend on each other, so the bytes do not depend on the split */
+    /* one thread, or two halves on two threads (the rows do not depend on
+     * each other, so the bytes do not depend on the split) */
     int w = f->w, h = f->h;
     job jb[2];
     for (int k = 0; k < 2; k++) {
@@ -160,7 +160,7 @@ void rr_fxaa_apply(rr_fxaa *f, const uint8_t *src, uint8_t *dst, int stride)
     for (int phase = 0; phase < 2; phase++) {
         pthread_t th;
         jb[0].phase = jb[1].phase = phase;
-        int threaded = pthread_create(&th, NULL, run, &jb[1]) == 0;
+        int threaded = f->threads > 1 && pthread_create(&th, NULL, run, &jb[1]) == 0;
         run(&jb[0]);
         if (threaded)
             pthread_join(th, NULL);

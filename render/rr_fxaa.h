@@ -10,9 +10,10 @@
 #include <stdint.h>
 
 /* The filter's buffers for w x h images (a luma plane and two rows), made
- * once per video; NULL when out of memory. */
+ * once per video, and the threads it runs on (1 or 2: two halves of the
+ * image; the bytes are the same either way); NULL when out of memory. */
 typedef struct rr_fxaa rr_fxaa;
-rr_fxaa *rr_fxaa_create(int w, int h);
+rr_fxaa *rr_fxaa_create(int w, int h, int threads);
 void rr_fxaa_destroy(rr_fxaa *f);
 
 /* Filters src (w x h BGRA, rows stride bytes apart) into dst (same layout;

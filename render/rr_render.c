@@ -255,7 +255,7 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
         goto end;
     if (o->verbose)
         fprintf(stderr, "rotochute render: %s\n", rr_gl_describe(J.gl));
-    rr_scene_opts so = {o->width, o->height, o->msaa, o->shadow_size, o->fxaa};
+    rr_scene_opts so = {o->width, o->height, o->msaa, o->shadow_size, o->fxaa, 2};
     J.sc = rr_scene_create(J.h, &J.tr, &so, err, errlen);
     if (!J.sc)
         goto end;

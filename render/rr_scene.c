@@ -442,7 +442,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
     if (s->samples == 0 && o->fxaa) { /* filtered on the CPU after the read-back */
         s->raw = malloc((size_t)o->width * (size_t)o->height * 4);
-        s->fxaa = rr_fxaa_create(o->width, o->height);
+        s->fxaa = rr_fxaa_create(o->width, o->height, o->fxaa_threads);
         if (!s->raw || !s->fxaa) {
             snprintf(err, errlen, "out of memory");
             goto fail;

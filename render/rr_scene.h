@@ -18,6 +18,7 @@ typedef struct rr_scene_opts {
     int msaa;          /* samples; <= 1 = no anti-aliasing */
     int shadow_size;   /* shadow map texels a side; 0 = no shadows */
     int fxaa;          /* with msaa <= 1: FXAA post-process instead */
+    int fxaa_threads;  /* 1 or 2 threads for that filter (same bytes) */
 } rr_scene_opts;
 
 /* Needs a current GL context (rr_gl_create). */

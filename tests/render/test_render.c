@@ -438,8 +438,9 @@ static void test_fxaa(void **state)
     (void)state;
     enum { W = 48, H = 32 };
     static uint8_t a[W * H * 4], b[W * H * 4], c[W * H * 4];
-    rr_fxaa *f = rr_fxaa_create(W, H);
+    rr_fxaa *f = rr_fxaa_create(W, H, 2), *f1 = rr_fxaa_create(W, H, 1);
     assert_non_null(f);
+    assert_non_null(f1);
     /* flat image and an axis-aligned edge: nothing to smooth */
     fill(a, W, H, flat);
     rr_fxaa_apply(f, a, b, 4 * W);
@@ -469,10 +470,14 @@ static void test_fxaa(void **state)
             blended += q[0] > 20 && q[0] < 230;
         }
     assert_true(blended >= 30); /* about two per step along 48 columns */
-    /* the same bytes again */
+    /* the same bytes again, and on one thread */
     rr_fxaa_apply(f, a, c, 4 * W);
     assert_memory_equal(b, c, sizeof b);
+    memset(c, 0, sizeof c);
+    rr_fxaa_apply(f1, a, c, 4 * W);
+    assert_memory_equal(b, c, sizeof b);
     rr_fxaa_destroy(f);
+    rr_fxaa_destroy(f1);
 }
 
 /* --aa fxaa through rc_render: the frame differs from --aa none only at
