@@ -139,7 +139,6 @@ static void box_corner(const box3 *b, int k, double p[3])
  * detail: 32 steps around its 12.4 cm radius stay within 0.6 mm of the
  * circle, under a pixel at that size. */
 enum { LOD_PIXELS = 400 };
-#define PATH_STEP_M 0.002 /* path samples closer than this are left out of the tube */
 
 typedef struct prog_lit {
     GLuint id;
@@ -171,10 +170,10 @@ struct rr_scene {
     rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, path;
     rr_mesh lod_base, lod_cushion, lod_cage; /* hull_visual_lod.obj */
     int have_path;
-    /* path_kept[k]: how many of the first k path samples the tube keeps (a
-     * sample closer than PATH_STEP_M to the last kept one is left out: the
-     * hundreds of samples of the rocking and rest would otherwise be
-     * thousands of triangles on a few pixels) */
+    /* path_kept[k]: how many of the first k path samples are rings of the
+     * tube (rr_track_simplify: the chords between rings stay within 0.25 mm
+     * of every sample; a ballistic arc needs few, and the rocking and rest
+     * would otherwise be thousands of triangles on a few pixels) */
     size_t *path_kept;
     /* the shadow casters' bounds, for the ground's shadowed rectangle: the
      * vehicle's in body axes about its mesh origin (hull, cage, rotors),
@@ -391,22 +390,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
             snprintf(err, errlen, "out of memory");
             goto fail;
         }
-        size_t nk = 0;
-        s->path_kept[0] = 0;
-        for (size_t k = 0; k < tr->n; k++) {
-            const double *q = tr->pos + 3 * k;
-            double d2 = INFINITY;
-            if (nk > 0) {
-                const double *l = kept + 3 * (nk - 1);
-                d2 = (q[0] - l[0]) * (q[0] - l[0]) + (q[1] - l[1]) * (q[1] - l[1]) +
-                     (q[2] - l[2]) * (q[2] - l[2]);
-            }
-            if (d2 >= PATH_STEP_M * PATH_STEP_M || k + 1 == tr->n) {
-                memcpy(kept + 3 * nk, q, 3 * sizeof *q);
-                nk++;
-            }
-            s->path_kept[k + 1] = nk;
-        }
+        size_t nk = rr_track_simplify(tr->pos, tr->n, kept, s->path_kept);
         if (nk >= 2) {
             rr_prim_tube(&m, kept, nk, 0.004, 6);
             bad |= upload(&s->path, &m);

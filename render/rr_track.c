@@ -191,3 +191,52 @@ size_t rr_track_count_at(const rr_track *tr, double t)
     size_t i = (size_t)floor(x + 1e-9) + 1;
     return i > tr->n ? tr->n : i;
 }
+
+/* Squared distance from p to the segment a-b. */
+double rr_seg_dist2(const double p[3], const double a[3], const double b[3])
+{
+    double ab[3], ap[3];
+    for (int i = 0; i < 3; i++) {
+        ab[i] = b[i] - a[i];
+        ap[i] = p[i] - a[i];
+    }
+    double L2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+    double u = L2 > 0 ? (ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / L2 : 0;
+    u = u < 0 ? 0 : u > 1 ? 1 : u;
+    double d2 = 0;
+    for (int i = 0; i < 3; i++) {
+        double e = ap[i] - u * ab[i];
+        d2 += e * e;
+    }
+    return d2;
+}
+
+static double dist2(const double a[3], const double b[3])
+{
+    double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+}
+
+size_t rr_track_simplify(const double *pos, size_t n, double *kept, size_t *kept_at)
+{
+    size_t nk = 0, L = 0;
+    kept_at[0] = 0;
+    memcpy(kept, pos, 3 * sizeof *pos);
+    kept_at[1] = nk = 1;
+    for (size_t k = 1; k < n; k++) {
+        const double *a = pos + 3 * L, *b = pos + 3 * k;
+        int ok = k - L <= RR_PATH_MAX_SPAN && dist2(a, b) <= RR_PATH_MAX_M * RR_PATH_MAX_M;
+        for (size_t j = L + 1; ok && j < k; j++)
+            ok = rr_seg_dist2(pos + 3 * j, a, b) <= RR_PATH_TOL_M * RR_PATH_TOL_M;
+        if (!ok && k - 1 > L) { /* the samples up to k - 1 fit a chord */
+            L = k - 1;
+            memcpy(kept + 3 * nk++, pos + 3 * L, 3 * sizeof *pos);
+        }
+        if ((!ok && dist2(pos + 3 * L, b) > RR_PATH_MAX_M * RR_PATH_MAX_M) || k + 1 == n) {
+            L = k; /* a single step past the limit, or the end */
+            memcpy(kept + 3 * nk++, b, 3 * sizeof *pos);
+        }
+        kept_at[k + 1] = nk;
+    }
+    return nk;
+}

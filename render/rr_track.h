@@ -29,4 +29,19 @@ void rr_track_smooth_at(const rr_track *tr, double t, double out[3]);
 /* Number of path samples at or before time t. */
 size_t rr_track_count_at(const rr_track *tr, double t);
 
+/* The path tube's rings among n CG samples pos (3 per sample): a sample is
+ * kept once the samples since the last kept one no longer all lie within
+ * RR_PATH_TOL_M of the straight chord to the next, or that chord would
+ * exceed RR_PATH_MAX_M (the tube's head then trails the CG by at most that,
+ * inside the hull) or RR_PATH_MAX_SPAN samples.  The first and last samples
+ * are always kept.  Writes the rings to kept (3n doubles of room) and, for
+ * k = 0..n, how many rings the first k samples give (kept_at, n + 1 entries);
+ * returns the ring count. */
+#define RR_PATH_TOL_M 0.00025
+#define RR_PATH_MAX_M 0.03
+#define RR_PATH_MAX_SPAN 256
+size_t rr_track_simplify(const double *pos, size_t n, double *kept, size_t *kept_at);
+/* Squared distance from p to the segment a-b. */
+double rr_seg_dist2(const double p[3], const double a[3], const double b[3]);
+
 #endif

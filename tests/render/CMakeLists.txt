@@ -21,3 +21,9 @@ foreach(t golden mp4 frame_count deterministic bad_snapshots osmesa_fail memory_
   add_test(NAME render_${t} COMMAND test_render test_${t})
   set_tests_properties(render_${t} PROPERTIES TIMEOUT 120 LABELS render)
 endforeach()
+
+add_executable(test_track test_track.c)
+target_link_libraries(test_track PRIVATE rc_render PkgConfig::CMOCKA m)
+target_compile_options(test_track PRIVATE ${RC_WARNINGS})
+add_test(NAME render_path_rings COMMAND test_track)
+set_tests_properties(render_path_rings PROPERTIES TIMEOUT 60 LABELS render)
