@@ -7,6 +7,7 @@
 #include <stdint.h>
 
 #define RC_RENDER_MAX_CAMERAS 4
+#define RC_RENDER_MAX_WORKERS 8
 
 typedef struct rc_render_opts {
     const char *video;         /* MP4 output, or NULL */
@@ -22,6 +23,9 @@ typedef struct rc_render_opts {
     int crf;            /* default 20 */
     const char *preset; /* default "superfast" */
     int threads;        /* x264 threads, default 1 (the bytes depend on it) */
+    int workers;        /* frames drawn in parallel, each on its own OSMesa
+                         * context; 0 = one per CPU (at most 8); the bytes do
+                         * not depend on it */
     int msaa;           /* samples, default 4 */
     int fxaa;           /* with msaa 0: FXAA post-process (faster) */
     int shadow_size;    /* default 1024 (a 7 m square); 0 = none */
@@ -37,6 +41,8 @@ typedef struct rc_render_opts {
 void rc_render_opts_init(rc_render_opts *o);
 /* Video frames for a stream of this duration: round(duration * fps / speed), >= 1. */
 uint64_t rc_render_frame_count(double duration_s, int fps, double speed);
+/* The number of render workers o asks for (o->workers, or one per CPU). */
+int rc_render_workers(const rc_render_opts *o);
 /* Parses "follow" or "side,top,..." into o->cameras; -1 on an unknown name. */
 int rc_render_parse_cameras(const char *list, rc_render_opts *o);
 /* Renders; returns 0, 1 on a runtime failure (OSMesa, encoder, I/O) or 2 on

@@ -13,14 +13,17 @@
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 
+enum { RR_SLOTS = 3 };
+
 struct rr_encoder {
-    /* the worker thread converts and encodes while the caller renders the
-     * next frame; two slots hold frames handed over but not yet encoded */
+    /* the caller converts each frame to Y'CbCr into a slot (on its own
+     * thread: the renderer's workers do it in parallel); the worker thread
+     * encodes while the callers render the next frames */
     pthread_t th;
     int th_started;
     pthread_mutex_t mu;
     pthread_cond_t cv;
-    uint8_t *slot[2];
+    uint8_t *slot[RR_SLOTS]; /* 4:2:0 planes, tightly packed */
     int w, h;
     uint64_t submitted, done;
     int stop, failed, sync_init;
@@ -63,8 +66,8 @@ static void free_encoder(rr_encoder *e)
         pthread_mutex_destroy(&e->mu);
         pthread_cond_destroy(&e->cv);
     }
-    free(e->slot[0]);
-    free(e->slot[1]);
+    for (int k = 0; k < RR_SLOTS; k++)
+        free(e->slot[k]);
     av_frame_free(&e->frame);
     av_packet_free(&e->pkt);
     avcodec_free_context(&e->cc);
@@ -229,11 +232,12 @@ rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *er
     e->header_written = 1;
     e->w = o->width;
     e->h = o->height;
-    e->slot[0] = malloc((size_t)o->width * (size_t)o->height * 4);
-    e->slot[1] = malloc((size_t)o->width * (size_t)o->height * 4);
-    if (!e->slot[0] || !e->slot[1]) {
-        snprintf(err, errlen, "out of memory");
-        goto fail;
+    for (int k = 0; k < RR_SLOTS; k++) {
+        e->slot[k] = malloc((size_t)o->width * (size_t)o->height * 3 / 2);
+        if (!e->slot[k]) {
+            snprintf(err, errlen, "out of memory");
+            goto fail;
+        }
     }
     pthread_mutex_init(&e->mu, NULL);
     pthread_cond_init(&e->cv, NULL);
@@ -309,15 +313,33 @@ static int encode(rr_encoder *e, AVFrame *frame, char *err, size_t errlen)
     }
 }
 
-static int encode_bgra(rr_encoder *e, const uint8_t *bgra, int stride, char *err, size_t errlen)
+/* The packed planes of a slot and their line sizes. */
+static void slot_planes(const rr_encoder *e, uint8_t *slot, uint8_t *pl[3], int ls[3])
+{
+    size_t ny = (size_t)e->w * (size_t)e->h;
+    pl[0] = slot;
+    pl[1] = slot + ny;
+    pl[2] = slot + ny + ny / 4;
+    ls[0] = e->w;
+    ls[1] = ls[2] = e->w / 2;
+}
+
+static int encode_slot(rr_encoder *e, uint8_t *slot, char *err, size_t errlen)
 {
     int r = av_frame_make_writable(e->frame);
     if (r < 0) {
         av_err(err, errlen, "frame not writable", r);
         return -1;
     }
-    rr_bgra_to_yuv420_bt709(bgra, stride, e->cc->width, e->cc->height, e->frame->data,
-                            e->frame->linesize);
+    uint8_t *pl[3];
+    int ls[3];
+    slot_planes(e, slot, pl, ls);
+    for (int k = 0; k < 3; k++) {
+        int rows = k ? e->h / 2 : e->h;
+        for (int y = 0; y < rows; y++)
+            memcpy(e->frame->data[k] + (size_t)y * (size_t)e->frame->linesize[k],
+                   pl[k] + (size_t)y * (size_t)ls[k], (size_t)ls[k]);
+    }
     e->frame->pts = e->next_pts++;
     return encode(e, e->frame, err, errlen);
 }
@@ -331,10 +353,10 @@ static void *worker(void *arg)
             pthread_cond_wait(&e->cv, &e->mu);
         if (e->done == e->submitted || e->failed)
             break; /* stopped and drained */
-        const uint8_t *px = e->slot[e->done % 2];
+        uint8_t *slot = e->slot[e->done % RR_SLOTS];
         pthread_mutex_unlock(&e->mu);
         char err[512] = "";
-        int r = encode_bgra(e, px, 4 * e->w, err, sizeof err);
+        int r = encode_slot(e, slot, err, sizeof err);
         pthread_mutex_lock(&e->mu);
         if (r != 0) {
             e->failed = 1;
@@ -350,18 +372,19 @@ static void *worker(void *arg)
 int rr_encoder_frame(rr_encoder *e, const uint8_t *bgra, int stride, char *err, size_t errlen)
 {
     pthread_mutex_lock(&e->mu);
-    while (e->submitted - e->done >= 2 && !e->failed)
+    while (e->submitted - e->done >= RR_SLOTS && !e->failed)
         pthread_cond_wait(&e->cv, &e->mu);
     if (e->failed) {
         snprintf(err, errlen, "%s", e->werr);
         pthread_mutex_unlock(&e->mu);
         return -1;
     }
-    uint8_t *dst = e->slot[e->submitted % 2];
+    uint8_t *dst = e->slot[e->submitted % RR_SLOTS];
     pthread_mutex_unlock(&e->mu);
-    for (int y = 0; y < e->h; y++)
-        memcpy(dst + (size_t)y * 4 * (size_t)e->w, bgra + (size_t)y * (size_t)stride,
-               4 * (size_t)e->w);
+    uint8_t *pl[3];
+    int ls[3];
+    slot_planes(e, dst, pl, ls);
+    rr_bgra_to_yuv420_bt709(bgra, stride, e->w, e->h, pl, ls);
     pthread_mutex_lock(&e->mu);
     e->submitted++;
     pthread_cond_broadcast(&e->cv);

@@ -2,6 +2,7 @@
 #include "rr_gl.h"
 
 #include <GL/osmesa.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,10 @@ struct rr_gl {
     unsigned char *buf; /* default framebuffer; we draw into FBOs */
     char desc[256];
 };
+
+/* Contexts are made and destroyed one at a time (the render workers make
+ * theirs at the same moment; Mesa's screen is made by the first). */
+static pthread_mutex_t ctx_mu = PTHREAD_MUTEX_INITIALIZER;
 
 static OSMesaContext try_context(int profile, int major, int minor)
 {
@@ -22,7 +27,10 @@ static OSMesaContext try_context(int profile, int major, int minor)
                            OSMESA_CONTEXT_MAJOR_VERSION, major,
                            OSMESA_CONTEXT_MINOR_VERSION, minor,
                            0};
-    return OSMesaCreateContextAttribs(attribs, NULL);
+    pthread_mutex_lock(&ctx_mu);
+    OSMesaContext c = OSMesaCreateContextAttribs(attribs, NULL);
+    pthread_mutex_unlock(&ctx_mu);
+    return c;
 }
 
 rr_gl *rr_gl_create(char *err, size_t errlen)
@@ -78,7 +86,9 @@ void rr_gl_destroy(rr_gl *g)
         return;
     if (g->ctx) {
         OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+        pthread_mutex_lock(&ctx_mu);
         OSMesaDestroyContext(g->ctx);
+        pthread_mutex_unlock(&ctx_mu);
     }
     free(g->buf);
     free(g);

@@ -2,7 +2,8 @@
  * follow camera with HUD: render only, and render + H.264 encode (superfast,
  * CRF 20, 1 x264 thread); the median of RUNS runs of FRAMES frames each;
  * peak RSS.  usage: bench_render [frames=150] [runs=3] [WxH=1280x720]
- * [msaa|fxaa|none] [shadow texels, 0 = off] [x264 preset] */
+ * [msaa|fxaa|none] [shadow texels, 0 = off] [x264 preset] [workers, 0 = one
+ * per CPU] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,7 +51,8 @@ int main(int argc, char **argv)
     }
     const char *aa = argc > 4 ? argv[4] : "msaa";
     int shadow = argc > 5 ? atoi(argv[5]) : 1024;
-    const char *preset = argc > 6 ? argv[6] : NULL;
+    const char *preset = argc > 6 && strcmp(argv[6], "-") ? argv[6] : NULL;
+    int workers = argc > 7 ? atoi(argv[7]) : 0;
     if (strcmp(aa, "msaa") && strcmp(aa, "fxaa") && strcmp(aa, "none")) {
         fprintf(stderr, "usage: bench_render [frames] [runs] [WxH] [msaa|fxaa|none] [shadow]\n");
         return 2;
@@ -80,13 +82,18 @@ int main(int argc, char **argv)
             o.fxaa = !strcmp(aa, "fxaa");
             if (preset)
                 o.preset = preset;
+            o.workers = workers;
             if (pass == 0)
                 o.render_only = 1;
             else
                 o.video = mp4;
-            /* time only the frames: subtract a 1-frame run (setup, scan, JIT) */
+            /* time only the frames: subtract a run of one frame per worker
+             * (setup, scan, JIT in every worker's context) */
+            int nw = rc_render_workers(&o);
+            if (nw >= frames)
+                nw = 1;
             rc_render_opts o1 = o;
-            o1.max_frames = 1;
+            o1.max_frames = (uint64_t)nw;
             double c0 = cpu(), t0 = now();
             if (rc_render(snap, &o1, err, sizeof err) != 0) {
                 fprintf(stderr, "bench_render: %s\n", err);
@@ -98,10 +105,10 @@ int main(int argc, char **argv)
                 return 1;
             }
             double t2 = now(), c2 = cpu();
-            double per = ((t2 - t1) - (t1 - t0)) / (frames - 1 > 0 ? frames - 1 : 1);
+            int dn = frames - nw > 0 ? frames - nw : 1;
+            double per = ((t2 - t1) - (t1 - t0)) / dn;
             (pass == 0 ? fr : fe)[r] = per > 0 ? 1.0 / per : 0;
-            (pass == 0 ? cr : ce)[r] =
-                1e3 * ((c2 - c1) - (c1 - c0)) / (frames - 1 > 0 ? frames - 1 : 1);
+            (pass == 0 ? cr : ce)[r] = 1e3 * ((c2 - c1) - (c1 - c0)) / dn;
         }
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
@@ -112,11 +119,12 @@ int main(int argc, char **argv)
             load[0] = -1;
         fclose(fp);
     }
-    printf("bench_render: %dx%d, shadows %d, AA %s, HUD, follow camera; %d frames x %d runs\n", W,
-           H, shadow, aa, frames, runs);
-    printf("render only:     %.1f fps (median)\n", median(fr, runs));
     rc_render_opts d;
     rc_render_opts_init(&d);
+    d.workers = workers;
+    printf("bench_render: %dx%d, shadows %d, AA %s, HUD, follow camera, %d render workers; "
+           "%d frames x %d runs\n", W, H, shadow, aa, rc_render_workers(&d), frames, runs);
+    printf("render only:     %.1f fps (median)\n", median(fr, runs));
     printf("render + encode: %.1f fps (median; x264 %s crf %d, %d thread)\n", median(fe, runs),
            preset ? preset : d.preset, d.crf, d.threads);
     printf("CPU time per frame (all threads): render %.1f ms, render + encode %.1f ms\n",

@@ -230,7 +230,7 @@ static void test_frame_count(void **state)
     assert_int_equal(rc_render_frame_count(0.0, 30, 1.0), 1);
 }
 
-/* ---- identical bytes on two runs -------------------------------------- */
+/* ---- identical bytes on two runs, whatever the worker count ------------ */
 static void same_files(const char *a, const char *b)
 {
     size_t na = 0, nb = 0;
@@ -256,11 +256,19 @@ static void test_deterministic(void **state)
     small_opts(&o);
     o.speed = 3.0;
     rc_render_parse_cameras("follow,orbit", &o);
+    /* the frames are drawn by two workers, then by one, then by three: the
+     * bytes do not depend on which worker drew which frame */
+    o.workers = 2;
     o.video = m1;
     o.frames_dir = d1;
     assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    o.workers = 1;
     o.video = m2;
     o.frames_dir = d2;
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    same_files(m1, m2);
+    o.workers = 3;
+    o.frames_dir = NULL;
     assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
     same_files(m1, m2);
     /* every video frame as PNG: 3 s at 3x, 15 fps = 15 frames */
