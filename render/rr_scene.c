@@ -1229,10 +1229,14 @@ uint8_t *rr_scene_finish(rr_scene *s, int *stride)
 {
     int w = s->o.width, h = s->o.height;
     glDisable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_ms);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s->fbo_res);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_res);
+    if (s->samples > 0) { /* resolve */
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_ms);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s->fbo_res);
+        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_res);
+    } else { /* single-sampled: read it directly */
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, s->fbo_ms);
+    }
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, s->raw ? s->raw : s->pixels);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
