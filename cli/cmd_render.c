@@ -14,7 +14,8 @@
 static const char *USAGE =
     "usage: rotochute render SNAPSHOTS [--out hop.mp4] [--camera follow|side|top|orbit|contact"
     "[,...]] [--size WxH] [--fps N] [--speed X] [--frames DIR] [--frame-times t1,t2,...] "
-    "[--contact-sheet FILE.png] [--crf N] [--preset P] [--threads N] [--jobs N] [--aa msaa|fxaa|none] "
+    "[--contact-sheet FILE.png] [--crf N] [--preset P] [--bframes N] [--threads N] [--jobs N] "
+    "[--aa msaa|fxaa|none] "
     "[--msaa N] "
     "[--shadow-size N] [--no-hud] [--quiet]";
 
@@ -136,6 +137,12 @@ static int parse(int argc, char **argv, int i0, rc_render_opts *o, const char **
             NEED_ARG;
             if (parse_int(v, 1, 64, &o->threads) != 0)
                 return bad("bad --threads (1..64)", v);
+        } else if (!strcmp(a, "--bframes")) {
+            NEED_ARG;
+            if (!strcmp(v, "preset"))
+                o->bframes = -1;
+            else if (parse_int(v, 0, 16, &o->bframes) != 0)
+                return bad("bad --bframes (0..16 or 'preset')", v);
         } else if (!strcmp(a, "--jobs")) {
             NEED_ARG;
             if (parse_int(v, 1, RC_RENDER_MAX_WORKERS, &o->workers) != 0)

@@ -23,6 +23,7 @@ typedef struct rc_render_opts {
     int crf;            /* default 20 */
     const char *preset; /* default "superfast" */
     int threads;        /* x264 threads, default 1 (the bytes depend on it) */
+    int bframes;        /* x264 B-frames, default 0; -1 = the preset's */
     int workers;        /* frames drawn in parallel, each on its own OSMesa
                          * context; 0 = one per CPU (at most 8); the bytes do
                          * not depend on it */

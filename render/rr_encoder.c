@@ -173,6 +173,7 @@ rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *er
     c->colorspace = AVCOL_SPC_BT709;
     c->color_range = AVCOL_RANGE_MPEG;
     c->thread_count = o->threads > 0 ? o->threads : 1;
+    c->max_b_frames = o->bframes; /* -1: libx264's default, the preset's */
     c->flags |= AV_CODEC_FLAG_BITEXACT;
     if (e->oc->oformat->flags & AVFMT_GLOBALHEADER)
         c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;

@@ -50,6 +50,7 @@ void rc_render_opts_init(rc_render_opts *o)
     o->crf = 20;
     o->preset = "superfast";
     o->threads = 1;
+    o->bframes = 0;
     o->msaa = 4;
     o->shadow_size = 1024;
     o->hud = 1;
@@ -445,7 +446,7 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
      * other's rasterisation */
     P.nw = nw;
     if (o->video) {
-        rr_encoder_opts eo = {o->width, o->height, o->fps, o->crf, o->preset, o->threads};
+        rr_encoder_opts eo = {o->width, o->height, o->fps, o->crf, o->preset, o->threads, o->bframes};
         P.enc = rr_encoder_open(o->video, &eo, err, errlen);
         if (!P.enc)
             goto end;
