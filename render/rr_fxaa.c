@@ -1,124 +1,118 @@
-/* rr_fxaa.c - see rr_fxaa.h. */
+/* rr_fxaa.c - see rr_fxaa.h.
+ *
+ * The same IEEE float operations, in the same order per pixel and channel,
+ * as the straightforward code (the oracle in tests/render/test_render.c,
+ * which checks the bytes), arranged to be fast:
+ *  - each thread makes the luma of its rows itself (and copies them into
+ *    dst on the way) into a ring of rows padded so that the edges' clamping
+ *    is plain indexing: one pass over the image, no barrier between threads;
+ *  - the contrast test runs on a vector of pixels at a time and lists the
+ *    ~8 % that pass without a branch;
+ *  - the filter runs on a vector of listed pixels at a time, one per lane,
+ *    channel by channel; floor() by truncation and a correction (the same
+ *    value for these magnitudes), texel clamping only near the image's
+ *    edges, and rounding by cvtps2dq, which rounds like lrintf (both by the
+ *    current rounding mode).
+ * The kernel (rr_fxaa_lanes.h) is built for 4 lanes (SSE2, always there on
+ * x86-64; plain C elsewhere) and, with GCC on x86-64, for 8 (AVX2), taken
+ * when the CPU has it.  The lanes do not change the bytes (same operations
+ * per lane; no FMA); RR_FXAA_LANES=4 in the environment takes the 4 lanes
+ * anyway (for the tests). */
 #include "rr_fxaa.h"
 
 #include <math.h>
 #include <pthread.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* min and max by comparison: fminf and fmaxf are libm calls without
- * -ffinite-math-only, ten per pixel */
-static inline float mn(float a, float b) { return a < b ? a : b; }
-static inline float mx(float a, float b) { return a > b ? a : b; }
+#if defined(__SSE2__) && !defined(RR_FXAA_GENERIC)
+#include <emmintrin.h>
+#define RR_SSE2 1
+#else
+#define RR_SSE2 0
+#endif
+#if RR_SSE2 && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#include <immintrin.h>
+#define RR_AVX2 1
+#else
+#define RR_AVX2 0
+#endif
+#define RR_LE (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__)
+/* floats (and list entries) a ring row has past the image's row */
+#define RR_PAD 24
 
-static float luma_of(const uint8_t *p) /* BGRA */
+typedef int v4i __attribute__((vector_size(16)));
+
+static inline v4i ld4i(const int *p)
+{
+    v4i v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+/* the bytes of pixel p as an int, B in the low byte */
+static inline int px32(const uint8_t *p)
+{
+#if RR_LE
+    int u;
+    memcpy(&u, p, 4);
+    return u;
+#else
+    return (int)((unsigned)p[0] | (unsigned)p[1] << 8 | (unsigned)p[2] << 16 |
+                 (unsigned)p[3] << 24);
+#endif
+}
+
+static inline float luma_of(const uint8_t *p) /* BGRA */
 {
     return (0.299f * (float)p[2] + 0.587f * (float)p[1] + 0.114f * (float)p[0]) * (1.0f / 255);
 }
 
-/* Bilinear sample of channel-interleaved src at pixel coordinates (x, y)
- * (pixel centres at i + 0.5), clamped to the edges, into c[0..2] (B, G, R). */
-static inline void sample(const uint8_t *src, int w, int h, int stride, float x, float y, float c[3])
-{
-    float fx = x - 0.5f, fy = y - 0.5f;
-    int x0 = (int)floorf(fx), y0 = (int)floorf(fy);
-    float ax = fx - (float)x0, ay = fy - (float)y0;
-    int xa = x0 < 0 ? 0 : x0 >= w ? w - 1 : x0, xb = x0 + 1 < 0 ? 0 : x0 + 1 >= w ? w - 1 : x0 + 1;
-    int ya = y0 < 0 ? 0 : y0 >= h ? h - 1 : y0, yb = y0 + 1 < 0 ? 0 : y0 + 1 >= h ? h - 1 : y0 + 1;
-    const uint8_t *p00 = src + (size_t)ya * (size_t)stride + 4 * (size_t)xa;
-    const uint8_t *p10 = src + (size_t)ya * (size_t)stride + 4 * (size_t)xb;
-    const uint8_t *p01 = src + (size_t)yb * (size_t)stride + 4 * (size_t)xa;
-    const uint8_t *p11 = src + (size_t)yb * (size_t)stride + 4 * (size_t)xb;
-    for (int k = 0; k < 3; k++) {
-        float top = (float)p00[k] + ax * ((float)p10[k] - (float)p00[k]);
-        float bot = (float)p01[k] + ax * ((float)p11[k] - (float)p01[k]);
-        c[k] = (top + ay * (bot - top)) * (1.0f / 255);
-    }
-}
+/* the set lanes of a 4-bit mask, lowest first, and their count */
+static const int lanes[16][4] = {
+    {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+    {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+    {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+static const int nlanes[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
-static uint8_t to_u8(float v)
-{
-    v = v < 0 ? 0 : v > 1 ? 1 : v;
-    return (uint8_t)lrintf(v * 255);
-}
+/* Where the listed pixels of a row are: those before np are of row y - 1,
+ * the others of row y; the luma of a row's pixel x is at ring[W2 + l + x],
+ * with l = lp for row y - 1 and lc for row y (ring rows W2 floats apart). */
+typedef struct rows {
+    int y, np, lp, lc, W2;
+} rows;
 
+/* A thread's rows [y0, y1).  Luma row r (-1 <= r <= h, clamped to the
+ * image) is kept in ring rows r % 4 and r % 4 + 4, each padded by the
+ * clamped columns left and right: rows y - 1, y, y + 1 are three adjacent
+ * ring rows, for rows y - 1 and y alike, and a pixel's neighbours are
+ * fixed offsets from it. */
 typedef struct job {
     const uint8_t *src;
     uint8_t *dst;
-    float *L;
-    uint8_t *edge; /* w bytes */
-    int w, h, stride, y0, y1, phase;
+    float *ring; /* 8 rows of w + RR_PAD floats */
+    int *xs;     /* w + RR_PAD: the listed pixels' columns */
+    int w, h, stride, y0, y1;
 } job;
 
-/* Phase 0: the luma plane for rows [y0, y1); phase 1: the filter of those
- * rows (which reads the luma of the rows next to them). */
-static void *run(void *arg)
-{
-    const job *j = arg;
-    const uint8_t *src = j->src;
-    uint8_t *dst = j->dst;
-    float *L = j->L;
-    uint8_t *edge = j->edge;
-    int w = j->w, h = j->h, stride = j->stride;
-    if (j->phase == 0) {
-        for (int y = j->y0; y < j->y1; y++)
-            for (int x = 0; x < w; x++)
-                L[(size_t)y * (size_t)w + (size_t)x] =
-                    luma_of(src + (size_t)y * (size_t)stride + 4 * (size_t)x);
-        return NULL;
-    }
-    for (int y = j->y0; y < j->y1; y++) {
-        const float *Lu = L + (size_t)(y > 0 ? y - 1 : 0) * (size_t)w;
-        const float *Lc = L + (size_t)y * (size_t)w;
-        const float *Ld = L + (size_t)(y + 1 < h ? y + 1 : h - 1) * (size_t)w;
-        const uint8_t *srow = src + (size_t)y * (size_t)stride;
-        uint8_t *drow = dst + (size_t)y * (size_t)stride;
-        memcpy(drow, srow, 4 * (size_t)w);
-        /* the contrast test for the row: branch-free, so it vectorises
-         * (interior columns; the two edge columns clamp) */
-        for (int x = 1; x + 1 < w; x++) {
-            float lMin = mn(Lc[x], mn(mn(Lu[x - 1], Lu[x + 1]), mn(Ld[x - 1], Ld[x + 1])));
-            float lMax = mx(Lc[x], mx(mx(Lu[x - 1], Lu[x + 1]), mx(Ld[x - 1], Ld[x + 1])));
-            edge[x] = lMax - lMin >= mx(0.0312f, lMax * 0.125f);
-        }
-        edge[0] = edge[w - 1] = 1; /* decided below, with clamping */
-        for (int x = 0; x < w; x++) {
-            if (!edge[x])
-                continue;
-            int xl = x > 0 ? x - 1 : 0, xr = x + 1 < w ? x + 1 : w - 1;
-            float lNW = Lu[xl], lNE = Lu[xr], lSW = Ld[xl], lSE = Ld[xr], lM = Lc[x];
-            float lMin = mn(lM, mn(mn(lNW, lNE), mn(lSW, lSE)));
-            float lMax = mx(lM, mx(mx(lNW, lNE), mx(lSW, lSE)));
-            if (lMax - lMin < mx(0.0312f, lMax * 0.125f))
-                continue;
-            float dx = -((lNW + lNE) - (lSW + lSE)), dy = (lNW + lSW) - (lNE + lSE);
-            float red = mx((lNW + lNE + lSW + lSE) * 0.03125f, 1.0f / 128);
-            float sc = 1.0f / (mn(fabsf(dx), fabsf(dy)) + red);
-            dx = mn(8.0f, mx(-8.0f, dx * sc));
-            dy = mn(8.0f, mx(-8.0f, dy * sc));
-            float cx = (float)x + 0.5f, cy = (float)y + 0.5f;
-            float s1[3], s2[3], s3[3], s4[3], a[3], b[3];
-            sample(src, w, h, stride, cx - dx / 6, cy - dy / 6, s1);
-            sample(src, w, h, stride, cx + dx / 6, cy + dy / 6, s2);
-            sample(src, w, h, stride, cx - dx * 0.5f, cy - dy * 0.5f, s3);
-            sample(src, w, h, stride, cx + dx * 0.5f, cy + dy * 0.5f, s4);
-            for (int k = 0; k < 3; k++) {
-                a[k] = 0.5f * (s1[k] + s2[k]);
-                b[k] = 0.5f * a[k] + 0.25f * (s3[k] + s4[k]);
-            }
-            float lB = 0.299f * b[2] + 0.587f * b[1] + 0.114f * b[0];
-            const float *o = (lB < lMin || lB > lMax) ? a : b;
-            for (int k = 0; k < 3; k++)
-                drow[4 * x + k] = to_u8(o[k]);
-        }
-    }
-    return NULL;
-}
+#define RR_N 4
+#include "rr_fxaa_lanes.h"
+#undef RR_N
+#if RR_AVX2
+#pragma GCC push_options
+#pragma GCC target("avx2")
+#define RR_N 8
+#include "rr_fxaa_lanes.h"
+#undef RR_N
+#pragma GCC pop_options
+#endif
 
 struct rr_fxaa {
     int w, h, threads;
-    float *L;      /* w x h luma plane */
-    uint8_t *edge; /* 2 x w: each thread's contrast-test row */
+    void *(*run)(void *);
+    float *ring; /* 2 x 8 x (w + RR_PAD): each thread's luma rows */
+    int *xs;     /* 2 x (w + RR_PAD): each thread's listed pixels */
 };
 
 rr_fxaa *rr_fxaa_create(int w, int h, int threads)
@@ -129,9 +123,16 @@ rr_fxaa *rr_fxaa_create(int w, int h, int threads)
     f->w = w;
     f->h = h;
     f->threads = threads > 1 ? 2 : 1;
-    f->L = malloc((size_t)w * (size_t)h * sizeof *f->L);
-    f->edge = malloc(2 * (size_t)w);
-    if (!f->L || !f->edge) {
+    f->run = run4;
+#if RR_AVX2
+    const char *e = getenv("RR_FXAA_LANES");
+    if (__builtin_cpu_supports("avx2") && !(e && !strcmp(e, "4")))
+        f->run = run8;
+#endif
+    size_t W2 = (size_t)w + RR_PAD;
+    f->ring = calloc(16 * W2, sizeof *f->ring);
+    f->xs = calloc(2 * W2, sizeof *f->xs);
+    if (!f->ring || !f->xs) {
         rr_fxaa_destroy(f);
         return NULL;
     }
@@ -142,8 +143,8 @@ void rr_fxaa_destroy(rr_fxaa *f)
 {
     if (!f)
         return;
-    free(f->L);
-    free(f->edge);
+    free(f->ring);
+    free(f->xs);
     free(f);
 }
 
@@ -152,19 +153,21 @@ void rr_fxaa_apply(rr_fxaa *f, const uint8_t *src, uint8_t *dst, int stride)
     /* one thread, or two halves on two threads (the rows do not depend on
      * each other, so the bytes do not depend on the split) */
     int w = f->w, h = f->h;
+    size_t W2 = (size_t)w + RR_PAD;
     job jb[2];
-    for (int k = 0; k < 2; k++) {
-        jb[k] = (job){src, dst, f->L, f->edge + (size_t)k * (size_t)w, w, h, stride,
-                      k == 0 ? 0 : h / 2, k == 0 ? h / 2 : h, 0};
+    for (int k = 0; k < 2; k++)
+        jb[k] = (job){src, dst, f->ring + 8 * (size_t)k * W2, f->xs + (size_t)k * W2, w, h, stride,
+                      k == 0 ? 0 : h / 2, k == 0 ? h / 2 : h};
+    if (f->threads == 1) {
+        jb[0].y1 = h;
+        f->run(&jb[0]);
+        return;
     }
-    for (int phase = 0; phase < 2; phase++) {
-        pthread_t th;
-        jb[0].phase = jb[1].phase = phase;
-        int threaded = f->threads > 1 && pthread_create(&th, NULL, run, &jb[1]) == 0;
-        run(&jb[0]);
-        if (threaded)
-            pthread_join(th, NULL);
-        else
-            run(&jb[1]);
-    }
+    pthread_t th;
+    int threaded = pthread_create(&th, NULL, f->run, &jb[1]) == 0;
+    f->run(&jb[0]);
+    if (threaded)
+        pthread_join(th, NULL);
+    else
+        f->run(&jb[1]);
 }

@@ -9,9 +9,10 @@
 
 #include <stdint.h>
 
-/* The filter's buffers for w x h images (a luma plane and two rows), made
- * once per video, and the threads it runs on (1 or 2: two halves of the
- * image; the bytes are the same either way); NULL when out of memory. */
+/* The filter's buffers for w x h images (per thread, a few rows of luma
+ * and a row's list of edge pixels), made once per video, and the threads
+ * it runs on (1 or 2: two halves of the image; the bytes are the same
+ * either way); NULL when out of memory. */
 typedef struct rr_fxaa rr_fxaa;
 rr_fxaa *rr_fxaa_create(int w, int h, int threads);
 void rr_fxaa_destroy(rr_fxaa *f);

@@ -17,7 +17,7 @@ target_compile_definitions(test_render PRIVATE
 target_link_libraries(test_render PRIVATE rc_render rt_synth PkgConfig::CMOCKA PkgConfig::RT_AV m)
 target_compile_options(test_render PRIVATE ${RC_WARNINGS})
 foreach(t golden mp4 frame_count deterministic bad_snapshots osmesa_fail memory_flat
-          contact_sheet cli fxaa fxaa_render)
+          contact_sheet cli fxaa fxaa_render fxaa_oracle)
   add_test(NAME render_${t} COMMAND test_render test_${t})
   set_tests_properties(render_${t} PROPERTIES TIMEOUT 120 LABELS render)
 endforeach()

@@ -488,6 +488,173 @@ static void test_fxaa(void **state)
     rr_fxaa_destroy(f1);
 }
 
+/* The oracle for rr_fxaa_apply: the straightforward scalar FXAA of
+ * rr_fxaa.h (the filter's code before it was vectorised), per pixel and
+ * channel.  The filter must give exactly its bytes. */
+static float oracle_mn(float a, float b) { return a < b ? a : b; }
+static float oracle_mx(float a, float b) { return a > b ? a : b; }
+static float oracle_luma(const uint8_t *p) /* BGRA */
+{
+    return (0.299f * (float)p[2] + 0.587f * (float)p[1] + 0.114f * (float)p[0]) * (1.0f / 255);
+}
+/* bilinear sample at (x, y) (pixel centres at i + 0.5), clamped: c = B, G, R */
+static void oracle_sample(const uint8_t *src, int w, int h, int stride, float x, float y,
+                          float c[3])
+{
+    float fx = x - 0.5f, fy = y - 0.5f;
+    int x0 = (int)floorf(fx), y0 = (int)floorf(fy);
+    float ax = fx - (float)x0, ay = fy - (float)y0;
+    int xa = x0 < 0 ? 0 : x0 >= w ? w - 1 : x0, xb = x0 + 1 < 0 ? 0 : x0 + 1 >= w ? w - 1 : x0 + 1;
+    int ya = y0 < 0 ? 0 : y0 >= h ? h - 1 : y0, yb = y0 + 1 < 0 ? 0 : y0 + 1 >= h ? h - 1 : y0 + 1;
+    const uint8_t *p00 = src + (size_t)ya * (size_t)stride + 4 * (size_t)xa;
+    const uint8_t *p10 = src + (size_t)ya * (size_t)stride + 4 * (size_t)xb;
+    const uint8_t *p01 = src + (size_t)yb * (size_t)stride + 4 * (size_t)xa;
+    const uint8_t *p11 = src + (size_t)yb * (size_t)stride + 4 * (size_t)xb;
+    for (int k = 0; k < 3; k++) {
+        float top = (float)p00[k] + ax * ((float)p10[k] - (float)p00[k]);
+        float bot = (float)p01[k] + ax * ((float)p11[k] - (float)p01[k]);
+        c[k] = (top + ay * (bot - top)) * (1.0f / 255);
+    }
+}
+static uint8_t oracle_u8(float v)
+{
+    v = v < 0 ? 0 : v > 1 ? 1 : v;
+    return (uint8_t)lrintf(v * 255);
+}
+static void fxaa_oracle(const uint8_t *src, uint8_t *dst, int w, int h, int stride)
+{
+    float *L = malloc((size_t)w * (size_t)h * sizeof *L);
+    assert_non_null(L);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            L[(size_t)y * (size_t)w + (size_t)x] =
+                oracle_luma(src + (size_t)y * (size_t)stride + 4 * (size_t)x);
+    for (int y = 0; y < h; y++) {
+        const float *Lu = L + (size_t)(y > 0 ? y - 1 : 0) * (size_t)w;
+        const float *Lc = L + (size_t)y * (size_t)w;
+        const float *Ld = L + (size_t)(y + 1 < h ? y + 1 : h - 1) * (size_t)w;
+        uint8_t *drow = dst + (size_t)y * (size_t)stride;
+        memcpy(drow, src + (size_t)y * (size_t)stride, 4 * (size_t)w);
+        for (int x = 0; x < w; x++) {
+            int xl = x > 0 ? x - 1 : 0, xr = x + 1 < w ? x + 1 : w - 1;
+            float lNW = Lu[xl], lNE = Lu[xr], lSW = Ld[xl], lSE = Ld[xr], lM = Lc[x];
+            float lMin = oracle_mn(lM, oracle_mn(oracle_mn(lNW, lNE), oracle_mn(lSW, lSE)));
+            float lMax = oracle_mx(lM, oracle_mx(oracle_mx(lNW, lNE), oracle_mx(lSW, lSE)));
+            if (lMax - lMin < oracle_mx(0.0312f, lMax * 0.125f))
+                continue;
+            float dx = -((lNW + lNE) - (lSW + lSE)), dy = (lNW + lSW) - (lNE + lSE);
+            float red = oracle_mx((lNW + lNE + lSW + lSE) * 0.03125f, 1.0f / 128);
+            float sc = 1.0f / (oracle_mn(fabsf(dx), fabsf(dy)) + red);
+            dx = oracle_mn(8.0f, oracle_mx(-8.0f, dx * sc));
+            dy = oracle_mn(8.0f, oracle_mx(-8.0f, dy * sc));
+            float cx = (float)x + 0.5f, cy = (float)y + 0.5f;
+            float s1[3], s2[3], s3[3], s4[3], a[3], b[3];
+            oracle_sample(src, w, h, stride, cx - dx / 6, cy - dy / 6, s1);
+            oracle_sample(src, w, h, stride, cx + dx / 6, cy + dy / 6, s2);
+            oracle_sample(src, w, h, stride, cx - dx * 0.5f, cy - dy * 0.5f, s3);
+            oracle_sample(src, w, h, stride, cx + dx * 0.5f, cy + dy * 0.5f, s4);
+            for (int k = 0; k < 3; k++) {
+                a[k] = 0.5f * (s1[k] + s2[k]);
+                b[k] = 0.5f * a[k] + 0.25f * (s3[k] + s4[k]);
+            }
+            float lB = 0.299f * b[2] + 0.587f * b[1] + 0.114f * b[0];
+            const float *o = (lB < lMin || lB > lMax) ? a : b;
+            for (int k = 0; k < 3; k++)
+                drow[4 * x + k] = oracle_u8(o[k]);
+        }
+    }
+    free(L);
+}
+
+/* An aliased test card: coloured spokes (every direction) over rings, a
+ * rotated checkerboard, thin lines of many slopes, a gradient, a noise
+ * block and a faint one (contrasts about the threshold), saturated
+ * colours; random alpha; content up to the borders. */
+static void oracle_card(uint8_t *img, int w, int h, int stride)
+{
+    static const uint8_t pal[8][3] = {{255, 0, 0},    {0, 255, 0},   {0, 0, 255},
+                                      {255, 255, 0},  {0, 255, 255}, {255, 0, 255},
+                                      {250, 250, 250}, {5, 5, 5}};
+    unsigned s = 12345;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            uint8_t *p = img + (size_t)y * (size_t)stride + 4 * (size_t)x;
+            double cx = x + 0.5 - 0.4 * w, cy = y + 0.5 - 0.45 * h;
+            double ang = atan2(cy, cx), r = sqrt(cx * cx + cy * cy);
+            int k = ((int)floor(ang * 36 / 6.283185307179586) & 7) ^ ((int)(r / 11) & 3);
+            int c[3] = {pal[k][0], pal[k][1], pal[k][2]};
+            double u = 0.866 * x + 0.5 * y, v = -0.5 * x + 0.866 * y;
+            if (x > 3 * w / 4) { /* rotated checkerboard, shaded */
+                int chk = ((int)floor(u / 7) + (int)floor(v / 7)) & 1;
+                for (int q = 0; q < 3; q++)
+                    c[q] = chk ? 30 + q * 40 : 220 - (y % 50);
+            }
+            if (y > 3 * h / 4 && x < w / 3) /* a smooth gradient */
+                for (int q = 0; q < 3; q++)
+                    c[q] = (x * 255 / (w / 3) + q * 60) % 256;
+            s = s * 1103515245u + 12345u;
+            if (y > 3 * h / 4 && x >= w / 3 && x < w / 2) /* noise */
+                for (int q = 0; q < 3; q++)
+                    c[q] = (int)(s >> (8 + 5 * q)) & 255;
+            if (y > 3 * h / 4 && x >= w / 2 && x < 3 * w / 4) /* faint: near the threshold */
+                for (int q = 0; q < 3; q++)
+                    c[q] = 20 + ((int)(s >> (8 + 5 * q)) & 15);
+            for (int q = 0; q < 3; q++)
+                p[q] = (uint8_t)c[q];
+            p[3] = (uint8_t)(s >> 24);
+        }
+    /* thin lines of many slopes, dark and light */
+    for (int l = 0; l < 40; l++) {
+        double a = l * 0.157, x0 = (l * 37) % w, y0 = (l * 53) % h;
+        for (int t = 0; t < 2 * (w + h); t++) {
+            int x = (int)floor(x0 + 0.5 * t * cos(a)), y = (int)floor(y0 + 0.5 * t * sin(a));
+            if (x < 0 || y < 0 || x >= w || y >= h)
+                break;
+            uint8_t *p = img + (size_t)y * (size_t)stride + 4 * (size_t)x;
+            p[0] = p[1] = p[2] = l & 1 ? 0 : 255;
+        }
+    }
+}
+
+/* rr_fxaa_apply against the oracle on the test card (odd size, padded
+ * stride): the same bytes on 1 and 2 threads and on 4 lanes as well as the
+ * lanes the CPU takes; nothing written past the rows. */
+static void test_fxaa_oracle(void **state)
+{
+    (void)state;
+    enum { W = 333, H = 187, STRIDE = 4 * W + 12 };
+    size_t n = (size_t)STRIDE * H;
+    uint8_t *src = malloc(n), *want = malloc(n), *got = malloc(n);
+    assert_non_null(src);
+    assert_non_null(want);
+    assert_non_null(got);
+    memset(src, 0x77, n);
+    oracle_card(src, W, H, STRIDE);
+    memset(want, 0xa5, n);
+    fxaa_oracle(src, want, W, H, STRIDE);
+    long changed = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            changed += memcmp(src + (size_t)y * STRIDE + 4 * (size_t)x,
+                              want + (size_t)y * STRIDE + 4 * (size_t)x, 4) != 0;
+    assert_true(changed > (long)W * H / 10); /* plenty of edges */
+    for (int lanes4 = 0; lanes4 < 2; lanes4++)
+        for (int threads = 1; threads <= 2; threads++) {
+            if (lanes4)
+                setenv("RR_FXAA_LANES", "4", 1);
+            rr_fxaa *f = rr_fxaa_create(W, H, threads);
+            unsetenv("RR_FXAA_LANES");
+            assert_non_null(f);
+            memset(got, 0xa5, n);
+            rr_fxaa_apply(f, src, got, STRIDE);
+            assert_memory_equal(want, got, n);
+            rr_fxaa_destroy(f);
+        }
+    free(src);
+    free(want);
+    free(got);
+}
+
 /* --aa fxaa through rc_render: the frame differs from --aa none only at
  * edges (a few per cent of the pixels), and is the same on a second run. */
 static void test_fxaa_render(void **state)
@@ -577,7 +744,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_bad_snapshots), cmocka_unit_test(test_osmesa_fail),
         cmocka_unit_test(test_memory_flat),   cmocka_unit_test(test_contact_sheet),
         cmocka_unit_test(test_cli),           cmocka_unit_test(test_fxaa),
-        cmocka_unit_test(test_fxaa_render),
+        cmocka_unit_test(test_fxaa_render),   cmocka_unit_test(test_fxaa_oracle),
     };
     if (argc > 1)
         cmocka_set_test_filter(argv[1]);
