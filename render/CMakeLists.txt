@@ -7,12 +7,12 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 
 add_library(rc_render STATIC
-  rr_gl.c rr_math.c rr_mesh.c rr_track.c rr_camera.c rr_scene.c rr_hud.c rr_fxaa.c
+  rr_gl.c rr_math.c rr_mesh.c rr_track.c rr_camera.c rr_scene.c rr_hud.c rr_fxaa.c rr_yuv.c
   rr_encoder.c rr_png.c rr_render.c)
 target_include_directories(rc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_render PRIVATE ${RC_WARNINGS})
 # the CPU anti-aliasing filter runs over every pixel of every frame
-set_source_files_properties(rr_fxaa.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+set_source_files_properties(rr_fxaa.c rr_yuv.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 target_compile_definitions(rc_render PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}")
 target_link_libraries(rc_render PUBLIC rc_snapshot
   PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::PNG PkgConfig::CAIRO m Threads::Threads)

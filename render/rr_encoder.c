@@ -259,34 +259,6 @@ fail:
     return NULL;
 }
 
-/* BGRA (full range) -> BT.709 limited-range Y'CbCr 4:2:0, chroma from the
- * 2x2 mean.  Our own integer code rather than libswscale: sws with
- * sws_setColorspaceDetails was seen to read uninitialised memory (output
- * bytes changed with MALLOC_PERTURB_), which broke run-to-run identity. */
-void rr_bgra_to_yuv420_bt709(const uint8_t *bgra, int stride, int w, int h, uint8_t *const dst[3],
-                             const int ls[3])
-{
-    for (int y = 0; y < h; y++) {
-        const uint8_t *s = bgra + (size_t)y * (size_t)stride;
-        uint8_t *Y = dst[0] + (size_t)y * (size_t)ls[0];
-        for (int x = 0; x < w; x++) {
-            int32_t b = s[4 * x], g = s[4 * x + 1], r = s[4 * x + 2];
-            Y[x] = (uint8_t)((11966 * r + 40254 * g + 4064 * b + (16 << 16) + 32768) >> 16);
-        }
-    }
-    for (int y = 0; y < h / 2; y++) {
-        const uint8_t *s0 = bgra + (size_t)(2 * y) * (size_t)stride, *s1 = s0 + stride;
-        uint8_t *U = dst[1] + (size_t)y * (size_t)ls[1], *V = dst[2] + (size_t)y * (size_t)ls[2];
-        for (int x = 0; x < w / 2; x++) {
-            const uint8_t *a = s0 + 8 * x, *c = s1 + 8 * x;
-            int32_t b = a[0] + a[4] + c[0] + c[4], g = a[1] + a[5] + c[1] + c[5],
-                    r = a[2] + a[6] + c[2] + c[6];
-            U[x] = (uint8_t)((-6596 * r - 22189 * g + 28785 * b + (128 << 18) + (1 << 17)) >> 18);
-            V[x] = (uint8_t)((28785 * r - 26146 * g - 2639 * b + (128 << 18) + (1 << 17)) >> 18);
-        }
-    }
-}
-
 /* Drain every packet the encoder has ready (frame may be NULL to flush). */
 static int encode(rr_encoder *e, AVFrame *frame, char *err, size_t errlen)
 {
