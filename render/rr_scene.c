@@ -22,19 +22,22 @@ static const char *VS_LIT =
     "void main(){ vec4 w = u_model*vec4(a_pos,1.0); v_w = w.xyz; v_n = u_nmat*a_nrm;\n"
     "  v_l = u_light*(w + vec4(0.008*normalize(v_n), 0.0)); gl_Position = u_vp*w; }\n";
 
+/* The lit shader; compiled with SHADOWS 1 or 0 (no shadow map).  u_light is
+ * the light's view-projection already mapped to texture space [0,1]^3 (an
+ * orthographic light, so w = 1); outside the map the border (depth 1) makes
+ * the tap lit. */
 static const char *FS_LIT =
-    "#version 330 core\n"
     "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
     "uniform vec4 u_color; uniform vec3 u_ldir; uniform vec3 u_eye; uniform int u_mode;\n"
-    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow;\n"
+    "uniform sampler2DShadow u_shadow;\n"
     "out vec4 o;\n"
     "const vec3 HORIZON = vec3(0.80, 0.86, 0.93);\n"
     "float shadowf(){\n"
-    "  if (u_shadow_on == 0) return 1.0;\n"
-    "  vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
-    "  if (p.x < 0.0 || p.x > 1.0 || p.y < 0.0 || p.y > 1.0 || p.z > 1.0) return 1.0;\n"
-    "  p.z -= 0.0008;\n"
-    "  return texture(u_shadow, p);\n"  /* GL_LINEAR compare: 2x2 PCF in one fetch */
+    "#if SHADOWS\n"
+    "  return texture(u_shadow, vec3(v_l.xy, min(v_l.z, 1.0) - 0.0008));\n" /* GL_LINEAR compare: 2x2 PCF in one fetch */
+    "#else\n"
+    "  return 1.0;\n"
+    "#endif\n"
     "}\n"
     "void main(){\n"
     "  if (u_mode == 1) { o = u_color; return; }\n"
@@ -48,41 +51,48 @@ static const char *FS_LIT =
     "  float hemi = 0.5 - 0.5 * n.z;\n"
     "  vec3 amb = mix(vec3(0.30, 0.28, 0.25), vec3(0.42, 0.46, 0.54), hemi);\n"
     "  vec3 c = base * (amb + vec3(1.0, 0.97, 0.90) * (0.80 * diff * sh)) + vec3(spec * sh);\n"
-    "  float fog = clamp((length(u_eye - v_w) - 25.0) / 100.0, 0.0, 1.0);\n"
+    "  float fog = clamp((length(u_eye - v_w) - 25.0) * 0.01, 0.0, 1.0);\n"
     "  o = vec4(mix(c, HORIZON, fog), u_color.a);\n"
     "}\n";
 
 /* The ground: constant normal (up), so the lighting is two uniforms; the
- * metre grid and 10 cm lines are procedural (anti-aliased with fwidth). */
+ * metre grid and 10 cm lines are procedural (anti-aliased with fwidth).
+ * Written for llvmpipe, which runs both sides of a branch: one reciprocal
+ * of the footprint, products for quotients, the 10 cm lines as a select. */
+static const char *VS_GROUND =
+    "#version 330 core\n"
+    "layout(location=0) in vec3 a_pos;\n"
+    "uniform mat4 u_model; uniform mat4 u_vp;\n"
+    "out vec2 v_g;\n"
+    "void main(){ vec4 w = u_model*vec4(a_pos,1.0); v_g = w.xy; gl_Position = u_vp*w; }\n";
+/* The ground is z = 0, so the fragment needs only its (x, y): one varying
+ * of two components instead of seven (llvmpipe interpolates each one per
+ * pixel); the fog distance and the shadow-map coordinate (an affine map of
+ * the ground point lifted 8 mm, the normal offset of the lit shader) follow
+ * from it. */
 static const char *FS_GROUND =
-    "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
+    "in vec2 v_g;\n"
     "uniform vec4 u_color; uniform vec3 u_eye; uniform vec3 u_amb; uniform float u_diff;\n"
-    "uniform int u_shadow_on; uniform sampler2DShadow u_shadow;\n"
+    "uniform mat4 u_light; uniform sampler2DShadow u_shadow;\n"
     "out vec4 o;\n"
     "void main(){\n"
-    "  vec2 g = v_w.xy; vec2 fw = max(fwidth(g), vec2(1e-5)); float fm = max(fw.x, fw.y);\n"
-    "  vec2 f1 = abs(fract(g + 0.5) - 0.5) / fw;\n"
-    "  float l1 = (1.0 - min(min(f1.x, f1.y) / 1.5, 1.0)) * clamp((0.12 - fm) / 0.08, 0.0, 1.0);\n"
-    "  vec3 base = u_color.rgb;\n"
-    "  if (fm < 0.06) {\n"
-    "    vec2 f2 = abs(fract(g * 10.0 + 0.5) - 0.5) / (10.0 * fw);\n"
-    "    float l2 = (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 20.0 * fm, 0.0, 1.0);\n"
-    "    base = mix(base, base * 0.80, l2 * 0.6);\n"
-    "  }\n"
-    "  base = mix(base, vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
+    "  vec2 g = v_g; vec2 fw = max(fwidth(g), vec2(1e-5)); float fm = max(fw.x, fw.y);\n"
+    "  vec2 ifw = 1.0 / fw;\n"
+    "  vec2 f1 = abs(fract(g + 0.5) - 0.5) * ifw;\n"
+    "  float l1 = (1.0 - min(min(f1.x, f1.y) * (1.0 / 1.5), 1.0)) * clamp((0.12 - fm) * 12.5, 0.0, 1.0);\n"
+    "  vec2 f2 = abs(fract(g * 10.0 + 0.5) - 0.5) * (0.1 * ifw);\n"
+    "  float l2 = fm < 0.06 ? (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 20.0 * fm, 0.0, 1.0) : 0.0;\n"
+    "  vec3 base = mix(u_color.rgb * (1.0 - 0.12 * l2), vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
     "  float sh = 1.0;\n"
     "#if SHADOWS\n"
-    "  if (u_shadow_on != 0) {\n"
-    "    vec3 p = v_l.xyz / v_l.w * 0.5 + 0.5;\n"
-    "    if (p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0 && p.z < 1.0)\n"
     /* one hardware 2x2-PCF tap, as on the objects: four (16 texels) cost
      * 2-4 ms of CPU a frame and served to blur the cage's sub-texel
      * shadow, which is no longer cast */
-    "      sh = texture(u_shadow, vec3(p.xy, p.z - 0.0008));\n"
-    "  }\n"
+    "  vec3 p = (u_light * vec4(g, -0.008, 1.0)).xyz;\n"
+    "  sh = texture(u_shadow, vec3(p.xy, min(p.z, 1.0) - 0.0008));\n"
     "#endif\n"
     "  vec3 c = base * (u_amb + vec3(1.0, 0.97, 0.90) * (u_diff * sh));\n"
-    "  float fog = clamp((length(u_eye - v_w) - 25.0) / 100.0, 0.0, 1.0);\n"
+    "  float fog = clamp((length(u_eye - vec3(g, 0.0)) - 25.0) * 0.01, 0.0, 1.0);\n"
     "  o = vec4(mix(c, vec3(0.80, 0.86, 0.93), fog), 1.0);\n"
     "}\n";
 
@@ -142,7 +152,7 @@ enum { LOD_PIXELS = 400 };
 
 typedef struct prog_lit {
     GLuint id;
-    GLint model, nmat, vp, light, color, ldir, eye, mode, shadow_on, shadow;
+    GLint model, nmat, vp, light, color, ldir, eye, mode, shadow;
 } prog_lit;
 
 struct rr_scene {
@@ -180,7 +190,8 @@ struct rr_scene {
      * each obstacle's in inertial axes */
     box3 veh_body;
     box3 obst_box[RC_SNAP_MAX_OBSTACLES];
-    rr_mat4 light_vp;
+    rr_mat4 light_vp;  /* the shadow pass's view-projection */
+    rr_mat4 light_tex; /* the same into texture space, [0,1]^3, for the taps */
     double ldir[3];
     uint8_t *pixels;
     /* contact markers: CPU-built batches (one per colour), one draw each */
@@ -203,7 +214,6 @@ static void lit_locs(prog_lit *p)
     p->ldir = glGetUniformLocation(p->id, "u_ldir");
     p->eye = glGetUniformLocation(p->id, "u_eye");
     p->mode = glGetUniformLocation(p->id, "u_mode");
-    p->shadow_on = glGetUniformLocation(p->id, "u_shadow_on");
     p->shadow = glGetUniformLocation(p->id, "u_shadow");
 }
 
@@ -276,21 +286,23 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
-    s->lit.id = rr_gl_program(VS_LIT, FS_LIT, err, errlen);
-    if (!s->lit.id)
-        goto fail;
-    lit_locs(&s->lit);
     {
         char src[4096];
+        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS %d\n%s",
+                 o->shadow_size > 0, FS_LIT);
+        s->lit.id = rr_gl_program(VS_LIT, src, err, errlen);
+        if (!s->lit.id)
+            goto fail;
         snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 1\n%s", FS_GROUND);
-        s->grd.id = rr_gl_program(VS_LIT, src, err, errlen);
+        s->grd.id = rr_gl_program(VS_GROUND, src, err, errlen);
         if (!s->grd.id)
             goto fail;
         snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 0\n%s", FS_GROUND);
-        s->grd_ns.id = rr_gl_program(VS_LIT, src, err, errlen);
+        s->grd_ns.id = rr_gl_program(VS_GROUND, src, err, errlen);
         if (!s->grd_ns.id)
             goto fail;
     }
+    lit_locs(&s->lit);
     lit_locs(&s->grd);
     s->grd_amb = glGetUniformLocation(s->grd.id, "u_amb");
     s->grd_diff = glGetUniformLocation(s->grd.id, "u_diff");
@@ -458,8 +470,11 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
                      GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        /* outside the map: depth 1, so a tap there is lit */
+        const float border[4] = {1, 1, 1, 1};
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
         glGenFramebuffers(1, &s->fbo_shadow);
@@ -898,6 +913,10 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     const double E = 3.5;
     rr_mat4 P = rr_mat4_ortho(-E, E, -E, E, 1, 60);
     s->light_vp = rr_mat4_mul(P, V);
+    rr_mat4 B = rr_mat4_identity(); /* [-1,1] -> [0,1] */
+    B.m[0] = B.m[5] = B.m[10] = 0.5f;
+    B.m[12] = B.m[13] = B.m[14] = 0.5f;
+    s->light_tex = rr_mat4_mul(B, s->light_vp);
     ground_update(s, ctr, E);
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_shadow);
     glViewport(0, 0, s->o.shadow_size, s->o.shadow_size);
@@ -939,10 +958,9 @@ static void ground_uniforms(rr_scene *s, const rr_view *v, const prog_lit *g, GL
     glUniformMatrix4fv(g->model, 1, GL_FALSE, I.m);
     glUniformMatrix3fv(g->nmat, 1, GL_FALSE, nm);
     glUniformMatrix4fv(g->vp, 1, GL_FALSE, v->vp.m);
-    glUniformMatrix4fv(g->light, 1, GL_FALSE, s->light_vp.m);
+    glUniformMatrix4fv(g->light, 1, GL_FALSE, s->light_tex.m);
     glUniform4fv(g->color, 1, C_GROUND);
     glUniform3f(g->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
-    glUniform1i(g->shadow_on, s->o.shadow_size > 0);
     glUniform1i(g->shadow, 0);
     /* up normal (0,0,-1): hemisphere term 1 -> sky ambient */
     glUniform3f(amb, 0.42f, 0.46f, 0.54f);
@@ -1138,10 +1156,9 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     prog_lit *p = &s->lit;
     glUseProgram(p->id);
     glUniformMatrix4fv(p->vp, 1, GL_FALSE, v->vp.m);
-    glUniformMatrix4fv(p->light, 1, GL_FALSE, s->light_vp.m);
+    glUniformMatrix4fv(p->light, 1, GL_FALSE, s->light_tex.m);
     glUniform3f(p->ldir, (float)s->ldir[0], (float)s->ldir[1], (float)s->ldir[2]);
     glUniform3f(p->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
-    glUniform1i(p->shadow_on, s->o.shadow_size > 0);
     glUniform1i(p->shadow, 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
