@@ -3,7 +3,10 @@
  * CRF 20, 1 x264 thread); the median of RUNS runs of FRAMES frames each;
  * peak RSS.  usage: bench_render [frames=150] [runs=3] [WxH=1280x720]
  * [msaa|fxaa|none] [shadow texels, 0 = off] [x264 preset] [workers, 0 = one
- * per CPU] */
+ * per CPU] [snapshots.rcs: a real hop instead of the synthetic one]; "-" keeps
+ * an argument's default.  The synthetic hop (tests/render/rt_synth.c) has
+ * three obstacles in view, among them the 10 m cylinder and its shadow, so
+ * it costs more per frame than system 1's open ground. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,6 +56,7 @@ int main(int argc, char **argv)
     int shadow = argc > 5 ? atoi(argv[5]) : 1024;
     const char *preset = argc > 6 && strcmp(argv[6], "-") ? argv[6] : NULL;
     int workers = argc > 7 ? atoi(argv[7]) : 0;
+    const char *given = argc > 8 && strcmp(argv[8], "-") ? argv[8] : NULL;
     if (strcmp(aa, "msaa") && strcmp(aa, "fxaa") && strcmp(aa, "none")) {
         fprintf(stderr, "usage: bench_render [frames] [runs] [WxH] [msaa|fxaa|none] [shadow]\n");
         return 2;
@@ -64,10 +68,12 @@ int main(int argc, char **argv)
     char dir[] = "/tmp/rr_bench_XXXXXX";
     if (!mkdtemp(dir))
         return 1;
-    char snap[64], mp4[64], err[512];
+    char snap[4096], mp4[64], err[512];
     snprintf(snap, sizeof snap, "%s/hop.rcs", dir);
     snprintf(mp4, sizeof mp4, "%s/hop.mp4", dir);
-    if (rt_synth_write(snap, 10.0, 500.0) != 0)
+    if (given)
+        snprintf(snap, sizeof snap, "%s", given);
+    else if (rt_synth_write(snap, 10.0, 500.0) != 0)
         return 1;
     double fr[50], fe[50], cr[50], ce[50];
     for (int pass = 0; pass < 2; pass++)
@@ -122,8 +128,9 @@ int main(int argc, char **argv)
     rc_render_opts d;
     rc_render_opts_init(&d);
     d.workers = workers;
-    printf("bench_render: %dx%d, shadows %d, AA %s, HUD, follow camera, %d render workers; "
-           "%d frames x %d runs\n", W, H, shadow, aa, rc_render_workers(&d), frames, runs);
+    printf("bench_render: %s; %dx%d, shadows %d, AA %s, HUD, follow camera, %d render workers; "
+           "%d frames x %d runs\n", given ? given : "synthetic hop with 3 obstacles", W, H, shadow,
+           aa, rc_render_workers(&d), frames, runs);
     printf("render only:     %.1f fps (median)\n", median(fr, runs));
     printf("render + encode: %.1f fps (median; x264 %s crf %d, %d thread)\n", median(fe, runs),
            preset ? preset : d.preset, d.crf, d.threads);
@@ -132,7 +139,8 @@ int main(int argc, char **argv)
     printf("peak RSS:        %.1f MB\n", (double)ru.ru_maxrss / 1024.0);
     printf("load average at end: %.2f on %ld cores\n", load[0], sysconf(_SC_NPROCESSORS_ONLN));
     remove(mp4);
-    remove(snap);
+    if (!given)
+        remove(snap);
     rmdir(dir);
     return 0;
 }
