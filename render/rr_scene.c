@@ -22,7 +22,10 @@ static const char *VS_LIT =
     "void main(){ vec4 w = u_model*vec4(a_pos,1.0); v_w = w.xyz; v_n = u_nmat*a_nrm;\n"
     "  v_l = u_light*(w + vec4(0.008*normalize(v_n), 0.0)); gl_Position = u_vp*w; }\n";
 
-/* The lit shader; compiled with SHADOWS 1 or 0 (no shadow map).  u_light is
+/* The lit shader; compiled with SHADOWS 1 or 0 (no shadow map), and MATTE 1
+ * for the obstacles: no specular term (the obstacles are a quarter of the
+ * image in the bench's scene, and llvmpipe pays the highlight's normalize
+ * and pow on every pixel).  u_light is
  * the light's view-projection already mapped to texture space [0,1]^3 (an
  * orthographic light, so w = 1); outside the map the border (depth 1) makes
  * the tap lit. */
@@ -46,8 +49,12 @@ static const char *FS_LIT =
     "  vec3 base = u_color.rgb; float spec_k = 0.25;\n"
     "  float sh = shadowf();\n"
     "  float diff = max(dot(n, u_ldir), 0.0);\n"
+    "#if MATTE\n"
+    "  float spec = 0.0;\n"
+    "#else\n"
     "  vec3 H = normalize(V + u_ldir);\n"
     "  float spec = spec_k * pow(max(dot(n, H), 0.0), 40.0);\n"
+    "#endif\n"
     "  float hemi = 0.5 - 0.5 * n.z;\n"
     "  vec3 amb = mix(vec3(0.30, 0.28, 0.25), vec3(0.42, 0.46, 0.54), hemi);\n"
     "  vec3 c = base * (amb + vec3(1.0, 0.97, 0.90) * (0.80 * diff * sh)) + vec3(spec * sh);\n"
@@ -160,7 +167,7 @@ struct rr_scene {
     int samples;
     const rc_snap_header *h;
     const rr_track *tr;
-    prog_lit lit, grd;
+    prog_lit lit, obs, grd;
     GLint grd_amb, grd_diff;
     /* the ground outside the shadow map's footprint: the same shader without
      * the shadow taps (llvmpipe runs both sides of a branch, so a uniform
@@ -288,10 +295,15 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     }
     {
         char src[4096];
-        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS %d\n%s",
+        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS %d\n#define MATTE 0\n%s",
                  o->shadow_size > 0, FS_LIT);
         s->lit.id = rr_gl_program(VS_LIT, src, err, errlen);
         if (!s->lit.id)
+            goto fail;
+        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS %d\n#define MATTE 1\n%s",
+                 o->shadow_size > 0, FS_LIT);
+        s->obs.id = rr_gl_program(VS_LIT, src, err, errlen);
+        if (!s->obs.id)
             goto fail;
         snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 1\n%s", FS_GROUND);
         s->grd.id = rr_gl_program(VS_GROUND, src, err, errlen);
@@ -303,6 +315,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
             goto fail;
     }
     lit_locs(&s->lit);
+    lit_locs(&s->obs);
     lit_locs(&s->grd);
     s->grd_amb = glGetUniformLocation(s->grd.id, "u_amb");
     s->grd_diff = glGetUniformLocation(s->grd.id, "u_diff");
@@ -516,6 +529,8 @@ void rr_scene_destroy(rr_scene *s)
         rr_mesh_free(ms[i]);
     if (s->lit.id)
         glDeleteProgram(s->lit.id);
+    if (s->obs.id)
+        glDeleteProgram(s->obs.id);
     if (s->grd.id)
         glDeleteProgram(s->grd.id);
     if (s->grd_ns.id)
@@ -577,7 +592,8 @@ static void mat3_vec(const double A[9], const double v[3], double o[3])
 typedef struct draw_ctx {
     rr_scene *s;
     int depth_pass;
-    int lod; /* the vehicle's level of detail */
+    int lod;              /* the vehicle's level of detail */
+    const prog_lit *prog; /* the colour pass's program (bound) */
 } draw_ctx;
 
 /* Draws mesh g with x -> R*(s.*x) + t in the current pass. */
@@ -595,10 +611,10 @@ static void draw(draw_ctx *c, const rr_mesh *g, const double R[9], const double 
                 double k = sc ? sc[j] : 1.0;
                 nm[j * 3 + i] = (float)(v / (k != 0 ? k : 1.0));
             }
-        glUniformMatrix4fv(c->s->lit.model, 1, GL_FALSE, M.m);
-        glUniformMatrix3fv(c->s->lit.nmat, 1, GL_FALSE, nm);
-        glUniform4fv(c->s->lit.color, 1, rgba);
-        glUniform1i(c->s->lit.mode, mode);
+        glUniformMatrix4fv(c->prog->model, 1, GL_FALSE, M.m);
+        glUniformMatrix3fv(c->prog->nmat, 1, GL_FALSE, nm);
+        glUniform4fv(c->prog->color, 1, rgba);
+        glUniform1i(c->prog->mode, mode);
     }
     rr_mesh_draw(g);
 }
@@ -929,7 +945,7 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     glPolygonOffset(1.5f, 2.0f);
     glUseProgram(s->depth_prog);
     glUniformMatrix4fv((GLint)s->dp_light, 1, GL_FALSE, s->light_vp.m);
-    draw_ctx c = {s, 1, 1}; /* 7 m map, 6.8 mm texels: the LOD is exact enough */
+    draw_ctx c = {s, 1, 1, NULL}; /* 7 m map, 6.8 mm texels: the LOD is exact enough */
     draw_obstacles(&c);
     draw_vehicle(&c, f);
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -1140,6 +1156,17 @@ static double vehicle_pixels(const rr_scene *s, const rr_view *v)
     return fmax((hi[0] - lo[0]) * 0.5 * v->w, (hi[1] - lo[1]) * 0.5 * v->h);
 }
 
+/* Binds a lit program and sets its per-view uniforms. */
+static void view_uniforms(const rr_scene *s, const prog_lit *p, const rr_view *v)
+{
+    glUseProgram(p->id);
+    glUniformMatrix4fv(p->vp, 1, GL_FALSE, v->vp.m);
+    glUniformMatrix4fv(p->light, 1, GL_FALSE, s->light_tex.m);
+    glUniform3f(p->ldir, (float)s->ldir[0], (float)s->ldir[1], (float)s->ldir[2]);
+    glUniform3f(p->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
+    glUniform1i(p->shadow, 0);
+}
+
 void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
 {
     set_pose(s, f);
@@ -1153,18 +1180,18 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     /* colour needs no clear: the sky, drawn at the far plane behind
      * everything, covers every pixel the scene leaves */
     glClear(GL_DEPTH_BUFFER_BIT);
-    prog_lit *p = &s->lit;
-    glUseProgram(p->id);
-    glUniformMatrix4fv(p->vp, 1, GL_FALSE, v->vp.m);
-    glUniformMatrix4fv(p->light, 1, GL_FALSE, s->light_tex.m);
-    glUniform3f(p->ldir, (float)s->ldir[0], (float)s->ldir[1], (float)s->ldir[2]);
-    glUniform3f(p->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
-    glUniform1i(p->shadow, 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
-    draw_ctx c = {s, 0, vehicle_pixels(s, v) < LOD_PIXELS};
+    prog_lit *p = &s->lit;
+    int lod = vehicle_pixels(s, v) < LOD_PIXELS;
+    if (s->h->n_obstacles > 0) {
+        view_uniforms(s, &s->obs, v);
+        draw_ctx co = {s, 0, lod, &s->obs};
+        draw_obstacles(&co);
+    }
+    view_uniforms(s, p, v);
+    draw_ctx c = {s, 0, lod, p};
 
-    draw_obstacles(&c);
     /* ground markers: launch point, touchdown point (once reached) */
     const rr_track *tr = s->tr;
     const double up_n[3] = {0, 0, -1};
