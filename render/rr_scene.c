@@ -167,7 +167,7 @@ struct rr_scene {
     int samples;
     const rc_snap_header *h;
     const rr_track *tr;
-    prog_lit lit, obs, grd;
+    prog_lit lit, obs, obs_ns, grd;
     GLint grd_amb, grd_diff;
     /* the ground outside the shadow map's footprint: the same shader without
      * the shadow taps (llvmpipe runs both sides of a branch, so a uniform
@@ -197,6 +197,11 @@ struct rr_scene {
      * each obstacle's in inertial axes */
     box3 veh_body;
     box3 obst_box[RC_SNAP_MAX_OBSTACLES];
+    /* obstacle i can receive a shadow from another obstacle (obst_static)
+     * or, this frame, from the vehicle (obst_taps): only then is it drawn
+     * with the shadow taps (a convex obstacle does not shadow itself
+     * beyond its unlit side, which the taps leave unlit anyway) */
+    int obst_static[RC_SNAP_MAX_OBSTACLES], obst_taps[RC_SNAP_MAX_OBSTACLES];
     rr_mat4 light_vp;  /* the shadow pass's view-projection */
     rr_mat4 light_tex; /* the same into texture space, [0,1]^3, for the taps */
     double ldir[3];
@@ -275,6 +280,23 @@ static void vehicle_box(const rr_scene *s, box3 *b)
     }
 }
 
+/* Whether the shadow of caster box c can fall on receiver box r: the
+ * caster swept away from the sun down to the ground is inside the bounds of
+ * c and of c moved by that sweep; those bounds must meet r's. */
+static int shadow_reaches(const rr_scene *s, const box3 *c, const box3 *r)
+{
+    if (!(c->lo[0] <= c->hi[0]) || !(r->lo[0] <= r->hi[0]) || s->ldir[2] >= 0)
+        return 1; /* empty or no sun above: be conservative */
+    double T = fmax(c->lo[2] / s->ldir[2], 0.0); /* the highest point reaches z = 0 */
+    for (int i = 0; i < 3; i++) {
+        double a = c->lo[i] - T * s->ldir[i], b = c->hi[i] - T * s->ldir[i];
+        double lo = fmin(c->lo[i], fmin(a, b)), hi = fmax(c->hi[i], fmax(a, b));
+        if (hi < r->lo[i] || lo > r->hi[i])
+            return 0;
+    }
+    return 1;
+}
+
 rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_scene_opts *o,
                           char *err, size_t errlen)
 {
@@ -305,6 +327,11 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         s->obs.id = rr_gl_program(VS_LIT, src, err, errlen);
         if (!s->obs.id)
             goto fail;
+        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 0\n#define MATTE 1\n%s",
+                 FS_LIT);
+        s->obs_ns.id = rr_gl_program(VS_LIT, src, err, errlen);
+        if (!s->obs_ns.id)
+            goto fail;
         snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 1\n%s", FS_GROUND);
         s->grd.id = rr_gl_program(VS_GROUND, src, err, errlen);
         if (!s->grd.id)
@@ -316,6 +343,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     }
     lit_locs(&s->lit);
     lit_locs(&s->obs);
+    lit_locs(&s->obs_ns);
     lit_locs(&s->grd);
     s->grd_amb = glGetUniformLocation(s->grd.id, "u_amb");
     s->grd_diff = glGetUniformLocation(s->grd.id, "u_diff");
@@ -505,6 +533,10 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     s->ldir[1] = 0.45;
     s->ldir[2] = -1.0;
     rr_v3_normalize(s->ldir);
+    for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
+        for (uint32_t j = 0; j < h->n_obstacles && j < RC_SNAP_MAX_OBSTACLES; j++)
+            if (j != i && shadow_reaches(s, &s->obst_box[j], &s->obst_box[i]))
+                s->obst_static[i] = 1;
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
         snprintf(err, errlen, "OpenGL error 0x%x while setting up the scene", (unsigned)e);
@@ -531,6 +563,8 @@ void rr_scene_destroy(rr_scene *s)
         glDeleteProgram(s->lit.id);
     if (s->obs.id)
         glDeleteProgram(s->obs.id);
+    if (s->obs_ns.id)
+        glDeleteProgram(s->obs_ns.id);
     if (s->grd.id)
         glDeleteProgram(s->grd.id);
     if (s->grd_ns.id)
@@ -691,10 +725,14 @@ static const float C_SEP[4] = {0.95f, 0.85f, 0.10f, 1};
 static const float C_NORMAL[4] = {0.15f, 0.35f, 1.00f, 1};
 static const float C_FRICTION[4] = {1.00f, 0.55f, 0.00f, 1};
 
-static void draw_obstacles(draw_ctx *c)
+/* The obstacles: all (taps < 0), or those drawn without (0) or with (1)
+ * shadow taps this frame. */
+static void draw_obstacles(draw_ctx *c, int taps)
 {
     const rc_snap_header *h = c->s->h;
     for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++) {
+        if (taps >= 0 && c->s->obst_taps[i] != taps)
+            continue;
         const rc_snap_obstacle *ob = &h->obstacles[i];
         const double *p = ob->p;
         if (ob->kind == RC_OBS_PLANE) {
@@ -913,6 +951,11 @@ static void ground_update(rr_scene *s, const double ctr[3], double E);
 void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
 {
     set_pose(s, f);
+    box3 vb;
+    vehicle_box(s, &vb);
+    for (uint32_t i = 0; i < s->h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
+        s->obst_taps[i] = s->o.shadow_size > 0 &&
+                          (s->obst_static[i] || shadow_reaches(s, &vb, &s->obst_box[i]));
     if (!s->o.shadow_size) {
         const double z[3] = {0, 0, 0};
         ground_update(s, z, 0);
@@ -946,7 +989,7 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     glUseProgram(s->depth_prog);
     glUniformMatrix4fv((GLint)s->dp_light, 1, GL_FALSE, s->light_vp.m);
     draw_ctx c = {s, 1, 1, NULL}; /* 7 m map, 6.8 mm texels: the LOD is exact enough */
-    draw_obstacles(&c);
+    draw_obstacles(&c, -1);
     draw_vehicle(&c, f);
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
@@ -1185,9 +1228,13 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     prog_lit *p = &s->lit;
     int lod = vehicle_pixels(s, v) < LOD_PIXELS;
     if (s->h->n_obstacles > 0) {
+        /* the obstacles no shadow can reach this frame without the taps */
+        view_uniforms(s, &s->obs_ns, v);
+        draw_ctx cn = {s, 0, lod, &s->obs_ns};
+        draw_obstacles(&cn, 0);
         view_uniforms(s, &s->obs, v);
         draw_ctx co = {s, 0, lod, &s->obs};
-        draw_obstacles(&co);
+        draw_obstacles(&co, 1);
     }
     view_uniforms(s, p, v);
     draw_ctx c = {s, 0, lod, p};
