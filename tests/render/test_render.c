@@ -394,7 +394,12 @@ static void test_memory_flat(void **state)
     fprintf(stderr, "RSS: frame 100 %ld kB, frame 1000 %ld kB, peak %ld kB\n", m.at100,
             m.at1000, m.peak);
     assert_true(m.at100 > 0 && m.at1000 > 0);
-    long slack = 2048; /* < 2 MB growth over 900 frames */
+    /* < 4 MB growth over 900 frames: a leaked frame buffer (36 kB here)
+     * would be 32 MB.  What does grow: the MP4 index (about 60 bytes a
+     * frame, kept for the moov box) and, early on, the render workers'
+     * heaps, which settle in steps of about 1 MB over the first few hundred
+     * frames (1.7-2.1 MB in all with two workers, 1.0 MB with one) */
+    long slack = 4096;
 #if defined(__SANITIZE_ADDRESS__)
     /* ASan's quarantine keeps freed blocks (RSS grows ~8 MB here); the strict
      * bound holds with ASAN_OPTIONS=quarantine_size_mb=0 */
