@@ -52,10 +52,10 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: bench_render [frames] [runs] [WxH]\n");
         return 2;
     }
-    const char *aa = argc > 4 ? argv[4] : "msaa";
-    int shadow = argc > 5 ? atoi(argv[5]) : 1024;
+    const char *aa = argc > 4 && strcmp(argv[4], "-") ? argv[4] : "msaa";
+    int shadow = argc > 5 && strcmp(argv[5], "-") ? atoi(argv[5]) : 1024;
     const char *preset = argc > 6 && strcmp(argv[6], "-") ? argv[6] : NULL;
-    int workers = argc > 7 ? atoi(argv[7]) : 0;
+    int workers = argc > 7 && strcmp(argv[7], "-") ? atoi(argv[7]) : 0;
     const char *given = argc > 8 && strcmp(argv[8], "-") ? argv[8] : NULL;
     if (strcmp(aa, "msaa") && strcmp(aa, "fxaa") && strcmp(aa, "none")) {
         fprintf(stderr, "usage: bench_render [frames] [runs] [WxH] [msaa|fxaa|none] [shadow]\n");
