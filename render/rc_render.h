@@ -34,7 +34,8 @@ typedef struct rc_render_opts {
     int verbose;        /* progress on stderr */
     uint64_t max_frames;/* 0 = all (benchmarks) */
     int render_only;    /* benchmarks: draw every video frame, write nothing */
-    /* called after each video/every-frame frame is complete (tests: RSS) */
+    /* called after each video/every-frame frame is complete (tests: RSS);
+     * from a render worker's thread, one call at a time, in frame order */
     void (*on_frame)(void *user, uint64_t i, uint64_t n);
     void *user;
 } rc_render_opts;
