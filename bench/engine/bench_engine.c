@@ -11,20 +11,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench.h"
 #include "rotochute.h"
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 int main(int argc, char **argv)
 {
@@ -63,14 +51,14 @@ int main(int argc, char **argv)
         rc_summary sum;
         rc_run_options opt = {0};
         for (int r = 0; r < runs; r++) {
-            double t0 = now();
+            double t0 = bench_now();
             if (rc_run(s, &opt, &sum, &err)) {
                 fprintf(stderr, "bench_engine: %s\n", err.msg);
                 return 1;
             }
-            t[r] = now() - t0;
+            t[r] = bench_now() - t0;
         }
-        qsort(t, (size_t)runs, sizeof *t, cmp);
+        qsort(t, (size_t)runs, sizeof *t, bench_cmp);
         double med = t[runs / 2];
         printf("%-14s %6d %10.2f %10.2f %10.2f %12ld %10.0f\n", rc_scene_name(s), runs, med * 1e3,
                t[0] * 1e3, t[runs - 1] * 1e3, sum.steps, med / (double)sum.steps * 1e9);

@@ -14,27 +14,9 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench.h"
 #include "rr_fxaa.h"
 #include "rr_png.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 static void put(uint8_t *img, int w, int h, int x, int y, int r, int g, int b)
 {
@@ -165,17 +147,17 @@ int main(int argc, char **argv)
     double ms[2][MAXRUNS];
     for (int r = 0; r < runs; r++)
         for (int t = 0; t < 2; t++) {
-            double t0 = now();
+            double t0 = bench_now();
             for (int k = 0; k < reps; k++)
                 rr_fxaa_apply(f[t], src[k % nimg], dst, 4 * W);
-            ms[t][r] = 1e3 * (now() - t0) / reps;
+            ms[t][r] = 1e3 * (bench_now() - t0) / reps;
         }
     printf("bench_fxaa: %dx%d, %s (%d frame%s; %.1f %% of the pixels changed), "
            "%d runs x %d frames\n",
            W, H, argc > 3 ? "PNG input" : "synthetic input", nimg, nimg > 1 ? "s" : "",
            100.0 * (double)changed / ((double)nimg * W * H), runs, reps);
-    printf("1 thread:  %.2f ms per frame (median)\n", median(ms[0], runs));
-    printf("2 threads: %.2f ms per frame (median)\n", median(ms[1], runs));
+    printf("1 thread:  %.2f ms per frame (median)\n", bench_median(ms[0], runs));
+    printf("2 threads: %.2f ms per frame (median)\n", bench_median(ms[1], runs));
     for (int i = 0; i < nimg; i++)
         free(src[i]);
     free(src);

@@ -14,15 +14,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench.h"
 #include "rc_render.h"
 #include "rt_synth.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static double cpu(void)
 {
@@ -30,18 +24,6 @@ static double cpu(void)
     getrusage(RUSAGE_SELF, &ru);
     return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
            (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, int n)
-{
-    qsort(v, (size_t)n, sizeof *v, cmp);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 int main(int argc, char **argv)
@@ -100,17 +82,17 @@ int main(int argc, char **argv)
                 nw = 1;
             rc_render_opts o1 = o;
             o1.max_frames = (uint64_t)nw;
-            double c0 = cpu(), t0 = now();
+            double c0 = cpu(), t0 = bench_now();
             if (rc_render(snap, &o1, err, sizeof err) != 0) {
                 fprintf(stderr, "bench_render: %s\n", err);
                 return 1;
             }
-            double t1 = now(), c1 = cpu();
+            double t1 = bench_now(), c1 = cpu();
             if (rc_render(snap, &o, err, sizeof err) != 0) {
                 fprintf(stderr, "bench_render: %s\n", err);
                 return 1;
             }
-            double t2 = now(), c2 = cpu();
+            double t2 = bench_now(), c2 = cpu();
             int dn = frames - nw > 0 ? frames - nw : 1;
             double per = ((t2 - t1) - (t1 - t0)) / dn;
             (pass == 0 ? fr : fe)[r] = per > 0 ? 1.0 / per : 0;
@@ -131,11 +113,11 @@ int main(int argc, char **argv)
     printf("bench_render: %s; %dx%d, shadows %d, AA %s, HUD, follow camera, %d render workers; "
            "%d frames x %d runs\n", given ? given : "synthetic hop with 3 obstacles", W, H, shadow,
            aa, rc_render_workers(&d), frames, runs);
-    printf("render only:     %.1f fps (median)\n", median(fr, runs));
-    printf("render + encode: %.1f fps (median; x264 %s crf %d, %d thread)\n", median(fe, runs),
+    printf("render only:     %.1f fps (median)\n", bench_median(fr, runs));
+    printf("render + encode: %.1f fps (median; x264 %s crf %d, %d thread)\n", bench_median(fe, runs),
            preset ? preset : d.preset, d.crf, d.threads);
     printf("CPU time per frame (all threads): render %.1f ms, render + encode %.1f ms\n",
-           median(cr, runs), median(ce, runs));
+           bench_median(cr, runs), bench_median(ce, runs));
     printf("peak RSS:        %.1f MB\n", (double)ru.ru_maxrss / 1024.0);
     printf("load average at end: %.2f on %ld cores\n", load[0], sysconf(_SC_NPROCESSORS_ONLN));
     remove(mp4);

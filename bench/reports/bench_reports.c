@@ -11,20 +11,8 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include "bench.h"
 #include "rp_report.h"
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 /* Runs the report `runs` times; wall and CPU seconds of each, sorted, into
  * t and cpu. Returns -1 (message printed) if a run fails. */
@@ -33,16 +21,16 @@ static int time_report(const rp_options *opt, const rp_paper_inputs *in, int run
 {
     for (int i = 0; i < runs; i++) {
         rp_error e;
-        double c0 = (double)clock() / CLOCKS_PER_SEC, t0 = now_s();
+        double c0 = (double)clock() / CLOCKS_PER_SEC, t0 = bench_now();
         if (rp_report_paper(opt, in, &e) != 0) {
             fprintf(stderr, "bench_reports: %s\n", e.msg);
             return -1;
         }
-        t[i] = now_s() - t0;
+        t[i] = bench_now() - t0;
         cpu[i] = (double)clock() / CLOCKS_PER_SEC - c0;
     }
-    qsort(t, (size_t)runs, sizeof *t, cmp);
-    qsort(cpu, (size_t)runs, sizeof *cpu, cmp);
+    qsort(t, (size_t)runs, sizeof *t, bench_cmp);
+    qsort(cpu, (size_t)runs, sizeof *cpu, bench_cmp);
     return 0;
 }
 
@@ -147,15 +135,15 @@ int main(int argc, char **argv)
              RP_MPL_SCRIPT, work, work, work);
     double m[3];
     for (int i = 0; i < 3; i++) {
-        double t0 = now_s();
+        double t0 = bench_now();
         int rc = system(cmd);
-        m[i] = now_s() - t0;
+        m[i] = bench_now() - t0;
         if (rc != 0) {
             fprintf(stderr, "bench_reports: matplotlib run failed (see %s/bench_mpl.log)\n", work);
             return 1;
         }
     }
-    qsort(m, 3, sizeof *m, cmp);
+    qsort(m, 3, sizeof *m, bench_cmp);
     struct rusage ru;
     getrusage(RUSAGE_CHILDREN, &ru);
     double mcpu = ((double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
