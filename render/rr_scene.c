@@ -162,6 +162,11 @@ typedef struct prog_lit {
     GLint model, nmat, vp, light, color, ldir, eye, mode, shadow;
 } prog_lit;
 
+/* Where a shadow can fall on the ground: one convex polygon per caster (the
+ * vehicle, each obstacle), clipped to the shadow map. */
+#define GROUND_NPOLY (1 + RC_SNAP_MAX_OBSTACLES)
+#define GROUND_POLY_MAX 16
+
 struct rr_scene {
     rr_scene_opts o;
     int samples;
@@ -174,7 +179,9 @@ struct rr_scene {
      * switch would still pay for the four texture fetches) */
     prog_lit grd_ns;
     GLint grd_ns_amb, grd_ns_diff;
-    GLuint gq_vao, gq_vbo, gq_ebo; /* 8 vertices: inner rectangle, ring around it */
+    /* the ground: its square (vertices 0-3), then this frame's shadow
+     * polygons (fans of up to GROUND_POLY_MAX vertices each) */
+    GLuint gq_vao, gq_vbo;
     GLuint depth_prog, dp_model, dp_light;
     GLuint sky_prog, sky_vao;
     GLint sky_f, sky_r, sky_u, sky_t, sky_poly;
@@ -183,7 +190,7 @@ struct rr_scene {
     uint8_t *raw; /* --aa fxaa: the read-back image before the filter */
     rr_fxaa *fxaa;
     double gx[2], gy[2]; /* the ground's extent */
-    int n_inner;         /* ground indices drawn with shadows (0 or 6) */
+    int n_poly, poly_first[GROUND_NPOLY], poly_count[GROUND_NPOLY];
     rr_mesh base, cushion, cage, cyl, cone, sphere, box, disc, path;
     rr_mesh lod_base, lod_cushion, lod_cage; /* hull_visual_lod.obj */
     int have_path;
@@ -415,19 +422,16 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     rr_prim_disc(&m, 48);
     bad |= upload(&s->disc, &m);
     {
-        /* the ground, 300 m square around the launch point (vertices per
-         * frame, ground_update): inner rectangle (0-3), the ring to the edge (4-7) */
+        /* the ground, 300 m square around the launch point, and the shadow
+         * polygons (vertices per frame, ground_update) */
         double cx = tr->launch_xyz[0], cy = tr->launch_xyz[1], E = 150;
-        static const uint32_t qi[30] = {0, 1, 2, 0, 2, 3, 4, 5, 1, 4, 1, 0, 5, 6, 2, 5, 2, 1,
-                                        6, 7, 3, 6, 3, 2, 7, 4, 0, 7, 0, 3};
         glGenVertexArrays(1, &s->gq_vao);
         glBindVertexArray(s->gq_vao);
         glGenBuffers(1, &s->gq_vbo);
         glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
-        glBufferData(GL_ARRAY_BUFFER, 8 * 6 * sizeof(float), NULL, GL_STREAM_DRAW);
-        glGenBuffers(1, &s->gq_ebo);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->gq_ebo);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof qi, qi, GL_STATIC_DRAW);
+        glBufferData(GL_ARRAY_BUFFER,
+                     (4 + GROUND_NPOLY * GROUND_POLY_MAX) * 6 * sizeof(float), NULL,
+                     GL_STREAM_DRAW);
         rr_vertex_layout();
         glBindVertexArray(0);
         s->gx[0] = cx - E;
@@ -491,9 +495,11 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rb_color);
     glGenRenderbuffers(1, &s->rb_depth);
     glBindRenderbuffer(GL_RENDERBUFFER, s->rb_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s->samples, GL_DEPTH_COMPONENT24, o->width,
+    /* with stencil: the ground's shadow polygons mark their pixels (draw_ground) */
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, s->samples, GL_DEPTH24_STENCIL8, o->width,
                                      o->height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s->rb_depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              s->rb_depth);
     if (fbo_complete(err, errlen, "multisampled") != 0)
         goto fail;
     glGenFramebuffers(1, &s->fbo_res);
@@ -573,8 +579,6 @@ void rr_scene_destroy(rr_scene *s)
         glDeleteVertexArrays(1, &s->gq_vao);
     if (s->gq_vbo)
         glDeleteBuffers(1, &s->gq_vbo);
-    if (s->gq_ebo)
-        glDeleteBuffers(1, &s->gq_ebo);
     if (s->depth_prog)
         glDeleteProgram(s->depth_prog);
     if (s->sky_prog)
@@ -1034,42 +1038,131 @@ static void draw_ground(rr_scene *s, const rr_view *v)
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
     glBindVertexArray(s->gq_vao);
-    if (s->n_inner) {
+    if (s->n_poly) {
         ground_uniforms(s, v, &s->grd, s->grd_amb, s->grd_diff);
-        glDrawElements(GL_TRIANGLES, s->n_inner, GL_UNSIGNED_INT, (void *)0);
+        /* the polygons mark the pixels they draw in the stencil; the square
+         * after them skips those (early stencil test: no shader there) */
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_ALWAYS, 1, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        for (int k = 0; k < s->n_poly; k++)
+            glDrawArrays(GL_TRIANGLE_FAN, s->poly_first[k], s->poly_count[k]);
+        glStencilFunc(GL_NOTEQUAL, 1, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     }
     ground_uniforms(s, v, &s->grd_ns, s->grd_ns_amb, s->grd_ns_diff);
-    glDrawElements(GL_TRIANGLES, 30 - s->n_inner, GL_UNSIGNED_INT,
-                   (void *)((size_t)s->n_inner * sizeof(uint32_t)));
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    glDisable(GL_STENCIL_TEST);
 }
 
-/* Adds to the 2-D box (lo, hi) the shadow on z = 0 of box b (its part above
- * the ground) along the sun. */
-static void add_shadow(const rr_scene *s, const box3 *b, double lo[2], double hi[2])
+/* 2-D cross product of (a - o) and (b - o). */
+static double cross2(const double o[2], const double a[2], const double b[2])
 {
-    for (int k = 0; k < 8; k++) {
-        double p[3];
-        box_corner(b, k, p);
-        p[2] = fmin(p[2], 0.0);
-        double t = p[2] / s->ldir[2];
-        for (int i = 0; i < 2; i++) {
-            double q = p[i] - t * s->ldir[i];
-            lo[i] = fmin(lo[i], q);
-            hi[i] = fmax(hi[i], q);
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+/* The convex hull of n <= 8 points (monotone chain), counter-clockwise, into
+ * h (room for n + 1); returns its vertex count. */
+static int hull2(double p[][2], int n, double h[][2])
+{
+    for (int i = 1; i < n; i++) /* insertion sort by x, then y */
+        for (int j = i; j > 0 && (p[j][0] < p[j - 1][0] ||
+                                  (p[j][0] == p[j - 1][0] && p[j][1] < p[j - 1][1]));
+             j--) {
+            double t0 = p[j][0], t1 = p[j][1];
+            p[j][0] = p[j - 1][0];
+            p[j][1] = p[j - 1][1];
+            p[j - 1][0] = t0;
+            p[j - 1][1] = t1;
+        }
+    int k = 0;
+    for (int i = 0; i < n; i++) { /* lower chain */
+        while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+            k--;
+        h[k][0] = p[i][0];
+        h[k++][1] = p[i][1];
+    }
+    for (int i = n - 2, lo = k + 1; i >= 0; i--) { /* upper chain */
+        while (k >= lo && cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+            k--;
+        h[k][0] = p[i][0];
+        h[k++][1] = p[i][1];
+    }
+    return k > 1 ? k - 1 : k; /* the last point repeats the first */
+}
+
+/* Clips the convex polygon q (n vertices) to the half-plane sgn * (x_axis -
+ * c) <= 0 into r; returns the new count (at most n + 1). */
+static int clip2(double q[][2], int n, int axis, double c, double sgn, double r[][2])
+{
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        const double *a = q[i], *b = q[(i + 1) % n];
+        double da = sgn * (a[axis] - c), db = sgn * (b[axis] - c);
+        if (da <= 0) {
+            r[m][0] = a[0];
+            r[m++][1] = a[1];
+        }
+        if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
+            double t = da / (da - db);
+            r[m][0] = a[0] + t * (b[0] - a[0]);
+            r[m++][1] = a[1] + t * (b[1] - a[1]);
         }
     }
+    return m;
 }
 
-/* Ground vertices for this frame: inner rectangle = where a shadow can fall:
- * the shadows on z = 0 of the casters' boxes (vehicle, obstacles), with a
- * margin for the filter taps, within the shadow map's footprint, clamped to
- * the ground.  Everywhere else the shadow term is 1, and the shader without
- * the taps gives the same picture. */
+/* The polygon on z = 0 where box b (grown by pad, its part above the
+ * ground) can cast a shadow along the sun, clipped to the rectangle
+ * [lo, hi]: into out (GROUND_POLY_MAX vertices of room); returns the count
+ * (0 when empty).  A shadow of the grown box covers every point within pad
+ * of the box's own shadow, the margin for the filter taps. */
+static int shadow_poly(const rr_scene *s, const box3 *b, double pad, const double lo[2],
+                       const double hi[2], double out[][2])
+{
+    if (!(b->lo[0] <= b->hi[0]))
+        return 0;
+    box3 g = *b;
+    for (int i = 0; i < 3; i++) {
+        g.lo[i] -= pad;
+        g.hi[i] += pad;
+    }
+    double pts[8][2], A[GROUND_POLY_MAX][2], B[GROUND_POLY_MAX][2];
+    for (int k = 0; k < 8; k++) {
+        double p[3];
+        box_corner(&g, k, p);
+        p[2] = fmin(p[2], 0.0);
+        double t = p[2] / s->ldir[2];
+        pts[k][0] = p[0] - t * s->ldir[0];
+        pts[k][1] = p[1] - t * s->ldir[1];
+    }
+    int n = hull2(pts, 8, A); /* <= 8 vertices; each clip adds at most one */
+    n = clip2(A, n, 0, lo[0], -1, B);
+    n = clip2(B, n, 0, hi[0], 1, A);
+    n = clip2(A, n, 1, lo[1], -1, B);
+    n = clip2(B, n, 1, hi[1], 1, out);
+    return n >= 3 ? n : 0;
+}
+
+/* Ground vertices for this frame: the ground square, then one polygon per
+ * caster (vehicle, obstacles) where its shadow can fall, with a margin for
+ * the filter taps, within the shadow map's footprint and the ground.  The
+ * polygons are drawn with the shadow taps; everywhere else the shadow term
+ * is 1, and the shader without the taps gives the same picture. */
 static void ground_update(rr_scene *s, const double ctr[3], double E)
 {
-    double lo[2] = {s->gx[1], s->gy[1]}, hi[2] = {s->gx[0], s->gy[0]};
+    float vb[(4 + GROUND_NPOLY * GROUND_POLY_MAX) * 6];
+    const double sq[4][2] = {{s->gx[0], s->gy[0]}, {s->gx[1], s->gy[0]},
+                             {s->gx[1], s->gy[1]}, {s->gx[0], s->gy[1]}};
+    int nv = 0;
+    for (int k = 0; k < 4; k++, nv++) {
+        const float vk[6] = {(float)sq[k][0], (float)sq[k][1], 0, 0, 0, -1};
+        memcpy(vb + 6 * nv, vk, sizeof vk);
+    }
+    s->n_poly = 0;
     if (s->o.shadow_size > 0) {
-        double mlo[2] = {INFINITY, INFINITY}, mhi[2] = {-INFINITY, -INFINITY};
+        /* the map's footprint on the ground, within the ground */
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
         double f[3] = {-s->ldir[0], -s->ldir[1], -s->ldir[2]}, sx[3], u[3];
         const double up[3] = {1, 0, 0};
         rr_v3_cross(f, up, sx);
@@ -1082,37 +1175,34 @@ static void ground_update(rr_scene *s, const double ctr[3], double E)
             double t = p[2] / s->ldir[2];
             for (int i = 0; i < 2; i++) {
                 double q = p[i] - t * s->ldir[i];
-                mlo[i] = fmin(mlo[i], q);
-                mhi[i] = fmax(mhi[i], q);
+                lo[i] = fmin(lo[i], q);
+                hi[i] = fmax(hi[i], q);
             }
         }
-        box3 vb;
-        vehicle_box(s, &vb);
-        add_shadow(s, &vb, lo, hi);
+        lo[0] = fmax(lo[0], s->gx[0]);
+        hi[0] = fmin(hi[0], s->gx[1]);
+        lo[1] = fmax(lo[1], s->gy[0]);
+        hi[1] = fmin(hi[1], s->gy[1]);
+        box3 casters[GROUND_NPOLY];
+        int nc = 0;
+        vehicle_box(s, &casters[nc++]);
         for (uint32_t i = 0; i < s->h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
-            add_shadow(s, &s->obst_box[i], lo, hi);
-        const double pad = 0.05;
-        lo[0] = fmax(fmax(lo[0] - pad, mlo[0]), s->gx[0]);
-        hi[0] = fmin(fmin(hi[0] + pad, mhi[0]), s->gx[1]);
-        lo[1] = fmax(fmax(lo[1] - pad, mlo[1]), s->gy[0]);
-        hi[1] = fmin(fmin(hi[1] + pad, mhi[1]), s->gy[1]);
-    }
-    if (!(lo[0] < hi[0] && lo[1] < hi[1])) { /* no shadows: an empty inner rectangle */
-        lo[0] = hi[0] = s->gx[0];
-        lo[1] = hi[1] = s->gy[0];
-        s->n_inner = 0;
-    } else {
-        s->n_inner = 6;
-    }
-    const double xs[8] = {lo[0], hi[0], hi[0], lo[0], s->gx[0], s->gx[1], s->gx[1], s->gx[0]};
-    const double ys[8] = {lo[1], lo[1], hi[1], hi[1], s->gy[0], s->gy[0], s->gy[1], s->gy[1]};
-    float vb[48];
-    for (int k = 0; k < 8; k++) {
-        const float vk[6] = {(float)xs[k], (float)ys[k], 0, 0, 0, -1};
-        memcpy(vb + 6 * k, vk, sizeof vk);
+            casters[nc++] = s->obst_box[i];
+        for (int c = 0; c < nc; c++) {
+            double poly[GROUND_POLY_MAX][2];
+            int n = shadow_poly(s, &casters[c], 0.05, lo, hi, poly);
+            if (n == 0)
+                continue;
+            s->poly_first[s->n_poly] = nv;
+            s->poly_count[s->n_poly++] = n;
+            for (int k = 0; k < n; k++, nv++) {
+                const float vk[6] = {(float)poly[k][0], (float)poly[k][1], 0, 0, 0, -1};
+                memcpy(vb + 6 * nv, vk, sizeof vk);
+            }
+        }
     }
     glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof vb, vb);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, (size_t)nv * 6 * sizeof(float), vb);
 }
 
 /* The sky at the far plane, drawn after the opaque scene so early depth
@@ -1222,7 +1312,7 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     bind_view(s, s->fbo_ms, v);
     /* colour needs no clear: the sky, drawn at the far plane behind
      * everything, covers every pixel the scene leaves */
-    glClear(GL_DEPTH_BUFFER_BIT);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
     prog_lit *p = &s->lit;
