@@ -174,9 +174,9 @@ struct rr_scene {
     const rr_track *tr;
     prog_lit lit, obs, obs_ns, grd;
     GLint grd_amb, grd_diff;
-    /* the ground outside the shadow map's footprint: the same shader without
-     * the shadow taps (llvmpipe runs both sides of a branch, so a uniform
-     * switch would still pay for the four texture fetches) */
+    /* the ground outside the shadow polygons: the same shader compiled
+     * without the shadow tap (llvmpipe runs both sides of a branch, so a
+     * uniform switch would still pay for the fetch) */
     prog_lit grd_ns;
     GLint grd_ns_amb, grd_ns_diff;
     /* the ground: its square (vertices 0-3), then this frame's shadow
@@ -199,7 +199,7 @@ struct rr_scene {
      * of every sample; a ballistic arc needs few, and the rocking and rest
      * would otherwise be thousands of triangles on a few pixels) */
     size_t *path_kept;
-    /* the shadow casters' bounds, for the ground's shadowed rectangle: the
+    /* the shadow casters' bounds, for the ground's shadow polygons: the
      * vehicle's in body axes about its mesh origin (hull, cage, rotors),
      * each obstacle's in inertial axes */
     box3 veh_body;
@@ -287,6 +287,28 @@ static void vehicle_box(const rr_scene *s, box3 *b)
     }
 }
 
+/* A ground vertex: position (x, y, 0), normal up (z is down). */
+static void ground_vertex(float *v, double x, double y)
+{
+    const float vk[6] = {(float)x, (float)y, 0, 0, 0, -1};
+    memcpy(v, vk, sizeof vk);
+}
+
+/* Compiles fragment shader fs (no #version line) with SHADOWS and MATTE
+ * defined as given, links it with vs, and looks up its uniforms. */
+static int variant(prog_lit *p, const char *vs, const char *fs, int shadows, int matte, char *err,
+                   size_t errlen)
+{
+    char src[4096];
+    snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS %d\n#define MATTE %d\n%s",
+             shadows, matte, fs);
+    p->id = rr_gl_program(vs, src, err, errlen);
+    if (!p->id)
+        return -1;
+    lit_locs(p);
+    return 0;
+}
+
 /* Whether the shadow of caster box c can fall on receiver box r: the
  * caster swept away from the sun down to the ground is inside the bounds of
  * c and of c moved by that sweep; those bounds must meet r's. */
@@ -322,39 +344,15 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
-    {
-        char src[4096];
-        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS %d\n#define MATTE 0\n%s",
-                 o->shadow_size > 0, FS_LIT);
-        s->lit.id = rr_gl_program(VS_LIT, src, err, errlen);
-        if (!s->lit.id)
-            goto fail;
-        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS %d\n#define MATTE 1\n%s",
-                 o->shadow_size > 0, FS_LIT);
-        s->obs.id = rr_gl_program(VS_LIT, src, err, errlen);
-        if (!s->obs.id)
-            goto fail;
-        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 0\n#define MATTE 1\n%s",
-                 FS_LIT);
-        s->obs_ns.id = rr_gl_program(VS_LIT, src, err, errlen);
-        if (!s->obs_ns.id)
-            goto fail;
-        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 1\n%s", FS_GROUND);
-        s->grd.id = rr_gl_program(VS_GROUND, src, err, errlen);
-        if (!s->grd.id)
-            goto fail;
-        snprintf(src, sizeof src, "#version 330 core\n#define SHADOWS 0\n%s", FS_GROUND);
-        s->grd_ns.id = rr_gl_program(VS_GROUND, src, err, errlen);
-        if (!s->grd_ns.id)
-            goto fail;
-    }
-    lit_locs(&s->lit);
-    lit_locs(&s->obs);
-    lit_locs(&s->obs_ns);
-    lit_locs(&s->grd);
+    int sh = o->shadow_size > 0;
+    if (variant(&s->lit, VS_LIT, FS_LIT, sh, 0, err, errlen) ||
+        variant(&s->obs, VS_LIT, FS_LIT, sh, 1, err, errlen) ||
+        variant(&s->obs_ns, VS_LIT, FS_LIT, 0, 1, err, errlen) ||
+        variant(&s->grd, VS_GROUND, FS_GROUND, 1, 0, err, errlen) ||
+        variant(&s->grd_ns, VS_GROUND, FS_GROUND, 0, 0, err, errlen))
+        goto fail;
     s->grd_amb = glGetUniformLocation(s->grd.id, "u_amb");
     s->grd_diff = glGetUniformLocation(s->grd.id, "u_diff");
-    lit_locs(&s->grd_ns);
     s->grd_ns_amb = glGetUniformLocation(s->grd_ns.id, "u_amb");
     s->grd_ns_diff = glGetUniformLocation(s->grd_ns.id, "u_diff");
     s->depth_prog = rr_gl_program(VS_DEPTH, FS_DEPTH, err, errlen);
@@ -438,6 +436,12 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
         s->gx[1] = cx + E;
         s->gy[0] = cy - E;
         s->gy[1] = cy + E;
+        float sq[4 * 6];
+        ground_vertex(sq, s->gx[0], s->gy[0]);
+        ground_vertex(sq + 6, s->gx[1], s->gy[0]);
+        ground_vertex(sq + 12, s->gx[1], s->gy[1]);
+        ground_vertex(sq + 18, s->gx[0], s->gy[1]);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof sq, sq);
     }
     if (tr->n >= 2) {
         double *kept = malloc(3 * tr->n * sizeof *kept);
@@ -950,7 +954,7 @@ static void set_pose(rr_scene *s, const rc_snap_frame *f)
         s->t[i] = f->cg_m[i] - off[i];
 }
 
-static void ground_update(rr_scene *s, const double ctr[3], double E);
+static void ground_update(rr_scene *s, const box3 *vb, const double ctr[3], double E);
 
 void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
 {
@@ -960,11 +964,8 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     for (uint32_t i = 0; i < s->h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
         s->obst_taps[i] = s->o.shadow_size > 0 &&
                           (s->obst_static[i] || shadow_reaches(s, &vb, &s->obst_box[i]));
-    if (!s->o.shadow_size) {
-        const double z[3] = {0, 0, 0};
-        ground_update(s, z, 0);
-        return;
-    }
+    if (!s->o.shadow_size)
+        return; /* the ground is its square alone (n_poly stays 0) */
     /* light frustum: a box around the vehicle's ground point, along the sun */
     double sm[3];
     rr_track_smooth_at(s->tr, f->t_s, sm);
@@ -980,7 +981,7 @@ void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
     B.m[0] = B.m[5] = B.m[10] = 0.5f;
     B.m[12] = B.m[13] = B.m[14] = 0.5f;
     s->light_tex = rr_mat4_mul(B, s->light_vp);
-    ground_update(s, ctr, E);
+    ground_update(s, &vb, ctr, E);
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_shadow);
     glViewport(0, 0, s->o.shadow_size, s->o.shadow_size);
     glDisable(GL_SCISSOR_TEST);
@@ -1144,23 +1145,18 @@ static int shadow_poly(const rr_scene *s, const box3 *b, double pad, const doubl
     return n >= 3 ? n : 0;
 }
 
-/* Ground vertices for this frame: the ground square, then one polygon per
- * caster (vehicle, obstacles) where its shadow can fall, with a margin for
- * the filter taps, within the shadow map's footprint and the ground.  The
- * polygons are drawn with the shadow taps; everywhere else the shadow term
- * is 1, and the shader without the taps gives the same picture. */
-static void ground_update(rr_scene *s, const double ctr[3], double E)
+/* This frame's ground vertices after the square: one polygon per caster
+ * (the vehicle at box vb, the obstacles) where its shadow can fall, with a
+ * margin for the filter taps, within the shadow map's footprint (centre ctr,
+ * half-side E) and the ground.  The polygons are drawn with the shadow taps;
+ * everywhere else the shadow term is 1, and the shader without the taps
+ * gives the same picture. */
+static void ground_update(rr_scene *s, const box3 *vb, const double ctr[3], double E)
 {
-    float vb[(4 + GROUND_NPOLY * GROUND_POLY_MAX) * 6];
-    const double sq[4][2] = {{s->gx[0], s->gy[0]}, {s->gx[1], s->gy[0]},
-                             {s->gx[1], s->gy[1]}, {s->gx[0], s->gy[1]}};
-    int nv = 0;
-    for (int k = 0; k < 4; k++, nv++) {
-        const float vk[6] = {(float)sq[k][0], (float)sq[k][1], 0, 0, 0, -1};
-        memcpy(vb + 6 * nv, vk, sizeof vk);
-    }
+    float buf[GROUND_NPOLY * GROUND_POLY_MAX * 6];
+    int nv = 4, nb = 0; /* vertices in the buffer (after the square); in buf */
     s->n_poly = 0;
-    if (s->o.shadow_size > 0) {
+    {
         /* the map's footprint on the ground, within the ground */
         double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
         double f[3] = {-s->ldir[0], -s->ldir[1], -s->ldir[2]}, sx[3], u[3];
@@ -1185,7 +1181,7 @@ static void ground_update(rr_scene *s, const double ctr[3], double E)
         hi[1] = fmin(hi[1], s->gy[1]);
         box3 casters[GROUND_NPOLY];
         int nc = 0;
-        vehicle_box(s, &casters[nc++]);
+        casters[nc++] = *vb;
         for (uint32_t i = 0; i < s->h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
             casters[nc++] = s->obst_box[i];
         for (int c = 0; c < nc; c++) {
@@ -1195,14 +1191,15 @@ static void ground_update(rr_scene *s, const double ctr[3], double E)
                 continue;
             s->poly_first[s->n_poly] = nv;
             s->poly_count[s->n_poly++] = n;
-            for (int k = 0; k < n; k++, nv++) {
-                const float vk[6] = {(float)poly[k][0], (float)poly[k][1], 0, 0, 0, -1};
-                memcpy(vb + 6 * nv, vk, sizeof vk);
-            }
+            for (int k = 0; k < n; k++, nv++, nb++)
+                ground_vertex(buf + 6 * nb, poly[k][0], poly[k][1]);
         }
     }
-    glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, (size_t)nv * 6 * sizeof(float), vb);
+    if (nb > 0) {
+        glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
+        glBufferSubData(GL_ARRAY_BUFFER, 4 * 6 * sizeof(float), (size_t)nb * 6 * sizeof(float),
+                        buf);
+    }
 }
 
 /* The sky at the far plane, drawn after the opaque scene so early depth
