@@ -106,7 +106,7 @@ int opt_long(const char *cmd, const char *opt, const char *text, long lo, long h
 
 int opt_int(const char *cmd, const char *opt, const char *text, int lo, int hi, int *out)
 {
-    long v;
+    long v = 0;
     if (opt_long(cmd, opt, text, lo, hi, &v))
         return -1;
     *out = (int)v;
