@@ -103,7 +103,11 @@ typedef struct rc_snap_frame {
  * Writes to PATH.part and renames to PATH in rc_snap_writer_close(), so an
  * incomplete stream never carries the final name.  Frames are collected in
  * blocks of about 64 kB, each written with one fwrite and its CRC32; the
- * writer refuses a header beyond the bounds above. */
+ * writer refuses a header beyond the bounds above. A frame it cannot take
+ * (out of memory, more than RC_SNAP_MAX_CONTACTS contacts) makes
+ * rc_snap_writer_frame return -1 and rc_snap_writer_close refuse the stream
+ * with that message (no file): a stream is never written with a frame
+ * missing. */
 typedef struct rc_snap_writer rc_snap_writer;
 
 rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, char *err,
@@ -136,6 +140,9 @@ int rc_snap_reader_sample(rc_snap_reader *r, double t_s, rc_snap_frame *f, char 
                           size_t errlen);
 
 /* Helpers shared by both sides. */
+/* zlib's crc32 (the stream's checksum), by carry-less multiplication where
+ * the CPU has it. */
+uint32_t rc_snap_crc32(uint32_t crc, const void *p, size_t n);
 /* Replaces every control character of s (a newline or tab from a file name
  * or a YAML scalar echoed in a message) by '?', so that a message stays one
  * line. */

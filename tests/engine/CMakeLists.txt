@@ -45,3 +45,33 @@ for s in system1 hop_sequence; do \
   for f in history.csv snapshots.rcs summary.json; do cmp $d/$s.cloned/$f $d/$s.noclones/$f; done; \
 done")
 set_tests_properties(engine_clones_agree PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The snapshot format's one field table (engine/snapshot_fields.h): the
+# field tables of docs/formats.md must be the ones snap_doc writes from it.
+add_executable(snap_doc snap_doc.c)
+target_link_libraries(snap_doc PRIVATE rc_snapshot)
+target_compile_options(snap_doc PRIVATE ${RC_WARNINGS})
+add_test(NAME snapshot_docs COMMAND snap_doc --check ${CMAKE_SOURCE_DIR}/docs/formats.md)
+
+# Both codec paths (records copied whole, and field by field through the
+# tables as on a big-endian host) read and write a stream with obstacles,
+# contacts and several hops to the same bytes.
+add_library(rc_snapshot_portable STATIC ${CMAKE_SOURCE_DIR}/engine/snapshot.c)
+target_include_directories(rc_snapshot_portable PUBLIC ${CMAKE_SOURCE_DIR}/engine)
+target_compile_definitions(rc_snapshot_portable PRIVATE RC_SNAP_PORTABLE=1)
+target_compile_options(rc_snapshot_portable PRIVATE ${RC_WARNINGS})
+target_link_libraries(rc_snapshot_portable PUBLIC rc_base m PRIVATE ZLIB::ZLIB)
+foreach(v default portable)
+  add_executable(snap_copy_${v} snap_copy.c)
+  target_compile_options(snap_copy_${v} PRIVATE ${RC_WARNINGS})
+endforeach()
+target_link_libraries(snap_copy_default PRIVATE rc_snapshot)
+target_link_libraries(snap_copy_portable PRIVATE rc_snapshot_portable)
+add_test(NAME snapshot_copy_paths
+  COMMAND sh -c "set -e; d=snapshot_copy_paths.out; rm -rf $d; mkdir -p $d; \
+$<TARGET_FILE:rotochute> run '${CMAKE_SOURCE_DIR}/scenes/hop_sequence.yaml' --out $d/run --no-history 2>/dev/null; \
+for v in default portable; do \
+  $<TARGET_FILE_DIR:snap_copy_default>/snap_copy_$v $d/run/snapshots.rcs $d/$v.rcs; \
+  cmp $d/run/snapshots.rcs $d/$v.rcs; \
+done")
+set_tests_properties(snapshot_copy_paths PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

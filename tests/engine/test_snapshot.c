@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include "common.h"
+#include "rc_base.h"
 
 /* A header within the stream's bounds: the system-1 vehicle. */
 static void unit_header(rc_snap_header *h)
@@ -248,6 +249,62 @@ static void test_rejects_out_of_bounds_fields(void **state)
     remove(path);
 }
 
+/* The stream's CRC (carry-less folding where the CPU has it) is zlib's, on
+ * every length and alignment around the fold's 64- and 16-byte steps, with
+ * a running value carried from call to call, and on a large buffer. */
+static void test_crc_is_zlibs(void **state)
+{
+    (void)state;
+    enum { N = 1 << 20 };
+    unsigned char *b = malloc(N + 64);
+    assert_non_null(b);
+    uint32_t x = 12345;
+    for (size_t i = 0; i < N + 64; i++) {
+        x = x * 1103515245u + 12345u;
+        b[i] = (unsigned char)(x >> 23);
+    }
+    for (size_t off = 0; off < 16; off++)
+        for (size_t len = 0; len <= 300; len++) {
+            uint32_t want = (uint32_t)crc32(0, b + off, (uInt)len);
+            assert_int_equal(rc_snap_crc32(0, b + off, len), want);
+            uint32_t c0 = (uint32_t)crc32(0, b, 7);
+            assert_int_equal(rc_snap_crc32(c0, b + off, len), (uint32_t)crc32(c0, b + off, (uInt)len));
+        }
+    assert_int_equal(rc_snap_crc32(0, b + 3, N), (uint32_t)crc32(0, b + 3, N));
+    memset(b, 0xff, 4096);
+    assert_int_equal(rc_snap_crc32(0, b, 4096), (uint32_t)crc32(0, b, 4096));
+    free(b);
+}
+
+/* A frame the writer cannot take refuses the whole stream: -1 for the frame,
+ * then a message at close and no file (neither the name nor a temporary). */
+static void test_writer_refuses_a_stream_with_a_frame_missing(void **state)
+{
+    (void)state;
+    const char *path = test_path("snap_missing.rcs");
+    remove(path);
+    rc_snap_header h;
+    unit_header(&h);
+    char err[512];
+    rc_snap_writer *w = rc_snap_writer_open(path, &h, err, sizeof err);
+    assert_non_null(w);
+    rc_snap_frame f;
+    memset(&f, 0, sizeof f);
+    f.quat[0] = 1;
+    assert_int_equal(rc_snap_writer_frame(w, &f), 0);
+    f.t_s = 0.01;
+    f.n_contacts = RC_SNAP_MAX_CONTACTS + 1; /* refused before its contacts are read */
+    assert_int_equal(rc_snap_writer_frame(w, &f), -1);
+    f.t_s = 0.02;
+    f.n_contacts = 0;
+    assert_int_equal(rc_snap_writer_frame(w, &f), -1); /* and every frame after it */
+    assert_int_equal(rc_snap_writer_close(w, 1, err, sizeof err), -1);
+    if (!strstr(err, path) || !strstr(err, "frame 2 has 65537 contacts"))
+        fail_msg("message '%s' lacks the file or the frame", err);
+    assert_int_equal(access(path, F_OK), -1);
+    assert_int_equal(rc_out_has_temporary(path), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -255,6 +312,8 @@ int main(void)
         cmocka_unit_test(test_rejects_bad_streams),
         cmocka_unit_test(test_rejects_any_flipped_byte),
         cmocka_unit_test(test_rejects_out_of_bounds_fields),
+        cmocka_unit_test(test_crc_is_zlibs),
+        cmocka_unit_test(test_writer_refuses_a_stream_with_a_frame_missing),
     };
     return cmocka_run_group_tests_name("snapshot", tests, NULL, NULL);
 }
