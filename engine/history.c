@@ -3,8 +3,9 @@
  * sample, without a printf per field.
  *
  * Every number is written as printf's "%.9g" would write it (9 significant
- * digits, the same bytes): rc_fmt_g9 finds the 9 digits with one
- * multiplication by a power of ten and a rounding, and hands the rare value
+ * digits, the same bytes): rc_fmt_g9 takes the decimal exponent from the
+ * binary one (no log10), finds the 9 digits with one multiplication by a
+ * power of ten and a rounding, writes zeros itself, and hands the rare value
  * whose tenth digit lies too close to a rounding tie to tell (or a value
  * outside the range the fast path covers) to snprintf. About 10x faster than
  * the 36 fprintf conversions of a row (bench/engine/bench_outputs); test
@@ -55,6 +56,12 @@ static double scale10(double v, int k)
     return 0;
 }
 
+/* "00" "01" ... "99" */
+static const char digit_pairs[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
 static char *put_uint(char *p, uint32_t u)
 {
     char t[12];
@@ -85,10 +92,23 @@ size_t rc_fmt_g9(char *buf, double v)
 {
     /* zero, subnormals, infinities, NaN and the far exponents: printf */
     double a = fabs(v);
+    if (v == 0) { /* "0" or "-0", as printf */
+        char *p = buf;
+        if (signbit(v))
+            *p++ = '-';
+        *p++ = '0';
+        *p = 0;
+        return (size_t)(p - buf);
+    }
     if (!(a >= 1e-30 && a < 1e22))
-        return v == 0 ? (size_t)snprintf(buf, 32, signbit(v) ? "-0" : "0")
-                      : (size_t)snprintf(buf, 32, "%.9g", v);
-    int e = (int)floor(log10(a)); /* decimal exponent, maybe off by one */
+        return (size_t)snprintf(buf, 32, "%.9g", v);
+    /* the decimal exponent from the binary one: floor(e2 log10 2) is
+     * floor(log10 a) or one less (a = m 2^e2, 1 <= m < 2); the checks of s
+     * below correct it */
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    int e2 = (int)(bits >> 52) - 1023;  /* a = m 2^e2, 1 <= m < 2 (a is normal here) */
+    int e = (e2 * 78913) >> 18;         /* floor(e2 log10 2), exact for |e2| < 2^11 */
     double s = scale10(a, e - 8); /* ~ a / 10^(e-8), in [1e8, 1e9) if e is right */
     if (s < 1e8) {
         e--;
@@ -101,18 +121,23 @@ size_t rc_fmt_g9(char *buf, double v)
      * (the exponent may be one less) the digits are 100000000 either way;
      * but a tenth digit that near a tie could round either way, so there
      * printf decides. */
-    double fl = floor(s), fr = s - fl;
-    if (!(s >= 99999999.0 && s < 1e9) || fabs(fr - 0.5) < 1e-5)
+    if (!(s >= 99999999.0 && s < 1e9))
         return (size_t)snprintf(buf, 32, "%.9g", v);
-    uint32_t D = (uint32_t)fl + (fr > 0.5);
+    uint32_t D = (uint32_t)s; /* floor: s is positive */
+    double fr = s - (double)D;
+    if (fabs(fr - 0.5) < 1e-5)
+        return (size_t)snprintf(buf, 32, "%.9g", v);
+    D += fr > 0.5;
     if (D >= 1000000000u) { /* 999999999.6 rounds up to 1.00000000e(e+1) */
         D = 100000000u;
         e++;
     }
     char dig[9];
-    for (int i = 8; i >= 0; i--) {
-        dig[i] = (char)('0' + D % 10);
-        D /= 10;
+    dig[0] = (char)('0' + D / 100000000u);
+    D %= 100000000u;
+    for (int i = 7; i >= 1; i -= 2) { /* two digits at a time */
+        memcpy(dig + i, digit_pairs + 2 * (D % 100), 2);
+        D /= 100;
     }
     int nd = 9; /* significant digits left once trailing zeros are dropped */
     while (nd > 1 && dig[nd - 1] == '0')
