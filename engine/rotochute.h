@@ -196,7 +196,8 @@ typedef struct rc_summary_field {
 #define RC_FIELD_CLASS 2
 const rc_summary_field *rc_summary_fields(size_t *n);
 
-/* JSON text of a summary plus the scene's resolved parameters. malloc'd. */
+/* JSON text of a summary plus the scene's resolved parameters, malloc'd; NULL when
+ * out of memory (nothing partial). */
 char *rc_summary_json(const rc_scene *s, const rc_summary *sum);
 
 #endif

@@ -90,84 +90,126 @@ char *rc_json_quote(const char *s)
     return out;
 }
 
-static void num(char **b, size_t *n, size_t *cap, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static void num(char **b, size_t *n, size_t *cap, const char *fmt, ...)
+/* The text of summary.json as it grows; oom once an allocation failed (the
+ * text is then dropped: rc_summary_json returns NULL, no partial file). */
+typedef struct jbuf {
+    char *b;
+    size_t n, cap;
+    int oom;
+} jbuf;
+
+static void num(jbuf *j, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void num(jbuf *j, const char *fmt, ...)
 {
     va_list ap;
-    for (;;) {
+    while (!j->oom) {
         va_start(ap, fmt);
-        int k = vsnprintf(*b + *n, *cap - *n, fmt, ap);
+        int k = vsnprintf(j->b + j->n, j->cap - j->n, fmt, ap);
         va_end(ap);
-        if (k >= 0 && *n + (size_t)k < *cap) {
-            *n += (size_t)k;
+        if (k >= 0 && j->n + (size_t)k < j->cap) {
+            j->n += (size_t)k;
             return;
         }
-        *cap = *cap * 2 + (size_t)k;
-        *b = realloc(*b, *cap);
+        size_t cap = j->cap * 2 + (k > 0 ? (size_t)k : 0);
+        char *nb = k < 0 ? NULL : realloc(j->b, cap);
+        if (!nb) {
+            j->oom = 1;
+            return;
+        }
+        j->b = nb;
+        j->cap = cap;
     }
 }
 
-static void hop_json(char **b, size_t *n, size_t *cap, const rc_hop_summary *h,
-                     const char *ind)
+/* Appends the strings of a NULL-terminated list. */
+static void put(jbuf *j, ...)
+{
+    va_list ap;
+    va_start(ap, j);
+    for (const char *t; !j->oom && (t = va_arg(ap, const char *));) {
+        size_t k = strlen(t);
+        if (j->n + k >= j->cap) {
+            size_t cap = 2 * j->cap + k;
+            char *nb = realloc(j->b, cap);
+            if (!nb) {
+                j->oom = 1;
+                break;
+            }
+            j->b = nb;
+            j->cap = cap;
+        }
+        memcpy(j->b + j->n, t, k + 1);
+        j->n += k;
+    }
+    va_end(ap);
+}
+
+/* The figures of one hop as "KEY": VALUE lines; numbers as %.9g writes them
+ * (rc_fmt_g9: the same bytes, without a printf per figure). */
+static void hop_json(jbuf *j, const rc_hop_summary *h, const char *ind)
 {
     size_t nf = sizeof fields / sizeof fields[0];
     for (size_t i = 0; i < nf; i++) {
         const char *base = (const char *)h + fields[i].offset;
+        char v[40];
+        int iv;
+        memcpy(&iv, base, sizeof iv);
         if (fields[i].is_int == RC_FIELD_CLASS)
-            num(b, n, cap, "%s\"%s\": \"%s\",\n", ind, fields[i].name,
-                rc_hop_class_name(*(const int *)base));
+            snprintf(v, sizeof v, "\"%s\"", rc_hop_class_name(iv));
         else if (fields[i].is_int)
-            num(b, n, cap, "%s\"%s\": %d,\n", ind, fields[i].name, *(const int *)base);
+            rc_fmt_int(v, iv);
         else {
-            double v = *(const double *)base;
-            if (isfinite(v))
-                num(b, n, cap, "%s\"%s\": %.9g,\n", ind, fields[i].name, v);
+            double d;
+            memcpy(&d, base, sizeof d);
+            if (isfinite(d))
+                rc_fmt_g9(v, d);
             else
-                num(b, n, cap, "%s\"%s\": null,\n", ind, fields[i].name);
+                strcpy(v, "null");
         }
+        put(j, ind, "\"", fields[i].name, "\": ", v, ",\n", (const char *)NULL);
     }
+}
+
+/* "KEY": V, with V a %.9g number or null when not finite */
+static void finite_or_null(jbuf *j, const char *key, double v)
+{
+    if (isfinite(v))
+        num(j, "  \"%s\": %.9g,\n", key, v);
+    else
+        num(j, "  \"%s\": null,\n", key);
 }
 
 char *rc_summary_json(const rc_scene *s, const rc_summary *sum)
 {
-    size_t cap = 8192, n = 0;
-    char *b = malloc(cap);
-    b[0] = 0;
-    num(&b, &n, &cap, "{\n  \"rotochute_version\": \"%s\",\n  \"engine_version\": %d,\n",
-        RC_VERSION_STRING, RC_ENGINE_VERSION);
+    jbuf j = {malloc(8192), 0, 8192, 0};
     char *qname = rc_json_quote(rc_scene_name(s));
     char *qfile = rc_json_quote(rc_scene_path(s) ? rc_scene_path(s) : "");
-    if (!qname || !qfile) {
-        free(qname);
-        free(qfile);
-        free(b);
-        return NULL;
+    char *pj = rc_scene_params_json(s, "  ");
+    j.oom = !j.b || !qname || !qfile || !pj;
+    num(&j, "{\n  \"rotochute_version\": \"%s\",\n  \"engine_version\": %d,\n", RC_VERSION_STRING,
+        RC_ENGINE_VERSION);
+    num(&j, "  \"scene\": %s,\n  \"scene_file\": %s,\n", qname, qfile);
+    if (sum->n_hops > 0)
+        hop_json(&j, &sum->hop[0], "  ");
+    num(&j, "  \"n_hops\": %d,\n  \"hops\": [\n", sum->n_hops);
+    for (int i = 0; i < sum->n_hops; i++) {
+        num(&j, "    {\n");
+        hop_json(&j, &sum->hop[i], "      ");
+        num(&j, "      \"hop\": %d\n    }%s\n", i, i + 1 < sum->n_hops ? "," : "");
     }
-    num(&b, &n, &cap, "  \"scene\": %s,\n  \"scene_file\": %s,\n", qname, qfile);
+    num(&j, "  ],\n");
+    finite_or_null(&j, "sim_time_s", sum->sim_time_s);
+    num(&j, "  \"steps\": %ld,\n", sum->steps);
+    num(&j, "  \"max_contacts\": %d,\n", sum->max_contacts);
+    finite_or_null(&j, "min_obstacle_clearance_m", sum->min_obstacle_clearance_m);
+    num(&j, "  \"obstacle_contact\": %d,\n", sum->obstacle_contact);
+    num(&j, "  \"parameters\": %s\n}\n", pj);
     free(qname);
     free(qfile);
-    if (sum->n_hops > 0)
-        hop_json(&b, &n, &cap, &sum->hop[0], "  ");
-    num(&b, &n, &cap, "  \"n_hops\": %d,\n  \"hops\": [\n", sum->n_hops);
-    for (int i = 0; i < sum->n_hops; i++) {
-        num(&b, &n, &cap, "    {\n");
-        hop_json(&b, &n, &cap, &sum->hop[i], "      ");
-        num(&b, &n, &cap, "      \"hop\": %d\n    }%s\n", i, i + 1 < sum->n_hops ? "," : "");
-    }
-    if (isfinite(sum->sim_time_s))
-        num(&b, &n, &cap, "  ],\n  \"sim_time_s\": %.9g,\n", sum->sim_time_s);
-    else
-        num(&b, &n, &cap, "  ],\n  \"sim_time_s\": null,\n");
-    num(&b, &n, &cap, "  \"steps\": %ld,\n", sum->steps);
-    num(&b, &n, &cap, "  \"max_contacts\": %d,\n", sum->max_contacts);
-    if (isfinite(sum->min_obstacle_clearance_m))
-        num(&b, &n, &cap, "  \"min_obstacle_clearance_m\": %.9g,\n", sum->min_obstacle_clearance_m);
-    else
-        num(&b, &n, &cap, "  \"min_obstacle_clearance_m\": null,\n");
-    num(&b, &n, &cap, "  \"obstacle_contact\": %d,\n", sum->obstacle_contact);
-    char *pj = rc_scene_params_json(s, "  ");
-    num(&b, &n, &cap, "  \"parameters\": %s\n}\n", pj);
     free(pj);
-    return b;
+    if (j.oom) {
+        free(j.b);
+        return NULL;
+    }
+    return j.b;
 }
