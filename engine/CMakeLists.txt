@@ -1,10 +1,11 @@
 # The snapshot stream: the one interface between engine and consumers (zlib
-# only for the CRC32 of its blocks).
+# only for the CRC32 of its blocks; a thread of its own writes the blocks).
 add_library(rc_snapshot STATIC snapshot.c)
 target_include_directories(rc_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_snapshot PRIVATE ${RC_WARNINGS})
 find_package(ZLIB REQUIRED)
-target_link_libraries(rc_snapshot PUBLIC rc_base m PRIVATE ZLIB::ZLIB)
+find_package(Threads REQUIRED)
+target_link_libraries(rc_snapshot PUBLIC rc_base m Threads::Threads PRIVATE ZLIB::ZLIB)
 
 file(GLOB RC_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 list(REMOVE_ITEM RC_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.c)

@@ -1,4 +1,5 @@
 /* snapshot.c - writer and reader of the snapshot stream (docs/formats.md). */
+#define _GNU_SOURCE /* sync_file_range */
 #include "snapshot.h"
 #include "snapshot_fields.h"
 
@@ -11,7 +12,10 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <pthread.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #define TRAILER_BYTES (8 + 8 + 4)
@@ -434,15 +438,36 @@ static const char *check_frame(const rc_snap_header *h, const rc_snap_frame *f, 
 #undef BAD
 }
 
-/* ---- writer ------------------------------------------------------------ */
+/* ---- writer ------------------------------------------------------------
+ * The simulation fills blocks; a thread of the writer's own takes each full
+ * block, computes its CRC and writes it (and, on Linux, starts its
+ * write-back, so that the fsync at commit finds little left to do), while
+ * the simulation goes on. Blocks are written in order by that one thread:
+ * the bytes are those of a writer without it (which this one becomes when
+ * the thread cannot be started). At most NSLOT blocks are in flight. */
+#define NSLOT 4
+
+typedef struct wslot {
+    unsigned char *buf; /* BLOCK_HEAD_BYTES, then frames, then room for the CRC */
+    size_t len, cap;    /* bytes in buf (head included), allocated */
+    uint32_t frames;
+} wslot;
+
 struct rc_snap_writer {
     FILE *fp;
     rc_out *out;
     uint64_t n_frames;
-    char why[160];      /* the first failure that is not a write's: the stream is refused */
-    unsigned char *blk; /* the open block: BLOCK_HEAD_BYTES, then frames */
-    size_t len, cap;    /* bytes in blk (head included), allocated */
-    uint32_t blk_frames;
+    char why[160]; /* the first failure that is not a write's: the stream is refused */
+    wslot slot[NSLOT];
+    unsigned filled; /* blocks handed to the thread so far; slot[filled % NSLOT] is open */
+    unsigned written; /* blocks the thread has written (under mu) */
+    int threaded, closing;
+    int write_err; /* errno of the first failed write (atomic) */
+    int sync_fd;   /* the temporary, read-only, for the write-back hint; -1 without */
+    off_t synced;  /* bytes of the file handed to the write-back */
+    pthread_t th;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
 };
 
 static size_t header_bytes(uint32_t n_obs) { return HEADER_FIXED_BYTES + n_obs * OBSTACLE_BYTES; }
@@ -473,6 +498,103 @@ static size_t encode_header(unsigned char *buf, const rc_snap_header *h)
     return (size_t)(p - buf);
 }
 
+/* Writes n bytes at the end of the temporary (the writing thread, or the
+ * caller once it has stopped); a failure is kept for rc_snap_writer_close. */
+static void write_out(rc_snap_writer *w, const void *p, size_t n)
+{
+    if (__atomic_load_n(&w->write_err, __ATOMIC_ACQUIRE))
+        return;
+    if (fwrite(p, 1, n, w->fp) != n) {
+        int e = errno ? errno : EIO;
+        rc_out_fail(w->out, e);
+        __atomic_store_n(&w->write_err, e, __ATOMIC_RELEASE);
+        return;
+    }
+#if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
+    if (w->sync_fd >= 0) /* start the write-back now; a hint, its failure is no error */
+        (void)sync_file_range(w->sync_fd, w->synced, (off_t)n, SYNC_FILE_RANGE_WRITE);
+#endif
+    w->synced += (off_t)n;
+}
+
+/* A full block: head and CRC, then out in one write. */
+static void write_block(rc_snap_writer *w, wslot *b)
+{
+    memcpy(b->buf, BLOCK_MAGIC, 4);
+    put_u32(b->buf + 4, b->frames);
+    put_u32(b->buf + 8, (uint32_t)(b->len - BLOCK_HEAD_BYTES));
+    put_u32(b->buf + b->len, crc(0, b->buf + 4, b->len - 4));
+    write_out(w, b->buf, b->len + 4);
+}
+
+static void *writing_thread(void *arg)
+{
+    rc_snap_writer *w = arg;
+    pthread_mutex_lock(&w->mu);
+    for (;;) {
+        while (w->written == w->filled && !w->closing)
+            pthread_cond_wait(&w->cv, &w->mu);
+        if (w->written == w->filled)
+            break;
+        wslot *b = &w->slot[w->written % NSLOT];
+        pthread_mutex_unlock(&w->mu);
+        write_block(w, b);
+        pthread_mutex_lock(&w->mu);
+        w->written++;
+        pthread_cond_broadcast(&w->cv);
+    }
+    pthread_mutex_unlock(&w->mu);
+    return NULL;
+}
+
+/* Hands the open block over (or writes it, without the thread) and opens
+ * the next slot once the thread is done with it. */
+static void flush_block(rc_snap_writer *w)
+{
+    wslot *b = &w->slot[w->filled % NSLOT];
+    if (b->frames == 0)
+        return;
+    if (!w->threaded) {
+        write_block(w, b);
+        b->len = 0;
+        b->frames = 0;
+        return;
+    }
+    pthread_mutex_lock(&w->mu);
+    w->filled++;
+    pthread_cond_broadcast(&w->cv);
+    while (w->filled - w->written >= NSLOT)
+        pthread_cond_wait(&w->cv, &w->mu);
+    pthread_mutex_unlock(&w->mu);
+    wslot *next = &w->slot[w->filled % NSLOT];
+    next->len = 0;
+    next->frames = 0;
+}
+
+/* Stops the thread once it has written every block handed over. */
+static void stop_thread(rc_snap_writer *w)
+{
+    if (!w->threaded)
+        return;
+    pthread_mutex_lock(&w->mu);
+    w->closing = 1;
+    pthread_cond_broadcast(&w->cv);
+    pthread_mutex_unlock(&w->mu);
+    pthread_join(w->th, NULL);
+    pthread_mutex_destroy(&w->mu);
+    pthread_cond_destroy(&w->cv);
+    w->threaded = 0;
+}
+
+static void free_writer(rc_snap_writer *w)
+{
+    if (w->sync_fd >= 0)
+        close(w->sync_fd);
+    for (int i = 0; i < NSLOT; i++)
+        free(w->slot[i].buf);
+    free(w);
+}
+
 rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, char *err,
                                     size_t errlen)
 {
@@ -491,50 +613,47 @@ rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, c
         set_err(err, errlen, "%s: cannot write: %s", path, strerror(ENOMEM));
         return NULL;
     }
+    w->sync_fd = -1;
     if (!(w->out = rc_out_open(path, 0, err, errlen))) {
-        free(w);
+        free_writer(w);
         return NULL;
     }
     w->fp = rc_out_fp(w->out);
     /* the writer buffers whole blocks itself: each goes out in one write() */
     setvbuf(w->fp, NULL, _IONBF, 0);
     unsigned char buf[HEADER_MAX_BYTES];
-    size_t n = encode_header(buf, h);
-    if (fwrite(buf, 1, n, w->fp) != n)
-        rc_out_fail(w->out, errno);
+    write_out(w, buf, encode_header(buf, h));
+#ifdef __linux__
+    w->sync_fd = open(rc_out_tmp(w->out), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+#endif
+    if (pthread_mutex_init(&w->mu, NULL) == 0) {
+        if (pthread_cond_init(&w->cv, NULL) == 0) {
+            w->threaded = pthread_create(&w->th, NULL, writing_thread, w) == 0;
+            if (!w->threaded)
+                pthread_cond_destroy(&w->cv);
+        }
+        if (!w->threaded)
+            pthread_mutex_destroy(&w->mu);
+    }
     return w;
 }
 
-static int reserve(rc_snap_writer *w, size_t more)
+/* Room for more bytes in the open block. */
+static int reserve(rc_snap_writer *w, wslot *b, size_t more)
 {
-    if (w->len + more <= w->cap)
+    if (b->len + more <= b->cap)
         return 0;
-    size_t cap = w->cap ? w->cap : BLOCK_TARGET_BYTES + FRAME_BYTES;
-    while (cap < w->len + more)
+    size_t cap = b->cap ? b->cap : BLOCK_TARGET_BYTES + FRAME_BYTES + 4;
+    while (cap < b->len + more)
         cap *= 2;
-    unsigned char *b = realloc(w->blk, cap);
-    if (!b) {
+    unsigned char *nb = realloc(b->buf, cap);
+    if (!nb) {
         writer_fail(w, "cannot write: out of memory for a block");
         return -1;
     }
-    w->blk = b;
-    w->cap = cap;
+    b->buf = nb;
+    b->cap = cap;
     return 0;
-}
-
-/* Writes the open block (head, frames, CRC) in one fwrite. */
-static void flush_block(rc_snap_writer *w)
-{
-    if (w->blk_frames == 0 || reserve(w, 4))
-        return;
-    memcpy(w->blk, BLOCK_MAGIC, 4);
-    put_u32(w->blk + 4, w->blk_frames);
-    put_u32(w->blk + 8, (uint32_t)(w->len - BLOCK_HEAD_BYTES));
-    put_u32(w->blk + w->len, crc(0, w->blk + 4, w->len - 4));
-    if (fwrite(w->blk, 1, w->len + 4, w->fp) != w->len + 4)
-        rc_out_fail(w->out, errno);
-    w->len = 0;
-    w->blk_frames = 0;
 }
 
 int rc_snap_writer_frame(rc_snap_writer *w, const rc_snap_frame *f)
@@ -548,18 +667,20 @@ int rc_snap_writer_frame(rc_snap_writer *w, const rc_snap_frame *f)
         writer_fail(w, why);
         return -1;
     }
+    wslot *b = &w->slot[w->filled % NSLOT];
     size_t need = FRAME_BYTES + (size_t)f->n_contacts * CONTACT_BYTES;
-    if (reserve(w, (w->len ? 0 : BLOCK_HEAD_BYTES) + need))
+    /* head, the frame and the CRC's 4 bytes */
+    if (reserve(w, b, (b->len ? 0 : BLOCK_HEAD_BYTES) + need + 4))
         return -1;
-    if (w->len == 0)
-        w->len = BLOCK_HEAD_BYTES;
-    put_frame(w->blk + w->len, f);
-    w->len += need;
-    w->blk_frames++;
+    if (b->len == 0)
+        b->len = BLOCK_HEAD_BYTES;
+    put_frame(b->buf + b->len, f);
+    b->len += need;
+    b->frames++;
     w->n_frames++;
-    if (w->len >= BLOCK_TARGET_BYTES)
+    if (b->len >= BLOCK_TARGET_BYTES)
         flush_block(w);
-    return w->why[0] || rc_out_errno(w->out) ? -1 : 0;
+    return __atomic_load_n(&w->write_err, __ATOMIC_ACQUIRE) ? -1 : 0;
 }
 
 int rc_snap_writer_close(rc_snap_writer *w, int commit, char *err, size_t errlen)
@@ -567,25 +688,23 @@ int rc_snap_writer_close(rc_snap_writer *w, int commit, char *err, size_t errlen
     int rc = 0;
     if (!w)
         return 0;
-    if (commit) {
+    if (commit && !w->why[0])
         flush_block(w);
-        unsigned char t[TRAILER_BYTES];
-        memcpy(t, RC_SNAP_END_MAGIC, 8);
-        put_u64(t + 8, w->n_frames);
-        put_u32(t + 16, crc(0, t, 16));
-        if (fwrite(t, 1, sizeof t, w->fp) != sizeof t)
-            rc_out_fail(w->out, errno);
-    }
+    stop_thread(w);
     if (commit && w->why[0]) { /* never a stream that lacks a frame */
         set_err(err, errlen, "%s: %s", rc_out_path(w->out), w->why);
         rc_out_abort(w->out);
         rc = -1;
-    } else if (commit)
+    } else if (commit) {
+        unsigned char t[TRAILER_BYTES];
+        memcpy(t, RC_SNAP_END_MAGIC, 8);
+        put_u64(t + 8, w->n_frames);
+        put_u32(t + 16, crc(0, t, 16));
+        write_out(w, t, sizeof t);
         rc = rc_out_commit(w->out, err, errlen); /* reports a failed write with its errno */
-    else
+    } else
         rc_out_abort(w->out);
-    free(w->blk);
-    free(w);
+    free_writer(w);
     return rc;
 }
 

@@ -56,11 +56,12 @@ add_test(NAME snapshot_docs COMMAND snap_doc --check ${CMAKE_SOURCE_DIR}/docs/fo
 # Both codec paths (records copied whole, and field by field through the
 # tables as on a big-endian host) read and write a stream with obstacles,
 # contacts and several hops to the same bytes.
+find_package(Threads REQUIRED)
 add_library(rc_snapshot_portable STATIC ${CMAKE_SOURCE_DIR}/engine/snapshot.c)
 target_include_directories(rc_snapshot_portable PUBLIC ${CMAKE_SOURCE_DIR}/engine)
 target_compile_definitions(rc_snapshot_portable PRIVATE RC_SNAP_PORTABLE=1)
 target_compile_options(rc_snapshot_portable PRIVATE ${RC_WARNINGS})
-target_link_libraries(rc_snapshot_portable PUBLIC rc_base m PRIVATE ZLIB::ZLIB)
+target_link_libraries(rc_snapshot_portable PUBLIC rc_base m Threads::Threads PRIVATE ZLIB::ZLIB)
 foreach(v default portable)
   add_executable(snap_copy_${v} snap_copy.c)
   target_compile_options(snap_copy_${v} PRIVATE ${RC_WARNINGS})
