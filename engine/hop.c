@@ -23,7 +23,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "model.h"
+#include "run.h"
 
 #define DEG (180.0 / M_PI)
 
@@ -249,4 +249,49 @@ void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, cons
     h->min_body_u_powered_mps = finite_or(h->min_body_u_powered_mps, 0);
     h->max_body_u_powered_mps = finite_or(h->max_body_u_powered_mps, 0);
     h->max_climb_rate_powered_mps = finite_or(h->max_climb_rate_powered_mps, 0);
+}
+
+/* ---- the run's obstacle figures (rc_summary) ------------------------------ */
+static double obstacle_clearance(const rc_model *m, const rc_data *d)
+{
+    double best = INFINITY;
+    if (m->n_faces <= 1)
+        return best;
+    double q[4] = {d->x[3], d->x[4], d->x[5], d->x[6]}, T[9];
+    rc_quat_to_dcm(q, T);
+    for (int face = 1; face < m->n_faces; face++) {
+        double n[3];
+        double cdist = rc_face_distance(m, face, d->x, n);
+        if (cdist > m->hull_radius + best && isfinite(best))
+            continue;
+        if (cdist - m->hull_radius > 0.5) { /* far: the centre bound is enough */
+            best = fmin(best, cdist - m->hull_radius);
+            continue;
+        }
+        for (int iv = 0; iv < m->nv; iv++) {
+            double rb[3] = {m->vert_F[iv][0] - d->mass.cg_F[0], m->vert_F[iv][1] - d->mass.cg_F[1],
+                            m->vert_F[iv][2] - d->mass.cg_F[2]};
+            double ri[3], pt[3];
+            rc_mv(T, rb, ri);
+            for (int k = 0; k < 3; k++)
+                pt[k] = d->x[k] + ri[k];
+            best = fmin(best, rc_face_distance(m, face, pt, n));
+        }
+    }
+    return best;
+}
+
+/* After each grid step: any contact with an obstacle that carried load, and
+ * every 10 steps the least clearance of the hull to the obstacles. */
+void rc_obstacles_update(rc_loop *r)
+{
+    const rc_model *m = r->m;
+    const rc_data *d = &r->d;
+    if (m->n_faces > 1) {
+        for (int i = 0; i < d->nc; i++)
+            if (d->contact[i].face > 0 && d->contact[i].last != RC_CONTACT_SEPARATING)
+                r->obstacle_contact = 1;
+        if (r->step % 10 == 0)
+            r->min_clear = fmin(r->min_clear, obstacle_clearance(m, d));
+    }
 }

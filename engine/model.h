@@ -230,7 +230,7 @@ void rc_params_defaults(rc_params *p);
  * characters escaped; valid UTF-8 kept, invalid bytes as U+FFFD); malloc'd. */
 char *rc_json_quote(const char *s);
 
-/* run.c: set-up, also used by tests and tools */
+/* setup.c: the model and the data of a run, also used by tests and tools */
 int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err);
 void rc_data_init(rc_data *d, const rc_model *m); /* allocates; state at rest, level */
 void rc_data_free(rc_data *d);
