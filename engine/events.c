@@ -85,8 +85,8 @@ void rc_contact_log_step(rc_contact_log *log, const rc_model *m, const rc_data *
     }
     const double *x = d->x;
     double T[9], vi[3];
-    rc_quat_to_dcm(x + 3, T);
-    rc_mv(T, x + 7, vi);
+    rc_quat_to_dcm(x + RC_X_QUAT, T);
+    rc_mv(T, x + RC_X_VEL, vi);
     double Fn[3] = {0, 0, 0}, Ft[3] = {0, 0, 0}, pen = 0;
     int loaded = 0, slip = 0;
     for (int i = 0; i < d->nc; i++) {
@@ -108,7 +108,7 @@ void rc_contact_log_step(rc_contact_log *log, const rc_model *m, const rc_data *
             rb[k] = m->vert_F[c->iv][k] - d->mass.cg_F[k];
         rc_mv(T, rb, ri);
         for (int k = 0; k < 3; k++)
-            p[k] = x[k] + ri[k];
+            p[k] = x[RC_X_POS + k] + ri[k];
         pen = fmax(pen, -rc_face_distance(m, c->face, p, n));
     }
     rc_trace_row *r = &log->rows[log->n_rows++];
@@ -119,17 +119,17 @@ void rc_contact_log_step(rc_contact_log *log, const rc_model *m, const rc_data *
     r->v[RC_TR_NORMAL_N] = sqrt(rc_dot(Fn, Fn));
     r->v[RC_TR_FRICTION_N] = sqrt(rc_dot(Ft, Ft));
     r->v[RC_TR_PEN_MM] = pen * 1e3;
-    r->v[RC_TR_HEIGHT_M] = -x[2];
+    r->v[RC_TR_HEIGHT_M] = -x[RC_X_POS + 2];
     r->v[RC_TR_TILT_DEG] = acos(fmax(-1, fmin(1, T[8]))) * DEG;
-    r->v[RC_TR_X_M] = x[0];
-    r->v[RC_TR_Y_M] = x[1];
+    r->v[RC_TR_X_M] = x[RC_X_POS];
+    r->v[RC_TR_Y_M] = x[RC_X_POS + 1];
     r->v[RC_TR_SPEED_MPS] = sqrt(rc_dot(vi, vi));
-    r->v[RC_TR_RATE_DPS] = sqrt(rc_dot(x + 10, x + 10)) * DEG;
-    memcpy(r->quat, x + 3, sizeof r->quat);
-    r->z_m = x[2];
+    r->v[RC_TR_RATE_DPS] = sqrt(rc_dot(x + RC_X_RATE, x + RC_X_RATE)) * DEG;
+    memcpy(r->quat, x + RC_X_QUAT, sizeof r->quat);
+    r->z_m = x[RC_X_POS + 2];
     double Iw[3];
-    rc_mv(d->mass.I, x + 10, Iw);
-    double ke = 0.5 * d->mass.m * rc_dot(vi, vi) + 0.5 * rc_dot(x + 10, Iw);
+    rc_mv(d->mass.I, x + RC_X_RATE, Iw);
+    double ke = 0.5 * d->mass.m * rc_dot(vi, vi) + 0.5 * rc_dot(x + RC_X_RATE, Iw);
     const rc_params *p = m->p;
     r->still = loaded > 0 && (ke < p->rest_kinetic_J ||
                               (r->v[RC_TR_SPEED_MPS] < p->rest_speed_mps &&
@@ -143,7 +143,7 @@ void rc_contact_log_step(rc_contact_log *log, const rc_model *m, const rc_data *
         double t = d->t, v = r->v[RC_TR_SPEED_MPS];
         if (!isnan(d->entry_t)) { /* |body velocity| = |inertial velocity| */
             t = d->entry_t;
-            v = sqrt(rc_dot(d->entry_x + 7, d->entry_x + 7));
+            v = sqrt(rc_dot(d->entry_x + RC_X_VEL, d->entry_x + RC_X_VEL));
         }
         add_event(log, RC_EV_TOUCHDOWN, t, v);
         log->touched = 1;

@@ -59,7 +59,8 @@ static void tilt_of(const double T[9], double *tilt_deg, double *azimuth_deg)
 void rc_hop_begin(rc_hop_summary *h, rc_hop_track *k, const rc_data *d)
 {
     const double *x = d->x;
-    double q[4] = {x[3], x[4], x[5], x[6]}, phi, th, psi, T[9];
+    const double *q = x + RC_X_QUAT;
+    double phi, th, psi, T[9];
     rc_quat_to_euler321(q, &phi, &th, &psi);
     rc_quat_to_dcm(q, T);
     memset(h, 0, sizeof *h);
@@ -69,9 +70,9 @@ void rc_hop_begin(rc_hop_summary *h, rc_hop_track *k, const rc_data *d)
     h->t_on_s = d->t_on;
     h->launch_pitch_deg = th * DEG;
     tilt_of(T, &h->launch_tilt_deg, &h->launch_tilt_azimuth_deg);
-    h->launch_x_m = x[0];
-    h->launch_y_m = x[1];
-    h->launch_alt_m = -x[2];
+    h->launch_x_m = x[RC_X_POS];
+    h->launch_y_m = x[RC_X_POS + 1];
+    h->launch_alt_m = -x[RC_X_POS + 2];
     h->min_pitch_deg = h->max_pitch_deg = th * DEG;
     h->min_pitch_powered_deg = h->max_pitch_powered_deg = th * DEG;
     h->min_body_u_powered_mps = INFINITY;
@@ -109,11 +110,12 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
 {
     const rc_params *p = m->p;
     const double *x = d->x;
-    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], vi[3];
+    const double *q = x + RC_X_QUAT;
+    double T[9], vi[3];
     rc_quat_to_dcm(q, T);
     double th = rc_dcm_pitch321(T); /* roll and yaw are not needed per step */
-    rc_mv(T, x + 7, vi);
-    double alt = -x[2] - h->launch_alt_m;
+    rc_mv(T, x + RC_X_VEL, vi);
+    double alt = -x[RC_X_POS + 2] - h->launch_alt_m;
     if (alt > h->max_altitude_m) {
         h->max_altitude_m = alt;
         h->t_max_altitude_s = d->t;
@@ -135,8 +137,8 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
             h->min_pitch_powered_deg = fmin(h->min_pitch_powered_deg, pd);
             h->max_pitch_powered_deg = fmax(h->max_pitch_powered_deg, pd);
         }
-        h->min_body_u_powered_mps = fmin(h->min_body_u_powered_mps, x[7]);
-        h->max_body_u_powered_mps = fmax(h->max_body_u_powered_mps, x[7]);
+        h->min_body_u_powered_mps = fmin(h->min_body_u_powered_mps, x[RC_X_VEL]);
+        h->max_body_u_powered_mps = fmax(h->max_body_u_powered_mps, x[RC_X_VEL]);
         h->max_climb_rate_powered_mps = fmax(h->max_climb_rate_powered_mps, -vi[2]);
     }
     if (!d->powered && isnan(h->climb_rate_at_power_off_mps) && d->t > d->t_on)
@@ -161,7 +163,7 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
             k->air_start = d->t - (1 - f) * h_step;
             flight_reset(k);
         }
-        flight_add(k, x + 7, vi, T);
+        flight_add(k, x + RC_X_VEL, vi, T);
         if (!k->lifted && (d->t - k->air_start >= p->liftoff_min_s - 1e-12 ||
                            alt >= p->liftoff_height_cm * 0.01)) {
             k->lifted = 1;
@@ -182,19 +184,18 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
     if (!isnan(d->entry_t)) {
         xe = d->entry_x;
         te = d->entry_t;
-        double qe[4] = {xe[3], xe[4], xe[5], xe[6]};
-        rc_quat_to_dcm(qe, T);
-        rc_mv(T, xe + 7, vi);
+        rc_quat_to_dcm(xe + RC_X_QUAT, T);
+        rc_mv(T, xe + RC_X_VEL, vi);
     }
-    flight_add(k, xe + 7, vi, T);
+    flight_add(k, xe + RC_X_VEL, vi, T);
     k->touched = 1;
     h->touchdown_t_s = te;
-    h->touchdown_x_m = xe[0];
-    h->touchdown_y_m = xe[1];
+    h->touchdown_x_m = xe[RC_X_POS];
+    h->touchdown_y_m = xe[RC_X_POS + 1];
     h->touchdown_speed_mps = sqrt(rc_dot(vi, vi));
     h->touchdown_vertical_mps = vi[2];
     h->touchdown_horizontal_mps = hypot(vi[0], vi[1]);
-    h->touchdown_body_u_mps = xe[7];
+    h->touchdown_body_u_mps = xe[RC_X_VEL];
     h->flight_time_s = te - k->air_start;
     double az;
     tilt_of(T, &h->touchdown_tilt_deg, &az);
@@ -210,14 +211,15 @@ void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, cons
                 double charge0, int rested)
 {
     const double *x = d->x;
-    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], phi, th, psi;
+    const double *q = x + RC_X_QUAT;
+    double T[9], phi, th, psi;
     rc_quat_to_dcm(q, T);
     rc_quat_to_euler321(q, &phi, &th, &psi);
     h->t_rest_s = d->t;
-    h->range_m = x[0] - h->launch_x_m;
-    h->cross_range_m = x[1] - h->launch_y_m;
+    h->range_m = x[RC_X_POS] - h->launch_x_m;
+    h->cross_range_m = x[RC_X_POS + 1] - h->launch_y_m;
     h->distance_m = hypot(h->range_m, h->cross_range_m);
-    h->charge_mAh = x[16] - charge0;
+    h->charge_mAh = x[RC_X_CHARGE] - charge0;
     h->hops_per_battery = h->charge_mAh > 0 ? p->battery_mAh / h->charge_mAh : 0;
     h->total_range_m = h->hops_per_battery * h->distance_m;
     h->yaw_change_deg = remainder(psi * DEG - h->yaw_change_deg, 360.0);
@@ -257,11 +259,12 @@ static double obstacle_clearance(const rc_model *m, const rc_data *d)
     double best = INFINITY;
     if (m->n_faces <= 1)
         return best;
-    double q[4] = {d->x[3], d->x[4], d->x[5], d->x[6]}, T[9];
+    const double *q = d->x + RC_X_QUAT;
+    double T[9];
     rc_quat_to_dcm(q, T);
     for (int face = 1; face < m->n_faces; face++) {
         double n[3];
-        double cdist = rc_face_distance(m, face, d->x, n);
+        double cdist = rc_face_distance(m, face, d->x + RC_X_POS, n);
         if (cdist > m->hull_radius + best && isfinite(best))
             continue;
         if (cdist - m->hull_radius > 0.5) { /* far: the centre bound is enough */
@@ -274,7 +277,7 @@ static double obstacle_clearance(const rc_model *m, const rc_data *d)
             double ri[3], pt[3];
             rc_mv(T, rb, ri);
             for (int k = 0; k < 3; k++)
-                pt[k] = d->x[k] + ri[k];
+                pt[k] = d->x[RC_X_POS + k] + ri[k];
             best = fmin(best, rc_face_distance(m, face, pt, n));
         }
     }

@@ -126,26 +126,26 @@ void rc_initial_state(const rc_model *m, rc_data *d)
         if (isnan(th0))
             th0 = rt;
     }
-    euler_quat(phi0, th0, p->initial_yaw_deg / DEG, x + 3);
+    euler_quat(phi0, th0, p->initial_yaw_deg / DEG, x + RC_X_QUAT);
     double T[9];
-    rc_quat_to_dcm(x + 3, T);
+    rc_quat_to_dcm(x + RC_X_QUAT, T);
     double zmax = -INFINITY;
     for (int iv = 0; iv < m->nv; iv++) {
         double rb[3] = {m->vert_F[iv][0] - d->mass.cg_F[0], m->vert_F[iv][1] - d->mass.cg_F[1],
                         m->vert_F[iv][2] - d->mass.cg_F[2]};
         zmax = fmax(zmax, T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2]);
     }
-    x[0] = p->initial_x_m;
-    x[1] = p->initial_y_m;
+    x[RC_X_POS] = p->initial_x_m;
+    x[RC_X_POS + 1] = p->initial_y_m;
     if (!isnan(p->initial_z_m))
-        x[2] = p->initial_z_m;
+        x[RC_X_POS + 2] = p->initial_z_m;
     else if (!isnan(z_rest))
-        x[2] = z_rest;
+        x[RC_X_POS + 2] = z_rest;
     else
-        x[2] = -zmax - p->settle_height_cm * 0.01;
-    x[13] = T[2];
-    x[14] = T[5];
-    x[15] = T[8];
+        x[RC_X_POS + 2] = -zmax - p->settle_height_cm * 0.01;
+    x[RC_X_DISC] = T[2];
+    x[RC_X_DISC + 1] = T[5];
+    x[RC_X_DISC + 2] = T[8];
     double v0[3] = {p->initial_vx_mps, p->initial_vy_mps, p->initial_vz_mps};
-    rc_mtv(T, v0, x + 7); /* body axes (u, v, w) of the initial inertial velocity */
+    rc_mtv(T, v0, x + RC_X_VEL); /* body axes (u, v, w) of the initial inertial velocity */
 }

@@ -90,13 +90,15 @@ void rc_grid_step(const rc_model *m, rc_data *d, long step, int k1_ready)
 
 static const char *state_name(int i)
 {
-    static const char *names[RC_NX_BODY] = {"x",  "y",  "z",  "q0", "q1", "q2",
-                                            "q3", "u",  "v",  "w",  "p",  "q",
-                                            "r",  "disc_x", "disc_y", "disc_z", "charge"};
+    static const char *names[RC_NX_BODY] = {
+        [RC_X_POS] = "x", "y", "z", [RC_X_QUAT] = "q0", "q1", "q2", "q3",
+        [RC_X_VEL] = "u", "v", "w", [RC_X_RATE] = "p", "q", "r",
+        [RC_X_DISC] = "disc_x", "disc_y", "disc_z", [RC_X_CHARGE] = "charge"};
     if (i < RC_NX_BODY)
         return names[i];
-    static const char *cn[RC_NX_CONTACT] = {"s1n", "s2n", "s1t_x", "s1t_y", "s1t_z",
-                                             "s2t_x", "s2t_y", "s2t_z"};
+    static const char *cn[RC_NX_CONTACT] = {[RC_C_S1N] = "s1n", [RC_C_S2N] = "s2n",
+                                             [RC_C_S1T] = "s1t_x", "s1t_y", "s1t_z",
+                                             [RC_C_S2T] = "s2t_x", "s2t_y", "s2t_z"};
     return cn[(i - RC_NX_BODY) % RC_NX_CONTACT];
 }
 
@@ -119,16 +121,24 @@ int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, dou
             bad = 2;
         if (bad) {
             char st[600];
-            snprintf(st, sizeof st, "pos (%.6g, %.6g, %.6g) m, vel (%.6g, %.6g, %.6g) m/s, rates (%.6g, %.6g, %.6g) rad/s",
-                             xgood[0], xgood[1], xgood[2], xgood[7], xgood[8], xgood[9],
-                             xgood[10], xgood[11], xgood[12]);
+            snprintf(st, sizeof st,
+                     "pos (%.6g, %.6g, %.6g) m, vel (%.6g, %.6g, %.6g) m/s, "
+                     "rates (%.6g, %.6g, %.6g) rad/s",
+                     xgood[RC_X_POS], xgood[RC_X_POS + 1], xgood[RC_X_POS + 2], xgood[RC_X_VEL],
+                     xgood[RC_X_VEL + 1], xgood[RC_X_VEL + 2], xgood[RC_X_RATE],
+                     xgood[RC_X_RATE + 1], xgood[RC_X_RATE + 2]);
+            char which[64];
+            if (i < RC_NX_BODY)
+                snprintf(which, sizeof which, "%s", state_name(i));
+            else
+                snprintf(which, sizeof which, "%s of contact %d", state_name(i),
+                         (i - RC_NX_BODY) / RC_NX_CONTACT);
             return rc_set_error(err, RC_ERR_DIVERGED,
-                           "%s: simulation diverged at t = %.6f s: state %s%s%d%s is %s "
-                           "(%.6g); last good state at t = %.6f s: %s; try a smaller sim.dt_s",
-                           p->name, d->t, state_name(i), i >= RC_NX_BODY ? " of contact " : "",
-                           i >= RC_NX_BODY ? (i - RC_NX_BODY) / RC_NX_CONTACT : 0,
-                           "", bad == 2 ? "a deflection beyond the hull's size" : "not finite",
-                           d->x[i], last_good_t, st);
+                                "%s: simulation diverged at t = %.6f s: state %s is %s (%.6g); "
+                                "last good state at t = %.6f s: %s; try a smaller sim.dt_s",
+                                p->name, d->t, which,
+                                bad == 2 ? "a deflection beyond the hull's size" : "not finite",
+                                d->x[i], last_good_t, st);
         }
     }
     return RC_OK;

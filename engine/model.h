@@ -12,9 +12,26 @@
 #include "rotochute.h"
 #include "snapshot.h"
 
-/* Continuous state, flattened for RK4: [pos3 q4 v3 w3 disc3 charge] + 8 per contact. */
-#define RC_NX_BODY 17
-#define RC_NX_CONTACT 8
+/* The continuous state, flattened for RK4 (docs/spec.md 3.1): the body's
+ * slots, then RC_NX_CONTACT per contact. x + RC_X_VEL is the body velocity. */
+enum rc_slot {
+    RC_X_POS = 0,     /* CG in frame I: x, y, z (z down), m */
+    RC_X_QUAT = 3,    /* body-to-inertial unit quaternion: w, x, y, z */
+    RC_X_VEL = 7,     /* CG velocity in body axes: u, v, w, m/s */
+    RC_X_RATE = 10,   /* body rates p, q, r, rad/s */
+    RC_X_DISC = 13,   /* the rotor disc's axis K_R, inertial, unit (5.4) */
+    RC_X_CHARGE = 16, /* charge drawn, mAh (5.6) */
+    RC_NX_BODY = 17
+};
+/* A contact's slots, from RC_NX_BODY + RC_NX_CONTACT * i (docs/spec.md 6.2):
+ * the normal deflections, then the tangential ones as inertial vectors, m. */
+enum rc_contact_slot {
+    RC_C_S1N = 0,
+    RC_C_S2N = 1,
+    RC_C_S1T = 2, /* 3 */
+    RC_C_S2T = 5, /* 3 */
+    RC_NX_CONTACT = 8
+};
 #define RC_SERIES_MAX 64
 #define RC_MAX_OBSTACLES 32
 #define RC_MAX_VERTICES 1024

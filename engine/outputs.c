@@ -32,13 +32,13 @@ static void make_frame(const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
     const double *x = d->x;
     memset(f, 0, sizeof *f);
     f->t_s = d->t;
-    memcpy(f->cg_m, x, 3 * sizeof(double));
-    memcpy(f->quat, x + 3, 4 * sizeof(double));
+    memcpy(f->cg_m, x + RC_X_POS, 3 * sizeof(double));
+    memcpy(f->quat, x + RC_X_QUAT, 4 * sizeof(double));
     memcpy(f->cg_F_m, d->mass.cg_F, 3 * sizeof(double));
     double T[9];
     rc_quat_to_dcm(f->quat, T);
-    rc_mv(T, x + 7, f->vel_mps);
-    memcpy(f->omega_rps, x + 10, 3 * sizeof(double));
+    rc_mv(T, x + RC_X_VEL, f->vel_mps);
+    memcpy(f->omega_rps, x + RC_X_RATE, 3 * sizeof(double));
     f->rotor_tilt_rad[0] = d->f.rotor_tilt[0];
     f->rotor_tilt_rad[1] = d->f.rotor_tilt[1];
     f->blade_angle_rad[0] = fmod(d->blade_angle, 2 * M_PI);
@@ -46,7 +46,7 @@ static void make_frame(const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
     f->rotor_speed_rpm = d->omega_rpm;
     f->thrust_N = d->f.thrust;
     f->power_W = d->f.power;
-    f->charge_mAh = x[16];
+    f->charge_mAh = x[RC_X_CHARGE];
     memcpy(f->im_F_m, d->mass.im_F, 3 * sizeof(double));
     f->flags = (d->powered ? RC_SNAP_POWERED : 0) | (d->f.n_loaded == 0 ? RC_SNAP_AIRBORNE : 0);
     f->hop = (uint32_t)d->hop;

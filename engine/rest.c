@@ -34,10 +34,10 @@ rc_rest rc_rest_update(rc_loop *r)
     double dt = p->dt_s;
     rc_rest s;
     double T[9], vi[3];
-    rc_quat_to_dcm(d->x + 3, T);
-    rc_mv(T, d->x + 7, vi);
+    rc_quat_to_dcm(d->x + RC_X_QUAT, T);
+    rc_mv(T, d->x + RC_X_VEL, vi);
     double speed = sqrt(rc_dot(vi, vi));
-    double rate = sqrt(rc_dot(d->x + 10, d->x + 10)) * DEG;
+    double rate = sqrt(rc_dot(d->x + RC_X_RATE, d->x + RC_X_RATE)) * DEG;
     s.still = speed < p->rest_speed_mps && rate < p->rest_rate_dps && d->omega_rpm == 0 &&
               !d->powered && d->f.n_loaded > 0;
     if (s.still) {
@@ -50,8 +50,8 @@ rc_rest rc_rest_update(rc_loop *r)
      * below sim.rest_kinetic_J for sim.rest_window_s (longer than a rocking
      * period, so it bounds the energy left in the rocking). */
     double Iw[3];
-    rc_mv(d->mass.I, d->x + 10, Iw);
-    double ke = 0.5 * d->mass.m * speed * speed + 0.5 * rc_dot(d->x + 10, Iw);
+    rc_mv(d->mass.I, d->x + RC_X_RATE, Iw);
+    double ke = 0.5 * d->mass.m * speed * speed + 0.5 * rc_dot(d->x + RC_X_RATE, Iw);
     if (ke >= p->rest_kinetic_J || d->omega_rpm > 0 || d->f.n_loaded == 0)
         r->last_lively = d->t;
     s.hop_over = d->t - r->last_lively >= p->rest_window_s - 1e-12;

@@ -139,7 +139,7 @@ static void settle_phase(rc_loop *r)
     if (r->step >= on_step) {
         d->t_on = (double)on_step * dt;
         r->force_k1 = 1;
-        r->charge0 = d->x[16];
+        r->charge0 = d->x[RC_X_CHARGE];
         rc_hop_begin(&sum->hop[sum->n_hops], &r->track, d);
         r->phase = RC_PHASE_HOP;
         r->rest_since = -1;

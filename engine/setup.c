@@ -109,8 +109,8 @@ void rc_data_init(rc_data *d, const rc_model *m)
     for (int i = 0; i < m->nv * m->n_faces; i++)
         d->cidx[i] = -1;
     d->t_on = INFINITY;
-    d->x[3] = 1;
-    d->x[15] = 1;
+    d->x[RC_X_QUAT] = 1;
+    d->x[RC_X_DISC + 2] = 1;
 }
 
 void rc_data_free(rc_data *d)
