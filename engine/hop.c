@@ -165,7 +165,7 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
         }
         flight_add(k, x + RC_X_VEL, vi, T);
         if (!k->lifted && (d->t - k->air_start >= p->liftoff_min_s - 1e-12 ||
-                           alt >= p->liftoff_height_cm * 0.01)) {
+                           alt >= m->liftoff_height)) {
             k->lifted = 1;
             h->t_liftoff_s = k->air_start;
         }
@@ -207,9 +207,10 @@ static double finite_or(double v, double alt)
     return isfinite(v) ? v : alt;
 }
 
-void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, const rc_params *p,
+void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_model *m, const rc_data *d,
                 double charge0, int rested)
 {
+    const rc_params *p = m->p;
     const double *x = d->x;
     const double *q = x + RC_X_QUAT;
     double T[9], phi, th, psi;
@@ -239,8 +240,7 @@ void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, cons
                         : RC_CLASS_HOP;
     } else {
         h->t_liftoff_s = NAN;
-        h->class_ = h->distance_m > p->skid_distance_cm * 0.01 ? RC_CLASS_SKID
-                                                               : RC_CLASS_NO_LIFTOFF;
+        h->class_ = h->distance_m > m->skid_distance ? RC_CLASS_SKID : RC_CLASS_NO_LIFTOFF;
     }
     h->min_body_u_mps = finite_or(h->min_body_u_mps, 0);
     h->max_body_u_mps = finite_or(h->max_body_u_mps, 0);

@@ -142,7 +142,7 @@ void rc_initial_state(const rc_model *m, rc_data *d)
     else if (!isnan(z_rest))
         x[RC_X_POS + 2] = z_rest;
     else
-        x[RC_X_POS + 2] = -zmax - p->settle_height_cm * 0.01;
+        x[RC_X_POS + 2] = -zmax - m->settle_height;
     x[RC_X_DISC] = T[2];
     x[RC_X_DISC + 1] = T[5];
     x[RC_X_DISC + 2] = T[8];

@@ -109,7 +109,7 @@ int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, dou
     int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
     /* one branch-free pass (it vectorises); the loop below only names
      * the culprit */
-    double lim = p->height_cm * 0.01;
+    double lim = m->height;
     int any = 0;
     for (int i = 0; i < RC_NX_BODY; i++)
         any |= !(fabs(d->x[i]) <= DBL_MAX);

@@ -93,6 +93,9 @@ static void inertia_from(const rc_params *p, double I[9], int base)
     }
 }
 
+/* Part of the model build (rc_model_setup, once per run): the scene's g, cm
+ * and g cm^2 become kg, m and kg m^2 here; rc_mass_compose, which the step
+ * calls while the IM moves, takes SI values only. */
 void rc_mass_setup(rc_model *m, const rc_params *p, rc_error *err)
 {
     double bat_g;

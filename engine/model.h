@@ -159,6 +159,16 @@ typedef struct rc_model {
     double hull_radius; /* max vertex distance from F, m (for broad phase) */
     double hub_F[3], pivot_F[3];
     double S, D, R; /* aero reference area, length, rotor radius */
+    /* the scene's other lengths and masses that the run uses, in SI (the
+     * scene's cm and g converted here once: the step converts no units) */
+    double height;         /* vehicle.height_cm: the largest deflection (9.5), m */
+    double cage_diameter;  /* vehicle.cage_diameter_cm, m */
+    double cp_powered_wl, cp_unpowered_wl; /* aero.cp_*_wl_cm, m (dynamics.c still converts) */
+    double im_mass;        /* vehicle.im_mass_g times vehicle.mass_scale, kg */
+    double im_offset;      /* vehicle.im_offset_cm, m */
+    double settle_height;  /* sim.settle_height_cm, m */
+    double liftoff_height; /* sim.liftoff_height_cm, m */
+    double skid_distance;  /* sim.skid_distance_cm, m */
     /* base for composition, SI, body about F */
     double base_m, base_cg_F[3], base_I[9]; /* base inertia about its own CG */
     double batt_m, batt_F[3], batt_I[9];
@@ -226,7 +236,7 @@ void rc_hop_begin(rc_hop_summary *h, rc_hop_track *k, const rc_data *d);
 /* after each grid step; bn_prev: d->f.bn_max at the previous step's end, h_step the step */
 void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const rc_data *d,
                    double bn_prev, double h_step);
-void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, const rc_params *p,
+void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_model *m, const rc_data *d,
                 double charge0, int rested);
 
 /* settle.c: the first settle's end state (rotochute.h rc_run_options) */

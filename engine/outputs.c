@@ -140,9 +140,9 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
         snprintf(h.scene_name, sizeof h.scene_name, "%.*s", RC_SNAP_NAME_LEN - 1, p->name);
         h.rate_hz = opt->snapshot_hz > 0 ? opt->snapshot_hz : p->snapshot_hz;
         h.dt_s = p->dt_s;
-        h.vehicle_height_m = p->height_cm * 0.01;
-        h.cage_diameter_m = p->cage_diameter_cm * 0.01;
-        h.rotor_radius_m = p->rotor_radius_cm * 0.01;
+        h.vehicle_height_m = m->height;
+        h.cage_diameter_m = m->cage_diameter;
+        h.rotor_radius_m = m->R;
         memcpy(h.rotor_hub_F_m, m->hub_F, sizeof m->hub_F);
         memcpy(h.im_pivot_F_m, m->pivot_F, sizeof m->pivot_F);
         memcpy(h.wind_mps, m->wind, sizeof m->wind);

@@ -108,7 +108,7 @@ static int hop_phase(rc_loop *r, const rc_rest *rs, double bn_prev)
     rc_hop_update(&sum->hop[sum->n_hops], &r->track, r->m, d, bn_prev, p->dt_s);
     if (!((rs->at_rest || rs->hop_over) && d->t > d->t_on + 0.05))
         return 0;
-    rc_hop_end(&sum->hop[sum->n_hops], &r->track, d, p, r->charge0, 1);
+    rc_hop_end(&sum->hop[sum->n_hops], &r->track, r->m, d, r->charge0, 1);
     sum->n_hops++;
     if (d->hop + 1 >= r->m->n_hops || sum->n_hops >= RC_MAX_HOPS) {
         r->phase = RC_PHASE_DONE;
@@ -162,7 +162,7 @@ static int run_loop(rc_loop *r, rc_error *err)
     while (r->phase != RC_PHASE_DONE) {
         if (d->t >= p->t_end_s - 1e-12) { /* the run ends at sim.t_end_s (8.2) */
             if (r->phase == RC_PHASE_HOP && sum->n_hops < RC_MAX_HOPS) {
-                rc_hop_end(&sum->hop[sum->n_hops], &r->track, d, p, r->charge0, 0);
+                rc_hop_end(&sum->hop[sum->n_hops], &r->track, r->m, d, r->charge0, 0);
                 sum->n_hops++;
             }
             break;

@@ -64,6 +64,15 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
     m->D = p->ref_diameter_cm * 0.01;
     m->S = M_PI * m->D * m->D / 4;
     m->R = p->rotor_radius_cm * 0.01;
+    m->height = p->height_cm * 0.01;
+    m->cage_diameter = p->cage_diameter_cm * 0.01;
+    m->cp_powered_wl = p->cp_powered_wl_cm * 0.01;
+    m->cp_unpowered_wl = p->cp_unpowered_wl_cm * 0.01;
+    m->im_mass = p->im_mass_g * 1e-3 * p->mass_scale;
+    m->im_offset = p->im_offset_cm * 0.01;
+    m->settle_height = p->settle_height_cm * 0.01;
+    m->liftoff_height = p->liftoff_height_cm * 0.01;
+    m->skid_distance = p->skid_distance_cm * 0.01;
     double az = p->wind_azimuth_deg / DEG;
     m->wind[0] = p->wind_speed_mps * cos(az);
     m->wind[1] = p->wind_speed_mps * sin(az);
@@ -129,7 +138,6 @@ void rc_compose_at(const rc_model *m, rc_data *d, double t)
         tau = 0;
     double az = rc_series_eval(&p->im_azimuth_deg, tau) / DEG;
     double pitch = rc_series_eval(&p->im_pitch_deg, tau) / DEG;
-    rc_mass_compose(m, p->im_mass_g * 1e-3 * p->mass_scale, p->im_offset_cm * 0.01, az, pitch,
-                    &d->mass);
+    rc_mass_compose(m, m->im_mass, m->im_offset, az, pitch, &d->mass);
     d->clear = 0; /* the vertices moved about the CG */
 }
