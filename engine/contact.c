@@ -289,7 +289,78 @@ RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
     return forced || d->nc > w ? RC_DETECT_NEW_K1 : d->nc != nc0 ? RC_DETECT_DROPPED : 0;
 }
 
-/* ---- the ground contacts as arrays (rc_contact_forces) ------------------ */
+/* ---- the contact law, and its evaluation over the contacts --------------- */
+
+/* The constants of the law, with the series-element coefficients of
+ * docs/spec.md 6.3, 6.4 divided out once per evaluation. */
+typedef struct law_coef {
+    double c1n, c2n, k1n, k2n, c1t, c2t, k1t, k2t, icn, ict;
+    double bn1, bn2, bn3, bt1, bt2, bt3, rn1, rn2, rt1, rt2, mu, cser;
+} law_coef;
+
+static RC_INLINE void law_coef_init(const rc_params *p, law_coef *k)
+{
+    double c1n = p->c1n, c2n = p->c2n, k1n = p->k1n, k2n = p->k2n;
+    double c1t = p->c1t, c2t = p->c2t, k1t = p->k1t, k2t = p->k2t;
+    double cn = c1n + c2n, ct = c1t + c2t;
+    double icn = 1 / cn, ict = 1 / ct;
+    *k = (law_coef){c1n, c2n, k1n, k2n, c1t, c2t, k1t, k2t, icn, ict,
+                    c2n * k1n * icn, c1n * k2n * icn, c1n * c2n * icn,
+                    c2t * k1t * ict, c1t * k2t * ict, c1t * c2t * ict,
+                    k1n / c1n, k2n / c2n, k1t / c1t, k2t / c2t, p->mu, c1t * c2t / ct};
+}
+
+/* The stick/slip/separate law of docs/spec.md 6 for one contact, the one
+ * copy that the ground and the obstacles' faces share. In: the normal
+ * deflections s1n, s2n, the approach speed un, and nt tangential components
+ * (2 on the ground, in its own axes; 3 on a face, inertial) of the
+ * deflections s1t, s2t and of the slide velocity ut; sep: separated (no
+ * force whatever b_n). Out: b_n, the normal force Fn, the friction force Ft
+ * (the body gets -Ft), the deflection rates dn[2], d1t[nt], d2t[nt]; returns
+ * the RC_CONTACT_* state. Separating, no force and each spring relaxes
+ * through its own damper; sticking while |b_t| <= mu b_n; else slipping in
+ * the lambda form, |F_t| = mu F_n. Without branches (both sides computed,
+ * one selected), so that the ground's loop over contacts runs 4 or 8 of them
+ * per instruction in the AVX2 and AVX-512 clones, each lane doing these IEEE
+ * operations in this order (no FMA: -ffp-contract=off): every clone gives
+ * the same bytes. */
+static RC_INLINE double contact_law(const law_coef *k, int nt, double s1n, double s2n, double un,
+                                 const double *s1t, const double *s2t, const double *ut, double sep,
+                                 double *bn_out, double *Fn, double *Ft, double *dn, double *d1t,
+                                 double *d2t)
+{
+    double bn = k->bn1 * s1n + k->bn2 * s2n + k->bn3 * un;
+    int sepa = (bn <= 0) | (sep != 0);
+    double bt[3];
+    for (int j = 0; j < nt; j++)
+        bt[j] = k->bt1 * s1t[j] + k->bt2 * s2t[j] + k->bt3 * ut[j];
+    double btm2 = bt[0] * bt[0];
+    for (int j = 1; j < nt; j++)
+        btm2 += bt[j] * bt[j];
+    double lim = k->mu * bn;
+    int stick = btm2 <= lim * lim;
+    double lam = (sqrt(btm2) - lim) / (k->cser * lim), g = 1 / (1 + lam * k->cser);
+    for (int j = 0; j < nt; j++) {
+        double Fs = bt[j] * g;
+        Ft[j] = sepa ? 0 : stick ? bt[j] : Fs;
+        double wt = sepa | stick ? 0 : lam * Fs;
+        double rel = ut[j] - wt;
+        d1t[j] = sepa ? -k->rt1 * s1t[j]
+                      : (k->c2t * rel - k->k1t * s1t[j] + k->k2t * s2t[j]) * k->ict;
+        d2t[j] = sepa ? -k->rt2 * s2t[j]
+                      : (k->c1t * rel + k->k1t * s1t[j] - k->k2t * s2t[j]) * k->ict;
+    }
+    *Fn = sepa ? 0 : bn;
+    dn[0] = sepa ? -k->rn1 * s1n : (k->c2n * un - k->k1n * s1n + k->k2n * s2n) * k->icn;
+    dn[1] = sepa ? -k->rn2 * s2n : (k->c1n * un + k->k1n * s1n - k->k2n * s2n) * k->icn;
+    *bn_out = bn;
+    return sepa ? RC_CONTACT_SEPARATING : stick ? RC_CONTACT_STICK : RC_CONTACT_SLIP;
+}
+
+/* The ground plane, by far the most common face, in its own axes: n = -z,
+ * so u_n = u_z and the tangential deflections keep zero z components
+ * (add_contact starts them so; their rates are zero). Its contacts go
+ * through ground_kernel in blocks, as arrays of fields. */
 #define GROUND_BLOCK 64
 typedef struct ground_in { /* per contact: vertex from the CG (body), deflections, separated */
     double rbx[GROUND_BLOCK], rby[GROUND_BLOCK], rbz[GROUND_BLOCK];
@@ -305,28 +376,22 @@ typedef struct ground_out { /* per contact: deflection rates, force and moment (
     double bn[GROUND_BLOCK], state[GROUND_BLOCK];
 } ground_out;
 typedef struct ground_coef {
-    double T0, T1, T2, T3, T4, T5, T6, T7, T8; /* body to inertial */
-    double v0, v1, v2, w0, w1, w2;             /* CG velocity, body rate (inertial) */
-    double c1n, c2n, k1n, k2n, c1t, c2t, k1t, k2t, icn, ict;
-    double bn1, bn2, bn3, bt1, bt2, bt3, rn1, rn2, rt1, rt2, mu, cser;
+    double T[9];         /* body to inertial */
+    double vI[3], wI[3]; /* CG velocity, body rate (inertial) */
+    law_coef law;
 } ground_coef;
 
-/* The contact law of docs/spec.md 6 on the ground plane for n contacts, without
- * branches (both sides computed, one selected), so that it runs 4 or 8
- * contacts per instruction in the AVX2 and AVX-512 clones; every lane does
- * the operations of the scalar law in its order (no FMA: -ffp-contract=off),
- * so each clone gives the same bytes. */
-static RC_INLINE void ground_kernel(const ground_coef *k, const ground_in *in, ground_out *o,
-                                    int n)
+/* contact_law over n ground contacts, vectorised (see contact_law) */
+static RC_INLINE void ground_kernel(const ground_coef *restrict k, const ground_in *restrict in,
+                                    ground_out *restrict o, int n)
 {
-    const double T0 = k->T0, T1 = k->T1, T2 = k->T2, T3 = k->T3, T4 = k->T4, T5 = k->T5,
-                 T6 = k->T6, T7 = k->T7, T8 = k->T8;
-    const double v0 = k->v0, v1 = k->v1, v2 = k->v2, w0 = k->w0, w1 = k->w1, w2 = k->w2;
-    const double c1n = k->c1n, c2n = k->c2n, k1n = k->k1n, k2n = k->k2n, c1t = k->c1t,
-                 c2t = k->c2t, k1t = k->k1t, k2t = k->k2t, icn = k->icn, ict = k->ict;
-    const double bn1 = k->bn1, bn2 = k->bn2, bn3 = k->bn3, bt1 = k->bt1, bt2 = k->bt2,
-                 bt3 = k->bt3, rn1 = k->rn1, rn2 = k->rn2, rt1 = k->rt1, rt2 = k->rt2,
-                 mu = k->mu, cser = k->cser;
+    /* local copies (and restrict): the stores into o could otherwise alias
+     * them, and the compiler would reload them per contact */
+    const double T0 = k->T[0], T1 = k->T[1], T2 = k->T[2], T3 = k->T[3], T4 = k->T[4],
+                 T5 = k->T[5], T6 = k->T[6], T7 = k->T[7], T8 = k->T[8];
+    const double v0 = k->vI[0], v1 = k->vI[1], v2 = k->vI[2], w0 = k->wI[0], w1 = k->wI[1],
+                 w2 = k->wI[2];
+    const law_coef *law = &k->law;
     for (int i = 0; i < n; i++) {
         double bx = in->rbx[i], by = in->rby[i], bz = in->rbz[i];
         double rix = T0 * bx + T1 * by + T2 * bz;
@@ -335,31 +400,18 @@ static RC_INLINE void ground_kernel(const ground_coef *k, const ground_in *in, g
         double u0 = (w1 * riz - w2 * riy) + v0;
         double u1 = (w2 * rix - w0 * riz) + v1;
         double u2 = (w0 * riy - w1 * rix) + v2;
-        double un = u2;
-        double s1n = in->s0[i], s2n = in->s1[i];
-        double s2 = in->s2[i], s3 = in->s3[i], s5 = in->s5[i], s6 = in->s6[i];
-        double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
-        int sepa = (bn <= 0) | (in->sep[i] != 0);
-        double bt0 = bt1 * s2 + bt2 * s5 + bt3 * u0;
-        double bt1_ = bt1 * s3 + bt2 * s6 + bt3 * u1;
-        double btm2 = bt0 * bt0 + bt1_ * bt1_, lim = mu * bn;
-        int stick = btm2 <= lim * lim;
-        double lam = (sqrt(btm2) - lim) / (cser * lim), g = 1 / (1 + lam * cser);
-        double Fs0 = bt0 * g, Fs1 = bt1_ * g;
-        double Ft0 = sepa ? 0 : stick ? bt0 : Fs0;
-        double Ft1 = sepa ? 0 : stick ? bt1_ : Fs1;
-        double wt0 = sepa | stick ? 0 : lam * Fs0;
-        double wt1 = sepa | stick ? 0 : lam * Fs1;
-        double Fn = sepa ? 0 : bn;
-        double rel0 = u0 - wt0, rel1 = u1 - wt1;
-        o->ds0[i] = sepa ? -rn1 * s1n : (c2n * un - k1n * s1n + k2n * s2n) * icn;
-        o->ds1[i] = sepa ? -rn2 * s2n : (c1n * un + k1n * s1n - k2n * s2n) * icn;
-        o->ds2[i] = sepa ? -rt1 * s2 : (c2t * rel0 - k1t * s2 + k2t * s5) * ict;
-        o->ds3[i] = sepa ? -rt1 * s3 : (c2t * rel1 - k1t * s3 + k2t * s6) * ict;
-        o->ds5[i] = sepa ? -rt2 * s5 : (c1t * rel0 + k1t * s2 - k2t * s5) * ict;
-        o->ds6[i] = sepa ? -rt2 * s6 : (c1t * rel1 + k1t * s3 - k2t * s6) * ict;
+        double s1t[2] = {in->s2[i], in->s3[i]}, s2t[2] = {in->s5[i], in->s6[i]}, ut[2] = {u0, u1};
+        double bn, Fn, Ft[2], dn[2], d1t[2], d2t[2];
+        double state = contact_law(law, 2, in->s0[i], in->s1[i], u2, s1t, s2t, ut, in->sep[i],
+                                &bn, &Fn, Ft, dn, d1t, d2t);
+        o->ds0[i] = dn[0];
+        o->ds1[i] = dn[1];
+        o->ds2[i] = d1t[0];
+        o->ds3[i] = d1t[1];
+        o->ds5[i] = d2t[0];
+        o->ds6[i] = d2t[1];
         /* force -Ft + Fn n on the body, n = (0, 0, -1); moment ri x F */
-        double F0 = -Ft0, F1 = -Ft1, F2 = -Fn;
+        double F0 = -Ft[0], F1 = -Ft[1], F2 = -Fn;
         o->F0[i] = F0;
         o->F1[i] = F1;
         o->F2[i] = F2;
@@ -370,209 +422,173 @@ static RC_INLINE void ground_kernel(const ground_coef *k, const ground_in *in, g
         o->riy[i] = riy;
         o->riz[i] = riz;
         o->bn[i] = bn;
-        o->state[i] = sepa ? RC_CONTACT_SEPARATING : stick ? RC_CONTACT_STICK : RC_CONTACT_SLIP;
+        o->state[i] = state;
     }
+}
+
+/* The ground contacts among contacts i0..i1-1 into in; returns how many. */
+static RC_INLINE int ground_gather(const rc_model *m, const rc_data *d, const double *x,
+                                   const double cg_F[3], int i0, int i1, ground_in *in)
+{
+    int ng = 0;
+    for (int i = i0; i < i1; i++) {
+        const rc_contact *c = &d->contact[i];
+        if (c->face != 0)
+            continue;
+        const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
+        in->rbx[ng] = m->vert_soa[0][c->iv] - cg_F[0];
+        in->rby[ng] = m->vert_soa[1][c->iv] - cg_F[1];
+        in->rbz[ng] = m->vert_soa[2][c->iv] - cg_F[2];
+        in->s0[ng] = s[0];
+        in->s1[ng] = s[1];
+        in->s2[ng] = s[2];
+        in->s3[ng] = s[3];
+        in->s5[ng] = s[5];
+        in->s6[ng] = s[6];
+        in->sep[ng] = c->sep; /* 0 or 1 */
+        ng++;
+    }
+    return ng;
+}
+
+/* Ground contact g of the kernel's block: its rates into ds, its contact
+ * point and forces into o (when given). */
+static RC_INLINE int ground_result(const ground_out *r, int g, const double *x, double *ds,
+                                   rc_contact *o)
+{
+    ds[0] = r->ds0[g];
+    ds[1] = r->ds1[g];
+    ds[2] = r->ds2[g];
+    ds[3] = r->ds3[g];
+    ds[5] = r->ds5[g];
+    ds[6] = r->ds6[g];
+    ds[4] = ds[7] = 0;
+    int state = (int)r->state[g];
+    if (o) {
+        double z = x[2] + r->riz[g]; /* below the ground when > 0 */
+        o->point[0] = x[0] + r->rix[g];
+        o->point[1] = x[1] + r->riy[g];
+        o->point[2] = z > 0 ? 0 : z;
+        o->n[0] = o->n[1] = 0;
+        o->n[2] = -1;
+        o->Fn[0] = o->Fn[1] = 0;
+        o->Fn[2] = r->F2[g];
+        o->Ft[0] = r->F0[g];
+        o->Ft[1] = r->F1[g];
+        o->Ft[2] = 0;
+        o->state = state;
+    }
+    return state;
+}
+
+/* A contact with an obstacle's face: the law in inertial axes, with the
+ * deflections s projected into the face plane at its present normal. Fills
+ * the rates ds, the force F on the body and its moment M about the CG
+ * (inertial), b_n, and o (when given); returns the state. */
+static RC_INLINE int face_contact(const rc_model *m, const law_coef *k, const rc_contact *c,
+                                  const double *x, const double *s, const double T[9],
+                                  const double cg_F[3], double *ds, double F[3], double M[3],
+                                  double *bn, rc_contact *o)
+{
+    const double *v = x + 7, *w = x + 10;
+    double rb[3] = {m->vert_F[c->iv][0] - cg_F[0], m->vert_F[c->iv][1] - cg_F[1],
+                    m->vert_F[c->iv][2] - cg_F[2]};
+    double ri[3], pt[3], n[3], wr[3], vb[3], u[3];
+    rc_mv(T, rb, ri);
+    for (int j = 0; j < 3; j++)
+        pt[j] = x[j] + ri[j];
+    double dist = rc_face_distance(m, c->face, pt, n);
+    rc_cross(w, rb, wr);
+    for (int j = 0; j < 3; j++)
+        vb[j] = v[j] + wr[j];
+    rc_mv(T, vb, u);
+    double un = -rc_dot(u, n);
+    double ut[3] = {u[0] + un * n[0], u[1] + un * n[1], u[2] + un * n[2]};
+    double s1t[3], s2t[3];
+    double a1 = rc_dot(s + 2, n), a2 = rc_dot(s + 5, n);
+    for (int j = 0; j < 3; j++) {
+        s1t[j] = s[2 + j] - a1 * n[j];
+        s2t[j] = s[5 + j] - a2 * n[j];
+    }
+    double Fn, Ft[3];
+    int state = (int)contact_law(k, 3, s[0], s[1], un, s1t, s2t, ut, c->sep, bn, &Fn, Ft, ds, ds + 2,
+                            ds + 5);
+    for (int j = 0; j < 3; j++)
+        F[j] = Fn * n[j] - Ft[j];
+    rc_cross(ri, F, M);
+    if (o) {
+        for (int j = 0; j < 3; j++) {
+            o->point[j] = pt[j] - (dist < 0 ? dist : 0) * n[j];
+            o->n[j] = n[j];
+            o->Fn[j] = Fn * n[j];
+            o->Ft[j] = -Ft[j];
+        }
+        o->state = state;
+    }
+    return state;
 }
 
 /* Forces of all active contacts at state x; fills the deflection rates in dx
  * and adds the body-axis force and moment about the CG. With out != NULL,
- * also stores each contact's point, forces and stick/slip state. */
+ * also stores each contact's point, forces and stick/slip state. The ground
+ * contacts go through ground_kernel a block at a time; the sums over
+ * contacts are taken in contact order, with the obstacles' contacts in
+ * their places. */
 RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
-                       const double T_in[9], const double cg_in[3], double F_body[3],
-                       double M_body[3], rc_forces *f, rc_contact *out)
+                              const double T_in[9], const double cg_in[3], double F_body[3],
+                              double M_body[3], rc_forces *f, rc_contact *out)
 {
-    const rc_params *p = m->p;
     /* local copies: the stores into dx could otherwise alias every input the
      * loop reads, and the compiler would reload them per contact */
     double T[9], cg_F[3];
     memcpy(T, T_in, sizeof T);
     memcpy(cg_F, cg_in, sizeof cg_F);
-    const double mu = p->mu;
-    const double *v = x + 7, *w = x + 10;
-    double c1n = p->c1n, c2n = p->c2n, k1n = p->k1n, k2n = p->k2n;
-    double c1t = p->c1t, c2t = p->c2t, k1t = p->k1t, k2t = p->k2t;
-    double cn = c1n + c2n, ct = c1t + c2t, cser = c1t * c2t / ct;
-    /* the series-element coefficients of docs/spec.md 6.3, 6.4, divided out once */
-    const double icn = 1 / cn, ict = 1 / ct;
-    const double bn1 = c2n * k1n * icn, bn2 = c1n * k2n * icn, bn3 = c1n * c2n * icn;
-    const double bt1 = c2t * k1t * ict, bt2 = c1t * k2t * ict, bt3 = c1t * c2t * ict;
-    const double rn1 = k1n / c1n, rn2 = k2n / c2n, rt1 = k1t / c1t, rt2 = k2t / c2t;
-    double Fi[3] = {0, 0, 0}, Msum[3] = {0, 0, 0};
-    double vI[3], wI[3]; /* CG velocity and body rate in inertial axes */
-    rc_mv(T, v, vI);
-    rc_mv(T, w, wI);
+    ground_coef gc;
+    memcpy(gc.T, T, sizeof T);
+    rc_mv(T, x + 7, gc.vI);
+    rc_mv(T, x + 10, gc.wI);
+    law_coef_init(m->p, &gc.law);
+    double Fi[3] = {0, 0, 0}, Mi[3] = {0, 0, 0}, bn_max = -INFINITY;
     int loaded = 0, slip = 0;
-    double bn_max = -INFINITY;
-    /* The ground plane, by far the most common face, in its own axes: n = -z,
-     * so u_n = u_z and the tangential deflections keep zero z components
-     * (add_contact starts them so; their rates are zero). Its contacts go
-     * through ground_kernel in blocks, as arrays of fields (vectorised,
-     * each lane the same IEEE operations as the scalar law); the sums over
-     * contacts are then taken in contact order, as before, with the
-     * obstacles' contacts in their places. */
     ground_in gin;
     ground_out gout;
-    const ground_coef gc = {T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8],
-                            vI[0], vI[1], vI[2], wI[0], wI[1], wI[2],
-                            c1n, c2n, k1n, k2n, c1t, c2t, k1t, k2t, icn, ict,
-                            bn1, bn2, bn3, bt1, bt2, bt3, rn1, rn2, rt1, rt2, mu, cser};
     for (int i0 = 0; i0 < d->nc; i0 += GROUND_BLOCK) {
-        int i1 = d->nc - i0 < GROUND_BLOCK ? d->nc : i0 + GROUND_BLOCK, ng = 0;
-        for (int i = i0; i < i1; i++) {
-            const rc_contact *c = &d->contact[i];
-            if (c->face != 0)
-                continue;
-            const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
-            gin.rbx[ng] = m->vert_soa[0][c->iv] - cg_F[0];
-            gin.rby[ng] = m->vert_soa[1][c->iv] - cg_F[1];
-            gin.rbz[ng] = m->vert_soa[2][c->iv] - cg_F[2];
-            gin.s0[ng] = s[0];
-            gin.s1[ng] = s[1];
-            gin.s2[ng] = s[2];
-            gin.s3[ng] = s[3];
-            gin.s5[ng] = s[5];
-            gin.s6[ng] = s[6];
-            gin.sep[ng] = c->sep ? 1.0 : 0.0;
-            ng++;
-        }
+        int i1 = d->nc - i0 < GROUND_BLOCK ? d->nc : i0 + GROUND_BLOCK;
+        int ng = ground_gather(m, d, x, cg_F, i0, i1, &gin);
         ground_kernel(&gc, &gin, &gout, ng);
-        int g = 0;
-        for (int i = i0; i < i1; i++) {
+        for (int i = i0, g = 0; i < i1; i++) {
             rc_contact *c = &d->contact[i];
             double *ds = dx + RC_NX_BODY + RC_NX_CONTACT * i;
-            if (c->face == 0) {
-                double bn = gout.bn[g];
-                bn_max = bn > bn_max ? bn : bn_max;
-                ds[0] = gout.ds0[g];
-                ds[1] = gout.ds1[g];
-                ds[2] = gout.ds2[g];
-                ds[3] = gout.ds3[g];
-                ds[5] = gout.ds5[g];
-                ds[6] = gout.ds6[g];
-                ds[4] = ds[7] = 0;
-                int state = (int)gout.state[g];
-                loaded += state != RC_CONTACT_SEPARATING;
-                slip += state == RC_CONTACT_SLIP;
-                c->last = state;
-                double F0 = gout.F0[g], F1 = gout.F1[g], F2 = gout.F2[g];
-                Fi[0] += F0;
-                Fi[1] += F1;
-                Fi[2] += F2;
-                Msum[0] += gout.M0[g];
-                Msum[1] += gout.M1[g];
-                Msum[2] += gout.M2[g];
-                if (out) {
-                    rc_contact *o = &out[i];
-                    double rix = gout.rix[g], riy = gout.riy[g], riz = gout.riz[g];
-                    double z = x[2] + riz; /* below the ground when > 0 */
-                    o->point[0] = x[0] + rix;
-                    o->point[1] = x[1] + riy;
-                    o->point[2] = z > 0 ? 0 : z;
-                    o->n[0] = o->n[1] = 0;
-                    o->n[2] = -1;
-                    o->Fn[0] = o->Fn[1] = 0;
-                    o->Fn[2] = F2;
-                    o->Ft[0] = F0;
-                    o->Ft[1] = F1;
-                    o->Ft[2] = 0;
-                    o->state = state;
-                }
-                g++;
-                continue;
-            }
-            const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
-            double rb[3] = {m->vert_F[c->iv][0] - cg_F[0], m->vert_F[c->iv][1] - cg_F[1],
-                            m->vert_F[c->iv][2] - cg_F[2]};
-            double ri[3], pt[3], n[3], wr[3], vb[3], u[3];
-            rc_mv(T, rb, ri);
-            for (int k = 0; k < 3; k++)
-                pt[k] = x[k] + ri[k];
-            double dist;
-            if (c->face == 0) { /* the ground plane, by far the most common face */
-                n[0] = n[1] = 0;
-                n[2] = -1;
-                dist = -pt[2];
-            } else
-                dist = rc_face_distance(m, c->face, pt, n);
-            rc_cross(w, rb, wr);
-            for (int k = 0; k < 3; k++)
-                vb[k] = v[k] + wr[k];
-            rc_mv(T, vb, u);
-            double un = -rc_dot(u, n);
-            double ut[3] = {u[0] + un * n[0], u[1] + un * n[1], u[2] + un * n[2]};
-            /* deflections projected into the current face plane */
-            double s1t[3], s2t[3];
-            double a1 = rc_dot(s + 2, n), a2 = rc_dot(s + 5, n);
-            for (int k = 0; k < 3; k++) {
-                s1t[k] = s[2 + k] - a1 * n[k];
-                s2t[k] = s[5 + k] - a2 * n[k];
-            }
-            double s1n = s[0], s2n = s[1];
-            double bn = bn1 * s1n + bn2 * s2n + bn3 * un;
-            bn_max = bn > bn_max ? bn : bn_max;
-            double Fn = 0, Ft[3] = {0, 0, 0};
+            rc_contact *o = out ? &out[i] : NULL;
+            double F[3], M[3], bn;
             int state;
-            if (bn <= 0 || c->sep) {
-                /* separating: no force, each spring relaxes through its own damper */
-                ds[0] = -rn1 * s1n;
-                ds[1] = -rn2 * s2n;
-                for (int k = 0; k < 3; k++) {
-                    ds[2 + k] = -rt1 * s1t[k];
-                    ds[5 + k] = -rt2 * s2t[k];
-                }
-                state = RC_CONTACT_SEPARATING;
+            if (c->face == 0) {
+                state = ground_result(&gout, g, x, ds, o);
+                F[0] = gout.F0[g];
+                F[1] = gout.F1[g];
+                F[2] = gout.F2[g];
+                M[0] = gout.M0[g];
+                M[1] = gout.M1[g];
+                M[2] = gout.M2[g];
+                bn = gout.bn[g];
+                g++;
             } else {
-                Fn = bn;
-                ds[0] = (c2n * un - k1n * s1n + k2n * s2n) * icn;
-                ds[1] = (c1n * un + k1n * s1n - k2n * s2n) * icn;
-                double bt[3];
-                for (int k = 0; k < 3; k++)
-                    bt[k] = bt1 * s1t[k] + bt2 * s2t[k] + bt3 * ut[k];
-                double btm = sqrt(rc_dot(bt, bt));
-                double wt[3] = {0, 0, 0};
-                if (btm <= mu * bn) {
-                    memcpy(Ft, bt, sizeof Ft);
-                    state = RC_CONTACT_STICK;
-                } else {
-                    double lam = (btm - mu * bn) / (cser * mu * bn);
-                    for (int k = 0; k < 3; k++) {
-                        Ft[k] = bt[k] / (1 + lam * cser);
-                        wt[k] = lam * Ft[k];
-                    }
-                    state = RC_CONTACT_SLIP;
-                    slip++;
-                }
-                for (int k = 0; k < 3; k++) {
-                    double rel = ut[k] - wt[k];
-                    ds[2 + k] = (c2t * rel - k1t * s1t[k] + k2t * s2t[k]) * ict;
-                    ds[5 + k] = (c1t * rel + k1t * s1t[k] - k2t * s2t[k]) * ict;
-                }
-                loaded++;
+                const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
+                state = face_contact(m, &gc.law, c, x, s, T, cg_F, ds, F, M, &bn, o);
             }
             c->last = state;
-            /* force on the body and its moment about the CG, summed in inertial
-             * axes and turned into body axes once below */
-            double F[3] = {Fn * n[0] - Ft[0], Fn * n[1] - Ft[1], Fn * n[2] - Ft[2]}, Mi[3];
-            rc_cross(ri, F, Mi);
+            bn_max = bn > bn_max ? bn : bn_max;
+            loaded += state != RC_CONTACT_SEPARATING;
+            slip += state == RC_CONTACT_SLIP;
             for (int k = 0; k < 3; k++) {
                 Fi[k] += F[k];
-                Msum[k] += Mi[k];
-            }
-            if (out) {
-                rc_contact *o = &out[i];
-                for (int k = 0; k < 3; k++) {
-                    o->point[k] = pt[k] - (dist < 0 ? dist : 0) * n[k];
-                    o->n[k] = n[k];
-                    o->Fn[k] = Fn * n[k];
-                    o->Ft[k] = -Ft[k];
-                }
-                o->state = state;
+                Mi[k] += M[k];
             }
         }
     }
     double Fb[3], Mb[3];
     rc_mtv(T, Fi, Fb);
-    rc_mtv(T, Msum, Mb);
+    rc_mtv(T, Mi, Mb);
     for (int k = 0; k < 3; k++) {
         F_body[k] += Fb[k];
         M_body[k] += Mb[k];
@@ -631,6 +647,17 @@ static RC_INLINE double hermite_root(double g0, double r0, double g1, double r1,
     return s;
 }
 
+/* The attitude at the step's start x0, once (*have), when an entry needs it. */
+static RC_INLINE void step_start_dcm(const double *x0, double T0[9], int *have)
+{
+    if (*have)
+        return;
+    double q0[4] = {x0[3], x0[4], x0[5], x0[6]};
+    rc_quat_normalize(q0);
+    rc_quat_to_dcm(q0, T0);
+    *have = 1;
+}
+
 RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
                         int *face_out, int *iv_out)
 {
@@ -644,12 +671,7 @@ RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double
         int ne = find_entering(m, d, T, face, e);
         for (int i = 0; i < ne; i++) {
             int iv = e[i].iv;
-            if (!have_T0) {
-                double q0[4] = {x0[3], x0[4], x0[5], x0[6]};
-                rc_quat_normalize(q0);
-                rc_quat_to_dcm(q0, T0);
-                have_T0 = 1;
-            }
+            step_start_dcm(x0, T0, &have_T0);
             double r0, r1;
             double g0 = vertex_gap(m, d, x0, T0, face, iv, &r0);
             double g1 = vertex_gap(m, d, x, T, face, iv, &r1);
@@ -666,12 +688,7 @@ RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double
         const rc_contact *c = &d->contact[i];
         if (!c->sep)
             continue;
-        if (!have_T0) {
-            double q0[4] = {x0[3], x0[4], x0[5], x0[6]};
-            rc_quat_normalize(q0);
-            rc_quat_to_dcm(q0, T0);
-            have_T0 = 1;
-        }
+        step_start_dcm(x0, T0, &have_T0);
         double r0, r1;
         double g1 = vertex_gap(m, d, x, T, c->face, c->iv, &r1);
         if (g1 > 0)
