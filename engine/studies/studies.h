@@ -75,5 +75,11 @@ void rc_studies_finalize(void);
 /* Small helpers shared with the tests. */
 void rc_csv_write_field(FILE *f, const char *s); /* quoted when it must be */
 char *rc_hash_scene(const rc_scene *sc);        /* 32 hex digits, malloc'd */
+/* What a run's outputs depend on: the engine version line, then the
+ * canonical scene (rc_scene_canonical). Two scenes with the same identity
+ * give the same bytes: the sweep's cache entries (named by its hash) and the
+ * run folders of `rotochute report` (WORK/NAME/scene.canonical) are keyed on
+ * it. malloc'd; NULL when memory is short. */
+char *rc_run_identity(const rc_scene *sc);
 
 #endif
