@@ -29,11 +29,11 @@
 #include "shape.h"
 #include "optim.h"
 #include "rc_base.h"
+#include "rc_pool.h"
 #include "snapshot.h"
 
 #include <limits.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -258,25 +258,17 @@ static double halton(int index, int base)
 typedef struct sampler {
     const rc_scene *base;
     rc_shape_geometry cyl;
-    int around, first, stride;
+    int around;
     double x[NSAMPLE][NPAR], j[NSAMPLE];
 } sampler;
 
-typedef struct sample_job {
-    sampler *s;
-    int first;
-} sample_job;
-
-static void *run_samples(void *arg)
+static int run_sample(size_t i, void *user)
 {
-    sample_job *jb = arg;
-    sampler *s = jb->s;
-    for (int i = jb->first; i < NSAMPLE; i += s->stride) {
-        shape_eval e;
-        evaluate(s->base, &s->cyl, s->around, s->x[i], &e);
-        s->j[i] = e.j; /* each index written by one thread: the same whatever the order */
-    }
-    return NULL;
+    sampler *s = user;
+    shape_eval e;
+    evaluate(s->base, &s->cyl, s->around, s->x[i], &e);
+    s->j[i] = e.j; /* each index written by one thread: the same whatever the order */
+    return 0;
 }
 
 typedef struct start {
@@ -286,16 +278,16 @@ typedef struct start {
     rc_nm_result res;
 } start;
 
-static void *run_start(void *arg)
+static int run_start(size_t index, void *user)
 {
-    start *s = arg;
+    start *s = (start *)user + index;
     double step[NPAR] = {0.4, 0.4, 0.8, 30, 30, 30, 30};
     if (!s->ctx.around)
         for (int i = 3; i < NPAR; i++)
             step[i] = 15;
     rc_nm_options o = {.max_evals = s->max_evals, .ftol = 1e-4, .xtol = 1e-4};
     rc_nelder_mead(objective, &s->ctx, NPAR, s->x, step, &o, &s->res);
-    return NULL;
+    return 0;
 }
 
 /* The unknowns of a previously written shaped scene (a warm start), or -1. */
@@ -319,66 +311,55 @@ static int warm_start(const char *path, int around, double *x)
     return 0;
 }
 
-int rc_shape_run(const rc_shape_options *o, rc_error *err)
+/* The kind ("around" 1, "over" 0), the base scene and its cylinder; -1
+ * with *err. */
+static int shape_setup(const rc_shape_options *o, int *around, rc_scene **base, rc_shape_geometry *g,
+                       rc_error *err)
 {
-    int around;
     if (o->kind && !strcmp(o->kind, "around"))
-        around = 1;
+        *around = 1;
     else if (o->kind && !strcmp(o->kind, "over"))
-        around = 0;
+        *around = 0;
     else {
         err->code = RC_ERR_INPUT;
         snprintf(err->msg, sizeof err->msg, "--shape: '%s'; expected around or over", o->kind ? o->kind : "");
-        return RC_ERR_INPUT;
+        return -1;
     }
     const char *base_path = o->base ? o->base : "scenes/shaping_base.yaml";
-    char out_dflt[256];
-    snprintf(out_dflt, sizeof out_dflt, "scenes/shaping_%s.yaml", around ? "around" : "over");
-    const char *out = o->out ? o->out : out_dflt;
-    rc_scene *base = rc_scene_load(base_path, err);
-    if (!base)
-        return RC_ERR_INPUT;
-    rc_shape_geometry g;
-    if (rc_shape_cylinder(base, &g)) {
-        rc_scene_free(base);
+    *base = rc_scene_load(base_path, err);
+    if (!*base)
+        return -1;
+    if (rc_shape_cylinder(*base, g)) {
+        rc_scene_free(*base);
         err->code = RC_ERR_INPUT;
         snprintf(err->msg, sizeof err->msg, "%.900s: no cylinder obstacle; expected obstacles: [{type: cylinder, ...}]",
                  base_path);
-        return RC_ERR_INPUT;
+        return -1;
     }
-    /* starts: the best points of a quasi-random sample of the box
-     * ([w1 krpm, w2 krpm, T s, angle knots...]) */
+    return 0;
+}
+
+enum { NS = 4 }; /* Nelder-Mead starts */
+
+/* The starts: start 0 by hand, the others the best points of a
+ * quasi-random sample of the box ([w1 krpm, w2 krpm, T s, angle knots...])
+ * flown on two threads. -1 when memory is short. */
+static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc_shape_geometry *g, int around,
+                       start st[NS])
+{
     sampler *smp = calloc(1, sizeof *smp);
-    if (!smp) {
-        rc_scene_free(base);
-        err->code = RC_ERR_RUNTIME;
-        snprintf(err->msg, sizeof err->msg, "out of memory");
-        return RC_ERR_RUNTIME;
-    }
+    if (!smp)
+        return -1;
     smp->base = base;
-    smp->cyl = g;
+    smp->cyl = *g;
     smp->around = around;
-    smp->stride = 2;
-    {
-        static const int primes[NPAR] = {2, 3, 5, 7, 11, 13, 17};
-        double lo[NPAR], hi[NPAR];
-        box(around, lo, hi);
-        for (int i = 0; i < NSAMPLE; i++)
-            for (int k = 0; k < NPAR; k++)
-                smp->x[i][k] = lo[k] + (hi[k] - lo[k]) * halton(i + 20, primes[k]);
-        pthread_t sth[2];
-        sample_job jobs[2] = {{smp, 0}, {smp, 1}};
-        int sok[2];
-        for (int t = 0; t < 2; t++)
-            sok[t] = pthread_create(&sth[t], NULL, run_samples, &jobs[t]) == 0;
-        for (int t = 0; t < 2; t++) {
-            if (sok[t])
-                pthread_join(sth[t], NULL);
-            else
-                run_samples(&jobs[t]);
-        }
-    }
-    enum { NS = 4 };
+    static const int primes[NPAR] = {2, 3, 5, 7, 11, 13, 17};
+    double lo[NPAR], hi[NPAR];
+    box(around, lo, hi);
+    for (int i = 0; i < NSAMPLE; i++)
+        for (int k = 0; k < NPAR; k++)
+            smp->x[i][k] = lo[k] + (hi[k] - lo[k]) * halton(i + 20, primes[k]);
+    rc_pool_run(NSAMPLE, 2, run_sample, smp);
     /* start 0 by hand, from the physics: an IM azimuth sweeping from ahead-left
      * to behind curves the path around the back; a forward IM pitch tips the
      * thrust forward.  (From scratch it is the best start for "around", whose
@@ -399,11 +380,10 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
         if (o->verbose)
             fprintf(stderr, "shape %s: start %d from sample %d, J = %.6g\n", o->kind, k + 1, b, smp->j[b]);
     }
-    start st[NS];
-    memset(st, 0, sizeof st);
+    memset(st, 0, NS * sizeof *st);
     for (int i = 0; i < NS; i++) {
         st[i].ctx.base = base;
-        st[i].ctx.cyl = g;
+        st[i].ctx.cyl = *g;
         st[i].ctx.around = around;
         st[i].ctx.best_j = HUGE_VAL;
         if (i == 0)
@@ -413,59 +393,45 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
         st[i].max_evals = o->max_evals > 0 ? o->max_evals : 800;
     }
     free(smp);
-    /* the scene written last time, if any, replaces the last start */
-    int warm = warm_start(out, around, st[NS - 1].x) == 0;
-    if (warm && o->verbose)
-        fprintf(stderr, "shape %s: warm start from %s\n", o->kind, out);
-    pthread_t th[NS];
-    int started[NS] = {0};
-    for (int i = 0; i < NS; i++)
-        started[i] = pthread_create(&th[i], NULL, run_start, &st[i]) == 0;
-    for (int i = 0; i < NS; i++) {
-        if (started[i])
-            pthread_join(th[i], NULL);
-        else
-            run_start(&st[i]);
-    }
-    int b = 0, total = 0;
-    for (int i = 0; i < NS; i++) {
-        total += st[i].ctx.evals;
-        if (o->verbose)
-            fprintf(stderr, "shape %s: start %d: J = %.6g after %d evaluations\n", o->kind, i, st[i].ctx.best_j,
-                    st[i].ctx.evals);
-        if (st[i].ctx.best_j < st[b].ctx.best_j)
-            b = i;
-    }
-    const double *x = st[b].ctx.best_x;
-    shape_eval real, opt;
+    return 0;
+}
+
+/* The figures of x flown with the real cylinder (what the scene's header
+ * reports). */
+static void fly_real(const rc_scene *base, const rc_shape_geometry *g, int around, const double *x, shape_eval *real)
+{
     rc_error e2 = {0};
-    evaluate(base, &g, around, x, &opt);
-    /* the committed scene has the real cylinder: report its figures too */
-    rc_scene *fin = make_scene(base, x, around, &g, &e2);
-    memset(&real, 0, sizeof real);
-    if (fin) {
-        rc_summary sum;
-        memset(&sum, 0, sizeof sum);
-        rc_run_options ro = {0};
-        ro.quiet = 1;
-        real.code = rc_run(fin, &ro, &sum, &e2);
-        real.clearance = sum.min_obstacle_clearance_m;
-        real.contact = sum.obstacle_contact;
-        real.charge = sum.hop[0].charge_mAh;
-        real.x_rest = sum.hop[0].launch_x_m + sum.hop[0].range_m;
-        real.y_rest = sum.hop[0].launch_y_m + sum.hop[0].cross_range_m;
-        real.max_alt = sum.hop[0].max_altitude_m;
-        rc_scene_free(fin);
-    }
+    rc_scene *fin = make_scene(base, x, around, g, &e2);
+    memset(real, 0, sizeof *real);
+    if (!fin)
+        return;
+    rc_summary sum;
+    memset(&sum, 0, sizeof sum);
+    rc_run_options ro = {0};
+    ro.quiet = 1;
+    real->code = rc_run(fin, &ro, &sum, &e2);
+    real->clearance = sum.min_obstacle_clearance_m;
+    real->contact = sum.obstacle_contact;
+    real->charge = sum.hop[0].charge_mAh;
+    real->x_rest = sum.hop[0].launch_x_m + sum.hop[0].range_m;
+    real->y_rest = sum.hop[0].launch_y_m + sum.hop[0].cross_range_m;
+    real->max_alt = sum.hop[0].max_altitude_m;
+    rc_scene_free(fin);
+}
+
+/* The shaped scene file: a header with the figures, the base included by a
+ * path relative to it, the two history tables. */
+static int write_shaped(const rc_shape_options *o, const char *out, const rc_shape_geometry *g, int around,
+                        const double *x, int total, const shape_eval *opt, const shape_eval *real, rc_error *err)
+{
     char speed[256], angle[512];
     double T;
     decode(x, around, speed, sizeof speed, angle, sizeof angle, &T);
     /* include path of the base relative to the output file's directory */
     char inc[2048];
-    relative_path(base_path, out, inc, sizeof inc);
+    relative_path(o->base ? o->base : "scenes/shaping_base.yaml", out, inc, sizeof inc);
     rc_out *of = rc_out_open(out, 0, err->msg, sizeof err->msg);
     if (!of) {
-        rc_scene_free(base);
         err->code = RC_ERR_RUNTIME;
         return RC_ERR_RUNTIME;
     }
@@ -478,41 +444,90 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
             "# engine/studies/shape.c and docs/studies.md).  Do not edit by hand.\n"
             "# Result: J = %.6g; clearance %.3f m (optimised on the %s: %.3f m),\n"
             "# obstacle contact %d, rest at (%.2f, %.2f) m, max altitude %.2f m, charge %.3f mAh.\n",
-            around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g.radius_m, g.height_m,
+            around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g->radius_m, g->height_m,
             around ? "azimuth" : "pitch", around ? "around" : "over", o->base ? " --base " : "",
-            o->base ? o->base : "", NSAMPLE, total, opt.j, real.clearance, around ? "free path vs the footprint" : "free path vs the solid", opt.clearance,
-            real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
+            o->base ? o->base : "", NSAMPLE, total, opt->j, real->clearance,
+            around ? "free path vs the footprint" : "free path vs the solid", opt->clearance, real->contact,
+            real->x_rest, real->y_rest, real->max_alt, real->charge);
     fprintf(f, "name: shaping_%s\ninclude: %s\nrotor:\n  speed_table: %s\nvehicle:\n  %s: %s\n",
             around ? "around" : "over", inc, speed, around ? "im_azimuth_deg" : "im_pitch_deg", angle);
     if (rc_out_commit(of, err->msg, sizeof err->msg) != 0) {
-        rc_scene_free(base);
         err->code = RC_ERR_RUNTIME;
         return RC_ERR_RUNTIME;
     }
+    return RC_OK;
+}
+
+/* Fly the written file itself: it must give the figures reported in it
+ * (catches scene-file semantics that differ from rc_scene_set). */
+static int verify_written(const char *out, const shape_eval *real, rc_error *err)
+{
+    rc_error e2 = {0};
+    rc_scene *back = rc_scene_load(out, &e2);
+    if (!back)
+        return RC_OK;
+    rc_summary sum;
+    memset(&sum, 0, sizeof sum);
+    rc_run_options ro = {0};
+    ro.quiet = 1;
+    int rc2 = rc_run(back, &ro, &sum, &e2);
+    rc_scene_free(back);
+    if (rc2 != RC_OK || sum.obstacle_contact != real->contact ||
+        fabs(sum.min_obstacle_clearance_m - real->clearance) > 1e-6) {
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg,
+                 "%.600s: flying the written file gives clearance %.3f m, contact %d, not %.3f m, %d", out,
+                 sum.min_obstacle_clearance_m, sum.obstacle_contact, real->clearance, real->contact);
+        return RC_ERR_RUNTIME;
+    }
+    return RC_OK;
+}
+
+int rc_shape_run(const rc_shape_options *o, rc_error *err)
+{
+    int around;
+    rc_scene *base;
+    rc_shape_geometry g;
+    if (shape_setup(o, &around, &base, &g, err))
+        return RC_ERR_INPUT;
+    char out_dflt[256];
+    snprintf(out_dflt, sizeof out_dflt, "scenes/shaping_%s.yaml", around ? "around" : "over");
+    const char *out = o->out ? o->out : out_dflt;
+    start st[NS];
+    if (pick_starts(o, base, &g, around, st)) {
+        rc_scene_free(base);
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg, "out of memory for the shaping samples");
+        return RC_ERR_RUNTIME;
+    }
+    /* the scene written last time, if any, replaces the last start */
+    int warm = warm_start(out, around, st[NS - 1].x) == 0;
+    if (warm && o->verbose)
+        fprintf(stderr, "shape %s: warm start from %s\n", o->kind, out);
+    rc_pool_run(NS, NS, run_start, st);
+    int b = 0, total = 0;
+    for (int i = 0; i < NS; i++) {
+        total += st[i].ctx.evals;
+        if (o->verbose)
+            fprintf(stderr, "shape %s: start %d: J = %.6g after %d evaluations\n", o->kind, i, st[i].ctx.best_j,
+                    st[i].ctx.evals);
+        if (st[i].ctx.best_j < st[b].ctx.best_j)
+            b = i;
+    }
+    const double *x = st[b].ctx.best_x;
+    shape_eval real, opt;
+    evaluate(base, &g, around, x, &opt);
+    fly_real(base, &g, around, x, &real); /* the committed scene has the real cylinder */
+    int rc = write_shaped(o, out, &g, around, x, total, &opt, &real, err);
+    rc_scene_free(base);
+    if (rc != RC_OK)
+        return rc;
     if (o->verbose)
         fprintf(stderr,
                 "shape %s: wrote %s: clearance %.3f m, contact %d, rest (%.2f, %.2f) m, alt %.2f m, charge %.3f mAh\n",
                 o->kind, out, real.clearance, real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
-    rc_scene_free(base);
-    /* fly the written file itself: it must give the figures reported above
-     * (catches scene-file semantics that differ from rc_scene_set) */
-    rc_scene *back = rc_scene_load(out, &e2);
-    if (back) {
-        rc_summary sum;
-        memset(&sum, 0, sizeof sum);
-        rc_run_options ro = {0};
-        ro.quiet = 1;
-        int rc2 = rc_run(back, &ro, &sum, &e2);
-        rc_scene_free(back);
-        if (rc2 != RC_OK || sum.obstacle_contact != real.contact ||
-            fabs(sum.min_obstacle_clearance_m - real.clearance) > 1e-6) {
-            err->code = RC_ERR_RUNTIME;
-            snprintf(err->msg, sizeof err->msg,
-                     "%.600s: flying the written file gives clearance %.3f m, contact %d, not %.3f m, %d",
-                     out, sum.min_obstacle_clearance_m, sum.obstacle_contact, real.clearance, real.contact);
-            return RC_ERR_RUNTIME;
-        }
-    }
+    if (verify_written(out, &real, err) != RC_OK)
+        return RC_ERR_RUNTIME;
     if (real.code == RC_OK && !real.contact && real.clearance > 0)
         return RC_OK;
     err->code = RC_ERR_RUNTIME;
