@@ -197,17 +197,8 @@ typedef struct ctx {
     const yaml_node_t *seen[NKEYS]; /* where this file gave each key (rotor.x and rotor: {x}) */
 } ctx;
 
-static int fail(ctx *c, const yaml_node_t *n, const char *key, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static int fail(ctx *c, const yaml_node_t *n, const char *key, const char *fmt, ...)
-{
-    char what[700];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    return rc_yaml_fail(c->err, c->file, n, key, "%s", what);
-}
+/* every message through the one helper: "FILE:LINE: KEY: what is wrong; expected ..." */
+#define fail(c, n, key, ...) rc_yaml_fail((c)->err, (c)->file, n, key, __VA_ARGS__)
 
 static void expect_text(const rc_key *k, char *buf, size_t n)
 {
@@ -277,7 +268,7 @@ static int parse_pairs(ctx *c, yaml_document_t *doc, yaml_node_t *n, const rc_ke
         if (parse_number(na, &a) || parse_number(nb, &b))
             return fail(c, row, k->key, "row %d holds a non-number; expected %s", cnt + 1, exp);
         if (cnt >= RC_SERIES_MAX)
-            return fail(c, row, k->key, "more than %d rows", RC_SERIES_MAX);
+            return fail(c, row, k->key, "more than %d rows; expected at most %d", RC_SERIES_MAX, RC_SERIES_MAX);
         if (check_t) {
             if (cnt > 0 && !(a > out->t[cnt - 1]))
                 return fail(c, row, k->key, "row %d: time %g does not rise; expected %s", cnt + 1,
@@ -305,11 +296,11 @@ static int get_vec3(ctx *c, yaml_document_t *doc, yaml_node_t *n, const char *ke
 {
     if (n->type != YAML_SEQUENCE_NODE ||
         n->data.sequence.items.top - n->data.sequence.items.start != 3)
-        return fail(c, n, key, "expected a list of three numbers [x, y, z] in metres");
+        return fail(c, n, key, "not a list of three; expected a list of three numbers [x, y, z] in metres");
     for (int i = 0; i < 3; i++)
         if (parse_number(yaml_document_get_node(doc, n->data.sequence.items.start[i]), &v[i]) ||
             fabs(v[i]) > RC_OBSTACLE_MAX_M)
-            return fail(c, n, key, "expected a list of three numbers [x, y, z] in metres, each within %g m",
+            return fail(c, n, key, "a coordinate is not a number within %g m; expected a list of three numbers [x, y, z] in metres",
                         RC_OBSTACLE_MAX_M);
     return 0;
 }
@@ -318,7 +309,7 @@ static int parse_obstacle(ctx *c, yaml_document_t *doc, yaml_node_t *n, rc_obsta
 {
     const char *key = "obstacles";
     if (n->type != YAML_MAPPING_NODE)
-        return fail(c, n, key, "each obstacle must be a mapping {type: plane|box|cylinder, ...}");
+        return fail(c, n, key, "an obstacle is not a mapping; expected {type: plane|box|cylinder, ...}");
     const char *type = NULL;
     for (yaml_node_pair_t *pr = n->data.mapping.pairs.start; pr < n->data.mapping.pairs.top; pr++) {
         yaml_node_t *kn = yaml_document_get_node(doc, pr->key);
@@ -365,7 +356,7 @@ static int parse_obstacle(ctx *c, yaml_document_t *doc, yaml_node_t *n, rc_obsta
             have++;
         } else if (o->kind == RC_OBS_PLANE && !strcmp(k, "half_extent_m")) {
             if (parse_number(vn, &o->p[6]) || o->p[6] < 0 || o->p[6] > RC_OBSTACLE_MAX_M)
-                return fail(c, vn, full, "expected a number in [0, %g] m (0 = infinite)", RC_OBSTACLE_MAX_M);
+                return fail(c, vn, full, "not a number in range; expected a number in [0, %g] m (0 = infinite)", RC_OBSTACLE_MAX_M);
         } else if (o->kind == RC_OBS_BOX && !strcmp(k, "center_m")) {
             if (get_vec3(c, doc, vn, full, o->p))
                 return -1;
@@ -374,7 +365,7 @@ static int parse_obstacle(ctx *c, yaml_document_t *doc, yaml_node_t *n, rc_obsta
             if (get_vec3(c, doc, vn, full, o->p + 3))
                 return -1;
             if (!(o->p[3] > 0 && o->p[4] > 0 && o->p[5] > 0))
-                return fail(c, vn, full, "expected three half sizes > 0 in m");
+                return fail(c, vn, full, "a half size is not positive; expected three half sizes > 0 in m");
             have++;
         } else if (o->kind == RC_OBS_CYLINDER &&
                    (!strcmp(k, "x_m") || !strcmp(k, "y_m") || !strcmp(k, "radius_m") ||
@@ -382,7 +373,7 @@ static int parse_obstacle(ctx *c, yaml_document_t *doc, yaml_node_t *n, rc_obsta
             int slot = !strcmp(k, "x_m") ? 0 : !strcmp(k, "y_m") ? 1 : !strcmp(k, "radius_m") ? 2
                      : !strcmp(k, "height_m") ? 3 : 4;
             if (parse_number(vn, &d) || ((slot == 2 || slot == 3) && !(d > 0)) || fabs(d) > RC_OBSTACLE_MAX_M)
-                return fail(c, vn, full, "expected a number%s within %g m", (slot == 2 || slot == 3) ? " > 0" : "",
+                return fail(c, vn, full, "not a number in range; expected a number%s within %g m", (slot == 2 || slot == 3) ? " > 0" : "",
                             RC_OBSTACLE_MAX_M);
             o->p[slot] = d;
             if (slot < 4)
@@ -442,7 +433,7 @@ static int apply_value(ctx *c, yaml_document_t *doc, const char *key, yaml_node_
                         "inertia or speed difference of the coaxial pair is published); expected 0 "
                         "(they cancel, docs/spec.md 5.5)", v);
         if (!strcmp(key, "sim.dt_s") && !(v > 0))
-            return fail(c, n, key, "%g: expected dt > 0", v);
+            return fail(c, n, key, "%g is not positive; expected dt > 0", v);
         if (k->type == RC_T_NUM)
             *(double *)base = v;
         else
@@ -450,9 +441,9 @@ static int apply_value(ctx *c, yaml_document_t *doc, const char *key, yaml_node_
         break;
     case RC_T_STR:
         if (n->type != YAML_SCALAR_NODE)
-            return fail(c, n, key, "expected a string");
+            return fail(c, n, key, "%s; expected a string", node_text(n));
         if (strlen((char *)n->data.scalar.value) >= RC_STR_MAX)
-            return fail(c, n, key, "longer than %d characters", RC_STR_MAX - 1);
+            return fail(c, n, key, "longer than %d characters; expected at most %d", RC_STR_MAX - 1, RC_STR_MAX - 1);
         if (!strcmp(key, "rotor.pulse_definition") &&
             strcmp((char *)n->data.scalar.value, "profile") &&
             strcmp((char *)n->data.scalar.value, "powered"))
@@ -469,7 +460,7 @@ static int apply_value(ctx *c, yaml_document_t *doc, const char *key, yaml_node_
         rc_series *s = (rc_series *)base;
         if (n->type == YAML_SCALAR_NODE) {
             if (!strcmp(key, "rotor.speed_table"))
-                return fail(c, n, key, "expected %s", exp);
+                return fail(c, n, key, "'%s' is a single value; expected %s", node_text(n), exp);
             if (parse_number(n, &v))
                 return fail(c, n, key, "'%s' is not a number; expected %s", node_text(n), exp);
             if (v < k->min || v > k->max)
@@ -482,30 +473,30 @@ static int apply_value(ctx *c, yaml_document_t *doc, const char *key, yaml_node_
                 return -1;
             *s = tmp;
         } else
-            return fail(c, n, key, "expected %s", exp);
+            return fail(c, n, key, "%s; expected %s", node_text(n), exp);
         break;
     }
     case RC_T_TABLE: {
         rc_series tmp;
         memset(&tmp, 0, sizeof tmp);
         if (n->type != YAML_SEQUENCE_NODE)
-            return fail(c, n, key, "expected %s", exp);
+            return fail(c, n, key, "%s; expected %s", node_text(n), exp);
         if (parse_pairs(c, doc, n, k, &tmp, 0))
             return -1;
         if (tmp.n > RC_MAX_HOPS)
-            return fail(c, n, key, "%d hops; at most %d", tmp.n, RC_MAX_HOPS);
+            return fail(c, n, key, "%d hops; expected at most %d", tmp.n, RC_MAX_HOPS);
         *(rc_series *)base = tmp;
         break;
     }
     case RC_T_OBSTACLES: {
         if (n->type != YAML_SEQUENCE_NODE)
-            return fail(c, n, key, "expected %s", exp);
+            return fail(c, n, key, "%s; expected %s", node_text(n), exp);
         int cnt = 0;
         rc_obstacle tmp[RC_MAX_OBSTACLES];
         for (yaml_node_item_t *it = n->data.sequence.items.start;
              it < n->data.sequence.items.top; it++) {
             if (cnt >= RC_MAX_OBSTACLES)
-                return fail(c, n, key, "more than %d obstacles", RC_MAX_OBSTACLES);
+                return fail(c, n, key, "more than %d obstacles; expected at most %d", RC_MAX_OBSTACLES, RC_MAX_OBSTACLES);
             if (parse_obstacle(c, doc, yaml_document_get_node(doc, *it), &tmp[cnt]))
                 return -1;
             cnt++;
@@ -524,7 +515,7 @@ static int load_file_into(rc_scene *s, const char *path, rc_error *err, int dept
 static int walk(ctx *c, yaml_document_t *doc, yaml_node_t *map, const char *prefix, int pass)
 {
     if (map->type != YAML_MAPPING_NODE)
-        return fail(c, map, prefix[0] ? prefix : NULL, "expected a mapping of keys");
+        return fail(c, map, prefix[0] ? prefix : NULL, "not a mapping; expected a mapping of keys");
     for (yaml_node_pair_t *pr = map->data.mapping.pairs.start; pr < map->data.mapping.pairs.top;
          pr++) {
         yaml_node_t *kn = yaml_document_get_node(doc, pr->key);
@@ -540,7 +531,7 @@ static int walk(ctx *c, yaml_document_t *doc, yaml_node_t *map, const char *pref
             if (pass != 0)
                 continue;
             if (vn->type != YAML_SCALAR_NODE)
-                return fail(c, vn, key, "expected a file name relative to this scene");
+                return fail(c, vn, key, "%s; expected a file name relative to this scene", node_text(vn));
             char inc[2048];
             const char *v = (const char *)vn->data.scalar.value;
             const char *slash = strrchr(c->file, '/');
@@ -549,7 +540,7 @@ static int walk(ctx *c, yaml_document_t *doc, yaml_node_t *map, const char *pref
             else
                 snprintf(inc, sizeof inc, "%.*s/%s", (int)(slash - c->file), c->file, v);
             if (c->depth > 8)
-                return fail(c, vn, key, "includes nested deeper than 8 (a loop?)");
+                return fail(c, vn, key, "includes nested deeper than 8 (a loop?); expected at most 8 levels");
             if (load_file_into(c->s, inc, c->err, c->depth + 1))
                 return -1;
             continue;

@@ -73,17 +73,8 @@ typedef struct pctx {
     rc_error *err;
 } pctx;
 
-static int fail(pctx *p, const yaml_node_t *n, const char *key, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static int fail(pctx *p, const yaml_node_t *n, const char *key, const char *fmt, ...)
-{
-    char what[700];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
-    va_end(ap);
-    return rc_yaml_fail(p->err, p->path, n, key, "%s", what);
-}
+/* every message through the one helper: "FILE:LINE: KEY: what is wrong; expected ..." */
+#define fail(p, n, key, ...) rc_yaml_fail((p)->err, (p)->path, n, key, __VA_ARGS__)
 
 static yaml_node_t *node(pctx *p, int id) { return yaml_document_get_node(&p->doc, id); }
 
@@ -523,7 +514,7 @@ static int parse_one_ellipse(pctx *p, rc_study *st, const yaml_node_t *en)
         return -1;
     const char *name = nm ? scalar(nm) : "ellipses";
     if (!name || !*name || strspn(name, "abcdefghijklmnopqrstuvwxyz0123456789_") != strlen(name))
-        return fail(p, nm ? nm : en, "ellipses.name", "expected a file stem of a-z, 0-9 and _");
+        return fail(p, nm ? nm : en, "ellipses.name", "'%s' is not a file stem; expected a-z, 0-9 and _", name ? name : "?");
     for (size_t i = 0; i < st->n_ellipses; i++)
         if (!strcmp(st->ellipse[i].name, name))
             return fail(p, nm ? nm : en, "ellipses.name", "'%s' given twice; expected distinct names", name);
