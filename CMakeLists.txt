@@ -55,12 +55,16 @@ enable_testing()
 
 # One-way layering, as CMake facts:
 #   rc_base (C library only) <- everything below
+#   rc_numerics (libm only)  <- rc_studies, rc_calib  (optimisers and fits)
 #   rc_snapshot  <- rc_engine            (engine: no graphics, video or PDF)
 #   rc_snapshot  <- rc_render            (render never links rc_engine)
 #                   rc_reports           (reports never links rc_engine)
+#   rc_studies, rc_calib: clients of the engine API (rotochute.h);
+#                   rc_calib links neither rc_studies nor MPI.
 #   rc_regress links engine, render and reports (a client, like cli).
 #   rotochute (cli) links all of them.
 add_subdirectory(base)
+add_subdirectory(numerics)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(reports)

@@ -1,6 +1,6 @@
 # One subdirectory per module; each owns its tests (cmocka) and goldens.
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
-foreach(module base engine render reports studies calib cli hardening regress faults)
+foreach(module base numerics engine render reports studies calib cli hardening regress faults)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

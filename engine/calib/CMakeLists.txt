@@ -1,8 +1,8 @@
 # librc_calib: calibration against the published data and the validation table
-# (issue 3, docs/calibration.md).  Uses the Nelder-Mead and Brent of rc_studies.
+# (docs/calibration.md). A client of the engine API (rotochute.h) with the
+# optimisers and least squares of rc_numerics; it links neither the studies
+# (the sweep runner) nor MPI (test calib_links_no_sweep checks).
 add_library(rc_calib STATIC base.c fit.c table.c validate.c write.c)
 target_include_directories(rc_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_calib PRIVATE ${RC_WARNINGS})
-find_package(Threads REQUIRED)
-target_link_libraries(rc_calib PUBLIC rc_engine rc_studies Threads::Threads m)
-
+target_link_libraries(rc_calib PUBLIC rc_engine rc_numerics rc_base m)

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "calib.h"
+#include "fit.h"
 
 const rc_calib_composite rc_calib_table2[2] = {
     /* mass, cg sl (mm as cm), cg wl, ixx, iyy, izz, ixz, battery g, IM g, IM offset cm */
@@ -96,27 +97,8 @@ void rc_calib_base_from_table2(rc_calib_base *b)
         y[2 + i] = w * (c[i].ixz - c[i].im_g * c[i].im_offset_cm *
                                        (c[i].cg_wl_cm - RC_CALIB_PIVOT_WL_CM));
     }
-    double N[3][4];
-    for (int i = 0; i < 3; i++) {
-        for (int j = 0; j < 3; j++) {
-            N[i][j] = 0;
-            for (int k = 0; k < 4; k++)
-                N[i][j] += A[k][i] * A[k][j];
-        }
-        N[i][3] = 0;
-        for (int k = 0; k < 4; k++)
-            N[i][3] += A[k][i] * y[k];
-    }
-    for (int i = 0; i < 3; i++) /* Gauss-Jordan, the normal matrix is SPD */
-        for (int j = 0; j < 3; j++)
-            if (j != i) {
-                double f = N[j][i] / N[i][i];
-                for (int k = 0; k < 4; k++)
-                    N[j][k] -= f * N[i][k];
-            }
-    double sol[3];
-    for (int i = 0; i < 3; i++)
-        sol[i] = N[i][3] / N[i][i];
+    double sol[3] = {NAN, NAN, NAN}; /* left NaN if singular: the two configurations differ */
+    rc_lstsq(&A[0][0], y, 4, 3, sol);
     b->cg_sl_cm = sol[0] / b->mass_g;
     b->battery_sl_cm = sol[1];
     double JbF_xz = sol[2];

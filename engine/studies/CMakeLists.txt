@@ -1,9 +1,10 @@
-# librc_studies: study files, the sweep runner, fits and optimisers (docs/studies.md).
-add_library(rc_studies STATIC study.c sweep.c fit.c optim.c shape.c settle_share.c)
+# librc_studies: study files, the sweep runner and the trajectory shaping
+# (docs/studies.md), on the optimisers and fits of rc_numerics.
+add_library(rc_studies STATIC study.c sweep.c shape.c settle_share.c)
 target_include_directories(rc_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_studies PRIVATE ${RC_WARNINGS})
 find_package(Threads REQUIRED)
-target_link_libraries(rc_studies PUBLIC rc_engine Threads::Threads m PRIVATE PkgConfig::YAML)
+target_link_libraries(rc_studies PUBLIC rc_engine rc_numerics Threads::Threads m PRIVATE PkgConfig::YAML)
 
 set(RC_STUDIES_MPI OFF)
 if(ROTOCHUTE_WITH_MPI)

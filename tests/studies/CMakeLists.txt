@@ -1,6 +1,6 @@
 # Tests of librc_studies (docs/studies.md).
 set(_defs RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RC_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-foreach(t optim fit sweep shape settle)
+foreach(t sweep shape settle)
   add_executable(test_studies_${t} test_${t}.c)
   target_compile_options(test_studies_${t} PRIVATE ${RC_WARNINGS})
   target_compile_definitions(test_studies_${t} PRIVATE ${_defs})

@@ -1,4 +1,5 @@
-/* test_fit.c - the conic fit recovers known ellipses from noisy points. */
+/* test_fit.c - linear least squares on analytic cases; the conic fit recovers
+ * known ellipses from noisy points. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -90,9 +91,76 @@ static void test_degenerate(void **state)
     assert_int_equal(rc_fit_ellipse(x, y, 3, &e), -1);
 }
 
+/* a square system: the exact solution */
+static void test_lstsq_square(void **state)
+{
+    (void)state;
+    const double A[9] = {4, 1, 0, 1, 3, 1, 0, 1, 2}, want[3] = {1, -2, 3};
+    double y[3], x[3];
+    for (int i = 0; i < 3; i++)
+        y[i] = A[3 * i] * want[0] + A[3 * i + 1] * want[1] + A[3 * i + 2] * want[2];
+    assert_int_equal(rc_lstsq(A, y, 3, 3, x), 0);
+    for (int i = 0; i < 3; i++)
+        assert_true(fabs(x[i] - want[i]) < 1e-14);
+}
+
+/* the regression line through (0,0) (1,1) (2,1) (3,2): slope Sxy / Sxx = 3 / 5,
+ * intercept 1 - 0.6 * 1.5 = 0.1 */
+static void test_lstsq_line(void **state)
+{
+    (void)state;
+    const double A[8] = {1, 0, 1, 1, 1, 2, 1, 3}, y[4] = {0, 1, 1, 2};
+    double x[2];
+    assert_int_equal(rc_lstsq(A, y, 4, 2, x), 0);
+    assert_true(fabs(x[0] - 0.1) < 1e-14);
+    assert_true(fabs(x[1] - 0.6) < 1e-14);
+}
+
+/* an overdetermined system: the residual is orthogonal to every column */
+static void test_lstsq_normal(void **state)
+{
+    (void)state;
+    enum { M = 7, N = 3 };
+    double A[M * N], y[M], x[N];
+    uint32_t r = 1; /* a fixed pseudo-random matrix (its own LCG: the noise of the ellipse tests is untouched) */
+    for (int i = 0; i < M * N + M; i++) {
+        r = r * 1664525u + 1013904223u;
+        double v = (double)(r >> 8) / 16777216.0 - 0.5;
+        if (i < M * N)
+            A[i] = v;
+        else
+            y[i - M * N] = v;
+    }
+    assert_int_equal(rc_lstsq(A, y, M, N, x), 0);
+    for (int j = 0; j < N; j++) {
+        double g = 0;
+        for (int i = 0; i < M; i++)
+            g += A[i * N + j] * (A[i * N] * x[0] + A[i * N + 1] * x[1] + A[i * N + 2] * x[2] - y[i]);
+        assert_true(fabs(g) < 1e-13);
+    }
+}
+
+/* rank deficient (two equal columns) and bad sizes: -1, x untouched */
+static void test_lstsq_refused(void **state)
+{
+    (void)state;
+    const double A[6] = {1, 1, 2, 2, 3, 3}, y[3] = {1, 2, 3};
+    double x[RC_LSTSQ_MAX + 1] = {7, 7};
+    assert_int_equal(rc_lstsq(A, y, 3, 2, x), -1);
+    assert_true(x[0] == 7 && x[1] == 7);
+    assert_int_equal(rc_lstsq(A, y, 1, 2, x), -1);                /* fewer equations */
+    assert_int_equal(rc_lstsq(A, y, 3, 0, x), -1);                /* no unknown */
+    assert_int_equal(rc_lstsq(A, y, 20, RC_LSTSQ_MAX + 1, x), -1); /* too many */
+    assert_true(x[0] == 7 && x[1] == 7);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_lstsq_square),
+        cmocka_unit_test(test_lstsq_line),
+        cmocka_unit_test(test_lstsq_normal),
+        cmocka_unit_test(test_lstsq_refused),
         cmocka_unit_test(test_exact),
         cmocka_unit_test(test_noisy),
         cmocka_unit_test(test_degenerate),

@@ -1,8 +1,8 @@
-/* optim.h - small derivative-free optimiser and root finder (librc_studies).
+/* optim.h - small derivative-free optimiser and root finder (librc_numerics).
  *
  * rc_nelder_mead: Nelder-Mead simplex (Lagarias et al. 1998 coefficients
  * 1, 2, 0.5, 0.5), deterministic, for a handful of unknowns.  Used by the
- * trajectory shaping (C6) and reusable by the calibration.
+ * trajectory shaping (C6) and the calibration.
  * rc_brent: Brent's root finder on a bracketing interval. */
 #ifndef RC_OPTIM_H
 #define RC_OPTIM_H

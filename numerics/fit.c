@@ -1,4 +1,4 @@
-/* fit.c - direct least-squares ellipse fit (see fit.h). */
+/* fit.c - linear least squares and the direct least-squares ellipse fit (see fit.h). */
 #include "fit.h"
 
 #include <math.h>
@@ -7,6 +7,36 @@
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
+
+int rc_lstsq(const double *A, const double *y, size_t m, size_t n, double *x)
+{
+    if (!A || !y || !x || n < 1 || n > RC_LSTSQ_MAX || m < n)
+        return -1;
+    double N[RC_LSTSQ_MAX][RC_LSTSQ_MAX + 1]; /* [A^T A | A^T y] */
+    for (size_t i = 0; i < n; i++) {
+        for (size_t j = 0; j < n; j++) {
+            N[i][j] = 0;
+            for (size_t k = 0; k < m; k++)
+                N[i][j] += A[k * n + i] * A[k * n + j];
+        }
+        N[i][n] = 0;
+        for (size_t k = 0; k < m; k++)
+            N[i][n] += A[k * n + i] * y[k];
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (!(fabs(N[i][i]) > 0))
+            return -1;
+        for (size_t j = 0; j < n; j++)
+            if (j != i) {
+                double f = N[j][i] / N[i][i];
+                for (size_t k = 0; k <= n; k++)
+                    N[j][k] -= f * N[i][k];
+            }
+    }
+    for (size_t i = 0; i < n; i++)
+        x[i] = N[i][n] / N[i][i];
+    return 0;
+}
 
 static int inv3(const double a[3][3], double r[3][3])
 {

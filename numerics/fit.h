@@ -1,4 +1,5 @@
-/* fit.h - least-squares conic fit of an ellipse to scattered points. */
+/* fit.h - least-squares fits (librc_numerics): a small linear system in the
+ * least-squares sense, and the conic fit of an ellipse to scattered points. */
 #ifndef RC_FIT_H
 #define RC_FIT_H
 
@@ -17,5 +18,15 @@ typedef struct rc_ellipse {
  * points.  Needs n >= 5 points not on a line.  Returns 0, or -1 when no
  * ellipse fits (fields then NaN). */
 int rc_fit_ellipse(const double *x, const double *y, size_t n, rc_ellipse *e);
+
+/* Least squares: x minimising |A x - y|^2 for m equations in n unknowns
+ * (A row-major, m x n; 1 <= n <= RC_LSTSQ_MAX <= m), through the normal
+ * equations A^T A x = A^T y, solved by Gauss-Jordan elimination without
+ * pivoting (A^T A is symmetric positive definite when A has full column
+ * rank).  For a handful of well-scaled unknowns (scale the rows to the
+ * weights the caller wants).  Returns 0, or -1 on bad arguments or a zero
+ * pivot (x then untouched). */
+#define RC_LSTSQ_MAX 8
+int rc_lstsq(const double *A, const double *y, size_t m, size_t n, double *x);
 
 #endif
