@@ -1,5 +1,4 @@
 /* snapshot.c - writer and reader of the snapshot stream (docs/formats.md). */
-#define _GNU_SOURCE /* sync_file_range */
 #include "snapshot.h"
 #include "snapshot_fields.h"
 
@@ -12,10 +11,8 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <fcntl.h>
 #include <pthread.h>
 #include <sys/stat.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #define TRAILER_BYTES (8 + 8 + 4)
@@ -440,12 +437,14 @@ static const char *check_frame(const rc_snap_header *h, const rc_snap_frame *f, 
 
 /* ---- writer ------------------------------------------------------------
  * The simulation fills blocks; a thread of the writer's own takes each full
- * block, computes its CRC and writes it (and, on Linux, starts its
- * write-back, so that the fsync at commit finds little left to do), while
- * the simulation goes on. Blocks are written in order by that one thread:
- * the bytes are those of a writer without it (which this one becomes when
- * the thread cannot be started). At most NSLOT blocks are in flight. */
-#define NSLOT 4
+ * block, computes its CRC and writes it while the simulation goes on.
+ * Blocks are written in order by that one thread: the bytes are those of a
+ * writer without it (which this one becomes when the thread cannot be
+ * started). At most NSLOT blocks (4 MB) are in flight, allocated as needed.
+ * (Starting each block's write-back with sync_file_range, so that the
+ * commit's fsync has less left, was tried: on the loaded test machine it
+ * made the run slower, 44 -> 66 ms median for system 1 with snapshots.) */
+#define NSLOT 64
 
 typedef struct wslot {
     unsigned char *buf; /* BLOCK_HEAD_BYTES, then frames, then room for the CRC */
@@ -463,8 +462,6 @@ struct rc_snap_writer {
     unsigned written; /* blocks the thread has written (under mu) */
     int threaded, closing;
     int write_err; /* errno of the first failed write (atomic) */
-    int sync_fd;   /* the temporary, read-only, for the write-back hint; -1 without */
-    off_t synced;  /* bytes of the file handed to the write-back */
     pthread_t th;
     pthread_mutex_t mu;
     pthread_cond_t cv;
@@ -508,13 +505,7 @@ static void write_out(rc_snap_writer *w, const void *p, size_t n)
         int e = errno ? errno : EIO;
         rc_out_fail(w->out, e);
         __atomic_store_n(&w->write_err, e, __ATOMIC_RELEASE);
-        return;
     }
-#if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
-    if (w->sync_fd >= 0) /* start the write-back now; a hint, its failure is no error */
-        (void)sync_file_range(w->sync_fd, w->synced, (off_t)n, SYNC_FILE_RANGE_WRITE);
-#endif
-    w->synced += (off_t)n;
 }
 
 /* A full block: head and CRC, then out in one write. */
@@ -588,8 +579,6 @@ static void stop_thread(rc_snap_writer *w)
 
 static void free_writer(rc_snap_writer *w)
 {
-    if (w->sync_fd >= 0)
-        close(w->sync_fd);
     for (int i = 0; i < NSLOT; i++)
         free(w->slot[i].buf);
     free(w);
@@ -613,7 +602,6 @@ rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, c
         set_err(err, errlen, "%s: cannot write: %s", path, strerror(ENOMEM));
         return NULL;
     }
-    w->sync_fd = -1;
     if (!(w->out = rc_out_open(path, 0, err, errlen))) {
         free_writer(w);
         return NULL;
@@ -623,9 +611,6 @@ rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, c
     setvbuf(w->fp, NULL, _IONBF, 0);
     unsigned char buf[HEADER_MAX_BYTES];
     write_out(w, buf, encode_header(buf, h));
-#ifdef __linux__
-    w->sync_fd = open(rc_out_tmp(w->out), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
-#endif
     if (pthread_mutex_init(&w->mu, NULL) == 0) {
         if (pthread_cond_init(&w->cv, NULL) == 0) {
             w->threaded = pthread_create(&w->th, NULL, writing_thread, w) == 0;

@@ -105,21 +105,10 @@ static char *slurp(const char *path, size_t *n)
     return b.s ? b.s : calloc(1, 1);
 }
 
-int main(int argc, char **argv)
+/* --check or --write of FILE (its text doc, n bytes) against the generated gen */
+static int check_or_write(const char *mode, const char *path, char *doc, size_t n, const buf *g)
 {
-    buf gen = {0};
-    generate(&gen);
-    if (argc == 1) {
-        fwrite(gen.s, 1, gen.n, stdout);
-        return 0;
-    }
-    if (argc != 3 || (strcmp(argv[1], "--check") && strcmp(argv[1], "--write"))) {
-        fprintf(stderr, "usage: snap_doc [--check|--write FILE]\n");
-        return 2;
-    }
-    const char *path = argv[2];
-    size_t n;
-    char *doc = slurp(path, &n);
+    const buf gen = *g;
     char *a = strstr(doc, BEGIN_MARK "\n"), *z = a ? strstr(a, END_MARK "\n") : NULL;
     if (!a || !z) {
         fprintf(stderr, "%s: no generated snapshot section (the lines '%s' ... '%s')\n", path,
@@ -127,7 +116,7 @@ int main(int argc, char **argv)
         return 1;
     }
     z += strlen(END_MARK "\n");
-    if (!strcmp(argv[1], "--write")) {
+    if (!strcmp(mode, "--write")) {
         FILE *fp = fopen(path, "wb");
         if (!fp || fwrite(doc, 1, (size_t)(a - doc), fp) != (size_t)(a - doc) ||
             fwrite(gen.s, 1, gen.n, fp) != gen.n ||
@@ -159,4 +148,26 @@ int main(int argc, char **argv)
             "  have:     %.*s\n  expected: %.*s\n(run: snap_doc --write %s)\n",
             path, line, (int)strcspn(p, "\n"), p, (int)strcspn(q, "\n"), q, path);
     return 1;
+}
+
+int main(int argc, char **argv)
+{
+    buf gen = {0};
+    generate(&gen);
+    if (argc == 1) {
+        fwrite(gen.s, 1, gen.n, stdout);
+        free(gen.s);
+        return 0;
+    }
+    if (argc != 3 || (strcmp(argv[1], "--check") && strcmp(argv[1], "--write"))) {
+        fprintf(stderr, "usage: snap_doc [--check|--write FILE]\n");
+        return 2;
+    }
+    const char *path = argv[2];
+    size_t n;
+    char *doc = slurp(path, &n);
+    int rc = check_or_write(argv[1], path, doc, n, &gen);
+    free(doc);
+    free(gen.s);
+    return rc;
 }
