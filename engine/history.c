@@ -7,8 +7,8 @@
  * binary one (no log10), finds the 9 digits with one multiplication by a
  * power of ten and a rounding, writes zeros itself, and hands the rare value
  * whose tenth digit lies too close to a rounding tie to tell (or a value
- * outside the range the fast path covers) to snprintf. About 10x faster than
- * the 36 fprintf conversions of a row (bench/engine/bench_outputs); test
+ * outside the range the fast path covers) to snprintf. About 20x faster than
+ * snprintf "%.9g" (bench/engine/bench_outputs: 0.5 against 10-13 ms); test
  * engine_history compares it with snprintf over millions of values.
  */
 #include <math.h>

@@ -4,7 +4,10 @@
  * with snapshots.rcs, and with all three (the four configurations take turns
  * run by run, so the shared machine's drift falls on all alike); then the
  * number formatting of history.csv alone (rc_fmt_g9 against snprintf
- * "%.9g" on the values of the hop's rows).  Medians and ranges.
+ * "%.9g" on the values of the hop's rows); then the commit floor: each
+ * file's bytes written again through rc_out (write, fsync, rename, folder
+ * fsync) without any formatting, what the file system alone costs.
+ * Medians and ranges.
  *
  *   bench_outputs [--runs N] [--out DIR] [SCENE]   (default scenes/system1.yaml, /tmp)
  * Target (issue 16): all three files cost at most 30 % over the simulation.
@@ -16,7 +19,47 @@
 
 #include "bench.h"
 #include "model.h"
+#include "rc_base.h"
 #include "rotochute.h"
+
+/* The floor the file system sets: each file's bytes written again through
+ * rc_out (write, fsync, rename over the old copy, fsync of the folder), as
+ * rc_run commits them, with no formatting at all. */
+static void commit_floor(const char *out, const char *const files[3])
+{
+    char path[1100];
+    printf("%-18s %9s %9s %9s %9s   (write + fsync + rename + folder fsync, 5 runs)\n", "commit floor",
+           "median_ms", "min_ms", "max_ms", "bytes");
+    for (int i = 0; i < 3; i++) {
+        snprintf(path, sizeof path, "%s/%s", out, files[i]);
+        FILE *in = fopen(path, "rb");
+        size_t n = 0;
+        char *data = NULL;
+        if (in && fseek(in, 0, SEEK_END) == 0) {
+            long len = ftell(in);
+            data = len > 0 ? malloc((size_t)len) : NULL;
+            rewind(in);
+            n = data && fread(data, 1, (size_t)len, in) == (size_t)len ? (size_t)len : 0;
+        }
+        if (in)
+            fclose(in);
+        char copy[1200], e2[1300];
+        snprintf(copy, sizeof copy, "%s/floor.%s", out, files[i]);
+        double tw[5];
+        int ok = n > 0 && rc_out_write_file(copy, data, n, 0, e2, sizeof e2) == 0; /* the old copy */
+        for (int r = 0; ok && r < 5; r++) {
+            double t0 = bench_now();
+            ok = rc_out_write_file(copy, data, n, 0, e2, sizeof e2) == 0;
+            tw[r] = bench_now() - t0;
+        }
+        if (ok) {
+            double med = bench_median(tw, 5);
+            printf("%-18s %9.2f %9.2f %9.2f %9zu\n", files[i], med * 1e3, tw[0] * 1e3, tw[4] * 1e3, n);
+        }
+        remove(copy);
+        free(data);
+    }
+}
 
 int main(int argc, char **argv)
 {
@@ -103,6 +146,7 @@ int main(int argc, char **argv)
     printf("formatting %zu history values: rc_fmt_g9 %.2f ms, snprintf %.2f ms (%.1fx)\n", nv,
            a * 1e3, b * 1e3, b / a);
     const char *files[] = {"history.csv", "snapshots.rcs", "summary.json"};
+    commit_floor(out, files);
     for (int i = 0; i < 3; i++) {
         snprintf(path, sizeof path, "%s/%s", out, files[i]);
         remove(path);
