@@ -259,7 +259,9 @@ char *rc_json_quote(const char *s);
 
 /* setup.c: the model and the data of a run, also used by tests and tools */
 int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err);
-void rc_data_init(rc_data *d, const rc_model *m); /* allocates; state at rest, level */
+/* Allocates the state and the buffers (the state at the origin, level, at
+ * rest); 0, or -1 out of memory (nothing left allocated). */
+int rc_data_init(rc_data *d, const rc_model *m);
 void rc_data_free(rc_data *d);
 void rc_compose_at(const rc_model *m, rc_data *d, double t); /* mass properties at t */
 

@@ -160,6 +160,8 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
         o->snap_dt = 1.0 / h.rate_hz;
         o->next_snap_t = 0;
         o->sc = malloc(RC_MAX_CONTACTS * sizeof *o->sc);
+        if (!o->sc)
+            return rc_set_error(err, RC_ERR_RUNTIME, "%s: out of memory", path);
     }
     return 0;
 }
@@ -178,13 +180,19 @@ void rc_outputs_abort(rc_outputs *o)
 }
 
 
+static void snap_frame(rc_outputs *o, const rc_snap_frame *f)
+{
+    if (rc_snap_writer_frame(o->snap, f))
+        o->snap_failed = 1; /* the run goes on; rc_outputs_commit refuses the file */
+}
+
 void rc_outputs_start(rc_outputs *o, const rc_model *m, const rc_data *d)
 {
     if (o->samples)
         emit_sample(o, m, d);
     if (o->snap) {
         make_frame(d, &o->fcur, o->sc);
-        rc_snap_writer_frame(o->snap, &o->fcur);
+        snap_frame(o, &o->fcur);
         o->next_snap_t = o->snap_dt;
     }
 }
@@ -207,7 +215,7 @@ void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long st
         while (d->t >= o->next_snap_t - 1e-12) {
             rc_snap_frame fi = o->fcur;
             lerp_frame(&o->fprev, &fi, o->next_snap_t);
-            rc_snap_writer_frame(o->snap, &fi);
+            snap_frame(o, &fi);
             o->next_snap_t += o->snap_dt;
         }
     } else if (o->snap) {
@@ -229,7 +237,7 @@ void rc_outputs_hold_step(rc_outputs *o, const rc_model *m, const rc_data *d, lo
         while (d->t >= o->next_snap_t - 1e-12) {
             rc_snap_frame fi = o->fcur;
             fi.t_s = o->next_snap_t;
-            rc_snap_writer_frame(o->snap, &fi);
+            snap_frame(o, &fi);
             o->next_snap_t += o->snap_dt;
         }
         o->fcur.t_s = d->t;
@@ -240,6 +248,11 @@ int rc_outputs_commit(rc_outputs *o, const rc_scene *s, const rc_summary *sum, r
 {
     if (o->dir[0]) {
         char e2[1200];
+        if (o->snap_failed)
+            return rc_set_error(err, RC_ERR_RUNTIME,
+                                "%s/snapshots.rcs: a frame could not be written (out of memory "
+                                "or a failed write)",
+                                o->dir);
         if (o->hist_out) {
             rc_out *h = o->hist_out;
             o->hist_out = NULL;

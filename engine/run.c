@@ -40,7 +40,9 @@ static void settle_shared(rc_loop *r, const rc_run_options *opt)
 static int run_start(rc_loop *r, const rc_run_options *opt, rc_error *err)
 {
     rc_data *d = &r->d;
-    rc_data_init(d, r->m);
+    if (rc_data_init(d, r->m))
+        return rc_set_error(err, RC_ERR_RUNTIME, "%s: out of memory for the run's state",
+                            r->p->name);
     rc_initial_state(r->m, d);
     int rc = rc_outputs_open(&r->o, r->m, opt, err);
     if (rc)
@@ -190,7 +192,6 @@ static int run_loop(rc_loop *r, rc_error *err)
 int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_error *err)
 {
     const rc_params *p = &s->p;
-    rc_model *m = malloc(sizeof *m);
     rc_loop r;
     memset(&r, 0, sizeof r);
     memset(sum, 0, sizeof *sum);
@@ -198,6 +199,9 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     err->msg[0] = 0;
     struct timespec w0, w1;
     clock_gettime(CLOCK_MONOTONIC, &w0);
+    rc_model *m = malloc(sizeof *m);
+    if (!m)
+        return rc_set_error(err, RC_ERR_RUNTIME, "%s: out of memory for the model", p->name);
     int rc = rc_model_setup(m, p, rc_scene_path(s), err);
     if (rc) {
         free(m);

@@ -100,11 +100,18 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
     return 0;
 }
 
-void rc_data_init(rc_data *d, const rc_model *m)
+int rc_data_init(rc_data *d, const rc_model *m)
 {
     memset(d, 0, sizeof *d);
     int nmax = RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS;
     double *buf = calloc((size_t)nmax * 8, sizeof(double));
+    d->contact = calloc(RC_MAX_CONTACTS, sizeof *d->contact);
+    d->cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d->cidx);
+    if (!buf || !d->contact || !d->cidx) {
+        free(buf);
+        rc_data_free(d);
+        return -1;
+    }
     d->x = buf;
     d->k1 = buf + nmax;
     d->k2 = buf + 2 * nmax;
@@ -113,13 +120,12 @@ void rc_data_init(rc_data *d, const rc_model *m)
     d->xt = buf + 5 * nmax;
     d->xgood = buf + 6 * nmax;
     d->xsave = buf + 7 * nmax;
-    d->contact = calloc(RC_MAX_CONTACTS, sizeof *d->contact);
-    d->cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d->cidx);
     for (int i = 0; i < m->nv * m->n_faces; i++)
         d->cidx[i] = -1;
     d->t_on = INFINITY;
     d->x[RC_X_QUAT] = 1;
     d->x[RC_X_DISC + 2] = 1;
+    return 0;
 }
 
 void rc_data_free(rc_data *d)

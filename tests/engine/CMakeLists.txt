@@ -1,6 +1,6 @@
 # Engine tests: physics against analytic cases and invariants, bad input,
 # outputs and the snapshot format.
-foreach(t kinematics physics scene outputs snapshot hop history)
+foreach(t kinematics physics scene outputs snapshot hop history oom)
   add_executable(test_engine_${t} test_${t}.c)
   target_link_libraries(test_engine_${t} PRIVATE rc_engine PkgConfig::CMOCKA m)
   target_compile_options(test_engine_${t} PRIVATE ${RC_WARNINGS} -Wno-missing-prototypes)
@@ -11,6 +11,9 @@ foreach(t kinematics physics scene outputs snapshot hop history)
   add_test(NAME engine_${t} COMMAND test_engine_${t})
   set_tests_properties(engine_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endforeach()
+# Out of memory: the linker sends the engine's allocations through the
+# test's wrappers, which fail the one chosen (test_oom.c).
+target_link_options(test_engine_oom PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc)
 find_package(ZLIB REQUIRED)
 target_link_libraries(test_engine_snapshot PRIVATE ZLIB::ZLIB) # to forge a header's CRC
 add_dependencies(test_engine_scene rotochute)
