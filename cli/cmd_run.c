@@ -121,8 +121,11 @@ int cmd_run(int argc, char **argv)
             return 2;
         }
     }
+    /* the engine reads no environment: the default hull's folder is given */
+    rc_run_options opt = {.out_dir = out, .write_history = hist, .write_snapshots = snaps,
+                          .snapshot_hz = snap_hz, .assets_dir = getenv("ROTOCHUTE_ASSETS")};
     /* bad input (a hull file, mass properties) is refused before the folder exists */
-    if (rc_scene_validate(s, &err) != RC_OK) {
+    if (rc_run_validate(s, &opt, &err) != RC_OK) {
         fprintf(stderr, "rotochute: %s\n", err.msg);
         rc_scene_free(s);
         return err.code == RC_ERR_INPUT ? 2 : 1;
@@ -136,8 +139,6 @@ int cmd_run(int argc, char **argv)
         rc_scene_free(s);
         return 1;
     }
-    rc_run_options opt = {.out_dir = out, .write_history = hist, .write_snapshots = snaps,
-                          .snapshot_hz = snap_hz};
     rc_summary sum;
     int rc = rc_run(s, &opt, &sum, &err);
     close(lock);

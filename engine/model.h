@@ -258,6 +258,12 @@ void rc_params_defaults(rc_params *p);
 char *rc_json_quote(const char *s);
 
 /* setup.c: the model and the data of a run, also used by tests and tools */
+/* The model of p; a relative vehicle.hull is found beside scene_file (NULL:
+ * from the working folder), the default hull in assets_dir (NULL or "": the
+ * build's RC_ASSET_DIR). RC_OK, or RC_ERR_INPUT with *err. */
+int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file,
+                   const char *assets_dir, rc_error *err);
+/* rc_model_build with the build's assets folder */
 int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err);
 /* Allocates the state and the buffers (the state at the origin, level, at
  * rest); 0, or -1 out of memory (nothing left allocated). */

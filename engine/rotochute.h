@@ -173,6 +173,11 @@ typedef struct rc_run_options {
      * settle: settled and settle_out are ignored).  user is passed back. */
     void (*on_sample)(const rc_sample *s, void *user);
     void *user;
+    /* The folder of the default contact hull (hull_contact.csv) for a scene
+     * without vehicle.hull; NULL or "": the build's assets folder. The
+     * library reads no environment variable: the command line passes
+     * $ROTOCHUTE_ASSETS here. */
+    const char *assets_dir;
 } rc_run_options;
 
 /* What the first settle depends on: the scene's canonical text without the
@@ -180,6 +185,10 @@ typedef struct rc_run_options {
  * same key settle identically. malloc'd; NULL on failure. */
 char *rc_settle_key(const rc_scene *s);
 void rc_settled_free(rc_settled *s);
+
+/* What rc_run with these options checks of the scene before it writes
+ * anything (rc_scene_validate with opt's assets_dir); opt may be NULL. */
+int rc_run_validate(const rc_scene *s, const rc_run_options *opt, rc_error *err);
 
 /* Simulate.  Returns RC_OK, or RC_ERR_* with *err filled.  With out_dir,
  * every file is written under a temporary name and renamed when complete;

@@ -189,6 +189,16 @@ static int run_loop(rc_loop *r, rc_error *err)
     return RC_OK;
 }
 
+int rc_run_validate(const rc_scene *s, const rc_run_options *opt, rc_error *err)
+{
+    rc_model *m = malloc(sizeof *m);
+    if (!m)
+        return rc_set_error(err, RC_ERR_RUNTIME, "%s: out of memory for the model", s->p.name);
+    int rc = rc_model_build(m, &s->p, rc_scene_path(s), opt ? opt->assets_dir : NULL, err);
+    free(m);
+    return rc;
+}
+
 int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_error *err)
 {
     const rc_params *p = &s->p;
@@ -202,7 +212,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
     rc_model *m = malloc(sizeof *m);
     if (!m)
         return rc_set_error(err, RC_ERR_RUNTIME, "%s: out of memory for the model", p->name);
-    int rc = rc_model_setup(m, p, rc_scene_path(s), err);
+    int rc = rc_model_build(m, p, rc_scene_path(s), opt ? opt->assets_dir : NULL, err); /* 1 */
     if (rc) {
         free(m);
         return rc;

@@ -696,15 +696,7 @@ void rc_scene_free(rc_scene *s) { free(s); }
 
 int rc_scene_validate(const rc_scene *s, rc_error *err)
 {
-    rc_model *m = malloc(sizeof *m);
-    if (!m) {
-        snprintf(err->msg, sizeof err->msg, "out of memory");
-        err->code = RC_ERR_RUNTIME;
-        return RC_ERR_RUNTIME;
-    }
-    int rc = rc_model_setup(m, &s->p, rc_scene_path(s), err);
-    free(m);
-    return rc;
+    return rc_run_validate(s, NULL, err);
 }
 double rc_scene_get_number(const rc_scene *s, const char *key)
 {

@@ -26,10 +26,15 @@ int rc_set_error(rc_error *e, int code, const char *fmt, ...)
 
 int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err)
 {
+    return rc_model_build(m, p, scene_file, NULL, err);
+}
+
+int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file,
+                   const char *assets_dir, rc_error *err)
+{
     memset(m, 0, sizeof *m);
     m->p = p;
     char path[2048];
-    const char *env = getenv("ROTOCHUTE_ASSETS");
     if (p->hull[0]) {
         if (p->hull[0] == '/' || !scene_file)
             snprintf(path, sizeof path, "%s", p->hull);
@@ -42,7 +47,8 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
                 snprintf(path, sizeof path, "%s", p->hull);
         }
     } else
-        snprintf(path, sizeof path, "%s/hull_contact.csv", env && *env ? env : RC_ASSET_DIR);
+        snprintf(path, sizeof path, "%s/hull_contact.csv",
+                 assets_dir && *assets_dir ? assets_dir : RC_ASSET_DIR);
     if (rc_hull_load(m, path, err))
         return RC_ERR_INPUT;
     for (int i = 0; i < m->nv; i++)

@@ -221,6 +221,29 @@ static void test_json_quote(void **state)
     rc_scene_free(s);
 }
 
+/* The default hull comes from rc_run_options.assets_dir or the build's
+ * assets folder, never from the environment (a library reads none). */
+static void test_assets_dir_option(void **state)
+{
+    (void)state;
+    rc_error err;
+    rc_scene *s = rc_scene_load(RC_TEST_SOURCE "/scenes/system1.yaml", &err);
+    assert_non_null(s);
+    setenv("ROTOCHUTE_ASSETS", "/nonexistent/rc-env-assets", 1);
+    assert_int_equal(rc_run_validate(s, NULL, &err), RC_OK);
+    assert_int_equal(rc_scene_validate(s, &err), RC_OK);
+    rc_run_options opt = {.assets_dir = RC_TEST_ASSETS};
+    assert_int_equal(rc_run_validate(s, &opt, &err), RC_OK);
+    opt.assets_dir = "/nonexistent/rc-opt-assets";
+    assert_int_equal(rc_run_validate(s, &opt, &err), RC_ERR_INPUT);
+    assert_non_null(strstr(err.msg, "/nonexistent/rc-opt-assets/hull_contact.csv"));
+    rc_summary sum;
+    assert_int_equal(rc_run(s, &opt, &sum, &err), RC_ERR_INPUT);
+    assert_non_null(strstr(err.msg, "/nonexistent/rc-opt-assets/hull_contact.csv"));
+    unsetenv("ROTOCHUTE_ASSETS");
+    rc_scene_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -228,6 +251,7 @@ int main(void)
         cmocka_unit_test(test_json_quote),
         cmocka_unit_test(test_set_and_canonical),
         cmocka_unit_test(test_composite_recomputed),
+        cmocka_unit_test(test_assets_dir_option),
     };
     return cmocka_run_group_tests_name("scene", tests, NULL, NULL);
 }
