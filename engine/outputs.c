@@ -180,10 +180,11 @@ void rc_outputs_abort(rc_outputs *o)
 }
 
 
+/* A frame the writer cannot take makes rc_snap_writer_close refuse the
+ * stream with the reason (snapshot.h), so the run need not stop here. */
 static void snap_frame(rc_outputs *o, const rc_snap_frame *f)
 {
-    if (rc_snap_writer_frame(o->snap, f))
-        o->snap_failed = 1; /* the run goes on; rc_outputs_commit refuses the file */
+    (void)rc_snap_writer_frame(o->snap, f);
 }
 
 void rc_outputs_start(rc_outputs *o, const rc_model *m, const rc_data *d)
@@ -248,11 +249,6 @@ int rc_outputs_commit(rc_outputs *o, const rc_scene *s, const rc_summary *sum, r
 {
     if (o->dir[0]) {
         char e2[1200];
-        if (o->snap_failed)
-            return rc_set_error(err, RC_ERR_RUNTIME,
-                                "%s/snapshots.rcs: a frame could not be written (out of memory "
-                                "or a failed write)",
-                                o->dir);
         if (o->hist_out) {
             rc_out *h = o->hist_out;
             o->hist_out = NULL;

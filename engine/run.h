@@ -22,7 +22,6 @@ typedef struct rc_outputs {
     FILE *hist;
     rc_out *hist_out;
     rc_snap_writer *snap;
-    int snap_failed; /* a frame was not written (out of memory, a failed write) */
     double next_snap_t;
     double snap_dt;
     long hist_every;
