@@ -102,20 +102,27 @@ static const char *state_name(int i)
     return cn[(i - RC_NX_BODY) % RC_NX_CONTACT];
 }
 
+/* A state not finite or a deflection beyond lim, in one branch-free pass:
+ * it vectorises, so it is built per CPU like the step (model.h, RC_HOT; it
+ * only compares, so every clone gives the same answer). */
+RC_HOT static int any_bad(const double *x, int n, double lim)
+{
+    int any = 0;
+    for (int i = 0; i < RC_NX_BODY; i++)
+        any |= !(fabs(x[i]) <= DBL_MAX);
+    for (int i = RC_NX_BODY; i < n; i++)
+        any |= !(fabs(x[i]) <= lim);
+    return any;
+}
+
 int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, double last_good_t,
                    rc_error *err)
 {
     const rc_params *p = m->p;
     int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
-    /* one branch-free pass (it vectorises); the loop below only names
-     * the culprit */
     double lim = m->height;
-    int any = 0;
-    for (int i = 0; i < RC_NX_BODY; i++)
-        any |= !(fabs(d->x[i]) <= DBL_MAX);
-    for (int i = RC_NX_BODY; i < n; i++)
-        any |= !(fabs(d->x[i]) <= lim);
-    for (int i = 0; any && i < n; i++) {
+    int any = any_bad(d->x, n, lim);
+    for (int i = 0; any && i < n; i++) { /* names the culprit */
         int bad = !isfinite(d->x[i]);
         if (!bad && i >= RC_NX_BODY && fabs(d->x[i]) > lim)
             bad = 2;
