@@ -10,22 +10,22 @@
  * at power-off together, not by the altitude alone (docs/data.md B3).
  * Stage 2 (power, Nelder-Mead over k_P, n_P and the power ground-effect gain
  * a_P with the thrust's decay length): the three published power peaks,
- * evaluated on the stage-1 histories (power does not feed back on the motion).
+ * evaluated on 1 kHz samples of the stage-1 motion (power does not feed back
+ * on the motion).
  * Stage 3 (B4): Brent's method on each hop's rotor speed to its altitude.
  * Stage 4 (current law k_I, n_I and its height factor a_I): the six
  * published hop counts, systems 1 and 2 and the four B4 hops at their stage-3
  * speeds (B3's 289 hops are B4 hop 1's); current does not feed back on the
  * motion, so each hop's charge is the sum of k_I (W/1000)^n_I (1 + a_I g(h))
- * over the powered samples of its 1 kHz history (the engine's own charge is
- * checked by `rotochute validate`).
+ * over its powered samples at 1 kHz (the engine's own charge is checked by
+ * `rotochute validate`).
+ * The samples come from rc_run's sample callback, in memory at full
+ * precision: no run writes a file.
  * Every start value is fixed in this file: the fit is reproducible. */
-#include <dirent.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "calib_internal.h"
 #include "optim.h"
@@ -115,23 +115,27 @@ typedef struct fitctx {
     double ge_b_max; /* capped ground effect: no effect beyond 2 R (Cheeseman-Bennett data) */
 } fitctx;
 
-/* ---- current law on the six hops' histories ---- */
-/* The powered samples of one hop: rotor speed / 1000, ground-effect shape g,
- * and the time each stands for. */
-typedef struct hopsamp {
-    double *x, *g, *dt;
-    int n, cap;
-} hopsamp;
+/* ---- current law on the six hops' samples ---- */
 typedef struct curctx {
-    hopsamp h[NHOPS];
+    const rc_trace *tr[NHOPS];  /* 1 kHz samples: systems 1 and 2 (the power fit's), B4 1-4 */
+    rc_trace b4[RC_CALIB_NSEQ]; /* the B4 hops' own */
+    double a; /* the thrust's ground-effect gain: the shape g = (G - 1) / a */
 } curctx;
 
+/* the hop count of hop i: its charge is the current summed over its powered
+ * samples, each standing for the time since the sample before it */
 static double hops_of(const curctx *c, int i, double kI, double n, double aI)
 {
-    const hopsamp *h = &c->h[i];
-    double q = 0; /* A s */
-    for (int k = 0; k < h->n; k++)
-        q += pow(h->x[k], n) * (1 + aI * h->g[k]) * h->dt[k];
+    const rc_trace *tr = c->tr[i];
+    double q = 0, t_prev = NAN; /* A s */
+    for (size_t k = 0; k < tr->n; k++) {
+        const rc_trace_pt *s = &tr->pt[k];
+        if (s->powered && s->rotor_speed_rpm > 0 && isfinite(t_prev)) {
+            double g = c->a > 0 ? (s->ground_effect - 1) / c->a : 0;
+            q += pow(s->rotor_speed_rpm / 1000, n) * (1 + aI * g) * (s->t_s - t_prev);
+        }
+        t_prev = s->t_s;
+    }
     return hops_cap_mAh[i] * 3.6 / (kI * q);
 }
 
@@ -161,55 +165,6 @@ static double fit_current(const curctx *c, rc_calib_params *p)
     return r.fmin;
 }
 
-/* history.csv of dir: the powered samples (the thrust's ground-effect gain a
- * turns the factor G back into the shape g = (G - 1) / a) */
-static int read_powered(const char *dir, double a, hopsamp *h)
-{
-    char path[4400];
-    snprintf(path, sizeof path, "%s/history.csv", dir);
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return -1;
-    char *line = NULL;
-    size_t cap = 0;
-    int col[4] = {-1, -1, -1, -1};
-    static const char *want[4] = {"t_s", "rotor_speed_rpm", "ground_effect", "powered"};
-    if (getline(&line, &cap, f) > 0) {
-        int k = 0;
-        for (char *save = NULL, *t = strtok_r(line, ",\r\n", &save); t; t = strtok_r(NULL, ",\r\n", &save), k++)
-            for (int j = 0; j < 4; j++)
-                if (!strcmp(t, want[j]))
-                    col[j] = k;
-    }
-    double t_prev = NAN;
-    int ok = col[0] >= 0 && col[1] >= 0 && col[2] >= 0 && col[3] >= 0;
-    while (ok && getline(&line, &cap, f) > 0) {
-        double v[64];
-        int k = rc_calib_csv_numbers(line, v, 64);
-        if (k <= col[0] || k <= col[1] || k <= col[2] || k <= col[3])
-            continue;
-        double t = v[col[0]];
-        if (v[col[3]] > 0.5 && v[col[1]] > 0 && isfinite(t_prev)) {
-            if (h->n == h->cap) {
-                h->cap = h->cap ? 2 * h->cap : 1024;
-                h->x = realloc(h->x, (size_t)h->cap * sizeof(double));
-                h->g = realloc(h->g, (size_t)h->cap * sizeof(double));
-                h->dt = realloc(h->dt, (size_t)h->cap * sizeof(double));
-                if (!h->x || !h->g || !h->dt)
-                    abort();
-            }
-            h->x[h->n] = v[col[1]] / 1000;
-            h->g[h->n] = a > 0 ? (v[col[2]] - 1) / a : 0;
-            h->dt[h->n] = t - t_prev;
-            h->n++;
-        }
-        t_prev = t;
-    }
-    free(line);
-    fclose(f);
-    return ok && h->n > 0 ? 0 : -1;
-}
-
 static void case_times(const rc_calib_params *p, double t_pow[NCASE], double pulse[NCASE])
 {
     for (int i = 0; i < NCASE; i++) {
@@ -219,36 +174,48 @@ static void case_times(const rc_calib_params *p, double t_pow[NCASE], double pul
     }
 }
 
-/* simulate the three cases with p; hist_dir: also write 1 kHz histories */
-static int run_cases(fitctx *c, const rc_calib_params *p, const char *hist_dir, rc_error *err)
+/* fit case i's scene with p, the fit's step, pulse and (unless NaN) rotor
+ * speed; NULL with *err on failure */
+static rc_scene *fit_scene(const fitctx *c, int i, const rc_calib_params *p, double pulse,
+                           double rpm, rc_error *err)
+{
+    rc_scene *s = rc_scene_clone(c->scene[i]);
+    if (!s) {
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg, "out of memory");
+        return NULL;
+    }
+    if (rc_calib_apply(s, p, err) || rc_calib_setd(s, "sim.dt_s", c->dt, err) ||
+        rc_calib_setd(s, "rotor.pulse_s", pulse, err) ||
+        (!isnan(rpm) && rc_calib_setd(s, "rotor.speed_rpm", rpm, err))) {
+        rc_scene_free(s);
+        return NULL;
+    }
+    return s;
+}
+
+/* simulate the three cases with p; tr (NULL, or NCASE traces the caller
+ * frees): also their 1 kHz samples */
+static int run_cases(fitctx *c, const rc_calib_params *p, rc_trace *tr, rc_error *err)
 {
     rc_case_run cr[NCASE];
-    char dirs[NCASE][4096];
     memset(cr, 0, sizeof cr);
     double t_pow[NCASE], pulse[NCASE];
     case_times(p, t_pow, pulse);
     int rc = 0;
-    for (int i = 0; i < NCASE; i++) {
-        cr[i].scene = rc_scene_clone(c->scene[i]);
-        if (rc_calib_apply(cr[i].scene, p, err) || rc_calib_setd(cr[i].scene, "sim.dt_s", c->dt, err) ||
-            rc_calib_setd(cr[i].scene, "rotor.pulse_s", pulse[i], err))
+    for (int i = 0; i < NCASE && !rc; i++) {
+        if (!(cr[i].scene = fit_scene(c, i, p, pulse[i], NAN, err)))
             rc = err->code ? err->code : RC_ERR_INPUT;
         cr[i].opt.quiet = 1;
-        if (hist_dir) {
-            snprintf(dirs[i], sizeof dirs[i], "%s/case%d", hist_dir, i);
-            cr[i].opt.out_dir = dirs[i];
-            cr[i].opt.write_history = 1;
-            cr[i].opt.history_hz = 1000;
-        }
+        cr[i].trace = tr != NULL;
+        cr[i].opt.history_hz = tr ? 1000 : 0;
     }
     if (!rc)
-        rc_calib_run_many(cr, NCASE, 2);
+        rc = rc_calib_run_many(cr, NCASE, 2, err);
     for (int i = 0; i < NCASE; i++) {
-        if (!rc && cr[i].rc) {
-            rc = cr[i].rc;
-            *err = cr[i].err;
-        }
         c->sum[i] = cr[i].sum;
+        if (tr)
+            tr[i] = cr[i].tr;
         rc_scene_free(cr[i].scene);
     }
     return rc;
@@ -306,25 +273,21 @@ static double dyn_obj(const double *x, void *vc)
     return f;
 }
 
-/* ---- power law on the stage-1 histories ---- */
-typedef struct powcase {
-    double *w, *g;
-    int n;
-} powcase;
+/* ---- power law on the stage-1 samples ---- */
 typedef struct powctx {
-    powcase pc[NCASE];
+    rc_trace tr[NCASE]; /* 1 kHz samples of the fitted motion */
     double a_thrust;
 } powctx;
 
 static double pow_peak(const powctx *c, int i, double kP, double nP, double aP)
 {
     double pk = 0;
-    for (int k = 0; k < c->pc[i].n; k++) {
-        double w = c->pc[i].w[k];
+    for (size_t k = 0; k < c->tr[i].n; k++) {
+        double w = c->tr[i].pt[k].rotor_speed_rpm;
         if (!(w > 0))
             continue;
         /* exp(-h/(bR)) = (G - 1) / a with the thrust's own G and decay length */
-        double e = c->a_thrust > 0 ? (c->pc[i].g[k] - 1) / c->a_thrust : 0;
+        double e = c->a_thrust > 0 ? (c->tr[i].pt[k].ground_effect - 1) / c->a_thrust : 0;
         double P = kP * pow(w / 1000, nP) * (1 + aP * e);
         if (P > pk)
             pk = P;
@@ -343,72 +306,6 @@ static double pow_obj(const double *x, void *vc)
         f += r * r;
     }
     return f;
-}
-
-static int read_wg(const char *dir, powcase *pc)
-{
-    char path[4400];
-    snprintf(path, sizeof path, "%s/history.csv", dir);
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return -1;
-    char *line = NULL;
-    size_t cap = 0;
-    int cw = -1, cg = -1;
-    if (getline(&line, &cap, f) > 0) {
-        int k = 0;
-        char *save = NULL;
-        for (char *t = strtok_r(line, ",\r\n", &save); t; t = strtok_r(NULL, ",\r\n", &save), k++) {
-            if (!strcmp(t, "rotor_speed_rpm"))
-                cw = k;
-            if (!strcmp(t, "ground_effect"))
-                cg = k;
-        }
-    }
-    int ncap = 0;
-    pc->n = 0;
-    pc->w = pc->g = NULL;
-    while (cw >= 0 && cg >= 0 && getline(&line, &cap, f) > 0) {
-        double v[64];
-        int k = rc_calib_csv_numbers(line, v, 64);
-        if (k <= cw || k <= cg || !(v[cw] > 0))
-            continue;
-        if (pc->n == ncap) {
-            ncap = ncap ? 2 * ncap : 1024;
-            double *nw = realloc(pc->w, (size_t)ncap * sizeof(double));
-            double *ng = nw ? realloc(pc->g, (size_t)ncap * sizeof(double)) : NULL;
-            if (nw)
-                pc->w = nw;
-            if (ng)
-                pc->g = ng;
-            if (!nw || !ng)
-                break;
-        }
-        pc->w[pc->n] = v[cw];
-        pc->g[pc->n] = v[cg];
-        pc->n++;
-    }
-    free(line);
-    fclose(f);
-    return pc->n > 0 ? 0 : -1;
-}
-
-static void rm_rf(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (d) {
-        struct dirent *e;
-        while ((e = readdir(d))) {
-            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-                continue;
-            char p[4200];
-            snprintf(p, sizeof p, "%s/%s", dir, e->d_name);
-            if (remove(p))
-                rm_rf(p);
-        }
-        closedir(d);
-    }
-    rmdir(dir);
 }
 
 static void residual_text(const fitctx *c, rc_calib_params *p, const powctx *pw,
@@ -447,8 +344,8 @@ static void residual_text(const fitctx *c, rc_calib_params *p, const powctx *pw,
 
 /* ---- B4 speeds ---- */
 typedef struct seqctx {
-    rc_scene *scene; /* the validation-hop scene with the fitted parameters */
-    double target, dt;
+    rc_scene *scene; /* the validation-hop scene with the fitted parameters and step */
+    double target;
     int evals;
 } seqctx;
 
@@ -462,20 +359,19 @@ static double seq_alt(double rpm, void *vc)
     o.quiet = 1;
     c->evals++;
     double v = NAN;
-    if (!rc_calib_setd(s, "rotor.speed_rpm", rpm, &err) && !rc_calib_setd(s, "sim.dt_s", c->dt, &err) &&
-        !rc_run(s, &o, &sum, &err))
+    if (s && !rc_calib_setd(s, "rotor.speed_rpm", rpm, &err) && !rc_run(s, &o, &sum, &err))
         v = sum.hop[0].max_altitude_m - c->target;
     rc_scene_free(s);
     return v;
 }
 
-int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *err)
+/* the fixed start (placeholders of the seed parameter file; docs/spec.md 5.3) */
+static void fit_start(const rc_calib_fit_options *o, fitctx *c)
 {
-    fitctx c;
-    memset(&c, 0, sizeof c);
-    c.dt = o->dt_s > 0 ? o->dt_s : RC_DEFAULT_DT_S;
-    c.log = o->log;
-    rc_calib_params *p = &c.p;
+    memset(c, 0, sizeof *c);
+    c->dt = o->dt_s > 0 ? o->dt_s : RC_DEFAULT_DT_S;
+    c->log = o->log;
+    rc_calib_params *p = &c->p;
     snprintf(p->pulse_definition, sizeof p->pulse_definition, "%s",
              o->pulse_definition ? o->pulse_definition : "profile");
     /* the committed choice (docs/calibration.md, "Model choices") */
@@ -484,7 +380,6 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
              o->aero_state_source ? o->aero_state_source : "power");
     int capped = !strcmp(p->ge_model, "capped");
     rc_calib_base_from_table2(&p->base);
-    /* fixed start (placeholders of the seed parameter file; docs/spec.md 5.3) */
     p->kT = 1.45e-7;
     p->ge_a = capped ? 1.5 : 0.5; /* capped: G = 1.24 at the resting hub height (1.2 R) */
     p->ge_b = capped ? 1.8 : 1.0;
@@ -495,8 +390,127 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
     p->kI = 0.2;
     p->nI = 2.5;
     p->aI = 0;
-    p->dt_fit_s = c.dt;
-    c.ge_b_max = capped ? 2.0 : 0;
+    p->dt_fit_s = c->dt;
+    c->ge_b_max = capped ? 2.0 : 0;
+}
+
+/* stage 1: thrust law and the 2009 power-off time, on the summaries alone */
+static void fit_dynamics(fitctx *c, int quick)
+{
+    rc_calib_params *p = &c->p;
+    double x[4] = {p->kT / 1e-7, p->ge_a, p->ge_b, p->jgcd_t_off_s};
+    double step[4] = {0.1, 0.3, 0.3, 0.15};
+    rc_nm_options nmo = {quick ? 16 : 300, 1e-7, 1e-4};
+    rc_nm_result nmr;
+    if (c->log)
+        fprintf(c->log, "stage 1: thrust law and the 2009 power-off time (dt %g s)\n", c->dt);
+    rc_nelder_mead(dyn_obj, c, 4, x, step, &nmo, &nmr);
+    p->kT = x[0] * 1e-7;
+    p->ge_a = x[1];
+    p->ge_b = x[2];
+    p->jgcd_t_off_s = x[3];
+    p->evals_dyn = nmr.evals;
+}
+
+/* stage 2: power, on 1 kHz samples of the fitted motion (kept in pw for the
+ * residuals; systems 1 and 2 are also the current law's first two hops) */
+static int fit_power(fitctx *c, powctx *pw, curctx *cur, rc_error *err)
+{
+    rc_calib_params *p = &c->p;
+    int rc = run_cases(c, p, pw->tr, err);
+    double r[NRES];
+    int n;
+    p->f_dyn = dyn_residuals(c, r, &n);
+    pw->a_thrust = cur->a = p->ge_a;
+    cur->tr[0] = &pw->tr[0];
+    cur->tr[1] = &pw->tr[1];
+    if (rc)
+        return rc;
+    double y[3] = {p->kP, p->nP, p->aP}, st[3] = {0.1, 0.3, 0.2};
+    rc_nm_options po = {6000, 1e-14, 1e-10};
+    rc_nm_result pr;
+    rc_nelder_mead(pow_obj, pw, 3, y, st, &po, &pr);
+    p->kP = y[0];
+    p->nP = y[1];
+    p->aP = y[2] < 1e-9 ? 0 : y[2]; /* at its bound: no power ground effect */
+    p->f_pow = pr.fmin;
+    if (c->log)
+        fprintf(c->log, "stage 2: power kP %.5g nP %.5g aP %.5g (f %.3g)\n", p->kP, p->nP, p->aP,
+                p->f_pow);
+    return 0;
+}
+
+/* stage 3: the B4 rotor speeds, each by Brent's method to its hop's altitude */
+static int fit_sequence(fitctx *c, int quick, rc_error *err)
+{
+    static const double seq_alt_tgt[RC_CALIB_NSEQ] = {1.07, 1.83, 2.55, 3.11};
+    rc_calib_params *p = &c->p;
+    int rc = 0;
+    double pulse = rc_calib_pulse_for(p, fit_rpm[2], p->jgcd_t_off_s, RAMP);
+    seqctx sc = {fit_scene(c, 2, p, pulse, NAN, err), 0, 0};
+    if (!sc.scene)
+        rc = err->code ? err->code : RC_ERR_INPUT;
+    double lo = fit_rpm[2], hi = 5000;
+    for (int k = 0; k < RC_CALIB_NSEQ && !rc; k++) {
+        sc.target = seq_alt_tgt[k];
+        double flo = seq_alt(lo, &sc), fhi = seq_alt(hi, &sc);
+        while (flo > 0 && lo > 1000) {
+            lo -= 300;
+            flo = seq_alt(lo, &sc);
+        }
+        while (fhi < 0 && hi < 9000) {
+            hi += 1000;
+            fhi = seq_alt(hi, &sc);
+        }
+        double root = NAN;
+        int ne = 0;
+        if (rc_brent(seq_alt, &sc, lo, hi, flo, fhi, quick ? 20 : 1.0, 60, &root, &ne) &&
+            !isfinite(root)) {
+            err->code = rc = RC_ERR_RUNTIME;
+            snprintf(err->msg, sizeof err->msg,
+                     "hop sequence: no rotor speed in %g..%g r/min gives %g m", lo, hi, sc.target);
+        }
+        p->seq_rpm[k] = root;
+        if (c->log)
+            fprintf(c->log, "stage 3: hop %d: %.1f r/min for %.2f m (%d runs)\n", k + 1, root,
+                    sc.target, ne + 2);
+        lo = root; /* altitudes rise: the next speed is higher */
+    }
+    rc_scene_free(sc.scene);
+    return rc;
+}
+
+/* the four B4 hops, each from rest at its stage-3 speed, with 1 kHz samples
+ * (the current law's hops 3-6) */
+static int fly_sequence(fitctx *c, curctx *cur, rc_error *err)
+{
+    const rc_calib_params *p = &c->p;
+    rc_case_run cr[RC_CALIB_NSEQ];
+    memset(cr, 0, sizeof cr);
+    double pulse = rc_calib_pulse_for(p, fit_rpm[2], p->jgcd_t_off_s, RAMP);
+    int rc = 0;
+    for (int k = 0; k < RC_CALIB_NSEQ && !rc; k++) {
+        if (!(cr[k].scene = fit_scene(c, 2, p, pulse, p->seq_rpm[k], err)))
+            rc = err->code ? err->code : RC_ERR_INPUT;
+        cr[k].trace = 1;
+        cr[k].opt.history_hz = 1000;
+        cr[k].opt.quiet = 1;
+    }
+    if (!rc)
+        rc = rc_calib_run_many(cr, RC_CALIB_NSEQ, 2, err);
+    for (int k = 0; k < RC_CALIB_NSEQ; k++) {
+        cur->b4[k] = cr[k].tr;
+        cur->tr[2 + k] = &cur->b4[k];
+        rc_scene_free(cr[k].scene);
+    }
+    return rc;
+}
+
+int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *err)
+{
+    fitctx c;
+    fit_start(o, &c);
+    rc_calib_params *p = &c.p;
     const char *sd = o->scene_dir ? o->scene_dir : "scenes";
     for (int i = 0; i < NCASE; i++) {
         char path[4096];
@@ -508,138 +522,16 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
             return err->code ? err->code : RC_ERR_INPUT;
         }
     }
-    int rc = 0;
-    /* stage 1 */
-    double x[4] = {p->kT / 1e-7, p->ge_a, p->ge_b, p->jgcd_t_off_s};
-    double step[4] = {0.1, 0.3, 0.3, 0.15};
-    rc_nm_options nmo = {o->quick ? 16 : 300, 1e-7, 1e-4};
-    rc_nm_result nmr;
-    if (c.log)
-        fprintf(c.log, "stage 1: thrust law and the 2009 power-off time (dt %g s)\n", c.dt);
-    rc_nelder_mead(dyn_obj, &c, 4, x, step, &nmo, &nmr);
-    p->kT = x[0] * 1e-7;
-    p->ge_a = x[1];
-    p->ge_b = x[2];
-    p->jgcd_t_off_s = x[3];
-    p->evals_dyn = nmr.evals;
-    /* stage 2: power, on 1 kHz histories of the fitted motion */
-    char tmpl[] = "/tmp/rc_calib_XXXXXX";
-    char *td = mkdtemp(tmpl);
-    if (!td) {
-        err->code = rc = RC_ERR_RUNTIME;
-        snprintf(err->msg, sizeof err->msg, "mkdtemp: %s", strerror(errno));
-    }
-    if (!rc)
-        rc = run_cases(&c, p, td, err);
-    {
-        double r[NRES];
-        int n;
-        p->f_dyn = dyn_residuals(&c, r, &n);
-    }
     powctx pw;
-    memset(&pw, 0, sizeof pw);
-    pw.a_thrust = p->ge_a;
-    for (int i = 0; i < NCASE && !rc; i++) {
-        char d[4200];
-        snprintf(d, sizeof d, "%s/case%d", td, i);
-        if (read_wg(d, &pw.pc[i])) {
-            err->code = rc = RC_ERR_RUNTIME;
-            snprintf(err->msg, sizeof err->msg, "%.900s/history.csv: cannot read", d);
-        }
-    }
     curctx cur;
+    memset(&pw, 0, sizeof pw);
     memset(&cur, 0, sizeof cur);
-    for (int i = 0; i < 2 && !rc; i++) { /* systems 1 and 2: the current law's first two hops */
-        char d[4200];
-        snprintf(d, sizeof d, "%s/case%d", td, i);
-        if (read_powered(d, p->ge_a, &cur.h[i])) {
-            err->code = rc = RC_ERR_RUNTIME;
-            snprintf(err->msg, sizeof err->msg, "%.900s/history.csv: cannot read", d);
-        }
-    }
-    if (!rc) {
-        double y[3] = {p->kP, p->nP, p->aP}, st[3] = {0.1, 0.3, 0.2};
-        rc_nm_options po = {6000, 1e-14, 1e-10};
-        rc_nm_result pr;
-        rc_nelder_mead(pow_obj, &pw, 3, y, st, &po, &pr);
-        p->kP = y[0];
-        p->nP = y[1];
-        p->aP = y[2] < 1e-9 ? 0 : y[2]; /* at its bound: no power ground effect */
-        p->f_pow = pr.fmin;
-        if (c.log)
-            fprintf(c.log, "stage 2: power kP %.5g nP %.5g aP %.5g (f %.3g)\n", p->kP, p->nP,
-                    p->aP, p->f_pow);
-    }
-    /* stage 3: B4 rotor speeds */
-    static const double seq_alt_tgt[RC_CALIB_NSEQ] = {1.07, 1.83, 2.55, 3.11};
-    if (!rc) {
-        seqctx sc = {rc_scene_clone(c.scene[2]), 0, c.dt, 0};
-        double pulse = rc_calib_pulse_for(p, fit_rpm[2], p->jgcd_t_off_s, RAMP);
-        if (rc_calib_apply(sc.scene, p, err) || rc_calib_setd(sc.scene, "rotor.pulse_s", pulse, err))
-            rc = err->code ? err->code : RC_ERR_INPUT;
-        double lo = fit_rpm[2], hi = 5000;
-        for (int k = 0; k < RC_CALIB_NSEQ && !rc; k++) {
-            sc.target = seq_alt_tgt[k];
-            double flo = seq_alt(lo, &sc), fhi = seq_alt(hi, &sc);
-            while (flo > 0 && lo > 1000) {
-                lo -= 300;
-                flo = seq_alt(lo, &sc);
-            }
-            while (fhi < 0 && hi < 9000) {
-                hi += 1000;
-                fhi = seq_alt(hi, &sc);
-            }
-            double root = NAN;
-            int ne = 0;
-            if (rc_brent(seq_alt, &sc, lo, hi, flo, fhi, o->quick ? 20 : 1.0, 60, &root, &ne) &&
-                !isfinite(root)) {
-                err->code = rc = RC_ERR_RUNTIME;
-                snprintf(err->msg, sizeof err->msg,
-                         "hop sequence: no rotor speed in %g..%g r/min gives %g m", lo, hi,
-                         sc.target);
-            }
-            p->seq_rpm[k] = root;
-            if (c.log)
-                fprintf(c.log, "stage 3: hop %d: %.1f r/min for %.2f m (%d runs)\n", k + 1, root,
-                        sc.target, ne + 2);
-            lo = root; /* altitudes rise: the next speed is higher */
-        }
-        rc_scene_free(sc.scene);
-    }
-    /* the four B4 hops, each from rest, with 1 kHz histories */
-    if (!rc) {
-        rc_case_run cr[RC_CALIB_NSEQ];
-        char dirs[RC_CALIB_NSEQ][4200];
-        memset(cr, 0, sizeof cr);
-        double pulse = rc_calib_pulse_for(p, fit_rpm[2], p->jgcd_t_off_s, RAMP);
-        for (int k = 0; k < RC_CALIB_NSEQ && !rc; k++) {
-            cr[k].scene = rc_scene_clone(c.scene[2]);
-            snprintf(dirs[k], sizeof dirs[k], "%s/b4_%d", td, k);
-            cr[k].opt.out_dir = dirs[k];
-            cr[k].opt.write_history = 1;
-            cr[k].opt.history_hz = 1000;
-            cr[k].opt.quiet = 1;
-            if (rc_calib_apply(cr[k].scene, p, err) || rc_calib_setd(cr[k].scene, "sim.dt_s", c.dt, err) ||
-                rc_calib_setd(cr[k].scene, "rotor.pulse_s", pulse, err) ||
-                rc_calib_setd(cr[k].scene, "rotor.speed_rpm", p->seq_rpm[k], err))
-                rc = err->code ? err->code : RC_ERR_INPUT;
-        }
-        if (!rc)
-            rc_calib_run_many(cr, RC_CALIB_NSEQ, 2);
-        for (int k = 0; k < RC_CALIB_NSEQ; k++) {
-            if (!rc && cr[k].rc) {
-                rc = cr[k].rc;
-                *err = cr[k].err;
-            }
-            if (!rc && read_powered(dirs[k], p->ge_a, &cur.h[2 + k])) {
-                err->code = rc = RC_ERR_RUNTIME;
-                snprintf(err->msg, sizeof err->msg, "%.900s/history.csv: cannot read", dirs[k]);
-            }
-            rc_scene_free(cr[k].scene);
-        }
-    }
-    if (td)
-        rm_rf(td);
+    fit_dynamics(&c, o->quick);
+    int rc = fit_power(&c, &pw, &cur, err);
+    if (!rc)
+        rc = fit_sequence(&c, o->quick, err);
+    if (!rc)
+        rc = fly_sequence(&c, &cur, err);
     /* stage 4: the current law on the six hop counts */
     if (!rc) {
         p->f_cur = fit_current(&cur, p);
@@ -648,17 +540,12 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
             fprintf(c.log, "stage 4: current kI %.5g nI %.5g aI %.5g (f %.3g)\n", p->kI, p->nI,
                     p->aI, p->f_cur);
     }
-    for (int i = 0; i < NHOPS; i++) {
-        free(cur.h[i].x);
-        free(cur.h[i].g);
-        free(cur.h[i].dt);
-    }
+    for (int i = 0; i < RC_CALIB_NSEQ; i++)
+        rc_calib_trace_free(&cur.b4[i]);
     for (int i = 0; i < NCASE; i++) {
-        free(pw.pc[i].w);
-        free(pw.pc[i].g);
-    }
-    for (int i = 0; i < NCASE; i++)
+        rc_calib_trace_free(&pw.tr[i]);
         rc_scene_free(c.scene[i]);
+    }
     *out = *p;
     return rc;
 }

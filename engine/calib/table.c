@@ -1,13 +1,13 @@
-/* table.c - the validation table: comparison, CSV, printing, running the cases. */
-#include <errno.h>
+/* table.c - the validation table: comparison, CSV, printing; running the
+ * cases on the worker pool with their samples in memory. */
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "calib_internal.h"
 #include "rc_base.h"
+#include "rc_pool.h"
 
 void rc_calib_compare(double published, double simulated, double tol, int relative,
                       double *error, int *pass)
@@ -140,49 +140,59 @@ void rc_calib_table_print(const rc_calib_table *t, FILE *f)
             np, t->n - np, t->n_info_fail);
 }
 
-/* ---- running cases ---- */
-typedef struct pool {
-    rc_case_run *c;
-    int n, next;
-    pthread_mutex_t lock;
-} pool;
-
-static void *worker(void *arg)
+/* ---- running cases, their samples in memory ---- */
+static void trace_sample(const rc_sample *s, void *user)
 {
-    pool *p = arg;
-    for (;;) {
-        pthread_mutex_lock(&p->lock);
-        int i = p->next++;
-        pthread_mutex_unlock(&p->lock);
-        if (i >= p->n)
-            return NULL;
-        rc_case_run *c = &p->c[i];
-        memset(&c->err, 0, sizeof c->err);
-        memset(&c->sum, 0, sizeof c->sum);
-        c->rc = rc_run(c->scene, &c->opt, &c->sum, &c->err);
+    rc_trace *t = user;
+    if (t->oom)
+        return;
+    if (t->n == t->cap) {
+        size_t cap = t->cap ? 2 * t->cap : 4096;
+        rc_trace_pt *np = realloc(t->pt, cap * sizeof *np);
+        if (!np) {
+            t->oom = 1;
+            return;
+        }
+        t->pt = np;
+        t->cap = cap;
     }
+    t->pt[t->n++] = (rc_trace_pt){s->t_s, s->u_mps, s->theta_deg, s->vz_mps,
+                                  s->rotor_speed_rpm, s->ground_effect, s->powered};
 }
 
-void rc_calib_run_many(rc_case_run *c, int n, int threads)
+void rc_calib_trace_free(rc_trace *t)
 {
-    pool p = {c, n, 0, PTHREAD_MUTEX_INITIALIZER};
-    if (threads > n)
-        threads = n;
-    if (threads < 2) {
-        worker(&p);
-        return;
+    free(t->pt);
+    memset(t, 0, sizeof *t);
+}
+
+static int run_case(size_t i, void *user)
+{
+    rc_case_run *c = (rc_case_run *)user + i;
+    memset(&c->err, 0, sizeof c->err);
+    memset(&c->sum, 0, sizeof c->sum);
+    if (c->trace) {
+        c->opt.on_sample = trace_sample;
+        c->opt.user = &c->tr;
     }
-    pthread_t th[8];
-    if (threads > 8)
-        threads = 8;
-    int started = 0;
-    for (int i = 0; i < threads; i++)
-        if (!pthread_create(&th[i], NULL, worker, &p))
-            started++;
-    if (!started)
-        worker(&p);
-    for (int i = 0; i < started; i++)
-        pthread_join(th[i], NULL);
+    c->rc = rc_run(c->scene, &c->opt, &c->sum, &c->err);
+    if (!c->rc && c->tr.oom) {
+        c->rc = c->err.code = RC_ERR_RUNTIME;
+        snprintf(c->err.msg, sizeof c->err.msg, "%s: out of memory for the run's samples",
+                 rc_scene_name(c->scene));
+    }
+    return 0;
+}
+
+int rc_calib_run_many(rc_case_run *c, int n, int threads, rc_error *err)
+{
+    rc_pool_run((size_t)(n > 0 ? n : 0), threads, run_case, c);
+    for (int i = 0; i < n; i++)
+        if (c[i].rc) {
+            *err = c[i].err;
+            return c[i].rc;
+        }
+    return 0;
 }
 
 int rc_calib_setd(rc_scene *s, const char *key, double v, rc_error *err)
@@ -192,63 +202,17 @@ int rc_calib_setd(rc_scene *s, const char *key, double v, rc_error *err)
     return rc_scene_set(s, key, buf, err);
 }
 
-/* ---- history.csv ---- */
-int rc_calib_csv_numbers(char *line, double *v, int max)
+void rc_calib_hops(const rc_trace *tr, const rc_summary *sum, rc_hist_hop *h, int nh)
 {
-    int k = 0;
-    char *p = line;
-    while (k < max) {
-        char *e;
-        v[k++] = strtod(p, &e);
-        if (*e != ',')
-            break;
-        p = e + 1;
-    }
-    return k;
-}
-
-int rc_calib_history(const char *dir, const rc_summary *sum, rc_hist_hop *h, int nh)
-{
-    char path[4096];
-    snprintf(path, sizeof path, "%s/history.csv", dir);
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return -1;
-    static const char *want[] = {"t_s", "u_mps", "theta_deg", "vz_mps"};
-    int col[4] = {-1, -1, -1, -1};
-    char *line = NULL;
-    size_t cap = 0;
-    if (getline(&line, &cap, f) < 0) {
-        fclose(f);
-        free(line);
-        return -1;
-    }
-    {
-        int k = 0;
-        char *save = NULL;
-        for (char *tok = strtok_r(line, ",\r\n", &save); tok; tok = strtok_r(NULL, ",\r\n", &save), k++)
-            for (int j = 0; j < 4; j++)
-                if (!strcmp(tok, want[j]))
-                    col[j] = k;
-    }
-    for (int j = 0; j < 4; j++)
-        if (col[j] < 0) {
-            fclose(f);
-            free(line);
-            return -1;
-        }
     for (int i = 0; i < nh; i++) {
         h[i].u_max_flight = h[i].u_max_climb = h[i].pitch_max_flight = -HUGE_VAL;
         h[i].u_min_flight = h[i].pitch_min_flight = HUGE_VAL;
         h[i].u_touchdown = h[i].pitch_touchdown = NAN;
         h[i].ok = 0;
     }
-    while (getline(&line, &cap, f) > 0) {
-        double v[64];
-        int k = rc_calib_csv_numbers(line, v, 64);
-        if (k <= col[0] || k <= col[1] || k <= col[2] || k <= col[3])
-            continue;
-        double t = v[col[0]], u = v[col[1]], th = v[col[2]], vz = v[col[3]];
+    for (size_t k = 0; k < tr->n; k++) {
+        const rc_trace_pt *s = &tr->pt[k];
+        double t = s->t_s, u = s->u_mps, th = s->theta_deg;
         for (int i = 0; i < nh && i < sum->n_hops; i++) {
             const rc_hop_summary *hs = &sum->hop[i];
             double t_lift = hs->touchdown_t_s - hs->flight_time_s;
@@ -259,7 +223,7 @@ int rc_calib_history(const char *dir, const rc_summary *sum, rc_hist_hop *h, int
                 h[i].u_max_flight = u;
             if (u < h[i].u_min_flight)
                 h[i].u_min_flight = u;
-            if (vz < 0 && u > h[i].u_max_climb)
+            if (s->vz_mps < 0 && u > h[i].u_max_climb)
                 h[i].u_max_climb = u;
             if (th > h[i].pitch_max_flight)
                 h[i].pitch_max_flight = th;
@@ -269,7 +233,4 @@ int rc_calib_history(const char *dir, const rc_summary *sum, rc_hist_hop *h, int
             h[i].pitch_touchdown = th;
         }
     }
-    free(line);
-    fclose(f);
-    return 0;
 }

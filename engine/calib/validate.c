@@ -9,14 +9,14 @@
  *    together within their tolerances (B3's measured vs sim pitch);
  *  - B4's distances and total ranges (B4: "trend checks only"); B4's trends
  *    and its hop counts (the current law's data) are counted.
- * History values are taken at the instant or over the window the paper names
- * (docs/calibration.md, "Windows"). */
-#include <errno.h>
+ * Values from the runs' samples (in memory, rc_run's sample callback) are
+ * taken at the instant or over the window the paper names (docs/calibration.md,
+ * "Windows"). */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "calib_internal.h"
 #include "rc_base.h"
@@ -57,11 +57,10 @@ int rc_calib_sensitivity(const char *scene_dir, const char *out_dir, FILE *f, rc
 {
     rc_calib_table base = {0}, tk[N_SENS];
     memset(tk, 0, sizeof tk);
-    char dir[4200];
-    snprintf(dir, sizeof dir, "%s/sensitivity", out_dir);
-    int rc = validate_scaled(scene_dir, dir, NULL, 1, &base, err);
+    /* the runs write no files: only sensitivity.csv is an output */
+    int rc = validate_scaled(scene_dir, NULL, NULL, 1, &base, err);
     for (size_t k = 0; k < N_SENS && !rc; k++)
-        rc = validate_scaled(scene_dir, dir, sens_keys[k].key, 1.01, &tk[k], err);
+        rc = validate_scaled(scene_dir, NULL, sens_keys[k].key, 1.01, &tk[k], err);
     if (!rc) {
         char path[4300];
         snprintf(path, sizeof path, "%s/sensitivity.csv", out_dir);
@@ -123,125 +122,100 @@ int rc_calib_sensitivity(const char *scene_dir, const char *out_dir, FILE *f, rc
     return rc;
 }
 
-static int validate_scaled(const char *scene_dir, const char *out_dir, const char *key,
-                           double factor, rc_calib_table *t, rc_error *err)
+/* ---- the rows: B1-B3 as tables, B4 in code (its trends span the hops) ---- */
+enum { Q_FIELD, Q_SINCE_ON, Q_PITCH_REVERSES, Q_U_MAX_CLIMB };
+typedef struct qspec {
+    const char *quantity, *unit;
+    double published;
+    int what;   /* Q_*: a summary field, a summary time after power-on, or from the trace */
+    size_t off; /* Q_FIELD, Q_SINCE_ON: the double of rc_hop_summary */
+    double tol;
+    int relative, informational;
+    const char *note;
+} qspec;
+#define FLD(f) Q_FIELD, offsetof(rc_hop_summary, f)
+#define SINCE_ON(f) Q_SINCE_ON, offsetof(rc_hop_summary, f)
+#define TRACE(q) q, 0
+
+/* Each history value at the instant or over the window the paper names
+ * (docs/calibration.md, "Windows"): "while powered" = power-on to power-off,
+ * "in flight" = lift-off to touchdown, "at touchdown" = the located first
+ * contact. */
+static const qspec b1[] = { /* system 1 */
+    {"launch pitch", "deg", -0.8, FLD(launch_pitch_deg), 0.3, 0, 0, "at rest before the pulse; hull geometry and mass properties, not fitted"},
+    {"max altitude", "m", 3.2, FLD(max_altitude_m), 0.10, 1, 0, "fit target; over the hop"},
+    {"range", "m", 0.9, FLD(range_m), 0.20, 1, 0, "fit target; launch to rest"},
+    {"min pitch while powered", "deg", -7.6, FLD(min_pitch_powered_deg), 0.30, 1, 0, "power-on to power-off"},
+    {"pitch reverses before impact", "1=yes", 1, TRACE(Q_PITCH_REVERSES), 0, 0, 0, "pitch at touchdown at least 1 deg above its flight minimum"},
+    {"max body u (forward velocity)", "m/s", 0.58, FLD(max_body_u_mps), 0.30, 1, 0, "in flight (B1 names no window)"},
+    {"max climb rate while powered", "m/s", 5.35, FLD(max_climb_rate_powered_mps), 0.15, 1, 0, "fit target; B1: -5.35 m/s while powered; power-on to power-off"},
+    {"touchdown speed", "m/s", 5.9, FLD(touchdown_speed_mps), 0.15, 1, 0, "at touchdown"},
+    {"peak thrust", "N", 2.6, FLD(peak_thrust_N), 0.15, 1, 0, "fit target, in ground effect"},
+    {"time of peak thrust after power-on", "s", 0.33, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0, "B1 tension note: peak at 2.33 s, power on at 2.0 s"},
+    {"peak power", "W", 111, FLD(peak_power_W), 0.15, 1, 0, "tension: a ground-effect peak; fitted with its own power law, current fitted separately"},
+    {"hops per battery", "-", 228, FLD(hops_per_battery), 0.15, 1, 0, "fit target (current law)"},
+    {"total range", "m", 205, FLD(total_range_m), 0.15, 1, 0, "hops x distance"},
+};
+static const qspec b2[] = { /* system 2 */
+    {"launch pitch", "deg", -2.4, FLD(launch_pitch_deg), 0.3, 0, 0, "at rest before the pulse; hull geometry and mass properties, not fitted"},
+    {"max altitude", "m", 17.4, FLD(max_altitude_m), 0.10, 1, 0, "fit target; over the hop"},
+    {"range", "m", 11.9, FLD(range_m), 0.20, 1, 0, "fit target; launch to rest"},
+    {"max body u while climbing", "m/s", 2.49, TRACE(Q_U_MAX_CLIMB), 0.30, 1, 0, "in flight while the climb rate is positive"},
+    {"body u at touchdown", "m/s", 2.86, FLD(touchdown_body_u_mps), 0.30, 1, 0, "at touchdown"},
+    {"max climb rate while powered", "m/s", 3.6, FLD(max_climb_rate_powered_mps), 0.15, 1, 0, "fit target; B2: about -3.6 m/s, nearly constant while powered; power-on to power-off"},
+    {"touchdown speed", "m/s", 6.2, FLD(touchdown_speed_mps), 0.15, 1, 0, "at touchdown"},
+    {"peak thrust", "N", 1.61, FLD(peak_thrust_N), 0.15, 1, 0, "fit target, in ground effect"},
+    {"time of peak thrust after power-on", "s", 0.25, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0, "B1 tension note: peak at 2.25 s"},
+    {"peak power", "W", 39, FLD(peak_power_W), 0.15, 1, 0, "fit target (power law)"},
+    {"hops per battery", "-", 33, FLD(hops_per_battery), 0.15, 1, 0, "fit target (current law)"},
+    {"total range", "m", 391, FLD(total_range_m), 0.15, 1, 0, "hops x distance"},
+};
+static const qspec b3[] = { /* the 2009 validation hop (its 289 hops and 237 m are B4 hop 1's) */
+    {"max altitude (measured)", "m", 0.77, FLD(max_altitude_m), 0.10, 1, 0, "fit target; over the hop"},
+    {"distance (paper's sim)", "m", 1.57, FLD(distance_m), 0.20, 1, 0, "fit target (sets the unpublished pulse with the apex time and u at power-off); launch to rest; flies aft"},
+    {"distance (measured)", "m", 1.73, FLD(distance_m), 0.20, 1, 0, "launch to rest"},
+    {"max pitch in flight (paper's sim)", "deg", 14.5, FLD(max_pitch_deg), 0.30, 1, 0, "power-on to touchdown"},
+    {"max pitch in flight (measured)", "deg", 8.5, FLD(max_pitch_deg), 0.30, 1, 1, "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim"},
+    {"min body u while powered (sim)", "m/s", -1.66, FLD(min_body_u_powered_mps), 0.30, 1, 0, "fit target; power-on to power-off (B3: falls almost linearly while powered)"},
+    {"min body u while powered (measured)", "m/s", -1.6, FLD(min_body_u_powered_mps), 0.30, 1, 0, "power-on to power-off"},
+    {"time of max altitude after power-on (measured)", "s", 1.6, SINCE_ON(t_max_altitude_s), 0.20, 1, 0, "fit target"},
+    {"climb-rate plateau while powered", "m/s", 0.9, FLD(max_climb_rate_powered_mps), 0.15, 1, 0, "fit target; power-on to power-off"},
+    {"peak thrust", "N", 1.17, FLD(peak_thrust_N), 0.15, 1, 0, "fit target, in ground effect"},
+    {"time of peak thrust after power-on", "s", 0.26, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0, ""},
+    {"peak power", "W", 22.2, FLD(peak_power_W), 0.15, 1, 0, "fit target (power law)"},
+};
+
+static double qvalue(const qspec *q, const rc_hop_summary *s, const rc_hist_hop *h)
 {
-    rc_case_run c[4];
-    char dirs[4][4096];
-    memset(c, 0, sizeof c);
-    if (rc_mkdir_p(out_dir, err->msg, sizeof err->msg)) {
-        err->code = RC_ERR_RUNTIME;
-        return err->code;
+    double v = 0;
+    if (q->what == Q_FIELD || q->what == Q_SINCE_ON)
+        memcpy(&v, (const char *)s + q->off, sizeof v);
+    switch (q->what) {
+    case Q_SINCE_ON:
+        return v - s->t_on_s;
+    case Q_PITCH_REVERSES:
+        return (h->pitch_touchdown - h->pitch_min_flight) > 1.0 ? 1 : 0;
+    case Q_U_MAX_CLIMB:
+        return h->u_max_climb;
+    default:
+        return v;
     }
-    for (int i = 0; i < 4; i++) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s", scene_dir, case_file[i]);
-        c[i].scene = rc_scene_load(path, err);
-        if (!c[i].scene) {
-            for (int j = 0; j < i; j++)
-                rc_scene_free(c[j].scene);
-            return err->code ? err->code : RC_ERR_INPUT;
-        }
-        if (key && (strcmp(key, "rotor.pulse_s") || i == 2)) {
-            double v = rc_scene_get_number(c[i].scene, key);
-            /* the current's height factor a_I (an additive gain, possibly at
-             * its bound) moves by factor - 1 (+0.01) instead */
-            double nv = strcmp(key, "rotor.current_ge_gain") ? v * factor : v + factor - 1;
-            if (isfinite(v) && rc_calib_setd(c[i].scene, key, nv, err)) {
-                for (int j = 0; j <= i; j++)
-                    rc_scene_free(c[j].scene);
-                return err->code ? err->code : RC_ERR_INPUT;
-            }
-        }
-        snprintf(dirs[i], sizeof dirs[i], "%s/%s", out_dir, case_label[i]);
-        c[i].opt.out_dir = dirs[i];
-        c[i].opt.write_history = 1;
-        c[i].opt.write_snapshots = 0;
-        c[i].opt.quiet = 1;
-    }
-    rc_calib_run_many(c, 4, 2);
-    int rc = 0;
-    for (int i = 0; i < 4; i++)
-        if (c[i].rc && !rc) {
-            *err = c[i].err;
-            rc = c[i].rc;
-        }
-    rc_hist_hop h[4][RC_CALIB_NSEQ];
-    memset(h, 0, sizeof h);
-    for (int i = 0; i < 4 && !rc; i++)
-        if (rc_calib_history(dirs[i], &c[i].sum, h[i], i == 3 ? RC_CALIB_NSEQ : 1)) {
-            err->code = rc = RC_ERR_RUNTIME;
-            snprintf(err->msg, sizeof err->msg, "%.900s/history.csv: cannot read", dirs[i]);
-        }
-    if (rc) {
-        for (int i = 0; i < 4; i++)
-            rc_scene_free(c[i].scene);
-        return rc;
-    }
+}
 
-    /* Each history value at the instant or over the window the paper names
-     * (docs/calibration.md, "Windows"): "while powered" = power-on to
-     * power-off, "in flight" = lift-off to touchdown, "at touchdown" = the
-     * located first contact. */
-    /* B1: system 1 */
-    const rc_hop_summary *s = &c[0].sum.hop[0];
-    const rc_hist_hop *hh = &h[0][0];
-    const char *cs = "system1";
-    ADD(t, cs, "launch pitch", "deg", -0.8, s->launch_pitch_deg, 0.3, 0, 0, "at rest before the pulse; hull geometry and mass properties, not fitted");
-    ADD(t, cs, "max altitude", "m", 3.2, s->max_altitude_m, 0.10, 1, 0, "fit target; over the hop");
-    ADD(t, cs, "range", "m", 0.9, s->range_m, 0.20, 1, 0, "fit target; launch to rest");
-    ADD(t, cs, "min pitch while powered", "deg", -7.6, s->min_pitch_powered_deg, 0.30, 1, 0, "power-on to power-off");
-    ADD(t, cs, "pitch reverses before impact", "1=yes", 1,
-        (hh->pitch_touchdown - hh->pitch_min_flight) > 1.0 ? 1 : 0, 0, 0, 0,
-        "pitch at touchdown at least 1 deg above its flight minimum");
-    ADD(t, cs, "max body u (forward velocity)", "m/s", 0.58, s->max_body_u_mps, 0.30, 1, 0, "in flight (B1 names no window)");
-    ADD(t, cs, "max climb rate while powered", "m/s", 5.35, s->max_climb_rate_powered_mps, 0.15, 1, 0, "fit target; B1: -5.35 m/s while powered; power-on to power-off");
-    ADD(t, cs, "touchdown speed", "m/s", 5.9, s->touchdown_speed_mps, 0.15, 1, 0, "at touchdown");
-    ADD(t, cs, "peak thrust", "N", 2.6, s->peak_thrust_N, 0.15, 1, 0, "fit target, in ground effect");
-    ADD(t, cs, "time of peak thrust after power-on", "s", 0.33, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "B1 tension note: peak at 2.33 s, power on at 2.0 s");
-    ADD(t, cs, "peak power", "W", 111, s->peak_power_W, 0.15, 1, 0, "tension: a ground-effect peak; fitted with its own power law, current fitted separately");
-    ADD(t, cs, "hops per battery", "-", 228, s->hops_per_battery, 0.15, 1, 0, "fit target (current law)");
-    ADD(t, cs, "total range", "m", 205, s->total_range_m, 0.15, 1, 0, "hops x distance");
+static void add_rows(rc_calib_table *t, const char *cs, const qspec *q, size_t n,
+                     const rc_hop_summary *s, const rc_hist_hop *h)
+{
+    for (size_t i = 0; i < n; i++)
+        ADD(t, cs, q[i].quantity, q[i].unit, q[i].published, qvalue(&q[i], s, h), q[i].tol,
+            q[i].relative, q[i].informational, q[i].note);
+}
 
-    /* B2: system 2 */
-    s = &c[1].sum.hop[0];
-    hh = &h[1][0];
-    cs = "system2";
-    ADD(t, cs, "launch pitch", "deg", -2.4, s->launch_pitch_deg, 0.3, 0, 0, "at rest before the pulse; hull geometry and mass properties, not fitted");
-    ADD(t, cs, "max altitude", "m", 17.4, s->max_altitude_m, 0.10, 1, 0, "fit target; over the hop");
-    ADD(t, cs, "range", "m", 11.9, s->range_m, 0.20, 1, 0, "fit target; launch to rest");
-    ADD(t, cs, "max body u while climbing", "m/s", 2.49, hh->u_max_climb, 0.30, 1, 0, "in flight while the climb rate is positive");
-    ADD(t, cs, "body u at touchdown", "m/s", 2.86, s->touchdown_body_u_mps, 0.30, 1, 0, "at touchdown");
-    ADD(t, cs, "max climb rate while powered", "m/s", 3.6, s->max_climb_rate_powered_mps, 0.15, 1, 0, "fit target; B2: about -3.6 m/s, nearly constant while powered; power-on to power-off");
-    ADD(t, cs, "touchdown speed", "m/s", 6.2, s->touchdown_speed_mps, 0.15, 1, 0, "at touchdown");
-    ADD(t, cs, "peak thrust", "N", 1.61, s->peak_thrust_N, 0.15, 1, 0, "fit target, in ground effect");
-    ADD(t, cs, "time of peak thrust after power-on", "s", 0.25, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "B1 tension note: peak at 2.25 s");
-    ADD(t, cs, "peak power", "W", 39, s->peak_power_W, 0.15, 1, 0, "fit target (power law)");
-    ADD(t, cs, "hops per battery", "-", 33, s->hops_per_battery, 0.15, 1, 0, "fit target (current law)");
-    ADD(t, cs, "total range", "m", 391, s->total_range_m, 0.15, 1, 0, "hops x distance");
-
-    /* B3: the 2009 validation hop (its 289 hops and 237 m are B4 hop 1's) */
-    s = &c[2].sum.hop[0];
-    hh = &h[2][0];
-    cs = "jgcd2009";
-    ADD(t, cs, "max altitude (measured)", "m", 0.77, s->max_altitude_m, 0.10, 1, 0, "fit target; over the hop");
-    ADD(t, cs, "distance (paper's sim)", "m", 1.57, s->distance_m, 0.20, 1, 0, "fit target (sets the unpublished pulse with the apex time and u at power-off); launch to rest; flies aft");
-    ADD(t, cs, "distance (measured)", "m", 1.73, s->distance_m, 0.20, 1, 0, "launch to rest");
-    ADD(t, cs, "max pitch in flight (paper's sim)", "deg", 14.5, s->max_pitch_deg, 0.30, 1, 0, "power-on to touchdown");
-    ADD(t, cs, "max pitch in flight (measured)", "deg", 8.5, s->max_pitch_deg, 0.30, 1, 1, "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim");
-    ADD(t, cs, "min body u while powered (sim)", "m/s", -1.66, s->min_body_u_powered_mps, 0.30, 1, 0, "fit target; power-on to power-off (B3: falls almost linearly while powered)");
-    ADD(t, cs, "min body u while powered (measured)", "m/s", -1.6, s->min_body_u_powered_mps, 0.30, 1, 0, "power-on to power-off");
-    ADD(t, cs, "time of max altitude after power-on (measured)", "s", 1.6, s->t_max_altitude_s - s->t_on_s, 0.20, 1, 0, "fit target");
-    ADD(t, cs, "climb-rate plateau while powered", "m/s", 0.9, s->max_climb_rate_powered_mps, 0.15, 1, 0, "fit target; power-on to power-off");
-    ADD(t, cs, "peak thrust", "N", 1.17, s->peak_thrust_N, 0.15, 1, 0, "fit target, in ground effect");
-    ADD(t, cs, "time of peak thrust after power-on", "s", 0.26, s->t_peak_thrust_s - s->t_on_s, 0.05, 0, 0, "");
-    ADD(t, cs, "peak power", "W", 22.2, s->peak_power_W, 0.15, 1, 0, "fit target (power law)");
-
-    /* B4: hop sequence */
-    cs = "hop_sequence";
+/* B4: the hop sequence, hop by hop and its trends */
+static void add_sequence(rc_calib_table *t, const rc_summary *q)
+{
+    const char *cs = "hop_sequence";
     static const double alt[4] = {1.07, 1.83, 2.55, 3.11}, dist[4] = {0.82, 1.00, 1.20, 1.31},
                         hops[4] = {289, 245, 214, 191}, tr[4] = {237, 245, 257, 250};
-    const rc_summary *q = &c[3].sum;
     int nh = q->n_hops < RC_CALIB_NSEQ ? q->n_hops : RC_CALIB_NSEQ;
     int up_alt = nh == 4, up_dist = nh == 4, down_hops = nh == 4;
     double yaw = 0;
@@ -275,8 +249,69 @@ static int validate_scaled(const char *scene_dir, const char *out_dir, const cha
     ADD(t, cs, "hops per battery fall hop to hop", "1=yes", 1, down_hops, 0, 0, 0, "B4 trend");
     ADD(t, cs, "mean |yaw| per hop", "deg", 1.32, nh ? yaw / nh : NAN, 0.5, 1, 1,
         "B4: trend checks only; no rotor torque in the model (docs/spec.md 5.5); the yaw comes from the landing");
+}
 
-    for (int i = 0; i < 4; i++)
+/* Case i's scene from scene_dir, with key scaled by factor (see validate_scaled). */
+static rc_scene *load_case(const char *scene_dir, int i, const char *key, double factor,
+                           rc_error *err)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", scene_dir, case_file[i]);
+    rc_scene *s = rc_scene_load(path, err);
+    if (!s || !key || (!strcmp(key, "rotor.pulse_s") && i != 2))
+        return s;
+    double v = rc_scene_get_number(s, key);
+    /* the current's height factor a_I (an additive gain, possibly at its
+     * bound) moves by factor - 1 (+0.01) instead */
+    double nv = strcmp(key, "rotor.current_ge_gain") ? v * factor : v + factor - 1;
+    if (isfinite(v) && rc_calib_setd(s, key, nv, err)) {
+        rc_scene_free(s);
+        return NULL;
+    }
+    return s;
+}
+
+/* out_dir NULL: no files (the runs' samples are read in memory either way) */
+static int validate_scaled(const char *scene_dir, const char *out_dir, const char *key,
+                           double factor, rc_calib_table *t, rc_error *err)
+{
+    rc_case_run c[4];
+    char dirs[4][4096];
+    memset(c, 0, sizeof c);
+    if (out_dir && rc_mkdir_p(out_dir, err->msg, sizeof err->msg)) {
+        err->code = RC_ERR_RUNTIME;
+        return err->code;
+    }
+    int rc = 0;
+    for (int i = 0; i < 4 && !rc; i++) {
+        if (!(c[i].scene = load_case(scene_dir, i, key, factor, err)))
+            rc = err->code ? err->code : RC_ERR_INPUT;
+        c[i].trace = i < 3; /* B4's rows are the summary's */
+        c[i].opt.quiet = 1;
+        if (out_dir) {
+            snprintf(dirs[i], sizeof dirs[i], "%s/%s", out_dir, case_label[i]);
+            c[i].opt.out_dir = dirs[i];
+            c[i].opt.write_history = 1;
+        }
+    }
+    if (!rc)
+        rc = rc_calib_run_many(c, 4, 2, err);
+    if (!rc) {
+        static const struct {
+            const qspec *q;
+            size_t n;
+        } rows[3] = {{b1, sizeof b1 / sizeof b1[0]}, {b2, sizeof b2 / sizeof b2[0]},
+                     {b3, sizeof b3 / sizeof b3[0]}};
+        for (int i = 0; i < 3; i++) {
+            rc_hist_hop h;
+            rc_calib_hops(&c[i].tr, &c[i].sum, &h, 1);
+            add_rows(t, case_label[i], rows[i].q, rows[i].n, &c[i].sum.hop[0], &h);
+        }
+        add_sequence(t, &c[3].sum);
+    }
+    for (int i = 0; i < 4; i++) {
         rc_scene_free(c[i].scene);
-    return 0;
+        rc_calib_trace_free(&c[i].tr);
+    }
+    return rc;
 }

@@ -1,6 +1,6 @@
 # Tests of librc_calib (docs/calibration.md).
 set(_defs RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RC_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-foreach(t mass table validate)
+foreach(t mass table validate trace)
   add_executable(test_calib_${t} test_${t}.c)
   target_compile_options(test_calib_${t} PRIVATE ${RC_WARNINGS})
   target_compile_definitions(test_calib_${t} PRIVATE ${_defs})
@@ -74,3 +74,15 @@ printf '%s\\n' \"$probe\" | grep -qx rc_calib_fit || { echo 'the probe lacks rc_
 both=$(printf '%s\\n' \"$probe\" | grep -Fx \"$studies\"); \
 test -z \"$both\" || { echo \"calibration holds symbols of librc_studies: $both\"; exit 1; }; \
 ! printf '%s\\n' \"$probe\" | grep -E '^(P?MPI_|ompi_)' || { echo 'calibration references MPI'; exit 1; }")
+
+# Calibration is a client of the engine API: its sources include no engine
+# header but rotochute.h, and nothing of the studies.
+add_test(NAME calib_public_api
+  COMMAND sh -c "cd '${CMAKE_SOURCE_DIR}' || exit 1; n=0; \
+for f in engine/calib/*.c engine/calib/*.h; do \
+  for h in $(sed -n 's/^#include \"\\(.*\\)\"/\\1/p' $f); do n=$((n+1)); \
+    if [ -e engine/$h ] && [ $h != rotochute.h ]; then echo \"$f includes the engine's private $h\"; exit 1; fi; \
+    if [ -e engine/studies/$h ]; then echo \"$f includes the studies' $h\"; exit 1; fi; \
+  done; \
+done; test $n -gt 5 || { echo 'found no include to check'; exit 1; }")
+set_tests_properties(calib_links_no_sweep calib_public_api PROPERTIES LABELS calib)
