@@ -48,6 +48,7 @@ typedef struct rc_calib_params {
     double kP, nP, aP;          /* power: P = kP (W/1000)^nP (1 + aP exp(-h/(b R))) */
     double kI, nI, aI;          /* current: I = kI (W/1000)^nI (1 + aI g(h)) */
     double jgcd_t_off_s;        /* powered time of the 2009 validation hop */
+    double jgcd_pulse_s;        /* its rotor.pulse_s under pulse_definition (also B4's) */
     double seq_rpm[RC_CALIB_NSEQ]; /* B4 hop-sequence rotor speeds */
     rc_calib_base base;
     char pulse_definition[16];  /* "profile" (chosen) or "powered" */
@@ -62,8 +63,6 @@ typedef struct rc_calib_params {
 
 /* Set every fitted key of p on a loaded scene (rotor curves, base, battery). */
 int rc_calib_apply(rc_scene *s, const rc_calib_params *p, rc_error *err);
-/* pulse_s that gives powered time t_off at speed rpm under p's definition */
-double rc_calib_pulse_for(const rc_calib_params *p, double rpm, double t_off, double ramp);
 
 typedef struct rc_calib_fit_options {
     const char *scene_dir;   /* where system1.yaml, system2.yaml, jgcd_validation.yaml are */

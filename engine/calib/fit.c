@@ -54,23 +54,15 @@ static const double tgt_power[NCASE] = {111, 39, 22.2};
 #define NHOPS (2 + RC_CALIB_NSEQ)
 static const double tgt_hops[NHOPS] = {228, 33, 289, 245, 214, 191};
 static const double hops_cap_mAh[NHOPS] = {300, 250, 250, 250, 250, 250};
-#define RAMP 12000.0
 
-double rc_calib_pulse_for(const rc_calib_params *p, double rpm, double t_off, double ramp)
+/* pulse_s that gives powered time t_off at speed rpm under p's pulse
+ * definition ("profile": the pulse spans the ramp up at ramp r/min/s,
+ * docs/scene.md rotor.pulse_definition) */
+static double pulse_for(const rc_calib_params *p, double rpm, double t_off, double ramp)
 {
     if (!strcmp(p->pulse_definition, "powered"))
         return t_off;
     return t_off + rpm / ramp;
-}
-
-/* powered time of a trapezoid pulse, as engine/rotor.c schedules it */
-static double powered_time(const char *def, double rpm, double pulse)
-{
-    double t_up = rpm / RAMP;
-    double t = !strcmp(def, "powered") ? pulse : pulse - t_up;
-    if (strcmp(def, "powered") && t < t_up)
-        t = 0.5 * pulse;
-    return t > 0 ? t : 0;
 }
 
 int rc_calib_apply(rc_scene *s, const rc_calib_params *p, rc_error *err)
@@ -110,8 +102,7 @@ typedef struct fitctx {
     FILE *log;
     int evals;
     rc_summary sum[NCASE];
-    double t_pow[NCASE];
-    double f_hops;
+    double ramp; /* the 2009 scene's rotor.ramp_rpm_per_s */
     double ge_b_max; /* capped ground effect: no effect beyond 2 R (Cheeseman-Bennett data) */
 } fitctx;
 
@@ -165,13 +156,12 @@ static double fit_current(const curctx *c, rc_calib_params *p)
     return r.fmin;
 }
 
-static void case_times(const rc_calib_params *p, double t_pow[NCASE], double pulse[NCASE])
+/* the cases' pulse widths: as published, or the 2009 hop's from its powered time */
+static void case_pulses(const fitctx *c, const rc_calib_params *p, double pulse[NCASE])
 {
-    for (int i = 0; i < NCASE; i++) {
-        pulse[i] = isnan(fit_pulse[i]) ? rc_calib_pulse_for(p, fit_rpm[i], p->jgcd_t_off_s, RAMP)
+    for (int i = 0; i < NCASE; i++)
+        pulse[i] = isnan(fit_pulse[i]) ? pulse_for(p, fit_rpm[i], p->jgcd_t_off_s, c->ramp)
                                        : fit_pulse[i];
-        t_pow[i] = powered_time(p->pulse_definition, fit_rpm[i], pulse[i]);
-    }
 }
 
 /* fit case i's scene with p, the fit's step, pulse and (unless NaN) rotor
@@ -200,8 +190,8 @@ static int run_cases(fitctx *c, const rc_calib_params *p, rc_trace *tr, rc_error
 {
     rc_case_run cr[NCASE];
     memset(cr, 0, sizeof cr);
-    double t_pow[NCASE], pulse[NCASE];
-    case_times(p, t_pow, pulse);
+    double pulse[NCASE];
+    case_pulses(c, p, pulse);
     int rc = 0;
     for (int i = 0; i < NCASE && !rc; i++) {
         if (!(cr[i].scene = fit_scene(c, i, p, pulse[i], NAN, err)))
@@ -409,6 +399,7 @@ static void fit_dynamics(fitctx *c, int quick)
     p->ge_a = x[1];
     p->ge_b = x[2];
     p->jgcd_t_off_s = x[3];
+    p->jgcd_pulse_s = pulse_for(p, fit_rpm[2], p->jgcd_t_off_s, c->ramp);
     p->evals_dyn = nmr.evals;
 }
 
@@ -446,8 +437,7 @@ static int fit_sequence(fitctx *c, int quick, rc_error *err)
     static const double seq_alt_tgt[RC_CALIB_NSEQ] = {1.07, 1.83, 2.55, 3.11};
     rc_calib_params *p = &c->p;
     int rc = 0;
-    double pulse = rc_calib_pulse_for(p, fit_rpm[2], p->jgcd_t_off_s, RAMP);
-    seqctx sc = {fit_scene(c, 2, p, pulse, NAN, err), 0, 0};
+    seqctx sc = {fit_scene(c, 2, p, p->jgcd_pulse_s, NAN, err), 0, 0};
     if (!sc.scene)
         rc = err->code ? err->code : RC_ERR_INPUT;
     double lo = fit_rpm[2], hi = 5000;
@@ -487,10 +477,9 @@ static int fly_sequence(fitctx *c, curctx *cur, rc_error *err)
     const rc_calib_params *p = &c->p;
     rc_case_run cr[RC_CALIB_NSEQ];
     memset(cr, 0, sizeof cr);
-    double pulse = rc_calib_pulse_for(p, fit_rpm[2], p->jgcd_t_off_s, RAMP);
     int rc = 0;
     for (int k = 0; k < RC_CALIB_NSEQ && !rc; k++) {
-        if (!(cr[k].scene = fit_scene(c, 2, p, pulse, p->seq_rpm[k], err)))
+        if (!(cr[k].scene = fit_scene(c, 2, p, p->jgcd_pulse_s, p->seq_rpm[k], err)))
             rc = err->code ? err->code : RC_ERR_INPUT;
         cr[k].trace = 1;
         cr[k].opt.history_hz = 1000;
@@ -522,6 +511,7 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
             return err->code ? err->code : RC_ERR_INPUT;
         }
     }
+    c.ramp = rc_scene_get_number(c.scene[2], "rotor.ramp_rpm_per_s");
     powctx pw;
     curctx cur;
     memset(&pw, 0, sizeof pw);

@@ -96,7 +96,7 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
         slash[1] = 0;
     else
         dir[0] = 0;
-    double pulse = rc_calib_pulse_for(p, 2540, p->jgcd_t_off_s, 12000);
+    double pulse = p->jgcd_pulse_s;
     if (!rc) {
         char f[4200];
         snprintf(b, cap,
