@@ -23,7 +23,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "model.h"
+#include "run.h"
 
 #define DEG (180.0 / M_PI)
 
@@ -59,7 +59,8 @@ static void tilt_of(const double T[9], double *tilt_deg, double *azimuth_deg)
 void rc_hop_begin(rc_hop_summary *h, rc_hop_track *k, const rc_data *d)
 {
     const double *x = d->x;
-    double q[4] = {x[3], x[4], x[5], x[6]}, phi, th, psi, T[9];
+    const double *q = x + RC_X_QUAT;
+    double phi, th, psi, T[9];
     rc_quat_to_euler321(q, &phi, &th, &psi);
     rc_quat_to_dcm(q, T);
     memset(h, 0, sizeof *h);
@@ -69,9 +70,9 @@ void rc_hop_begin(rc_hop_summary *h, rc_hop_track *k, const rc_data *d)
     h->t_on_s = d->t_on;
     h->launch_pitch_deg = th * DEG;
     tilt_of(T, &h->launch_tilt_deg, &h->launch_tilt_azimuth_deg);
-    h->launch_x_m = x[0];
-    h->launch_y_m = x[1];
-    h->launch_alt_m = -x[2];
+    h->launch_x_m = x[RC_X_POS];
+    h->launch_y_m = x[RC_X_POS + 1];
+    h->launch_alt_m = -x[RC_X_POS + 2];
     h->min_pitch_deg = h->max_pitch_deg = th * DEG;
     h->min_pitch_powered_deg = h->max_pitch_powered_deg = th * DEG;
     h->min_body_u_powered_mps = INFINITY;
@@ -109,11 +110,12 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
 {
     const rc_params *p = m->p;
     const double *x = d->x;
-    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], vi[3];
+    const double *q = x + RC_X_QUAT;
+    double T[9], vi[3];
     rc_quat_to_dcm(q, T);
     double th = rc_dcm_pitch321(T); /* roll and yaw are not needed per step */
-    rc_mv(T, x + 7, vi);
-    double alt = -x[2] - h->launch_alt_m;
+    rc_mv(T, x + RC_X_VEL, vi);
+    double alt = -x[RC_X_POS + 2] - h->launch_alt_m;
     if (alt > h->max_altitude_m) {
         h->max_altitude_m = alt;
         h->t_max_altitude_s = d->t;
@@ -135,8 +137,8 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
             h->min_pitch_powered_deg = fmin(h->min_pitch_powered_deg, pd);
             h->max_pitch_powered_deg = fmax(h->max_pitch_powered_deg, pd);
         }
-        h->min_body_u_powered_mps = fmin(h->min_body_u_powered_mps, x[7]);
-        h->max_body_u_powered_mps = fmax(h->max_body_u_powered_mps, x[7]);
+        h->min_body_u_powered_mps = fmin(h->min_body_u_powered_mps, x[RC_X_VEL]);
+        h->max_body_u_powered_mps = fmax(h->max_body_u_powered_mps, x[RC_X_VEL]);
         h->max_climb_rate_powered_mps = fmax(h->max_climb_rate_powered_mps, -vi[2]);
     }
     if (!d->powered && isnan(h->climb_rate_at_power_off_mps) && d->t > d->t_on)
@@ -161,9 +163,9 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
             k->air_start = d->t - (1 - f) * h_step;
             flight_reset(k);
         }
-        flight_add(k, x + 7, vi, T);
+        flight_add(k, x + RC_X_VEL, vi, T);
         if (!k->lifted && (d->t - k->air_start >= p->liftoff_min_s - 1e-12 ||
-                           alt >= p->liftoff_height_cm * 0.01)) {
+                           alt >= m->liftoff_height)) {
             k->lifted = 1;
             h->t_liftoff_s = k->air_start;
         }
@@ -182,19 +184,18 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
     if (!isnan(d->entry_t)) {
         xe = d->entry_x;
         te = d->entry_t;
-        double qe[4] = {xe[3], xe[4], xe[5], xe[6]};
-        rc_quat_to_dcm(qe, T);
-        rc_mv(T, xe + 7, vi);
+        rc_quat_to_dcm(xe + RC_X_QUAT, T);
+        rc_mv(T, xe + RC_X_VEL, vi);
     }
-    flight_add(k, xe + 7, vi, T);
+    flight_add(k, xe + RC_X_VEL, vi, T);
     k->touched = 1;
     h->touchdown_t_s = te;
-    h->touchdown_x_m = xe[0];
-    h->touchdown_y_m = xe[1];
+    h->touchdown_x_m = xe[RC_X_POS];
+    h->touchdown_y_m = xe[RC_X_POS + 1];
     h->touchdown_speed_mps = sqrt(rc_dot(vi, vi));
     h->touchdown_vertical_mps = vi[2];
     h->touchdown_horizontal_mps = hypot(vi[0], vi[1]);
-    h->touchdown_body_u_mps = xe[7];
+    h->touchdown_body_u_mps = xe[RC_X_VEL];
     h->flight_time_s = te - k->air_start;
     double az;
     tilt_of(T, &h->touchdown_tilt_deg, &az);
@@ -206,18 +207,20 @@ static double finite_or(double v, double alt)
     return isfinite(v) ? v : alt;
 }
 
-void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, const rc_params *p,
+void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_model *m, const rc_data *d,
                 double charge0, int rested)
 {
+    const rc_params *p = m->p;
     const double *x = d->x;
-    double q[4] = {x[3], x[4], x[5], x[6]}, T[9], phi, th, psi;
+    const double *q = x + RC_X_QUAT;
+    double T[9], phi, th, psi;
     rc_quat_to_dcm(q, T);
     rc_quat_to_euler321(q, &phi, &th, &psi);
     h->t_rest_s = d->t;
-    h->range_m = x[0] - h->launch_x_m;
-    h->cross_range_m = x[1] - h->launch_y_m;
+    h->range_m = x[RC_X_POS] - h->launch_x_m;
+    h->cross_range_m = x[RC_X_POS + 1] - h->launch_y_m;
     h->distance_m = hypot(h->range_m, h->cross_range_m);
-    h->charge_mAh = x[16] - charge0;
+    h->charge_mAh = x[RC_X_CHARGE] - charge0;
     h->hops_per_battery = h->charge_mAh > 0 ? p->battery_mAh / h->charge_mAh : 0;
     h->total_range_m = h->hops_per_battery * h->distance_m;
     h->yaw_change_deg = remainder(psi * DEG - h->yaw_change_deg, 360.0);
@@ -237,8 +240,7 @@ void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, cons
                         : RC_CLASS_HOP;
     } else {
         h->t_liftoff_s = NAN;
-        h->class_ = h->distance_m > p->skid_distance_cm * 0.01 ? RC_CLASS_SKID
-                                                               : RC_CLASS_NO_LIFTOFF;
+        h->class_ = h->distance_m > m->skid_distance ? RC_CLASS_SKID : RC_CLASS_NO_LIFTOFF;
     }
     h->min_body_u_mps = finite_or(h->min_body_u_mps, 0);
     h->max_body_u_mps = finite_or(h->max_body_u_mps, 0);
@@ -249,4 +251,50 @@ void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, cons
     h->min_body_u_powered_mps = finite_or(h->min_body_u_powered_mps, 0);
     h->max_body_u_powered_mps = finite_or(h->max_body_u_powered_mps, 0);
     h->max_climb_rate_powered_mps = finite_or(h->max_climb_rate_powered_mps, 0);
+}
+
+/* ---- the run's obstacle figures (rc_summary) ------------------------------ */
+static double obstacle_clearance(const rc_model *m, const rc_data *d)
+{
+    double best = INFINITY;
+    if (m->n_faces <= 1)
+        return best;
+    const double *q = d->x + RC_X_QUAT;
+    double T[9];
+    rc_quat_to_dcm(q, T);
+    for (int face = 1; face < m->n_faces; face++) {
+        double n[3];
+        double cdist = rc_face_distance(m, face, d->x + RC_X_POS, n);
+        if (cdist > m->hull_radius + best && isfinite(best))
+            continue;
+        if (cdist - m->hull_radius > 0.5) { /* far: the centre bound is enough */
+            best = fmin(best, cdist - m->hull_radius);
+            continue;
+        }
+        for (int iv = 0; iv < m->nv; iv++) {
+            double rb[3] = {m->vert_F[iv][0] - d->mass.cg_F[0], m->vert_F[iv][1] - d->mass.cg_F[1],
+                            m->vert_F[iv][2] - d->mass.cg_F[2]};
+            double ri[3], pt[3];
+            rc_mv(T, rb, ri);
+            for (int k = 0; k < 3; k++)
+                pt[k] = d->x[RC_X_POS + k] + ri[k];
+            best = fmin(best, rc_face_distance(m, face, pt, n));
+        }
+    }
+    return best;
+}
+
+/* After each grid step: any contact with an obstacle that carried load, and
+ * every 10 steps the least clearance of the hull to the obstacles. */
+void rc_obstacles_update(rc_loop *r)
+{
+    const rc_model *m = r->m;
+    const rc_data *d = &r->d;
+    if (m->n_faces > 1) {
+        for (int i = 0; i < d->nc; i++)
+            if (d->contact[i].face > 0 && d->contact[i].last != RC_CONTACT_SEPARATING)
+                r->obstacle_contact = 1;
+        if (r->step % 10 == 0)
+            r->min_clear = fmin(r->min_clear, obstacle_clearance(m, d));
+    }
 }
