@@ -103,6 +103,7 @@ typedef struct rc_calib_table {
     int n, cap;
     int n_fail; /* non-informational rows that fail */
     int n_info_fail;
+    int oom; /* a row could not be stored: the table is incomplete */
 } rc_calib_table;
 
 void rc_calib_table_add(rc_calib_table *t, const char *case_name, const char *quantity,

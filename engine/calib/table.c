@@ -26,8 +26,10 @@ void rc_calib_table_add(rc_calib_table *t, const char *case_name, const char *qu
     if (t->n == t->cap) {
         int cap = t->cap ? 2 * t->cap : 64;
         rc_vrow *r = realloc(t->rows, (size_t)cap * sizeof *r);
-        if (!r)
+        if (!r) {
+            t->oom = 1;
             return;
+        }
         t->rows = r;
         t->cap = cap;
     }

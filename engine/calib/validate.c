@@ -308,6 +308,10 @@ static int validate_scaled(const char *scene_dir, const char *out_dir, const cha
             add_rows(t, case_label[i], rows[i].q, rows[i].n, &c[i].sum.hop[0], &h);
         }
         add_sequence(t, &c[3].sum);
+        if (t->oom) {
+            rc = err->code = RC_ERR_RUNTIME;
+            snprintf(err->msg, sizeof err->msg, "out of memory for the validation table");
+        }
     }
     for (int i = 0; i < 4; i++) {
         rc_scene_free(c[i].scene);
