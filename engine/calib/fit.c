@@ -50,10 +50,9 @@ static const double tgt_power[NCASE] = {111, 39, 22.2};
 #define W_APEX 1.0
 #define W_UOFF 0.5
 #define W_HOPS 1.0
-/* the current law's data: systems 1, 2, then B4 hops 1-4 (250 mAh) */
+/* the current law's data: systems 1, 2, then B4 hops 1-4 (with the 2009 hop's battery) */
 #define NHOPS (2 + RC_CALIB_NSEQ)
 static const double tgt_hops[NHOPS] = {228, 33, 289, 245, 214, 191};
-static const double hops_cap_mAh[NHOPS] = {300, 250, 250, 250, 250, 250};
 
 /* pulse_s that gives powered time t_off at speed rpm under p's pulse
  * definition ("profile": the pulse spans the ramp up at ramp r/min/s,
@@ -109,6 +108,7 @@ typedef struct fitctx {
 /* ---- current law on the six hops' samples ---- */
 typedef struct curctx {
     const rc_trace *tr[NHOPS];  /* 1 kHz samples: systems 1 and 2 (the power fit's), B4 1-4 */
+    double cap_mAh[NHOPS];      /* the scenes' vehicle.battery_mAh (B4: the 2009 hop's) */
     rc_trace b4[RC_CALIB_NSEQ]; /* the B4 hops' own */
     double a; /* the thrust's ground-effect gain: the shape g = (G - 1) / a */
 } curctx;
@@ -127,7 +127,7 @@ static double hops_of(const curctx *c, int i, double kI, double n, double aI)
         }
         t_prev = s->t_s;
     }
-    return hops_cap_mAh[i] * 3.6 / (kI * q);
+    return c->cap_mAh[i] * 3.6 / (kI * q);
 }
 
 static double cur_obj(const double *y, void *vc)
@@ -516,6 +516,8 @@ int rc_calib_fit(const rc_calib_fit_options *o, rc_calib_params *out, rc_error *
     curctx cur;
     memset(&pw, 0, sizeof pw);
     memset(&cur, 0, sizeof cur);
+    for (int i = 0; i < NHOPS; i++)
+        cur.cap_mAh[i] = rc_scene_get_number(c.scene[i < 2 ? i : 2], "vehicle.battery_mAh");
     fit_dynamics(&c, o->quick);
     int rc = fit_power(&c, &pw, &cur, err);
     if (!rc)
