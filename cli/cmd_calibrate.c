@@ -29,6 +29,7 @@ int cmd_calibrate(int argc, char **argv)
     const char *out = "scenes/params/fitted.yaml";
     rc_calib_fit_options o = {0};
     o.scene_dir = "scenes";
+    o.assets_dir = getenv("ROTOCHUTE_ASSETS"); /* the libraries read no environment */
     o.log = stderr;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v;

@@ -1,6 +1,7 @@
 /* cmd_validate.c - `rotochute validate`: the model against every published
  * number of docs/data.md B1-B4 it predicts (engine/calib, docs/calibration.md). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "calib.h"
@@ -47,7 +48,9 @@ int cmd_validate(int argc, char **argv)
     }
     rc_calib_table t = {0};
     rc_error err = {0};
-    int rc = rc_calib_validate(scenes, out, &t, &err);
+    /* the libraries read no environment: the default hull's folder is given */
+    const char *assets = getenv("ROTOCHUTE_ASSETS");
+    int rc = rc_calib_validate(scenes, assets, out, &t, &err);
     if (rc) {
         fprintf(stderr, "rotochute validate: %s\n", err.msg);
         rc_calib_table_free(&t);
@@ -63,7 +66,7 @@ int cmd_validate(int argc, char **argv)
         printf("wrote %s\n", path);
     if (!rc && sensitivity) {
         printf("\n");
-        rc = rc_calib_sensitivity(scenes, out, stdout, &err);
+        rc = rc_calib_sensitivity(scenes, assets, out, stdout, &err);
         if (rc)
             fprintf(stderr, "rotochute validate: %s\n", err.msg);
     }

@@ -66,6 +66,7 @@ int rc_calib_apply(rc_scene *s, const rc_calib_params *p, rc_error *err);
 
 typedef struct rc_calib_fit_options {
     const char *scene_dir;   /* where system1.yaml, system2.yaml, jgcd_validation.yaml are */
+    const char *assets_dir;  /* rc_run_options.assets_dir: the default hull's folder (NULL: the build's) */
     int quick;               /* few evaluations (tests, smoke runs) */
     double dt_s;             /* integration step inside the fit (0: RC_DEFAULT_DT_S, the engine's) */
     const char *pulse_definition; /* NULL: "profile" */
@@ -115,14 +116,17 @@ void rc_calib_table_print(const rc_calib_table *t, FILE *f);
 
 /* Run systems 1 and 2, the validation hop and the hop sequence from scene_dir
  * (with whatever parameters their files include) into out_dir/<case>/, and
- * fill the table.  0 ok (even with failing rows), else RC_ERR_*. */
-int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table *t,
-                      rc_error *err);
+ * fill the table.  assets_dir: the default hull's folder, as
+ * rc_run_options.assets_dir (NULL: the build's).  0 ok (even with failing
+ * rows), else RC_ERR_*. */
+int rc_calib_validate(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                      rc_calib_table *t, rc_error *err);
 
 /* `validate --sensitivity`: the table again with each fitted parameter
  * (k_T, ground effect a and b, k_P, n_P, k_I, n_I, a_I, the 2009 pulse width)
  * raised by 1 % (a_I by +0.01), printed to f as the % change of every quantity and written to
  * out_dir/sensitivity.csv; then the fit's residual per target (fitted.yaml). */
-int rc_calib_sensitivity(const char *scene_dir, const char *out_dir, FILE *f, rc_error *err);
+int rc_calib_sensitivity(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                         FILE *f, rc_error *err);
 
 #endif

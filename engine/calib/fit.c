@@ -98,6 +98,7 @@ typedef struct fitctx {
     rc_scene *scene[NCASE];
     rc_calib_params p;
     double dt;
+    const char *assets_dir; /* rc_run_options.assets_dir of every run */
     FILE *log;
     int evals;
     rc_summary sum[NCASE];
@@ -197,6 +198,7 @@ static int run_cases(fitctx *c, const rc_calib_params *p, rc_trace *tr, rc_error
         if (!(cr[i].scene = fit_scene(c, i, p, pulse[i], NAN, err)))
             rc = err->code ? err->code : RC_ERR_INPUT;
         cr[i].opt.quiet = 1;
+        cr[i].opt.assets_dir = c->assets_dir;
         cr[i].trace = tr != NULL;
         cr[i].opt.history_hz = tr ? 1000 : 0;
     }
@@ -335,6 +337,7 @@ static void residual_text(const fitctx *c, rc_calib_params *p, const powctx *pw,
 /* ---- B4 speeds ---- */
 typedef struct seqctx {
     rc_scene *scene; /* the validation-hop scene with the fitted parameters and step */
+    const char *assets_dir;
     double target;
     int evals;
 } seqctx;
@@ -347,6 +350,7 @@ static double seq_alt(double rpm, void *vc)
     rc_summary sum;
     rc_run_options o = {0};
     o.quiet = 1;
+    o.assets_dir = c->assets_dir;
     c->evals++;
     double v = NAN;
     if (s && !rc_calib_setd(s, "rotor.speed_rpm", rpm, &err) && !rc_run(s, &o, &sum, &err))
@@ -361,6 +365,7 @@ static void fit_start(const rc_calib_fit_options *o, fitctx *c)
     memset(c, 0, sizeof *c);
     c->dt = o->dt_s > 0 ? o->dt_s : RC_DEFAULT_DT_S;
     c->log = o->log;
+    c->assets_dir = o->assets_dir;
     rc_calib_params *p = &c->p;
     snprintf(p->pulse_definition, sizeof p->pulse_definition, "%s",
              o->pulse_definition ? o->pulse_definition : "profile");
@@ -437,7 +442,7 @@ static int fit_sequence(fitctx *c, int quick, rc_error *err)
     static const double seq_alt_tgt[RC_CALIB_NSEQ] = {1.07, 1.83, 2.55, 3.11};
     rc_calib_params *p = &c->p;
     int rc = 0;
-    seqctx sc = {fit_scene(c, 2, p, p->jgcd_pulse_s, NAN, err), 0, 0};
+    seqctx sc = {fit_scene(c, 2, p, p->jgcd_pulse_s, NAN, err), c->assets_dir, 0, 0};
     if (!sc.scene)
         rc = err->code ? err->code : RC_ERR_INPUT;
     double lo = fit_rpm[2], hi = 5000;
@@ -484,6 +489,7 @@ static int fly_sequence(fitctx *c, curctx *cur, rc_error *err)
         cr[k].trace = 1;
         cr[k].opt.history_hz = 1000;
         cr[k].opt.quiet = 1;
+        cr[k].opt.assets_dir = c->assets_dir;
     }
     if (!rc)
         rc = rc_calib_run_many(cr, RC_CALIB_NSEQ, 2, err);

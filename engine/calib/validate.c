@@ -29,13 +29,13 @@ static const char *case_label[4] = {"system1", "system2", "jgcd2009", "hop_seque
 
 /* rc_calib_validate with key scaled by factor in every scene that has it
  * (key NULL: as committed); "rotor.pulse_s" only on the 2009 validation hop. */
-static int validate_scaled(const char *scene_dir, const char *out_dir, const char *key,
-                           double factor, rc_calib_table *t, rc_error *err);
+static int validate_scaled(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                           const char *key, double factor, rc_calib_table *t, rc_error *err);
 
-int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table *t,
-                      rc_error *err)
+int rc_calib_validate(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                      rc_calib_table *t, rc_error *err)
 {
-    return validate_scaled(scene_dir, out_dir, NULL, 1, t, err);
+    return validate_scaled(scene_dir, assets_dir, out_dir, NULL, 1, t, err);
 }
 
 static const struct {
@@ -53,14 +53,15 @@ static const struct {
 };
 #define N_SENS (sizeof sens_keys / sizeof sens_keys[0])
 
-int rc_calib_sensitivity(const char *scene_dir, const char *out_dir, FILE *f, rc_error *err)
+int rc_calib_sensitivity(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                         FILE *f, rc_error *err)
 {
     rc_calib_table base = {0}, tk[N_SENS];
     memset(tk, 0, sizeof tk);
     /* the runs write no files: only sensitivity.csv is an output */
-    int rc = validate_scaled(scene_dir, NULL, NULL, 1, &base, err);
+    int rc = validate_scaled(scene_dir, assets_dir, NULL, NULL, 1, &base, err);
     for (size_t k = 0; k < N_SENS && !rc; k++)
-        rc = validate_scaled(scene_dir, NULL, sens_keys[k].key, 1.01, &tk[k], err);
+        rc = validate_scaled(scene_dir, assets_dir, NULL, sens_keys[k].key, 1.01, &tk[k], err);
     if (!rc) {
         char path[4300];
         snprintf(path, sizeof path, "%s/sensitivity.csv", out_dir);
@@ -272,28 +273,29 @@ static rc_scene *load_case(const char *scene_dir, int i, const char *key, double
 }
 
 /* out_dir NULL: no files (the runs' samples are read in memory either way) */
-static int validate_scaled(const char *scene_dir, const char *out_dir, const char *key,
-                           double factor, rc_calib_table *t, rc_error *err)
+static int validate_scaled(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                           const char *key, double factor, rc_calib_table *t, rc_error *err)
 {
     rc_case_run c[4];
     char dirs[4][4096];
     memset(c, 0, sizeof c);
-    if (out_dir && rc_mkdir_p(out_dir, err->msg, sizeof err->msg)) {
-        err->code = RC_ERR_RUNTIME;
-        return err->code;
-    }
     int rc = 0;
     for (int i = 0; i < 4 && !rc; i++) {
-        if (!(c[i].scene = load_case(scene_dir, i, key, factor, err)))
-            rc = err->code ? err->code : RC_ERR_INPUT;
         c[i].trace = i < 3; /* B4's rows are the summary's */
         c[i].opt.quiet = 1;
+        c[i].opt.assets_dir = assets_dir;
         if (out_dir) {
             snprintf(dirs[i], sizeof dirs[i], "%s/%s", out_dir, case_label[i]);
             c[i].opt.out_dir = dirs[i];
             c[i].opt.write_history = 1;
         }
+        /* bad input (a scene, the hull file) is refused before any folder exists */
+        if (!(c[i].scene = load_case(scene_dir, i, key, factor, err)) ||
+            rc_run_validate(c[i].scene, &c[i].opt, err))
+            rc = err->code ? err->code : RC_ERR_INPUT;
     }
+    if (!rc && out_dir && rc_mkdir_p(out_dir, err->msg, sizeof err->msg))
+        rc = err->code = RC_ERR_RUNTIME;
     if (!rc)
         rc = rc_calib_run_many(c, 4, 2, err);
     if (!rc) {

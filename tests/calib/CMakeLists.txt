@@ -24,6 +24,10 @@ if(ROTOCHUTE_SANITIZE)
 else()
   set_tests_properties(calib_calibrate_cli PROPERTIES TIMEOUT 120 LABELS calib)
 endif()
+add_test(NAME calib_assets_cli
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/assets_cli.sh $<TARGET_FILE:rotochute>
+                 ${CMAKE_SOURCE_DIR} ${RC_ASSET_DIR} ${CMAKE_CURRENT_BINARY_DIR}/assets_cli)
+set_tests_properties(calib_assets_cli PROPERTIES TIMEOUT 120 LABELS calib)
 add_test(NAME calib_sensitivity_cli
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity_cli.sh $<TARGET_FILE:rotochute>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sensitivity_cli)

@@ -19,9 +19,9 @@ int main(int argc, char **argv)
     rc_calib_base_from_table2(&b);
     rc_calib_compose(&b, 1, 1, 1, c);
     int rc = rc_calib_fit(&o, &p, &err) || rc_calib_write(argv[2], &p, "", &err) ||
-             rc_calib_validate(argv[1], argv[2], &t, &err) ||
+             rc_calib_validate(argv[1], NULL, argv[2], &t, &err) ||
              rc_calib_table_write_csv(&t, argv[3], &err) ||
-             rc_calib_sensitivity(argv[1], argv[2], stdout, &err);
+             rc_calib_sensitivity(argv[1], NULL, argv[2], stdout, &err);
     rc_calib_table_print(&t, stdout);
     rc_calib_table_free(&t);
     return rc;

@@ -27,7 +27,7 @@ static void validate(void **st)
     char scenes[1024], out[1024];
     snprintf(scenes, sizeof scenes, "%s/scenes", RC_SOURCE_DIR);
     snprintf(out, sizeof out, "%s/validate", RC_WORK_DIR);
-    int rc = rc_calib_validate(scenes, out, &t, &err);
+    int rc = rc_calib_validate(scenes, NULL, out, &t, &err);
     if (rc)
         fprintf(stderr, "%s\n", err.msg);
     assert_int_equal(rc, 0);
