@@ -366,26 +366,21 @@ static void fit_start(const rc_calib_fit_options *o, fitctx *c)
     c->dt = o->dt_s > 0 ? o->dt_s : RC_DEFAULT_DT_S;
     c->log = o->log;
     c->assets_dir = o->assets_dir;
+    /* the committed choice (docs/calibration.md, "Model choices") */
+    const char *ge_model = o->ge_model ? o->ge_model : "capped";
+    int capped = !strcmp(ge_model, "capped");
+    /* thrust and the 2009 power-off time (stage 1; capped: G = 1.24 at the
+     * resting hub height, 1.2 R), power (stage 2), current (stage 4) */
+    c->p = (rc_calib_params){.kT = 1.45e-7, .ge_a = capped ? 1.5 : 0.5, .ge_b = capped ? 1.8 : 1.0,
+                             .jgcd_t_off_s = 1.1, .kP = 0.5, .nP = 3.5, .aP = 0.3,
+                             .kI = 0.2, .nI = 2.5, .aI = 0, .dt_fit_s = c->dt};
     rc_calib_params *p = &c->p;
     snprintf(p->pulse_definition, sizeof p->pulse_definition, "%s",
              o->pulse_definition ? o->pulse_definition : "profile");
-    /* the committed choice (docs/calibration.md, "Model choices") */
-    snprintf(p->ge_model, sizeof p->ge_model, "%s", o->ge_model ? o->ge_model : "capped");
+    snprintf(p->ge_model, sizeof p->ge_model, "%s", ge_model);
     snprintf(p->aero_state_source, sizeof p->aero_state_source, "%s",
              o->aero_state_source ? o->aero_state_source : "power");
-    int capped = !strcmp(p->ge_model, "capped");
     rc_calib_base_from_table2(&p->base);
-    p->kT = 1.45e-7;
-    p->ge_a = capped ? 1.5 : 0.5; /* capped: G = 1.24 at the resting hub height (1.2 R) */
-    p->ge_b = capped ? 1.8 : 1.0;
-    p->jgcd_t_off_s = 1.1;
-    p->kP = 0.5;
-    p->nP = 3.5;
-    p->aP = 0.3;
-    p->kI = 0.2;
-    p->nI = 2.5;
-    p->aI = 0;
-    p->dt_fit_s = c->dt;
     c->ge_b_max = capped ? 2.0 : 0;
 }
 
