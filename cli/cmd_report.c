@@ -639,6 +639,15 @@ int cmd_report(int argc, char **argv)
     build_and_machine(build, sizeof build, machine, sizeof machine);
     opt.build = build;
     opt.machine = machine;
+    /* reproducible builds: the PDF's dates and the title page from
+     * SOURCE_DATE_EPOCH (the reports library reads no environment) */
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    char *sde_end = NULL;
+    long long sde_v = sde && *sde ? strtoll(sde, &sde_end, 10) : -1;
+    if (sde_end && !*sde_end && sde_v >= 0) {
+        opt.fixed_time = 1;
+        opt.time_s = sde_v;
+    }
     char e[1024];
     /* one report at a time in a work folder: a second one waits, then
      * finds the runs cached, and both write the same bytes */

@@ -48,7 +48,7 @@ rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp
         d->surf = cairo_pdf_surface_create_for_stream(NULL, NULL, RP_PAGE_W, RP_PAGE_H);
     } else {
         d->path = rp_strdup(path);
-        d->surf = rp_pdf_surface_create(RP_PAGE_W, RP_PAGE_H, &d->sink);
+        d->surf = rp_pdf_surface_create(RP_PAGE_W, RP_PAGE_H, -1, &d->sink);
     }
     if (!d->surf || cairo_surface_status(d->surf) != CAIRO_STATUS_SUCCESS) {
         rp_error_set(err, "%s: cannot create: %s", d->path ? d->path : "(dry run)",
@@ -60,7 +60,6 @@ rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp
         free(d);
         return NULL;
     }
-    rp_pdf_apply_epoch(d->surf);
     if (title)
         cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_TITLE, title);
     if (subject)
@@ -72,6 +71,11 @@ rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp
     d->y = RP_MARGIN;
     rp_extent_set_page(1);
     return d;
+}
+
+void rp_doc_set_time(rp_doc *d, long long time_s)
+{
+    rp_pdf_set_time(d->surf, time_s);
 }
 
 cairo_t *rp_doc_cr(rp_doc *d)

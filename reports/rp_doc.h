@@ -15,6 +15,8 @@ typedef struct rp_doc rp_doc;
 
 /* path NULL: a dry run that lays the pages out and writes nothing. */
 rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp_error *err);
+/* Date the PDF time_s (seconds since 1970); not called or < 0: now. */
+void rp_doc_set_time(rp_doc *d, long long time_s);
 /* One line of a table of contents, linked to the page. */
 void rp_doc_contents_line(rp_doc *d, int level, const char *title, int page);
 /* Current page's context; a page is begun implicitly. */

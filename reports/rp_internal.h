@@ -107,6 +107,8 @@ void rpi_trajectories(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag,
 /* A shaped trajectory: path with obstacles, rotor speed and IM angles. */
 void rpi_shaping(rp_ctx *c, rp_run *r, const char *tag);
 void rpi_keyframes(rp_ctx *c, rp_run *const *runs, size_t n);
-const char *rpi_date(char *buf, size_t cap);
+/* The report's time: opt->time_s when fixed, else now (-1 for rp_pdf_set_time). */
+long long rpi_time(const rp_options *opt);
+const char *rpi_date(const rp_options *opt, char *buf, size_t cap);
 
 #endif

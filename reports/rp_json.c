@@ -138,6 +138,98 @@ static int push(parser *p, rp_json *v, size_t *cap, char *key)
     return 0;
 }
 
+/* After a member or an element: 1 for another (','), 0 at the end
+ * (close), -1 (and the message) for anything else. */
+static int list_next(parser *p, char close, const char *what)
+{
+    ws(p);
+    if (*p->s == ',') {
+        p->s++;
+        return 1;
+    }
+    if (*p->s == close) {
+        p->s++;
+        return 0;
+    }
+    return fail(p, what);
+}
+
+static int parse_object(parser *p, rp_json *v)
+{
+    size_t cap = 0;
+    v->type = RP_JOBJ;
+    p->s++;
+    ws(p);
+    if (*p->s == '}') {
+        p->s++;
+        return 0;
+    }
+    int more;
+    do {
+        ws(p);
+        char *key = parse_string(p);
+        if (!key)
+            return -1;
+        if (push(p, v, &cap, key) < 0) {
+            free(key);
+            return -1;
+        }
+        ws(p);
+        if (*p->s != ':')
+            return fail(p, "expected ':' after a key");
+        p->s++;
+        if (parse_value(p, &v->items[v->n - 1]) < 0)
+            return -1;
+        more = list_next(p, '}', "expected ',' or '}' in an object");
+    } while (more > 0);
+    return more;
+}
+
+static int parse_array(parser *p, rp_json *v)
+{
+    size_t cap = 0;
+    v->type = RP_JARR;
+    p->s++;
+    ws(p);
+    if (*p->s == ']') {
+        p->s++;
+        return 0;
+    }
+    int more;
+    do {
+        if (push(p, v, &cap, NULL) < 0)
+            return -1;
+        if (parse_value(p, &v->items[v->n - 1]) < 0)
+            return -1;
+        more = list_next(p, ']', "expected ',' or ']' in an array");
+    } while (more > 0);
+    return more;
+}
+
+/* A number, or the Infinity / -Infinity / NaN that Python's json writes. */
+static int parse_number(parser *p, rp_json *v)
+{
+    static const struct {
+        const char *word;
+        double v;
+    } words[] = {{"Infinity", INFINITY}, {"-Infinity", -INFINITY}, {"NaN", NAN}};
+    v->type = RP_JNUM;
+    for (size_t k = 0; k < sizeof words / sizeof words[0]; k++) {
+        size_t n = strlen(words[k].word);
+        if (!strncmp(p->s, words[k].word, n)) {
+            v->num = words[k].v;
+            p->s += n;
+            return 0;
+        }
+    }
+    char *end;
+    v->num = strtod(p->s, &end);
+    if (end == p->s)
+        return fail(p, "unexpected character");
+    p->s = end;
+    return 0;
+}
+
 static int parse_value(parser *p, rp_json *v)
 {
     memset(v, 0, sizeof *v);
@@ -145,66 +237,11 @@ static int parse_value(parser *p, rp_json *v)
     if (++p->depth > 64)
         return fail(p, "nested too deep");
     char c = *p->s;
-    size_t cap = 0;
     int rc = 0;
     if (c == '{') {
-        v->type = RP_JOBJ;
-        p->s++;
-        ws(p);
-        if (*p->s == '}') {
-            p->s++;
-        } else {
-            for (;;) {
-                ws(p);
-                char *key = parse_string(p);
-                if (!key)
-                    return -1;
-                if (push(p, v, &cap, key) < 0) {
-                    free(key);
-                    return -1;
-                }
-                ws(p);
-                if (*p->s != ':')
-                    return fail(p, "expected ':' after a key");
-                p->s++;
-                if (parse_value(p, &v->items[v->n - 1]) < 0)
-                    return -1;
-                ws(p);
-                if (*p->s == ',') {
-                    p->s++;
-                    continue;
-                }
-                if (*p->s == '}') {
-                    p->s++;
-                    break;
-                }
-                return fail(p, "expected ',' or '}' in an object");
-            }
-        }
+        rc = parse_object(p, v);
     } else if (c == '[') {
-        v->type = RP_JARR;
-        p->s++;
-        ws(p);
-        if (*p->s == ']') {
-            p->s++;
-        } else {
-            for (;;) {
-                if (push(p, v, &cap, NULL) < 0)
-                    return -1;
-                if (parse_value(p, &v->items[v->n - 1]) < 0)
-                    return -1;
-                ws(p);
-                if (*p->s == ',') {
-                    p->s++;
-                    continue;
-                }
-                if (*p->s == ']') {
-                    p->s++;
-                    break;
-                }
-                return fail(p, "expected ',' or ']' in an array");
-            }
-        }
+        rc = parse_array(p, v);
     } else if (c == '"') {
         v->type = RP_JSTR;
         v->str = parse_string(p);
@@ -221,26 +258,12 @@ static int parse_value(parser *p, rp_json *v)
         v->num = NAN;
         p->s += 4;
     } else {
-        char *end;
-        v->type = RP_JNUM;
-        if (!strncmp(p->s, "Infinity", 8)) {
-            v->num = INFINITY;
-            end = (char *)p->s + 8;
-        } else if (!strncmp(p->s, "-Infinity", 9)) {
-            v->num = -INFINITY;
-            end = (char *)p->s + 9;
-        } else if (!strncmp(p->s, "NaN", 3)) {
-            v->num = NAN;
-            end = (char *)p->s + 3;
-        } else {
-            v->num = strtod(p->s, &end);
-        }
-        if (end == p->s)
-            return fail(p, "unexpected character");
-        p->s = end;
+        rc = parse_number(p, v);
     }
+    if (rc < 0)
+        return -1;
     p->depth--;
-    return rc;
+    return 0;
 }
 
 rp_json *rp_json_parse(const char *text, const char *name, rp_error *err)

@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 struct rp_pdf_sink {
     unsigned char *buf;
@@ -43,13 +44,27 @@ static cairo_status_t sink_write(void *closure, const unsigned char *data, unsig
     return CAIRO_STATUS_SUCCESS;
 }
 
-cairo_surface_t *rp_pdf_surface_create(double w_pt, double h_pt, rp_pdf_sink **sink)
+void rp_pdf_set_time(cairo_surface_t *pdf, long long time_s)
+{
+    if (time_s < 0)
+        return;
+    time_t t = (time_t)time_s;
+    struct tm tm;
+    gmtime_r(&t, &tm);
+    char buf[32];
+    strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, buf);
+    cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_MOD_DATE, buf);
+}
+
+cairo_surface_t *rp_pdf_surface_create(double w_pt, double h_pt, long long time_s,
+                                       rp_pdf_sink **sink)
 {
     *sink = calloc(1, sizeof **sink);
     if (!*sink)
         return NULL;
     cairo_surface_t *surf = cairo_pdf_surface_create_for_stream(sink_write, *sink, w_pt, h_pt);
-    rp_pdf_apply_epoch(surf);
+    rp_pdf_set_time(surf, time_s);
     return surf;
 }
 

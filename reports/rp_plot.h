@@ -149,24 +149,27 @@ void rp_fig_draw(rp_fig *f, cairo_t *cr, double x, double y, double w, double h)
 /* Map of the last drawing of a 2-D panel: data -> device (for tests). */
 int rp_axes_data_to_device(const rp_axes *ax, double x, double y, double *dx, double *dy);
 
-/* Export on its own: format "pdf", "svg" or "png" (png at dpi). */
+/* Export on its own: format "pdf", "svg" or "png" (png at dpi); a PDF is
+ * dated time_s (seconds since 1970; -1: now). */
 int rp_fig_export(rp_fig *f, const char *path, const char *format, double w_pt, double h_pt,
-                  double dpi, rp_error *err);
+                  double dpi, long long time_s, rp_error *err);
 
 /* Every PDF goes through memory and libqpdf (rp_pdf.c): create the surface
  * with rp_pdf_surface_create, draw, cairo_surface_finish and destroy it,
  * then rp_pdf_sink_write(sink, path) writes the rewritten file (and frees
  * the sink); rp_pdf_sink_free abandons it. */
 typedef struct rp_pdf_sink rp_pdf_sink;
-cairo_surface_t *rp_pdf_surface_create(double w_pt, double h_pt, rp_pdf_sink **sink);
+cairo_surface_t *rp_pdf_surface_create(double w_pt, double h_pt, long long time_s,
+                                       rp_pdf_sink **sink);
 int rp_pdf_sink_write(rp_pdf_sink *s, const char *path, rp_error *err);
 void rp_pdf_sink_free(rp_pdf_sink *s);
 /* What `qpdf --check` does: 0 clean, the number of warnings (first in msg),
  * or -1 for an error (in msg). */
 int rp_pdf_check(const char *path, char *msg, size_t cap);
 
-/* With SOURCE_DATE_EPOCH set, stamp a PDF surface's creation and
- * modification dates with it (reproducible output). */
-void rp_pdf_apply_epoch(cairo_surface_t *pdf);
+/* Stamp a PDF surface's creation and modification dates with time_s
+ * (seconds since 1970, such as SOURCE_DATE_EPOCH: reproducible output);
+ * time_s < 0 leaves cairo's (now). The library reads no environment. */
+void rp_pdf_set_time(cairo_surface_t *pdf, long long time_s);
 
 #endif

@@ -10,10 +10,14 @@
 #include <sys/stat.h>
 #include <time.h>
 
-const char *rpi_date(char *buf, size_t cap)
+long long rpi_time(const rp_options *opt)
 {
-    const char *e = getenv("SOURCE_DATE_EPOCH");
-    time_t t = e && *e ? (time_t)strtoll(e, NULL, 10) : time(NULL);
+    return opt->fixed_time ? opt->time_s : -1;
+}
+
+const char *rpi_date(const rp_options *opt, char *buf, size_t cap)
+{
+    time_t t = opt->fixed_time ? (time_t)opt->time_s : time(NULL);
     struct tm tm;
     gmtime_r(&t, &tm);
     strftime(buf, cap, "%Y-%m-%d %H:%M UTC", &tm);
@@ -34,6 +38,8 @@ static int rpi_begin(rp_ctx *c, const rp_options *opt, const char *title, int dr
         }
     }
     c->doc = rp_doc_open(dry ? NULL : opt->out_pdf, title, "hopping rotochute design review", err);
+    if (c->doc)
+        rp_doc_set_time(c->doc, rpi_time(opt));
     return c->doc ? 0 : -1;
 }
 
@@ -112,7 +118,7 @@ void rpi_emit(rp_ctx *c, rp_fig *f, const char *name, double h, const char *capt
             char path[4096];
             snprintf(path, sizeof path, "%s/fig%02d_%s.%s", c->opt->figures_dir, c->nfig, name, tok);
             double w = RP_PAGE_W - 2 * RP_MARGIN + 12;
-            if (rp_fig_export(f, path, tok, w, used, 150, c->err) < 0) {
+            if (rp_fig_export(f, path, tok, w, used, 150, rpi_time(c->opt), c->err) < 0) {
                 c->failed = 1;
                 break;
             }
@@ -287,7 +293,7 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
     rp_text(cr, RP_PAGE_W / 2, 180, subtitle, 12, RP_CENTER, RP_BASELINE, 0, 0);
     char buf[512], date[64];
     snprintf(buf, sizeof buf, "rotochute %s  -  %s", c->opt->version ? c->opt->version : "?",
-             rpi_date(date, sizeof date));
+             rpi_date(c->opt, date, sizeof date));
     rp_text(cr, RP_PAGE_W / 2, 204, buf, 10, RP_CENTER, RP_BASELINE, 0, 0);
     if (c->opt->build || c->opt->machine) {
         snprintf(buf, sizeof buf, "%s%s%s", c->opt->build ? c->opt->build : "",

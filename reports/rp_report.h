@@ -25,6 +25,11 @@ typedef struct rp_options {
     const char *build;        /* "commit ..., built ..." for the title page, or NULL */
     const char *machine;      /* the machine the report was made on, or NULL */
     int *pages_written;       /* out: the page count of the PDF written, or NULL */
+    /* fixed_time: date the PDF and its title page time_s (seconds since
+     * 1970; the command line passes SOURCE_DATE_EPOCH) instead of now, so
+     * the same inputs give the same bytes */
+    int fixed_time;
+    long long time_s;
 } rp_options;
 
 /* `rotochute report SCENE...`: one report over the given run directories

@@ -4,7 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "rp_plot.h"
+#include "rp_plot_priv.h"
 
 int rp_nice_ticks(double lo, double hi, int max_intervals, double *ticks, int cap, double *step)
 {
@@ -79,3 +79,31 @@ void rp_tick_label(double v, double step, char *buf, size_t cap)
         buf[2] = (char)0x92;
     }
 }
+
+/* How many intervals fit along len_pt points at per_tick points each (2..8). */
+int rpp_max_intervals(double len_pt, double per_tick)
+{
+    int n = (int)(len_pt / per_tick);
+    return n < 2 ? 2 : n > 8 ? 8 : n;
+}
+
+/* Ticks inside fixed limits. */
+int rpp_ticks_within(double lo, double hi, int maxi, double *t, int cap, double *step)
+{
+    /* fixed limits cut outer ticks away: allow denser steps until at least
+     * three ticks fall inside (1..10 gets 2, 4, 6, 8, 10, not 5, 10) */
+    int m = 0;
+    for (int tries = maxi; tries <= maxi + 3 && tries <= 9; tries++) {
+        double tmp[64];
+        int n = rp_nice_ticks(lo, hi, tries, tmp, 64, step);
+        double eps = (hi - lo) * 1e-9;
+        m = 0;
+        for (int i = 0; i < n && m < cap; i++)
+            if (tmp[i] >= lo - eps && tmp[i] <= hi + eps)
+                t[m++] = tmp[i];
+        if (m >= 3)
+            break;
+    }
+    return m;
+}
+

@@ -101,12 +101,17 @@ int main(int argc, char **argv)
     in.validation_csv = in_work(work, "validation/validation.csv");
     char out[4096];
     snprintf(out, sizeof out, "%s/bench_report.pdf", work);
-    rp_options opt = {out, NULL, NULL, "bench", NULL, NULL, 0, NULL, NULL, NULL, NULL};
+    rp_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_pdf = out;
+    opt.version = "bench";
     /* the full report once more without key frames: the figures alone are
      * what matplotlib draws below */
     char out2[4200];
     snprintf(out2, sizeof out2, "%s/bench_report_figures.pdf", work);
-    rp_options fig_only = {out2, NULL, NULL, "bench", NULL, NULL, 1, NULL, NULL, NULL, NULL};
+    rp_options fig_only = opt;
+    fig_only.out_pdf = out2;
+    fig_only.no_keyframes = 1;
     double *tf = calloc((size_t)runs, sizeof *tf), *cf = calloc((size_t)runs, sizeof *cf);
     if (time_report(&fig_only, &in, runs, tf, cf) != 0)
         return 1;

@@ -70,6 +70,20 @@ static inline long rp_golden_compare(cairo_surface_t *img, const char *name)
     return diff;
 }
 
+/* A file of the test's scratch folder dir opened for writing (the test
+ * stops when it cannot be). */
+static inline FILE *rp_test_create(const char *dir, const char *rel)
+{
+    char p[4096];
+    snprintf(p, sizeof p, "%s/%s", dir, rel);
+    FILE *fp = fopen(p, "w");
+    if (!fp) {
+        perror(p);
+        abort();
+    }
+    return fp;
+}
+
 static inline cairo_surface_t *rp_test_canvas(int w, int h, cairo_t **cr)
 {
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);

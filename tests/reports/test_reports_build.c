@@ -30,11 +30,7 @@ static void path(char *buf, size_t cap, const char *rel)
 
 static FILE *create(const char *rel)
 {
-    char p[4096];
-    path(p, sizeof p, rel);
-    FILE *fp = fopen(p, "w");
-    assert_non_null(fp);
-    return fp;
+    return rp_test_create(tmp, rel);
 }
 
 static void make_run(const char *name, double alt, double range, int cylinder)
@@ -217,8 +213,15 @@ static void test_paper_builds_and_reproducible(void **state)
     path(out1, sizeof out1, "paper1.pdf");
     path(out2, sizeof out2, "paper2.pdf");
     path(figs, sizeof figs, "figs");
-    setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
-    rp_options opt = {out1, figs, "pdf,svg,png", "0.1.0-test", NULL, "synthetic study", 0, NULL, NULL, NULL, NULL};
+    rp_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_pdf = out1;
+    opt.figures_dir = figs;
+    opt.formats = "pdf,svg,png";
+    opt.version = "0.1.0-test";
+    opt.notes = "synthetic study";
+    opt.fixed_time = 1; /* as the command line passes SOURCE_DATE_EPOCH */
+    opt.time_s = 1700000000;
     rp_error e;
     if (rp_report_paper(&opt, &in, &e) != 0)
         fail_msg("%s", e.msg);
@@ -233,7 +236,7 @@ static void test_paper_builds_and_reproducible(void **state)
     assert_true(n1 > 10000);
     assert_memory_equal(a, "%PDF-", 5);
     assert_int_equal(n1, n2);
-    assert_memory_equal(a, b, n1); /* byte-identical under SOURCE_DATE_EPOCH */
+    assert_memory_equal(a, b, n1); /* byte-identical at a fixed time */
     /* a sound file: what `qpdf --check` reports, no warning (cairo 1.16's
      * link annotations alone leave a broken cross-reference table) */
     char qmsg[1024];
@@ -268,7 +271,6 @@ static void test_paper_builds_and_reproducible(void **state)
     assert_true(exists(f1));
     snprintf(f1, sizeof f1, "%s/fig01_c1_path.png", figs);
     assert_true(exists(f1));
-    unsetenv("SOURCE_DATE_EPOCH");
 }
 
 static void expect_failure(rp_paper_inputs *in, const char *needle)
@@ -276,7 +278,10 @@ static void expect_failure(rp_paper_inputs *in, const char *needle)
     char out[4096];
     path(out, sizeof out, "bad.pdf");
     remove(out);
-    rp_options opt = {out, NULL, NULL, "0.1.0-test", NULL, NULL, 0, NULL, NULL, NULL, NULL};
+    rp_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_pdf = out;
+    opt.version = "0.1.0-test";
     rp_error e;
     e.msg[0] = '\0';
     assert_int_equal(rp_report_paper(&opt, in, &e), -1);
@@ -295,37 +300,32 @@ static void test_missing_and_malformed(void **state)
     in.c4_results = bad;
     expect_failure(&in, "studies/nope/results.csv: cannot open");
 
-    in = full_inputs(bufs);
-    FILE *fp = create("studies/broken.csv");
-    fprintf(fp, "case,rotor.speed_rpm,vehicle.im_offset_cm,status,error,total_range_m\n"
-                "0,2000,0,ok,,1\n1,2000,1,ok,\"unterminated\n");
-    fclose(fp);
-    path(bad, sizeof bad, "studies/broken.csv");
-    in.c3_results = bad;
-    expect_failure(&in, "broken.csv:3: unterminated quoted field");
-
-    fp = create("studies/short.csv");
-    fprintf(fp, "case,rotor.speed_rpm,vehicle.im_offset_cm,status,error,total_range_m\n"
-                "0,2000,0,ok,,1\n1,2000,1,ok\n");
-    fclose(fp);
-    path(bad, sizeof bad, "studies/short.csv");
-    in.c3_results = bad;
-    expect_failure(&in, "short.csv:3: expected 6 fields as in the header, found 4");
-
-    fp = create("studies/nocol.csv");
-    fprintf(fp, "case,rotor.speed_rpm,status,error\n0,2000,ok,\n");
-    fclose(fp);
-    path(bad, sizeof bad, "studies/nocol.csv");
-    in.c3_results = bad;
-    expect_failure(&in, "nocol.csv:1: missing column 'vehicle.im_offset_cm'");
-
-    fp = create("studies/text.csv");
-    fprintf(fp, "case,rotor.speed_rpm,vehicle.im_offset_cm,status,error,total_range_m\n"
-                "0,2000,0,ok,,12.5\n1,fast,1,ok,,3\n");
-    fclose(fp);
-    path(bad, sizeof bad, "studies/text.csv");
-    in.c3_results = bad;
-    expect_failure(&in, "text.csv:3: column 'rotor.speed_rpm': 'fast' is not a number");
+    static const struct {
+        const char *name, *text, *needle;
+    } bad_c3[] = {
+        {"broken", "0,2000,0,ok,,1\n1,2000,1,ok,\"unterminated\n",
+         "broken.csv:3: unterminated quoted field"},
+        {"short", "0,2000,0,ok,,1\n1,2000,1,ok\n",
+         "short.csv:3: expected 6 fields as in the header, found 4"},
+        {"nocol", NULL, "nocol.csv:1: missing column 'vehicle.im_offset_cm'"},
+        {"text", "0,2000,0,ok,,12.5\n1,fast,1,ok,,3\n",
+         "text.csv:3: column 'rotor.speed_rpm': 'fast' is not a number"},
+    };
+    for (size_t k = 0; k < sizeof bad_c3 / sizeof bad_c3[0]; k++) {
+        char rel[256];
+        snprintf(rel, sizeof rel, "studies/%s.csv", bad_c3[k].name);
+        FILE *fp = create(rel);
+        if (bad_c3[k].text)
+            fprintf(fp, "case,rotor.speed_rpm,vehicle.im_offset_cm,status,error,total_range_m\n%s",
+                    bad_c3[k].text);
+        else
+            fprintf(fp, "case,rotor.speed_rpm,status,error\n0,2000,ok,\n");
+        fclose(fp);
+        in = full_inputs(bufs);
+        path(bad, sizeof bad, rel);
+        in.c3_results = bad;
+        expect_failure(&in, bad_c3[k].needle);
+    }
 
     in = full_inputs(bufs);
     path(bad, sizeof bad, "no_such_run");
@@ -343,7 +343,13 @@ static void test_scene_report(void **state)
     path(out, sizeof out, "scenes.pdf");
     path(figs, sizeof figs, "scene_figs");
     const char *dirs[3] = {d[0], d[1], d[2]};
-    rp_options opt = {out, figs, "svg", "0.1.0-test", "rotochute report ...", NULL, 0, NULL, NULL, NULL, NULL};
+    rp_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_pdf = out;
+    opt.figures_dir = figs;
+    opt.formats = "svg";
+    opt.version = "0.1.0-test";
+    opt.command = "rotochute report ...";
     rp_error e;
     if (rp_report_scenes(&opt, dirs, 3, &e) != 0)
         fail_msg("%s", e.msg);

@@ -35,11 +35,7 @@ static void path(char *buf, size_t cap, const char *rel)
 
 static FILE *create(const char *rel)
 {
-    char p[4096];
-    path(p, sizeof p, rel);
-    FILE *fp = fopen(p, "w");
-    assert_non_null(fp);
-    return fp;
+    return rp_test_create(tmp, rel);
 }
 
 /* A hop from power-on at 1 s: climbs to alt, lands at 3 s, rests. The last
@@ -206,6 +202,8 @@ static int build_paper(const char *out)
     opt.version = "0.1.0-test";
     opt.build = "commit test";
     opt.machine = "test machine";
+    opt.fixed_time = 1; /* the title page's date, as SOURCE_DATE_EPOCH gives it */
+    opt.time_s = 1700000000;
     rp_error e;
     nrec = 0;
     rp_set_extent_hook(hook, NULL);
@@ -380,9 +378,7 @@ static void test_golden_pages(void **state)
     (void)state;
     char out[4096];
     path(out, sizeof out, "golden.pdf");
-    setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
     build_paper(out);
-    unsetenv("SOURCE_DATE_EPOCH");
     int s = last_pass_start();
     struct {
         const char *name;
