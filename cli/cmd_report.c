@@ -545,12 +545,12 @@ static int paper_mode(const report_args *a, const rp_options *base)
         ensure_keyframes(a, dirs[k], kd);
         dirp[k] = dirs[k];
     }
-    char res[5][PATHMAX], outd[5][PATHMAX];
+    char res[6][PATHMAX], outd[6][PATHMAX];
     /* the papers' studies by name: scenes/studies also holds variants of them
      * (c2_uncertainty, c5_breakeven_kt98, ...) that sort before some */
-    static const char *const prefixes[5] = {"c2_battery_im", "c3_mass", "c4_pulse", "c5_wind",
-                                            "c7_altitude"};
-    for (int k = 0; k < 5; k++) {
+    static const char *const prefixes[6] = {"c2_battery_im", "c3_mass", "c4_pulse", "c5_wind",
+                                            "c7_altitude", "c2_uncertainty"};
+    for (int k = 0; k < 6; k++) {
         int rc = ensure_study(a, data, prefixes[k], res[k], sizeof res[k], outd[k], sizeof outd[k], notes,
                               sizeof notes);
         if (rc)
@@ -605,6 +605,10 @@ static int paper_mode(const report_args *a, const rp_options *base)
     in.c5_ellipses = ell[0] ? ell : NULL;
     in.c5_breakeven = be[0] && is_file(be) ? be : NULL;
     in.validation_csv = is_file(vcsv) ? vcsv : NULL;
+    char unc[PATHMAX] = ""; /* the C2 uncertainty band */
+    if (res[5][0])
+        pjoin(unc, sizeof unc, outd[5], "derived.csv");
+    in.c2_uncertainty = unc[0] && is_file(unc) ? unc : NULL;
     rp_options opt = *base;
     opt.notes = notes;
     rp_error err;

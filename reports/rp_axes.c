@@ -69,6 +69,7 @@ void rpp_series_free(series *s, size_t n)
         free(s[i].y);
         free(s[i].z);
         free(s[i].label);
+        free(s[i].mask);
     }
     free(s);
 }
@@ -104,6 +105,17 @@ int rp_axes_line(rp_axes *ax, const double *x, const double *y, size_t n, rp_sty
                  const char *label)
 {
     return rpp_series_line(rpp_add_series(ax, S_LINE), x, y, NULL, n, st, label);
+}
+
+int rp_axes_band(rp_axes *ax, const double *x, const double *ylo, const double *yhi, size_t n,
+                 rp_color c, const char *label)
+{
+    rp_style st;
+    memset(&st, 0, sizeof st);
+    st.color = c;
+    st.fill = 1;
+    /* the band's z holds the upper edge */
+    return rpp_series_line(rpp_add_series(ax, S_BAND), x, ylo, yhi, n, st, label);
 }
 
 int rp_axes_scatter(rp_axes *ax, const double *x, const double *y, size_t n, int marker,
@@ -203,11 +215,14 @@ static void data_bounds(const rp_axes *ax, double *xlo, double *xhi, double *ylo
         const series *s = &ax->s[i];
         switch (s->kind) {
         case S_LINE:
+        case S_BAND: /* z: the band's upper edge */
             for (size_t k = 0; k < s->n; k++) {
                 if (!isfinite(s->x[k]) || !isfinite(s->y[k]))
                     continue;
                 rpp_grow(xlo, xhi, s->x[k]);
                 rpp_grow(ylo, yhi, s->y[k]);
+                if (s->z)
+                    rpp_grow(ylo, yhi, s->z[k]);
             }
             break;
         case S_ELLIPSE: {

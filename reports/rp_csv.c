@@ -58,127 +58,184 @@ static double parse_number(const char *s)
     return *end ? NAN : v;
 }
 
+typedef struct csv_parser {
+    const char *text, *name;
+    size_t len, i, line;
+    strbuf cur; /* the field being read */
+    rp_error *err;
+} csv_parser;
+
+static int oom(csv_parser *p)
+{
+    rp_error_set(p->err, "%s: out of memory", p->name);
+    return -1;
+}
+
+static int field_end(const csv_parser *p)
+{
+    return p->i >= p->len || p->text[p->i] == ',' || p->text[p->i] == '\n' ||
+           p->text[p->i] == '\r';
+}
+
+/* A quoted field from the opening quote: doubled quotes are one, newlines
+ * inside are kept (and counted). */
+static int read_quoted(csv_parser *p)
+{
+    size_t qline = p->line;
+    p->i++;
+    for (;;) {
+        if (p->i >= p->len) {
+            rp_error_set(p->err, "%s:%zu: unterminated quoted field", p->name, qline);
+            return -1;
+        }
+        char c = p->text[p->i];
+        if (c == '"') {
+            if (p->i + 1 < p->len && p->text[p->i + 1] == '"') {
+                if (sb_put(&p->cur, '"') < 0)
+                    return oom(p);
+                p->i += 2;
+                continue;
+            }
+            p->i++;
+            break;
+        }
+        if (c == '\n')
+            p->line++;
+        if (sb_put(&p->cur, c) < 0)
+            return oom(p);
+        p->i++;
+    }
+    if (!field_end(p)) {
+        rp_error_set(p->err, "%s:%zu: unexpected character '%c' after a closing quote", p->name,
+                     p->line, p->text[p->i]);
+        return -1;
+    }
+    return 0;
+}
+
+static int read_plain(csv_parser *p)
+{
+    while (!field_end(p)) {
+        if (p->text[p->i] == '"') {
+            rp_error_set(p->err, "%s:%zu: stray quote inside an unquoted field", p->name, p->line);
+            return -1;
+        }
+        if (sb_put(&p->cur, p->text[p->i]) < 0)
+            return oom(p);
+        p->i++;
+    }
+    return 0;
+}
+
+/* One field onto fields; returns 1 when another field of the row follows,
+ * 0 at the end of the row (the line ending consumed), -1 on error. */
+static int read_field(csv_parser *p, ptrvec *fields, size_t *row_fields)
+{
+    p->cur.n = 0;
+    if (sb_put(&p->cur, '\0') < 0)
+        return oom(p);
+    p->cur.n = 0;
+    p->cur.s[0] = '\0';
+    if ((p->text[p->i] == '"' ? read_quoted(p) : read_plain(p)) < 0)
+        return -1;
+    char *f = rp_strdup(p->cur.s);
+    if (!f || pv_push(fields, f) < 0) {
+        free(f);
+        return oom(p);
+    }
+    (*row_fields)++;
+    if (p->i < p->len && p->text[p->i] == ',') {
+        p->i++;
+        if (!(p->i >= p->len || p->text[p->i] == '\n' || p->text[p->i] == '\r'))
+            return 1;
+        /* trailing comma: one more empty field */
+        char *e = rp_strdup("");
+        if (!e || pv_push(fields, e) < 0) {
+            free(e);
+            return oom(p);
+        }
+        (*row_fields)++;
+    }
+    if (p->i < p->len && p->text[p->i] == '\r')
+        p->i++;
+    if (p->i < p->len && p->text[p->i] == '\n')
+        p->i++;
+    p->line++;
+    return 0;
+}
+
+/* Skip blank lines; 1 when a row starts at p->i, 0 at the end of the text. */
+static int skip_blank(csv_parser *p)
+{
+    while (p->i < p->len) {
+        const char *c = p->text + p->i;
+        if (*c != '\n' && !(*c == '\r' && p->i + 1 < p->len && c[1] == '\n'))
+            return 1;
+        p->i += *c == '\r' ? 2 : 1;
+        p->line++;
+    }
+    return 0;
+}
+
+/* Every row into fields (the header first), the line each data row starts
+ * on into *lines; the column count from the header. */
+static int read_rows(csv_parser *p, rp_table *t, ptrvec *fields, size_t **lines, size_t *nlines)
+{
+    size_t caplines = 0;
+    while (skip_blank(p)) {
+        size_t row_line = p->line, row_fields = 0;
+        int more;
+        while ((more = read_field(p, fields, &row_fields)) > 0)
+            ;
+        if (more < 0)
+            return -1;
+        if (t->ncols == 0) {
+            t->ncols = row_fields;
+            continue;
+        }
+        if (row_fields != t->ncols) {
+            rp_error_set(p->err, "%s:%zu: expected %zu fields as in the header, found %zu",
+                         p->name, row_line, t->ncols, row_fields);
+            return -1;
+        }
+        if (*nlines == caplines) {
+            caplines = caplines ? caplines * 2 : 64;
+            size_t *nl = realloc(*lines, caplines * sizeof *nl);
+            if (!nl)
+                return oom(p);
+            *lines = nl;
+        }
+        (*lines)[(*nlines)++] = row_line;
+    }
+    if (t->ncols == 0) {
+        rp_error_set(p->err, "%s: empty file, expected a header line", p->name);
+        return -1;
+    }
+    return 0;
+}
+
 int rp_table_parse(rp_table *t, const char *text, size_t len, const char *name, rp_error *err)
 {
     memset(t, 0, sizeof *t);
     t->path = rp_strdup(name);
     ptrvec fields = {0};
-    size_t *lines = NULL, nlines = 0, caplines = 0;
-    size_t line = 1, row_line = 1, row_fields = 0;
-    strbuf cur = {0};
-    size_t i = 0;
-    int at_row_start = 1;
+    size_t *lines = NULL, nlines = 0;
+    csv_parser p = {text, name, len, 0, 1, {0}, err};
     /* skip a UTF-8 byte-order mark */
     if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
         (unsigned char)text[2] == 0xBF)
-        i = 3;
-    while (i < len) {
-        if (at_row_start) {
-            /* blank lines are skipped */
-            if (text[i] == '\n' || (text[i] == '\r' && i + 1 < len && text[i + 1] == '\n')) {
-                i += text[i] == '\r' ? 2 : 1;
-                line++;
-                continue;
-            }
-            row_line = line;
-            row_fields = 0;
-            at_row_start = 0;
-        }
-        /* one field */
-        cur.n = 0;
-        if (sb_put(&cur, '\0') < 0)
-            goto oom;
-        cur.n = 0;
-        cur.s[0] = '\0';
-        if (text[i] == '"') {
-            size_t qline = line;
-            i++;
-            for (;;) {
-                if (i >= len) {
-                    rp_error_set(err, "%s:%zu: unterminated quoted field", name, qline);
-                    goto fail;
-                }
-                if (text[i] == '"') {
-                    if (i + 1 < len && text[i + 1] == '"') {
-                        if (sb_put(&cur, '"') < 0)
-                            goto oom;
-                        i += 2;
-                        continue;
-                    }
-                    i++;
-                    break;
-                }
-                if (text[i] == '\n')
-                    line++;
-                if (sb_put(&cur, text[i]) < 0)
-                    goto oom;
-                i++;
-            }
-            if (i < len && text[i] != ',' && text[i] != '\n' && text[i] != '\r') {
-                rp_error_set(err, "%s:%zu: unexpected character '%c' after a closing quote", name,
-                             line, text[i]);
-                goto fail;
-            }
-        } else {
-            while (i < len && text[i] != ',' && text[i] != '\n' && text[i] != '\r') {
-                if (text[i] == '"') {
-                    rp_error_set(err, "%s:%zu: stray quote inside an unquoted field", name, line);
-                    goto fail;
-                }
-                if (sb_put(&cur, text[i]) < 0)
-                    goto oom;
-                i++;
-            }
-        }
-        char *f = rp_strdup(cur.s);
-        if (!f || pv_push(&fields, f) < 0)
-            goto oom;
-        row_fields++;
-        if (i < len && text[i] == ',') {
-            i++;
-            if (i >= len || text[i] == '\n' || text[i] == '\r') {
-                /* trailing comma: one more empty field */
-                char *e = rp_strdup("");
-                if (!e || pv_push(&fields, e) < 0)
-                    goto oom;
-                row_fields++;
-            } else {
-                continue;
-            }
-        }
-        /* end of row */
-        if (i < len && text[i] == '\r')
-            i++;
-        if (i < len && text[i] == '\n')
-            i++;
-        line++;
-        at_row_start = 1;
-        if (t->ncols == 0) {
-            t->ncols = row_fields;
-        } else if (row_fields != t->ncols) {
-            rp_error_set(err, "%s:%zu: expected %zu fields as in the header, found %zu", name,
-                         row_line, t->ncols, row_fields);
-            goto fail;
-        } else {
-            if (nlines == caplines) {
-                caplines = caplines ? caplines * 2 : 64;
-                size_t *nl = realloc(lines, caplines * sizeof *nl);
-                if (!nl)
-                    goto oom;
-                lines = nl;
-            }
-            lines[nlines++] = row_line;
-        }
+        p.i = 3;
+    if (read_rows(&p, t, &fields, &lines, &nlines) < 0) {
+        for (size_t k = 0; k < fields.n; k++)
+            free(fields.v[k]);
+        free(fields.v);
+        free(p.cur.s);
+        free(lines);
+        free(t->path);
+        memset(t, 0, sizeof *t);
+        return -1;
     }
-    if (!at_row_start) { /* cannot happen: every row ends above */
-        rp_error_set(err, "%s:%zu: truncated row", name, row_line);
-        goto fail;
-    }
-    if (t->ncols == 0) {
-        rp_error_set(err, "%s: empty file, expected a header line", name);
-        goto fail;
-    }
-    free(cur.s);
+    free(p.cur.s);
     t->header = fields.v;
     t->nrows = nlines;
     t->cells = fields.v + t->ncols;
@@ -186,7 +243,6 @@ int rp_table_parse(rp_table *t, const char *text, size_t len, const char *name, 
     for (size_t c = 0; c < t->ncols; c++) {
         if (!t->header[c][0]) {
             rp_error_set(err, "%s:1: column %zu has an empty name", name, c + 1);
-            fields.v = NULL;
             rp_table_free(t);
             return -1;
         }
@@ -200,17 +256,6 @@ int rp_table_parse(rp_table *t, const char *text, size_t len, const char *name, 
     for (size_t k = 0; k < t->nrows * t->ncols; k++)
         t->num[k] = parse_number(t->cells[k]);
     return 0;
-oom:
-    rp_error_set(err, "%s: out of memory", name);
-fail:
-    for (size_t k = 0; k < fields.n; k++)
-        free(fields.v[k]);
-    free(fields.v);
-    free(cur.s);
-    free(lines);
-    free(t->path);
-    memset(t, 0, sizeof *t);
-    return -1;
 }
 
 int rp_table_load(rp_table *t, const char *path, rp_error *err)

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void rp_axes_heatmap_log(rp_axes *ax, int on)
@@ -12,6 +13,22 @@ void rp_axes_heatmap_log(rp_axes *ax, int on)
     for (size_t i = 0; i < ax->ns; i++)
         if (ax->s[i].kind == S_HEAT)
             ax->s[i].log = on;
+}
+
+int rp_axes_heatmap_points(rp_axes *ax, const unsigned char *mask)
+{
+    for (size_t i = 0; i < ax->ns; i++) {
+        series *s = &ax->s[i];
+        if (s->kind != S_HEAT)
+            continue;
+        free(s->mask);
+        s->mask = malloc(s->nx * s->ny);
+        if (!s->mask)
+            return -1;
+        memcpy(s->mask, mask, s->nx * s->ny);
+        return 0;
+    }
+    return -1;
 }
 
 int rp_axes_heatmap(rp_axes *ax, const double *x, size_t nx, const double *y, size_t ny,
@@ -164,6 +181,31 @@ static rp_color heat_color(const series *s, const heat_scale *hs, double z)
     return rp_cmap_eval(s->cmap, (z - hs->lo) / (hs->hi - hs->lo));
 }
 
+static void draw_contours(const rp_axes *ax, const series *s, cairo_t *cr, const heat_scale *hs);
+
+/* The design points: a dot at each node where a case was run. */
+static void draw_points(const rp_axes *ax, const series *s, cairo_t *cr)
+{
+    if (!s->mask)
+        return;
+    cairo_save(cr);
+    for (int pass = 0; pass < 2; pass++) { /* a white ring, then black: seen on any colour */
+        double r = pass ? 0.6 : 1.15;
+        cairo_new_path(cr);
+        for (size_t j = 0; j < s->ny; j++)
+            for (size_t i = 0; i < s->nx; i++)
+                if (s->mask[j * s->nx + i]) {
+                    double X = rpp_map_x(ax, s->x[i]), Y = rpp_map_y(ax, s->y[j]);
+                    cairo_move_to(cr, X + r, Y);
+                    cairo_arc(cr, X, Y, r, 0, 2 * RP_PI);
+                }
+        cairo_set_source_rgba(cr, pass ? 0.0 : 1.0, pass ? 0.0 : 1.0, pass ? 0.0 : 1.0,
+                              pass ? 0.8 : 0.6);
+        cairo_fill(cr);
+    }
+    cairo_restore(cr);
+}
+
 void rpp_draw_heat(const rp_axes *ax, const series *s, cairo_t *cr, const heat_scale *hs)
 {
     double x0 = rpp_map_x(ax, s->x[0]), x1 = rpp_map_x(ax, s->x[s->nx - 1]);
@@ -211,8 +253,13 @@ void rpp_draw_heat(const rp_axes *ax, const series *s, cairo_t *cr, const heat_s
     cairo_fill(cr);
     cairo_restore(cr);
     cairo_surface_destroy(img);
+    draw_contours(ax, s, cr, hs);
+    draw_points(ax, s, cr);
+}
 
-    /* contour lines: marching squares at the interior band edges */
+/* Contour lines: marching squares at the interior band edges. */
+static void draw_contours(const rp_axes *ax, const series *s, cairo_t *cr, const heat_scale *hs)
+{
     if (hs->nlev < 3 || s->nx < 2 || s->ny < 2)
         return;
     cairo_save(cr);

@@ -104,8 +104,10 @@ void rpi_time_window(const rp_run *r, double *ton, double *tend);
 /* 3-D path + altitude/cross range, then the eight time histories. */
 void rpi_trajectories(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag,
                       const char *what);
-/* A shaped trajectory: path with obstacles, rotor speed and IM angles. */
+/* A shaped trajectory: its flags and the path with its obstacles. */
 void rpi_shaping(rp_ctx *c, rp_run *r, const char *tag);
+/* The control histories (rotor speed, IM angles) of shaped runs on one page. */
+void rpi_shaping_controls(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag);
 void rpi_keyframes(rp_ctx *c, rp_run *const *runs, size_t n);
 /* The report's time: opt->time_s when fixed, else now (-1 for rp_pdf_set_time). */
 long long rpi_time(const rp_options *opt);

@@ -67,7 +67,7 @@ int rpp_collect_legend(const rp_axes *ax, legend_entry *e, int cap)
             continue;
         e[n].st = &s->st;
         e[n].label = s->label;
-        e[n].patch = s->kind == S_ELLIPSE && s->st.fill;
+        e[n].patch = (s->kind == S_ELLIPSE && s->st.fill) || s->kind == S_BAND;
         n++;
     }
     return n;
@@ -91,7 +91,7 @@ int rpp_legend_best(const rp_axes *ax, double w, double h)
         size_t count = 0;
         for (size_t i = 0; i < ax->ns; i++) {
             const series *s = &ax->s[i];
-            if (s->kind == S_LINE) {
+            if (s->kind == S_LINE || s->kind == S_BAND) {
                 for (size_t k = 0; k < s->n; k++) {
                     double X = rpp_map_x(ax, s->x[k]), Y = rpp_map_y(ax, s->y[k]);
                     if (X >= lx && X <= lx + w && Y >= ly && Y <= ly + h)

@@ -30,9 +30,39 @@ void rpp_polyline(cairo_t *cr, const double *x, const double *y, size_t n, rpp_m
     }
 }
 
+/* The area between y (lower) and z (upper), one polygon per run of finite
+ * points. */
+static void draw_band(const rp_axes *ax, const series *s, cairo_t *cr)
+{
+    rp_color c = s->st.color;
+    c.a *= 0.25;
+    rpp_set_color(cr, c);
+    size_t a = 0;
+    while (a < s->n) {
+        while (a < s->n && !(isfinite(s->x[a]) && isfinite(s->y[a]) && isfinite(s->z[a])))
+            a++;
+        size_t b = a;
+        while (b < s->n && isfinite(s->x[b]) && isfinite(s->y[b]) && isfinite(s->z[b]))
+            b++;
+        if (b > a + 1) {
+            cairo_new_path(cr);
+            for (size_t k = a; k < b; k++)
+                cairo_line_to(cr, rpp_map_x(ax, s->x[k]), rpp_map_y(ax, s->z[k]));
+            for (size_t k = b; k-- > a;)
+                cairo_line_to(cr, rpp_map_x(ax, s->x[k]), rpp_map_y(ax, s->y[k]));
+            cairo_close_path(cr);
+            cairo_fill(cr);
+        }
+        a = b;
+    }
+}
+
 void rpp_draw_series(const rp_axes *ax, const series *s, cairo_t *cr)
 {
     switch (s->kind) {
+    case S_BAND:
+        draw_band(ax, s, cr);
+        break;
     case S_LINE: {
         if (s->st.dash != RP_NOLINE) {
             rpp_apply_line(cr, &s->st);

@@ -83,6 +83,7 @@ typedef struct grid {
     double x[MAXU], y[MAXU];
     size_t nx, ny;
     double *z;
+    unsigned char *have; /* a case at the node (the design points) */
 } grid;
 
 static int make_grid(const rp_table *t, const char *xk, const char *yk, const char *zk,
@@ -95,7 +96,8 @@ static int make_grid(const rp_table *t, const char *xk, const char *yk, const ch
     if (g->nx == 0 || g->ny == 0 || cz < 0)
         return -1;
     g->z = malloc(g->nx * g->ny * sizeof *g->z);
-    if (!g->z)
+    g->have = calloc(g->nx * g->ny, 1);
+    if (!g->z || !g->have)
         return -1;
     for (size_t k = 0; k < g->nx * g->ny; k++)
         g->z[k] = NAN;
@@ -108,9 +110,11 @@ static int make_grid(const rp_table *t, const char *xk, const char *yk, const ch
             i++;
         while (j < g->ny && !near(g->y[j], yv))
             j++;
-        if (i < g->nx && j < g->ny)
+        if (i < g->nx && j < g->ny) {
             g->z[j * g->nx + i] = strcmp(row_class(t, r), "no_liftoff") ? rp_table_num(t, r, cz)
                                                                          : NAN;
+            g->have[j * g->nx + i] = 1;
+        }
     }
     return 0;
 }
@@ -137,6 +141,7 @@ static void heat_panel_opt(rp_fig *fig, int idx, const rp_table *t, const char *
         rp_axes_ylim(ax, 0, 1);
     } else {
         rp_axes_heatmap(ax, g.x, g.nx, g.y, g.ny, g.z, cmap, 8, o.zlo, o.zhi, zl);
+        rp_axes_heatmap_points(ax, g.have);
         if (o.log)
             rp_axes_heatmap_log(ax, 1);
         if (o.mark_max) {
@@ -157,6 +162,7 @@ static void heat_panel_opt(rp_fig *fig, int idx, const rp_table *t, const char *
         }
     }
     free(g.z);
+    free(g.have);
 }
 
 static void heat_panel(rp_fig *fig, int idx, const rp_table *t, const char *xk, const char *xl,
@@ -259,6 +265,24 @@ static const char *row_class(const rp_table *t, size_t r)
     return "hop";
 }
 
+/* A swept key's value as a reader says it: "2000 r/min", "IM 6 cm". */
+static const char *key_value(const char *key, double v, char *buf, size_t cap)
+{
+    static const struct {
+        const char *key, *before, *after;
+    } words[] = {{"rotor.speed_rpm", "", " r/min"},        {"vehicle.im_offset_cm", "IM at ", " cm"},
+                 {"vehicle.im_mass_g", "", " g IM"},       {"vehicle.battery_mAh", "", " mAh"},
+                 {"rotor.pulse_s", "", " s pulse"},        {"vehicle.mass_scale", "mass x", ""},
+                 {"wind.speed_mps", "wind ", " m/s"},      {"wind.azimuth_deg", "wind toward ", " deg"}};
+    for (size_t k = 0; k < sizeof words / sizeof words[0]; k++)
+        if (!strcmp(key, words[k].key)) {
+            snprintf(buf, cap, "%s%g%s", words[k].before, v, words[k].after);
+            return buf;
+        }
+    snprintf(buf, cap, "%s = %g", key, v);
+    return buf;
+}
+
 /* Flag the cases that skid or tumble instead of hopping (one line, with
  * the worst example). */
 static void flag_classes(rp_ctx *c, const char *area, const rp_table *t, const char *const *keys,
@@ -281,13 +305,15 @@ static void flag_classes(rp_ctx *c, const char *area, const rp_table *t, const c
         }
         if (!n)
             continue;
-        char where[256] = "";
+        char where[256] = "", what[64];
         size_t used = 0;
         for (size_t k = 0; k < nkeys && used + 40 < sizeof where; k++) {
             int col = rp_table_col(t, keys[k]);
             if (col >= 0)
-                used += (size_t)snprintf(where + used, sizeof where - used, "%s%s = %g",
-                                         used ? ", " : "", keys[k], rp_table_num(t, ex, col));
+                used += (size_t)snprintf(where + used, sizeof where - used, "%s%s",
+                                         used ? ", " : "",
+                                         key_value(keys[k], rp_table_num(t, ex, col), what,
+                                                   sizeof what));
         }
         rpi_flag(c, area, RP_FIND_FLAG,
                  "%zu case%s %s instead of hopping, e.g. %s: %.2g m altitude, %.3g m distance.", n,
@@ -320,12 +346,10 @@ static int on_edge(const rp_table *t, const char *key, double v, double *lo, dou
 #define L_OFF "IM offset (cm)"
 
 /* ---- C2: battery / IM ----------------------------------------------------- */
-static void c2_section(rp_ctx *c, const rp_table *t)
+static void c2_maps(rp_ctx *c, const rp_table *t, double bat, double imm)
 {
-    count_note(c, t);
-    double bat = pick(t, K_BAT, 250), imm = pick(t, K_IMM, 6), off6 = pick(t, K_OFF, 6);
     filter f[2] = {{K_BAT, bat}, {K_IMM, imm}};
-    char title[200], cap[400];
+    char title[200], cap[480];
     snprintf(title, sizeof title, "Single hop: %g mAh, %g g IM", bat, imm);
     rpi_subsection(c, title);
     rp_fig *fig = rp_fig_new(2, 2);
@@ -340,41 +364,53 @@ static void c2_section(rp_ctx *c, const rp_table *t)
     snprintf(cap, sizeof cap,
              "C2: single-hop range, launch pitch, max altitude and total range vs IM offset and "
              "rotor speed (%g mAh battery, %g g IM, 1 s pulse). Filled contours, bilinear between "
-             "cases; hatched: no lift-off (or no case); the cross marks the best total range.",
+             "the swept cases (the dots: the design points); hatched: no lift-off (or no case); "
+             "the cross marks the best total range.",
              bat, imm);
     rpi_emit(c, fig, "c2_maps", 0, cap);
+}
 
-    rp_doc_new_page(c->doc);
-    rpi_subsection(c, "Hops per battery and the optimum per IM mass");
-    /* optimum per IM mass at the chosen battery */
-    double ms[MAXU];
+/* The best total range per IM mass at the battery bat, over offsets and
+ * speeds (NaN where no case is ok). */
+typedef struct c2_best {
+    double ms[MAXU], rpm[MAXU], tr[MAXU], off[MAXU];
+    size_t nm;
+} c2_best;
+
+static void c2_optimum(const rp_table *t, double bat, c2_best *b)
+{
     filter fb[1] = {{K_BAT, bat}};
-    size_t nm = uniq(t, K_IMM, fb, 1, ms);
-    double best_rpm[MAXU], best_tr[MAXU], best_off[MAXU];
+    b->nm = uniq(t, K_IMM, fb, 1, b->ms);
     int cr = rp_table_col(t, K_RPM), ctr = rp_table_col(t, "total_range_m"), co = rp_table_col(t, K_OFF);
-    for (size_t k = 0; k < nm; k++) {
-        best_rpm[k] = best_tr[k] = best_off[k] = NAN;
-        filter fm[2] = {{K_BAT, bat}, {K_IMM, ms[k]}};
+    for (size_t k = 0; k < b->nm; k++) {
+        b->rpm[k] = b->tr[k] = b->off[k] = NAN;
+        filter fm[2] = {{K_BAT, bat}, {K_IMM, b->ms[k]}};
         for (size_t r = 0; r < t->nrows; r++) {
             if (!row_passes(t, r, fm, 2))
                 continue;
             double tr = rp_table_num(t, r, ctr);
-            if (isnan(best_tr[k]) || tr > best_tr[k]) {
-                best_tr[k] = tr;
-                best_rpm[k] = rp_table_num(t, r, cr);
-                best_off[k] = rp_table_num(t, r, co);
+            if (isnan(b->tr[k]) || tr > b->tr[k]) {
+                b->tr[k] = tr;
+                b->rpm[k] = rp_table_num(t, r, cr);
+                b->off[k] = rp_table_num(t, r, co);
             }
         }
     }
-    /* the optimum per IM mass on the edge of the swept speeds or offsets */
+}
+
+/* The optimum on the edge of the swept speeds or offsets: a flag, with the
+ * IM mass of the best total range among those on the edge as the example. */
+static void c2_flags(rp_ctx *c, const rp_table *t, const c2_best *b)
+{
     size_t nedge = 0, kedge = 0, kbest = 0;
     double lo = NAN, hi = NAN, olo = NAN, ohi = NAN;
-    for (size_t k = 0; k < nm; k++) {
-        if (isfinite(best_tr[k]) && (!isfinite(best_tr[kbest]) || best_tr[k] > best_tr[kbest]))
+    for (size_t k = 0; k < b->nm; k++) {
+        if (!isfinite(b->tr[k]))
+            continue;
+        if (!isfinite(b->tr[kbest]) || b->tr[k] > b->tr[kbest])
             kbest = k;
-        if (isfinite(best_tr[k]) && (on_edge(t, K_RPM, best_rpm[k], &lo, &hi) |
-                                     on_edge(t, K_OFF, best_off[k], &olo, &ohi))) {
-            if (!nedge)
+        if (on_edge(t, K_RPM, b->rpm[k], &lo, &hi) | on_edge(t, K_OFF, b->off[k], &olo, &ohi)) {
+            if (!nedge || b->tr[k] > b->tr[kedge])
                 kedge = k;
             nedge++;
         }
@@ -384,43 +420,107 @@ static void c2_section(rp_ctx *c, const rp_table *t)
                  "the best total range lies on the edge of the swept range for %zu of %zu IM "
                  "masses (e.g. %g g IM: %.4g m at %g r/min, %g cm; swept %g-%g r/min, %g-%g cm): "
                  "the true optimum may lie outside.",
-                 nedge, nm, ms[kedge], best_tr[kedge], best_rpm[kedge], best_off[kedge], lo, hi,
+                 nedge, b->nm, b->ms[kedge], b->tr[kedge], b->rpm[kedge], b->off[kedge], lo, hi,
                  olo, ohi);
-    else if (nm)
+    else if (b->nm)
         rpi_flag(c, "C2 battery / IM", RP_FIND_OK,
                  "best total range %.4g m (%g g IM, %g r/min, %g cm), inside the swept ranges.",
-                 best_tr[kbest], ms[kbest], best_rpm[kbest], best_off[kbest]);
+                 b->tr[kbest], b->ms[kbest], b->rpm[kbest], b->off[kbest]);
     static const char *const keys[] = {K_RPM, K_OFF, K_IMM, K_BAT};
     flag_classes(c, "C2 battery / IM", t, keys, 4);
-    fig = rp_fig_new(2, 2);
+}
+
+/* The uncertainty band of the optimum per IM mass: the min..max of the
+ * optimum speed (best_value) and the total range there (best) over the rows
+ * of derived.csv whose group (`per`) holds that IM mass. */
+static size_t c2_band(const rp_table *unc, double *ms, double *slo, double *shi, double *rlo,
+                      double *rhi)
+{
+    int cper = rp_table_col(unc, "per"), cbv = rp_table_col(unc, "best_value"),
+        cb = rp_table_col(unc, "best");
+    size_t n = 0;
+    for (size_t r = 0; r < unc->nrows; r++) {
+        const char *m = strstr(rp_table_str(unc, r, cper), K_IMM "=");
+        double sp = rp_table_num(unc, r, cbv), tr = rp_table_num(unc, r, cb);
+        if (!m || !isfinite(sp) || !isfinite(tr))
+            continue;
+        double mv = strtod(m + strlen(K_IMM "="), NULL);
+        size_t k = 0;
+        while (k < n && !near(ms[k], mv))
+            k++;
+        if (k == n) {
+            if (n == MAXU)
+                continue;
+            ms[n] = mv;
+            slo[n] = shi[n] = sp;
+            rlo[n] = rhi[n] = tr;
+            n++;
+            continue;
+        }
+        slo[k] = fmin(slo[k], sp);
+        shi[k] = fmax(shi[k], sp);
+        rlo[k] = fmin(rlo[k], tr);
+        rhi[k] = fmax(rhi[k], tr);
+    }
+    for (size_t a = 1; a < n; a++) /* by IM mass */
+        for (size_t q = a; q > 0 && ms[q - 1] > ms[q]; q--) {
+            double *v[5] = {ms, slo, shi, rlo, rhi};
+            for (int w = 0; w < 5; w++) {
+                double tmp = v[w][q];
+                v[w][q] = v[w][q - 1];
+                v[w][q - 1] = tmp;
+            }
+        }
+    return n;
+}
+
+static void c2_lines(rp_ctx *c, const rp_table *t, const rp_table *unc, double bat, double imm)
+{
+    double off6 = pick(t, K_OFF, 6);
+    rpi_subsection(c, "Hops per battery and the optimum per IM mass");
+    c2_best b;
+    c2_optimum(t, bat, &b);
+    c2_flags(c, t, &b);
+    rp_fig *fig = rp_fig_new(2, 2);
     rp_axes *a = rp_fig_axes(fig, 0);
     rp_axes_title(a, "hops vs rotor speed, per battery");
     rp_axes_xlabel(a, L_RPM);
     rp_axes_ylabel(a, "hops per battery");
     filter fh[2] = {{K_IMM, imm}, {K_OFF, off6}};
     line_family(a, t, K_RPM, "hops_per_battery", K_BAT, " mAh", fh, 2);
-    rp_axes *b = rp_fig_axes(fig, 1);
-    rp_axes_title(b, "optimum rotor speed per IM mass");
-    rp_axes_xlabel(b, "IM mass (g)");
-    rp_axes_ylabel(b, "optimum rotor speed (r/min)");
+    rp_axes *sp = rp_fig_axes(fig, 1), *d = rp_fig_axes(fig, 2);
+    double um[MAXU], slo[MAXU], shi[MAXU], rlo[MAXU], rhi[MAXU];
+    size_t nu = unc ? c2_band(unc, um, slo, shi, rlo, rhi) : 0;
+    if (nu) {
+        const char *lab = "thrust coeff. \u00B12 %, current exp. \u00B15 %";
+        rp_axes_band(sp, um, slo, shi, nu, rp_cycle(0), lab);
+        rp_axes_band(d, um, rlo, rhi, nu, rp_cycle(1), lab);
+        rp_axes_legend(sp, RP_LEGEND_SE);
+    }
+    rp_axes_title(sp, "optimum rotor speed per IM mass");
+    rp_axes_xlabel(sp, "IM mass (g)");
+    rp_axes_ylabel(sp, "optimum rotor speed (r/min)");
     rp_style st = rp_line_style(0, RP_SOLID);
     st.marker = RP_MARK_CIRCLE;
-    rp_axes_line(b, ms, best_rpm, nm, st, NULL);
-    rp_axes *d = rp_fig_axes(fig, 2);
+    rp_axes_line(sp, b.ms, b.rpm, b.nm, st, nu ? "nominal" : NULL);
     rp_axes_title(d, "best total range per IM mass");
     rp_axes_xlabel(d, "IM mass (g)");
     rp_axes_ylabel(d, "total range (m)");
     st = rp_line_style(1, RP_SOLID);
     st.marker = RP_MARK_SQUARE;
-    rp_axes_line(d, ms, best_tr, nm, st, "at the optimum");
-    for (size_t k = 0; k < nm; k++) {
+    rp_axes_line(d, b.ms, b.tr, b.nm, st, "at the optimum");
+    rp_axes_margin(d, 0.08, 0.08);
+    for (size_t k = 0; k < b.nm; k++) { /* the optimum offset; none without an IM */
         char lab[32];
-        snprintf(lab, sizeof lab, "%g cm", best_off[k]);
-        if (isfinite(best_tr[k]))
-            rp_axes_text(d, ms[k], best_tr[k], lab, 7, RP_CENTER, RP_BOTTOM);
+        snprintf(lab, sizeof lab, "%g cm", b.off[k]);
+        if (isfinite(b.tr[k]) && b.ms[k] > 0)
+            rp_axes_text(d, b.ms[k], b.tr[k], lab, 7, k + 1 == b.nm ? RP_RIGHT : RP_LEFT,
+                         RP_BOTTOM);
     }
+    rp_axes_legend(d, RP_LEGEND_NW);
     rp_axes *e = rp_fig_axes(fig, 3);
     double r4000 = pick(t, K_RPM, 4000);
+    char title[160], cap[900];
     snprintf(title, sizeof title, "total range per battery at %g r/min", r4000);
     rp_axes_title(e, title);
     rp_axes_xlabel(e, L_OFF);
@@ -430,54 +530,34 @@ static void c2_section(rp_ctx *c, const rp_table *t)
     snprintf(cap, sizeof cap,
              "C2: number of hops vs rotor speed for each battery (%g g IM at %g cm); the rotor "
              "speed maximising total range, and that range, per IM mass (%g mAh, optimum over "
-             "offsets and speeds; labels: the optimum offset); total range per battery at %g r/min.",
-             imm, off6, bat, r4000);
+             "offsets and speeds; labels: the optimum offset); total range per battery at %g "
+             "r/min.%s",
+             imm, off6, bat, r4000,
+             nu ? " Shaded: the uncertainty of the optimum, the least and the greatest over the "
+                  "fitted parameters' plausible range, one at a time (thrust coefficient "
+                  "\u00B12 %, current-law exponent \u00B15 %; the c2_uncertainty study at 250 "
+                  "mAh, IM 6 cm forward)."
+                : "");
     rpi_emit(c, fig, "c2_lines", 0, cap);
 }
 
-/* ---- C3: mass ----------------------------------------------------------------- */
-static void c3_section(rp_ctx *c, const rp_table *t)
+static void c2_section(rp_ctx *c, const rp_table *t, const rp_table *unc)
 {
     count_note(c, t);
-    double m[MAXU];
-    size_t nm = uniq(t, K_MS, NULL, 0, m);
-    if (nm == 0) {
-        m[0] = NAN;
-        nm = 1;
-    }
-    size_t shown = nm > 6 ? 6 : nm;
-    rpi_subsection(c, "Total range vs IM offset and rotor speed, per mass");
-    rp_fig *fig = rp_fig_new(3, 2);
-    /* one colour scale for the panels the reader compares */
-    double zlo = INFINITY, zhi = -INFINITY;
-    int ctr0 = rp_table_col(t, "total_range_m");
-    for (size_t r = 0; r < t->nrows; r++) {
-        double v = rp_table_row_ok(t, r) ? rp_table_num(t, r, ctr0) : NAN;
-        if (isfinite(v)) {
-            zlo = fmin(zlo, v);
-            zhi = fmax(zhi, v);
-        }
-    }
-    for (size_t k = 0; k < shown; k++) {
-        filter f[1] = {{K_MS, m[k]}};
-        char title[96];
-        double pct = m[k] <= 2 ? m[k] * 100 : m[k];
-        snprintf(title, sizeof title, "%.0f %% mass", pct);
-        heat_panel_opt(fig, (int)k, t, K_OFF, L_OFF, K_RPM, L_RPM, "total_range_m",
-                       "total range (m)", isnan(m[k]) ? "total range" : title, f, 1, RP_CMAP_MAGMA,
-                       (heat_opt){zlo < zhi ? zlo : 0, zlo < zhi ? zhi : 0, 0, 1});
-    }
-    rpi_emit(c, fig, "c3_maps", 0,
-             "C3: total range vs IM offset and rotor speed for each mass fraction (vehicle and IM "
-             "scaled together), on one colour scale; the cross marks each panel's best total "
-             "range; hatched: no lift-off.");
+    double bat = pick(t, K_BAT, 250), imm = pick(t, K_IMM, 6);
+    c2_maps(c, t, bat, imm);
     rp_doc_new_page(c->doc);
-    rpi_subsection(c, "Optimum per mass");
-    double pct[MAXU], best[MAXU], brpm[MAXU], boff[MAXU];
-    int co3 = rp_table_col(t, K_OFF);
-    int cr = rp_table_col(t, K_RPM), ctr = rp_table_col(t, "total_range_m");
+    c2_lines(c, t, unc, bat, imm);
+}
+
+/* ---- C3: mass ----------------------------------------------------------------- */
+/* The optimum per mass fraction: best total range, its speed and offset. */
+static void c3_optimum(const rp_table *t, const double *m, size_t nm, double *best, double *brpm,
+                       double *boff)
+{
+    int co = rp_table_col(t, K_OFF), cr = rp_table_col(t, K_RPM),
+        ctr = rp_table_col(t, "total_range_m");
     for (size_t k = 0; k < nm; k++) {
-        pct[k] = m[k] <= 2 ? m[k] * 100 : m[k];
         best[k] = brpm[k] = boff[k] = NAN;
         filter f[1] = {{K_MS, m[k]}};
         for (size_t r = 0; r < t->nrows; r++) {
@@ -487,22 +567,32 @@ static void c3_section(rp_ctx *c, const rp_table *t)
             if (isnan(best[k]) || v > best[k]) {
                 best[k] = v;
                 brpm[k] = rp_table_num(t, r, cr);
-                boff[k] = rp_table_num(t, r, co3);
+                boff[k] = rp_table_num(t, r, co);
             }
         }
     }
-    fig = rp_fig_new(1, 2);
-    rp_axes *a = rp_fig_axes(fig, 0), *b = rp_fig_axes(fig, 1);
-    rp_axes_xlabel(a, "mass (% of the 250 mAh, 6 g IM system)");
-    rp_axes_ylabel(a, "best total range (m)");
-    rp_axes_xlabel(b, "mass (% of the 250 mAh, 6 g IM system)");
-    rp_axes_ylabel(b, "optimum rotor speed (r/min)");
-    rp_style st = rp_line_style(0, RP_SOLID);
-    st.marker = RP_MARK_CIRCLE;
-    rp_axes_line(a, pct, best, nm, st, NULL);
-    st = rp_line_style(1, RP_DASHED);
-    st.marker = RP_MARK_SQUARE;
-    rp_axes_line(b, pct, brpm, nm, st, NULL);
+}
+
+static double pct_of(double m)
+{
+    return m <= 2 ? m * 100 : m;
+}
+
+static void c3_section(rp_ctx *c, const rp_table *t)
+{
+    count_note(c, t);
+    double m[MAXU];
+    size_t nm = uniq(t, K_MS, NULL, 0, m);
+    if (nm == 0) {
+        m[0] = NAN;
+        nm = 1;
+    }
+    size_t shown = nm > 7 ? 7 : nm;
+    double pct[MAXU], best[MAXU], brpm[MAXU], boff[MAXU];
+    for (size_t k = 0; k < nm; k++)
+        pct[k] = pct_of(m[k]);
+    c3_optimum(t, m, nm, best, brpm, boff);
+    rpi_subsection(c, "Total range vs IM offset and rotor speed, per mass, and the optimum");
     size_t nedge = 0, kedge = 0;
     double lo = NAN, hi = NAN, olo = NAN, ohi = NAN;
     for (size_t k = 0; k < nm; k++)
@@ -519,7 +609,46 @@ static void c3_section(rp_ctx *c, const rp_table *t)
                  "mass.");
     static const char *const keys[] = {K_MS, K_RPM, K_OFF};
     flag_classes(c, "C3 mass", t, keys, 3);
-    rpi_emit(c, fig, "c3_optimum", 260, "C3: the optimum (over IM offset and rotor speed) per mass.");
+    /* the maps, and the optimum per mass in the panel after them */
+    rp_fig *fig = rp_fig_new((int)(shown + 2) / 2, 2);
+    /* one colour scale for the panels the reader compares */
+    double zlo = INFINITY, zhi = -INFINITY;
+    int ctr0 = rp_table_col(t, "total_range_m");
+    for (size_t r = 0; r < t->nrows; r++) {
+        double v = rp_table_row_ok(t, r) ? rp_table_num(t, r, ctr0) : NAN;
+        if (isfinite(v)) {
+            zlo = fmin(zlo, v);
+            zhi = fmax(zhi, v);
+        }
+    }
+    for (size_t k = 0; k < shown; k++) {
+        filter f[1] = {{K_MS, m[k]}};
+        char title[96];
+        snprintf(title, sizeof title, "%.0f %% mass", pct[k]);
+        heat_panel_opt(fig, (int)k, t, K_OFF, L_OFF, K_RPM, L_RPM, "total_range_m",
+                       "total range (m)", isnan(m[k]) ? "total range" : title, f, 1, RP_CMAP_MAGMA,
+                       (heat_opt){zlo < zhi ? zlo : 0, zlo < zhi ? zhi : 0, 0, 1});
+    }
+    rp_axes *a = rp_fig_axes(fig, (int)shown);
+    rp_axes_title(a, "the optimum per mass");
+    rp_axes_xlabel(a, "mass (% of the 250 mAh, 6 g IM system)");
+    rp_axes_ylabel(a, "best total range (m)");
+    rp_style st = rp_line_style(0, RP_SOLID);
+    st.marker = RP_MARK_CIRCLE;
+    rp_axes_line(a, pct, best, nm, st, NULL);
+    rp_axes_margin(a, 0.12, 0.12);
+    for (size_t k = 0; k < nm; k++) { /* the optimum's rotor speed and offset */
+        char lab[48];
+        snprintf(lab, sizeof lab, "%g r/min, %g cm", brpm[k], boff[k]);
+        if (isfinite(best[k]))
+            rp_axes_text(a, pct[k], best[k], lab, 6.5, k + 1 == nm ? RP_RIGHT : RP_LEFT,
+                         k + 1 == nm ? RP_TOP : RP_BOTTOM); /* the last below the line */
+    }
+    rpi_emit(c, fig, "c3_maps", 0,
+             "C3: total range vs IM offset and rotor speed for each mass fraction (vehicle and IM "
+             "scaled together), on one colour scale; the dots are the swept cases (design "
+             "points), the cross marks each panel's best total range; hatched: no lift-off. Last "
+             "panel: the best total range per mass, labelled with its rotor speed and IM offset.");
 }
 
 /* ---- C4: pulse width ----------------------------------------------------------- */
@@ -576,36 +705,30 @@ static void c4_section(rp_ctx *c, const rp_table *t)
         rp_style st = rp_line_style((int)k, RP_SOLID);
         st.marker = RP_MARK_CIRCLE + (int)(k % 5);
         rp_axes_line(a, xs, ys, nr, st, label);
-        /* r/min on the trade-off points: the first and last, every other between */
-        for (size_t i = 0; k == 0 && i < nr; i++) {
-            if (!isfinite(xs[i]) || !isfinite(ys[i]) || (i % 2 && i + 1 != nr))
+        /* r/min on the trade-off points of the last IM mass (the top curve,
+         * clear of the others): every point */
+        for (size_t i = 0; k + 1 == (nm ? nm : 1) && i < nr; i++) {
+            if (!isfinite(xs[i]) || !isfinite(ys[i]))
                 continue;
             char lab[32];
-            snprintf(lab, sizeof lab, " %g", rpm[i]);
-            rp_axes_text(a, xs[i], ys[i], lab, 6.5, RP_LEFT, RP_BOTTOM);
+            snprintf(lab, sizeof lab, " %g r/min ", rpm[i]);
+            rp_axes_text(a, xs[i], ys[i], lab, 6.5, i + 1 == nr ? RP_RIGHT : RP_LEFT, RP_BOTTOM);
         }
     }
     rp_axes_margin(a, 0.12, 0.1);
     snprintf(cap, sizeof cap,
              "C4: number of hops, total range and max altitude vs pulse width and rotor speed "
-             "(250 mAh, %g g IM at 6 cm); total range vs max altitude at a %g s pulse (points "
-             "along rotor speed, labelled in r/min for the first IM mass), per IM mass.", imm, p2);
+             "(250 mAh, %g g IM at 6 cm; dots: the swept cases); total range vs max altitude at "
+             "a %g s pulse, per IM mass (points along rotor speed, labelled in r/min on the "
+             "heaviest IM's curve; the others follow the same order).", imm, p2);
     rpi_emit(c, fig, "c4_pulse", 0, cap);
 }
 
 /* ---- C5: wind ---------------------------------------------------------------- */
-static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const rp_table *be)
+/* The landing points of every wind speed (rest points from the origin
+ * launch, as the ellipses are fitted); returns the largest distance. */
+static double c5_points(rp_axes *ax, const rp_table *t, const double *ws, size_t nw)
 {
-    count_note(c, t);
-    rpi_subsection(c, "Landing points and dispersion ellipses");
-    rp_fig *fig = rp_fig_new(1, 1);
-    rp_axes *ax = rp_fig_axes(fig, 0);
-    rp_axes_xlabel(ax, "range x (m), initial heading");
-    rp_axes_ylabel(ax, "cross range y (m)");
-    rp_axes_equal(ax, 1);
-    double ws[MAXU];
-    size_t nw = uniq(t, K_WS, NULL, 0, ws);
-    /* landing = rest point from the origin launch, as the ellipses are fitted */
     int cx = rp_table_col(t, "range_m"), cy = rp_table_col(t, "cross_range_m");
     double maxr = 0;
     for (size_t k = 0; k < nw; k++) {
@@ -627,23 +750,33 @@ static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const 
         free(xs);
         free(ys);
     }
-    if (ell) {
-        int e_ws = rp_table_col(ell, "wind_speed_mps"), e_cx = rp_table_col(ell, "center_x_m"),
-            e_cy = rp_table_col(ell, "center_y_m"), e_a = rp_table_col(ell, "semi_major_m"),
-            e_b = rp_table_col(ell, "semi_minor_m"), e_ang = rp_table_col(ell, "angle_deg");
-        for (size_t r = 0; r < ell->nrows; r++) {
-            double w = rp_table_num(ell, r, e_ws);
-            size_t k = 0;
-            while (k < nw && !near(ws[k], w))
-                k++;
-            rp_style st = rp_line_style((int)k, RP_SOLID);
-            st.width = 1.2;
-            rp_axes_ellipse(ax, rp_table_num(ell, r, e_cx), rp_table_num(ell, r, e_cy),
-                            rp_table_num(ell, r, e_a), rp_table_num(ell, r, e_b),
-                            rp_table_num(ell, r, e_ang), st, NULL);
-        }
+    return maxr;
+}
+
+/* The fitted ellipses, each in its wind speed's colour. */
+static void c5_ellipses(rp_axes *ax, const rp_table *ell, const double *ws, size_t nw)
+{
+    int e_ws = rp_table_col(ell, "wind_speed_mps"), e_cx = rp_table_col(ell, "center_x_m"),
+        e_cy = rp_table_col(ell, "center_y_m"), e_a = rp_table_col(ell, "semi_major_m"),
+        e_b = rp_table_col(ell, "semi_minor_m"), e_ang = rp_table_col(ell, "angle_deg");
+    for (size_t r = 0; r < ell->nrows; r++) {
+        double w = rp_table_num(ell, r, e_ws);
+        size_t k = 0;
+        while (k < nw && !near(ws[k], w))
+            k++;
+        rp_style st = rp_line_style((int)k, RP_SOLID);
+        st.width = 1.2;
+        rp_axes_ellipse(ax, rp_table_num(ell, r, e_cx), rp_table_num(ell, r, e_cy),
+                        rp_table_num(ell, r, e_a), rp_table_num(ell, r, e_b),
+                        rp_table_num(ell, r, e_ang), st, NULL);
     }
-    /* start point and wind directions (azimuth from +x toward +y) */
+}
+
+/* Start point, still-air landing point and the wind directions (azimuth
+ * from +x toward +y), arrows of length L. */
+static void c5_marks(rp_axes *ax, const rp_table *t, const double *ws, size_t nw, double L)
+{
+    int cx = rp_table_col(t, "range_m"), cy = rp_table_col(t, "cross_range_m");
     double zx = 0, zy = 0;
     rp_axes_scatter(ax, &zx, &zy, 1, RP_MARK_DIAMOND, rp_rgb(0, 0, 0), 8, "start");
     /* still air: the rows at 0 m/s when the study has them, else the mean
@@ -669,7 +802,6 @@ static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const 
     }
     double azs[MAXU];
     size_t na = uniq(t, K_WAZ, NULL, 0, azs);
-    double L = maxr > 0 ? maxr * 0.25 : 0.5;
     rp_style ast;
     memset(&ast, 0, sizeof ast);
     ast.color = rp_rgb(0.4, 0.4, 0.4);
@@ -683,86 +815,154 @@ static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const 
         char lab[32];
         snprintf(lab, sizeof lab, "%g\u00B0", azs[k]);
         double ca = cos(a), sa = sin(a);
-        rp_axes_text(ax, 1.12 * L * ca, 1.12 * L * sa, lab, 7,
-                     ca > 0.5 ? RP_LEFT : ca < -0.5 ? RP_RIGHT : RP_CENTER,
-                     sa > 0.5 ? RP_BOTTOM : sa < -0.5 ? RP_TOP : RP_MIDDLE);
+        /* above a horizontal arrow's head, beyond a vertical one's: inside
+         * the data's extent, so never cut by the frame */
+        if (fabs(sa) < 0.5)
+            rp_axes_text(ax, 0.85 * L * ca, 0.08 * L, lab, 7, RP_CENTER, RP_BOTTOM);
+        else
+            rp_axes_text(ax, 0, 1.12 * L * sa, lab, 7, RP_CENTER, sa > 0 ? RP_BOTTOM : RP_TOP);
         first = 0;
     }
+}
+
+/* The fitted ellipses as a table, and a flag for a residual far above its
+ * neighbours' (the fit, or the sweep, is suspect there). */
+static void c5_ellipse_table(rp_ctx *c, const rp_table *ell)
+{
+    int cols[8] = {rp_table_col(ell, "wind_speed_mps"), rp_table_col(ell, "n_points"),
+                   rp_table_col(ell, "center_x_m"),     rp_table_col(ell, "center_y_m"),
+                   rp_table_col(ell, "semi_major_m"),   rp_table_col(ell, "semi_minor_m"),
+                   rp_table_col(ell, "angle_deg"),      rp_table_col(ell, "residual_m")};
+    const char *hdr[] = {"wind (m/s)", "points", "centre x (m)", "centre y (m)",
+                         "semi-major (m)", "semi-minor (m)", "angle (deg)", "residual (m)"};
+    size_t ne = ell->nrows;
+    char **cells = calloc(ne * 8 + 1, sizeof *cells);
+    double *res = calloc(ne + 1, sizeof *res);
+    for (size_t r = 0; cells && res && r < ne; r++) {
+        for (int k = 0; k < 8; k++) {
+            char v[64];
+            double x = rp_table_num(ell, r, cols[k]);
+            snprintf(v, sizeof v, isnan(x) ? "-" : k == 1 ? "%.0f" : "%.3g", x);
+            if ((k == 2 || k == 3 || k == 6) && fabs(x) < 5e-4) /* 1e-7 m is a zero */
+                snprintf(v, sizeof v, "0");
+            cells[r * 8 + (size_t)k] = rp_strdup(v);
+        }
+        res[r] = rp_table_num(ell, r, cols[7]);
+    }
+    if (cells && res)
+        rp_doc_table(c->doc, 8, NULL, hdr, (const char *const *)cells, ne, 7.5, NULL, NULL);
+    size_t worst = 0, flagged = 0;
+    for (size_t r = 0; cells && res && r < ne; r++) {
+        double nb = 0;
+        int nn = 0;
+        if (r > 0 && isfinite(res[r - 1])) {
+            nb += res[r - 1];
+            nn++;
+        }
+        if (r + 1 < ne && isfinite(res[r + 1])) {
+            nb += res[r + 1];
+            nn++;
+        }
+        if (isfinite(res[r]) && (!isfinite(res[worst]) || res[r] > res[worst]))
+            worst = r;
+        if (nn && isfinite(res[r]) && res[r] > 3 * nb / nn && res[r] > 0.02 && ++flagged)
+            rpi_flag(c, "C5 wind", RP_FIND_FLAG,
+                     "the ellipse at %g m/s fits its landing points with a residual of %.3g m, "
+                     "%.0f times its neighbours' (%.3g m): the landing points are not an "
+                     "ellipse there.",
+                     rp_table_num(ell, r, cols[0]), res[r], res[r] / (nb / nn), nb / nn);
+    }
+    if (ne && res && !flagged && isfinite(res[worst]))
+        rpi_flag(c, "C5 wind", RP_FIND_OK,
+                 "%zu dispersion ellipses fitted; the largest residual %.3g m (at %g m/s).", ne,
+                 res[worst], rp_table_num(ell, worst, cols[0]));
+    for (size_t k = 0; cells && k < ne * 8; k++)
+        free(cells[k]);
+    free(cells);
+    free(res);
+}
+
+/* The dispersion's growth with the wind: the fitted semi-axes per speed. */
+static void c5_axes_panel(rp_axes *a, const rp_table *ell)
+{
+    rp_axes_title(a, "dispersion vs wind speed");
+    rp_axes_xlabel(a, "wind speed (m/s)");
+    rp_axes_ylabel(a, "ellipse semi-axis (m)");
+    int cw = rp_table_col(ell, "wind_speed_mps");
+    static const char *const cols[2] = {"semi_major_m", "semi_minor_m"};
+    static const char *const labs[2] = {"semi-major", "semi-minor"};
+    for (int k = 0; k < 2; k++) {
+        double xs[MAXU], ys[MAXU];
+        size_t n = 0;
+        int cc = rp_table_col(ell, cols[k]);
+        for (size_t r = 0; r < ell->nrows && n < MAXU; r++, n++) {
+            xs[n] = rp_table_num(ell, r, cw);
+            ys[n] = rp_table_num(ell, r, cc);
+        }
+        rp_style st = rp_line_style(k, k ? RP_DASHED : RP_SOLID);
+        st.marker = k ? RP_MARK_SQUARE : RP_MARK_CIRCLE;
+        rp_axes_line(a, xs, ys, n, st, labs[k]);
+    }
+    rp_axes_legend(a, RP_LEGEND_NW);
+}
+
+static void c5_breakeven(rp_ctx *c, const rp_table *be, const rp_table *ell)
+{
+    rp_fig *f2 = rp_fig_new(1, ell ? 2 : 1);
+    rp_axes *b = rp_fig_axes(f2, 0);
+    rp_axes_title(b, "break-even head wind");
+    rp_axes_xlabel(b, "IM mass (g), at 6 cm");
+    rp_axes_ylabel(b, "head wind to land at the start (m/s)");
+    int cm = rp_table_col(be, "im_mass_g"), ch = rp_table_col(be, "head_wind_mps");
+    double xs[MAXU], ys[MAXU];
+    size_t n = 0;
+    for (size_t r = 0; r < be->nrows && n < MAXU; r++) {
+        xs[n] = rp_table_num(be, r, cm);
+        ys[n] = rp_table_num(be, r, ch);
+        n++;
+    }
+    rp_style st = rp_line_style(3, RP_SOLID);
+    st.marker = RP_MARK_CIRCLE;
+    rp_axes_line(b, xs, ys, n, st, NULL);
+    if (ell)
+        c5_axes_panel(rp_fig_axes(f2, 1), ell);
+    rpi_emit(c, f2, "c5_breakeven", 340,
+             ell ? "C5: the head wind at which the vehicle lands where it started, per IM mass "
+                   "(root search on the wind speed); the fitted ellipses' semi-axes per wind "
+                   "speed (the table above)."
+                 : "C5: the head wind at which the vehicle lands where it started, per IM mass "
+                   "(root search on the wind speed).");
+}
+
+static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const rp_table *be)
+{
+    count_note(c, t);
+    rpi_subsection(c, "Landing points and dispersion ellipses");
+    rp_fig *fig = rp_fig_new(1, 1);
+    rp_axes *ax = rp_fig_axes(fig, 0);
+    rp_axes_xlabel(ax, "range x (m), initial heading");
+    rp_axes_ylabel(ax, "cross range y (m)");
+    rp_axes_equal(ax, 1);
+    double ws[MAXU];
+    size_t nw = uniq(t, K_WS, NULL, 0, ws);
+    double maxr = c5_points(ax, t, ws, nw);
+    if (ell)
+        c5_ellipses(ax, ell, ws, nw);
+    c5_marks(ax, t, ws, nw, maxr > 0 ? maxr * 0.25 : 0.5);
     rp_axes_legend(ax, RP_LEGEND_OUTSIDE);
     rpi_emit(c, fig, "c5_dispersion", 470,
              "C5: landing points for each wind speed (all azimuths), the least-squares dispersion "
              "ellipse of each wind speed drawn from its fitted centre, semi-axes and orientation, "
              "the start point, the still-air landing point and the directions the wind blows "
              "toward (azimuth from +x toward +y). 250 mAh, 10 g IM at 6 cm, 1 s at 4000 r/min.");
+    rp_doc_new_page(c->doc);
     if (ell) {
-        int e_ws = rp_table_col(ell, "wind_speed_mps"), e_n = rp_table_col(ell, "n_points"),
-            e_cx = rp_table_col(ell, "center_x_m"), e_cy = rp_table_col(ell, "center_y_m"),
-            e_a = rp_table_col(ell, "semi_major_m"), e_b = rp_table_col(ell, "semi_minor_m"),
-            e_ang = rp_table_col(ell, "angle_deg"), e_res = rp_table_col(ell, "residual_m");
-        const char *hdr[] = {"wind (m/s)", "points", "centre x (m)", "centre y (m)",
-                             "semi-major (m)", "semi-minor (m)", "angle (deg)", "residual (m)"};
-        size_t ne = ell->nrows;
-        char **cells = calloc(ne * 8 + 1, sizeof *cells);
-        double *res = calloc(ne + 1, sizeof *res);
-        for (size_t r = 0; cells && res && r < ne; r++) {
-            int cols[8] = {e_ws, e_n, e_cx, e_cy, e_a, e_b, e_ang, e_res};
-            for (int k = 0; k < 8; k++) {
-                char v[64];
-                double x = rp_table_num(ell, r, cols[k]);
-                snprintf(v, sizeof v, isnan(x) ? "-" : k == 1 ? "%.0f" : "%.3g", x);
-                if ((k == 2 || k == 3 || k == 6) && fabs(x) < 5e-4) /* 1e-7 m is a zero */
-                    snprintf(v, sizeof v, "0");
-                cells[r * 8 + (size_t)k] = rp_strdup(v);
-            }
-            res[r] = rp_table_num(ell, r, e_res);
-        }
-        if (cells && res)
-            rp_doc_table(c->doc, 8, NULL, hdr, (const char *const *)cells, ne, 7.5, NULL, NULL);
-        /* a residual far above its neighbours': the fit (or the sweep) is suspect */
-        for (size_t r = 0; cells && res && r < ne; r++) {
-            double nb = 0;
-            int nn = 0;
-            if (r > 0 && isfinite(res[r - 1])) {
-                nb += res[r - 1];
-                nn++;
-            }
-            if (r + 1 < ne && isfinite(res[r + 1])) {
-                nb += res[r + 1];
-                nn++;
-            }
-            if (nn && isfinite(res[r]) && res[r] > 3 * nb / nn && res[r] > 0.02)
-                rpi_flag(c, "C5 wind", RP_FIND_FLAG,
-                         "the ellipse at %g m/s fits its landing points with a residual of %.3g m, "
-                         "%.0f times its neighbours' (%.3g m): the landing points are not an "
-                         "ellipse there.",
-                         rp_table_num(ell, r, e_ws), res[r], res[r] / (nb / nn), nb / nn);
-        }
-        for (size_t k = 0; cells && k < ne * 8; k++)
-            free(cells[k]);
-        free(cells);
-        free(res);
+        rpi_subsection(c, "Dispersion ellipses");
+        c5_ellipse_table(c, ell);
     }
     if (be) {
         rpi_subsection(c, "Break-even head wind");
-        rp_fig *f2 = rp_fig_new(1, 1);
-        rp_axes *b = rp_fig_axes(f2, 0);
-        rp_axes_title(b, "break-even head wind");
-        rp_axes_xlabel(b, "IM mass (g), at 6 cm");
-        rp_axes_ylabel(b, "head wind to land at the start (m/s)");
-        int cm = rp_table_col(be, "im_mass_g"), ch = rp_table_col(be, "head_wind_mps");
-        double xs[MAXU], ys[MAXU];
-        size_t n = 0;
-        for (size_t r = 0; r < be->nrows && n < MAXU; r++) {
-            xs[n] = rp_table_num(be, r, cm);
-            ys[n] = rp_table_num(be, r, ch);
-            n++;
-        }
-        rp_style st = rp_line_style(3, RP_SOLID);
-        st.marker = RP_MARK_CIRCLE;
-        rp_axes_line(b, xs, ys, n, st, NULL);
-        rpi_emit(c, f2, "c5_breakeven", 220,
-                 "C5: the head wind at which the vehicle lands where it started, per IM mass (root "
-                 "search on the wind speed).");
+        c5_breakeven(c, be, ell);
     }
 }
 
@@ -776,6 +976,16 @@ static void c7_study(rp_ctx *c, const rp_table *t)
     rp_axes_xlabel(a, L_RPM);
     rp_axes_ylabel(a, "max altitude (m)");
     line_family(a, t, K_RPM, "max_altitude_m", K_PULSE, " s pulse", NULL, 0);
+    static const char *const keys[] = {K_RPM, K_PULSE};
+    flag_classes(c, "C7 altitude study", t, keys, 2);
+    int ca = rp_table_col(t, "max_altitude_m");
+    double amax = NAN;
+    for (size_t r = 0; r < t->nrows; r++)
+        if (rp_table_row_ok(t, r) && !(rp_table_num(t, r, ca) <= amax))
+            amax = rp_table_num(t, r, ca);
+    rpi_flag(c, "C7 altitude study", RP_FIND_OK,
+             "max altitude rises with rotor speed and pulse width, up to %.3g m over the swept "
+             "cases.", amax);
     rpi_emit(c, fig, "c7_altitude", 280, "C7: max altitude vs rotor speed, one line per pulse width (validation vehicle).");
 }
 
@@ -872,8 +1082,8 @@ static void validation_section(rp_ctx *c, const rp_table *t)
              "%zu published quantities: %zu within tolerance, %zu outside, %zu informational rows "
              "outside theirs (grey: tensions between the papers' own numbers, shown but not "
              "required). paper: the published value; model: ours; relative errors in per cent, "
-             "absolute ones in the quantity's unit, as rotochute validate states them (from %s).",
-             t->nrows, pass, fail, info, t->path);
+             "absolute ones in the quantity's unit, as rotochute validate states them.",
+             t->nrows, pass, fail, info);
     rp_doc_paragraph(c->doc, buf, 9);
     /* per case: the worst deviation, for the Findings page */
     for (int k = 0; k < p->ncase; k++) {
@@ -927,8 +1137,8 @@ static void validation_section(rp_ctx *c, const rp_table *t)
 typedef struct paper {
     rp_run runs[6];
     int have[6];
-    rp_table c2, c3, c4, c5, c7, ell, be, val;
-    int hc2, hc3, hc4, hc5, hc7, hell, hbe, hval;
+    rp_table c2, c3, c4, c5, c7, ell, be, val, unc;
+    int hc2, hc3, hc4, hc5, hc7, hell, hbe, hval, hunc;
     rp_pub pub;
 } paper;
 
@@ -945,6 +1155,7 @@ static void paper_free(paper *p)
     if (p->hell) rp_table_free(&p->ell);
     if (p->hbe) rp_table_free(&p->be);
     if (p->hval) rp_table_free(&p->val);
+    if (p->hunc) rp_table_free(&p->unc);
 }
 
 static int load_plain(rp_table *t, const char *path, const char *const *need, size_t n,
@@ -1009,7 +1220,7 @@ static void paper_body(rp_ctx *c, void *arg)
         rpi_summary_table(c, sys, ns);
         for (size_t k = 0; k < ns; k++)
             rpi_run_findings(c, sys[k]);
-        rp_doc_new_page(c->doc);
+        /* the path below the table when the page has room for it */
         rpi_trajectories(c, sys, ns, "c1", "Systems 1 (solid) and 2 (dashed)");
     } else {
         missing(c, "the system 1 and system 2 runs");
@@ -1017,7 +1228,7 @@ static void paper_body(rp_ctx *c, void *arg)
 
     rpi_section(c, "C2. Battery and internal-mass study");
     if (p->hc2)
-        c2_section(c, &p->c2);
+        c2_section(c, &p->c2, p->hunc ? &p->unc : NULL);
     else
         missing(c, "C2 results");
     rpi_section(c, "C3. Mass study");
@@ -1045,6 +1256,15 @@ static void paper_body(rp_ctx *c, void *arg)
         rpi_shaping(c, &p->runs[5], "c6_over");
     } else {
         missing(c, "the shaping_over run");
+    }
+    rp_run *sh[2];
+    size_t nsh = 0;
+    for (int k = 4; k < 6; k++)
+        if (p->have[k])
+            sh[nsh++] = &p->runs[k];
+    if (nsh) {
+        rp_doc_new_page(c->doc);
+        rpi_shaping_controls(c, sh, nsh, "c6");
     }
     rpi_section(c, "C7. JGCD 2009: validation hop and hop sequence");
     if (p->have[2]) {
@@ -1115,6 +1335,14 @@ int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *
     if (in->c7_results && !(p.hc7 = !load_study(&p.c7, in->c7_results, need_c7, 2, err))) goto fail;
     if (in->c5_ellipses && !(p.hell = !load_plain(&p.ell, in->c5_ellipses, need_ell, 6, err))) goto fail;
     if (in->c5_breakeven && !(p.hbe = !load_plain(&p.be, in->c5_breakeven, need_be, 2, err))) goto fail;
+    static const char *const need_unc[] = {"best_value", "best"};
+    if (in->c2_uncertainty) {
+        if (load_plain(&p.unc, in->c2_uncertainty, need_unc, 2, err) < 0)
+            goto fail;
+        p.hunc = 1;
+        if (rp_table_require(&p.unc, (const char *const[]){"per"}, 1, err) < 0)
+            goto fail;
+    }
     if (in->validation_csv) {
         if (rp_table_load(&p.val, in->validation_csv, err) < 0)
             goto fail;

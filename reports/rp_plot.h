@@ -98,6 +98,10 @@ int rp_axes_line(rp_axes *ax, const double *x, const double *y, size_t n, rp_sty
                  const char *label);
 int rp_axes_scatter(rp_axes *ax, const double *x, const double *y, size_t n, int marker,
                     rp_color c, double size_pt, const char *label);
+/* Band: the area between ylo[k] and yhi[k] along x, filled in c at alpha
+ * 0.25 (a NaN point breaks it); a patch in the legend. */
+int rp_axes_band(rp_axes *ax, const double *x, const double *ylo, const double *yhi, size_t n,
+                 rp_color c, const char *label);
 /* Ellipse: centre, semi-axes, major axis at angle_deg from +x toward +y. */
 int rp_axes_ellipse(rp_axes *ax, double cx, double cy, double a, double b, double angle_deg,
                     rp_style st, const char *label);
@@ -118,6 +122,11 @@ int rp_axes_heatmap(rp_axes *ax, const double *x, size_t nx, const double *y, si
  * 10^k; values <= 0 hatched). Call after rp_axes_heatmap. NaN cells are
  * always hatched, never a colour of the scale. */
 void rp_axes_heatmap_log(rp_axes *ax, int on);
+
+/* The heat map's design points: a small dot at every node (x[i], y[j]) with
+ * mask[j * nx + i] != 0 (a case was run there; its value may be NaN). Call
+ * after rp_axes_heatmap. Drawn as part of the map, clipped to its frame. */
+int rp_axes_heatmap_points(rp_axes *ax, const unsigned char *mask);
 
 /* ---- oblique 3-D axes -------------------------------------------------- */
 typedef struct rp_axes3d rp_axes3d;

@@ -56,6 +56,7 @@ typedef struct series {
     double e[6]; /* ellipse cx cy a b angle; text size; cylinder cx cy r z0 h; box lo, hi */
     int cmap, levels, ha, va, log;
     double zlo, zhi;
+    unsigned char *mask; /* heat map: nx * ny, the nodes with a case (design points) */
 } series;
 
 struct rp_axes {

@@ -171,7 +171,8 @@ void rpi_flag(rp_ctx *c, const char *area, int level, const char *fmt, ...)
     /* on the page: a framed box, red for a flag, amber for a note */
     rp_doc *d = c->doc;
     char shown[400];
-    snprintf(shown, sizeof shown, "%s %s", level == RP_FIND_FLAG ? "\u26A0 Flag:" : "Note:", text);
+    snprintf(shown, sizeof shown, "%s (%s): %s", level == RP_FIND_FLAG ? "\u26A0 Flag" : "Note",
+             area, text);
     double w = RP_PAGE_W - 2 * RP_MARGIN, h = rp_text_wrapped(rp_doc_cr(d), 0, 0, shown, 8.5, 0,
                                                              w - 14, 0) + 8;
     rp_doc_need(d, h + 6);
@@ -490,7 +491,7 @@ void rpi_param_compare(rp_ctx *c, rp_run *const *runs, size_t n)
     qsort(keys, nk, sizeof *keys, cmp_cstr);
     size_t nc = n + 1, rows = 0, same = 0;
     char **cells = calloc((2 * nk + 1) * nc, sizeof *cells);
-    char same_sec[512] = "", prev_sec[64] = "";
+    char same_sec[512] = "", prev_sec[64] = "\001"; /* no section yet: top-level keys get one */
     size_t sused = 0;
     for (size_t k = 0; cells && k < nk; k++) {
         char vals[8][160];
@@ -586,13 +587,16 @@ void rpi_param_tables(rp_ctx *c, rp_run *runs, size_t n)
 }
 
 /* ---- figures of merit ---------------------------------------------------- */
-/* History column over [t0, t1] (and powered only): extreme (sign +1 max,
- * -1 min), its time in *at; NaN when the column is absent. */
-static double hist_extreme(const rp_run *r, const char *col, double t0, double t1, int powered,
+/* History column over [t0, t1] and where cond holds (COND_POWERED: the
+ * rotor powered; COND_CLIMBING: the climb rate -vz positive, as validate
+ * reads "while climbing"): extreme (sign +1 max, -1 min), its time in *at;
+ * NaN when the column is absent. */
+enum { COND_NONE = 0, COND_POWERED, COND_CLIMBING };
+static double hist_extreme(const rp_run *r, const char *col, double t0, double t1, int cond,
                            int sign, double *at)
 {
     int ct = rp_table_col(&r->hist, "t_s"), cv = rp_table_col(&r->hist, col),
-        cp = rp_table_col(&r->hist, "powered");
+        cp = rp_table_col(&r->hist, cond == COND_CLIMBING ? "vz_mps" : "powered");
     double best = NAN;
     if (at)
         *at = NAN;
@@ -602,7 +606,9 @@ static double hist_extreme(const rp_run *r, const char *col, double t0, double t
         double t = rp_table_num(&r->hist, i, ct), v = rp_table_num(&r->hist, i, cv);
         if (!(t >= t0 && t <= t1) || isnan(v))
             continue;
-        if (powered && cp >= 0 && rp_table_num(&r->hist, i, cp) < 0.5)
+        if (cond == COND_POWERED && cp >= 0 && rp_table_num(&r->hist, i, cp) < 0.5)
+            continue;
+        if (cond == COND_CLIMBING && !(rp_table_num(&r->hist, i, cp) < 0))
             continue;
         if (isnan(best) || sign * v > sign * best) {
             best = v;
@@ -652,53 +658,26 @@ double rpi_fom(const rp_run *r, const rp_json *hop, const char *key)
     if (!strcmp(key, "t_peak_thrust_after_on_s"))
         return rp_json_num(hop, "t_peak_thrust_s", NAN) - ton;
     if (!strcmp(key, "max_body_u_mps"))
-        return hist_extreme(r, "u_mps", ton, t1, 0, 1, NULL);
+        return hist_extreme(r, "u_mps", ton, t1, COND_NONE, 1, NULL);
     if (!strcmp(key, "min_body_u_mps"))
-        return hist_extreme(r, "u_mps", ton, t1, 0, -1, NULL);
+        return hist_extreme(r, "u_mps", ton, t1, COND_NONE, -1, NULL);
+    if (!strcmp(key, "max_body_u_climbing_mps")) /* in flight, while climbing */
+        return hist_extreme(r, "u_mps", ttd - rp_json_num(hop, "flight_time_s", NAN), t1,
+                            COND_CLIMBING, 1, NULL);
     if (!strcmp(key, "body_u_touchdown_mps"))
-        return hist_at(r, "u_mps", ttd);
+        return rp_json_get(hop, "touchdown_body_u_mps") ? rp_json_num(hop, "touchdown_body_u_mps", NAN)
+                                                         : hist_at(r, "u_mps", ttd);
     if (!strcmp(key, "max_heading_speed_mps"))
         return rp_json_num(hop, "max_forward_velocity_mps", NAN);
     return NAN;
 }
 
 typedef struct fom_row {
-    const char *key, *label, *pub; /* pub: the validation quantity's first words */
-    int when; /* 1: only when summary.json has max_body_u_powered_mps, 2: only when not */
+    const char *key, *label;
+    const char *pub, *pub2; /* the validation quantities' first words (pub2 may be NULL) */
 } fom_row;
 
-/* The papers compare body u while powered (physics issue 15); an engine
- * that does not write it yet is compared over the flight, as its validate does. */
-static int has_powered_u(const rp_run *r)
-{
-    return rp_json_get(r->summary, "max_body_u_powered_mps") != NULL;
-}
-
-static const fom_row fom_rows[] = {
-    {"launch_pitch_deg", "launch pitch (deg)", "launch pitch", 0},
-    {"max_altitude_m", "max altitude, gain above launch (m)", "max altitude", 0},
-    {"t_max_altitude_after_on_s", "time of max altitude after power-on (s)", "time of max altitude after power-on", 0},
-    {"range_m", "range, launch to rest (m)", "range", 0},
-    {"distance_m", "distance, launch to rest (m)", "distance", 0},
-    {"cross_range_m", "cross range (m)", NULL, 0},
-    {"flight_time_s", "flight time (s)", "flight time", 0},
-    {"min_pitch_powered_deg", "min pitch while powered (deg)", "min pitch while powered", 0},
-    {"max_pitch_deg", "max pitch in flight (deg)", "max pitch in flight", 0},
-    {"max_body_u_powered_mps", "max forward velocity, body u, powered (m/s)", "max forward velocity", 1},
-    {"max_body_u_mps", "max forward velocity, body u, over the flight (m/s)", "max forward velocity", 2},
-    {"min_body_u_mps", "min forward velocity, body u (m/s)", "min forward velocity", 0},
-    {"body_u_touchdown_mps", "body u at touchdown (m/s)", "forward velocity at touchdown", 0},
-    {"max_heading_speed_mps", "max horizontal speed along the heading (m/s)", NULL, 0},
-    {"max_climb_rate_mps", "max climb rate (m/s)", "max climb rate", 0},
-    {"touchdown_speed_mps", "touchdown speed (m/s)", "touchdown speed", 0},
-    {"peak_thrust_N", "peak thrust (N)", "peak thrust", 0},
-    {"t_peak_thrust_after_on_s", "time of peak thrust after power-on (s)", "time of peak thrust after power-on", 0},
-    {"peak_power_W", "peak power (W)", "peak power", 0},
-    {"charge_mAh", "charge per hop (mAh)", NULL, 0},
-    {"hops_per_battery", "hops per battery", "hops per battery", 0},
-    {"total_range_m", "total range (m)", "total range", 0},
-    {"yaw_change_deg", "yaw change (deg)", NULL, 0},
-};
+#include "rp_fom.inc" /* fom_rows[], per_hop_rows[], pub_marks[] (data) */
 
 void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
 {
@@ -736,14 +715,12 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
             any |= !isnan(x);
             row[1 + i * per] = rp_strdup(v);
             if (pub) {
-                int w = fom_rows[r].when;
-                if (fom_rows[r].pub && (!w || (w == 1) == has_powered_u(runs[i]))) {
-                    rpi_pub_cell(c->pub, runs[i]->name, 0, fom_rows[r].pub, v, sizeof v);
-                    /* a sequence's paper numbers are per hop: hop 1's here */
-                    if (!strcmp(v, "-"))
-                        rpi_pub_cell(c->pub, runs[i]->name, 1, fom_rows[r].pub, v, sizeof v);
-                } else {
-                    snprintf(v, sizeof v, "-");
+                snprintf(v, sizeof v, "-");
+                /* a sequence's paper numbers are per hop: hop 1's here */
+                for (int q = 0; q < 4 && !strcmp(v, "-"); q++) {
+                    const char *pq = q % 2 ? fom_rows[r].pub2 : fom_rows[r].pub;
+                    if (pq)
+                        rpi_pub_cell(c->pub, runs[i]->name, q / 2, pq, v, sizeof v);
                 }
                 any |= strcmp(v, "-") != 0;
                 row[2 + i * per] = rp_strdup(v);
@@ -767,15 +744,8 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
         const rp_json *hops = rp_json_get(runs[i]->summary, "hops");
         if (!hops || hops->type != RP_JARR || hops->n < 2)
             continue;
-        static const fom_row hk[] = {
-            {"max_altitude_m", "max alt. (m)", "max altitude", 0},
-            {"distance_m", "distance (m)", "distance", 0},
-            {"hops_per_battery", "hops/batt.", "hops per battery", 0},
-            {"total_range_m", "total (m)", "total range", 0},
-            {"launch_pitch_deg", "launch (deg)", NULL, 0},
-            {"yaw_change_deg", "yaw (deg)", NULL, 0},
-        };
-        size_t nk = sizeof hk / sizeof hk[0], hc = 1;
+        const fom_row *hk = per_hop_rows;
+        size_t nk = sizeof per_hop_rows / sizeof per_hop_rows[0], hc = 1;
         const char *h2[16] = {"hop"};
         char hb[16][64];
         for (size_t k = 0; k < nk; k++) {
@@ -987,30 +957,6 @@ typedef struct hist_panel {
     int from_launch; /* minus the value at t = 0 (range: from the launch point) */
 } hist_panel;
 
-/* The papers' points on a history panel: quantity, panel, where in time */
-enum { AT_MAX = 0, AT_MIN, AT_END, AT_TOUCHDOWN, AT_ZERO };
-typedef struct pub_mark {
-    const char *quantity, *time_quantity;
-    int panel, at, powered;
-    double sign;
-} pub_mark;
-
-static const pub_mark pub_marks[] = {
-    {"range", NULL, 0, AT_END, 0, 1},
-    {"max altitude", "time of max altitude after power-on", 1, AT_MAX, 0, 1},
-    {"launch pitch", NULL, 2, AT_ZERO, 0, 1},
-    {"min pitch while powered", NULL, 2, AT_MIN, 1, 1},
-    {"max pitch in flight", NULL, 2, AT_MAX, 0, 1},
-    {"max forward velocity", NULL, 3, AT_MAX, 1, 1},
-    {"min forward velocity", NULL, 3, AT_MIN, 0, 1},
-    {"forward velocity at touchdown", NULL, 3, AT_TOUCHDOWN, 0, 1},
-    {"max climb rate", NULL, 4, AT_MAX, 0, 1},
-    {"climb-rate plateau while powered", NULL, 4, AT_MAX, 1, 1},
-    {"touchdown speed", NULL, 4, AT_TOUCHDOWN, 0, -1},
-    {"peak thrust", "time of peak thrust after power-on", 6, AT_MAX, 0, 1},
-    {"peak power", NULL, 7, AT_MAX, 0, 1},
-};
-
 static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag)
 {
     static const hist_panel panels[8] = {
@@ -1079,13 +1025,11 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
                 continue;
             const hist_panel *hp = &panels[pm->panel];
             double at = NAN, ptime = NAN;
-            int powered = pm->powered;
-            if (pm->panel == 3 && pm->powered)
-                powered = has_powered_u(runs[i]);
+            int cond = pm->cond;
             if (pm->at == AT_MAX || pm->at == AT_MIN) {
                 /* the model's extreme of what the panel shows */
                 double sgn = (pm->at == AT_MAX ? 1 : -1) * hp->scale;
-                hist_extreme(runs[i], hp->col, ton, isnan(td) ? tend : td, powered,
+                hist_extreme(runs[i], hp->col, ton, isnan(td) ? tend : td, cond,
                              sgn > 0 ? 1 : -1, &at);
             } else if (pm->at == AT_END) { /* at rest, inside the frame */
                 at = isnan(td) ? tend : fmin(tend, td + 0.5);
@@ -1135,6 +1079,10 @@ void rpi_trajectories(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag,
         obstacles |= runs[i]->n_obs > 0;
     char title[256];
     snprintf(title, sizeof title, "%s: path", what);
+    /* the path figure below what precedes it when the page has room for
+     * it (rp_doc_figure's 300 pt), else on the next page with its heading */
+    if (RP_PAGE_H - RP_MARGIN - rp_doc_y(c->doc) < 300 + 90)
+        rp_doc_new_page(c->doc);
     rpi_subsection(c, title);
     path_figure(c, runs, n, tag, obstacles);
     rp_doc_new_page(c->doc);
@@ -1172,37 +1120,70 @@ void rpi_shaping(rp_ctx *c, rp_run *r, const char *tag)
     rpi_run_findings(c, r);
     rp_run *one[1] = {r};
     path_figure(c, one, 1, tag, 1);
-    rp_doc_new_page(c->doc);
-    snprintf(title, sizeof title, "%s: rotor speed and IM angles", r->name);
-    rpi_subsection(c, title);
+}
+
+void rpi_shaping_controls(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag)
+{
+    if (n == 0)
+        return;
+    rpi_subsection(c, n > 1 ? "Shaped trajectories: rotor speed and IM angles"
+                            : "Shaped trajectory: rotor speed and IM angles");
     rp_fig *f = rp_fig_new(2, 1);
     rp_axes *a = rp_fig_axes(f, 0), *b = rp_fig_axes(f, 1);
-    rp_axes_xlabel(a, "time (s)");
-    rp_axes_ylabel(a, "rotor speed (r/min)");
-    rp_axes_xlabel(b, "time (s)");
-    rp_axes_ylabel(b, "IM angle (deg)");
-    size_t nt, nv;
-    double *t = rp_run_col(r, "t_s", &nt);
-    double *w = rp_run_col(r, "rotor_speed_rpm", &nv);
-    if (w)
-        rp_axes_line(a, t, w, nt, rp_line_style(0, RP_SOLID), NULL);
-    double *az = rp_run_col(r, "im_azimuth_deg", &nv), *pt = rp_run_col(r, "im_pitch_deg", &nv);
-    if (az)
-        rp_axes_line(b, t, az, nt, rp_line_style(1, RP_SOLID), "IM azimuth (about the body z axis)");
-    if (pt)
-        rp_axes_line(b, t, pt, nt, rp_line_style(2, RP_DASHED), "IM pitch (about the body y axis)");
-    free(t);
-    free(w);
-    free(az);
-    free(pt);
+    double span = 0;
+    for (size_t i = 0; i < n; i++) {
+        double ton, tend;
+        rpi_time_window(runs[i], &ton, &tend);
+        span = fmax(span, tend - ton);
+    }
+    static const char *const cols[3] = {"rotor_speed_rpm", "im_azimuth_deg", "im_pitch_deg"};
+    static const char *const what[3] = {NULL, "IM azimuth", "IM pitch"};
+    char cap[1024];
+    size_t used = (size_t)snprintf(cap, sizeof cap,
+                                   "Control histories from power-on (t = 0), cropped to the hop "
+                                   "and 1 s of rest: rotor speed, and the IM's azimuth about the "
+                                   "body z axis (solid) and pitch about the body y axis (dashed). "
+                                   "Minimum hull clearance to the obstacle:");
+    for (size_t i = 0; i < n; i++) {
+        double ton, tend;
+        rpi_time_window(runs[i], &ton, &tend);
+        for (int k = 0; k < 3; k++) {
+            size_t nt, nv;
+            double *t = rp_run_col(runs[i], "t_s", &nt), *v = rp_run_col(runs[i], cols[k], &nv);
+            size_t m = 0;
+            for (size_t q = 0; t && v && q < nt; q++)
+                if (t[q] >= ton - 0.25 && t[q] <= tend) {
+                    t[m] = t[q] - ton;
+                    v[m++] = v[q];
+                }
+            char lab[160];
+            snprintf(lab, sizeof lab, "%s%s%s", runs[i]->name, what[k] ? ", " : "",
+                     what[k] ? what[k] : "");
+            if (t && v)
+                rp_axes_line(k ? b : a, t, v, m, rp_line_style((int)i, k == 2 ? RP_DASHED : RP_SOLID),
+                             lab);
+            free(t);
+            free(v);
+        }
+        double clr = rp_json_num(runs[i]->summary, "min_obstacle_clearance_m", NAN);
+        int hit = (int)rp_json_num(runs[i]->summary, "obstacle_contact", 0);
+        if (used + 160 < sizeof cap)
+            used += (size_t)snprintf(cap + used, sizeof cap - used, "%s %s %.3g m%s",
+                                     i ? ";" : "", runs[i]->name, clr,
+                                     hit ? " (the hull CONTACTED the obstacle)" : "");
+    }
+    snprintf(cap + used, sizeof cap - used, ".");
+    for (int k = 0; k < 2; k++) {
+        rp_axes *ax = k ? b : a;
+        rp_axes_xlabel(ax, "time from power-on (s)");
+        rp_axes_ylabel(ax, k ? "IM angle (deg)" : "rotor speed (r/min)");
+        rp_axes_xlim(ax, -0.25, span > 0 ? span * 1.02 : 1);
+        rp_axes_margin(ax, 0, 0.08);
+        rp_axes_legend(ax, RP_LEGEND_BEST);
+    }
     char name[128];
     snprintf(name, sizeof name, "%s_controls", tag);
-    char cap[512];
-    double clr = rp_json_num(r->summary, "min_obstacle_clearance_m", NAN);
-    int hit = (int)rp_json_num(r->summary, "obstacle_contact", 0);
-    snprintf(cap, sizeof cap, "Control histories of %s. Minimum hull clearance to the obstacle: %.3g m%s.",
-             r->name, clr, hit ? "; the hull CONTACTED the obstacle" : "");
-    rpi_emit(c, f, name, 420, cap);
+    rpi_emit(c, f, name, 0, cap);
 }
 
 void rpi_keyframes(rp_ctx *c, rp_run *const *runs, size_t n)
@@ -1293,6 +1274,8 @@ static void scenes_body(rp_ctx *c, void *argp)
             rp_doc_new_page(c->doc);
     }
     free(plain);
+    rp_run *shaped[4];
+    size_t nsh = 0;
     for (size_t i = 0; i < n; i++) {
         if (runs[i].n_obs == 0)
             continue;
@@ -1300,6 +1283,12 @@ static void scenes_body(rp_ctx *c, void *argp)
         char tag[128];
         snprintf(tag, sizeof tag, "%s", runs[i].name);
         rpi_shaping(c, &runs[i], tag);
+        if (nsh < 4)
+            shaped[nsh++] = &runs[i];
+    }
+    if (nsh) {
+        rp_doc_new_page(c->doc);
+        rpi_shaping_controls(c, shaped, nsh, "shaped");
     }
     rpi_section(c, "Key frames");
     rpi_keyframes(c, a->ptr, n);

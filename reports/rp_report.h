@@ -43,6 +43,7 @@ typedef struct rp_paper_inputs {
     const char *shaping_around, *shaping_over;                       /* run dirs */
     const char *c2_results, *c3_results, *c4_results, *c5_results, *c7_results;
     const char *c5_ellipses, *c5_breakeven;
+    const char *c2_uncertainty; /* the c2_uncertainty study's derived.csv: the C2 band */
     const char *validation_csv;
 } rp_paper_inputs;
 

@@ -10,6 +10,9 @@ foreach(t ticks csv golden ellipse build run pages)
   target_link_libraries(test_reports_${t} PRIVATE rc_reports PkgConfig::CMOCKA)
   add_test(NAME report_${t} COMMAND test_reports_${t})
 endforeach()
+# the page goldens through the regression work's perceptual comparator
+# (regress/rg_image.c: YIQ distance with anti-aliasing detection, and SSIM)
+target_link_libraries(test_reports_pages PRIVATE rc_regress)
 # The command line: a missing or malformed input gives exit 2 and no PDF.
 add_test(NAME report_cli_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:rotochute>

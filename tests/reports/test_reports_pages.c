@@ -6,8 +6,9 @@
  *    box or cut by the clip in force (the plotting layer reports every box
  *    it draws, rp_set_extent_hook), in the paper and the scene report;
  *  - golden pages: the Findings, time-history and wind pages, rendered by
- *    pdftoppm, match tests/reports/golden/page_*.png within a pixel
- *    tolerance (RC_BLESS=1 rewrites them). */
+ *    pdftoppm, match tests/reports/golden/page_*.png by the regression
+ *    work's perceptual comparator (rg_image: YIQ distance, anti-aliasing
+ *    apart, and SSIM; RC_BLESS=1 rewrites them). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -25,6 +26,7 @@
 #include "rp_doc.h"
 #include "rp_plot.h"
 #include "rp_report.h"
+#include "rg_image.h"
 
 static char tmp[2048];
 
@@ -140,6 +142,8 @@ static void make_inputs(void)
                 "sys1,time of peak thrust after power-on,s,0.33,0.3,-0.03,0.05,1,absolute\n"
                 "sys1,touchdown speed,m/s,5.9,5,-0.153,0.15,0,relative\n"
                 "sys1,range,m,0.9,0.9,0,0.2,1,relative; launch to rest\n"
+                "sys1,max body u (forward velocity),m/s,0.587,0.6,0.02,0.3,1,relative; in flight\n"
+                "sys1,body u at touchdown,m/s,2.861,2.9,0.01,0.3,1,relative; at touchdown\n"
                 "sys1,distance (measured),m,1.7,0.9,-0.47,0.2,0,relative; informational (tension)\n");
     fclose(fp);
 }
@@ -248,7 +252,7 @@ static void test_findings_flags(void **state)
         "climbs to 39 m over an obstacle 5 m high",
         "comes to rest on its side",       /* sideways: pitch 90 at rest */
         "classed 'tumble'",
-        "1 of 5 quantities outside tolerance", /* sys1: touchdown speed */
+        "1 of 7 quantities outside tolerance", /* sys1: touchdown speed */
     };
     for (size_t k = 0; k < sizeof needles / sizeof needles[0]; k++) {
         int found = 0;
@@ -256,6 +260,16 @@ static void test_findings_flags(void **state)
             found = recs[i].page == 2 && strstr(recs[i].what, needles[k]) != NULL;
         if (!found)
             fail_msg("Findings page lacks '%s'", needles[k]);
+    }
+    /* the papers' numbers beside the model's in the figures-of-merit table,
+     * matched by the quantities' first words as validate names them */
+    static const char *const cells[] = {"0.587 (forward velocity)", "2.861"};
+    for (size_t k = 0; k < sizeof cells / sizeof cells[0]; k++) {
+        int found = 0;
+        for (int i = s; i < nrec && !found; i++)
+            found = !strcmp(recs[i].what, cells[k]);
+        if (!found)
+            fail_msg("no figures-of-merit cell '%s' (the paper's number)", cells[k]);
     }
     /* and the sys1 run itself is fine */
     int ok = 0;
@@ -320,57 +334,48 @@ static void test_layout(void **state)
 }
 
 /* ---- golden pages ------------------------------------------------------ */
-/* Pixels whose channels differ by more than 24 levels; the rest is
- * antialiasing that moves with the rasteriser. */
-static long page_diff(const char *png, const char *name)
+/* The page against its golden with the regression work's comparator
+ * (docs/regress.md, Images): a pixel differs when its YIQ colour distance
+ * exceeds 0.1 and it is not anti-aliasing; the page passes when at most
+ * 0.1 % of its pixels differ and the mean SSIM of the luma is at least
+ * 0.98. A mismatch leaves the page and its difference picture (red:
+ * differs, yellow: anti-aliasing) beside it. */
+static void page_compare(const char *png, const char *name, int page)
 {
-    char gold[4096];
+    char gold[4096], err[512];
     snprintf(gold, sizeof gold, "%s/page_%s.png", RP_GOLDEN_DIR, name);
-    cairo_surface_t *img = cairo_image_surface_create_from_png(png);
-    assert_int_equal(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);
+    rg_image act, exp;
+    if (rg_image_load_png(png, &act, err, sizeof err) != 0)
+        fail_msg("%s", err);
     const char *bless = getenv("RC_BLESS");
     if (bless && !strcmp(bless, "1")) {
-        cairo_surface_write_to_png(img, gold);
-        cairo_surface_destroy(img);
+        if (rg_image_save_png(gold, &act, err, sizeof err) != 0)
+            fail_msg("%s", err);
         fprintf(stderr, "blessed %s\n", gold);
-        return 0;
+        rg_image_free(&act);
+        return;
     }
-    cairo_surface_t *ref = cairo_image_surface_create_from_png(gold);
-    if (cairo_surface_status(ref) != CAIRO_STATUS_SUCCESS)
-        fail_msg("%s: missing golden (RC_BLESS=1 writes it)", gold);
-    int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
-    if (w != cairo_image_surface_get_width(ref) || h != cairo_image_surface_get_height(ref))
-        fail_msg("%s: size %dx%d, golden %dx%d", name, w, h, cairo_image_surface_get_width(ref),
-                 cairo_image_surface_get_height(ref));
-    cairo_surface_t *surf[2] = {img, ref};
-    cairo_surface_t *conv[2];
-    for (int k = 0; k < 2; k++) { /* both as ARGB32 */
-        conv[k] = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-        cairo_t *cr = cairo_create(conv[k]);
-        cairo_set_source_surface(cr, surf[k], 0, 0);
-        cairo_paint(cr);
-        cairo_destroy(cr);
-        cairo_surface_flush(conv[k]);
+    if (rg_image_load_png(gold, &exp, err, sizeof err) != 0)
+        fail_msg("%s: missing golden (RC_BLESS=1 writes it): %s", gold, err);
+    rg_image_opts o;
+    rg_image_opts_init(&o);
+    rg_image_result r;
+    uint8_t *diff = malloc((size_t)act.w * (size_t)act.h * 3 + 1);
+    assert_non_null(diff);
+    if (rg_image_compare(&exp, &act, &o, diff, &r, err, sizeof err) != 0)
+        fail_msg("page %s (%d): %s", name, page, err);
+    if (r.diff_fraction > 0.001 || r.ssim < 0.98) {
+        char dpath[4300];
+        snprintf(dpath, sizeof dpath, "%s.diff.png", png);
+        rg_image d = {act.w, act.h, diff};
+        rg_image_save_png(dpath, &d, err, sizeof err);
+        fail_msg("page %s (%d): %ld pixels differ (%.3f %%, at most 0.1 %%), SSIM %.4f (at "
+                 "least 0.98); see %s and %s", name, page, r.n_diff, 100 * r.diff_fraction,
+                 r.ssim, png, dpath);
     }
-    const unsigned char *a = cairo_image_surface_get_data(conv[0]),
-                        *b = cairo_image_surface_get_data(conv[1]);
-    int sa = cairo_image_surface_get_stride(conv[0]);
-    long diff = 0;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-            for (int c = 0; c < 3; c++) {
-                int d = a[(size_t)y * (size_t)sa + 4 * (size_t)x + (size_t)c] -
-                        b[(size_t)y * (size_t)sa + 4 * (size_t)x + (size_t)c];
-                if (abs(d) > 24) {
-                    diff++;
-                    break;
-                }
-            }
-    for (int k = 0; k < 2; k++) {
-        cairo_surface_destroy(conv[k]);
-        cairo_surface_destroy(surf[k]);
-    }
-    return diff;
+    free(diff);
+    rg_image_free(&act);
+    rg_image_free(&exp);
 }
 
 static void test_golden_pages(void **state)
@@ -395,11 +400,7 @@ static void test_golden_pages(void **state)
         if (system(cmd) != 0)
             fail_msg("%s failed (poppler-utils)", cmd);
         strcat(png, ".png");
-        long d = page_diff(png, pages[k].name);
-        long total = (long)(RP_PAGE_W * 60 / 72) * (long)(RP_PAGE_H * 60 / 72);
-        if (d > total / 500) /* 0.2 % of the page */
-            fail_msg("page %s (%d): %ld pixels differ from the golden (see %s)", pages[k].name,
-                     pages[k].page, d, png);
+        page_compare(png, pages[k].name, pages[k].page);
     }
 }
 
