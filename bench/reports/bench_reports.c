@@ -3,7 +3,6 @@
  * them), median wall time of RUNS builds and the PDF size; then the same
  * figures drawn by matplotlib (bench/reports/mpl_figures.py) from the same
  * files, median of 3, and the ratio. */
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,25 +49,13 @@ static const char *in_work(const char *work, const char *rel)
     return exists(b) ? b : NULL;
 }
 
-/* WORK/studies/<prefix>*\/FILE */
-static const char *study(const char *work, const char *prefix, const char *file)
+/* WORK/studies/NAME/FILE: the papers' studies by name, as `report paper`
+ * takes them (scenes/studies also holds variants that share a prefix) */
+static const char *study(const char *work, const char *name, const char *file)
 {
-    char dir[4096];
-    snprintf(dir, sizeof dir, "%s/studies", work);
-    DIR *dp = opendir(dir);
-    if (!dp)
-        return NULL;
-    struct dirent *de;
-    const char *found = NULL;
-    while ((de = readdir(dp)) && !found) {
-        if (strncmp(de->d_name, prefix, strlen(prefix)))
-            continue;
-        char rel[1024];
-        snprintf(rel, sizeof rel, "studies/%.200s/%s", de->d_name, file);
-        found = in_work(work, rel);
-    }
-    closedir(dp);
-    return found;
+    char rel[1024];
+    snprintf(rel, sizeof rel, "studies/%.200s/%s", name, file);
+    return in_work(work, rel);
 }
 
 int main(int argc, char **argv)
@@ -91,13 +78,14 @@ int main(int argc, char **argv)
     in.hop_sequence = in_work(work, "hop_sequence");
     in.shaping_around = in_work(work, "shaping_around");
     in.shaping_over = in_work(work, "shaping_over");
-    in.c2_results = study(work, "c2", "results.csv");
-    in.c3_results = study(work, "c3", "results.csv");
-    in.c4_results = study(work, "c4", "results.csv");
-    in.c5_results = study(work, "c5", "results.csv");
-    in.c5_ellipses = study(work, "c5", "ellipses.csv");
-    in.c5_breakeven = study(work, "c5", "breakeven.csv");
-    in.c7_results = study(work, "c7", "results.csv");
+    in.c2_results = study(work, "c2_battery_im", "results.csv");
+    in.c3_results = study(work, "c3_mass", "results.csv");
+    in.c4_results = study(work, "c4_pulse", "results.csv");
+    in.c5_results = study(work, "c5_wind", "results.csv");
+    in.c5_ellipses = study(work, "c5_wind", "ellipses.csv");
+    in.c5_breakeven = study(work, "c5_wind", "breakeven.csv");
+    in.c7_results = study(work, "c7_altitude", "results.csv");
+    in.c2_uncertainty = study(work, "c2_uncertainty", "derived.csv");
     in.validation_csv = in_work(work, "validation/validation.csv");
     char out[4096];
     snprintf(out, sizeof out, "%s/bench_report.pdf", work);

@@ -4,6 +4,7 @@
 #define RP_TEST_UTIL_H
 
 #include <cairo.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -82,6 +83,20 @@ static inline FILE *rp_test_create(const char *dir, const char *rel)
         abort();
     }
     return fp;
+}
+
+/* A C5 results file: landing points on ellipses about (cx, 0), semi-axes
+ * ax w and ay w at wind speed 0.5 w (w = 1..nw), every 30 deg of azimuth. */
+static inline void rp_test_wind_points(FILE *fp, int nw, double cx, double ax, double ay)
+{
+    fprintf(fp, "case,wind.speed_mps,wind.azimuth_deg,status,error,range_m,cross_range_m\n");
+    int k = 0;
+    for (int w = 1; w <= nw; w++)
+        for (int az = 0; az < 360; az += 30, k++) {
+            double a = az * 3.14159265358979 / 180;
+            fprintf(fp, "%d,%g,%d,ok,,%g,%g\n", k, 0.5 * w, az, cx + ax * w * cos(a),
+                    ay * w * sin(a));
+        }
 }
 
 static inline cairo_surface_t *rp_test_canvas(int w, int h, cairo_t **cr)

@@ -109,14 +109,7 @@ static void make_studies(void)
                         300.0 / pw * pw * rpm / 3000.0, pw * rpm / 1000.0);
     fclose(fp);
     fp = create("studies/c5.csv");
-    fprintf(fp, "case,wind.speed_mps,wind.azimuth_deg,status,error,range_m,cross_range_m\n");
-    k = 0;
-    for (int w = 1; w <= 2; w++)
-        for (int az = 0; az < 360; az += 30, k++) {
-            double a = az * 3.14159265358979 / 180;
-            fprintf(fp, "%d,%g,%d,ok,,%g,%g\n", k, 0.5 * w, az, 0.9 + 0.8 * w * cos(a),
-                    0.4 * w * sin(a));
-        }
+    rp_test_wind_points(fp, 2, 0.9, 0.8, 0.4);
     fclose(fp);
     fp = create("studies/ellipses.csv");
     fprintf(fp, "wind_speed_mps,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,angle_deg,residual_m\n"
@@ -205,6 +198,17 @@ static int exists(const char *p)
     return stat(p, &st) == 0;
 }
 
+static rp_options options(const char *out, const char *figs, const char *formats)
+{
+    rp_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out_pdf = out;
+    opt.figures_dir = figs;
+    opt.formats = formats;
+    opt.version = "0.1.0-test";
+    return opt;
+}
+
 static void test_paper_builds_and_reproducible(void **state)
 {
     (void)state;
@@ -213,12 +217,7 @@ static void test_paper_builds_and_reproducible(void **state)
     path(out1, sizeof out1, "paper1.pdf");
     path(out2, sizeof out2, "paper2.pdf");
     path(figs, sizeof figs, "figs");
-    rp_options opt;
-    memset(&opt, 0, sizeof opt);
-    opt.out_pdf = out1;
-    opt.figures_dir = figs;
-    opt.formats = "pdf,svg,png";
-    opt.version = "0.1.0-test";
+    rp_options opt = options(out1, figs, "pdf,svg,png");
     opt.notes = "synthetic study";
     opt.fixed_time = 1; /* as the command line passes SOURCE_DATE_EPOCH */
     opt.time_s = 1700000000;
@@ -278,10 +277,7 @@ static void expect_failure(rp_paper_inputs *in, const char *needle)
     char out[4096];
     path(out, sizeof out, "bad.pdf");
     remove(out);
-    rp_options opt;
-    memset(&opt, 0, sizeof opt);
-    opt.out_pdf = out;
-    opt.version = "0.1.0-test";
+    rp_options opt = options(out, NULL, NULL);
     rp_error e;
     e.msg[0] = '\0';
     assert_int_equal(rp_report_paper(&opt, in, &e), -1);
@@ -343,12 +339,7 @@ static void test_scene_report(void **state)
     path(out, sizeof out, "scenes.pdf");
     path(figs, sizeof figs, "scene_figs");
     const char *dirs[3] = {d[0], d[1], d[2]};
-    rp_options opt;
-    memset(&opt, 0, sizeof opt);
-    opt.out_pdf = out;
-    opt.figures_dir = figs;
-    opt.formats = "svg";
-    opt.version = "0.1.0-test";
+    rp_options opt = options(out, figs, "svg");
     opt.command = "rotochute report ...";
     rp_error e;
     if (rp_report_scenes(&opt, dirs, 3, &e) != 0)

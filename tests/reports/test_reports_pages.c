@@ -119,14 +119,7 @@ static void make_inputs(void)
     fclose(fp);
     /* C5: landing points on circles; the ellipse at 1 m/s fits them badly */
     fp = create("c5.csv");
-    fprintf(fp, "case,wind.speed_mps,wind.azimuth_deg,status,error,range_m,cross_range_m\n");
-    k = 0;
-    for (int w = 1; w <= 4; w++)
-        for (int az = 0; az < 360; az += 30, k++) {
-            double a = az * 3.14159265358979 / 180;
-            fprintf(fp, "%d,%g,%d,ok,,%g,%g\n", k, 0.5 * w, az, 2 + 0.5 * w * cos(a),
-                    0.5 * w * sin(a));
-        }
+    rp_test_wind_points(fp, 4, 2, 0.5, 0.5);
     fclose(fp);
     fp = create("ellipses.csv");
     fprintf(fp, "wind_speed_mps,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,"
