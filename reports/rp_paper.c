@@ -980,12 +980,12 @@ static void c7_study(rp_ctx *c, const rp_table *t)
     flag_classes(c, "C7 altitude study", t, keys, 2);
     int ca = rp_table_col(t, "max_altitude_m");
     double amax = NAN;
+    size_t nok = 0;
     for (size_t r = 0; r < t->nrows; r++)
-        if (rp_table_row_ok(t, r) && !(rp_table_num(t, r, ca) <= amax))
+        if (rp_table_row_ok(t, r) && ++nok && !(rp_table_num(t, r, ca) <= amax))
             amax = rp_table_num(t, r, ca);
-    rpi_flag(c, "C7 altitude study", RP_FIND_OK,
-             "max altitude rises with rotor speed and pulse width, up to %.3g m over the swept "
-             "cases.", amax);
+    rpi_flag(c, "C7 altitude study", RP_FIND_OK, "%zu cases flown; max altitude up to %.3g m.",
+             nok, amax);
     rpi_emit(c, fig, "c7_altitude", 280, "C7: max altitude vs rotor speed, one line per pulse width (validation vehicle).");
 }
 

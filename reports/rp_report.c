@@ -565,22 +565,26 @@ void rpi_param_tables(rp_ctx *c, rp_run *runs, size_t n)
             rpi_note(c, "summary.json has no \"parameters\" object.");
             continue;
         }
-        /* two key/value pairs per row */
-        size_t rows = (p->n + 1) / 2;
-        char **cells = calloc(rows * 4, sizeof *cells);
+        /* three key/value pairs per row, in reading order: the table of a
+         * hundred keys fits one page */
+        enum { PAIRS = 3 };
+        size_t rows = (p->n + PAIRS - 1) / PAIRS;
+        char **cells = calloc(rows * 2 * PAIRS, sizeof *cells);
         if (!cells)
             continue;
-        for (size_t k = 0; k < p->n; k++) {
-            size_t r = k < rows ? k : k - rows, col = k < rows ? 0 : 2;
-            char v[256];
-            rp_json_format(&p->items[k], v, sizeof v);
-            cells[r * 4 + col] = rp_strdup(p->keys[k]);
-            cells[r * 4 + col + 1] = rp_strdup(v);
+        for (size_t k = 0; k < rows * PAIRS; k++) {
+            char v[256] = "";
+            if (k < p->n)
+                rp_json_format(&p->items[k], v, sizeof v);
+            if (k < p->n && !v[0])
+                snprintf(v, sizeof v, "\"\""); /* an empty string, not a missing value */
+            cells[2 * k] = rp_strdup(k < p->n ? p->keys[k] : "");
+            cells[2 * k + 1] = rp_strdup(v);
         }
-        const char *hdr[] = {"key", "value", "key", "value"};
-        double wid[] = {1.5, 1.0, 1.5, 1.0};
-        rp_doc_table(c->doc, 4, wid, hdr, (const char *const *)cells, rows, 7, NULL, NULL);
-        for (size_t k = 0; k < rows * 4; k++)
+        const char *hdr[2 * PAIRS] = {"key", "value", "key", "value", "key", "value"};
+        double wid[2 * PAIRS] = {1.6, 0.75, 1.6, 0.75, 1.6, 0.75};
+        rp_doc_table(c->doc, 2 * PAIRS, wid, hdr, (const char *const *)cells, rows, 6.5, NULL, NULL);
+        for (size_t k = 0; k < rows * 2 * PAIRS; k++)
             free(cells[k]);
         free(cells);
     }
