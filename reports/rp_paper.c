@@ -986,7 +986,10 @@ static void c7_study(rp_ctx *c, const rp_table *t)
             amax = rp_table_num(t, r, ca);
     rpi_flag(c, "C7 altitude study", RP_FIND_OK, "%zu cases flown; max altitude up to %.3g m.",
              nok, amax);
-    rpi_emit(c, fig, "c7_altitude", 280, "C7: max altitude vs rotor speed, one line per pulse width (validation vehicle).");
+    /* the rest of the page when it holds a readable plot, else 280 pt on the next */
+    double rest = RP_PAGE_H - RP_MARGIN - rp_doc_y(c->doc) - 24;
+    rpi_emit(c, fig, "c7_altitude", rest >= 210 ? fmin(rest, 330) : 280,
+             "C7: max altitude vs rotor speed, one line per pulse width (validation vehicle).");
 }
 
 /* ---- validation table ------------------------------------------------------- */
