@@ -1,6 +1,6 @@
 # Engine tests: physics against analytic cases and invariants, bad input,
 # outputs and the snapshot format.
-foreach(t kinematics physics scene outputs snapshot hop history)
+foreach(t kinematics physics scene outputs snapshot hop history oom)
   add_executable(test_engine_${t} test_${t}.c)
   target_link_libraries(test_engine_${t} PRIVATE rc_engine PkgConfig::CMOCKA m)
   target_compile_options(test_engine_${t} PRIVATE ${RC_WARNINGS} -Wno-missing-prototypes)
@@ -11,6 +11,9 @@ foreach(t kinematics physics scene outputs snapshot hop history)
   add_test(NAME engine_${t} COMMAND test_engine_${t})
   set_tests_properties(engine_${t} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endforeach()
+# Out of memory: the linker sends the engine's allocations through the
+# test's wrappers, which fail the one chosen (test_oom.c).
+target_link_options(test_engine_oom PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc)
 find_package(ZLIB REQUIRED)
 target_link_libraries(test_engine_snapshot PRIVATE ZLIB::ZLIB) # to forge a header's CRC
 add_dependencies(test_engine_scene rotochute)
@@ -45,3 +48,33 @@ for s in system1 hop_sequence; do \
   for f in history.csv snapshots.rcs summary.json; do cmp $d/$s.cloned/$f $d/$s.noclones/$f; done; \
 done")
 set_tests_properties(engine_clones_agree PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The snapshot format's one field table (engine/snapshot_fields.h): the
+# field tables of docs/formats.md must be the ones snap_doc writes from it.
+add_executable(snap_doc snap_doc.c)
+target_link_libraries(snap_doc PRIVATE rc_snapshot)
+target_compile_options(snap_doc PRIVATE ${RC_WARNINGS})
+add_test(NAME snapshot_docs COMMAND snap_doc --check ${CMAKE_SOURCE_DIR}/docs/formats.md)
+
+# Both codec paths (records copied whole, and field by field through the
+# tables as on a big-endian host) read and write a stream with obstacles,
+# contacts and several hops to the same bytes.
+add_library(rc_snapshot_portable STATIC ${CMAKE_SOURCE_DIR}/engine/snapshot.c)
+target_include_directories(rc_snapshot_portable PUBLIC ${CMAKE_SOURCE_DIR}/engine)
+target_compile_definitions(rc_snapshot_portable PRIVATE RC_SNAP_PORTABLE=1)
+target_compile_options(rc_snapshot_portable PRIVATE ${RC_WARNINGS})
+target_link_libraries(rc_snapshot_portable PUBLIC rc_base m PRIVATE ZLIB::ZLIB)
+foreach(v default portable)
+  add_executable(snap_copy_${v} snap_copy.c)
+  target_compile_options(snap_copy_${v} PRIVATE ${RC_WARNINGS})
+endforeach()
+target_link_libraries(snap_copy_default PRIVATE rc_snapshot)
+target_link_libraries(snap_copy_portable PRIVATE rc_snapshot_portable)
+add_test(NAME snapshot_copy_paths
+  COMMAND sh -c "set -e; d=snapshot_copy_paths.out; rm -rf $d; mkdir -p $d; \
+$<TARGET_FILE:rotochute> run '${CMAKE_SOURCE_DIR}/scenes/hop_sequence.yaml' --out $d/run --no-history 2>/dev/null; \
+for v in default portable; do \
+  $<TARGET_FILE_DIR:snap_copy_default>/snap_copy_$v $d/run/snapshots.rcs $d/$v.rcs; \
+  cmp $d/run/snapshots.rcs $d/$v.rcs; \
+done")
+set_tests_properties(snapshot_copy_paths PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
