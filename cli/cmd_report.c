@@ -545,12 +545,12 @@ static int paper_mode(const report_args *a, const rp_options *base)
         ensure_keyframes(a, dirs[k], kd);
         dirp[k] = dirs[k];
     }
-    char res[5][PATHMAX], outd[5][PATHMAX];
+    char res[6][PATHMAX], outd[6][PATHMAX];
     /* the papers' studies by name: scenes/studies also holds variants of them
      * (c2_uncertainty, c5_breakeven_kt98, ...) that sort before some */
-    static const char *const prefixes[5] = {"c2_battery_im", "c3_mass", "c4_pulse", "c5_wind",
-                                            "c7_altitude"};
-    for (int k = 0; k < 5; k++) {
+    static const char *const prefixes[6] = {"c2_battery_im", "c3_mass", "c4_pulse", "c5_wind",
+                                            "c7_altitude", "c2_uncertainty"};
+    for (int k = 0; k < 6; k++) {
         int rc = ensure_study(a, data, prefixes[k], res[k], sizeof res[k], outd[k], sizeof outd[k], notes,
                               sizeof notes);
         if (rc)
@@ -605,6 +605,10 @@ static int paper_mode(const report_args *a, const rp_options *base)
     in.c5_ellipses = ell[0] ? ell : NULL;
     in.c5_breakeven = be[0] && is_file(be) ? be : NULL;
     in.validation_csv = is_file(vcsv) ? vcsv : NULL;
+    char unc[PATHMAX] = ""; /* the C2 uncertainty band */
+    if (res[5][0])
+        pjoin(unc, sizeof unc, outd[5], "derived.csv");
+    in.c2_uncertainty = unc[0] && is_file(unc) ? unc : NULL;
     rp_options opt = *base;
     opt.notes = notes;
     rp_error err;
@@ -639,6 +643,15 @@ int cmd_report(int argc, char **argv)
     build_and_machine(build, sizeof build, machine, sizeof machine);
     opt.build = build;
     opt.machine = machine;
+    /* reproducible builds: the PDF's dates and the title page from
+     * SOURCE_DATE_EPOCH (the reports library reads no environment) */
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    char *sde_end = NULL;
+    long long sde_v = sde && *sde ? strtoll(sde, &sde_end, 10) : -1;
+    if (sde_end && !*sde_end && sde_v >= 0) {
+        opt.fixed_time = 1;
+        opt.time_s = sde_v;
+    }
     char e[1024];
     /* one report at a time in a work folder: a second one waits, then
      * finds the runs cached, and both write the same bytes */
