@@ -175,25 +175,46 @@ static RC_INLINE int find_entering(const rc_model *m, const rc_data *d, const do
     return n;
 }
 
+/* Makes room for contact nc in the states of v (arrays of fields, nc ->
+ * nc + 1 contacts): each field's array moves up by the fields before it,
+ * the last field first. */
+static void grow_states(double *v, int nc)
+{
+    for (int f = RC_NX_CONTACT - 1; f > 0; f--)
+        memmove(v + rc_cstate(nc + 1, f, 0), v + rc_cstate(nc, f, 0), (size_t)nc * sizeof *v);
+}
+
+/* Keeps the w contacts keep[0..w-1] (ascending) of the nc in the states of
+ * v, in place: every value moves down, to before any value still to read. */
+static void compact_states(double *v, int nc, const int *keep, int w)
+{
+    for (int f = 0; f < RC_NX_CONTACT; f++)
+        for (int j = 0; j < w; j++)
+            v[rc_cstate(w, f, j)] = v[rc_cstate(nc, f, keep[j])];
+}
+
 /* Adds a contact of vertex iv (rb: from the CG, body axes) with face, normal
  * n, starting with penetration pen >= 0.  Returns 1 when the table is full. */
 static int add_contact(const rc_model *m, rc_data *d, const double T[9], int face, int iv,
                        const double rb[3], const double n[3], double pen)
 {
-    if (d->nc >= RC_MAX_CONTACTS)
+    int nc = d->nc;
+    if (nc >= RC_MAX_CONTACTS)
         return 1;
     const double *x = d->x;
-    rc_contact *c = &d->contact[d->nc];
+    rc_contact *c = &d->contact[nc];
     memset(c, 0, sizeof *c);
     c->iv = iv;
     c->face = face;
     c->last = -1;
+    for (int k = 0; k < 3; k++)
+        d->cvert[k][nc] = m->vert_F[iv][k];
+    d->csep[nc] = 0;
     /* Steps end where a vertex crosses a face (advance() in run.c), so pen
      * is nearly zero; what is left of it, up to the root-finder's tolerance
      * or a crossing at a step's very end, is taken up by compressed springs,
      * shared in the series ratio (k1 s1 = k2 s2). */
-    double *s = d->x + RC_NX_BODY + RC_NX_CONTACT * d->nc;
-    memset(s, 0, RC_NX_CONTACT * sizeof(double));
+    double s[RC_NX_CONTACT] = {0};
     const rc_params *pp = m->p;
     s[0] = pen * pp->k2n / (pp->k1n + pp->k2n);
     s[1] = pen * pp->k1n / (pp->k1n + pp->k2n);
@@ -213,9 +234,29 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
             s[5 + k] = ut * tau * pp->k1t / kt;
         }
     }
-    d->cidx[iv * m->n_faces + face] = d->nc;
+    grow_states(d->x, nc);
+    for (int f = 0; f < RC_NX_CONTACT; f++)
+        d->x[rc_cstate(nc + 1, f, nc)] = s[f];
+    d->cidx[iv * m->n_faces + face] = nc;
     d->nc++;
     return 0;
+}
+
+/* Signed distance (> 0 clear) of contact i's vertex from its face, attitude T. */
+static RC_INLINE double contact_distance(const rc_model *m, const rc_data *d, int i,
+                                         const double T[9])
+{
+    const rc_contact *c = &d->contact[i];
+    const double *x = d->x, *cg = d->mass.cg_F;
+    double rb[3] = {m->vert_F[c->iv][0] - cg[0], m->vert_F[c->iv][1] - cg[1],
+                    m->vert_F[c->iv][2] - cg[2]};
+    if (c->face == 0)
+        return -(x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2]);
+    double ri[3], p[3], n[3];
+    rc_mv(T, rb, ri);
+    for (int k = 0; k < 3; k++)
+        p[k] = x[k] + ri[k];
+    return rc_face_distance(m, c->face, p, n);
 }
 
 RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
@@ -224,38 +265,25 @@ RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
     const double *x = d->x;
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9];
     rc_quat_to_dcm(q, T);
-    const double *cg = d->mass.cg_F;
     /* 1. drop contacts that are clear and relaxed */
-    int w = 0;
-    for (int i = 0; i < d->nc; i++) {
+    int w = 0, keep[RC_MAX_CONTACTS];
+    for (int i = 0; i < nc0; i++) {
         rc_contact *c = &d->contact[i];
-        double *s = d->x + RC_NX_BODY + RC_NX_CONTACT * i;
-        double rb[3] = {m->vert_F[c->iv][0] - cg[0], m->vert_F[c->iv][1] - cg[1],
-                        m->vert_F[c->iv][2] - cg[2]};
-        double dist;
-        if (c->face == 0) {
-            dist = -(x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2]);
-        } else {
-            double ri[3], p[3], n[3];
-            rc_mv(T, rb, ri);
-            for (int k = 0; k < 3; k++)
-                p[k] = x[k] + ri[k];
-            dist = rc_face_distance(m, c->face, p, n);
-        }
+        double dist = contact_distance(m, d, i, T);
         /* Re-engagement is geometric: a contact that separated and whose
          * vertex left the face stays separated, whatever its deflections and
          * approach speed, until the vertex is back on or in the face (the
          * crossing is located like an entry, rc_contact_entry). */
-        if (c->sep && dist <= 0) {
-            c->sep = 0;
+        if (d->csep[i] != 0 && dist <= 0) {
+            d->csep[i] = 0;
             forced = 1;
-        } else if (!c->sep && dist > 0 && c->last == RC_CONTACT_SEPARATING) {
-            c->sep = 1;
+        } else if (d->csep[i] == 0 && dist > 0 && c->last == RC_CONTACT_SEPARATING) {
+            d->csep[i] = 1;
             forced = 1; /* c->last may be a stage's, not this state's */
         }
-        double mag = 0;
-        for (int k = 0; k < RC_NX_CONTACT; k++)
-            mag += fabs(s[k]);
+        double mag = 0; /* the deflections' size, needed only when clear */
+        for (int k = 0; dist > 0 && k < RC_NX_CONTACT; k++)
+            mag += fabs(x[rc_cstate(nc0, k, i)]);
         if (dist > 0 && mag < 1e-6) {
             d->cidx[c->iv * m->n_faces + c->face] = -1;
             /* a separating contact carried no force: the derivative of the
@@ -266,12 +294,16 @@ RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
         }
         if (w != i) {
             d->contact[w] = *c;
-            memmove(d->x + RC_NX_BODY + RC_NX_CONTACT * w, s, RC_NX_CONTACT * sizeof(double));
-            memmove(d->k1 + RC_NX_BODY + RC_NX_CONTACT * w, d->k1 + RC_NX_BODY + RC_NX_CONTACT * i,
-                    RC_NX_CONTACT * sizeof(double));
+            for (int k = 0; k < 3; k++)
+                d->cvert[k][w] = d->cvert[k][i];
+            d->csep[w] = d->csep[i];
             d->cidx[c->iv * m->n_faces + c->face] = w;
         }
-        w++;
+        keep[w++] = i;
+    }
+    if (w < nc0) {
+        compact_states(d->x, nc0, keep, w);
+        compact_states(d->k1, nc0, keep, w);
     }
     d->nc = w;
     /* 2. new contacts: vertices inside a face they had no contact with
@@ -359,57 +391,67 @@ static RC_INLINE double contact_law(const law_coef *k, int nt, double s1n, doubl
 
 /* The ground plane, by far the most common face, in its own axes: n = -z,
  * so u_n = u_z and the tangential deflections keep zero z components
- * (add_contact starts them so; their rates are zero). Its contacts go
- * through ground_kernel in blocks, as arrays of fields. */
+ * (add_contact starts them so; their rates are zero). ground_kernel
+ * evaluates a block of contacts as the ground's, reading and writing the
+ * states' arrays of fields directly; an obstacle's contact in the block is
+ * then evaluated again by face_contact, over the kernel's results. */
 #define GROUND_BLOCK 64
-typedef struct ground_in { /* per contact: vertex from the CG (body), deflections, separated */
-    double rbx[GROUND_BLOCK], rby[GROUND_BLOCK], rbz[GROUND_BLOCK];
-    double s0[GROUND_BLOCK], s1[GROUND_BLOCK], s2[GROUND_BLOCK], s3[GROUND_BLOCK];
-    double s5[GROUND_BLOCK], s6[GROUND_BLOCK], sep[GROUND_BLOCK];
-} ground_in;
-typedef struct ground_out { /* per contact: deflection rates, force and moment (inertial) */
-    double ds0[GROUND_BLOCK], ds1[GROUND_BLOCK], ds2[GROUND_BLOCK], ds3[GROUND_BLOCK];
-    double ds5[GROUND_BLOCK], ds6[GROUND_BLOCK];
+typedef struct ground_out { /* per contact of a block: force and moment (inertial), ... */
     double F0[GROUND_BLOCK], F1[GROUND_BLOCK], F2[GROUND_BLOCK];
     double M0[GROUND_BLOCK], M1[GROUND_BLOCK], M2[GROUND_BLOCK];
-    double rix[GROUND_BLOCK], riy[GROUND_BLOCK], riz[GROUND_BLOCK];
+    double rix[GROUND_BLOCK], riy[GROUND_BLOCK], riz[GROUND_BLOCK]; /* vertex from the CG */
     double bn[GROUND_BLOCK], state[GROUND_BLOCK];
 } ground_out;
 typedef struct ground_coef {
     double T[9];         /* body to inertial */
     double vI[3], wI[3]; /* CG velocity, body rate (inertial) */
+    double cg[3];        /* CG from F, body */
     law_coef law;
 } ground_coef;
 
-/* contact_law over n ground contacts, vectorised (see contact_law) */
-static RC_INLINE void ground_kernel(const ground_coef *restrict k, const ground_in *restrict in,
-                                    ground_out *restrict o, int n)
+/* contact_law over n ground contacts (vectorised, see contact_law): their
+ * deflections s0..s6 (fields 0-3, 5, 6 of rc_cstate; 4 and 7, the z
+ * components, stay zero), separated flags sep and vertices vx, vy, vz
+ * (rc_data.csep, cvert); the rates into ds0..ds7, the rest into o. Every
+ * array is its own parameter, restrict: the compiler may then take 4 or 8
+ * contacts at a time without checking them for overlap. */
+static RC_INLINE void ground_kernel(const ground_coef *restrict k, int n,
+                                    const double *restrict s0, const double *restrict s1,
+                                    const double *restrict s2, const double *restrict s3,
+                                    const double *restrict s5, const double *restrict s6,
+                                    const double *restrict sep, const double *restrict vx,
+                                    const double *restrict vy, const double *restrict vz,
+                                    double *restrict ds0, double *restrict ds1,
+                                    double *restrict ds2, double *restrict ds3,
+                                    double *restrict ds4, double *restrict ds5,
+                                    double *restrict ds6, double *restrict ds7,
+                                    ground_out *restrict o)
 {
-    /* local copies (and restrict): the stores into o could otherwise alias
-     * them, and the compiler would reload them per contact */
     const double T0 = k->T[0], T1 = k->T[1], T2 = k->T[2], T3 = k->T[3], T4 = k->T[4],
                  T5 = k->T[5], T6 = k->T[6], T7 = k->T[7], T8 = k->T[8];
     const double v0 = k->vI[0], v1 = k->vI[1], v2 = k->vI[2], w0 = k->wI[0], w1 = k->wI[1],
-                 w2 = k->wI[2];
+                 w2 = k->wI[2], cg0 = k->cg[0], cg1 = k->cg[1], cg2 = k->cg[2];
     const law_coef *law = &k->law;
     for (int i = 0; i < n; i++) {
-        double bx = in->rbx[i], by = in->rby[i], bz = in->rbz[i];
+        double bx = vx[i] - cg0, by = vy[i] - cg1, bz = vz[i] - cg2;
         double rix = T0 * bx + T1 * by + T2 * bz;
         double riy = T3 * bx + T4 * by + T5 * bz;
         double riz = T6 * bx + T7 * by + T8 * bz;
         double u0 = (w1 * riz - w2 * riy) + v0;
         double u1 = (w2 * rix - w0 * riz) + v1;
         double u2 = (w0 * riy - w1 * rix) + v2;
-        double s1t[2] = {in->s2[i], in->s3[i]}, s2t[2] = {in->s5[i], in->s6[i]}, ut[2] = {u0, u1};
+        double s1t[2] = {s2[i], s3[i]}, s2t[2] = {s5[i], s6[i]}, ut[2] = {u0, u1};
         double bn, Fn, Ft[2], dn[2], d1t[2], d2t[2];
-        double state = contact_law(law, 2, in->s0[i], in->s1[i], u2, s1t, s2t, ut, in->sep[i],
-                                &bn, &Fn, Ft, dn, d1t, d2t);
-        o->ds0[i] = dn[0];
-        o->ds1[i] = dn[1];
-        o->ds2[i] = d1t[0];
-        o->ds3[i] = d1t[1];
-        o->ds5[i] = d2t[0];
-        o->ds6[i] = d2t[1];
+        double state = contact_law(law, 2, s0[i], s1[i], u2, s1t, s2t, ut, sep[i], &bn, &Fn, Ft,
+                                   dn, d1t, d2t);
+        ds0[i] = dn[0];
+        ds1[i] = dn[1];
+        ds2[i] = d1t[0];
+        ds3[i] = d1t[1];
+        ds4[i] = 0;
+        ds5[i] = d2t[0];
+        ds6[i] = d2t[1];
+        ds7[i] = 0;
         /* force -Ft + Fn n on the body, n = (0, 0, -1); moment ri x F */
         double F0 = -Ft[0], F1 = -Ft[1], F2 = -Fn;
         o->F0[i] = F0;
@@ -426,71 +468,37 @@ static RC_INLINE void ground_kernel(const ground_coef *restrict k, const ground_
     }
 }
 
-/* The ground contacts among contacts i0..i1-1 into in; returns how many. */
-static RC_INLINE int ground_gather(const rc_model *m, const rc_data *d, const double *x,
-                                   const double cg_F[3], int i0, int i1, ground_in *in)
+/* A ground contact's point and forces, from the kernel's results r[g]. */
+static void ground_contact_out(const ground_out *r, int g, const double *x, rc_contact *o)
 {
-    int ng = 0;
-    for (int i = i0; i < i1; i++) {
-        const rc_contact *c = &d->contact[i];
-        if (c->face != 0)
-            continue;
-        const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
-        in->rbx[ng] = m->vert_soa[0][c->iv] - cg_F[0];
-        in->rby[ng] = m->vert_soa[1][c->iv] - cg_F[1];
-        in->rbz[ng] = m->vert_soa[2][c->iv] - cg_F[2];
-        in->s0[ng] = s[0];
-        in->s1[ng] = s[1];
-        in->s2[ng] = s[2];
-        in->s3[ng] = s[3];
-        in->s5[ng] = s[5];
-        in->s6[ng] = s[6];
-        in->sep[ng] = c->sep; /* 0 or 1 */
-        ng++;
-    }
-    return ng;
+    double z = x[2] + r->riz[g]; /* below the ground when > 0 */
+    o->point[0] = x[0] + r->rix[g];
+    o->point[1] = x[1] + r->riy[g];
+    o->point[2] = z > 0 ? 0 : z;
+    o->n[0] = o->n[1] = 0;
+    o->n[2] = -1;
+    o->Fn[0] = o->Fn[1] = 0;
+    o->Fn[2] = r->F2[g];
+    o->Ft[0] = r->F0[g];
+    o->Ft[1] = r->F1[g];
+    o->Ft[2] = 0;
+    o->state = (int)r->state[g];
 }
 
-/* Ground contact g of the kernel's block: its rates into ds, its contact
- * point and forces into o (when given). */
-static RC_INLINE int ground_result(const ground_out *r, int g, const double *x, double *ds,
-                                   rc_contact *o)
+/* Contact i (of nc) with an obstacle's face: the law in inertial axes, with
+ * the deflections projected into the face plane at its present normal. Its
+ * rates go into dx, its force on the body and moment about the CG
+ * (inertial), b_n and state into r[g], its point and forces into o (when
+ * given). */
+static RC_INLINE void face_contact(const rc_model *m, const rc_data *d, const law_coef *k, int i,
+                                   const double *x, double *dx, const double T[9],
+                                   const double cg_F[3], ground_out *r, int g, rc_contact *o)
 {
-    ds[0] = r->ds0[g];
-    ds[1] = r->ds1[g];
-    ds[2] = r->ds2[g];
-    ds[3] = r->ds3[g];
-    ds[5] = r->ds5[g];
-    ds[6] = r->ds6[g];
-    ds[4] = ds[7] = 0;
-    int state = (int)r->state[g];
-    if (o) {
-        double z = x[2] + r->riz[g]; /* below the ground when > 0 */
-        o->point[0] = x[0] + r->rix[g];
-        o->point[1] = x[1] + r->riy[g];
-        o->point[2] = z > 0 ? 0 : z;
-        o->n[0] = o->n[1] = 0;
-        o->n[2] = -1;
-        o->Fn[0] = o->Fn[1] = 0;
-        o->Fn[2] = r->F2[g];
-        o->Ft[0] = r->F0[g];
-        o->Ft[1] = r->F1[g];
-        o->Ft[2] = 0;
-        o->state = state;
-    }
-    return state;
-}
-
-/* A contact with an obstacle's face: the law in inertial axes, with the
- * deflections s projected into the face plane at its present normal. Fills
- * the rates ds, the force F on the body and its moment M about the CG
- * (inertial), b_n, and o (when given); returns the state. */
-static RC_INLINE int face_contact(const rc_model *m, const law_coef *k, const rc_contact *c,
-                                  const double *x, const double *s, const double T[9],
-                                  const double cg_F[3], double *ds, double F[3], double M[3],
-                                  double *bn, rc_contact *o)
-{
+    const rc_contact *c = &d->contact[i];
     const double *v = x + 7, *w = x + 10;
+    double s[RC_NX_CONTACT], ds[RC_NX_CONTACT];
+    for (int f = 0; f < RC_NX_CONTACT; f++)
+        s[f] = x[rc_cstate(d->nc, f, i)];
     double rb[3] = {m->vert_F[c->iv][0] - cg_F[0], m->vert_F[c->iv][1] - cg_F[1],
                     m->vert_F[c->iv][2] - cg_F[2]};
     double ri[3], pt[3], n[3], wr[3], vb[3], u[3];
@@ -510,12 +518,21 @@ static RC_INLINE int face_contact(const rc_model *m, const law_coef *k, const rc
         s1t[j] = s[2 + j] - a1 * n[j];
         s2t[j] = s[5 + j] - a2 * n[j];
     }
-    double Fn, Ft[3];
-    int state = (int)contact_law(k, 3, s[0], s[1], un, s1t, s2t, ut, c->sep, bn, &Fn, Ft, ds, ds + 2,
-                            ds + 5);
+    double Fn, Ft[3], F[3], M[3];
+    double state = contact_law(k, 3, s[0], s[1], un, s1t, s2t, ut, d->csep[i], &r->bn[g], &Fn,
+                               Ft, ds, ds + 2, ds + 5);
+    for (int f = 0; f < RC_NX_CONTACT; f++)
+        dx[rc_cstate(d->nc, f, i)] = ds[f];
     for (int j = 0; j < 3; j++)
         F[j] = Fn * n[j] - Ft[j];
     rc_cross(ri, F, M);
+    r->F0[g] = F[0];
+    r->F1[g] = F[1];
+    r->F2[g] = F[2];
+    r->M0[g] = M[0];
+    r->M1[g] = M[1];
+    r->M2[g] = M[2];
+    r->state[g] = state;
     if (o) {
         for (int j = 0; j < 3; j++) {
             o->point[j] = pt[j] - (dist < 0 ? dist : 0) * n[j];
@@ -523,17 +540,15 @@ static RC_INLINE int face_contact(const rc_model *m, const law_coef *k, const rc
             o->Fn[j] = Fn * n[j];
             o->Ft[j] = -Ft[j];
         }
-        o->state = state;
+        o->state = (int)state;
     }
-    return state;
 }
 
 /* Forces of all active contacts at state x; fills the deflection rates in dx
  * and adds the body-axis force and moment about the CG. With out != NULL,
- * also stores each contact's point, forces and stick/slip state. The ground
- * contacts go through ground_kernel a block at a time; the sums over
- * contacts are taken in contact order, with the obstacles' contacts in
- * their places. */
+ * also stores each contact's point, forces and stick/slip state. A block of
+ * contacts at a time goes through ground_kernel (and the obstacles' through
+ * face_contact); the sums over contacts are then taken in contact order. */
 RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
                               const double T_in[9], const double cg_in[3], double F_body[3],
                               double M_body[3], rc_forces *f, rc_contact *out)
@@ -545,45 +560,42 @@ RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, do
     memcpy(cg_F, cg_in, sizeof cg_F);
     ground_coef gc;
     memcpy(gc.T, T, sizeof T);
+    memcpy(gc.cg, cg_F, sizeof cg_F);
     rc_mv(T, x + 7, gc.vI);
     rc_mv(T, x + 10, gc.wI);
     law_coef_init(m->p, &gc.law);
     double Fi[3] = {0, 0, 0}, Mi[3] = {0, 0, 0}, bn_max = -INFINITY;
-    int loaded = 0, slip = 0;
-    ground_in gin;
-    ground_out gout;
-    for (int i0 = 0; i0 < d->nc; i0 += GROUND_BLOCK) {
-        int i1 = d->nc - i0 < GROUND_BLOCK ? d->nc : i0 + GROUND_BLOCK;
-        int ng = ground_gather(m, d, x, cg_F, i0, i1, &gin);
-        ground_kernel(&gc, &gin, &gout, ng);
-        for (int i = i0, g = 0; i < i1; i++) {
-            rc_contact *c = &d->contact[i];
-            double *ds = dx + RC_NX_BODY + RC_NX_CONTACT * i;
-            rc_contact *o = out ? &out[i] : NULL;
-            double F[3], M[3], bn;
-            int state;
-            if (c->face == 0) {
-                state = ground_result(&gout, g, x, ds, o);
-                F[0] = gout.F0[g];
-                F[1] = gout.F1[g];
-                F[2] = gout.F2[g];
-                M[0] = gout.M0[g];
-                M[1] = gout.M1[g];
-                M[2] = gout.M2[g];
-                bn = gout.bn[g];
-                g++;
-            } else {
-                const double *s = x + RC_NX_BODY + RC_NX_CONTACT * i;
-                state = face_contact(m, &gc.law, c, x, s, T, cg_F, ds, F, M, &bn, o);
-            }
-            c->last = state;
+    int loaded = 0, slip = 0, nc = d->nc, faces = m->n_faces > 1;
+    ground_out r;
+    for (int i0 = 0; i0 < nc; i0 += GROUND_BLOCK) {
+        int n = nc - i0 < GROUND_BLOCK ? nc - i0 : GROUND_BLOCK;
+        const double *xs = x + rc_cstate(nc, 0, i0);
+        double *dxs = dx + rc_cstate(nc, 0, i0);
+        ground_kernel(&gc, n, xs, xs + nc, xs + 2 * nc, xs + 3 * nc, xs + 5 * nc, xs + 6 * nc,
+                      d->csep + i0, d->cvert[0] + i0, d->cvert[1] + i0, d->cvert[2] + i0, dxs,
+                      dxs + nc, dxs + 2 * nc, dxs + 3 * nc, dxs + 4 * nc, dxs + 5 * nc,
+                      dxs + 6 * nc, dxs + 7 * nc, &r);
+        for (int g = 0; faces && g < n; g++)
+            if (d->contact[i0 + g].face != 0)
+                face_contact(m, d, &gc.law, i0 + g, x, dx, T, cg_F, &r, g,
+                             out ? &out[i0 + g] : NULL);
+            else if (out)
+                ground_contact_out(&r, g, x, &out[i0 + g]);
+        for (int g = 0; !faces && out && g < n; g++)
+            ground_contact_out(&r, g, x, &out[i0 + g]);
+        for (int g = 0; g < n; g++) {
+            int state = (int)r.state[g];
+            double bn = r.bn[g];
+            d->contact[i0 + g].last = state;
             bn_max = bn > bn_max ? bn : bn_max;
             loaded += state != RC_CONTACT_SEPARATING;
             slip += state == RC_CONTACT_SLIP;
-            for (int k = 0; k < 3; k++) {
-                Fi[k] += F[k];
-                Mi[k] += M[k];
-            }
+            Fi[0] += r.F0[g];
+            Fi[1] += r.F1[g];
+            Fi[2] += r.F2[g];
+            Mi[0] += r.M0[g];
+            Mi[1] += r.M1[g];
+            Mi[2] += r.M2[g];
         }
     }
     double Fb[3], Mb[3];
@@ -686,7 +698,7 @@ RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double
     /* separated contacts whose vertex came back into the face */
     for (int i = 0; i < d->nc; i++) {
         const rc_contact *c = &d->contact[i];
-        if (!c->sep)
+        if (d->csep[i] == 0)
             continue;
         step_start_dcm(x0, T0, &have_T0);
         double r0, r1;
@@ -708,7 +720,7 @@ int rc_contact_enter(const rc_model *m, rc_data *d, int face, int iv)
 {
     int ci = d->cidx[iv * m->n_faces + face];
     if (ci >= 0) {
-        d->contact[ci].sep = 0; /* back on the face: re-engages */
+        d->csep[ci] = 0; /* back on the face: re-engages */
         return 0;
     }
     double T[9];

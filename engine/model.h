@@ -12,7 +12,8 @@
 #include "rotochute.h"
 #include "snapshot.h"
 
-/* Continuous state, flattened for RK4: [pos3 q4 v3 w3 disc3 charge] + 8 per contact. */
+/* Continuous state, flattened for RK4: [pos3 q4 v3 w3 disc3 charge], then 8
+ * per contact as arrays of fields (rc_cstate). */
 #define RC_NX_BODY 17
 #define RC_NX_CONTACT 8
 #define RC_SERIES_MAX 64
@@ -153,10 +154,8 @@ typedef struct rc_model {
 
 /* A contact point: vertex iv against face (0 ground, k obstacle k-1). */
 typedef struct rc_contact {
-    int iv, face; /* its deflections live in rc_data.x (RC_NX_CONTACT each) */
+    int iv, face; /* its deflections live in rc_data.x (rc_cstate) */
     int last; /* state at its latest force evaluation, -1 before the first */
-    int sep;  /* separated with the vertex out of the face: no force until the
-                 vertex is back on or in it (set and cleared between steps) */
     /* outputs of the last force evaluation */
     double point[3], n[3], Fn[3], Ft[3];
     int state; /* RC_CONTACT_* */
@@ -175,8 +174,14 @@ typedef struct rc_forces {
 
 typedef struct rc_data {
     double t;
-    double *x;  /* state, RC_NX_BODY + RC_NX_CONTACT * nc */
+    double *x;  /* state, RC_NX_BODY + RC_NX_CONTACT * nc (rc_cstate) */
     int nc;
+    /* per contact, as arrays that the force kernel reads 4 or 8 at a time:
+     * its vertex from F (body axes: vert_F[iv]), and 1 while it is separated
+     * with the vertex out of the face (no force until the vertex is back on
+     * or in it; set and cleared between steps), else 0 */
+    double cvert[3][RC_MAX_CONTACTS];
+    double csep[RC_MAX_CONTACTS];
     int clear; /* set by advance(): no vertex lies in a face it has no contact with */
     double entry_t;               /* the first located vertex entry of the grid step, or NAN */
     double entry_x[RC_NX_BODY];  /* and the body state there */
@@ -280,7 +285,7 @@ int rc_contact_detect(const rc_model *m, rc_data *d);
 double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
                         int *face, int *iv);
 /* Adds the contact of vertex iv with face (if absent), at its penetration;
- * a separated contact of that vertex (rc_contact.sep) re-engages. */
+ * a separated contact of that vertex (rc_data.csep) re-engages. */
 int rc_contact_enter(const rc_model *m, rc_data *d, int face, int iv);
 void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
                        const double T[9], const double cg_F[3], double F_body[3],
@@ -300,6 +305,23 @@ size_t rc_fmt_g9(char *buf, double v);
 size_t rc_fmt_int(char *buf, int v); /* as "%d" */
 
 /* vector helpers */
+/* The contact states follow the body's as arrays of fields, one array of nc
+ * per field: field f (0 s1n, 1 s2n, 2-4 s1t, 5-7 s2t, inertial) of contact i
+ * is x[rc_cstate(nc, f, i)]. RK4 sees one flat vector either way; the force
+ * kernel reads and writes each field 4 or 8 contacts at a time. */
+static inline int rc_cstate(int nc, int f, int i)
+{
+    return RC_NX_BODY + f * nc + i;
+}
+/* The storage index of state k in contact-major order (RC_NX_BODY +
+ * RC_NX_CONTACT * contact + field, the order that error messages count in). */
+static inline int rc_state_slot(int k, int nc)
+{
+    if (k < RC_NX_BODY)
+        return k;
+    return rc_cstate(nc, (k - RC_NX_BODY) % RC_NX_CONTACT, (k - RC_NX_BODY) / RC_NX_CONTACT);
+}
+
 static inline void rc_cross(const double a[3], const double b[3], double o[3])
 {
     o[0] = a[1] * b[2] - a[2] * b[1];

@@ -720,9 +720,10 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
             any |= !(fabs(d.x[i]) <= DBL_MAX);
         for (int i = RC_NX_BODY; i < n; i++)
             any |= !(fabs(d.x[i]) <= lim);
-        for (int i = 0; any && i < n; i++) {
-            int bad = !isfinite(d.x[i]);
-            if (!bad && i >= RC_NX_BODY && fabs(d.x[i]) > lim)
+        for (int i = 0; any && i < n; i++) { /* i: contact-major (rc_state_slot) */
+            double xi = d.x[rc_state_slot(i, d.nc)];
+            int bad = !isfinite(xi);
+            if (!bad && i >= RC_NX_BODY && fabs(xi) > lim)
                 bad = 2;
             if (bad) {
                 char st[600];
@@ -735,7 +736,7 @@ int rc_run(const rc_scene *s, const rc_run_options *opt, rc_summary *sum, rc_err
                                p->name, d.t, state_name(i), i >= RC_NX_BODY ? " of contact " : "",
                                i >= RC_NX_BODY ? (i - RC_NX_BODY) / RC_NX_CONTACT : 0,
                                "", bad == 2 ? "a deflection beyond the hull's size" : "not finite",
-                               d.x[i], last_good_t, st);
+                               xi, last_good_t, st);
                 goto fail;
             }
         }

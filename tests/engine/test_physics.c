@@ -89,10 +89,10 @@ static void test_resting_deflection(void **state)
     double W = k->d.mass.m * p->gravity;
     int n_bottom = 0;
     for (int i = 0; i < k->d.nc; i++) {
-        const double *st = x + RC_NX_BODY + RC_NX_CONTACT * i;
+        double s1n = x[rc_cstate(k->d.nc, 0, i)], s2n = x[rc_cstate(k->d.nc, 1, i)];
         assert_true(k->d.contact[i].iv < 25); /* only bottom vertices touch */
-        assert_near(st[0] + st[1], W / (25 * ks), 1e-4 * W / (25 * ks));
-        assert_near(p->k1n * st[0], p->k2n * st[1], 1e-4 * W / 25);
+        assert_near(s1n + s2n, W / (25 * ks), 1e-4 * W / (25 * ks));
+        assert_near(p->k1n * s1n, p->k2n * s2n, 1e-4 * W / 25);
         n_bottom++;
     }
     assert_int_equal(n_bottom, 25);
@@ -338,9 +338,9 @@ static void test_separated_contact_reloads_in_face(void **state)
     assert_int_equal(d->cidx[iv * m->n_faces], 0);
     /* coming back down above the face: b_n > 0, yet no force */
     const rc_params *p = &s->p;
-    const double *sd = d->x + RC_NX_BODY;
+    double s1n = d->x[rc_cstate(d->nc, 0, 0)], s2n = d->x[rc_cstate(d->nc, 1, 0)];
     double cn = p->c1n + p->c2n, un = 1.0;
-    double bn = (p->c2n * p->k1n * sd[0] + p->c1n * p->k2n * sd[1] + p->c1n * p->c2n * un) / cn;
+    double bn = (p->c2n * p->k1n * s1n + p->c1n * p->k2n * s2n + p->c1n * p->c2n * un) / cn;
     assert_true(bn > 0);
     contact_case(m, d, zlow, 1.0, un);
     assert_true(d->f.n_loaded == 0);
