@@ -101,24 +101,28 @@ static RC_INLINE int broad_phase(const rc_model *m, int face, const double c[3],
 }
 
 /* The vertices that may be below the ground plane (z down) at position x,
- * attitude T, without a ground contact yet: a branch-free scan the compiler
- * vectorises, with a margin; the exact test is new_contact_depth's.
- * Returns their number, in list. */
+ * attitude T, without a ground contact yet, with a margin (the exact test
+ * is new_contact_depth's): a branch-free scan the compiler vectorises, which
+ * also counts them, so that the list is made only when there are some (in
+ * the rocking after landing most steps have none) and only up to the last.
+ * Returns their number, in list (ascending). */
 static RC_INLINE int ground_candidates(const rc_model *m, const rc_data *d, const double *x,
-                             const double T[9], const double cg[3], int *list)
+                                       const double T[9], const double cg[3], int *list)
 {
     const double a = T[6], b = T[7], c = T[8];
     const double z0 = x[2] - a * cg[0] - b * cg[1] - c * cg[2];
     const double *X = m->vert_soa[0], *Y = m->vert_soa[1], *Z = m->vert_soa[2];
+    const double *busy = d->vground;
     double z[RC_MAX_VERTICES];
     const int nv = m->nv;
-    for (int i = 0; i < nv; i++)
+    long count = 0; /* as wide as a double: one lane each */
+    for (int i = 0; i < nv; i++) {
         z[i] = z0 + a * X[i] + b * Y[i] + c * Z[i];
-    /* those without a ground contact already (cidx: stride n_faces, face 0) */
-    const int *ci = d->cidx, nf = m->n_faces;
+        count += (z[i] > -1e-9) & (busy[i] == 0);
+    }
     int n = 0;
-    for (int i = 0; i < nv; i++)
-        if (z[i] > -1e-9 && ci[i * nf] < 0)
+    for (int i = 0; n < count; i++)
+        if (z[i] > -1e-9 && busy[i] == 0)
             list[n++] = i;
     return n;
 }
@@ -238,6 +242,8 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
     for (int f = 0; f < RC_NX_CONTACT; f++)
         d->x[rc_cstate(nc + 1, f, nc)] = s[f];
     d->cidx[iv * m->n_faces + face] = nc;
+    if (face == 0)
+        d->vground[iv] = 1;
     d->nc++;
     return 0;
 }
@@ -286,6 +292,8 @@ RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
             mag += fabs(x[rc_cstate(nc0, k, i)]);
         if (dist > 0 && mag < 1e-6) {
             d->cidx[c->iv * m->n_faces + c->face] = -1;
+            if (c->face == 0)
+                d->vground[c->iv] = 0;
             /* a separating contact carried no force: the derivative of the
              * others, d->k1, stays valid once compacted alike */
             if (c->last != RC_CONTACT_SEPARATING)

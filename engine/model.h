@@ -182,6 +182,9 @@ typedef struct rc_data {
      * or in it; set and cleared between steps), else 0 */
     double cvert[3][RC_MAX_CONTACTS];
     double csep[RC_MAX_CONTACTS];
+    /* per vertex: 1 while it has a ground contact (cidx[iv * n_faces] >= 0),
+     * else 0, for the vectorised scan for new ground contacts */
+    double vground[RC_MAX_VERTICES];
     int clear; /* set by advance(): no vertex lies in a face it has no contact with */
     double entry_t;               /* the first located vertex entry of the grid step, or NAN */
     double entry_x[RC_NX_BODY];  /* and the body state there */
