@@ -12,10 +12,27 @@
 #include "rotochute.h"
 #include "snapshot.h"
 
-/* Continuous state, flattened for RK4: [pos3 q4 v3 w3 disc3 charge], then 8
- * per contact as arrays of fields (rc_cstate). */
-#define RC_NX_BODY 17
-#define RC_NX_CONTACT 8
+/* The continuous state, flattened for RK4 (docs/spec.md 3.1): the body's
+ * slots, then RC_NX_CONTACT per contact as arrays of fields (rc_cstate).
+ * x + RC_X_VEL is the body velocity. */
+enum rc_slot {
+    RC_X_POS = 0,     /* CG in frame I: x, y, z (z down), m */
+    RC_X_QUAT = 3,    /* body-to-inertial unit quaternion: w, x, y, z */
+    RC_X_VEL = 7,     /* CG velocity in body axes: u, v, w, m/s */
+    RC_X_RATE = 10,   /* body rates p, q, r, rad/s */
+    RC_X_DISC = 13,   /* the rotor disc's axis K_R, inertial, unit (5.4) */
+    RC_X_CHARGE = 16, /* charge drawn, mAh (5.6) */
+    RC_NX_BODY = 17
+};
+/* A contact's fields, x[rc_cstate(nc, field, i)] (docs/spec.md 6.2): the
+ * normal deflections, then the tangential ones as inertial vectors, m. */
+enum rc_contact_slot {
+    RC_C_S1N = 0,
+    RC_C_S2N = 1,
+    RC_C_S1T = 2, /* 3 */
+    RC_C_S2T = 5, /* 3 */
+    RC_NX_CONTACT = 8
+};
 #define RC_SERIES_MAX 64
 #define RC_MAX_OBSTACLES 32
 #define RC_MAX_VERTICES 1024
@@ -143,6 +160,16 @@ typedef struct rc_model {
     double hull_radius; /* max vertex distance from F, m (for broad phase) */
     double hub_F[3], pivot_F[3];
     double S, D, R; /* aero reference area, length, rotor radius */
+    /* the scene's other lengths and masses that the run uses, in SI (the
+     * scene's cm and g converted here once: the step converts no units) */
+    double height;         /* vehicle.height_cm: the largest deflection (9.5), m */
+    double cage_diameter;  /* vehicle.cage_diameter_cm, m */
+    double cp_powered_wl, cp_unpowered_wl; /* aero.cp_*_wl_cm, m (dynamics.c still converts) */
+    double im_mass;        /* vehicle.im_mass_g times vehicle.mass_scale, kg */
+    double im_offset;      /* vehicle.im_offset_cm, m */
+    double settle_height;  /* sim.settle_height_cm, m */
+    double liftoff_height; /* sim.liftoff_height_cm, m */
+    double skid_distance;  /* sim.skid_distance_cm, m */
     /* base for composition, SI, body about F */
     double base_m, base_cg_F[3], base_I[9]; /* base inertia about its own CG */
     double batt_m, batt_F[3], batt_I[9];
@@ -217,7 +244,7 @@ void rc_hop_begin(rc_hop_summary *h, rc_hop_track *k, const rc_data *d);
 /* after each grid step; bn_prev: d->f.bn_max at the previous step's end, h_step the step */
 void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const rc_data *d,
                    double bn_prev, double h_step);
-void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_data *d, const rc_params *p,
+void rc_hop_end(rc_hop_summary *h, const rc_hop_track *k, const rc_model *m, const rc_data *d,
                 double charge0, int rested);
 
 /* settle.c: the first settle's end state (rotochute.h rc_run_options) */
@@ -238,7 +265,7 @@ void rc_params_defaults(rc_params *p);
  * characters escaped; valid UTF-8 kept, invalid bytes as U+FFFD); malloc'd. */
 char *rc_json_quote(const char *s);
 
-/* run.c: set-up, also used by tests and tools */
+/* setup.c: the model and the data of a run, also used by tests and tools */
 int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err);
 void rc_data_init(rc_data *d, const rc_model *m); /* allocates; state at rest, level */
 void rc_data_free(rc_data *d);
