@@ -115,9 +115,10 @@ int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, dou
         any |= !(fabs(d->x[i]) <= DBL_MAX);
     for (int i = RC_NX_BODY; i < n; i++)
         any |= !(fabs(d->x[i]) <= lim);
-    for (int i = 0; any && i < n; i++) {
-        int bad = !isfinite(d->x[i]);
-        if (!bad && i >= RC_NX_BODY && fabs(d->x[i]) > lim)
+    for (int i = 0; any && i < n; i++) { /* i: contact-major (rc_state_slot) */
+        double xi = d->x[rc_state_slot(i, d->nc)];
+        int bad = !isfinite(xi);
+        if (!bad && i >= RC_NX_BODY && fabs(xi) > lim)
             bad = 2;
         if (bad) {
             char st[600];
@@ -138,7 +139,7 @@ int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, dou
                                 "last good state at t = %.6f s: %s; try a smaller sim.dt_s",
                                 p->name, d->t, which,
                                 bad == 2 ? "a deflection beyond the hull's size" : "not finite",
-                                d->x[i], last_good_t, st);
+                                xi, last_good_t, st);
         }
     }
     return RC_OK;
