@@ -214,7 +214,7 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
     for (int k = 0; k < 3; k++)
         d->cvert[k][nc] = m->vert_F[iv][k];
     d->csep[nc] = 0;
-    /* Steps end where a vertex crosses a face (advance() in run.c), so pen
+    /* Steps end where a vertex crosses a face (advance() in integrate.c), so pen
      * is nearly zero; what is left of it, up to the root-finder's tolerance
      * or a crossing at a step's very end, is taken up by compressed springs,
      * shared in the series ratio (k1 s1 = k2 s2). */
@@ -225,9 +225,9 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
     /* likewise the tangential springs: the point slid u_t for the
      * pen / u_n seconds since it crossed (zero if it did not move in) */
     double wr[3], vb[3], u[3];
-    rc_cross(x + 10, rb, wr);
+    rc_cross(x + RC_X_RATE, rb, wr);
     for (int k = 0; k < 3; k++)
-        vb[k] = x[7 + k] + wr[k];
+        vb[k] = x[RC_X_VEL + k] + wr[k];
     rc_mv(T, vb, u);
     double un = -rc_dot(u, n);
     if (un > 1e-9 && pen > 0) {
@@ -503,7 +503,7 @@ static RC_INLINE void face_contact(const rc_model *m, const rc_data *d, const la
                                    const double cg_F[3], ground_out *r, int g, rc_contact *o)
 {
     const rc_contact *c = &d->contact[i];
-    const double *v = x + 7, *w = x + 10;
+    const double *v = x + RC_X_VEL, *w = x + RC_X_RATE;
     double s[RC_NX_CONTACT], ds[RC_NX_CONTACT];
     for (int f = 0; f < RC_NX_CONTACT; f++)
         s[f] = x[rc_cstate(d->nc, f, i)];
@@ -569,8 +569,8 @@ RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, do
     ground_coef gc;
     memcpy(gc.T, T, sizeof T);
     memcpy(gc.cg, cg_F, sizeof cg_F);
-    rc_mv(T, x + 7, gc.vI);
-    rc_mv(T, x + 10, gc.wI);
+    rc_mv(T, x + RC_X_VEL, gc.vI);
+    rc_mv(T, x + RC_X_RATE, gc.wI);
     law_coef_init(m->p, &gc.law);
     double Fi[3] = {0, 0, 0}, Mi[3] = {0, 0, 0}, bn_max = -INFINITY;
     int loaded = 0, slip = 0, nc = d->nc, faces = m->n_faces > 1;
@@ -633,9 +633,9 @@ static RC_INLINE double vertex_gap(const rc_model *m, const rc_data *d, const do
     for (int k = 0; k < 3; k++)
         p[k] = x[k] + ri[k];
     double g = rc_face_distance(m, face, p, n);
-    rc_cross(x + 10, rb, wr);
+    rc_cross(x + RC_X_RATE, rb, wr);
     for (int k = 0; k < 3; k++)
-        vb[k] = x[7 + k] + wr[k];
+        vb[k] = x[RC_X_VEL + k] + wr[k];
     rc_mv(T, vb, u);
     *rate = rc_dot(u, n);
     return g;
@@ -683,7 +683,7 @@ RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double
 {
     const double *x = d->x;
     double T[9], T0[9];
-    rc_quat_to_dcm(x + 3, T);
+    rc_quat_to_dcm(x + RC_X_QUAT, T);
     int have_T0 = 0;
     double best = INFINITY;
     entering e[RC_MAX_VERTICES];
@@ -732,7 +732,7 @@ int rc_contact_enter(const rc_model *m, rc_data *d, int face, int iv)
         return 0;
     }
     double T[9];
-    rc_quat_to_dcm(d->x + 3, T);
+    rc_quat_to_dcm(d->x + RC_X_QUAT, T);
     const double *cg = d->mass.cg_F;
     double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1], m->vert_F[iv][2] - cg[2]};
     double ri[3], p[3], n[3];

@@ -96,9 +96,9 @@ RC_HOT void rc_derivative(const rc_model *m, rc_data *d, double t, const double 
     /* powered-state drag and CP: while the motor is on, or (aero.state_source:
      * rotor) while the rotor turns, through its spin-down (docs/model.md) */
     int aero_on = p->aero_state_source[0] == 'r' ? d->omega_rpm > 0 : d->powered;
-    double cp_wl = aero_on ? p->cp_powered_wl_cm : p->cp_unpowered_wl_cm;
+    double cp_wl = aero_on ? m->cp_powered_wl : m->cp_unpowered_wl;
     double cd = aero_on ? p->cd_powered : p->cd_unpowered;
-    double r_cp[3] = {-ms->cg_F[0], -ms->cg_F[1], cp_wl * 0.01 - ms->cg_F[2]};
+    double r_cp[3] = {-ms->cg_F[0], -ms->cg_F[1], cp_wl - ms->cg_F[2]};
     double wr[3], wind_b[3], V[3];
     rc_cross(w, r_cp, wr);
     rc_mtv(T, m->wind, wind_b);

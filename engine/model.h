@@ -164,7 +164,7 @@ typedef struct rc_model {
      * scene's cm and g converted here once: the step converts no units) */
     double height;         /* vehicle.height_cm: the largest deflection (9.5), m */
     double cage_diameter;  /* vehicle.cage_diameter_cm, m */
-    double cp_powered_wl, cp_unpowered_wl; /* aero.cp_*_wl_cm, m (dynamics.c still converts) */
+    double cp_powered_wl, cp_unpowered_wl; /* aero.cp_*_wl_cm, m */
     double im_mass;        /* vehicle.im_mass_g times vehicle.mass_scale, kg */
     double im_offset;      /* vehicle.im_offset_cm, m */
     double settle_height;  /* sim.settle_height_cm, m */

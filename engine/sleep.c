@@ -1,7 +1,7 @@
 /*
  * sleep.c - when a body that has landed may be put to sleep (docs/model.md,
  * "Body sleep"): the integration of the last of the rocking is skipped and
- * the state held until the hop would end (run.c).
+ * the state held until the hop would end (rest.c).
  *
  * The hop ends once the kinetic energy has stayed below sim.rest_kinetic_J
  * for sim.rest_window_s. The body sleeps at the start of that window, once
@@ -33,8 +33,8 @@ int rc_body_can_sleep(const rc_model *m, const rc_data *d, double quiet_s)
      * accelerations (d->k1: the derivative at this state) */
     double tau = p->rest_time_s, v[3], w[3], Iw[3];
     for (int k = 0; k < 3; k++) {
-        v[k] = d->x[7 + k] + tau * d->k1[7 + k];
-        w[k] = d->x[10 + k] + tau * d->k1[10 + k];
+        v[k] = d->x[RC_X_VEL + k] + tau * d->k1[RC_X_VEL + k];
+        w[k] = d->x[RC_X_RATE + k] + tau * d->k1[RC_X_RATE + k];
     }
     rc_mv(d->mass.I, w, Iw);
     double ke = 0.5 * d->mass.m * rc_dot(v, v) + 0.5 * rc_dot(w, Iw);
