@@ -248,7 +248,8 @@ static int add_contact(const rc_model *m, rc_data *d, const double T[9], int fac
     return 0;
 }
 
-/* Signed distance (> 0 clear) of contact i's vertex from its face, attitude T. */
+/* Signed distance (> 0 clear) of contact i's vertex from its face (an
+ * obstacle's; the ground's: ground_distances), attitude T. */
 static RC_INLINE double contact_distance(const rc_model *m, const rc_data *d, int i,
                                          const double T[9])
 {
@@ -256,13 +257,21 @@ static RC_INLINE double contact_distance(const rc_model *m, const rc_data *d, in
     const double *x = d->x, *cg = d->mass.cg_F;
     double rb[3] = {m->vert_F[c->iv][0] - cg[0], m->vert_F[c->iv][1] - cg[1],
                     m->vert_F[c->iv][2] - cg[2]};
-    if (c->face == 0)
-        return -(x[2] + T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2]);
     double ri[3], p[3], n[3];
     rc_mv(T, rb, ri);
     for (int k = 0; k < 3; k++)
         p[k] = x[k] + ri[k];
     return rc_face_distance(m, c->face, p, n);
+}
+
+/* The ground plane's distance (> 0 clear, z down) of each contact's vertex
+ * at attitude T, whatever its face: vectorised. */
+static RC_INLINE void ground_distances(const rc_data *d, const double T[9], double *dist)
+{
+    const double *cg = d->mass.cg_F, z = d->x[RC_X_POS + 2], T6 = T[6], T7 = T[7], T8 = T[8];
+    const double *vx = d->cvert[0], *vy = d->cvert[1], *vz = d->cvert[2];
+    for (int i = 0; i < d->nc; i++)
+        dist[i] = -(z + T6 * (vx[i] - cg[0]) + T7 * (vy[i] - cg[1]) + T8 * (vz[i] - cg[2]));
 }
 
 RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
@@ -273,9 +282,11 @@ RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
     rc_quat_to_dcm(q, T);
     /* 1. drop contacts that are clear and relaxed */
     int w = 0, keep[RC_MAX_CONTACTS];
+    double gdist[RC_MAX_CONTACTS];
+    ground_distances(d, T, gdist);
     for (int i = 0; i < nc0; i++) {
         rc_contact *c = &d->contact[i];
-        double dist = contact_distance(m, d, i, T);
+        double dist = c->face == 0 ? gdist[i] : contact_distance(m, d, i, T);
         /* Re-engagement is geometric: a contact that separated and whose
          * vertex left the face stays separated, whatever its deflections and
          * approach speed, until the vertex is back on or in the face (the
@@ -591,13 +602,17 @@ RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, do
                 ground_contact_out(&r, g, x, &out[i0 + g]);
         for (int g = 0; !faces && out && g < n; g++)
             ground_contact_out(&r, g, x, &out[i0 + g]);
+        long nl = 0, ns = 0; /* as wide as a double: the counts vectorise */
         for (int g = 0; g < n; g++) {
-            int state = (int)r.state[g];
+            nl += r.state[g] != RC_CONTACT_SEPARATING;
+            ns += r.state[g] == RC_CONTACT_SLIP;
+        }
+        loaded += (int)nl;
+        slip += (int)ns;
+        for (int g = 0; g < n; g++) {
             double bn = r.bn[g];
-            d->contact[i0 + g].last = state;
+            d->contact[i0 + g].last = (int)r.state[g];
             bn_max = bn > bn_max ? bn : bn_max;
-            loaded += state != RC_CONTACT_SEPARATING;
-            slip += state == RC_CONTACT_SLIP;
             Fi[0] += r.F0[g];
             Fi[1] += r.F1[g];
             Fi[2] += r.F2[g];
