@@ -122,9 +122,10 @@ int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, dou
     int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
     double lim = m->height;
     int any = any_bad(d->x, n, lim);
-    for (int i = 0; any && i < n; i++) { /* names the culprit */
-        int bad = !isfinite(d->x[i]);
-        if (!bad && i >= RC_NX_BODY && fabs(d->x[i]) > lim)
+    for (int i = 0; any && i < n; i++) { /* names the culprit, contact-major (rc_state_slot) */
+        double xi = d->x[rc_state_slot(i, d->nc)];
+        int bad = !isfinite(xi);
+        if (!bad && i >= RC_NX_BODY && fabs(xi) > lim)
             bad = 2;
         if (bad) {
             char st[600];
@@ -145,7 +146,7 @@ int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, dou
                                 "last good state at t = %.6f s: %s; try a smaller sim.dt_s",
                                 p->name, d->t, which,
                                 bad == 2 ? "a deflection beyond the hull's size" : "not finite",
-                                d->x[i], last_good_t, st);
+                                xi, last_good_t, st);
         }
     }
     return RC_OK;
