@@ -193,7 +193,9 @@ static int run(const char *snap, const rc_render_opts *o)
                     outs[k], snap);
             return 2;
         }
-    int rc = rc_render(snap, o, err, sizeof err);
+    rc_render_opts ro = *o;
+    ro.assets_dir = getenv("ROTOCHUTE_ASSETS"); /* the library reads no environment */
+    int rc = rc_render(snap, &ro, err, sizeof err);
     if (rc != 0)
         fprintf(stderr, "rotochute render: %s\n", err[0] ? err : "failed");
     return rc;

@@ -40,6 +40,9 @@ typedef struct rc_render_opts {
     int fxaa;           /* with msaa 0: FXAA post-process; default 1 */
     int shadow_size;    /* default 1024 (a 7 m square); 0 = none */
     int hud;            /* default 1 */
+    const char *assets_dir; /* hull_visual.obj and hull_visual_lod.obj; NULL =
+                             * the build's assets folder (the CLI passes
+                             * $ROTOCHUTE_ASSETS) */
     int verbose;        /* progress on stderr: a line per 10 % (updated in place
                          * on a terminal) and a final line */
     uint64_t max_frames;/* 0 = all (benchmarks) */
@@ -57,6 +60,12 @@ typedef struct rc_render_opts {
 } rc_render_opts;
 
 void rc_render_opts_init(rc_render_opts *o);
+/* rc_render_opts_init, then PNG frames into dir at w x h from the cameras
+ * of the list (rc_render_parse_cameras), on one worker: at the n snapshot
+ * times given (t_%09.4f.png), or with n = 0 every video frame; the stills
+ * of the regression tool and the benchmarks.  -1 on an unknown camera. */
+int rc_render_opts_frames(rc_render_opts *o, const char *cameras, int w, int h, const char *dir,
+                          const double *times, int n);
 /* Video frames for a stream of this duration: round(duration * fps / speed), >= 1. */
 uint64_t rc_render_frame_count(double duration_s, int fps, double speed);
 /* The number of render workers o asks for (o->workers, or one per CPU). */

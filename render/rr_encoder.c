@@ -137,8 +137,6 @@ rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *er
         goto fail;
     e->part = rc_out_tmp(e->out);
 
-    if (av_log_get_level() > AV_LOG_ERROR && !getenv("ROTOCHUTE_AV_VERBOSE"))
-        av_log_set_level(AV_LOG_ERROR);
     const AVCodec *codec = avcodec_find_encoder_by_name("libx264");
     if (!codec) {
         snprintf(err, errlen, "libavcodec has no libx264 encoder (Debian: libavcodec59 with x264)");

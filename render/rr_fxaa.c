@@ -16,12 +16,13 @@
  * The kernel (rr_fxaa_lanes.h) is built for 4 lanes (SSE2, always there on
  * x86-64; plain C elsewhere) and, with GCC on x86-64, for 8 (AVX2), taken
  * when the CPU has it.  The lanes do not change the bytes (same operations
- * per lane; no FMA); RR_FXAA_LANES=4 in the environment takes the 4 lanes
+ * per lane; no FMA); rr_fxaa_create's lanes = 4 takes the 4 lanes
  * anyway (for the tests). */
 #include "rr_fxaa.h"
 
+#include "rc_pool.h"
+
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
@@ -115,7 +116,7 @@ struct rr_fxaa {
     int *xs;     /* 2 x (w + RR_PAD): each thread's listed pixels */
 };
 
-rr_fxaa *rr_fxaa_create(int w, int h, int threads)
+rr_fxaa *rr_fxaa_create(int w, int h, int threads, int n_lanes)
 {
     rr_fxaa *f = calloc(1, sizeof *f);
     if (!f)
@@ -125,9 +126,10 @@ rr_fxaa *rr_fxaa_create(int w, int h, int threads)
     f->threads = threads > 1 ? 2 : 1;
     f->run = run4;
 #if RR_AVX2
-    const char *e = getenv("RR_FXAA_LANES");
-    if (__builtin_cpu_supports("avx2") && !(e && !strcmp(e, "4")))
+    if (__builtin_cpu_supports("avx2") && n_lanes != 4)
         f->run = run8;
+#else
+    (void)n_lanes;
 #endif
     size_t W2 = (size_t)w + RR_PAD;
     f->ring = calloc(16 * W2, sizeof *f->ring);
@@ -148,26 +150,32 @@ void rr_fxaa_destroy(rr_fxaa *f)
     free(f);
 }
 
+typedef struct halves {
+    void *(*run)(void *);
+    job jb[2];
+} halves;
+
+static int run_half(size_t i, void *user)
+{
+    halves *hv = user;
+    hv->run(&hv->jb[i]);
+    return 0;
+}
+
 void rr_fxaa_apply(rr_fxaa *f, const uint8_t *src, uint8_t *dst, int stride)
 {
     /* one thread, or two halves on two threads (the rows do not depend on
      * each other, so the bytes do not depend on the split) */
     int w = f->w, h = f->h;
     size_t W2 = (size_t)w + RR_PAD;
-    job jb[2];
+    halves hv = {.run = f->run};
     for (int k = 0; k < 2; k++)
-        jb[k] = (job){src, dst, f->ring + 8 * (size_t)k * W2, f->xs + (size_t)k * W2, w, h, stride,
-                      k == 0 ? 0 : h / 2, k == 0 ? h / 2 : h};
+        hv.jb[k] = (job){src, dst, f->ring + 8 * (size_t)k * W2, f->xs + (size_t)k * W2, w, h,
+                         stride, k == 0 ? 0 : h / 2, k == 0 ? h / 2 : h};
     if (f->threads == 1) {
-        jb[0].y1 = h;
-        f->run(&jb[0]);
+        hv.jb[0].y1 = h;
+        f->run(&hv.jb[0]);
         return;
     }
-    pthread_t th;
-    int threaded = pthread_create(&th, NULL, f->run, &jb[1]) == 0;
-    f->run(&jb[0]);
-    if (threaded)
-        pthread_join(th, NULL);
-    else
-        f->run(&jb[1]);
+    rc_pool_run(2, 2, run_half, &hv);
 }

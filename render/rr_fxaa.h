@@ -12,9 +12,11 @@
 /* The filter's buffers for w x h images (per thread, a few rows of luma
  * and a row's list of edge pixels), made once per video, and the threads
  * it runs on (1 or 2: two halves of the image; the bytes are the same
- * either way); NULL when out of memory. */
+ * either way) and its vector width (lanes 4: the 4-lane kernel even where
+ * the CPU has 8; 0: the widest it has; the bytes are the same); NULL when
+ * out of memory. */
 typedef struct rr_fxaa rr_fxaa;
-rr_fxaa *rr_fxaa_create(int w, int h, int threads);
+rr_fxaa *rr_fxaa_create(int w, int h, int threads, int lanes);
 void rr_fxaa_destroy(rr_fxaa *f);
 
 /* Filters src (w x h BGRA, rows stride bytes apart) into dst (same layout;

@@ -36,28 +36,18 @@ static inline vf splat(float v) { return (vf){v, v, v, v}; }
 
 /* min and max by comparison (fminf and fmaxf are libm calls without
  * -ffinite-math-only); minps and maxps are exactly these */
-static inline vf vmn(vf a, vf b)
-{
 #if RR_N == 8
-    return (vf)_mm256_min_ps((__m256)a, (__m256)b);
+#define RR_MINMAX(op, cmp) return (vf)_mm256_##op##_ps((__m256)a, (__m256)b)
 #elif RR_SSE2
-    return (vf)_mm_min_ps((__m128)a, (__m128)b);
+#define RR_MINMAX(op, cmp) return (vf)_mm_##op##_ps((__m128)a, (__m128)b)
 #else
-    vi m = a < b;
-    return (vf)((m & (vi)a) | (~m & (vi)b));
+#define RR_MINMAX(op, cmp)                                                                         \
+    vi m = a cmp b;                                                                                \
+    return (vf)((m & (vi)a) | (~m & (vi)b))
 #endif
-}
-static inline vf vmx(vf a, vf b)
-{
-#if RR_N == 8
-    return (vf)_mm256_max_ps((__m256)a, (__m256)b);
-#elif RR_SSE2
-    return (vf)_mm_max_ps((__m128)a, (__m128)b);
-#else
-    vi m = a > b;
-    return (vf)((m & (vi)a) | (~m & (vi)b));
-#endif
-}
+static inline vf vmn(vf a, vf b) { RR_MINMAX(min, <); }
+static inline vf vmx(vf a, vf b) { RR_MINMAX(max, >); }
+#undef RR_MINMAX
 /* to int like lrintf: by the current rounding mode */
 static inline vi rnd(vf v)
 {

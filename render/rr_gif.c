@@ -135,8 +135,6 @@ rr_gif *rr_gif_open(const char *path, int width, int height, int fps, char *err,
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
-    if (av_log_get_level() > AV_LOG_ERROR && !getenv("ROTOCHUTE_AV_VERBOSE"))
-        av_log_set_level(AV_LOG_ERROR);
     if (open_graph(g, fps, err, errlen) != 0)
         goto fail;
     const AVCodec *codec = avcodec_find_encoder(AV_CODEC_ID_GIF);

@@ -35,13 +35,6 @@ static OSMesaContext try_context(int profile, int major, int minor)
 
 rr_gl *rr_gl_create(char *err, size_t errlen)
 {
-    const char *fail = getenv("ROTOCHUTE_TEST_OSMESA_FAIL");
-    if (fail && *fail && strcmp(fail, "0") != 0) {
-        snprintf(err, errlen,
-                 "cannot create an OSMesa OpenGL context (ROTOCHUTE_TEST_OSMESA_FAIL is set); "
-                 "the renderer needs Mesa's OSMesa (Debian: libosmesa6) with llvmpipe");
-        return NULL;
-    }
     rr_gl *g = calloc(1, sizeof *g);
     if (!g) {
         snprintf(err, errlen, "out of memory");

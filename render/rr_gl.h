@@ -12,8 +12,7 @@ typedef struct rr_gl rr_gl;
 
 /* Creates an OSMesa context of at least GL 3.3 (core profile first, then
  * compatibility) with a small default buffer; rendering goes to FBOs.  On
- * failure returns NULL with a message in err.  The environment variable
- * ROTOCHUTE_TEST_OSMESA_FAIL=1 makes it fail on purpose (test hook). */
+ * failure returns NULL with a message in err. */
 rr_gl *rr_gl_create(char *err, size_t errlen);
 void rr_gl_destroy(rr_gl *g);
 /* "3.3 core (llvmpipe ...)" */

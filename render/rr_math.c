@@ -150,3 +150,23 @@ void rr_basis_from_z(const double dir[3], double R[9])
         R[i * 3 + 2] = z[i];
     }
 }
+
+void rr_m3_mul(const double A[9], const double B[9], double C[9])
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            C[i * 3 + j] = A[i * 3] * B[j] + A[i * 3 + 1] * B[3 + j] + A[i * 3 + 2] * B[6 + j];
+}
+
+void rr_m3_vec(const double A[9], const double v[3], double o[3])
+{
+    for (int i = 0; i < 3; i++)
+        o[i] = A[i * 3] * v[0] + A[i * 3 + 1] * v[1] + A[i * 3 + 2] * v[2];
+}
+
+void rr_m3_rot_z(double a, double R[9])
+{
+    double cz = cos(a), sz = sin(a);
+    const double m[9] = {cz, -sz, 0, sz, cz, 0, 0, 0, 1};
+    memcpy(R, m, sizeof m);
+}

@@ -1,4 +1,5 @@
-/* rr_math.h - small column-major 4x4 float matrices for GL, double vectors. */
+/* rr_math.h - small column-major 4x4 float matrices for GL; double 3-vectors
+ * and row-major 3x3 matrices (the renderer's one copy of each). */
 #ifndef RR_MATH_H
 #define RR_MATH_H
 
@@ -20,6 +21,11 @@ void rr_v3_cross(const double a[3], const double b[3], double o[3]);
 double rr_v3_dot(const double a[3], const double b[3]);
 double rr_v3_norm(const double a[3]);
 void rr_v3_normalize(double a[3]);
+/* Row-major 3x3: C = A*B, o = A*v (o may not alias v). */
+void rr_m3_mul(const double A[9], const double B[9], double C[9]);
+void rr_m3_vec(const double A[9], const double v[3], double o[3]);
+/* Rotation by angle a about z. */
+void rr_m3_rot_z(double a, double R[9]);
 /* Orthonormal basis (R row-major: columns e1, e2, dir) with third column = dir. */
 void rr_basis_from_z(const double dir[3], double R[9]);
 

@@ -9,10 +9,6 @@
 
 #include "rr_math.h"
 
-#ifndef RC_ASSET_DIR
-#define RC_ASSET_DIR "assets"
-#endif
-
 /* Grows *p to hold need elements; returns 0, or -1 (p untouched) when out of memory. */
 static int grow(void **p, size_t *cap, size_t need, size_t elem)
 {
@@ -253,12 +249,6 @@ void rr_prim_tube(rr_cpu_mesh *m, const double *pts, size_t n, double r, int seg
             rr_cpu_tri(m, a, a + 1, b);
             rr_cpu_tri(m, a + 1, b + 1, b);
         }
-}
-
-const char *rr_asset_dir(void)
-{
-    const char *e = getenv("ROTOCHUTE_ASSETS");
-    return (e && *e) ? e : RC_ASSET_DIR;
 }
 
 /* Parses "12", "12/3", "12//4", "12/3/4": the vertex index, 1-based (or negative). */

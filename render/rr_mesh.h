@@ -43,8 +43,6 @@ typedef struct rr_hull {
 } rr_hull;
 int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t errlen);
 void rr_hull_free(rr_hull *h);
-/* Directory holding hull_visual.obj: $ROTOCHUTE_ASSETS, else RC_ASSET_DIR. */
-const char *rr_asset_dir(void);
 
 /* Returns -1 (nothing uploaded) if m->oom. */
 /* Attributes 0 (position) and 1 (normal) of interleaved 6-float vertices, for

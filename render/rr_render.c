@@ -13,9 +13,6 @@
 #include "rc_render.h"
 
 #include <errno.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -26,6 +23,7 @@
 #include <unistd.h>
 
 #include "rc_base.h"
+#include "rc_pool.h"
 #include "rr_camera.h"
 #include "rr_encoder.h"
 #include "rr_gif.h"
@@ -65,6 +63,19 @@ void rc_render_opts_init(rc_render_opts *o)
     o->preview_width = 480;
     o->preview_height = 270;
     o->preview_fps = 10;
+}
+
+int rc_render_opts_frames(rc_render_opts *o, const char *cameras, int w, int h, const char *dir,
+                          const double *times, int n)
+{
+    rc_render_opts_init(o);
+    o->width = w;
+    o->height = h;
+    o->workers = 1;
+    o->frames_dir = dir;
+    o->frame_times = times;
+    o->n_frame_times = n;
+    return rc_render_parse_cameras(cameras, o) != 0 ? -1 : 0;
 }
 
 uint64_t rc_render_frame_count(double duration_s, int fps, double speed)
@@ -143,7 +154,6 @@ typedef struct job {
     uint8_t *ss_buf; /* with supersampling: the averaged frame */
     pool *P;
     int id;
-    pthread_t th;
 } job;
 
 struct pool {
@@ -163,6 +173,7 @@ struct pool {
     char err[512];
     double t_start;
     int last_decile; /* progress: the last 10 % step printed */
+    job jobs[RC_RENDER_MAX_WORKERS];
 };
 
 static void hud_info(const job *j, const rc_snap_frame *f, rr_hud_info *hi)
@@ -335,6 +346,21 @@ static void fail(pool *P, int rc, const char *msg)
     pthread_mutex_unlock(&P->mu);
 }
 
+/* The scene's options for images of w x h pixels (ss: supersampled). */
+static rr_scene_opts scene_opts(const rc_render_opts *o, int w, int h, int fxaa_threads, int ss)
+{
+    rr_scene_opts so = {.width = w,
+                        .height = h,
+                        .msaa = o->msaa,
+                        .shadow_size = o->shadow_size,
+                        .fxaa = o->fxaa,
+                        .fxaa_threads = fxaa_threads,
+                        .fxaa_lanes = 0,
+                        .assets_dir = o->assets_dir,
+                        .px_scale = ss};
+    return so;
+}
+
 /* A worker's context, scene and reader (made on its own thread: an OSMesa
  * context is current in the thread that made it). */
 static int job_open(job *j, char *err, size_t errlen)
@@ -355,8 +381,7 @@ static int job_open(job *j, char *err, size_t errlen)
         fprintf(stderr, "rotochute render: %s\n", rr_gl_describe(j->gl));
     /* one FXAA thread per worker when there are several workers */
     int ss = o->supersample > 1 ? o->supersample : 1;
-    rr_scene_opts so = {ss * o->width, ss * o->height, o->msaa, o->shadow_size, o->fxaa,
-                        P->nw > 1 ? 1 : 2, ss};
+    rr_scene_opts so = scene_opts(o, ss * o->width, ss * o->height, P->nw > 1 ? 1 : 2, ss);
     if (ss > 1) {
         j->ss_buf = malloc(4 * (size_t)o->width * (size_t)o->height);
         if (!j->ss_buf) {
@@ -503,7 +528,7 @@ static int preview(job *j, char *err, size_t errlen)
     int r = preview_times(j, po.fps, &t, &n, err, errlen);
     if (r != 0)
         return r;
-    rr_scene_opts so = {po.width, po.height, po.msaa, po.shadow_size, po.fxaa, 2, 1};
+    rr_scene_opts so = scene_opts(&po, po.width, po.height, 2, 1);
     job pj = *j;
     pj.o = &po;
     pj.sc = rr_scene_create(j->h, j->tr, &so, err, errlen);
@@ -568,10 +593,15 @@ static int job_stills(job *j, char *err, size_t errlen)
     return o->contact_sheet ? contact_sheet(j, err, errlen) : 0;
 }
 
-static void *work(void *arg)
+/* Worker k of the pool (rc_pool_run: one item a worker): its context,
+ * then video frames until none is left, then (worker 0) the stills.  A
+ * failure is the pool's (fail), so the item always returns 0. */
+static int work(size_t k, void *user)
 {
-    job *j = arg;
-    pool *P = j->P;
+    pool *P = user;
+    job *j = &P->jobs[k];
+    j->P = P;
+    j->id = (int)k;
     char err[512] = "";
     int r = job_open(j, err, sizeof err);
     while (r == 0) {
@@ -596,7 +626,7 @@ static void *work(void *arg)
     if (r != 0)
         fail(P, r, err);
     job_close(j);
-    return NULL;
+    return 0;
 }
 
 /* The most work a render may plan; beyond it the request is refused (exit 2)
@@ -624,9 +654,9 @@ static int plan_within_bounds(double duration_s, double frames, const rc_render_
     return 0;
 }
 
-int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t errlen)
+/* Options a render cannot start with: 2 and a message in err. */
+static int check_opts(const rc_render_opts *o, char *err, size_t errlen)
 {
-    int rc = 1;
     if (o->width < 16 || o->height < 16 || o->width > 7680 || o->height > 4320) {
         snprintf(err, errlen, "size %dx%d out of range (16x16 .. 7680x4320)", o->width,
                  o->height);
@@ -655,17 +685,91 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
         snprintf(err, errlen, "nothing to write: give a video, a frames directory or a contact sheet");
         return 2;
     }
-#ifdef __GLIBC__
-    /* llvmpipe allocates and frees multi-megabyte blocks every frame; with
-     * glibc's defaults each one is a fresh mmap and page faults (30 % of the
-     * CPU time at 640x360).  Keep such blocks in the heap instead: memory
-     * stays flat, at its working-set size. */
-    if (!getenv("MALLOC_MMAP_THRESHOLD_") && !getenv("MALLOC_TRIM_THRESHOLD_")) {
-        mallopt(M_MMAP_THRESHOLD, 64 << 20);
-        mallopt(M_TRIM_THRESHOLD, 256 << 20);
-        mallopt(M_TOP_PAD, 16 << 20);
+    return 0;
+}
+
+/* The stream's track and the video's time map: 0, 2 on bad input (or a
+ * plan beyond the bounds), 1 when out of memory; err. */
+static int plan(rc_snap_reader *rd, const rc_render_opts *o, rr_track *tr, rr_timemap *tm,
+                char *err, size_t errlen)
+{
+    if (rr_track_build(rd, tr, err, errlen) != 0)
+        return 2;
+    double dur = tr->t1 - tr->t0;
+    if (plan_within_bounds(dur, dur * o->fps / o->speed, o, err, errlen) != 0)
+        return 2;
+    size_t ns = 0;
+    rr_tm_sample *smp = rr_tm_scan(rd, &ns, err, errlen);
+    if (!smp)
+        return 2;
+    rr_tm_params tp;
+    rr_tm_params_default(&tp, o->fps, rc_snap_reader_header(rd)->rate_hz);
+    tp.speed = o->speed;
+    tp.automatic = o->time_auto;
+    int r = rr_timemap_build(smp, ns, &tp, tm);
+    free(smp);
+    if (r != 0) {
+        snprintf(err, errlen, "out of memory");
+        return 1;
     }
-#endif
+    return plan_within_bounds(dur, (double)tm->n, o, err, errlen) != 0 ? 2 : 0;
+}
+
+/* Draws the frames on nw workers (rc_pool_run) into the pool's outputs:
+ * 0, or the first failure's status with its message in err. */
+static int run_workers(pool *P, int nw, char *err, size_t errlen)
+{
+    pthread_mutex_init(&P->mu, NULL);
+    pthread_cond_init(&P->cv, NULL);
+    P->tty = isatty(2);
+    P->t_start = now_s();
+    rc_pool_run((size_t)nw, nw, work, P);
+    pthread_mutex_destroy(&P->mu);
+    pthread_cond_destroy(&P->cv);
+    if (P->failed) {
+        snprintf(err, errlen, "%s", P->err);
+        return P->rc;
+    }
+    return 0;
+}
+
+/* The video complete: the encoder closed, then the frame-time table beside
+ * it (0, or 1 and nothing under the video's name). */
+static int finish_video(pool *P, const rr_timemap *tm, char *err, size_t errlen)
+{
+    int r = rr_encoder_close(P->enc, 1, err, errlen);
+    P->enc = NULL;
+    if (r != 0)
+        return 1;
+    char csv[4200];
+    snprintf(csv, sizeof csv, "%s.times.csv", P->o->video);
+    if (rr_timemap_write_csv(tm, csv, err, errlen) != 0) {
+        remove(P->o->video);
+        return 1;
+    }
+    return 0;
+}
+
+/* The final progress line: the file, its size and duration, the speed. */
+static void report_done(const pool *P, int nw, double dt)
+{
+    const rc_render_opts *o = P->o;
+    if (P->tty)
+        fprintf(stderr, "\n");
+    struct stat st;
+    double mb = o->video && stat(o->video, &st) == 0 ? (double)st.st_size / 1e6 : 0;
+    fprintf(stderr, "render: %s: %.2f MB, %.2f s of video (%llu frames at %dx%d, %d fps, %s) "
+            "in %.1f s (%.1f frames/s, %d workers)\n", o->video ? o->video : o->frames_dir ? o->frames_dir : "-", mb,
+            (double)P->n / o->fps, (unsigned long long)P->n, o->width, o->height, o->fps,
+            o->time_auto ? "time auto" : "constant speed", dt, dt > 0 ? (double)P->n / dt : 0.0,
+            nw);
+}
+
+int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t errlen)
+{
+    int rc = check_opts(o, err, errlen);
+    if (rc != 0)
+        return rc;
     pool P;
     memset(&P, 0, sizeof P);
     P.o = o;
@@ -678,38 +782,12 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
     if (!rd)
         return 2;
     P.h = rc_snap_reader_header(rd);
-    if (rr_track_build(rd, &tr, err, errlen) != 0) {
-        rc = 2;
+    rc = plan(rd, o, &tr, &tm, err, errlen);
+    if (rc != 0)
         goto end;
-    }
+    rc = 1;
     P.tr = &tr;
-    if (plan_within_bounds(tr.t1 - tr.t0, (tr.t1 - tr.t0) * o->fps / o->speed, o, err, errlen) != 0) {
-        rc = 2;
-        goto end;
-    }
-    {
-        size_t ns = 0;
-        rr_tm_sample *smp = rr_tm_scan(rd, &ns, err, errlen);
-        if (!smp) {
-            rc = 2;
-            goto end;
-        }
-        rr_tm_params tp;
-        rr_tm_params_default(&tp, o->fps, P.h->rate_hz);
-        tp.speed = o->speed;
-        tp.automatic = o->time_auto;
-        int r = rr_timemap_build(smp, ns, &tp, &tm);
-        free(smp);
-        if (r != 0) {
-            snprintf(err, errlen, "out of memory");
-            goto end;
-        }
-    }
     P.tm = &tm;
-    if (plan_within_bounds(tr.t1 - tr.t0, (double)tm.n, o, err, errlen) != 0) {
-        rc = 2;
-        goto end;
-    }
     if (o->frames_dir && rc_mkdir_p(o->frames_dir, err, errlen) != 0)
         goto end;
     P.every_frame_png = o->frames_dir && o->n_frame_times == 0;
@@ -734,55 +812,15 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
         if (!P.enc)
             goto end;
     }
-    pthread_mutex_init(&P.mu, NULL);
-    pthread_cond_init(&P.cv, NULL);
-    P.tty = isatty(2);
-    P.t_start = now_s();
-    job jobs[RC_RENDER_MAX_WORKERS];
-    memset(jobs, 0, sizeof jobs);
-    int started = 0;
-    for (int k = 0; k < nw; k++) {
-        jobs[k].P = &P;
-        jobs[k].id = k;
-        if (pthread_create(&jobs[k].th, NULL, work, &jobs[k]) != 0) {
-            fail(&P, 1, "cannot start a render thread");
-            break;
-        }
-        started++;
-    }
-    for (int k = 0; k < started; k++)
-        pthread_join(jobs[k].th, NULL);
-    pthread_mutex_destroy(&P.mu);
-    pthread_cond_destroy(&P.cv);
-    if (P.failed) {
-        rc = P.rc;
-        snprintf(err, errlen, "%s", P.err);
+    rc = run_workers(&P, nw, err, errlen);
+    if (rc != 0)
         goto end;
-    }
+    rc = 1;
     double dt = now_s() - P.t_start;
-    if (P.enc) {
-        int r = rr_encoder_close(P.enc, 1, err, errlen);
-        P.enc = NULL;
-        if (r != 0)
-            goto end;
-        char csv[4200];
-        snprintf(csv, sizeof csv, "%s.times.csv", o->video);
-        if (rr_timemap_write_csv(&tm, csv, err, errlen) != 0) {
-            remove(o->video);
-            goto end;
-        }
-    }
-    if (o->verbose && P.n > 0) {
-        if (P.tty)
-            fprintf(stderr, "\n");
-        struct stat st;
-        double mb = o->video && stat(o->video, &st) == 0 ? (double)st.st_size / 1e6 : 0;
-        fprintf(stderr, "render: %s: %.2f MB, %.2f s of video (%llu frames at %dx%d, %d fps, %s) "
-                "in %.1f s (%.1f frames/s, %d workers)\n", o->video ? o->video : o->frames_dir ? o->frames_dir : "-", mb,
-                (double)P.n / o->fps, (unsigned long long)P.n, o->width, o->height, o->fps,
-                o->time_auto ? "time auto" : "constant speed", dt, dt > 0 ? (double)P.n / dt : 0.0,
-                nw);
-    }
+    if (P.enc && finish_video(&P, &tm, err, errlen) != 0)
+        goto end;
+    if (o->verbose && P.n > 0)
+        report_done(&P, nw, dt);
     rc = 0;
 end:
     if (P.enc)

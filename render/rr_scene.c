@@ -9,153 +9,15 @@
 #include "rr_fxaa.h"
 #include "rr_gl.h"
 #include "rr_math.h"
+#include "rr_markers.h"
 #include "rr_mesh.h"
+#include "rr_shaders.h"
+#include "rr_shadow.h"
 
-enum { M_LIT = 0, M_UNLIT = 1, M_GROUND = 2, M_PATH = 3 };
+#ifndef RC_ASSET_DIR
+#define RC_ASSET_DIR "assets"
+#endif
 
-static const char *VS_LIT =
-    "#version 330 core\n"
-    "layout(location=0) in vec3 a_pos;\n"
-    "layout(location=1) in vec3 a_nrm;\n"
-    "uniform mat4 u_model; uniform mat3 u_nmat; uniform mat4 u_vp; uniform mat4 u_light;\n"
-    "out vec3 v_w; out vec3 v_n; out vec4 v_l;\n"
-    "void main(){ vec4 w = u_model*vec4(a_pos,1.0); v_w = w.xyz; v_n = u_nmat*a_nrm;\n"
-    "  v_l = u_light*(w + vec4(0.008*normalize(v_n), 0.0)); gl_Position = u_vp*w; }\n";
-
-/* The lit shader; compiled with SHADOWS 1 or 0 (no shadow map), and MATTE 1
- * for the obstacles: no specular term (the obstacles are a quarter of the
- * image in the bench's scene, and llvmpipe pays the highlight's normalize
- * and pow on every pixel).  u_light is
- * the light's view-projection already mapped to texture space [0,1]^3 (an
- * orthographic light, so w = 1); outside the map the border (depth 1) makes
- * the tap lit. */
-static const char *FS_LIT =
-    "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
-    "uniform vec4 u_color; uniform vec3 u_ldir; uniform vec3 u_eye; uniform int u_mode;\n"
-    "uniform sampler2DShadow u_shadow; uniform vec2 u_fade;\n"
-    "out vec4 o;\n"
-    "const vec3 HORIZON = vec3(0.80, 0.86, 0.93);\n"
-    "float shadowf(){\n"
-    "#if SHADOWS\n"
-    "  return texture(u_shadow, vec3(v_l.xy, min(v_l.z, 1.0) - 0.0008));\n" /* GL_LINEAR compare: 2x2 PCF in one fetch */
-    "#else\n"
-    "  return 1.0;\n"
-    "#endif\n"
-    "}\n"
-    "void main(){\n"
-    "  if (u_mode == 1) { o = u_color; return; }\n"
-    "  if (u_mode == 3) {\n" /* the path: gone nearer than u_fade.x, dithered out to u_fade.y */
-    "    float d = length(u_eye - v_w);\n"
-    "    float th = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));\n"
-    "    if ((d - u_fade.x) / (u_fade.y - u_fade.x) < th) discard;\n"
-    "  }\n"
-    "  vec3 V = normalize(u_eye - v_w);\n"
-    "  vec3 n = normalize(v_n); if (dot(n, V) < 0.0) n = -n;\n"
-    "  vec3 base = u_color.rgb; float spec_k = 0.25;\n"
-    "  float sh = shadowf();\n"
-    "  float diff = max(dot(n, u_ldir), 0.0);\n"
-    "#if MATTE\n"
-    "  float spec = 0.0;\n"
-    "#else\n"
-    "  vec3 H = normalize(V + u_ldir);\n"
-    "  float spec = spec_k * pow(max(dot(n, H), 0.0), 40.0);\n"
-    "#endif\n"
-    "  float hemi = 0.5 - 0.5 * n.z;\n"
-    "  vec3 amb = mix(vec3(0.30, 0.28, 0.25), vec3(0.42, 0.46, 0.54), hemi);\n"
-    "  vec3 c = base * (amb + vec3(1.0, 0.97, 0.90) * (0.80 * diff * sh)) + vec3(spec * sh);\n"
-    "  float fog = clamp((length(u_eye - v_w) - 25.0) * 0.01, 0.0, 1.0);\n"
-    "  o = vec4(mix(c, HORIZON, fog), u_color.a);\n"
-    "}\n";
-
-/* The ground: constant normal (up), so the lighting is two uniforms; the
- * metre grid and 10 cm lines are procedural (anti-aliased with fwidth).
- * Written for llvmpipe, which runs both sides of a branch: one reciprocal
- * of the footprint, products for quotients, the 10 cm lines as a select. */
-static const char *VS_GROUND =
-    "#version 330 core\n"
-    "layout(location=0) in vec3 a_pos;\n"
-    "uniform mat4 u_model; uniform mat4 u_vp;\n"
-    "out vec2 v_g;\n"
-    "void main(){ vec4 w = u_model*vec4(a_pos,1.0); v_g = w.xy; gl_Position = u_vp*w; }\n";
-/* The ground is z = 0, so the fragment needs only its (x, y): one varying
- * of two components instead of seven (llvmpipe interpolates each one per
- * pixel); the fog distance and the shadow-map coordinate (an affine map of
- * the ground point lifted 8 mm, the normal offset of the lit shader) follow
- * from it. */
-static const char *FS_GROUND =
-    "in vec2 v_g;\n"
-    "uniform vec4 u_color; uniform vec3 u_eye; uniform vec3 u_amb; uniform float u_diff;\n"
-    "uniform mat4 u_light; uniform sampler2DShadow u_shadow; uniform float u_px;\n"
-    "out vec4 o;\n"
-    "void main(){\n"
-    "  vec2 g = v_g; vec2 fw = max(fwidth(g) * u_px, vec2(1e-5)); float fm = max(fw.x, fw.y);\n"
-    "  vec2 ifw = 1.0 / fw;\n"
-    "  vec2 f1 = abs(fract(g + 0.5) - 0.5) * ifw;\n"
-    "  float l1 = (1.0 - min(min(f1.x, f1.y) * (1.0 / 1.5), 1.0)) * clamp((0.12 - fm) * 12.5, 0.0, 1.0);\n"
-    "  vec2 f2 = abs(fract(g * 10.0 + 0.5) - 0.5) * (0.1 * ifw);\n"
-    "  float l2 = fm < 0.06 ? (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 20.0 * fm, 0.0, 1.0) : 0.0;\n"
-    "  vec3 base = mix(u_color.rgb * (1.0 - 0.12 * l2), vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
-    "  float sh = 1.0;\n"
-    "#if SHADOWS\n"
-    /* one hardware 2x2-PCF tap, as on the objects: four (16 texels) cost
-     * 2-4 ms of CPU a frame and served to blur the cage's sub-texel
-     * shadow, which is no longer cast */
-    "  vec3 p = (u_light * vec4(g, -0.008, 1.0)).xyz;\n"
-    "  sh = texture(u_shadow, vec3(p.xy, min(p.z, 1.0) - 0.0008));\n"
-    "#endif\n"
-    "  vec3 c = base * (u_amb + vec3(1.0, 0.97, 0.90) * (u_diff * sh));\n"
-    "  float fog = clamp((length(u_eye - vec3(g, 0.0)) - 25.0) * 0.01, 0.0, 1.0);\n"
-    "  o = vec4(mix(c, vec3(0.80, 0.86, 0.93), fog), 1.0);\n"
-    "}\n";
-
-static const char *VS_DEPTH = "#version 330 core\n"
-                              "layout(location=0) in vec3 a_pos;\n"
-                              "uniform mat4 u_model; uniform mat4 u_light;\n"
-                              "void main(){ gl_Position = u_light*u_model*vec4(a_pos,1.0); }\n";
-static const char *FS_DEPTH = "#version 330 core\nvoid main(){}\n";
-
-/* The sky as a polygon of up to 6 NDC vertices (a fan): the part of the
- * image where a ray can miss the ground (draw_sky). */
-static const char *VS_SKYPOLY =
-    "#version 330 core\n"
-    "uniform vec2 u_poly[6]; out vec2 v_ndc;\n"
-    "void main(){ vec2 p = u_poly[gl_VertexID]; v_ndc = p; gl_Position = vec4(p, 0.999999, 1.0); }\n";
-static const char *FS_SKY =
-    "#version 330 core\n"
-    "in vec2 v_ndc; uniform vec3 u_f; uniform vec3 u_r; uniform vec3 u_u; uniform vec2 u_t;\n"
-    "out vec4 o;\n"
-    "void main(){ vec3 d = normalize(u_f + v_ndc.x*u_t.x*u_r + v_ndc.y*u_t.y*u_u);\n"
-    "  float e = clamp(-d.z, 0.0, 1.0);\n"
-    "  vec3 c = mix(vec3(0.80, 0.86, 0.93), vec3(0.30, 0.50, 0.82), sqrt(e));\n"
-    "  o = vec4(c, 1.0); }\n";
-
-/* An axis-aligned box in the inertial frame (empty when lo > hi). */
-typedef struct box3 {
-    double lo[3], hi[3];
-} box3;
-
-static void box_empty(box3 *b)
-{
-    for (int i = 0; i < 3; i++) {
-        b->lo[i] = INFINITY;
-        b->hi[i] = -INFINITY;
-    }
-}
-
-static void box_point(box3 *b, const double p[3], double r)
-{
-    for (int i = 0; i < 3; i++) {
-        b->lo[i] = fmin(b->lo[i], p[i] - r);
-        b->hi[i] = fmax(b->hi[i], p[i] + r);
-    }
-}
-
-/* Corner k (0..7: bit 0 x, bit 1 y, bit 2 z at hi) of box b. */
-static void box_corner(const box3 *b, int k, double p[3])
-{
-    for (int i = 0; i < 3; i++)
-        p[i] = k & (1 << i) ? b->hi[i] : b->lo[i];
-}
 
 /* Below this many pixels across, the vehicle is drawn from the level of
  * detail: 32 steps around its 12.4 cm radius stay within 0.6 mm of the
@@ -170,7 +32,6 @@ typedef struct prog_lit {
 /* Where a shadow can fall on the ground: one convex polygon per caster (the
  * vehicle, each obstacle), clipped to the shadow map. */
 #define GROUND_NPOLY (1 + RC_SNAP_MAX_OBSTACLES)
-#define GROUND_POLY_MAX 16
 
 struct rr_scene {
     rr_scene_opts o;
@@ -185,7 +46,7 @@ struct rr_scene {
     prog_lit grd_ns;
     GLint grd_ns_amb, grd_ns_diff;
     /* the ground: its square (vertices 0-3), then this frame's shadow
-     * polygons (fans of up to GROUND_POLY_MAX vertices each) */
+     * polygons (fans of up to RR_SHADOW_POLY_MAX vertices each) */
     GLuint gq_vao, gq_vbo;
     GLuint depth_prog, dp_model, dp_light;
     GLuint sky_prog, sky_vao;
@@ -207,8 +68,8 @@ struct rr_scene {
     /* the shadow casters' bounds, for the ground's shadow polygons: the
      * vehicle's in body axes about its mesh origin (hull, cage, rotors),
      * each obstacle's in inertial axes */
-    box3 veh_body;
-    box3 obst_box[RC_SNAP_MAX_OBSTACLES];
+    rr_box3 veh_body;
+    rr_box3 obst_box[RC_SNAP_MAX_OBSTACLES];
     /* obstacle i can receive a shadow from another obstacle (obst_static)
      * or, this frame, from the vehicle (obst_taps): only then is it drawn
      * with the shadow taps (a convex obstacle does not shadow itself
@@ -219,8 +80,7 @@ struct rr_scene {
     double ldir[3];
     uint8_t *pixels;
     /* contact markers: CPU-built batches (one per colour), one draw each */
-    rr_cpu_mesh t_sphere, t_cyl, t_cone;
-    rr_cpu_mesh cb[5];
+    rr_markers mk;
     GLuint cb_vao[5], cb_vbo[5], cb_ebo[5];
     double cb_time;
     int cb_valid;
@@ -260,38 +120,10 @@ static int fbo_complete(char *err, size_t errlen, const char *what)
     return 0;
 }
 
-/* Inertial bounds of an obstacle as draw_obstacles draws it. */
-static void obstacle_box(const rc_snap_obstacle *ob, box3 *b)
-{
-    const double *p = ob->p;
-    box_empty(b);
-    if (ob->kind == RC_OBS_PLANE) { /* the slab: a square of half-side ext */
-        double ext = (p[6] > 0 ? p[6] : 40.0) * 1.4143 + 0.02;
-        box_point(b, p, ext);
-    } else if (ob->kind == RC_OBS_BOX) {
-        for (int i = 0; i < 3; i++) {
-            b->lo[i] = p[i] - fabs(p[3 + i]);
-            b->hi[i] = p[i] + fabs(p[3 + i]);
-        }
-    } else if (ob->kind == RC_OBS_CYLINDER) {
-        const double lo[3] = {p[0], p[1], fmin(p[4] - p[3], p[4])};
-        const double hi[3] = {p[0], p[1], fmax(p[4] - p[3], p[4])};
-        box_point(b, lo, fabs(p[2]));
-        box_point(b, hi, fabs(p[2]));
-    }
-}
-
 /* Inertial bounds of the vehicle at its current pose (R, t). */
-static void vehicle_box(const rr_scene *s, box3 *b)
+static void vehicle_box(const rr_scene *s, rr_box3 *b)
 {
-    box_empty(b);
-    for (int k = 0; k < 8; k++) {
-        double q[3], p[3];
-        box_corner(&s->veh_body, k, q);
-        for (int i = 0; i < 3; i++)
-            p[i] = s->t[i] + s->R[3 * i] * q[0] + s->R[3 * i + 1] * q[1] + s->R[3 * i + 2] * q[2];
-        box_point(b, p, 0);
-    }
+    rr_box_posed(&s->veh_body, s->R, s->t, b);
 }
 
 /* A ground vertex: position (x, y, 0), normal up (z is down). */
@@ -316,104 +148,139 @@ static int variant(prog_lit *p, const char *vs, const char *fs, int shadows, int
     return 0;
 }
 
-/* Whether the shadow of caster box c can fall on receiver box r: the
- * caster swept away from the sun down to the ground is inside the bounds of
- * c and of c moved by that sweep; those bounds must meet r's. */
-static int shadow_reaches(const rr_scene *s, const box3 *c, const box3 *r)
+/* The programs: the lit shader (vehicle; obstacles with and without the
+ * shadow taps), the ground with and without them, the depth pass, the sky. */
+static int make_programs(rr_scene *s, char *err, size_t errlen)
 {
-    if (!(c->lo[0] <= c->hi[0]) || !(r->lo[0] <= r->hi[0]) || s->ldir[2] >= 0)
-        return 1; /* empty or no sun above: be conservative */
-    double T = fmax(c->lo[2] / s->ldir[2], 0.0); /* the highest point reaches z = 0 */
-    for (int i = 0; i < 3; i++) {
-        double a = c->lo[i] - T * s->ldir[i], b = c->hi[i] - T * s->ldir[i];
-        double lo = fmin(c->lo[i], fmin(a, b)), hi = fmax(c->hi[i], fmax(a, b));
-        if (hi < r->lo[i] || lo > r->hi[i])
-            return 0;
-    }
-    return 1;
-}
-
-rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_scene_opts *o,
-                          char *err, size_t errlen)
-{
-    rr_scene *s = calloc(1, sizeof *s);
-    rr_hull hull;
-    int hull_ok = 0;
-    if (!s) {
-        snprintf(err, errlen, "out of memory");
-        return NULL;
-    }
-    s->o = *o;
-    s->h = h;
-    s->tr = tr;
-    s->pixels = malloc((size_t)o->width * (size_t)o->height * 4);
-    if (!s->pixels) {
-        snprintf(err, errlen, "out of memory");
-        goto fail;
-    }
-    int sh = o->shadow_size > 0;
-    if (variant(&s->lit, VS_LIT, FS_LIT, sh, 0, err, errlen) ||
-        variant(&s->obs, VS_LIT, FS_LIT, sh, 1, err, errlen) ||
-        variant(&s->obs_ns, VS_LIT, FS_LIT, 0, 1, err, errlen) ||
-        variant(&s->grd, VS_GROUND, FS_GROUND, 1, 0, err, errlen) ||
-        variant(&s->grd_ns, VS_GROUND, FS_GROUND, 0, 0, err, errlen))
-        goto fail;
+    int sh = s->o.shadow_size > 0;
+    if (variant(&s->lit, RR_VS_LIT, RR_FS_LIT, sh, 0, err, errlen) ||
+        variant(&s->obs, RR_VS_LIT, RR_FS_LIT, sh, 1, err, errlen) ||
+        variant(&s->obs_ns, RR_VS_LIT, RR_FS_LIT, 0, 1, err, errlen) ||
+        variant(&s->grd, RR_VS_GROUND, RR_FS_GROUND, 1, 0, err, errlen) ||
+        variant(&s->grd_ns, RR_VS_GROUND, RR_FS_GROUND, 0, 0, err, errlen))
+        return -1;
     s->grd_amb = glGetUniformLocation(s->grd.id, "u_amb");
     s->grd_diff = glGetUniformLocation(s->grd.id, "u_diff");
     s->grd_ns_amb = glGetUniformLocation(s->grd_ns.id, "u_amb");
     s->grd_ns_diff = glGetUniformLocation(s->grd_ns.id, "u_diff");
-    s->depth_prog = rr_gl_program(VS_DEPTH, FS_DEPTH, err, errlen);
+    s->depth_prog = rr_gl_program(RR_VS_DEPTH, RR_FS_DEPTH, err, errlen);
     if (!s->depth_prog)
-        goto fail;
+        return -1;
     s->dp_model = (GLuint)glGetUniformLocation(s->depth_prog, "u_model");
     s->dp_light = (GLuint)glGetUniformLocation(s->depth_prog, "u_light");
-    s->sky_prog = rr_gl_program(VS_SKYPOLY, FS_SKY, err, errlen);
+    s->sky_prog = rr_gl_program(RR_VS_SKYPOLY, RR_FS_SKY, err, errlen);
     if (!s->sky_prog)
-        goto fail;
+        return -1;
     s->sky_f = glGetUniformLocation(s->sky_prog, "u_f");
     s->sky_r = glGetUniformLocation(s->sky_prog, "u_r");
     s->sky_u = glGetUniformLocation(s->sky_prog, "u_u");
     s->sky_t = glGetUniformLocation(s->sky_prog, "u_t");
     s->sky_poly = glGetUniformLocation(s->sky_prog, "u_poly");
     glGenVertexArrays(1, &s->sky_vao);
+    return 0;
+}
 
-    /* meshes */
-    char path[4096];
-    snprintf(path, sizeof path, "%s/hull_visual.obj", rr_asset_dir());
-    if (rr_hull_load(path, 0.0018, &hull, err, errlen) != 0)
-        goto fail;
-    hull_ok = 1;
-    {
-        /* the vehicle's bounds: hull, cage, and the rotor discs about the
-         * hub (any tilt, both rotors) */
-        box3 vb;
-        box_empty(&vb);
-        const rr_cpu_mesh *hm[3] = {&hull.base, &hull.cushion, &hull.cage};
-        for (int k = 0; k < 3; k++)
-            for (size_t i = 0; i < hm[k]->nv; i++) {
-                const float *q = hm[k]->v + 6 * i;
-                const double pq[3] = {q[0], q[1], q[2]};
-                box_point(&vb, pq, 0);
-            }
-        box_point(&vb, h->rotor_hub_F_m, h->rotor_radius_m + 0.02);
-        for (int i = 0; i < 3; i++) {
-            s->veh_body.lo[i] = vb.lo[i] - 0.005;
-            s->veh_body.hi[i] = vb.hi[i] + 0.005;
+/* The vehicle's bounds in body axes: hull, cage, and the rotor discs about
+ * the hub (any tilt, both rotors), grown by 5 mm. */
+static void vehicle_bounds(rr_scene *s, const rr_hull *hull)
+{
+    rr_box3 vb;
+    rr_box_empty(&vb);
+    const rr_cpu_mesh *hm[3] = {&hull->base, &hull->cushion, &hull->cage};
+    for (int k = 0; k < 3; k++)
+        for (size_t i = 0; i < hm[k]->nv; i++) {
+            const float *q = hm[k]->v + 6 * i;
+            const double pq[3] = {q[0], q[1], q[2]};
+            rr_box_point(&vb, pq, 0);
         }
+    rr_box_point(&vb, s->h->rotor_hub_F_m, s->h->rotor_radius_m + 0.02);
+    for (int i = 0; i < 3; i++) {
+        s->veh_body.lo[i] = vb.lo[i] - 0.005;
+        s->veh_body.hi[i] = vb.hi[i] + 0.005;
     }
-    for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
-        obstacle_box(&h->obstacles[i], &s->obst_box[i]);
-    int bad = 0;
-    bad |= upload(&s->base, &hull.base);
-    bad |= upload(&s->cushion, &hull.cushion);
-    bad |= upload(&s->cage, &hull.cage);
-    hull_ok = 0;
-    snprintf(path, sizeof path, "%s/hull_visual_lod.obj", rr_asset_dir());
+}
+
+/* Loads hull_visual.obj (full: also the vehicle's bounds) or
+ * hull_visual_lod.obj from the assets folder and uploads its groups;
+ * -1 with err when it cannot be read, 1 when out of memory. */
+static int load_hull(rr_scene *s, int lod, char *err, size_t errlen)
+{
+    const char *dir = s->o.assets_dir && *s->o.assets_dir ? s->o.assets_dir : RC_ASSET_DIR;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, lod ? "hull_visual_lod.obj" : "hull_visual.obj");
+    rr_hull hull;
     if (rr_hull_load(path, 0.0018, &hull, err, errlen) != 0)
-        goto fail;
-    bad |= upload(&s->lod_base, &hull.base);
-    bad |= upload(&s->lod_cushion, &hull.cushion);
-    bad |= upload(&s->lod_cage, &hull.cage);
+        return -1;
+    if (!lod)
+        vehicle_bounds(s, &hull);
+    int bad = 0;
+    bad |= upload(lod ? &s->lod_base : &s->base, &hull.base);
+    bad |= upload(lod ? &s->lod_cushion : &s->cushion, &hull.cushion);
+    bad |= upload(lod ? &s->lod_cage : &s->cage, &hull.cage);
+    return bad;
+}
+
+/* The ground, 300 m square around the launch point, and room for the
+ * shadow polygons (vertices per frame, ground_update). */
+static void make_ground(rr_scene *s)
+{
+    double cx = s->tr->launch_xyz[0], cy = s->tr->launch_xyz[1], E = 150;
+    glGenVertexArrays(1, &s->gq_vao);
+    glBindVertexArray(s->gq_vao);
+    glGenBuffers(1, &s->gq_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
+    glBufferData(GL_ARRAY_BUFFER, (4 + GROUND_NPOLY * RR_SHADOW_POLY_MAX) * 6 * sizeof(float),
+                 NULL, GL_STREAM_DRAW);
+    rr_vertex_layout();
+    glBindVertexArray(0);
+    s->gx[0] = cx - E;
+    s->gx[1] = cx + E;
+    s->gy[0] = cy - E;
+    s->gy[1] = cy + E;
+    float sq[4 * 6];
+    ground_vertex(sq, s->gx[0], s->gy[0]);
+    ground_vertex(sq + 6, s->gx[1], s->gy[0]);
+    ground_vertex(sq + 12, s->gx[1], s->gy[1]);
+    ground_vertex(sq + 18, s->gx[0], s->gy[1]);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof sq, sq);
+}
+
+/* The CG path's tube over its rings (rr_track_simplify); 1 when out of
+ * memory. */
+static int make_path(rr_scene *s)
+{
+    const rr_track *tr = s->tr;
+    if (tr->n < 2)
+        return 0;
+    double *kept = malloc(3 * tr->n * sizeof *kept);
+    s->path_kept = malloc((tr->n + 1) * sizeof *s->path_kept);
+    if (!kept || !s->path_kept) {
+        free(kept);
+        return 1;
+    }
+    int bad = 0;
+    size_t nk = rr_track_simplify(tr->pos, tr->n, kept, s->path_kept);
+    if (nk >= 2) {
+        rr_cpu_mesh m;
+        memset(&m, 0, sizeof m);
+        rr_prim_tube(&m, kept, nk, 0.004, 6);
+        bad |= upload(&s->path, &m);
+        s->have_path = 1;
+    }
+    free(kept);
+    return bad;
+}
+
+/* Meshes: the hull and its level of detail, the primitives, the ground,
+ * the path, the contact markers' templates and their buffers. */
+static int make_meshes(rr_scene *s, char *err, size_t errlen)
+{
+    int r = load_hull(s, 0, err, errlen);
+    if (r >= 0)
+        r |= load_hull(s, 1, err, errlen);
+    if (r < 0)
+        return -1;
+    int bad = r;
     rr_cpu_mesh m;
     memset(&m, 0, sizeof m);
     rr_prim_cylinder(&m, 16, 1);
@@ -426,50 +293,9 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     bad |= upload(&s->box, &m);
     rr_prim_disc(&m, 48);
     bad |= upload(&s->disc, &m);
-    {
-        /* the ground, 300 m square around the launch point, and the shadow
-         * polygons (vertices per frame, ground_update) */
-        double cx = tr->launch_xyz[0], cy = tr->launch_xyz[1], E = 150;
-        glGenVertexArrays(1, &s->gq_vao);
-        glBindVertexArray(s->gq_vao);
-        glGenBuffers(1, &s->gq_vbo);
-        glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
-        glBufferData(GL_ARRAY_BUFFER,
-                     (4 + GROUND_NPOLY * GROUND_POLY_MAX) * 6 * sizeof(float), NULL,
-                     GL_STREAM_DRAW);
-        rr_vertex_layout();
-        glBindVertexArray(0);
-        s->gx[0] = cx - E;
-        s->gx[1] = cx + E;
-        s->gy[0] = cy - E;
-        s->gy[1] = cy + E;
-        float sq[4 * 6];
-        ground_vertex(sq, s->gx[0], s->gy[0]);
-        ground_vertex(sq + 6, s->gx[1], s->gy[0]);
-        ground_vertex(sq + 12, s->gx[1], s->gy[1]);
-        ground_vertex(sq + 18, s->gx[0], s->gy[1]);
-        glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof sq, sq);
-    }
-    if (tr->n >= 2) {
-        double *kept = malloc(3 * tr->n * sizeof *kept);
-        s->path_kept = malloc((tr->n + 1) * sizeof *s->path_kept);
-        if (!kept || !s->path_kept) {
-            free(kept);
-            snprintf(err, errlen, "out of memory");
-            goto fail;
-        }
-        size_t nk = rr_track_simplify(tr->pos, tr->n, kept, s->path_kept);
-        if (nk >= 2) {
-            rr_prim_tube(&m, kept, nk, 0.004, 6);
-            bad |= upload(&s->path, &m);
-            s->have_path = 1;
-        }
-        free(kept);
-    }
-    rr_prim_sphere(&s->t_sphere, 10, 6);
-    rr_prim_cylinder(&s->t_cyl, 8, 0);
-    rr_prim_cone(&s->t_cone, 8);
-    if (s->t_sphere.oom || s->t_cyl.oom || s->t_cone.oom)
+    make_ground(s);
+    bad |= make_path(s);
+    if (rr_markers_init(&s->mk) != 0)
         bad = 1;
     glGenVertexArrays(5, s->cb_vao);
     glGenBuffers(5, s->cb_vbo);
@@ -483,10 +309,42 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     glBindVertexArray(0);
     if (bad) {
         snprintf(err, errlen, "out of memory building the scene meshes");
-        goto fail;
+        return -1;
     }
+    return 0;
+}
 
-    /* multisampled colour + depth, and a single-sample resolve target */
+/* The shadow map: a depth texture with hardware comparison (2x2 PCF with
+ * GL_LINEAR) and its framebuffer. */
+static int make_shadow_map(rr_scene *s, char *err, size_t errlen)
+{
+    int n = s->o.shadow_size;
+    glGenTextures(1, &s->tex_shadow);
+    glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, n, n, 0, GL_DEPTH_COMPONENT,
+                 GL_UNSIGNED_INT, NULL);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    /* outside the map: depth 1, so a tap there is lit */
+    const float border[4] = {1, 1, 1, 1};
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &s->fbo_shadow);
+    glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_shadow);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, s->tex_shadow, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    return fbo_complete(err, errlen, "shadow");
+}
+
+/* Multisampled colour + depth/stencil, a single-sample resolve target, the
+ * FXAA buffers, the shadow map. */
+static int make_framebuffers(rr_scene *s, char *err, size_t errlen)
+{
+    const rr_scene_opts *o = &s->o;
     GLint maxs = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &maxs);
     s->samples = o->msaa > 1 ? (o->msaa < maxs ? o->msaa : maxs) : 0;
@@ -494,10 +352,10 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_ms);
     if (s->samples == 0 && o->fxaa) { /* filtered on the CPU after the read-back */
         s->raw = malloc((size_t)o->width * (size_t)o->height * 4);
-        s->fxaa = rr_fxaa_create(o->width, o->height, o->fxaa_threads);
+        s->fxaa = rr_fxaa_create(o->width, o->height, o->fxaa_threads, o->fxaa_lanes);
         if (!s->raw || !s->fxaa) {
             snprintf(err, errlen, "out of memory");
-            goto fail;
+            return -1;
         }
     }
     glGenRenderbuffers(1, &s->rb_color);
@@ -512,7 +370,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               s->rb_depth);
     if (fbo_complete(err, errlen, "multisampled") != 0)
-        goto fail;
+        return -1;
     glGenFramebuffers(1, &s->fbo_res);
     glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_res);
     glGenRenderbuffers(1, &s->rb_res);
@@ -520,31 +378,35 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, o->width, o->height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rb_res);
     if (fbo_complete(err, errlen, "resolve") != 0)
-        goto fail;
-    if (o->shadow_size > 0) {
-        glGenTextures(1, &s->tex_shadow);
-        glBindTexture(GL_TEXTURE_2D, s->tex_shadow);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, o->shadow_size, o->shadow_size, 0,
-                     GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        /* outside the map: depth 1, so a tap there is lit */
-        const float border[4] = {1, 1, 1, 1};
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-        glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-        glGenFramebuffers(1, &s->fbo_shadow);
-        glBindFramebuffer(GL_FRAMEBUFFER, s->fbo_shadow);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, s->tex_shadow,
-                               0);
-        glDrawBuffer(GL_NONE);
-        glReadBuffer(GL_NONE);
-        if (fbo_complete(err, errlen, "shadow") != 0)
-            goto fail;
-    }
+        return -1;
+    if (o->shadow_size > 0 && make_shadow_map(s, err, errlen) != 0)
+        return -1;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return 0;
+}
+
+rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_scene_opts *o,
+                          char *err, size_t errlen)
+{
+    rr_scene *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    s->o = *o;
+    s->h = h;
+    s->tr = tr;
+    s->pixels = malloc((size_t)o->width * (size_t)o->height * 4);
+    if (!s->pixels) {
+        snprintf(err, errlen, "out of memory");
+        goto fail;
+    }
+    if (make_programs(s, err, errlen) != 0 || make_meshes(s, err, errlen) != 0)
+        goto fail;
+    for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
+        rr_box_obstacle(&h->obstacles[i], &s->obst_box[i]);
+    if (make_framebuffers(s, err, errlen) != 0)
+        goto fail;
     /* the sun: high, from behind-right of the side camera */
     s->ldir[0] = RR_SUN_X;
     s->ldir[1] = RR_SUN_Y;
@@ -552,7 +414,7 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     rr_v3_normalize(s->ldir);
     for (uint32_t i = 0; i < h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
         for (uint32_t j = 0; j < h->n_obstacles && j < RC_SNAP_MAX_OBSTACLES; j++)
-            if (j != i && shadow_reaches(s, &s->obst_box[j], &s->obst_box[i]))
+            if (j != i && rr_shadow_reaches(s->ldir, &s->obst_box[j], &s->obst_box[i]))
                 s->obst_static[i] = 1;
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
@@ -561,8 +423,6 @@ rr_scene *rr_scene_create(const rc_snap_header *h, const rr_track *tr, const rr_
     }
     return s;
 fail:
-    if (hull_ok)
-        rr_hull_free(&hull);
     rr_scene_destroy(s);
     return NULL;
 }
@@ -611,11 +471,7 @@ void rr_scene_destroy(rr_scene *s)
         glDeleteBuffers(5, s->cb_vbo);
         glDeleteBuffers(5, s->cb_ebo);
     }
-    for (int k = 0; k < 5; k++)
-        rr_cpu_free(&s->cb[k]);
-    rr_cpu_free(&s->t_sphere);
-    rr_cpu_free(&s->t_cyl);
-    rr_cpu_free(&s->t_cone);
+    rr_markers_free(&s->mk);
     free(s->path_kept);
     free(s->raw);
     rr_fxaa_destroy(s->fxaa);
@@ -626,17 +482,6 @@ void rr_scene_destroy(rr_scene *s)
 int rr_scene_samples(const rr_scene *s) { return s->samples; }
 
 /* ---- drawing helpers ---------------------------------------------------- */
-static void mat3_mul(const double A[9], const double B[9], double C[9])
-{
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            C[i * 3 + j] = A[i * 3] * B[j] + A[i * 3 + 1] * B[3 + j] + A[i * 3 + 2] * B[6 + j];
-}
-static void mat3_vec(const double A[9], const double v[3], double o[3])
-{
-    for (int i = 0; i < 3; i++)
-        o[i] = A[i * 3] * v[0] + A[i * 3 + 1] * v[1] + A[i * 3 + 2] * v[2];
-}
 
 typedef struct draw_ctx {
     rr_scene *s;
@@ -674,15 +519,15 @@ static void draw_body(draw_ctx *c, const rr_mesh *g, const double Rl[9], const d
 {
     double R[9], t[3];
     if (Rl)
-        mat3_mul(c->s->R, Rl, R);
+        rr_m3_mul(c->s->R, Rl, R);
     else
         memcpy(R, c->s->R, sizeof R);
     double tb[3] = {0, 0, 0};
     if (tl)
-        mat3_vec(c->s->R, tl, tb);
+        rr_m3_vec(c->s->R, tl, tb);
     for (int i = 0; i < 3; i++)
         t[i] = c->s->t[i] + tb[i];
-    draw(c, g, R, t, sc, rgba, M_LIT);
+    draw(c, g, R, t, sc, rgba, RR_M_LIT);
 }
 
 /* A cylinder from a to b (world) of radius r. */
@@ -709,17 +554,10 @@ static void draw_arrow(draw_ctx *c, const double a[3], const double vec[3], doub
     double b[3], R[9];
     for (int i = 0; i < 3; i++)
         b[i] = a[i] + vec[i] * (L - head) / L;
-    draw_segment(c, a, b, r, rgba, M_LIT);
+    draw_segment(c, a, b, r, rgba, RR_M_LIT);
     rr_basis_from_z(vec, R);
     const double sc[3] = {2.2 * r, 2.2 * r, head};
-    draw(c, &c->s->cone, R, b, sc, rgba, M_LIT);
-}
-
-static void rot_z(double a, double R[9])
-{
-    double cz = cos(a), sz = sin(a);
-    const double m[9] = {cz, -sz, 0, sz, cz, 0, 0, 0, 1};
-    memcpy(R, m, sizeof m);
+    draw(c, &c->s->cone, R, b, sc, rgba, RR_M_LIT);
 }
 
 static const float C_FOAM[4] = {0.90f, 0.90f, 0.86f, 1};
@@ -757,14 +595,14 @@ static void draw_obstacles(draw_ctx *c, int taps)
             for (int k = 0; k < 3; k++)
                 t[k] = p[k] - p[3 + k] * th; /* slab behind the face */
             const double sc[3] = {ext, ext, th};
-            draw(c, &c->s->box, R, t, sc, C_OBST, M_LIT);
+            draw(c, &c->s->box, R, t, sc, C_OBST, RR_M_LIT);
         } else if (ob->kind == RC_OBS_BOX) {
             const double sc[3] = {p[3], p[4], p[5]};
-            draw(c, &c->s->box, NULL, p, sc, C_OBST, M_LIT);
+            draw(c, &c->s->box, NULL, p, sc, C_OBST, RR_M_LIT);
         } else if (ob->kind == RC_OBS_CYLINDER) {
             const double t[3] = {p[0], p[1], p[4] - p[3]};
             const double sc[3] = {p[2], p[2], p[3]};
-            draw(c, &c->s->cyl, NULL, t, sc, C_OBST, M_LIT);
+            draw(c, &c->s->cyl, NULL, t, sc, C_OBST, RR_M_LIT);
         }
     }
 }
@@ -784,13 +622,13 @@ static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
     double a[3], b[3];
     const double scm[3] = {0.013, 0.013, 0.013};
     draw_body(c, &c->s->sphere, NULL, f->im_F_m, scm, C_IM);
-    mat3_vec(c->s->R, h->im_pivot_F_m, a);
-    mat3_vec(c->s->R, f->im_F_m, b);
+    rr_m3_vec(c->s->R, h->im_pivot_F_m, a);
+    rr_m3_vec(c->s->R, f->im_F_m, b);
     for (int i = 0; i < 3; i++) {
         a[i] += c->s->t[i];
         b[i] += c->s->t[i];
     }
-    draw_segment(c, a, b, 0.0025, C_HUB, M_LIT);
+    draw_segment(c, a, b, 0.0025, C_HUB, RR_M_LIT);
     /* rotor shaft and hubs; blades solid only when slow */
     double rt[9], Rx[9], Ry[9];
     double cp = cos(f->rotor_tilt_rad[0]), sp = sin(f->rotor_tilt_rad[0]);
@@ -799,7 +637,7 @@ static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
     const double my[9] = {ct, 0, st, 0, 1, 0, -st, 0, ct};
     memcpy(Rx, mx, sizeof Rx);
     memcpy(Ry, my, sizeof Ry);
-    mat3_mul(Rx, Ry, rt);
+    rr_m3_mul(Rx, Ry, rt);
     const double *hub = h->rotor_hub_F_m;
     double sh0[3] = {hub[0], hub[1], hub[2] - 0.02};
     const double ssh[3] = {0.004, 0.004, 0.05};
@@ -807,10 +645,10 @@ static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
     if (fabs(f->rotor_speed_rpm) < 600) {
         for (int j = 0; j < 2; j++) {
             double Rz[9], Rb[9], off[3], hp[3];
-            rot_z(f->blade_angle_rad[j], Rz);
-            mat3_mul(rt, Rz, Rb);
+            rr_m3_rot_z(f->blade_angle_rad[j], Rz);
+            rr_m3_mul(rt, Rz, Rb);
             const double local[3] = {0, 0, j == 0 ? -0.011 : 0.011};
-            mat3_vec(rt, local, off);
+            rr_m3_vec(rt, local, off);
             for (int i = 0; i < 3; i++)
                 hp[i] = hub[i] + off[i];
             const double sb[3] = {h->rotor_radius_m, 0.010, 0.0012};
@@ -830,18 +668,18 @@ static void draw_translucent_rotors(draw_ctx *c, const rc_snap_frame *f)
     const double Rx[9] = {1, 0, 0, 0, cp, -sp, 0, sp, cp};
     const double Ry[9] = {ct, 0, st, 0, 1, 0, -st, 0, ct};
     double rt[9];
-    mat3_mul(Rx, Ry, rt);
+    rr_m3_mul(Rx, Ry, rt);
     float k = (float)fmin(1.0, (rpm - 600) / 2400.0);
     const float cdisc[4] = {0.15f, 0.15f, 0.18f, 0.10f + 0.22f * k};
     const float cblade[4] = {0.08f, 0.08f, 0.09f, 0.55f - 0.25f * k};
     for (int j = 0; j < 2; j++) {
         double Rz[9], Rb[9], off[3], hp[3];
         const double local[3] = {0, 0, j == 0 ? -0.011 : 0.011};
-        mat3_vec(rt, local, off);
+        rr_m3_vec(rt, local, off);
         for (int i = 0; i < 3; i++)
             hp[i] = h->rotor_hub_F_m[i] + off[i];
-        rot_z(f->blade_angle_rad[j], Rz);
-        mat3_mul(rt, Rz, Rb);
+        rr_m3_rot_z(f->blade_angle_rad[j], Rz);
+        rr_m3_mul(rt, Rz, Rb);
         const double sb[3] = {h->rotor_radius_m, 0.010, 0.0012};
         draw_body(c, &c->s->box, Rb, hp, sb, cblade);
         const double sd[3] = {h->rotor_radius_m, h->rotor_radius_m, 1};
@@ -849,103 +687,21 @@ static void draw_translucent_rotors(draw_ctx *c, const rc_snap_frame *f)
     }
 }
 
-/* Appends template tpl transformed by x -> R*(sc.*x) + t to batch b. */
-static void batch_add(rr_cpu_mesh *b, const rr_cpu_mesh *tpl, const double R[9],
-                      const double t[3], const double sc[3])
-{
-    uint32_t base = (uint32_t)b->nv;
-    for (size_t i = 0; i < tpl->nv; i++) {
-        const float *v = tpl->v + 6 * i;
-        double ps[3] = {v[0] * sc[0], v[1] * sc[1], v[2] * sc[2]};
-        double ns[3] = {v[3] / sc[0], v[4] / sc[1], v[5] / sc[2]}, p[3], n[3];
-        mat3_vec(R, ps, p);
-        mat3_vec(R, ns, n);
-        rr_v3_normalize(n);
-        for (int k = 0; k < 3; k++)
-            p[k] += t[k];
-        rr_cpu_vertex(b, p, n);
-    }
-    for (size_t i = 0; i + 2 < tpl->ni; i += 3)
-        rr_cpu_tri(b, base + tpl->idx[i], base + tpl->idx[i + 1], base + tpl->idx[i + 2]);
-}
-
-static void batch_arrow(rr_scene *s, rr_cpu_mesh *b, const double a[3], const double vec[3],
-                        double r)
-{
-    double L = rr_v3_norm(vec);
-    if (L < 0.004) /* below ~0.1 N */
-        return;
-    double head = fmin(0.3 * L, 5 * r), R[9];
-    rr_basis_from_z(vec, R);
-    const double sc1[3] = {r, r, L - head}, sc2[3] = {2.2 * r, 2.2 * r, head};
-    double tip[3];
-    for (int i = 0; i < 3; i++)
-        tip[i] = a[i] + vec[i] * (L - head) / L;
-    batch_add(b, &s->t_cyl, R, a, sc1);
-    batch_add(b, &s->t_cone, R, tip, sc2);
-}
-
-/* Scales v down to length L if it is longer. */
-static void cap_length(double v[3], double L)
-{
-    double n = rr_v3_norm(v);
-    if (n > L)
-        for (int j = 0; j < 3; j++)
-            v[j] *= L / n;
-}
-
-/* Batches: 0 stick, 1 slip, 2 separating spheres, 3 normal, 4 friction arrows. */
+/* The contact markers of frame f, built once per snapshot time and uploaded
+ * (batches: rr_markers.h). */
 static void build_contacts(rr_scene *s, const rc_snap_frame *f)
 {
     if (s->cb_valid && s->cb_time == f->t_s)
         return;
-    for (int k = 0; k < 5; k++) {
-        s->cb[k].nv = s->cb[k].ni = 0;
-        s->cb[k].oom = 0;
-    }
-    const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    /* per-point arrows share a length budget (a patch of 100 points stays
-     * readable); the resultant normal and friction forces are drawn thick
-     * from the centroid of the patch at 0.05 m per N */
-    double n = (double)f->n_contacts;
-    double kf = 0.05 / fmax(1.0, n / 4.0), rr = n > 8 ? 0.0012 : 0.0025;
-    double cen[3] = {0, 0, 0}, sn[3] = {0, 0, 0}, sf[3] = {0, 0, 0};
-    for (uint32_t i = 0; i < f->n_contacts; i++) {
-        const rc_snap_contact *ct = &f->contacts[i];
-        int k = ct->state == RC_CONTACT_STICK ? 0 : ct->state == RC_CONTACT_SLIP ? 1 : 2;
-        const double sc[3] = {0.007, 0.007, 0.007};
-        batch_add(&s->cb[k], &s->t_sphere, I, ct->point_m, sc);
-        double vn[3], vf[3];
-        for (int j = 0; j < 3; j++) {
-            vn[j] = ct->normal_N[j] * kf;
-            vf[j] = ct->friction_N[j] * kf;
-            cen[j] += ct->point_m[j] / n;
-            sn[j] += ct->normal_N[j];
-            sf[j] += ct->friction_N[j];
-        }
-        cap_length(vn, 0.5);
-        cap_length(vf, 0.5);
-        batch_arrow(s, &s->cb[3], ct->point_m, vn, rr);
-        batch_arrow(s, &s->cb[4], ct->point_m, vf, rr);
-    }
-    if (f->n_contacts > 1) {
-        for (int j = 0; j < 3; j++) {
-            sn[j] *= 0.05;
-            sf[j] *= 0.05;
-        }
-        cap_length(sn, 0.8);
-        cap_length(sf, 0.8);
-        batch_arrow(s, &s->cb[3], cen, sn, 0.0045);
-        batch_arrow(s, &s->cb[4], cen, sf, 0.0045);
-    }
+    rr_markers_build(&s->mk, f);
     for (int k = 0; k < 5; k++) {
         glBindBuffer(GL_ARRAY_BUFFER, s->cb_vbo[k]);
-        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(s->cb[k].nv * 6 * sizeof(float)), s->cb[k].v,
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(s->mk.batch[k].nv * 6 * sizeof(float)), s->mk.batch[k].v,
                      GL_STREAM_DRAW);
         glBindVertexArray(s->cb_vao[k]);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->cb_ebo[k]);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(s->cb[k].ni * sizeof(uint32_t)),
-                     s->cb[k].idx, GL_STREAM_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(s->mk.batch[k].ni * sizeof(uint32_t)),
+                     s->mk.batch[k].idx, GL_STREAM_DRAW);
     }
     glBindVertexArray(0);
     s->cb_time = f->t_s;
@@ -956,21 +712,21 @@ static void set_pose(rr_scene *s, const rc_snap_frame *f)
 {
     rc_quat_to_dcm(f->quat, s->R);
     double off[3];
-    mat3_vec(s->R, f->cg_F_m, off);
+    rr_m3_vec(s->R, f->cg_F_m, off);
     for (int i = 0; i < 3; i++)
         s->t[i] = f->cg_m[i] - off[i];
 }
 
-static void ground_update(rr_scene *s, const box3 *vb, const double ctr[3], double E);
+static void ground_update(rr_scene *s, const rr_box3 *vb, const double ctr[3], double E);
 
 void rr_scene_prepare(rr_scene *s, const rc_snap_frame *f)
 {
     set_pose(s, f);
-    box3 vb;
+    rr_box3 vb;
     vehicle_box(s, &vb);
     for (uint32_t i = 0; i < s->h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
         s->obst_taps[i] = s->o.shadow_size > 0 &&
-                          (s->obst_static[i] || shadow_reaches(s, &vb, &s->obst_box[i]));
+                          (s->obst_static[i] || rr_shadow_reaches(s->ldir, &vb, &s->obst_box[i]));
     if (!s->o.shadow_size)
         return; /* the ground is its square alone (n_poly stays 0) */
     /* light frustum: a box around the vehicle's ground point, along the sun */
@@ -1064,137 +820,33 @@ static void draw_ground(rr_scene *s, const rr_view *v)
     glDisable(GL_STENCIL_TEST);
 }
 
-/* 2-D cross product of (a - o) and (b - o). */
-static double cross2(const double o[2], const double a[2], const double b[2])
-{
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
-/* The convex hull of n <= 8 points (monotone chain), counter-clockwise, into
- * h (room for n + 1); returns its vertex count. */
-static int hull2(double p[][2], int n, double h[][2])
-{
-    for (int i = 1; i < n; i++) /* insertion sort by x, then y */
-        for (int j = i; j > 0 && (p[j][0] < p[j - 1][0] ||
-                                  (p[j][0] == p[j - 1][0] && p[j][1] < p[j - 1][1]));
-             j--) {
-            double t0 = p[j][0], t1 = p[j][1];
-            p[j][0] = p[j - 1][0];
-            p[j][1] = p[j - 1][1];
-            p[j - 1][0] = t0;
-            p[j - 1][1] = t1;
-        }
-    int k = 0;
-    for (int i = 0; i < n; i++) { /* lower chain */
-        while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0)
-            k--;
-        h[k][0] = p[i][0];
-        h[k++][1] = p[i][1];
-    }
-    for (int i = n - 2, lo = k + 1; i >= 0; i--) { /* upper chain */
-        while (k >= lo && cross2(h[k - 2], h[k - 1], p[i]) <= 0)
-            k--;
-        h[k][0] = p[i][0];
-        h[k++][1] = p[i][1];
-    }
-    return k > 1 ? k - 1 : k; /* the last point repeats the first */
-}
-
-/* Clips the convex polygon q (n vertices) to the half-plane sgn * (x_axis -
- * c) <= 0 into r; returns the new count (at most n + 1). */
-static int clip2(double q[][2], int n, int axis, double c, double sgn, double r[][2])
-{
-    int m = 0;
-    for (int i = 0; i < n; i++) {
-        const double *a = q[i], *b = q[(i + 1) % n];
-        double da = sgn * (a[axis] - c), db = sgn * (b[axis] - c);
-        if (da <= 0) {
-            r[m][0] = a[0];
-            r[m++][1] = a[1];
-        }
-        if ((da < 0 && db > 0) || (da > 0 && db < 0)) {
-            double t = da / (da - db);
-            r[m][0] = a[0] + t * (b[0] - a[0]);
-            r[m++][1] = a[1] + t * (b[1] - a[1]);
-        }
-    }
-    return m;
-}
-
-/* The polygon on z = 0 where box b (grown by pad, its part above the
- * ground) can cast a shadow along the sun, clipped to the rectangle
- * [lo, hi]: into out (GROUND_POLY_MAX vertices of room); returns the count
- * (0 when empty).  A shadow of the grown box covers every point within pad
- * of the box's own shadow, the margin for the filter taps. */
-static int shadow_poly(const rr_scene *s, const box3 *b, double pad, const double lo[2],
-                       const double hi[2], double out[][2])
-{
-    if (!(b->lo[0] <= b->hi[0]))
-        return 0;
-    box3 g = *b;
-    for (int i = 0; i < 3; i++) {
-        g.lo[i] -= pad;
-        g.hi[i] += pad;
-    }
-    double pts[8][2], A[GROUND_POLY_MAX][2], B[GROUND_POLY_MAX][2];
-    for (int k = 0; k < 8; k++) {
-        double p[3];
-        box_corner(&g, k, p);
-        p[2] = fmin(p[2], 0.0);
-        double t = p[2] / s->ldir[2];
-        pts[k][0] = p[0] - t * s->ldir[0];
-        pts[k][1] = p[1] - t * s->ldir[1];
-    }
-    int n = hull2(pts, 8, A); /* <= 8 vertices; each clip adds at most one */
-    n = clip2(A, n, 0, lo[0], -1, B);
-    n = clip2(B, n, 0, hi[0], 1, A);
-    n = clip2(A, n, 1, lo[1], -1, B);
-    n = clip2(B, n, 1, hi[1], 1, out);
-    return n >= 3 ? n : 0;
-}
-
 /* This frame's ground vertices after the square: one polygon per caster
  * (the vehicle at box vb, the obstacles) where its shadow can fall, with a
  * margin for the filter taps, within the shadow map's footprint (centre ctr,
  * half-side E) and the ground.  The polygons are drawn with the shadow taps;
  * everywhere else the shadow term is 1, and the shader without the taps
  * gives the same picture. */
-static void ground_update(rr_scene *s, const box3 *vb, const double ctr[3], double E)
+static void ground_update(rr_scene *s, const rr_box3 *vb, const double ctr[3], double E)
 {
-    float buf[GROUND_NPOLY * GROUND_POLY_MAX * 6];
+    float buf[GROUND_NPOLY * RR_SHADOW_POLY_MAX * 6];
     int nv = 4, nb = 0; /* vertices in the buffer (after the square); in buf */
     s->n_poly = 0;
     {
         /* the map's footprint on the ground, within the ground */
-        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-        double f[3] = {-s->ldir[0], -s->ldir[1], -s->ldir[2]}, sx[3], u[3];
-        const double up[3] = {1, 0, 0};
-        rr_v3_cross(f, up, sx);
-        rr_v3_normalize(sx);
-        rr_v3_cross(sx, f, u);
-        for (int k = 0; k < 4; k++) {
-            double a = (k & 1 ? 1.04 : -1.04) * E, b = (k & 2 ? 1.04 : -1.04) * E, p[3];
-            for (int i = 0; i < 3; i++)
-                p[i] = ctr[i] + a * sx[i] + b * u[i];
-            double t = p[2] / s->ldir[2];
-            for (int i = 0; i < 2; i++) {
-                double q = p[i] - t * s->ldir[i];
-                lo[i] = fmin(lo[i], q);
-                hi[i] = fmax(hi[i], q);
-            }
-        }
+        double lo[2], hi[2];
+        rr_shadow_footprint(s->ldir, ctr, E, lo, hi);
         lo[0] = fmax(lo[0], s->gx[0]);
         hi[0] = fmin(hi[0], s->gx[1]);
         lo[1] = fmax(lo[1], s->gy[0]);
         hi[1] = fmin(hi[1], s->gy[1]);
-        box3 casters[GROUND_NPOLY];
+        rr_box3 casters[GROUND_NPOLY];
         int nc = 0;
         casters[nc++] = *vb;
         for (uint32_t i = 0; i < s->h->n_obstacles && i < RC_SNAP_MAX_OBSTACLES; i++)
             casters[nc++] = s->obst_box[i];
         for (int c = 0; c < nc; c++) {
-            double poly[GROUND_POLY_MAX][2];
-            int n = shadow_poly(s, &casters[c], 0.05, lo, hi, poly);
+            double poly[RR_SHADOW_POLY_MAX][2];
+            int n = rr_shadow_poly(s->ldir, &casters[c], 0.05, lo, hi, poly);
             if (n == 0)
                 continue;
             s->poly_first[s->n_poly] = nv;
@@ -1277,12 +929,12 @@ static void draw_sky(rr_scene *s, const rr_view *v)
  * (the view's size when a corner is behind the eye). */
 static double vehicle_pixels(const rr_scene *s, const rr_view *v)
 {
-    box3 b;
+    rr_box3 b;
     vehicle_box(s, &b);
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (int k = 0; k < 8; k++) {
         double p[3], c[3];
-        box_corner(&b, k, p);
+        rr_box_corner(&b, k, p);
         double w = rr_mat4_apply(v->vp, p, c);
         if (!(w > 1e-6))
             return fmax(v->w, v->h);
@@ -1297,12 +949,12 @@ static double vehicle_pixels(const rr_scene *s, const rr_view *v)
 void rr_scene_vehicle_rect(rr_scene *s, const rc_snap_frame *f, const rr_view *v, double r[4])
 {
     set_pose(s, f);
-    box3 b;
+    rr_box3 b;
     vehicle_box(s, &b);
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (int k = 0; k < 8; k++) {
         double p[3], c[3];
-        box_corner(&b, k, p);
+        rr_box_corner(&b, k, p);
         double w = rr_mat4_apply(v->vp, p, c);
         if (!(w > 1e-6)) { /* behind the eye: the whole view */
             lo[0] = lo[1] = -1;
@@ -1368,12 +1020,12 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
     {
         const double t0[3] = {tr->launch_xyz[0], tr->launch_xyz[1], -0.002};
         const double sc[3] = {0.035, 0.035, 1};
-        draw(&c, &s->disc, Rg, t0, sc, C_LAUNCH, M_LIT);
+        draw(&c, &s->disc, Rg, t0, sc, C_LAUNCH, RR_M_LIT);
     }
     if (tr->has_touchdown && f->t_s >= tr->t_touchdown) {
         const double t1[3] = {tr->touchdown_xyz[0], tr->touchdown_xyz[1], -0.003};
         const double sc[3] = {0.06, 0.06, 1};
-        draw(&c, &s->disc, Rg, t1, sc, C_TD, M_LIT);
+        draw(&c, &s->disc, Rg, t1, sc, C_TD, RR_M_LIT);
     }
     /* the CG path so far */
     if (s->have_path) {
@@ -1385,7 +1037,7 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
             glUniformMatrix4fv(p->model, 1, GL_FALSE, I.m);
             glUniformMatrix3fv(p->nmat, 1, GL_FALSE, nm);
             glUniform4fv(p->color, 1, pc);
-            glUniform1i(p->mode, M_PATH);
+            glUniform1i(p->mode, RR_M_PATH);
             /* the tube fades out toward the eye (it would fill the view): in
              * the chase cameras nearer than 0.45-0.75 of the distance to
              * what they look at (at most 0.8-1.4 m), elsewhere nearer than
@@ -1430,13 +1082,13 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
         const float nm[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
         glUniformMatrix4fv(p->model, 1, GL_FALSE, I.m);
         glUniformMatrix3fv(p->nmat, 1, GL_FALSE, nm);
-        glUniform1i(p->mode, M_LIT);
+        glUniform1i(p->mode, RR_M_LIT);
         for (int k = 0; k < 5; k++) {
-            if (s->cb[k].ni == 0 || s->cb[k].oom)
+            if (s->mk.batch[k].ni == 0 || s->mk.batch[k].oom)
                 continue;
             glUniform4fv(p->color, 1, cols[k]);
             glBindVertexArray(s->cb_vao[k]);
-            glDrawElements(GL_TRIANGLES, (GLsizei)s->cb[k].ni, GL_UNSIGNED_INT, (void *)0);
+            glDrawElements(GL_TRIANGLES, (GLsizei)s->mk.batch[k].ni, GL_UNSIGNED_INT, (void *)0);
         }
     }
     /* translucent rotor discs last */

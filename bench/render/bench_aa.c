@@ -24,19 +24,12 @@ static int render(const char *snap, const char *dir, const char *cam, int w, int
                   int fxaa, int ss, const double *t, int nt)
 {
     rc_render_opts o;
-    rc_render_opts_init(&o);
+    if (rc_render_opts_frames(&o, cam, w, h, dir, t, nt) != 0)
+        return -1;
     o.supersample = ss;
-    o.width = w;
-    o.height = h;
     o.msaa = msaa;
     o.fxaa = fxaa;
     o.hud = 0;
-    o.workers = 1;
-    o.frames_dir = dir;
-    o.frame_times = t;
-    o.n_frame_times = nt;
-    if (rc_render_parse_cameras(cam, &o) != 0)
-        return -1;
     char err[512];
     if (rc_render(snap, &o, err, sizeof err) != 0) {
         fprintf(stderr, "bench_aa: %s\n", err);
@@ -63,6 +56,21 @@ static void luma(const uint8_t *rgb, int n, double *Y)
         Y[i] = 0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2];
 }
 
+/* One pass of the blur below along x (along_x) or y, kernel k[11]. */
+static void blur_pass(const double *in, double *out, int w, int h, const double k[11], int along_x)
+{
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double a = 0;
+            for (int i = -5; i <= 5; i++) {
+                int c = (along_x ? x : y) + i, n = along_x ? w : h;
+                c = c < 0 ? 0 : c >= n ? n - 1 : c;
+                a += k[i + 5] * in[along_x ? y * w + c : c * w + x];
+            }
+            out[y * w + x] = a;
+        }
+}
+
 /* Separable Gaussian blur, sigma 1.5, radius 5, clamped edges. */
 static void blur(const double *in, double *out, double *tmp, int w, int h)
 {
@@ -71,24 +79,8 @@ static void blur(const double *in, double *out, double *tmp, int w, int h)
         s += k[i + 5] = exp(-(double)(i * i) / (2 * 1.5 * 1.5));
     for (int i = 0; i < 11; i++)
         k[i] /= s;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            double a = 0;
-            for (int i = -5; i <= 5; i++) {
-                int xx = x + i < 0 ? 0 : x + i >= w ? w - 1 : x + i;
-                a += k[i + 5] * in[y * w + xx];
-            }
-            tmp[y * w + x] = a;
-        }
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            double a = 0;
-            for (int i = -5; i <= 5; i++) {
-                int yy = y + i < 0 ? 0 : y + i >= h ? h - 1 : y + i;
-                a += k[i + 5] * tmp[yy * w + x];
-            }
-            out[y * w + x] = a;
-        }
+    blur_pass(in, tmp, w, h, k, 1);
+    blur_pass(tmp, out, w, h, k, 0);
 }
 
 static double ssim(const uint8_t *a, const uint8_t *b, int w, int h)

@@ -135,7 +135,10 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    rr_fxaa *f[2] = {rr_fxaa_create(W, H, 1), rr_fxaa_create(W, H, 2)};
+    /* the benchmark owns its process: RR_FXAA_LANES=4 asks for the 4 lanes */
+    const char *le = getenv("RR_FXAA_LANES");
+    int lanes = le && !strcmp(le, "4") ? 4 : 0;
+    rr_fxaa *f[2] = {rr_fxaa_create(W, H, 1, lanes), rr_fxaa_create(W, H, 2, lanes)};
     if (!f[0] || !f[1])
         return 1;
     long changed = 0;

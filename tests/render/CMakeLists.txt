@@ -17,11 +17,16 @@ target_compile_definitions(test_render PRIVATE
   RT_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_link_libraries(test_render PRIVATE rc_render rt_synth PkgConfig::CMOCKA PkgConfig::RT_AV m)
 target_compile_options(test_render PRIVATE ${RC_WARNINGS})
+# OSMesa that gives no context, in front of the CLI (render_osmesa_fail);
+# never sanitized itself, so that it can sit in front of a sanitized program
+add_library(osmesa_fail_shim MODULE osmesa_fail_shim.c)
+target_compile_options(osmesa_fail_shim PRIVATE -fno-sanitize=all)
+target_link_options(osmesa_fail_shim PRIVATE -fno-sanitize=all)
 foreach(t golden mp4 frame_count deterministic bad_snapshots osmesa_fail memory_flat
           contact_sheet cli fxaa fxaa_render fxaa_oracle progress)
   add_test(NAME render_${t} COMMAND test_render test_${t})
   set_tests_properties(render_${t} PROPERTIES TIMEOUT 120 LABELS render
-    ENVIRONMENT "RT_ROTOCHUTE=$<TARGET_FILE:rotochute>")
+    ENVIRONMENT "RT_ROTOCHUTE=$<TARGET_FILE:rotochute>;RT_OSMESA_FAIL_SHIM=$<TARGET_FILE:osmesa_fail_shim>")
 endforeach()
 
 # The system-1 hop as `.ci/main` makes it (default video options), with the

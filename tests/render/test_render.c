@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <libavcodec/avcodec.h>
@@ -322,21 +323,31 @@ static void test_bad_snapshots(void **state)
     free(b);
 }
 
+/* OSMesa without a context (the LD_PRELOAD shim osmesa_fail_shim.c in
+ * front of the CLI): exit 1, one message naming OSMesa, no output. */
 static void test_osmesa_fail(void **state)
 {
     (void)state;
-    char snap[600], mp4[600], err[512];
+    const char *exe = getenv("RT_ROTOCHUTE"), *shim = getenv("RT_OSMESA_FAIL_SHIM");
+    if (!exe || !shim)
+        fail_msg("RT_ROTOCHUTE or RT_OSMESA_FAIL_SHIM is not set (run through ctest)");
+    char snap[600], mp4[600], cmd[3000], out[2048];
     tpath(snap, sizeof snap, "hop.rcs");
     tpath(mp4, sizeof mp4, "nogl.mp4");
-    rc_render_opts o;
-    small_opts(&o);
-    o.video = mp4;
-    setenv("ROTOCHUTE_TEST_OSMESA_FAIL", "1", 1);
-    err[0] = 0;
-    int rc = rc_render(snap, &o, err, sizeof err);
-    unsetenv("ROTOCHUTE_TEST_OSMESA_FAIL");
-    assert_int_equal(rc, 1);
-    assert_non_null(strstr(err, "OSMesa"));
+    const char *ao = getenv("ASAN_OPTIONS");
+    snprintf(cmd, sizeof cmd,
+             "LD_PRELOAD='%s' ASAN_OPTIONS='%s:verify_asan_link_order=0' '%s' render '%s' "
+             "--out '%s' --size 160x90 2>&1",
+             shim, ao ? ao : "", exe, snap, mp4);
+    FILE *fp = popen(cmd, "r");
+    assert_non_null(fp);
+    size_t n = fread(out, 1, sizeof out - 1, fp);
+    out[n] = 0;
+    int st = pclose(fp);
+    assert_true(WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 1);
+    assert_non_null(strstr(out, "OSMesa"));
+    assert_non_null(strstr(out, "rotochute render: "));
     assert_false(exists(mp4));
     assert_false(rc_out_has_temporary(mp4)); /* no temporary */
 }
@@ -449,7 +460,7 @@ static void test_fxaa(void **state)
     (void)state;
     enum { W = 48, H = 32 };
     static uint8_t a[W * H * 4], b[W * H * 4], c[W * H * 4];
-    rr_fxaa *f = rr_fxaa_create(W, H, 2), *f1 = rr_fxaa_create(W, H, 1);
+    rr_fxaa *f = rr_fxaa_create(W, H, 2, 0), *f1 = rr_fxaa_create(W, H, 1, 0);
     assert_non_null(f);
     assert_non_null(f1);
     /* flat image and an axis-aligned edge: nothing to smooth */
@@ -643,10 +654,7 @@ static void test_fxaa_oracle(void **state)
     assert_true(changed > (long)W * H / 10); /* plenty of edges */
     for (int lanes4 = 0; lanes4 < 2; lanes4++)
         for (int threads = 1; threads <= 2; threads++) {
-            if (lanes4)
-                setenv("RR_FXAA_LANES", "4", 1);
-            rr_fxaa *f = rr_fxaa_create(W, H, threads);
-            unsetenv("RR_FXAA_LANES");
+            rr_fxaa *f = rr_fxaa_create(W, H, threads, lanes4 ? 4 : 0);
             assert_non_null(f);
             memset(got, 0xa5, n);
             rr_fxaa_apply(f, src, got, STRIDE);
