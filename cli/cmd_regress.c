@@ -84,6 +84,7 @@ int cmd_regress(int argc, char **argv)
         }
     }
     char err[1024] = "";
+    o.assets_dir = getenv("ROTOCHUTE_ASSETS"); /* the library reads no environment */
     int rc = rg_suite_run(&o, err, sizeof err);
     if (err[0])
         fprintf(stderr, "rotochute regress: %s\n", err);

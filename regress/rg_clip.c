@@ -72,26 +72,23 @@ static int write_stream(const char *path, const rc_snap_header *h0, rc_snap_read
     return rc_snap_writer_close(w, 1, err, errlen) ? -1 : 0;
 }
 
-static int render_frames(const char *snap, const char *dir, char *err, size_t errlen)
+static int render_frames(const char *snap, const char *dir, const char *assets, char *err,
+                         size_t errlen)
 {
     rc_render_opts ro;
-    rc_render_opts_init(&ro);
-    ro.width = CLIP_W;
-    ro.height = CLIP_H;
+    rc_render_opts_frames(&ro, "side", CLIP_W, CLIP_H, dir, NULL, 0);
     ro.fps = CLIP_FPS;
     ro.speed = CLIP_SPEED;
-    ro.workers = 1;
-    ro.frames_dir = dir;
-    rc_render_parse_cameras("side", &ro);
+    ro.assets_dir = assets;
     return rc_render(snap, &ro, err, errlen);
 }
 
 int rg_make_clip(const char *path, const rg_golden *g, const char *snapshots,
                  const rc_trace_row *rows, size_t n, const rg_trace_result *tr, const char *work,
-                 char *err, size_t errlen);
+                 const char *assets, char *err, size_t errlen);
 int rg_make_clip(const char *path, const rg_golden *g, const char *snapshots,
                  const rc_trace_row *rows, size_t n, const rg_trace_result *tr, const char *work,
-                 char *err, size_t errlen)
+                 const char *assets, char *err, size_t errlen)
 {
     if (g->n_rows < 2)
         return snprintf(err, errlen, "the golden has no trace rows"), -1;
@@ -122,7 +119,7 @@ int rg_make_clip(const char *path, const rg_golden *g, const char *snapshots,
         return -1;
     rc_mkdir_p(de, NULL, 0);
     rc_mkdir_p(da, NULL, 0);
-    if (render_frames(se, de, err, errlen) || render_frames(sa, da, err, errlen))
+    if (render_frames(se, de, assets, err, errlen) || render_frames(sa, da, assets, err, errlen))
         return -1;
     uint64_t nf = rc_render_frame_count(g->rows[i1].t_s - g->rows[i0].t_s, CLIP_FPS, CLIP_SPEED);
     rr_encoder_opts eo = {2 * CLIP_W, CLIP_H, CLIP_FPS, 23, "superfast", 1, 0};

@@ -27,6 +27,7 @@ typedef struct rg_suite_opts {
     int jobs;
     int clips;  /* MP4 of each failing scene's contact window */
     int quiet;
+    const char *assets_dir; /* the renderer's hull assets (rc_render_opts.assets_dir) */
 } rg_suite_opts;
 
 void rg_suite_opts_init(rg_suite_opts *o);
