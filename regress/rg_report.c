@@ -73,15 +73,22 @@ static void count_status(const rg_scene_result *r, int n, int *nf, int *ne)
     }
 }
 
+/* A summary file (through a temporary) and the tallies it reports. */
+static FILE *open_summary(const char *path, const rg_scene_result *r, int n, rc_out **part,
+                          int *nf, int *ne, char *err, size_t errlen)
+{
+    count_status(r, n, nf, ne);
+    return open_part(path, part, err, errlen);
+}
+
 int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int update,
                           char *err, size_t errlen)
 {
     rc_out *part;
-    FILE *fp = open_part(path, &part, err, errlen);
+    int nf, ne;
+    FILE *fp = open_summary(path, r, n, &part, &nf, &ne, err, errlen);
     if (!fp)
         return -1;
-    int nf, ne;
-    count_status(r, n, &nf, &ne);
     /* the verdict and what failed first, so that its first lines tell */
     fprintf(fp, "{\n  \"result\": \"%s\",\n  \"scenes\": %d,\n  \"passed\": %d,\n  \"failed\": %d,\n  \"errors\": %d,\n  \"update\": %s,\n",
             ne ? "error" : nf ? "fail" : update ? "updated" : "pass", n,
@@ -139,11 +146,10 @@ int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int
 int rg_write_junit(const char *path, const rg_scene_result *r, int n, char *err, size_t errlen)
 {
     rc_out *part;
-    FILE *fp = open_part(path, &part, err, errlen);
+    int nf, ne;
+    FILE *fp = open_summary(path, r, n, &part, &nf, &ne, err, errlen);
     if (!fp)
         return -1;
-    int nf, ne;
-    count_status(r, n, &nf, &ne);
     fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     fprintf(fp, "<testsuites name=\"rotochute regress\" tests=\"%d\" failures=\"%d\" errors=\"%d\">\n",
             n, nf, ne);

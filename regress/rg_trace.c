@@ -5,11 +5,13 @@
 #include "rg_trace.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "rc_base.h"
+#include "rg_image.h"
 #include "rp_csv.h"
 #include "rp_json.h"
 
@@ -98,6 +100,8 @@ void rg_golden_defaults(rg_golden *g, const char *scene, const rc_contact_event 
     }
     static const int moments[3] = {RC_EV_TOUCHDOWN, RC_EV_MAX_PENETRATION, RC_EV_REST};
     static const char *const cams[2] = {"contact", "side"};
+    rg_image_opts io;
+    rg_image_opts_init(&io);
     for (int m = 0; m < 3; m++) {
         if (!rg_find_event(ev, nev, moments[m], 1))
             continue;
@@ -105,7 +109,7 @@ void rg_golden_defaults(rg_golden *g, const char *scene, const rc_contact_event 
             rg_image_spec *s = &g->img[g->n_images++];
             snprintf(s->moment, sizeof s->moment, "%s", rc_event_kind_name(moments[m]));
             snprintf(s->camera, sizeof s->camera, "%s", cams[c]);
-            s->threshold = 0.1;
+            s->threshold = io.threshold; /* the comparator's default */
             s->max_diff_fraction = 0.001;
             s->min_ssim = 0.98;
         }
@@ -258,8 +262,16 @@ int rg_golden_save(const rg_golden *g, const char *dir, char *err, size_t errlen
     return commit(fp, part, path, err, errlen);
 }
 
-static int bad(char *err, size_t errlen, const char *path, const char *what)
+static int bad(char *err, size_t errlen, const char *path, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+/* "PATH: what is wrong; expected ...": -1 */
+static int bad(char *err, size_t errlen, const char *path, const char *fmt, ...)
 {
+    char what[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
     snprintf(err, errlen, "%s: %s", path, what);
     return -1;
 }
@@ -274,85 +286,80 @@ static int read_tol(const rp_json *o, const char *ka, const char *kr, rg_tol *t)
     return 0;
 }
 
-int rg_golden_load(rg_golden *g, const char *dir, char *err, size_t errlen)
+/* golden.json's scene, rates, window and tolerances: 0 or -1 with err. */
+static int read_header(const rp_json *j, rg_golden *g, const char *path, char *err, size_t errlen)
 {
-    memset(g, 0, sizeof *g);
-    char path[2048], msg[512];
-    snprintf(path, sizeof path, "%s/golden.json", dir);
-    FILE *probe = fopen(path, "r");
-    if (!probe)
-        return 1;
-    fclose(probe);
-    rp_error e;
-    rp_json *j = rp_json_load(path, &e);
-    if (!j) {
-        snprintf(err, errlen, "%s", e.msg);
-        return -1;
-    }
-    int rc = -1;
-    const rp_json *v;
     snprintf(g->scene, sizeof g->scene, "%s", rp_json_str(j, "scene", ""));
     g->trace_hz = rp_json_num(j, "trace_hz", NAN);
     g->slack_s = rp_json_num(j, "slack_s", NAN);
-    if (!g->scene[0]) {
-        bad(err, errlen, path, "scene: missing; expected the scene's name");
-        goto out;
-    }
-    if (!(g->trace_hz > 0 && g->trace_hz <= 1e5) || !(g->slack_s >= 0 && g->slack_s < 10)) {
-        bad(err, errlen, path, "trace_hz / slack_s: missing or out of range; expected 0 < trace_hz <= 1e5, 0 <= slack_s < 10");
-        goto out;
-    }
-    v = rp_json_get(j, "window_s");
+    if (!g->scene[0])
+        return bad(err, errlen, path, "scene: missing; expected the scene's name");
+    if (!(g->trace_hz > 0 && g->trace_hz <= 1e5) || !(g->slack_s >= 0 && g->slack_s < 10))
+        return bad(err, errlen, path, "trace_hz / slack_s: missing or out of range; expected 0 < trace_hz <= 1e5, 0 <= slack_s < 10");
+    const rp_json *v = rp_json_get(j, "window_s");
     if (!v || v->type != RP_JARR || v->n != 2 || v->items[0].type != RP_JNUM ||
-        v->items[1].type != RP_JNUM || !(v->items[1].num > v->items[0].num)) {
-        bad(err, errlen, path, "window_s: expected [t0, t1] with t1 > t0");
-        goto out;
-    }
+        v->items[1].type != RP_JNUM || !(v->items[1].num > v->items[0].num))
+        return bad(err, errlen, path, "window_s: expected [t0, t1] with t1 > t0");
     g->window[0] = v->items[0].num;
     g->window[1] = v->items[1].num;
     v = rp_json_get(j, "tolerances");
     for (int q = 0; q < RC_TR_COUNT; q++) {
         const rp_json *t = v ? rp_json_get(v, rc_trace_name(q)) : NULL;
-        if (!t || read_tol(t, "abs", "rel", &g->tol[q])) {
-            snprintf(msg, sizeof msg, "tolerances.%s: missing or negative; expected {\"abs\": A, \"rel\": R}, A, R >= 0",
-                     rc_trace_name(q));
-            bad(err, errlen, path, msg);
-            goto out;
-        }
+        if (!t || read_tol(t, "abs", "rel", &g->tol[q]))
+            return bad(err, errlen, path, "tolerances.%s: missing or negative; expected {\"abs\": A, \"rel\": R}, A, R >= 0",
+                       rc_trace_name(q));
     }
-    v = rp_json_get(j, "events");
-    if (!v || v->type != RP_JARR || v->n > RG_MAX_EVENTS) {
-        bad(err, errlen, path, "events: expected a list of at most 16 {event, t_s, t_abs_s, t_rel}");
-        goto out;
+    return 0;
+}
+
+/* golden.json's list at key, of at most max items; NULL with err ("key:
+ * expected a list of at most max ITEM"). */
+static const rp_json *list_at(const rp_json *j, const char *key, size_t max, const char *item,
+                              const char *path, char *err, size_t errlen)
+{
+    const rp_json *v = rp_json_get(j, key);
+    if (!v || v->type != RP_JARR || v->n > max) {
+        bad(err, errlen, path, "%s: expected a list of at most %zu %s", key, max, item);
+        return NULL;
     }
+    return v;
+}
+
+/* golden.json's events: 0 or -1 with err. */
+static int read_events(const rp_json *j, rg_golden *g, const char *path, char *err, size_t errlen)
+{
+    const rp_json *v = list_at(j, "events", RG_MAX_EVENTS, "{event, t_s, t_abs_s, t_rel}", path,
+                               err, errlen);
+    if (!v)
+        return -1;
     for (size_t i = 0; i < v->n; i++) {
         const rp_json *o = &v->items[i];
         rg_event_spec *s = &g->ev[g->n_events];
         const char *label = rp_json_str(o, "event", "");
         s->t_s = rp_json_num(o, "t_s", NAN);
         if (rg_event_label_parse(label, &s->kind, &s->index) || !isfinite(s->t_s) ||
-            read_tol(o, "t_abs_s", "t_rel", &s->t_tol)) {
-            snprintf(msg, sizeof msg,
-                     "events[%zu] ('%s'): expected {\"event\": touchdown|max_penetration|stick|liftoff|rest[#N], \"t_s\", \"t_abs_s\", \"t_rel\"}",
-                     i, label);
-            bad(err, errlen, path, msg);
-            goto out;
-        }
+            read_tol(o, "t_abs_s", "t_rel", &s->t_tol))
+            return bad(err, errlen, path,
+                       "events[%zu] ('%s'): expected {\"event\": touchdown|max_penetration|stick|liftoff|rest[#N], \"t_s\", \"t_abs_s\", \"t_rel\"}",
+                       i, label);
         if (s->kind == RC_EV_MAX_PENETRATION) {
             s->value = rp_json_num(o, "value", NAN);
-            if (!isfinite(s->value) || read_tol(o, "value_abs", "value_rel", &s->v_tol)) {
-                snprintf(msg, sizeof msg, "events[%zu] (max_penetration): expected \"value\", \"value_abs\", \"value_rel\"", i);
-                bad(err, errlen, path, msg);
-                goto out;
-            }
+            if (!isfinite(s->value) || read_tol(o, "value_abs", "value_rel", &s->v_tol))
+                return bad(err, errlen, path, "events[%zu] (max_penetration): expected \"value\", \"value_abs\", \"value_rel\"", i);
         }
         g->n_events++;
     }
-    v = rp_json_get(j, "images");
-    if (!v || v->type != RP_JARR || v->n > RG_MAX_IMAGES) {
-        bad(err, errlen, path, "images: expected a list of at most 16 {moment, camera, threshold, max_diff_fraction, min_ssim}");
-        goto out;
-    }
+    return 0;
+}
+
+/* golden.json's images: 0 or -1 with err. */
+static int read_images(const rp_json *j, rg_golden *g, const char *path, char *err, size_t errlen)
+{
+    const rp_json *v = list_at(j, "images", RG_MAX_IMAGES,
+                               "{moment, camera, threshold, max_diff_fraction, min_ssim}", path,
+                               err, errlen);
+    if (!v)
+        return -1;
     for (size_t i = 0; i < v->n; i++) {
         const rp_json *o = &v->items[i];
         rg_image_spec *s = &g->img[g->n_images];
@@ -364,24 +371,29 @@ int rg_golden_load(rg_golden *g, const char *dir, char *err, size_t errlen)
         if (rg_event_label_parse(mo, &kind, &index) || (strcmp(cam, "contact") && strcmp(cam, "side")) ||
             !(s->threshold >= 0 && s->threshold <= 1) ||
             !(s->max_diff_fraction >= 0 && s->max_diff_fraction <= 1) ||
-            !(s->min_ssim >= -1 && s->min_ssim <= 1)) {
-            snprintf(msg, sizeof msg,
-                     "images[%zu]: expected {\"moment\": an event label, \"camera\": contact|side, \"threshold\": 0..1, \"max_diff_fraction\": 0..1, \"min_ssim\": -1..1}",
-                     i);
-            bad(err, errlen, path, msg);
-            goto out;
-        }
+            !(s->min_ssim >= -1 && s->min_ssim <= 1))
+            return bad(err, errlen, path,
+                       "images[%zu]: expected {\"moment\": an event label, \"camera\": contact|side, \"threshold\": 0..1, \"max_diff_fraction\": 0..1, \"min_ssim\": -1..1}",
+                       i);
         snprintf(s->moment, sizeof s->moment, "%s", mo);
         snprintf(s->camera, sizeof s->camera, "%s", cam);
         g->n_images++;
     }
-    /* traces */
+    return 0;
+}
+
+/* DIR/traces.csv into g->rows: 0 or -1 with err. */
+static int read_traces(rg_golden *g, const char *dir, char *err, size_t errlen)
+{
+    char path[2048];
     snprintf(path, sizeof path, "%s/traces.csv", dir);
+    rp_error e;
     rp_table t;
     if (rp_table_load(&t, path, &e)) {
         snprintf(err, errlen, "%s", e.msg);
-        goto out;
+        return -1;
     }
+    int rc = -1;
     const char *names[RC_TR_COUNT + 6];
     names[0] = "t_s";
     for (int q = 0; q < RC_TR_COUNT; q++)
@@ -390,12 +402,10 @@ int rg_golden_load(rg_golden *g, const char *dir, char *err, size_t errlen)
         names[1 + RC_TR_COUNT + k] = pose_cols[k];
     if (rp_table_require_numeric(&t, names, RC_TR_COUNT + 6, &e) || t.nrows < 2) {
         snprintf(err, errlen, "%s", t.nrows < 2 ? "traces.csv: fewer than two rows" : e.msg);
-        rp_table_free(&t);
         goto out;
     }
     g->rows = calloc(t.nrows, sizeof *g->rows);
     if (!g->rows) {
-        rp_table_free(&t);
         bad(err, errlen, path, "out of memory");
         goto out;
     }
@@ -413,14 +423,35 @@ int rg_golden_load(rg_golden *g, const char *dir, char *err, size_t errlen)
         if (i > 0 && !(r->t_s > g->rows[i - 1].t_s)) {
             snprintf(err, errlen, "%s:%zu: t_s: not increasing; expected strictly increasing times",
                      path, t.line[i]);
-            rp_table_free(&t);
             goto out;
         }
     }
     g->n_rows = t.nrows;
-    rp_table_free(&t);
     rc = 0;
 out:
+    rp_table_free(&t);
+    return rc;
+}
+
+int rg_golden_load(rg_golden *g, const char *dir, char *err, size_t errlen)
+{
+    memset(g, 0, sizeof *g);
+    char path[2048];
+    snprintf(path, sizeof path, "%s/golden.json", dir);
+    FILE *probe = fopen(path, "r");
+    if (!probe)
+        return 1;
+    fclose(probe);
+    rp_error e;
+    rp_json *j = rp_json_load(path, &e);
+    if (!j) {
+        snprintf(err, errlen, "%s", e.msg);
+        return -1;
+    }
+    int rc = read_header(j, g, path, err, errlen) || read_events(j, g, path, err, errlen) ||
+                     read_images(j, g, path, err, errlen) || read_traces(g, dir, err, errlen)
+                 ? -1
+                 : 0;
     rp_json_free(j);
     if (rc)
         rg_golden_free(g);

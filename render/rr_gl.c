@@ -89,20 +89,31 @@ void rr_gl_destroy(rr_gl *g)
 
 const char *rr_gl_describe(const rr_gl *g) { return g->desc; }
 
+/* 0 when GL object o (a shader or a program) reports status st; otherwise
+ * its info log into err after what, and o deleted. */
+static int gl_failed(GLuint o, GLenum st, void (*getiv)(GLuint, GLenum, GLint *),
+                     void (*getlog)(GLuint, GLsizei, GLsizei *, GLchar *), void (*del)(GLuint),
+                     const char *what, char *err, size_t errlen)
+{
+    GLint ok = 0;
+    getiv(o, st, &ok);
+    if (ok)
+        return 0;
+    char log[1024];
+    getlog(o, sizeof log, NULL, log);
+    snprintf(err, errlen, "%s: %s", what, log);
+    del(o);
+    return 1;
+}
+
 static GLuint compile(GLenum type, const char *src, char *err, size_t errlen)
 {
     GLuint s = glCreateShader(type);
     glShaderSource(s, 1, &src, NULL);
     glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[1024];
-        glGetShaderInfoLog(s, sizeof log, NULL, log);
-        snprintf(err, errlen, "shader compile failed: %s", log);
-        glDeleteShader(s);
+    if (gl_failed(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
+                  "shader compile failed", err, errlen))
         return 0;
-    }
     return s;
 }
 
@@ -124,14 +135,8 @@ GLuint rr_gl_program(const char *vs, const char *fs, char *err, size_t errlen)
     glLinkProgram(p);
     glDeleteShader(v);
     glDeleteShader(f);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[1024];
-        glGetProgramInfoLog(p, sizeof log, NULL, log);
-        snprintf(err, errlen, "shader link failed: %s", log);
-        glDeleteProgram(p);
+    if (gl_failed(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram,
+                  "shader link failed", err, errlen))
         return 0;
-    }
     return p;
 }

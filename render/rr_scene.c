@@ -925,46 +925,45 @@ static void draw_sky(rr_scene *s, const rr_view *v)
     glDepthFunc(GL_LESS);
 }
 
-/* The larger side, in pixels, of the vehicle's box on screen in view v
- * (the view's size when a corner is behind the eye). */
-static double vehicle_pixels(const rr_scene *s, const rr_view *v)
+/* The vehicle's box projected into view v: its bounds in NDC; 0 when a
+ * corner is behind the eye. */
+static int vehicle_ndc(const rr_scene *s, const rr_view *v, double lo[2], double hi[2])
 {
     rr_box3 b;
     vehicle_box(s, &b);
-    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    lo[0] = lo[1] = INFINITY;
+    hi[0] = hi[1] = -INFINITY;
     for (int k = 0; k < 8; k++) {
         double p[3], c[3];
         rr_box_corner(&b, k, p);
         double w = rr_mat4_apply(v->vp, p, c);
         if (!(w > 1e-6))
-            return fmax(v->w, v->h);
+            return 0;
         for (int i = 0; i < 2; i++) {
             lo[i] = fmin(lo[i], c[i] / w);
             hi[i] = fmax(hi[i], c[i] / w);
         }
     }
+    return 1;
+}
+
+/* The larger side, in pixels, of the vehicle's box on screen in view v
+ * (the view's size when a corner is behind the eye). */
+static double vehicle_pixels(const rr_scene *s, const rr_view *v)
+{
+    double lo[2], hi[2];
+    if (!vehicle_ndc(s, v, lo, hi))
+        return fmax(v->w, v->h);
     return fmax((hi[0] - lo[0]) * 0.5 * v->w, (hi[1] - lo[1]) * 0.5 * v->h);
 }
 
 void rr_scene_vehicle_rect(rr_scene *s, const rc_snap_frame *f, const rr_view *v, double r[4])
 {
     set_pose(s, f);
-    rr_box3 b;
-    vehicle_box(s, &b);
-    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-    for (int k = 0; k < 8; k++) {
-        double p[3], c[3];
-        rr_box_corner(&b, k, p);
-        double w = rr_mat4_apply(v->vp, p, c);
-        if (!(w > 1e-6)) { /* behind the eye: the whole view */
-            lo[0] = lo[1] = -1;
-            hi[0] = hi[1] = 1;
-            break;
-        }
-        for (int i = 0; i < 2; i++) {
-            lo[i] = fmin(lo[i], c[i] / w);
-            hi[i] = fmax(hi[i], c[i] / w);
-        }
+    double lo[2], hi[2];
+    if (!vehicle_ndc(s, v, lo, hi)) { /* behind the eye: the whole view */
+        lo[0] = lo[1] = -1;
+        hi[0] = hi[1] = 1;
     }
     r[0] = v->x + (lo[0] + 1) * 0.5 * v->w;
     r[1] = v->y + (lo[1] + 1) * 0.5 * v->h;

@@ -6,32 +6,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
+/* Pass 1: the first and last times, the bounds, the path samples (every
+ * step-th frame), the first powered frame (*i_pow) and the highest CG of
+ * the run (*i_apex, t_apex).  0 or -1 with err. */
+static int scan_run(rc_snap_reader *r, rr_track *tr, uint64_t step, uint64_t *i_pow,
+                    uint64_t *i_apex, char *err, size_t errlen)
 {
-    memset(tr, 0, sizeof *tr);
-    const rc_snap_header *h = rc_snap_reader_header(r);
     uint64_t nf = rc_snap_reader_count(r);
-    double rate = h->rate_hz > 0 ? h->rate_hz : 100;
-    uint64_t step = (uint64_t)fmax(1.0, floor(rate / 100.0 + 0.5));
-    tr->dt = (double)step / rate;
-    tr->n = (size_t)((nf - 1) / step + 1);
-    tr->pos = calloc(3 * tr->n, sizeof(double));
-    tr->smooth = calloc(3 * tr->n, sizeof(double));
-    if (!tr->pos || !tr->smooth) {
-        snprintf(err, errlen, "out of memory");
-        rr_track_free(tr);
-        return -1;
-    }
-    tr->t_launch = tr->t_apex = tr->t_touchdown = tr->t_rest = -1;
-    /* pass 1: bounds, path samples, apex (highest CG of the run) */
     double best_alt = -INFINITY;
-    uint64_t i_apex = 0, i_pow = UINT64_MAX;
+    *i_apex = 0;
+    *i_pow = UINT64_MAX;
     rc_snap_frame f;
     for (uint64_t i = 0; i < nf; i++) {
-        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
-            rr_track_free(tr);
+        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0)
             return -1;
-        }
         if (i == 0) {
             tr->t0 = f.t_s;
             memcpy(tr->lo, f.cg_m, sizeof tr->lo);
@@ -45,104 +33,103 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
         }
         if (i % step == 0 && i / step < tr->n)
             memcpy(tr->pos + 3 * (i / step), f.cg_m, 3 * sizeof(double));
-        if ((f.flags & RC_SNAP_POWERED) && i_pow == UINT64_MAX)
-            i_pow = i;
+        if ((f.flags & RC_SNAP_POWERED) && *i_pow == UINT64_MAX)
+            *i_pow = i;
         if (-f.cg_m[2] > best_alt) {
             best_alt = -f.cg_m[2];
-            i_apex = i;
+            *i_apex = i;
             tr->t_apex = f.t_s;
         }
     }
-    /* pass 2, the hop: the first airborne stretch after the motor first
-     * powers (RC_SNAP_AIRBORNE set); launch = the last frame on the ground
-     * before it, apex = its highest CG, touchdown = its first frame back on
-     * the ground.  Without power or flight: around the run's highest CG. */
-    uint64_t i_air = UINT64_MAX, i_td = UINT64_MAX;
-    if (i_pow != UINT64_MAX) {
-        double hop_alt = -INFINITY;
-        uint64_t hop_apex = 0;
-        for (uint64_t i = i_pow; i < nf; i++) {
-            if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
-                rr_track_free(tr);
-                return -1;
-            }
-            int air = (f.flags & RC_SNAP_AIRBORNE) != 0;
-            if (i_air == UINT64_MAX) {
-                if (air)
-                    i_air = i;
-                else {
-                    tr->t_launch = f.t_s;
-                    memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
-                }
-            }
-            if (i_air != UINT64_MAX) {
-                if (!air) {
-                    i_td = i;
-                    tr->t_touchdown = f.t_s;
-                    memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
-                    tr->has_touchdown = 1;
-                    break;
-                }
-                if (-f.cg_m[2] > hop_alt) {
-                    hop_alt = -f.cg_m[2];
-                    hop_apex = i;
-                    tr->t_apex = f.t_s;
-                }
-            }
-        }
-        (void)hop_apex;
-    }
-    if (i_air == UINT64_MAX || i_td == UINT64_MAX) {
-        tr->t_launch = tr->t_touchdown = -1;
-        tr->has_touchdown = 0;
-        rc_snap_frame g;
-        if (rc_snap_reader_frame(r, i_apex, &g, err, errlen) != 0) {
-            rr_track_free(tr);
+    return 0;
+}
+
+static void set_touchdown(rr_track *tr, const rc_snap_frame *f)
+{
+    tr->t_touchdown = f->t_s;
+    memcpy(tr->touchdown_xyz, f->cg_m, sizeof tr->touchdown_xyz);
+    tr->has_touchdown = 1;
+}
+
+static void set_launch(rr_track *tr, const rc_snap_frame *f)
+{
+    tr->t_launch = f->t_s;
+    memcpy(tr->launch_xyz, f->cg_m, sizeof tr->launch_xyz);
+}
+
+/* Pass 2, the hop: the first airborne stretch after the motor first
+ * powers (frame i_pow; RC_SNAP_AIRBORNE set); launch = the last frame on
+ * the ground before it, apex = its highest CG, touchdown = its first frame
+ * back on the ground.  1 when found, 0 when not, -1 with err. */
+static int find_hop(rc_snap_reader *r, rr_track *tr, uint64_t i_pow, char *err, size_t errlen)
+{
+    uint64_t nf = rc_snap_reader_count(r), i_air = UINT64_MAX;
+    double hop_alt = -INFINITY;
+    rc_snap_frame f;
+    for (uint64_t i = i_pow; i < nf; i++) {
+        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0)
             return -1;
+        int air = (f.flags & RC_SNAP_AIRBORNE) != 0;
+        if (i_air == UINT64_MAX) {
+            if (air)
+                i_air = i;
+            else
+                set_launch(tr, &f);
         }
-        tr->t_apex = g.t_s;
-        for (uint64_t i = i_apex + 1; i-- > 0;) {
-            if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
-                rr_track_free(tr);
-                return -1;
+        if (i_air != UINT64_MAX) {
+            if (!air) {
+                set_touchdown(tr, &f);
+                return 1;
             }
-            if (!(f.flags & RC_SNAP_AIRBORNE) || i == 0) {
-                tr->t_launch = f.t_s;
-                memcpy(tr->launch_xyz, f.cg_m, sizeof tr->launch_xyz);
-                break;
-            }
-        }
-        for (uint64_t i = i_apex; i < nf; i++) {
-            if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0) {
-                rr_track_free(tr);
-                return -1;
-            }
-            if (!(f.flags & RC_SNAP_AIRBORNE)) {
-                tr->t_touchdown = f.t_s;
-                memcpy(tr->touchdown_xyz, f.cg_m, sizeof tr->touchdown_xyz);
-                tr->has_touchdown = 1;
-                break;
+            if (-f.cg_m[2] > hop_alt) {
+                hop_alt = -f.cg_m[2];
+                tr->t_apex = f.t_s;
             }
         }
     }
-    tr->t_rest = tr->t1;
-    if (tr->t_launch < 0)
-        tr->t_launch = tr->t0;
-    if (tr->t_touchdown < 0)
-        tr->t_touchdown = tr->t1;
-    /* direction of travel: first to last point, default +x */
-    double dx = tr->pos[3 * (tr->n - 1)] - tr->pos[0], dy = tr->pos[3 * (tr->n - 1) + 1] - tr->pos[1];
-    double d = hypot(dx, dy);
-    tr->dir[0] = d > 0.05 ? dx / d : 1;
-    tr->dir[1] = d > 0.05 ? dy / d : 0;
-    /* smoothing: two passes of a centred box of +-0.25 s (a triangle window) */
+    return 0;
+}
+
+/* Without power or flight: launch and touchdown around the run's highest
+ * CG (frame i_apex), the last frame on the ground before it and the first
+ * after it.  0 or -1 with err. */
+static int find_around_apex(rc_snap_reader *r, rr_track *tr, uint64_t i_apex, char *err,
+                            size_t errlen)
+{
+    uint64_t nf = rc_snap_reader_count(r);
+    tr->t_launch = tr->t_touchdown = -1;
+    tr->has_touchdown = 0;
+    rc_snap_frame f;
+    if (rc_snap_reader_frame(r, i_apex, &f, err, errlen) != 0)
+        return -1;
+    tr->t_apex = f.t_s;
+    for (uint64_t i = i_apex + 1; i-- > 0;) {
+        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0)
+            return -1;
+        if (!(f.flags & RC_SNAP_AIRBORNE) || i == 0) {
+            set_launch(tr, &f);
+            break;
+        }
+    }
+    for (uint64_t i = i_apex; i < nf; i++) {
+        if (rc_snap_reader_frame(r, i, &f, err, errlen) != 0)
+            return -1;
+        if (!(f.flags & RC_SNAP_AIRBORNE)) {
+            set_touchdown(tr, &f);
+            break;
+        }
+    }
+    return 0;
+}
+
+/* The smoothed path for the cameras: two passes of a centred box of
+ * +-0.25 s (a triangle window).  0 or -1 when out of memory. */
+static int smooth_path(rr_track *tr)
+{
     long half = (long)floor(0.25 / tr->dt + 0.5);
     double *tmp = malloc(3 * tr->n * sizeof(double));
-    if (!tmp) {
-        snprintf(err, errlen, "out of memory");
-        rr_track_free(tr);
+    if (!tmp)
         return -1;
-    }
     memcpy(tr->smooth, tr->pos, 3 * tr->n * sizeof(double));
     for (int pass = 0; pass < 2; pass++) {
         for (long k = 0; k < (long)tr->n; k++)
@@ -158,6 +145,48 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
     }
     free(tmp);
     return 0;
+}
+
+int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
+{
+    memset(tr, 0, sizeof *tr);
+    const rc_snap_header *h = rc_snap_reader_header(r);
+    uint64_t nf = rc_snap_reader_count(r);
+    double rate = h->rate_hz > 0 ? h->rate_hz : 100;
+    uint64_t step = (uint64_t)fmax(1.0, floor(rate / 100.0 + 0.5));
+    tr->dt = (double)step / rate;
+    tr->n = (size_t)((nf - 1) / step + 1);
+    tr->pos = calloc(3 * tr->n, sizeof(double));
+    tr->smooth = calloc(3 * tr->n, sizeof(double));
+    if (!tr->pos || !tr->smooth)
+        goto oom;
+    tr->t_launch = tr->t_apex = tr->t_touchdown = tr->t_rest = -1;
+    uint64_t i_pow, i_apex;
+    if (scan_run(r, tr, step, &i_pow, &i_apex, err, errlen) != 0)
+        goto fail;
+    int hop = 0;
+    if (i_pow != UINT64_MAX && (hop = find_hop(r, tr, i_pow, err, errlen)) < 0)
+        goto fail;
+    if (!hop && find_around_apex(r, tr, i_apex, err, errlen) != 0)
+        goto fail;
+    tr->t_rest = tr->t1;
+    if (tr->t_launch < 0)
+        tr->t_launch = tr->t0;
+    if (tr->t_touchdown < 0)
+        tr->t_touchdown = tr->t1;
+    /* direction of travel: first to last point, default +x */
+    double dx = tr->pos[3 * (tr->n - 1)] - tr->pos[0], dy = tr->pos[3 * (tr->n - 1) + 1] - tr->pos[1];
+    double d = hypot(dx, dy);
+    tr->dir[0] = d > 0.05 ? dx / d : 1;
+    tr->dir[1] = d > 0.05 ? dy / d : 0;
+    if (smooth_path(tr) != 0)
+        goto oom;
+    return 0;
+oom:
+    snprintf(err, errlen, "out of memory");
+fail:
+    rr_track_free(tr);
+    return -1;
 }
 
 void rr_track_free(rr_track *tr)

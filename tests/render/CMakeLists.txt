@@ -44,7 +44,7 @@ foreach(t system1_hop system1_labels system1_preview)
 endforeach()
 
 add_executable(test_units test_units.c)
-target_link_libraries(test_units PRIVATE rc_render PkgConfig::CMOCKA m)
+target_link_libraries(test_units PRIVATE rc_render rt_synth PkgConfig::CMOCKA m)
 target_compile_options(test_units PRIVATE ${RC_WARNINGS})
 foreach(t rings yuv timemap)
   add_test(NAME render_unit_${t} COMMAND test_units test_${t})

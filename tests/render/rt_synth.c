@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "snapshot.h"
@@ -121,4 +122,22 @@ int rt_synth_write(const char *path, double duration_s, double rate_hz)
         return -1;
     }
     return 0;
+}
+
+unsigned char *rt_slurp(const char *p, size_t *n)
+{
+    *n = 0;
+    FILE *fp = fopen(p, "rb");
+    if (!fp)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    long len = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    unsigned char *b = len >= 0 ? malloc((size_t)len + 1) : NULL;
+    if (b) {
+        *n = fread(b, 1, (size_t)len, fp);
+        b[*n] = 0;
+    }
+    fclose(fp);
+    return b;
 }

@@ -68,21 +68,6 @@ static int teardown(void **state)
     return 0;
 }
 
-static unsigned char *slurp(const char *p, size_t *n)
-{
-    *n = 0;
-    FILE *fp = fopen(p, "rb");
-    if (!fp)
-        return NULL;
-    fseek(fp, 0, SEEK_END);
-    long len = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    unsigned char *b = malloc((size_t)len + 1);
-    *n = fread(b, 1, (size_t)len, fp);
-    fclose(fp);
-    return b;
-}
-
 static void small_opts(rc_render_opts *o)
 {
     rc_render_opts_init(o);
@@ -92,15 +77,23 @@ static void small_opts(rc_render_opts *o)
     o->fps = 15;
 }
 
+/* The start of most tests: the synthetic hop's path into snap, that of
+ * output `name` in the temporary folder into out (both 600 bytes), and
+ * small options. */
+static void start(char *snap, char *out, const char *name, rc_render_opts *o)
+{
+    tpath(snap, 600, "hop.rcs");
+    tpath(out, 600, name);
+    small_opts(o);
+}
+
 /* ---- golden image of a known pose ------------------------------------- */
 static void test_golden(void **state)
 {
     (void)state;
     char snap[600], dir[600], got[700], gold[700], err[512];
-    tpath(snap, sizeof snap, "hop.rcs");
-    tpath(dir, sizeof dir, "golden_frames");
     rc_render_opts o;
-    small_opts(&o);
+    start(snap, dir, "golden_frames", &o);
     o.width = 480;
     o.height = 270;
     const double t[1] = {1.6};
@@ -114,7 +107,7 @@ static void test_golden(void **state)
     assert_true(exists(got));
     if (getenv("RC_BLESS") && strcmp(getenv("RC_BLESS"), "0") != 0) {
         size_t n = 0;
-        unsigned char *b = slurp(got, &n);
+        unsigned char *b = rt_slurp(got, &n);
         FILE *fp = fopen(gold, "wb");
         assert_non_null(fp);
         assert_int_equal(fwrite(b, 1, n, fp), n);
@@ -185,7 +178,7 @@ static void probe(const char *path, int w, int h, int fps, int64_t frames)
     avformat_close_input(&fc);
     /* faststart: the moov box comes before mdat */
     size_t len = 0;
-    unsigned char *b = slurp(path, &len);
+    unsigned char *b = rt_slurp(path, &len);
     assert_non_null(b);
     long moov = -1, mdat = -1;
     for (size_t i = 0; i + 4 < len && (moov < 0 || mdat < 0); i++) {
@@ -202,10 +195,8 @@ static void test_mp4(void **state)
 {
     (void)state;
     char snap[600], mp4[600], err[512];
-    tpath(snap, sizeof snap, "hop.rcs");
-    tpath(mp4, sizeof mp4, "probe.mp4");
     rc_render_opts o;
-    small_opts(&o);
+    start(snap, mp4, "probe.mp4", &o);
     o.width = 160;
     o.height = 90;
     o.fps = 24;
@@ -235,7 +226,7 @@ static void test_frame_count(void **state)
 static void same_files(const char *a, const char *b)
 {
     size_t na = 0, nb = 0;
-    unsigned char *x = slurp(a, &na), *y = slurp(b, &nb);
+    unsigned char *x = rt_slurp(a, &na), *y = rt_slurp(b, &nb);
     assert_non_null(x);
     assert_non_null(y);
     assert_int_equal(na, nb);
@@ -294,7 +285,7 @@ static void test_bad_snapshots(void **state)
     tpath(bad, sizeof bad, "bad.rcs");
     tpath(mp4, sizeof mp4, "bad.mp4");
     size_t n = 0;
-    unsigned char *b = slurp(snap, &n);
+    unsigned char *b = rt_slurp(snap, &n);
     assert_non_null(b);
     rc_render_opts o;
     small_opts(&o);
@@ -424,10 +415,8 @@ static void test_contact_sheet(void **state)
 {
     (void)state;
     char snap[600], png[600], err[512];
-    tpath(snap, sizeof snap, "hop.rcs");
-    tpath(png, sizeof png, "sheet.png");
     rc_render_opts o;
-    small_opts(&o);
+    start(snap, png, "sheet.png", &o);
     o.contact_sheet = png;
     rc_render_parse_cameras("side", &o);
     assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
@@ -722,22 +711,27 @@ static void test_cli(void **state)
     tpath(mp4, sizeof mp4, "cli.mp4");
     assert_int_equal(cli("render", NULL), 2);
     assert_int_equal(cli("render", snap, NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "321x180", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "abc", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "64x64junk", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--camera", "drone", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--fps", "0", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--speed", "-1", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--bogus", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--preset", "warp", NULL), 2);
+    /* one bad option each: exit 2 */
+    static const char *const bad_opts[][2] = {
+        {"--size", "321x180"},
+        {"--size", "abc"},
+        {"--size", "64x64junk"},
+        {"--camera", "drone"},
+        {"--fps", "0"},
+        {"--speed", "-1"},
+        {"--bogus", NULL},
+        {"--preset", "warp"},
+        {"--speed", "nan"},
+        {"--speed", "inf"},
+        {"--speed", "2x"},
+        {"--time", "fast"},
+        {"--time", NULL},
+        {"--preview", "p.png"},
+        {"--poster", "p.gif"},
+    };
+    for (size_t k = 0; k < sizeof bad_opts / sizeof bad_opts[0]; k++)
+        assert_int_equal(cli("render", snap, "--out", mp4, bad_opts[k][0], bad_opts[k][1], NULL), 2);
     assert_int_equal(cli("render", snap, "--out", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--speed", "nan", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--speed", "inf", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--speed", "2x", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--time", "fast", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--time", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--preview", "p.png", NULL), 2);
-    assert_int_equal(cli("render", snap, "--out", mp4, "--poster", "p.gif", NULL), 2);
     assert_false(exists(mp4));
     assert_false(rc_out_has_temporary(mp4)); /* no temporary */
     assert_int_equal(cli("render", snap, "--out", mp4, "--size", "160x90", "--fps", "10",
@@ -794,7 +788,7 @@ static double s1_touchdown(void)
     char p[600];
     snprintf(p, sizeof p, "%s/summary.json", s1_dir());
     size_t n = 0;
-    unsigned char *b = slurp(p, &n);
+    unsigned char *b = rt_slurp(p, &n);
     assert_non_null(b);
     b[n] = 0;
     const char *k = strstr((const char *)b, "\"touchdown_t_s\":");
@@ -992,7 +986,7 @@ static void test_system1_preview(void **state)
     char gif[600];
     snprintf(gif, sizeof gif, "%s/hop.gif", s1_dir());
     size_t len = 0;
-    unsigned char *b = slurp(gif, &len);
+    unsigned char *b = rt_slurp(gif, &len);
     assert_non_null(b);
     assert_true(len > 10000 && len < 2000000);
     assert_memory_equal(b, "GIF89a", 6);

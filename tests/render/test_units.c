@@ -17,6 +17,7 @@
 #include "rr_encoder.h"
 #include "rr_timemap.h"
 #include "rr_track.h"
+#include "rt_synth.h"
 
 /* A hop as the renderer sees it at 100 Hz: 0.4 s still, a ballistic arc of
  * 1.2 s (3 m, 1.5 m up), then 2 s of decaying rocking of +-3 mm, then rest. */
@@ -214,19 +215,6 @@ static void tm_check(const rr_timemap *tm, const rr_tm_sample *s, size_t n, doub
     assert_true(at_td);
 }
 
-static unsigned char *slurp(const char *p, size_t *n)
-{
-    FILE *fp = fopen(p, "rb");
-    assert_non_null(fp);
-    fseek(fp, 0, SEEK_END);
-    long len = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    unsigned char *b = malloc((size_t)len + 1);
-    *n = fread(b, 1, (size_t)len, fp);
-    fclose(fp);
-    return b;
-}
-
 static void test_timemap(void **state)
 {
     (void)state;
@@ -282,7 +270,9 @@ static void test_timemap(void **state)
     assert_int_equal(rr_timemap_write_csv(&a, p1, err, sizeof err), 0);
     assert_int_equal(rr_timemap_write_csv(&b, p2, err, sizeof err), 0);
     size_t l1, l2;
-    unsigned char *c1 = slurp(p1, &l1), *c2 = slurp(p2, &l2);
+    unsigned char *c1 = rt_slurp(p1, &l1), *c2 = rt_slurp(p2, &l2);
+    assert_non_null(c1);
+    assert_non_null(c2);
     assert_int_equal(l1, l2);
     assert_memory_equal(c1, c2, l1);
     assert_true(!memcmp(c1, "frame,t_s,playback\n0,", 21));
