@@ -1,5 +1,6 @@
 /* rr_camera.c - camera placement (inertial frame, z down: "up" is -z). */
 #include "rr_camera.h"
+#include "rr_hud.h"
 
 #include <math.h>
 #include <string.h>
@@ -61,9 +62,23 @@ void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg
         double xc = 0.5 * (tr->lo[0] + tr->hi[0]), yc = 0.5 * (tr->lo[1] + tr->hi[1]);
         double apex = fmax(0, -tr->lo[2]);
         double alt_hi = apex + 0.32 + 0.03 * apex, alt_lo = -0.16 - 0.05 * apex;
+        /* room below the ground for the range ruler (rr_hud_ruler_depth
+         * pixels): where the height frames the view, the ground lies
+         * -alt_lo h / (alt_hi - alt_lo) pixels above its bottom edge (and
+         * higher where the width does) */
+        double P = rr_hud_ruler_depth(v->h);
+        if (v->h > 2 * P)
+            alt_lo = fmin(alt_lo, -P * alt_hi / (v->h - P));
         double wx = (tr->hi[0] - tr->lo[0]) + 1.5, hz = alt_hi - alt_lo;
         double tv = tan(v->fovy / 2), th = tv * aspect;
         double D = fmax(wx / (2 * th), hz / (2 * tv));
+        /* room left of the altitude ruler (0.35 m left of the path) for its
+         * labels, rr_hud_ruler_width pixels: with the view's width Wv =
+         * 2 D th and its centre 0.06 Wv left of the path's, that room is
+         * (0.56 Wv - 0.35 - range / 2) w / Wv */
+        double Q = rr_hud_ruler_width(v->h), range = tr->hi[0] - tr->lo[0];
+        if (Q < 0.5 * v->w)
+            D = fmax(D, (0.35 + range / 2) / (0.56 - Q / v->w) / (2 * th));
         D = fmax(D, 1.5);
         double zc = -(alt_lo + alt_hi) / 2;
         xc -= 0.06 * 2 * D * th;

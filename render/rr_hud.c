@@ -118,14 +118,18 @@ static int meets(const double a[4], const double b[4], double pad)
 }
 
 /* A label with a dark box centred on (sx, sy) (below it with below = 1),
- * unless its box meets the vehicle's or an inset; 1 if drawn. */
-static int label(cairo_t *cr, const char *txt, double sx, double sy, int below,
-                 const rr_hud_view *hv, label_log *log)
+ * unless its box meets the vehicle's or an inset, or (with `within`) is
+ * not wholly inside that view; 1 if drawn. */
+static int label_in(cairo_t *cr, const char *txt, double sx, double sy, int below,
+                    const rr_hud_view *hv, label_log *log, const rr_view *within)
 {
     cairo_text_extents_t te;
     cairo_text_extents(cr, txt, &te);
     double tx = sx - te.width / 2, ty = below ? sy + te.height + 4 : sy + te.height / 2;
     double box[4] = {tx - 3, ty - te.height - 2, tx + te.width + 3, ty + 3};
+    if (within && (box[0] < within->x || box[1] < within->y || box[2] > within->x + within->w ||
+                   box[3] > within->y + within->h))
+        return 0;
     if (hv) {
         if (meets(box, hv->vehicle, 3))
             return 0;
@@ -147,6 +151,12 @@ static int label(cairo_t *cr, const char *txt, double sx, double sy, int below,
     if (log)
         log->n++;
     return 1;
+}
+
+static int label(cairo_t *cr, const char *txt, double sx, double sy, int below,
+                 const rr_hud_view *hv, label_log *log)
+{
+    return label_in(cr, txt, sx, sy, below, hv, log, NULL);
 }
 
 /* World point -> image pixels; 0 if behind the eye or far outside. */
@@ -206,8 +216,34 @@ static void fmt_m(char *buf, size_t n, double v, double step)
         snprintf(buf, n, "%.2f m", v);
 }
 
+double rr_hud_label_font(double h, double fs)
+{
+    return fmax(8.0, fs > 0 ? fmin(h / 50.0, fs) : h / 50.0);
+}
+
+/* the range ruler below the ground line: its line half a font size down,
+ * ticks as long, labels under them (label(): 4 px below, a box 3 px
+ * around text under 0.8 font sizes tall), 2 px to spare */
+#define RULER_OFF 0.5
+#define RULER_TICK 0.5
+double rr_hud_ruler_depth(double h)
+{
+    double fs = rr_hud_label_font(h, 0);
+    return (RULER_OFF + RULER_TICK + 0.8) * fs + 4 + 3 + 2;
+}
+
+/* the altitude labels: a tick of 0.6 font sizes, 4 px, the text (0.602
+ * font sizes a character in DejaVu Sans Mono), its box's 3 px, 2 to spare */
+double rr_hud_ruler_width(double h)
+{
+    double fs = rr_hud_label_font(h, 0);
+    return (0.6 + 6 * 0.602) * fs + 4 + 3 + 2;
+}
+
 /* The side view's rulers in the plane of the hop: altitude (left of the
- * path) and range from the launch point (along the ground). */
+ * path) and range from the launch point (along the ground); a ruler label
+ * that would not fit in the view whole is left out (the camera keeps room
+ * for the range ruler below the ground). */
 static void side_rulers(cairo_t *cr, const rr_view *v, const rr_track *tr, double fs,
                         const rr_hud_view *hv, label_log *log)
 {
@@ -257,18 +293,18 @@ static void side_rulers(cairo_t *cr, const rr_view *v, const rr_track *tr, doubl
                     fmt_m(txt, sizeof txt, z, as);
                     cairo_text_extents_t te;
                     cairo_text_extents(cr, txt, &te);
-                    label(cr, txt, sx - len - 4 - te.width / 2 - 3, sy, 0, hv, log);
+                    label_in(cr, txt, sx - len - 4 - te.width / 2 - 3, sy, 0, hv, log, v);
                 }
             }
         }
         const double ptop[3] = {xr, yc, -top};
         double sx, sy;
         if (project(v, ptop, &sx, &sy))
-            label(cr, "altitude", sx, sy - 1.4 * fs, 0, hv, log);
+            label_in(cr, "altitude", sx, sy - 1.4 * fs, 0, hv, log, v);
     }
     const double ra[3] = {x0, yc, 0}, rb[3] = {x0 + rend, yc, 0};
     if (project(v, ra, &a[0], &a[1]) && project(v, rb, &b[0], &b[1])) {
-        double off = fs * 0.5; /* just below the ground line */
+        double off = fs * RULER_OFF; /* just below the ground line */
         cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
         cairo_move_to(cr, a[0], a[1] + off);
         cairo_line_to(cr, b[0], b[1] + off);
@@ -280,13 +316,13 @@ static void side_rulers(cairo_t *cr, const rr_view *v, const rr_track *tr, doubl
                 continue;
             cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
             cairo_move_to(cr, sx, sy + off);
-            cairo_line_to(cr, sx, sy + off + fs * 0.5);
+            cairo_line_to(cr, sx, sy + off + fs * RULER_TICK);
             cairo_stroke(cr);
             char txt[32];
             fmt_m(txt, sizeof txt, k * rs, rs);
-            label(cr, txt, sx, sy + off + fs * 0.5, 1, hv, log);
+            label_in(cr, txt, sx, sy + off + fs * RULER_TICK, 1, hv, log, v);
         }
-        label(cr, "range", b[0] + 5 * fs, b[1] + off + fs * 0.5, 1, hv, log);
+        label_in(cr, "range", b[0] + 5 * fs, b[1] + off + fs * RULER_TICK, 1, hv, log, v);
     }
     cairo_restore(cr);
 }
@@ -432,7 +468,7 @@ void rr_hud_draw(uint8_t *bgra, int w, int h, int stride, const rr_hud_info *hi,
     for (int i = 0; i < nviews; i++) {
         const rr_view *v = &views[i];
         const rr_hud_view *vh = hv ? &hv[i] : NULL;
-        double lfs = fmax(8.0, fmin(v->h / 50.0, fs));
+        double lfs = rr_hud_label_font(v->h, fs);
         if (v->kind == RR_CAM_SIDE)
             side_rulers(cr, v, tr, lfs, vh, &log);
         else

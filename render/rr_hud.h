@@ -30,6 +30,17 @@ typedef struct rr_hud_view {
  * (rows of image height h); 0 for a single view. */
 int rr_hud_band(int w, int h, int nviews);
 
+/* The font size of a view's labels and rulers in a view h pixels tall of
+ * an image whose HUD font is fs (fs 0: unknown, the largest it can be). */
+double rr_hud_label_font(double h, double fs);
+/* Pixels the side view's range ruler (its line, ticks and labels) takes
+ * below the ground line in a view h pixels tall: the side camera keeps the
+ * ground at least that far above the view's bottom edge. */
+double rr_hud_ruler_depth(double h);
+/* Pixels the altitude ruler's labels take left of its line (up to six
+ * characters, "2.25 m") in a view h pixels tall. */
+double rr_hud_ruler_width(double h);
+
 /* Draws over a BGRA (cairo ARGB32) image, top row first. hi may be NULL
  * (labels only); hdr's obstacles hide the distance labels behind them; hv
  * (one per view) may be NULL.  The boxes of the labels drawn go to

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "rr_encoder.h"
+#include "rr_hud.h"
 #include "rr_timemap.h"
 #include "rr_track.h"
 #include "rt_synth.h"
@@ -304,10 +305,80 @@ static void test_timemap(void **state)
     rr_timemap_free(&a);
 }
 
+/* The side view's rulers fit in their view: for hops of several shapes
+ * (system 1's tall one, a long low one, a drop) and views from the
+ * 480x270 split screen's tiles to 720p, every ruler label drawn lies
+ * inside the view, and the range ruler's are there (at least two). */
+static void test_side_ruler(void **state)
+{
+    (void)state;
+    /* apex (m), range (m) */
+    static const double hops[3][2] = {{3.38, 0.55}, {1.5, 3.0}, {0.3, 0.0}};
+    /* image W x H, view w x h (the 4- and 2-tile splits of 480x270 and
+     * 1280x720 above their HUD bands, single views) */
+    static const int sizes[6][4] = {{480, 270, 240, 118}, {480, 270, 240, 236},
+                                    {480, 270, 480, 270}, {640, 360, 640, 360},
+                                    {1280, 720, 640, 335}, {1280, 720, 1280, 720}};
+    double pos[6], smooth[6];
+    uint8_t *buf = calloc(1280 * 720, 4);
+    assert_non_null(buf);
+    rc_snap_header hdr;
+    memset(&hdr, 0, sizeof hdr);
+    for (int k = 0; k < 3; k++)
+        for (int z = 0; z < 6; z++) {
+            rr_track tr;
+            memset(&tr, 0, sizeof tr);
+            const double p0[3] = {0, 0, -0.12}, p1[3] = {hops[k][1], 0.01, -0.12};
+            memcpy(pos, p0, sizeof p0);
+            memcpy(pos + 3, p1, sizeof p1);
+            memcpy(smooth, pos, sizeof pos);
+            tr.t0 = 0;
+            tr.t1 = tr.dt = 1;
+            tr.n = 2;
+            tr.pos = pos;
+            tr.smooth = smooth;
+            tr.lo[0] = 0;
+            tr.lo[1] = -0.01;
+            tr.lo[2] = -hops[k][0];
+            tr.hi[0] = hops[k][1];
+            tr.hi[1] = 0.01;
+            tr.hi[2] = -0.12;
+            tr.dir[0] = 1;
+            tr.launch_xyz[2] = -0.12;
+            rr_view v;
+            memset(&v, 0, sizeof v);
+            v.w = sizes[z][2];
+            v.h = sizes[z][3];
+            rr_cam_setup(&v, RR_CAM_SIDE, &tr, p1, 0.5);
+            double box[4 * 64];
+            int n = 0;
+            int W = sizes[z][0], H = sizes[z][1];
+            rr_hud_draw(buf, W, H, 4 * W, NULL, &v, NULL, 1, &tr, &hdr, box, 64, &n);
+            assert_true(n <= 64);
+            /* the ground line at the launch point, in pixels */
+            double c[3];
+            const double g0[3] = {0, 0, 0};
+            double w = rr_mat4_apply(v.vp, g0, c), yg = (c[1] / w + 1) * 0.5 * v.h;
+            int below = 0;
+            for (int i = 0; i < n; i++) {
+                const double *b = box + 4 * i;
+                if (!(b[0] >= v.x && b[1] >= v.y && b[2] <= v.x + v.w && b[3] <= v.y + v.h))
+                    fail_msg("hop %d, view %dx%d: label %d (%.1f, %.1f)-(%.1f, %.1f) leaves the view",
+                             k, v.w, v.h, i, b[0], b[1], b[2], b[3]);
+                below += b[1] > yg; /* the range ruler's */
+            }
+            if (below < 2)
+                fail_msg("hop %d, view %dx%d: %d range ruler labels; expected at least 2", k,
+                         v.w, v.h, below);
+        }
+    free(buf);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_rings), cmocka_unit_test(test_yuv),
-                                       cmocka_unit_test(test_timemap)};
+                                       cmocka_unit_test(test_timemap),
+                                       cmocka_unit_test(test_side_ruler)};
     if (argc > 1)
         cmocka_set_test_filter(argv[1]);
     return cmocka_run_group_tests(tests, NULL, NULL);
