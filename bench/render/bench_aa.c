@@ -14,6 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "bench_process.h"
 #include "rc_render.h"
 #include "rr_png.h"
 
@@ -134,6 +135,7 @@ static double yiq_frac(const uint8_t *a, const uint8_t *b, int n)
 
 int main(int argc, char **argv)
 {
+    bench_process_setup();
     if (argc < 2) {
         fprintf(stderr, "usage: bench_aa SNAPSHOTS.rcs [WxH] [t1,t2,...]\n");
         return 2;

@@ -7,10 +7,12 @@
 #include <unistd.h>
 
 #include "bench.h"
+#include "bench_process.h"
 #include "rc_render.h"
 
 int main(int argc, char **argv)
 {
+    bench_process_setup();
     if (argc < 2) {
         fprintf(stderr, "usage: bench_preview SNAPSHOTS.rcs [runs]\n");
         return 2;

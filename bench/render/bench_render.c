@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "bench.h"
+#include "bench_process.h"
 #include "rc_render.h"
 #include "rt_synth.h"
 
@@ -35,6 +36,7 @@ static void count_frames(void *user, uint64_t i, uint64_t n)
 
 int main(int argc, char **argv)
 {
+    bench_process_setup();
     uint64_t seen = 0;
     int last_frames = 0;
     int frames = argc > 1 ? atoi(argv[1]) : 150, runs = argc > 2 ? atoi(argv[2]) : 3;
