@@ -2,9 +2,6 @@
  * the graphics commands to it. */
 #include <dlfcn.h>
 #include <limits.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,6 +9,7 @@
 
 #include <libavutil/log.h>
 
+#include "../render/rc_render_process.h" /* header-only: the front end links no renderer */
 #include "cli.h"
 #include "gfx.h"
 
@@ -37,23 +35,6 @@ static void exe_dir(char *dir, size_t cap)
         dir[0] = 0;
 }
 
-/* The process-wide settings of a graphics command, which the libraries
- * leave to the program that owns the process (docs/render.md, "Speed"). */
-static void gfx_process_setup(void)
-{
-#ifdef __GLIBC__
-    /* llvmpipe allocates and frees multi-megabyte blocks every frame; with
-     * glibc's defaults each one is a fresh mmap and page faults (30 % of the
-     * CPU time at 640x360).  Keep such blocks in the heap instead: memory
-     * stays flat, at its working-set size. */
-    if (!getenv("MALLOC_MMAP_THRESHOLD_") && !getenv("MALLOC_TRIM_THRESHOLD_")) {
-        mallopt(M_MMAP_THRESHOLD, 64 << 20);
-        mallopt(M_TRIM_THRESHOLD, 256 << 20);
-        mallopt(M_TOP_PAD, 16 << 20);
-    }
-#endif
-}
-
 /* FFmpeg's log level, also the process's: x264 and the muxers print info
  * lines at its default; errors only, unless ROTOCHUTE_AV_VERBOSE is set.
  * The front end does not link FFmpeg (only its header's constant): the
@@ -74,7 +55,9 @@ void *cli_gfx_open(const char *who)
 {
     if (handle)
         return handle;
-    gfx_process_setup();
+    /* the process-wide settings of a graphics command, which the
+     * libraries leave to the program that owns the process */
+    rc_render_malloc_setup();
     char dir[PATH_MAX], tried[2][PATH_MAX + 64], why[2][512];
     exe_dir(dir, sizeof dir);
     snprintf(tried[0], sizeof tried[0], "%s/%s", dir, RC_GFX_MODULE);
