@@ -26,10 +26,15 @@ int rc_set_error(rc_error *e, int code, const char *fmt, ...)
 
 int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err)
 {
+    return rc_model_build(m, p, scene_file, NULL, err);
+}
+
+int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file,
+                   const char *assets_dir, rc_error *err)
+{
     memset(m, 0, sizeof *m);
     m->p = p;
     char path[2048];
-    const char *env = getenv("ROTOCHUTE_ASSETS");
     if (p->hull[0]) {
         if (p->hull[0] == '/' || !scene_file)
             snprintf(path, sizeof path, "%s", p->hull);
@@ -42,7 +47,8 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
                 snprintf(path, sizeof path, "%s", p->hull);
         }
     } else
-        snprintf(path, sizeof path, "%s/hull_contact.csv", env && *env ? env : RC_ASSET_DIR);
+        snprintf(path, sizeof path, "%s/hull_contact.csv",
+                 assets_dir && *assets_dir ? assets_dir : RC_ASSET_DIR);
     if (rc_hull_load(m, path, err))
         return RC_ERR_INPUT;
     for (int i = 0; i < m->nv; i++)
@@ -100,11 +106,18 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
     return 0;
 }
 
-void rc_data_init(rc_data *d, const rc_model *m)
+int rc_data_init(rc_data *d, const rc_model *m)
 {
     memset(d, 0, sizeof *d);
     int nmax = RC_NX_BODY + RC_NX_CONTACT * RC_MAX_CONTACTS;
     double *buf = calloc((size_t)nmax * 8, sizeof(double));
+    d->contact = calloc(RC_MAX_CONTACTS, sizeof *d->contact);
+    d->cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d->cidx);
+    if (!buf || !d->contact || !d->cidx) {
+        free(buf);
+        rc_data_free(d);
+        return -1;
+    }
     d->x = buf;
     d->k1 = buf + nmax;
     d->k2 = buf + 2 * nmax;
@@ -113,13 +126,12 @@ void rc_data_init(rc_data *d, const rc_model *m)
     d->xt = buf + 5 * nmax;
     d->xgood = buf + 6 * nmax;
     d->xsave = buf + 7 * nmax;
-    d->contact = calloc(RC_MAX_CONTACTS, sizeof *d->contact);
-    d->cidx = malloc((size_t)m->nv * (size_t)m->n_faces * sizeof *d->cidx);
     for (int i = 0; i < m->nv * m->n_faces; i++)
         d->cidx[i] = -1;
     d->t_on = INFINITY;
     d->x[RC_X_QUAT] = 1;
     d->x[RC_X_DISC + 2] = 1;
+    return 0;
 }
 
 void rc_data_free(rc_data *d)
