@@ -3,9 +3,13 @@
 #include <dlfcn.h>
 #include <limits.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include <libavutil/log.h>
+
+#include "../render/rc_render_process.h" /* header-only: the front end links no renderer */
 #include "cli.h"
 #include "gfx.h"
 
@@ -31,10 +35,29 @@ static void exe_dir(char *dir, size_t cap)
         dir[0] = 0;
 }
 
+/* FFmpeg's log level, also the process's: x264 and the muxers print info
+ * lines at its default; errors only, unless ROTOCHUTE_AV_VERBOSE is set.
+ * The front end does not link FFmpeg (only its header's constant): the
+ * module's copy of the function is looked up. */
+static void gfx_quiet_ffmpeg(void *h)
+{
+    if (getenv("ROTOCHUTE_AV_VERBOSE"))
+        return;
+    void *p = dlsym(h, "av_log_set_level");
+    if (!p)
+        return;
+    void (*set_level)(int);
+    memcpy(&set_level, &p, sizeof set_level);
+    set_level(AV_LOG_ERROR);
+}
+
 void *cli_gfx_open(const char *who)
 {
     if (handle)
         return handle;
+    /* the process-wide settings of a graphics command, which the
+     * libraries leave to the program that owns the process */
+    rc_render_malloc_setup();
     char dir[PATH_MAX], tried[2][PATH_MAX + 64], why[2][512];
     exe_dir(dir, sizeof dir);
     snprintf(tried[0], sizeof tried[0], "%s/%s", dir, RC_GFX_MODULE);
@@ -48,8 +71,10 @@ void *cli_gfx_open(const char *who)
             continue;
         }
         handle = dlopen(tried[i], RTLD_NOW | RTLD_LOCAL);
-        if (handle)
+        if (handle) {
+            gfx_quiet_ffmpeg(handle);
             return handle;
+        }
         const char *e = dlerror();
         snprintf(why[i], sizeof why[i], "%s", e ? e : "cannot be loaded");
     }
