@@ -25,7 +25,7 @@ target_compile_options(rotochute PRIVATE ${RC_WARNINGS})
 target_include_directories(rotochute PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rotochute PRIVATE RC_GFX_INSTALL_DIR="${RC_GFX_INSTALL_DIR}")
 target_link_libraries(rotochute PRIVATE rc_base rc_engine rc_studies rc_calib ${CMAKE_DL_LIBS})
-# the module calls back into the engine and into cmd_sweep / cmd_validate
+# the module calls back into the engine, the studies and the calibration
 set_target_properties(rotochute PROPERTIES ENABLE_EXPORTS ON
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}) # build/rotochute, as the README promises
 
@@ -33,11 +33,15 @@ if(TARGET rc_render AND TARGET rc_reports)
   add_library(rotochute-gfx MODULE ${RC_GFX_SOURCES})
   target_compile_options(rotochute-gfx PRIVATE ${RC_WARNINGS})
   target_include_directories(rotochute-gfx PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # The engine and cmd_sweep / cmd_validate come from the executable at
+  # The engine, studies and calibration come from the executable at
   # dlopen (RTLD_NOW: a missing one is an error there; test
   # cli_gfx_module_loads). -Bsymbolic: the module's own definitions win over
   # the front end's (cli_render_video, the snapshot reader).
   target_link_libraries(rotochute-gfx PRIVATE rc_render rc_reports rc_regress)
+  # `report paper` calls the sweep and validation APIs; their code, like the
+  # engine's, comes from the executable (headers only here)
+  target_include_directories(rotochute-gfx PRIVATE $<TARGET_PROPERTY:rc_studies,INTERFACE_INCLUDE_DIRECTORIES>
+                                                   $<TARGET_PROPERTY:rc_calib,INTERFACE_INCLUDE_DIRECTORIES>)
   add_dependencies(rotochute-gfx rotochute)
   target_link_options(rotochute-gfx PRIVATE -Wl,-Bsymbolic)
   set_target_properties(rotochute-gfx PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -16,6 +16,7 @@
 #include "rc_buildinfo.h"
 #endif
 #endif
+#include "calib.h"
 #include "cli.h"
 #include "opt.h"
 #include "rc_base.h"
@@ -23,6 +24,7 @@
 #include "rp_json.h"
 #include "rp_report.h"
 #include "rp_util.h"
+#include "studies.h"
 
 #define PATHMAX 4096
 
@@ -103,10 +105,11 @@ static int is_file(const char *p)
     return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/* A cached run is usable when both files are there, the engine version
- * matches and the scene resolves to the same parameters as when it ran
- * (WORK/NAME/scene.canonical, rc_scene_canonical: includes and --set count). */
-static int cached(const char *dir, const char *canonical)
+/* A cached run is usable when both files are there and the scene has the
+ * same run identity as when it ran (WORK/NAME/scene.canonical holds
+ * rc_run_identity: the engine version and the resolved parameters, so
+ * includes and --set count), the key of the sweep's cache too. */
+static int cached(const char *dir, const char *identity)
 {
     char sj[PATHMAX], hc[PATHMAX], cf[PATHMAX];
     pfmt(sj, sizeof sj, "%s/summary.json", dir);
@@ -117,16 +120,9 @@ static int cached(const char *dir, const char *canonical)
     rp_error e;
     size_t n;
     char *old = rp_read_file(cf, &n, &e);
-    int same = old && canonical && !strcmp(old, canonical);
+    int same = old && identity && !strcmp(old, identity);
     free(old);
-    if (!same)
-        return 0;
-    rp_json *j = rp_json_load(sj, &e);
-    if (!j)
-        return 0;
-    int ok = (int)rp_json_num(j, "engine_version", -1) == RC_ENGINE_VERSION;
-    rp_json_free(j);
-    return ok;
+    return same;
 }
 
 /* The key frames of an earlier run of the scene are stale once it runs
@@ -162,7 +158,7 @@ static int run_scene(const report_args *a, const char *scene_path, char *dir, si
     }
     char name[256];
     pfmt(dir, cap, "%s/%s", a->work, rc_folder_name(rc_scene_name(s), name, sizeof name));
-    char *canonical = rc_scene_canonical(s);
+    char *canonical = rc_run_identity(s);
     if (!a->rerun && cached(dir, canonical)) {
         fprintf(stderr, "rotochute report: %s: using the cached run in %s\n", scene_path, dir);
         free(canonical);
@@ -405,6 +401,41 @@ static int find_study(const char *data, const char *prefix, char *name, size_t c
     return 1;
 }
 
+/* `rotochute sweep STUDY --out OUTDIR --jobs JOBS` through the studies
+ * library (the same cache under OUTDIR/cache): 0, or the sweep's exit
+ * status (2 bad study, 1 runtime failure) after one message. */
+static int sweep_study(const char *study, const char *outdir, int jobs)
+{
+    rc_error err = {0};
+    rc_study *st = rc_study_load(study, &err);
+    if (!st) {
+        fprintf(stderr, "rotochute report: %s\n", err.msg);
+        return 2;
+    }
+    rc_sweep_options o = {.jobs = jobs, .out_dir = outdir, .use_cache = 1};
+    int rc = rc_sweep_run(st, &o, &err);
+    if (rc != RC_OK)
+        fprintf(stderr, "rotochute report: sweep: %s\n", err.msg);
+    rc_study_free(st);
+    return rc == RC_OK ? 0 : rc == RC_ERR_INPUT ? 2 : 1;
+}
+
+/* `rotochute validate --out VDIR --scenes SDIR` through the calibration
+ * library: 0 with VDIR/validation.csv written, else non-zero after one
+ * message (a quantity outside its tolerance still writes the table). */
+static int validate_into(const char *sdir, const char *vdir, const char *vcsv)
+{
+    rc_calib_table t = {0};
+    rc_error err = {0};
+    int rc = rc_calib_validate(sdir, vdir, &t, &err);
+    if (rc == 0)
+        rc = rc_calib_table_write_csv(&t, vcsv, &err);
+    if (rc)
+        fprintf(stderr, "rotochute report: validate: %s\n", err.msg);
+    rc_calib_table_free(&t);
+    return rc;
+}
+
 static int ensure_study(const report_args *a, const char *data, const char *prefix, char *results,
                         size_t cap, char *outdir, size_t ocap, char *notes, size_t ncap)
 {
@@ -420,13 +451,12 @@ static int ensure_study(const report_args *a, const char *data, const char *pref
     pjoin(results, cap, outdir, "results.csv");
     if (is_file(results))
         return 0;
-    char study[PATHMAX], jobs[32];
+    char study[PATHMAX];
     pfmt(study, sizeof study, "%s/scenes/studies/%s.yaml", data, name);
-    pfmt(jobs, sizeof jobs, "%d", a->jobs > 0 ? a->jobs : 2);
-    char *argv[] = {"sweep", study, "--out", outdir, "--jobs", jobs, NULL};
-    fprintf(stderr, "rotochute report: %s missing; running rotochute sweep %s --out %s --jobs %s\n",
+    int jobs = a->jobs > 0 ? a->jobs : 2;
+    fprintf(stderr, "rotochute report: %s missing; running rotochute sweep %s --out %s --jobs %d\n",
             results, study, outdir, jobs);
-    int rc = cmd_sweep(6, argv);
+    int rc = sweep_study(study, outdir, jobs);
     if (rc != 0 || !is_file(results)) {
         fprintf(stderr, "rotochute report: %s: missing and the sweep failed (status %d); run "
                         "`rotochute sweep %s --out %s` and retry\n", results, rc, study, outdir);
@@ -574,11 +604,9 @@ static int paper_mode(const report_args *a, const rp_options *base)
     if (!is_file(vcsv)) {
         char sdir[PATHMAX];
         pfmt(sdir, sizeof sdir, "%s/scenes", data);
-        char *argv[] = {"validate", "--out", vdir, "--scenes", sdir, NULL};
         fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir,
                 sdir);
-        int rc = cmd_validate(5, argv);
-        /* validate exits 1 when a quantity fails: the table is still written */
+        int rc = validate_into(sdir, vdir, vcsv);
         if (!is_file(vcsv)) {
             fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` "
                             "failed (status %d); run it and retry\n", vcsv, vdir, rc);
@@ -650,6 +678,7 @@ int cmd_report(int argc, char **argv)
         return 1;
     }
     rc = a.paper ? paper_mode(&a, &opt) : scenes_mode(&a, &opt);
+    rc_studies_finalize(); /* after the last sweep (MPI, when one ran under mpirun) */
     close(lock);
     return rc;
 }
