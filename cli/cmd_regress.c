@@ -1,5 +1,6 @@
 /* cmd_regress.c - `rotochute regress [--scene NAME]... [--set KEY=VALUE]... [--update]
  * [--out DIR] [--jobs N]` (docs/regress.md); the work is regress/rg_suite.c. */
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,67 +22,84 @@ static void usage(FILE *fp)
             "Exit status: 0 all pass (or blessed), 1 a regression or runtime failure, 2 bad input.\n");
 }
 
+enum { O_SCENE = 256, O_SET, O_OUT, O_SCENES, O_GOLDENS, O_JOBS, O_UPDATE, O_NOCLIPS, O_QUIET };
+
+static const struct option longopts[] = {
+    {"help", no_argument, NULL, 'h'},           {"scene", required_argument, NULL, O_SCENE},
+    {"set", required_argument, NULL, O_SET},    {"update", no_argument, NULL, O_UPDATE},
+    {"out", required_argument, NULL, O_OUT},    {"jobs", required_argument, NULL, O_JOBS},
+    {"no-clips", no_argument, NULL, O_NOCLIPS}, {"scenes", required_argument, NULL, O_SCENES},
+    {"goldens", required_argument, NULL, O_GOLDENS}, {"quiet", no_argument, NULL, O_QUIET},
+    {NULL, 0, NULL, 0}};
+
+/* One option into o: 0, 1 after --help, or 2 (bad, one line printed). */
+static int regress_option(int c, const char *v, rg_suite_opts *o)
+{
+    switch (c) {
+    case 'h':
+        usage(stdout);
+        return 1;
+    case O_SCENE:
+        if (o->n_only >= RG_MAX_SCENES) {
+            fprintf(stderr, "rotochute regress: --scene: more than %d; expected at most %d\n", RG_MAX_SCENES,
+                    RG_MAX_SCENES);
+            return 2;
+        }
+        if (!*v || strchr(v, '/') || strchr(v, '.')) {
+            fprintf(stderr, "rotochute regress: --scene '%s': not a scene name; expected the NAME "
+                            "of scenes/contact/NAME.yaml\n", v);
+            return 2;
+        }
+        o->only[o->n_only++] = v;
+        return 0;
+    case O_SET:
+        if (o->n_sets >= RG_MAX_SETS) {
+            fprintf(stderr, "rotochute regress: --set: more than %d; expected at most %d\n", RG_MAX_SETS,
+                    RG_MAX_SETS);
+            return 2;
+        }
+        o->sets[o->n_sets++] = v;
+        return 0;
+    case O_OUT:
+        o->out_dir = v;
+        return 0;
+    case O_SCENES:
+        o->scenes_dir = v;
+        return 0;
+    case O_GOLDENS:
+        o->golden_dir = v;
+        return 0;
+    case O_JOBS:
+        return opt_int("regress", "--jobs", v, 1, 64, &o->jobs) ? 2 : 0;
+    case O_UPDATE:
+        o->update = 1;
+        return 0;
+    case O_NOCLIPS:
+        o->clips = 0;
+        return 0;
+    case O_QUIET:
+        o->quiet = 1;
+        return 0;
+    default:
+        return 2;
+    }
+}
+
 int cmd_regress(int argc, char **argv)
 {
     rg_suite_opts o;
     rg_suite_opts_init(&o);
     const char *v;
-    int m;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            return 0;
-        } else if ((m = opt_arg("regress", argc, argv, &i, "--scene", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            if (o.n_only >= RG_MAX_SCENES) {
-                fprintf(stderr, "rotochute regress: --scene: more than %d; expected at most %d\n",
-                        RG_MAX_SCENES, RG_MAX_SCENES);
-                return 2;
-            }
-            if (!*v || strchr(v, '/') || strchr(v, '.')) {
-                fprintf(stderr, "rotochute regress: --scene '%s': not a scene name; expected the NAME "
-                                "of scenes/contact/NAME.yaml\n", v);
-                return 2;
-            }
-            o.only[o.n_only++] = v;
-        } else if ((m = opt_arg("regress", argc, argv, &i, "--set", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            if (o.n_sets >= RG_MAX_SETS) {
-                fprintf(stderr, "rotochute regress: --set: more than %d; expected at most %d\n",
-                        RG_MAX_SETS, RG_MAX_SETS);
-                return 2;
-            }
-            o.sets[o.n_sets++] = v;
-        } else if ((m = opt_arg("regress", argc, argv, &i, "--out", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            o.out_dir = v;
-        } else if ((m = opt_arg("regress", argc, argv, &i, "--scenes", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            o.scenes_dir = v;
-        } else if ((m = opt_arg("regress", argc, argv, &i, "--goldens", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            o.golden_dir = v;
-        } else if ((m = opt_arg("regress", argc, argv, &i, "--jobs", NULL, &v))) {
-            if (m < 0 || opt_int("regress", "--jobs", v, 1, 64, &o.jobs))
-                return 2;
-        } else if (!strcmp(a, "--update")) {
-            o.update = 1;
-        } else if (!strcmp(a, "--no-clips")) {
-            o.clips = 0;
-        } else if (!strcmp(a, "--quiet")) {
-            o.quiet = 1;
-        } else {
-            fprintf(stderr, "rotochute regress: unknown option or argument '%s'; expected --scene NAME, "
-                            "--set KEY=VALUE, --update, --out DIR, --jobs N, --no-clips, "
-                            "--scenes DIR, --goldens DIR, --quiet\n", a);
-            return 2;
-        }
+    int c, state = 0;
+    while ((c = opt_next("regress", argc, argv, "h", longopts, &state, &v)) != -1) {
+        int r = regress_option(c, v, &o);
+        if (r)
+            return r == 1 ? 0 : 2;
+    }
+    if (state < argc) {
+        fprintf(stderr, "rotochute regress: unexpected argument '%s'; expected options only (--scene NAME "
+                        "picks a scene)\n", argv[state]);
+        return 2;
     }
     char err[1024] = "";
     int rc = rg_suite_run(&o, err, sizeof err);

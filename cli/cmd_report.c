@@ -3,6 +3,7 @@
  * API, sweep, validate, render), then hands the files to rc_reports. */
 #include <dirent.h>
 #include <errno.h>
+#include <getopt.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -289,55 +290,84 @@ static void build_and_machine(char *build, size_t bcap, char *machine, size_t mc
         pfmt(machine, mcap, "unknown machine");
 }
 
+enum { O_OUT = 256, O_FIGURES, O_FORMATS, O_WORK, O_DATA, O_SET, O_JOBS, O_RERUN, O_NOKEY, O_PARTIAL, O_NORENDER };
+
+static const struct option longopts[] = {
+    {"help", no_argument, NULL, 'h'},              {"out", required_argument, NULL, O_OUT},
+    {"figures", required_argument, NULL, O_FIGURES}, {"formats", required_argument, NULL, O_FORMATS},
+    {"work", required_argument, NULL, O_WORK},     {"data", required_argument, NULL, O_DATA},
+    {"set", required_argument, NULL, O_SET},       {"rerun", no_argument, NULL, O_RERUN},
+    {"no-render", no_argument, NULL, O_NORENDER},  {"no-keyframes", no_argument, NULL, O_NOKEY},
+    {"jobs", required_argument, NULL, O_JOBS},     {"partial", no_argument, NULL, O_PARTIAL},
+    {NULL, 0, NULL, 0}};
+
+/* One option into a: 0, -1 after --help, or 2 (bad, one line printed). */
+static int report_option(int c, const char *v, report_args *a)
+{
+    switch (c) {
+    case 'h':
+        usage(stdout);
+        return -1;
+    case O_OUT:
+        a->out = v;
+        return 0;
+    case O_FIGURES:
+        a->figures = v;
+        return 0;
+    case O_FORMATS:
+        a->formats = v;
+        return 0;
+    case O_WORK:
+        a->work = v;
+        return 0;
+    case O_DATA:
+        a->data = v;
+        return 0;
+    case O_SET:
+        if (a->nsets >= 64) {
+            fprintf(stderr, "rotochute report: --set: more than 64 options; expected at most 64\n");
+            return 2;
+        }
+        a->sets[a->nsets++] = v;
+        return 0;
+    case O_JOBS:
+        return opt_int("report", "--jobs", v, 1, 1024, &a->jobs) != 0 ? 2 : 0;
+    case O_RERUN:
+        a->rerun = 1;
+        return 0;
+    case O_NOKEY:
+        a->no_keyframes = 1;
+        a->render = 0;
+        return 0;
+    case O_PARTIAL:
+        a->partial = 1;
+        return 0;
+    case O_NORENDER:
+        a->render = 0;
+        return 0;
+    default:
+        return 2;
+    }
+}
+
 static int parse_args(int argc, char **argv, report_args *a)
 {
     memset(a, 0, sizeof *a);
     a->work = "report-work";
     a->render = 1;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!strcmp(s, "--help") || !strcmp(s, "-h")) {
-            usage(stdout);
-            return -1;
-        } else if (!strcmp(s, "--out") && i + 1 < argc) {
-            a->out = argv[++i];
-        } else if (!strcmp(s, "--figures") && i + 1 < argc) {
-            a->figures = argv[++i];
-        } else if (!strcmp(s, "--formats") && i + 1 < argc) {
-            a->formats = argv[++i];
-        } else if (!strcmp(s, "--work") && i + 1 < argc) {
-            a->work = argv[++i];
-        } else if (!strcmp(s, "--data") && i + 1 < argc) {
-            a->data = argv[++i];
-        } else if (!strcmp(s, "--set") && i + 1 < argc) {
-            if (a->nsets >= 64) {
-                fprintf(stderr, "rotochute report: --set: more than 64 options; expected at most 64\n");
-                return 2;
-            }
-            a->sets[a->nsets++] = argv[++i];
-        } else if (!strcmp(s, "--jobs") && i + 1 < argc) {
-            if (opt_int("report", s, argv[++i], 1, 1024, &a->jobs) != 0)
-                return 2;
-        } else if (!strcmp(s, "--rerun")) {
-            a->rerun = 1;
-        } else if (!strcmp(s, "--no-keyframes")) {
-            a->no_keyframes = 1;
-            a->render = 0;
-        } else if (!strcmp(s, "--partial")) {
-            a->partial = 1;
-        } else if (!strcmp(s, "--no-render")) {
-            a->render = 0;
-        } else if (s[0] == '-') {
-            fprintf(stderr, "rotochute report: unknown option '%s'; expected --out, --figures, "
-                            "--formats, --work, --data, --set, --rerun, --no-render, --no-keyframes, --jobs, "
-                            "--partial\n", s);
-            return 2;
-        } else if (a->ninputs < 64) {
-            a->inputs[a->ninputs++] = s;
-        } else {
-            fprintf(stderr, "rotochute report: '%s': more than 64 inputs; expected at most 64\n", s);
+    const char *v;
+    int c, state = 0;
+    while ((c = opt_next("report", argc, argv, "h", longopts, &state, &v)) != -1) {
+        int r = report_option(c, v, a);
+        if (r)
+            return r;
+    }
+    for (int i = state; i < argc; i++) {
+        if (a->ninputs >= 64) {
+            fprintf(stderr, "rotochute report: '%s': more than 64 inputs; expected at most 64\n", argv[i]);
             return 2;
         }
+        a->inputs[a->ninputs++] = argv[i];
     }
     if (!a->out) {
         fprintf(stderr, "rotochute report: --out FILE.pdf is required\n");
@@ -649,12 +679,12 @@ static int paper_mode(const report_args *a, const rp_options *base)
 
 int cmd_report(int argc, char **argv)
 {
+    char cmdline[1024]; /* as typed: the parse below reorders argv */
+    command_line(argc, argv, cmdline, sizeof cmdline);
     report_args a;
     int rc = parse_args(argc, argv, &a);
     if (rc)
         return rc < 0 ? 0 : rc;
-    char cmdline[1024];
-    command_line(argc, argv, cmdline, sizeof cmdline);
     rp_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_pdf = a.out;

@@ -1,4 +1,5 @@
 /* cmd_run.c - `rotochute run SCENE [--set KEY=VALUE]... [--out DIR] [--video FILE [render options]]` */
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,59 +26,93 @@ static void usage(FILE *fp)
 /* More --set options than any scene has keys, many times over. */
 #define MAX_SETS 4096
 
+enum { O_SET = 256, O_OUT, O_NOHIST, O_NOSNAP, O_SNAPHZ, O_VIDEO, O_SCHEMA };
+
+static const struct option longopts[] = {
+    {"help", no_argument, NULL, 'h'},             {"schema", no_argument, NULL, O_SCHEMA},
+    {"set", required_argument, NULL, O_SET},      {"out", required_argument, NULL, O_OUT},
+    {"no-history", no_argument, NULL, O_NOHIST},  {"no-snapshots", no_argument, NULL, O_NOSNAP},
+    {"snapshot-hz", required_argument, NULL, O_SNAPHZ}, {"video", required_argument, NULL, O_VIDEO},
+    {NULL, 0, NULL, 0}};
+
+/* Where --video is: what follows its value are render options, which the
+ * run's scan must not see. argc when there is none. */
+static int video_at(int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--"))
+            break;
+        if (strncmp(a, "--", 2))
+            continue;
+        size_t n = strcspn(a + 2, "=");
+        for (const struct option *lo = longopts; lo->name; lo++)
+            if (strlen(lo->name) == n && !strncmp(lo->name, a + 2, n)) {
+                if (lo->val == O_VIDEO)
+                    return i;
+                if (lo->has_arg == required_argument && !a[2 + n])
+                    i++; /* its value */
+            }
+    }
+    return argc;
+}
+
 int cmd_run(int argc, char **argv)
 {
     const char *scene_path = NULL, *out = NULL, *video = NULL, *v;
-    int hist = 1, snaps = 1, video_argi = argc, m;
+    int hist = 1, snaps = 1, video_argi = argc, c, state = 0;
     double snap_hz = 0;
     const char *sets[MAX_SETS];
     int nsets = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+    int vi = video_at(argc, argv);
+    if (vi < argc) { /* --video FILE or --video=FILE, then the render options */
+        const char *eq = strchr(argv[vi], '=');
+        video = eq ? eq + 1 : vi + 1 < argc ? argv[vi + 1] : NULL;
+        video_argi = eq ? vi + 1 : vi + 2;
+        if (!video)
+            return opt_refuse("run", "--video", NULL, "no value; expected --video VALUE"), 2;
+    }
+    while ((c = opt_next("run", vi, argv, "h", longopts, &state, &v)) != -1) {
+        switch (c) {
+        case 'h':
             usage(stdout);
             return 0;
-        } else if (!strcmp(a, "--schema")) {
+        case O_SCHEMA: {
             char *md = rc_schema_markdown();
             fputs(md, stdout);
             free(md);
             return 0;
-        } else if ((m = opt_arg("run", argc, argv, &i, "--set", NULL, &v))) {
-            if (m < 0)
-                return 2;
+        }
+        case O_SET:
             if (nsets >= MAX_SETS) {
                 fprintf(stderr, "rotochute run: --set: more than %d options; expected at most %d\n",
                         MAX_SETS, MAX_SETS);
                 return 2;
             }
             sets[nsets++] = v;
-        } else if ((m = opt_arg("run", argc, argv, &i, "--out", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            out = v;
-        } else if (!strcmp(a, "--no-history")) {
-            hist = 0;
-        } else if (!strcmp(a, "--no-snapshots")) {
-            snaps = 0;
-        } else if ((m = opt_arg("run", argc, argv, &i, "--snapshot-hz", NULL, &v))) {
-            if (m < 0 || opt_scene_number("run", "--snapshot-hz", v, "sim.snapshot_hz", &snap_hz))
-                return 2;
-        } else if ((m = opt_arg("run", argc, argv, &i, "--video", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            video = v;
-            video_argi = i + 1; /* the rest are render options */
             break;
-        } else if (a[0] == '-') {
-            fprintf(stderr, "rotochute run: unknown option '%s'; expected --set, --out, --video, "
-                            "--no-history, --no-snapshots, --snapshot-hz\n", a);
-            return 2;
-        } else if (!scene_path) {
-            scene_path = a;
-        } else {
-            fprintf(stderr, "rotochute run: unexpected argument '%s'; expected one SCENE file\n", a);
+        case O_OUT:
+            out = v;
+            break;
+        case O_NOHIST:
+            hist = 0;
+            break;
+        case O_NOSNAP:
+            snaps = 0;
+            break;
+        case O_SNAPHZ:
+            if (opt_scene_number("run", "--snapshot-hz", v, "sim.snapshot_hz", &snap_hz))
+                return 2;
+            break;
+        default:
             return 2;
         }
+    }
+    if (state < vi)
+        scene_path = argv[state];
+    if (state + 1 < vi) {
+        fprintf(stderr, "rotochute run: unexpected argument '%s'; expected one SCENE file\n", argv[state + 1]);
+        return 2;
     }
     if (!scene_path) {
         usage(stderr);

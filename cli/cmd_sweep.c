@@ -1,5 +1,6 @@
 /* cmd_sweep.c - `rotochute sweep STUDY [--jobs N] [--out DIR] ...` and
  * `rotochute sweep --shape around|over ...` (docs/studies.md). */
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,64 +23,76 @@ static void usage(FILE *f)
           f);
 }
 
+enum { O_OUT = 256, O_DRY, O_NOCACHE, O_NOSHARE, O_QUIET, O_PROGRESS, O_MAXNEW, O_SHAPE, O_BASE, O_EVALS };
+
+static const struct option longopts[] = {
+    {"help", no_argument, NULL, 'h'},           {"jobs", required_argument, NULL, 'j'},
+    {"out", required_argument, NULL, O_OUT},    {"dry-run", no_argument, NULL, O_DRY},
+    {"no-cache", no_argument, NULL, O_NOCACHE}, {"no-shared-settle", no_argument, NULL, O_NOSHARE},
+    {"quiet", no_argument, NULL, O_QUIET},      {"progress", required_argument, NULL, O_PROGRESS},
+    {"max-new", required_argument, NULL, O_MAXNEW}, {"shape", required_argument, NULL, O_SHAPE},
+    {"base", required_argument, NULL, O_BASE},  {"evals", required_argument, NULL, O_EVALS},
+    {NULL, 0, NULL, 0}};
+
 int cmd_sweep(int argc, char **argv)
 {
-    const char *study_path = NULL, *out = NULL, *shape = NULL, *base = NULL;
+    const char *study_path = NULL, *out = NULL, *shape = NULL, *base = NULL, *v;
     long jobs = sysconf(_SC_NPROCESSORS_ONLN), max_new = 0, evals = 0;
-    int use_cache = 1, progress = 0, dry_run = 0;
+    int use_cache = 1, progress = 0, dry_run = 0, state = 0, c;
     if (jobs < 1)
         jobs = 1;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v;
-        int m;
-        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+    static const char *const modes[] = {"none", "auto", "lines", NULL};
+    while ((c = opt_next("sweep", argc, argv, "hj:", longopts, &state, &v)) != -1) {
+        int k = 1, bad = 0;
+        switch (c) {
+        case 'h':
             usage(stdout);
             return 0;
-        } else if ((m = opt_arg("sweep", argc, argv, &i, "--jobs", "-j", &v))) {
-            if (m < 0 || opt_long("sweep", "--jobs", v, 1, 1024, &jobs))
-                return 2;
-        } else if ((m = opt_arg("sweep", argc, argv, &i, "--out", NULL, &v))) {
-            if (m < 0)
-                return 2;
+        case 'j':
+            bad = opt_long("sweep", "--jobs", v, 1, 1024, &jobs);
+            break;
+        case O_OUT:
             out = v;
-        } else if (!strcmp(a, "--dry-run")) {
+            break;
+        case O_DRY:
             dry_run = 1;
-        } else if (!strcmp(a, "--no-cache")) {
+            break;
+        case O_NOCACHE:
             use_cache = 0;
-        } else if (!strcmp(a, "--no-shared-settle")) {
+            break;
+        case O_NOSHARE:
             rc_settle_share_enable(0); /* every case settles afresh (same bytes, slower) */
-        } else if (!strcmp(a, "--quiet")) {
+            break;
+        case O_QUIET:
             progress = -1;
-        } else if ((m = opt_arg("sweep", argc, argv, &i, "--progress", NULL, &v))) {
-            static const char *const modes[] = {"none", "auto", "lines", NULL};
-            int k;
-            if (m < 0 || opt_choice("sweep", "--progress", v, modes, &k))
-                return 2;
+            break;
+        case O_PROGRESS:
+            bad = opt_choice("sweep", "--progress", v, modes, &k);
             progress = k - 1;
-        } else if ((m = opt_arg("sweep", argc, argv, &i, "--max-new", NULL, &v))) {
-            if (m < 0 || opt_long("sweep", "--max-new", v, 1, 1000000000L, &max_new))
-                return 2;
-        } else if ((m = opt_arg("sweep", argc, argv, &i, "--shape", NULL, &v))) {
-            if (m < 0)
-                return 2;
+            break;
+        case O_MAXNEW:
+            bad = opt_long("sweep", "--max-new", v, 1, 1000000000L, &max_new);
+            break;
+        case O_SHAPE:
             shape = v;
-        } else if ((m = opt_arg("sweep", argc, argv, &i, "--base", NULL, &v))) {
-            if (m < 0)
-                return 2;
+            break;
+        case O_BASE:
             base = v;
-        } else if ((m = opt_arg("sweep", argc, argv, &i, "--evals", NULL, &v))) {
-            if (m < 0 || opt_long("sweep", "--evals", v, 1, 1000000L, &evals))
-                return 2;
-        } else if (a[0] == '-') {
-            fprintf(stderr, "rotochute sweep: unknown option '%s'\n", a);
-            usage(stderr);
-            return 2;
-        } else if (!study_path) {
-            study_path = a;
-        } else {
-            fprintf(stderr, "rotochute sweep: one study only; '%s' is extra\n", a);
+            break;
+        case O_EVALS:
+            bad = opt_long("sweep", "--evals", v, 1, 1000000L, &evals);
+            break;
+        default:
             return 2;
         }
+        if (bad)
+            return 2;
+    }
+    if (state < argc)
+        study_path = argv[state];
+    if (state + 1 < argc) {
+        fprintf(stderr, "rotochute sweep: one study only; '%s' is extra\n", argv[state + 1]);
+        return 2;
     }
     rc_error err = {0};
     if (shape) {

@@ -5,6 +5,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <getopt.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
@@ -58,6 +59,56 @@ int opt_arg(const char *cmd, int argc, char **argv, int *i, const char *name, co
         return 1;
     }
     return 0;
+}
+
+/* The option's name, "--name" (or "-c" for a short one only), by its val. */
+static void opt_name(const struct option *lo, int v, char *out, size_t n)
+{
+    for (; lo->name; lo++)
+        if (lo->val == v) {
+            snprintf(out, n, "--%s", lo->name);
+            return;
+        }
+    snprintf(out, n, "-%c", v > 32 && v < 127 ? v : '?');
+}
+
+int opt_next(const char *cmd, int argc, char **argv, const char *shortopts, const struct option *longopts,
+             int *state, const char **val)
+{
+    char sh[128];
+    snprintf(sh, sizeof sh, ":%s", shortopts); /* ':' for a missing value, no messages of getopt's own */
+    if (*state == 0) {
+        optind = 0; /* glibc: start afresh (another command may have scanned) */
+        opterr = 0;
+        *state = 1;
+    }
+    *val = NULL;
+    int c = getopt_long(argc, argv, sh, longopts, NULL);
+    if (c == -1) {
+        *state = optind;
+        return -1;
+    }
+    if (c == ':') {
+        char nm[160];
+        opt_name(longopts, optopt, nm, sizeof nm);
+        opt_refuse(cmd, nm, NULL, "no value; expected %s VALUE", nm);
+        return '?';
+    }
+    if (c == '?') {
+        char list[600] = "", bad[8];
+        size_t used = 0;
+        for (const struct option *lo = longopts; lo->name && used < sizeof list; lo++)
+            used += (size_t)snprintf(list + used, sizeof list - used, "%s--%s", used ? ", " : "", lo->name);
+        snprintf(bad, sizeof bad, "-%c", optopt > 32 && optopt < 127 ? optopt : '?');
+        const char *text = optopt ? bad : argv[optind - 1];
+        char line[900];
+        snprintf(line, sizeof line, "rotochute %s: unknown option '%.100s'; expected one of %s", cmd, text, list);
+        rc_text_one_line(line);
+        fprintf(stderr, "%s\n", line);
+        return '?';
+    }
+    *val = optarg;
+    return c;
 }
 
 /* strtod of the whole text: no blanks, no junk, finite. */

@@ -21,6 +21,20 @@ int opt_refuse(const char *cmd, const char *opt, const char *text, const char *f
 int opt_arg(const char *cmd, int argc, char **argv, int *i, const char *name, const char *alias,
             const char **val);
 
+/* The option scanner of every command: getopt_long over argv[1..argc-1]
+ * (argv[0] is the command's name) with LONGOPTS (flag NULL, val what is
+ * returned; the table ends with a zero entry) and SHORTOPTS (getopt syntax,
+ * without the leading ':'). *state must be 0 on the first call (getopt is
+ * reset then). Returns the next option's val with *val its value (NULL
+ * without one); -1 at the end, when argv[*state .. argc-1] are the
+ * positional arguments (getopt_long moves them behind the options); or '?'
+ * after one line on stderr for an unknown option ("rotochute CMD: unknown
+ * option '--x'; expected one of --a, --b, ...") or a missing value
+ * ("rotochute CMD: --out: no value; expected --out VALUE"). */
+struct option;
+int opt_next(const char *cmd, int argc, char **argv, const char *shortopts, const struct option *longopts,
+             int *state, const char **val);
+
 /* Number conversions; what describes the expected value ("a rate in Hz"). */
 int opt_double(const char *cmd, const char *opt, const char *text, double lo, double hi,
                const char *what, double *out);
