@@ -9,6 +9,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <setjmp.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,24 +19,31 @@
 
 #define NO_INDEX ((size_t)-1)
 
+/* Out of memory while a study file is parsed: every allocation of the parser
+ * goes through checked(), which jumps back to rc_study_load (the jump of the
+ * calling thread), where the study built so far is freed and the error is
+ * "out of memory". (Temporaries not yet hung on the study are lost then.) */
+static _Thread_local jmp_buf *oom_jump;
+
+static void *checked(void *p)
+{
+    if (!p)
+        longjmp(*oom_jump, 1);
+    return p;
+}
+
 static char *xstrdup(const char *s)
 {
     size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
+    char *d = checked(malloc(n));
+    memcpy(d, s, n);
     return d;
 }
 
-static void *xcalloc(size_t n, size_t sz)
-{
-    void *p = calloc(n ? n : 1, sz);
-    if (!p) {
-        fputs("rotochute: out of memory\n", stderr);
-        abort();
-    }
-    return p;
-}
+static void *xcalloc(size_t n, size_t sz) { return checked(calloc(n ? n : 1, sz)); }
+
+/* realloc; on failure the old block stays where it was (still freed with the study) */
+static void *xrealloc(void *p, size_t n) { return checked(realloc(p, n)); }
 
 /* ---- growable string ---------------------------------------------------- */
 
@@ -50,12 +58,7 @@ static void sb_add(sbuf *b, const char *t, size_t n)
         size_t cap = b->cap ? b->cap : 64;
         while (cap < b->n + n + 1)
             cap *= 2;
-        char *s = realloc(b->s, cap);
-        if (!s) {
-            fputs("rotochute: out of memory\n", stderr);
-            abort();
-        }
-        b->s = s;
+        b->s = xrealloc(b->s, cap);
         b->cap = cap;
     }
     memcpy(b->s + b->n, t, n);
@@ -244,11 +247,9 @@ static int add_key(pctx *p, rc_study *st, const yaml_node_t *kn, const char *key
 {
     if (key_index(st, key) != NO_INDEX)
         return fail(p, kn, key, "swept twice; expected each key once");
-    st->keys = realloc(st->keys, (st->n_keys + 1) * sizeof *st->keys);
-    st->key_axis = realloc(st->key_axis, (st->n_keys + 1) * sizeof *st->key_axis);
-    st->values = realloc(st->values, (st->n_keys + 1) * sizeof *st->values);
-    if (!st->keys || !st->key_axis || !st->values)
-        abort();
+    st->keys = xrealloc(st->keys, (st->n_keys + 1) * sizeof *st->keys);
+    st->key_axis = xrealloc(st->key_axis, (st->n_keys + 1) * sizeof *st->key_axis);
+    st->values = xrealloc(st->values, (st->n_keys + 1) * sizeof *st->values);
     st->keys[st->n_keys] = xstrdup(key);
     st->key_axis[st->n_keys] = axis;
     st->values[st->n_keys] = vals;
@@ -258,9 +259,7 @@ static int add_key(pctx *p, rc_study *st, const yaml_node_t *kn, const char *key
 
 static size_t new_axis(rc_study *st, size_t len)
 {
-    st->axis_len = realloc(st->axis_len, (st->n_axes + 1) * sizeof *st->axis_len);
-    if (!st->axis_len)
-        abort();
+    st->axis_len = xrealloc(st->axis_len, (st->n_axes + 1) * sizeof *st->axis_len);
     st->axis_len[st->n_axes] = len;
     return st->n_axes++;
 }
@@ -353,7 +352,7 @@ static int check_settable(pctx *p, rc_study *st, const yaml_node_t *kn, const ch
 {
     rc_error e = {0}, first = {0};
     for (size_t i = 0; i < n; i++) {
-        rc_scene *c = rc_scene_clone(st->base);
+        rc_scene *c = checked(rc_scene_clone(st->base));
         int r = rc_scene_set(c, key, vals[i], &e);
         rc_scene_free(c);
         if (r == RC_OK)
@@ -605,7 +604,7 @@ static int parse_breakeven(pctx *p, rc_study *st, const yaml_node_t *bn)
         }
     }
     /* all of it must be settable on the base */
-    rc_scene *c = rc_scene_clone(st->base);
+    rc_scene *c = checked(rc_scene_clone(st->base));
     rc_error e = {0};
     int bad = rc_scene_set(c, b->per_key, b->values[0], &e) != RC_OK ? 1 : 0;
     if (!bad)
@@ -746,9 +745,22 @@ rc_study *rc_study_load(const char *path, rc_error *err)
     }
     yaml_parser_delete(&parser);
     fclose(f);
-    rc_study *st = xcalloc(1, sizeof *st);
+    jmp_buf jb;
+    jmp_buf *outer = oom_jump;
+    rc_study *volatile st = NULL;
+    oom_jump = &jb;
+    if (setjmp(jb)) { /* out of memory (checked) */
+        oom_jump = outer;
+        yaml_document_delete(&p.doc);
+        rc_study_free(st);
+        err->code = RC_ERR_RUNTIME;
+        snprintf(err->msg, sizeof err->msg, "%.900s: out of memory for the study", path);
+        return NULL;
+    }
+    st = xcalloc(1, sizeof *st);
     st->path = xstrdup(path);
     int r = parse_study(&p, st);
+    oom_jump = outer;
     yaml_document_delete(&p.doc);
     if (r) {
         rc_study_free(st);
@@ -830,7 +842,7 @@ rc_scene *rc_study_case_scene(const rc_study *st, size_t c, rc_error *err)
     rc_scene *s = rc_scene_clone(st->base);
     if (!s) {
         err->code = RC_ERR_RUNTIME;
-        snprintf(err->msg, sizeof err->msg, "cannot clone the base scene");
+        snprintf(err->msg, sizeof err->msg, "out of memory for case %zu's scene", c);
         return NULL;
     }
     for (size_t k = 0; k < st->n_keys; k++) {

@@ -106,10 +106,12 @@ static void eval_case(const work *w, size_t c, rc_case_result *r)
 {
     rc_error err = {0};
     rc_scene *sc = rc_study_case_scene(w->st, c, &err);
-    if (!sc) {
+    if (!sc && err.code == RC_ERR_RUNTIME) /* memory ran short (a bad value is RC_ERR_INPUT) */
+        rc_case_result_nomem(r);
+    if (!sc && err.code != RC_ERR_RUNTIME)
         rc_case_result_fail(r, err.code ? err.code : RC_ERR_INPUT, err.msg);
+    if (!sc)
         return;
-    }
     rc_eval_scene(sc, w->cache_dir, r);
     rc_scene_free(sc);
 }
@@ -122,7 +124,7 @@ static int work_item(size_t i, void *user)
         return w->be[i].oom; /* a void search stops the sweep */
     }
     size_t c = w->todo[i - w->n_be];
-    rc_case_result r;
+    rc_case_result r = {0};
     eval_case(w, c, &r);
     pthread_mutex_lock(&w->mu);
     w->res[c] = r;
