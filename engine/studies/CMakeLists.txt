@@ -1,5 +1,5 @@
 # librc_studies: study files, the sweep runner, fits and optimisers (docs/studies.md).
-add_library(rc_studies STATIC study.c sweep.c sweep_cache.c sweep_write.c breakeven.c sweep_mpi.c
+add_library(rc_studies STATIC study.c sweep.c sweep_cache.c sweep_write.c breakeven.c sweep_mpi.c sweep_order.c
             fit.c optim.c shape.c settle_share.c)
 target_include_directories(rc_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_studies PRIVATE ${RC_WARNINGS})

@@ -5,8 +5,9 @@
  * Order of work: the break-even searches (breakeven.c, each a few dozen
  * cases in a row: the longest items, so they go first and the short cases
  * fill in behind them) and the cases of this process (all, or
- * i % size == rank under MPI, sweep_mpi.c) are handed to `jobs` threads one
- * index at a time (rc_pool_run); each result lands in its slot of an array
+ * i % size == rank under MPI, sweep_mpi.c; the first case of each vehicle
+ * first, sweep_order.c) are handed to `jobs` threads one index at a time
+ * (rc_pool_run); each result lands in its slot of an array
  * indexed by case, so the files written afterwards (by rank 0 only) do not
  * depend on the number of threads or ranks.
  */
@@ -243,6 +244,7 @@ static int plan_work(const rc_study *st, const char *cache_dir, int rank, int si
     }
     for (size_t c = (size_t)rank; c < st->n_cases; c += (size_t)size)
         todo[w->n_todo++] = c;
+    rc_sweep_order(st, todo, w->n_todo);
     for (size_t i = 0; i < w->n_be; i++)
         w->be[i] = (rc_be_item){.st = st, .cache_dir = cache_dir, .v = i};
     w->st = st;

@@ -40,6 +40,10 @@ enum { RC_BE_OK, RC_BE_NO_BRACKET, RC_BE_ERROR, RC_BE_NOT_CONVERGED, RC_BE_BELOW
 void rc_breakeven_solve(rc_be_item *it);
 int rc_sweep_write_breakeven(const rc_study *st, const rc_be_item *items, const char *dir, rc_error *err);
 
+/* Reorders the n case indices of todo so that the first case of each
+ * vehicle (settle) comes first (sweep_order.c); results do not depend on it. */
+void rc_sweep_order(const rc_study *st, size_t *todo, size_t n);
+
 /* MPI (sweep_mpi.c): rank 0 of 1 without mpirun or without MPI support. */
 void rc_sweep_mpi_setup(int *rank, int *size);
 /* The largest `stopped` over the ranks. */
