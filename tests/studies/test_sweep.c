@@ -12,6 +12,7 @@
 #include <cmocka.h>
 
 #include "studies.h"
+#include "sweep_internal.h"
 
 static char *slurp(const char *path)
 {
@@ -249,12 +250,47 @@ static void test_relative_values(void **state)
     assert_non_null(strstr(err.msg, "xFACTOR"));
 }
 
+/* The first case of each vehicle goes first (sweep_order.c), the rest in
+ * case order; and the order does not change the bytes at any --jobs. */
+static void test_settle_order(void **state)
+{
+    (void)state;
+    rc_study *st = load("settle_order.yaml");
+    size_t todo[6] = {0, 1, 2, 3, 4, 5};
+    rc_sweep_order(st, todo, 6);
+    const size_t want[6] = {0, 2, 4, 1, 3, 5};
+    for (int i = 0; i < 6; i++)
+        assert_int_equal(todo[i], want[i]);
+    size_t part[3] = {1, 3, 5}; /* an MPI rank's share: each case leads its vehicle */
+    rc_sweep_order(st, part, 3);
+    assert_int_equal(part[0], 1);
+    assert_int_equal(part[2], 5);
+    char a[2048], b[2048], fa[2100], fb[2100];
+    snprintf(a, sizeof a, "%s/order_j1", RC_WORK_DIR);
+    snprintf(b, sizeof b, "%s/order_j3", RC_WORK_DIR);
+    rm_rf(a);
+    rm_rf(b);
+    assert_int_equal(run(st, a, 1, 0, 0), RC_OK);
+    assert_int_equal(run(st, b, 3, 0, 0), RC_OK);
+    snprintf(fa, sizeof fa, "%s/results.csv", a);
+    snprintf(fb, sizeof fb, "%s/results.csv", b);
+    char *ta = slurp(fa), *tb = slurp(fb);
+    assert_non_null(ta);
+    assert_non_null(tb);
+    assert_string_equal(ta, tb);
+    assert_int_equal(count(ta, ",ok,"), 6);
+    free(ta);
+    free(tb);
+    rc_study_free(st);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_expansion),
         cmocka_unit_test(test_bad_key),
         cmocka_unit_test(test_jobs_identical_and_errors),
+        cmocka_unit_test(test_settle_order),
         cmocka_unit_test(test_cache_and_resume),
         cmocka_unit_test(test_two_ellipse_sets),
         cmocka_unit_test(test_relative_values),
