@@ -457,7 +457,7 @@ static int validate_into(const char *sdir, const char *vdir, const char *vcsv)
 {
     rc_calib_table t = {0};
     rc_error err = {0};
-    int rc = rc_calib_validate(sdir, vdir, &t, &err);
+    int rc = rc_calib_validate(sdir, getenv("ROTOCHUTE_ASSETS"), vdir, &t, &err);
     if (rc == 0)
         rc = rc_calib_table_write_csv(&t, vcsv, &err);
     if (rc)
