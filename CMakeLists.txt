@@ -42,7 +42,7 @@ if(ROTOCHUTE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-  # lets mutated snapshot streams past their CRCs (engine/snapshot.c)
+  # lets mutated snapshot streams past their CRCs (snapshot/snapshot.c)
   add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endif()
 
@@ -56,16 +56,36 @@ enable_testing()
 # One-way layering, as CMake facts:
 #   rc_base (C library only) <- everything below
 #   rc_numerics (libm only)  <- rc_studies, rc_calib  (optimisers and fits)
-#   rc_snapshot  <- rc_engine            (engine: no graphics, video or PDF)
+#   rc_snapshot (snapshot/: the stream format, zlib only)
+#                <- rc_engine            (engine: no graphics, video or PDF)
 #   rc_snapshot  <- rc_render            (render never links rc_engine)
 #                   rc_reports           (reports never links rc_engine)
 #   rc_studies, rc_calib: clients of the engine API (rotochute.h);
 #                   rc_calib links neither rc_studies nor MPI.
 #   rc_regress links engine, render and reports (a client, like cli).
 #   rotochute (cli) links all of them.
+#
+# Each library's public headers are the ones it names in rc_public_headers:
+# linked into build/include/<library>/, its only PUBLIC include folder, so
+# that a client sees them and nothing else of the library's folder (the
+# renderer cannot include engine/model.h; test layout_boundaries checks).
+# Tests, benchmarks and fuzzers are white-box: they add the source folders.
+function(rc_public_headers target)
+  set(dir ${CMAKE_BINARY_DIR}/include/${target})
+  file(MAKE_DIRECTORY ${dir})
+  foreach(h ${ARGN})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${h} ${dir}/${h} SYMBOLIC)
+  endforeach()
+  target_include_directories(${target} PUBLIC ${dir} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+set(RC_SOURCE_FOLDERS base numerics snapshot engine studies calib render reports regress cli)
+
 add_subdirectory(base)
 add_subdirectory(numerics)
+add_subdirectory(snapshot)
 add_subdirectory(engine)
+add_subdirectory(studies)
+add_subdirectory(calib)
 add_subdirectory(render)
 add_subdirectory(reports)
 add_subdirectory(regress)

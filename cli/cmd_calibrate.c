@@ -1,6 +1,6 @@
 /* cmd_calibrate.c - `rotochute calibrate`: fit the rotor, power and current
  * curves, the base-vehicle mass properties and the unpublished 2009 pulse
- * (engine/calib, docs/calibration.md) and write the parameter files. */
+ * (calib/, docs/calibration.md) and write the parameter files. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

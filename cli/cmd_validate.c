@@ -1,5 +1,5 @@
 /* cmd_validate.c - `rotochute validate`: the model against every published
- * number of docs/data.md B1-B4 it predicts (engine/calib, docs/calibration.md). */
+ * number of docs/data.md B1-B4 it predicts (calib/, docs/calibration.md). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,16 +1,6 @@
-# The snapshot stream: the one interface between engine and consumers (zlib
-# only for the CRC32 of its blocks; a thread of its own writes the blocks).
-add_library(rc_snapshot STATIC snapshot.c)
-target_include_directories(rc_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(rc_snapshot PRIVATE ${RC_WARNINGS})
-find_package(ZLIB REQUIRED)
-find_package(Threads REQUIRED)
-target_link_libraries(rc_snapshot PUBLIC rc_base m Threads::Threads PRIVATE ZLIB::ZLIB)
-
 file(GLOB RC_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
-list(REMOVE_ITEM RC_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/snapshot.c)
 add_library(rc_engine STATIC ${RC_ENGINE_SOURCES})
-target_include_directories(rc_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+rc_public_headers(rc_engine rotochute.h events.h yaml_doc.h)
 target_compile_options(rc_engine PRIVATE ${RC_WARNINGS})
 target_compile_definitions(rc_engine PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}")
 # The step is the hot loop of every sweep: -O3 outside Debug. With
@@ -30,16 +20,8 @@ target_link_libraries(rc_engine PUBLIC rc_snapshot rc_base m PRIVATE PkgConfig::
 # RC_HOT): only for test engine_clones_agree, which checks that the clones
 # write the same bytes as the baseline build.
 add_library(rc_engine_noclones STATIC EXCLUDE_FROM_ALL ${RC_ENGINE_SOURCES})
-target_include_directories(rc_engine_noclones PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(rc_engine_noclones PUBLIC ${CMAKE_BINARY_DIR}/include/rc_engine PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_engine_noclones PRIVATE ${RC_WARNINGS}
     $<$<NOT:$<CONFIG:Debug>>:-O3>)
 target_compile_definitions(rc_engine_noclones PRIVATE RC_ASSET_DIR="${RC_ASSET_DIR}" RC_NO_CLONES)
 target_link_libraries(rc_engine_noclones PUBLIC rc_snapshot rc_base m PRIVATE PkgConfig::YAML)
-
-# Sweep runner and studies (their own library: they may link MPI; the engine does not).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
-  add_subdirectory(studies)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/calib/CMakeLists.txt)
-  add_subdirectory(calib)
-endif()

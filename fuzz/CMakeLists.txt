@@ -2,6 +2,10 @@
 # whole build is then instrumented for coverage and runs under ASan + UBSan).
 # .ci/fuzz builds them, makes the dictionaries and seeds with fuzz_prepare,
 # and runs each for a bounded time.
+# White-box: every module's own folder, internal headers included.
+foreach(folder ${RC_SOURCE_FOLDERS})
+  include_directories(${CMAKE_SOURCE_DIR}/${folder})
+endforeach()
 add_library(rc_fuzz_util STATIC fuzz_util.c)
 target_include_directories(rc_fuzz_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rc_fuzz_util PUBLIC rc_engine)

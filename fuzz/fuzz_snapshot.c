@@ -1,4 +1,4 @@
-/* fuzz_snapshot.c - the snapshot reader (engine/snapshot.c): any bytes are
+/* fuzz_snapshot.c - the snapshot reader (snapshot/snapshot.c): any bytes are
  * refused with a message or give frames that can all be read and sampled,
  * at times inside, outside and not on the stream. In the fuzzing build the
  * block checksums are not enforced, so mutations reach the field checks. */

@@ -1,4 +1,4 @@
-/* fuzz_study.c - the study loader (engine/studies/study.c): the input is a
+/* fuzz_study.c - the study loader (studies/study.c): the input is a
  * study file in a folder laid out like scenes/ (the bundled scenes linked
  * beside it, so that base: ../system2.yaml resolves); its cases are expanded
  * but not run. */

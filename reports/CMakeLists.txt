@@ -7,6 +7,6 @@ pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET libqpdf)
 add_library(rc_reports STATIC
   rp_util.c rp_csv.c rp_json.c rp_ticks.c rp_style.c rp_text.c rp_legend.c rp_axes.c rp_lines.c
   rp_heat.c rp_axes3d.c rp_fig.c rp_pdf.c rp_doc.c rp_run.c rp_pub.c rp_report.c rp_paper.c)
-target_include_directories(rc_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+rc_public_headers(rc_reports rp_report.h rp_plot.h rp_doc.h rp_json.h rp_csv.h rp_util.h)
 target_compile_options(rc_reports PRIVATE ${RC_WARNINGS})
 target_link_libraries(rc_reports PUBLIC rc_snapshot rc_base PkgConfig::CAIRO PkgConfig::QPDF m)

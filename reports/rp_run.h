@@ -39,7 +39,7 @@ void rp_run_keyframes_from(rp_run *r, const char *dir);
 double *rp_run_col(const rp_run *r, const char *name, size_t *n);
 
 /* The obstacles declared in a snapshot stream, read through the one snapshot
- * reader (engine/snapshot.h). Returns the count (0 when the file is absent),
+ * reader (snapshot/snapshot.h). Returns the count (0 when the file is absent),
  * -1 with err on a malformed or truncated stream or more than cap obstacles. */
 int rp_read_obstacles(const char *rcs_path, rp_obstacle *obs, int cap, rp_error *err);
 

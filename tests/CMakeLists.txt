@@ -1,6 +1,10 @@
 # One subdirectory per module; each owns its tests (cmocka) and goldens.
+# White-box: every module's own folder, internal headers included.
+foreach(folder ${RC_SOURCE_FOLDERS})
+  include_directories(${CMAKE_SOURCE_DIR}/${folder})
+endforeach()
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
-foreach(module base numerics engine render reports studies calib cli hardening regress faults)
+foreach(module base numerics layout engine render reports studies calib cli hardening regress faults)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,5 +1,5 @@
 # Fitted rotor, power and current curves and base-vehicle mass properties.
-# Written by `rotochute calibrate` (engine/calib, docs/calibration.md); do not edit by
+# Written by `rotochute calibrate` (calib/, docs/calibration.md); do not edit by
 # hand: re-run it.  Fixed start, deterministic; fit integration step 0.002 s.
 rotor:
   # Stage 1 (Nelder-Mead, 180 engine evaluations of systems 1, 2 and the 2009 hop):

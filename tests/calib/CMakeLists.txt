@@ -83,10 +83,10 @@ test -z \"$both\" || { echo \"calibration holds symbols of librc_studies: $both\
 # header but rotochute.h, and nothing of the studies.
 add_test(NAME calib_public_api
   COMMAND sh -c "cd '${CMAKE_SOURCE_DIR}' || exit 1; n=0; \
-for f in engine/calib/*.c engine/calib/*.h; do \
+for f in calib/*.c calib/*.h; do \
   for h in $(sed -n 's/^#include \"\\(.*\\)\"/\\1/p' $f); do n=$((n+1)); \
     if [ -e engine/$h ] && [ $h != rotochute.h ]; then echo \"$f includes the engine's private $h\"; exit 1; fi; \
-    if [ -e engine/studies/$h ]; then echo \"$f includes the studies' $h\"; exit 1; fi; \
+    if [ -e studies/$h ]; then echo \"$f includes the studies' $h\"; exit 1; fi; \
   done; \
 done; test $n -gt 5 || { echo 'found no include to check'; exit 1; }")
 set_tests_properties(calib_links_no_sweep calib_public_api PROPERTIES LABELS calib)

@@ -49,7 +49,7 @@ for s in system1 hop_sequence; do \
 done")
 set_tests_properties(engine_clones_agree PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# The snapshot format's one field table (engine/snapshot_fields.h): the
+# The snapshot format's one field table (snapshot/snapshot_fields.h): the
 # field tables of docs/formats.md must be the ones snap_doc writes from it.
 add_executable(snap_doc snap_doc.c)
 target_link_libraries(snap_doc PRIVATE rc_snapshot)
@@ -60,7 +60,7 @@ add_test(NAME snapshot_docs COMMAND snap_doc --check ${CMAKE_SOURCE_DIR}/docs/fo
 # tables as on a big-endian host) read and write a stream with obstacles,
 # contacts and several hops to the same bytes.
 find_package(Threads REQUIRED)
-add_library(rc_snapshot_portable STATIC ${CMAKE_SOURCE_DIR}/engine/snapshot.c)
+add_library(rc_snapshot_portable STATIC ${CMAKE_SOURCE_DIR}/snapshot/snapshot.c)
 target_include_directories(rc_snapshot_portable PUBLIC ${CMAKE_SOURCE_DIR}/engine)
 target_compile_definitions(rc_snapshot_portable PRIVATE RC_SNAP_PORTABLE=1)
 target_compile_options(rc_snapshot_portable PRIVATE ${RC_WARNINGS})

@@ -1,5 +1,5 @@
 /* test_settle.c - a sweep's shared settle (engine/settle.c,
- * engine/studies/settle_share.c): a run started from the kept end of an
+ * studies/settle_share.c): a run started from the kept end of an
  * earlier scene's first settle gives the same summary, bit for bit, as the
  * same scene settled afresh, for scenes with obstacles, several hops, IM
  * schedules and a tilted start; the settle key tells apart what the settle

@@ -2,7 +2,7 @@
 # (docs/studies.md), on the optimisers and fits of rc_numerics.
 add_library(rc_studies STATIC study.c sweep.c sweep_cache.c sweep_write.c breakeven.c sweep_mpi.c sweep_order.c
             shape.c settle_share.c)
-target_include_directories(rc_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+rc_public_headers(rc_studies studies.h shape.h)
 target_compile_options(rc_studies PRIVATE ${RC_WARNINGS})
 find_package(Threads REQUIRED)
 target_link_libraries(rc_studies PUBLIC rc_engine rc_numerics Threads::Threads m PRIVATE PkgConfig::YAML)

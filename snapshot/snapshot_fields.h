@@ -1,6 +1,6 @@
 /*
  * snapshot_fields.h - the field tables of the snapshot stream: the one list
- * from which the writer, the reader (engine/snapshot.c) and the field tables
+ * from which the writer, the reader (snapshot/snapshot.c) and the field tables
  * of docs/formats.md ("Snapshot stream", checked by test snapshot_docs with
  * tests/engine/snap_doc.c) all come.
  *

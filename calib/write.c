@@ -30,7 +30,7 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
     size_t n = (size_t)snprintf(
         b, cap,
         "# Fitted rotor, power and current curves and base-vehicle mass properties.\n"
-        "# Written by `rotochute calibrate` (engine/calib, docs/calibration.md); do not edit by\n"
+        "# Written by `rotochute calibrate` (calib/, docs/calibration.md); do not edit by\n"
         "# hand: re-run it.  Fixed start, deterministic; fit integration step %g s.\n"
         "rotor:\n"
         "  # Stage 1 (Nelder-Mead, %d engine evaluations of systems 1, 2 and the 2009 hop):\n"
