@@ -374,11 +374,14 @@ static RC_INLINE void law_coef_init(const rc_params *p, law_coef *k)
  * one selected), so that the ground's loop over contacts runs 4 or 8 of them
  * per instruction in the AVX2 and AVX-512 clones, each lane doing these IEEE
  * operations in this order (no FMA: -ffp-contract=off): every clone gives
- * the same bytes. */
-static RC_INLINE double contact_law(const law_coef *k, int nt, double s1n, double s2n, double un,
-                                 const double *s1t, const double *s2t, const double *ut, double sep,
-                                 double *bn_out, double *Fn, double *Ft, double *dn, double *d1t,
-                                 double *d2t)
+ * the same bytes. slip_form (a constant) 0 leaves out the slip's square
+ * root and divisions: the results are then those of the law for a contact
+ * that sticks or separates, and a slipping one (the state says so) must be
+ * evaluated again with slip_form 1. */
+static RC_INLINE double contact_law(const law_coef *k, int nt, int slip_form, double s1n,
+                                   double s2n, double un, const double *s1t, const double *s2t,
+                                   const double *ut, double sep, double *bn_out, double *Fn,
+                                   double *Ft, double *dn, double *d1t, double *d2t)
 {
     double bn = k->bn1 * s1n + k->bn2 * s2n + k->bn3 * un;
     int sepa = (bn <= 0) | (sep != 0);
@@ -390,11 +393,19 @@ static RC_INLINE double contact_law(const law_coef *k, int nt, double s1n, doubl
         btm2 += bt[j] * bt[j];
     double lim = k->mu * bn;
     int stick = btm2 <= lim * lim;
-    double lam = (sqrt(btm2) - lim) / (k->cser * lim), g = 1 / (1 + lam * k->cser);
+    double lam = 0, g = 1;
+    if (slip_form) {
+        lam = (sqrt(btm2) - lim) / (k->cser * lim);
+        g = 1 / (1 + lam * k->cser);
+    }
     for (int j = 0; j < nt; j++) {
-        double Fs = bt[j] * g;
-        Ft[j] = sepa ? 0 : stick ? bt[j] : Fs;
-        double wt = sepa | stick ? 0 : lam * Fs;
+        double wt = 0;
+        if (slip_form) {
+            double Fs = bt[j] * g;
+            Ft[j] = sepa ? 0 : stick ? bt[j] : Fs;
+            wt = sepa | stick ? 0 : lam * Fs;
+        } else
+            Ft[j] = sepa ? 0 : bt[j];
         double rel = ut[j] - wt;
         d1t[j] = sepa ? -k->rt1 * s1t[j]
                       : (k->c2t * rel - k->k1t * s1t[j] + k->k2t * s2t[j]) * k->ict;
@@ -428,13 +439,13 @@ typedef struct ground_coef {
     law_coef law;
 } ground_coef;
 
-/* contact_law over n ground contacts (vectorised, see contact_law): their
- * deflections s0..s6 (fields 0-3, 5, 6 of rc_cstate; 4 and 7, the z
- * components, stay zero), separated flags sep and vertices vx, vy, vz
- * (rc_data.csep, cvert); the rates into ds0..ds7, the rest into o. Every
- * array is its own parameter, restrict: the compiler may then take 4 or 8
- * contacts at a time without checking them for overlap. */
-static RC_INLINE void ground_kernel(const ground_coef *restrict k, int n,
+/* contact_law over n ground contacts (vectorised, see contact_law; slip_form
+ * as there): their deflections s0..s6 (fields 0-3, 5, 6 of rc_cstate; 4 and
+ * 7, the z components, stay zero), separated flags sep and vertices vx, vy,
+ * vz (rc_data.csep, cvert); the rates into ds0..ds7, the rest into o from
+ * o0. Every array is its own parameter, restrict: the compiler may then take
+ * 4 or 8 contacts at a time without checking them for overlap. */
+static RC_INLINE void ground_kernel(const ground_coef *restrict k, int slip_form, int n,
                                     const double *restrict s0, const double *restrict s1,
                                     const double *restrict s2, const double *restrict s3,
                                     const double *restrict s5, const double *restrict s6,
@@ -444,7 +455,7 @@ static RC_INLINE void ground_kernel(const ground_coef *restrict k, int n,
                                     double *restrict ds2, double *restrict ds3,
                                     double *restrict ds4, double *restrict ds5,
                                     double *restrict ds6, double *restrict ds7,
-                                    ground_out *restrict o)
+                                    ground_out *restrict o, int o0)
 {
     const double T0 = k->T[0], T1 = k->T[1], T2 = k->T[2], T3 = k->T[3], T4 = k->T[4],
                  T5 = k->T[5], T6 = k->T[6], T7 = k->T[7], T8 = k->T[8];
@@ -461,8 +472,8 @@ static RC_INLINE void ground_kernel(const ground_coef *restrict k, int n,
         double u2 = (w0 * riy - w1 * rix) + v2;
         double s1t[2] = {s2[i], s3[i]}, s2t[2] = {s5[i], s6[i]}, ut[2] = {u0, u1};
         double bn, Fn, Ft[2], dn[2], d1t[2], d2t[2];
-        double state = contact_law(law, 2, s0[i], s1[i], u2, s1t, s2t, ut, sep[i], &bn, &Fn, Ft,
-                                   dn, d1t, d2t);
+        double state = contact_law(law, 2, slip_form, s0[i], s1[i], u2, s1t, s2t, ut, sep[i], &bn,
+                                   &Fn, Ft, dn, d1t, d2t);
         ds0[i] = dn[0];
         ds1[i] = dn[1];
         ds2[i] = d1t[0];
@@ -473,18 +484,33 @@ static RC_INLINE void ground_kernel(const ground_coef *restrict k, int n,
         ds7[i] = 0;
         /* force -Ft + Fn n on the body, n = (0, 0, -1); moment ri x F */
         double F0 = -Ft[0], F1 = -Ft[1], F2 = -Fn;
-        o->F0[i] = F0;
-        o->F1[i] = F1;
-        o->F2[i] = F2;
-        o->M0[i] = riy * F2 - riz * F1;
-        o->M1[i] = riz * F0 - rix * F2;
-        o->M2[i] = rix * F1 - riy * F0;
-        o->rix[i] = rix;
-        o->riy[i] = riy;
-        o->riz[i] = riz;
-        o->bn[i] = bn;
-        o->state[i] = state;
+        o->F0[o0 + i] = F0;
+        o->F1[o0 + i] = F1;
+        o->F2[o0 + i] = F2;
+        o->M0[o0 + i] = riy * F2 - riz * F1;
+        o->M1[o0 + i] = riz * F0 - rix * F2;
+        o->M2[o0 + i] = rix * F1 - riy * F0;
+        o->rix[o0 + i] = rix;
+        o->riy[o0 + i] = riy;
+        o->riz[o0 + i] = riz;
+        o->bn[o0 + i] = bn;
+        o->state[o0 + i] = state;
     }
+}
+
+/* ground_kernel for the n contacts i0.. of nc in state x, rates dx, results
+ * into r from r0. */
+static RC_INLINE void ground_block(const ground_coef *k, int slip_form, const rc_data *d,
+                                   const double *x, double *dx, int i0, int n, ground_out *r,
+                                   int r0)
+{
+    int nc = d->nc;
+    const double *xs = x + rc_cstate(nc, 0, i0);
+    double *dxs = dx + rc_cstate(nc, 0, i0);
+    ground_kernel(k, slip_form, n, xs, xs + nc, xs + 2 * nc, xs + 3 * nc, xs + 5 * nc,
+                  xs + 6 * nc, d->csep + i0, d->cvert[0] + i0, d->cvert[1] + i0,
+                  d->cvert[2] + i0, dxs, dxs + nc, dxs + 2 * nc, dxs + 3 * nc, dxs + 4 * nc,
+                  dxs + 5 * nc, dxs + 6 * nc, dxs + 7 * nc, r, r0);
 }
 
 /* A ground contact's point and forces, from the kernel's results r[g]. */
@@ -538,7 +564,7 @@ static RC_INLINE void face_contact(const rc_model *m, const rc_data *d, const la
         s2t[j] = s[5 + j] - a2 * n[j];
     }
     double Fn, Ft[3], F[3], M[3];
-    double state = contact_law(k, 3, s[0], s[1], un, s1t, s2t, ut, d->csep[i], &r->bn[g], &Fn,
+    double state = contact_law(k, 3, 1, s[0], s[1], un, s1t, s2t, ut, d->csep[i], &r->bn[g], &Fn,
                                Ft, ds, ds + 2, ds + 5);
     for (int f = 0; f < RC_NX_CONTACT; f++)
         dx[rc_cstate(d->nc, f, i)] = ds[f];
@@ -588,12 +614,15 @@ RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, do
     ground_out r;
     for (int i0 = 0; i0 < nc; i0 += GROUND_BLOCK) {
         int n = nc - i0 < GROUND_BLOCK ? nc - i0 : GROUND_BLOCK;
-        const double *xs = x + rc_cstate(nc, 0, i0);
-        double *dxs = dx + rc_cstate(nc, 0, i0);
-        ground_kernel(&gc, n, xs, xs + nc, xs + 2 * nc, xs + 3 * nc, xs + 5 * nc, xs + 6 * nc,
-                      d->csep + i0, d->cvert[0] + i0, d->cvert[1] + i0, d->cvert[2] + i0, dxs,
-                      dxs + nc, dxs + 2 * nc, dxs + 3 * nc, dxs + 4 * nc, dxs + 5 * nc,
-                      dxs + 6 * nc, dxs + 7 * nc, &r);
+        /* the law without the slip's square root and divisions, then again
+         * with them for the few that slip (no branches in the block's loop) */
+        ground_block(&gc, 0, d, x, dx, i0, n, &r, 0);
+        long nsl = 0;
+        for (int g = 0; g < n; g++)
+            nsl += r.state[g] == RC_CONTACT_SLIP;
+        for (int g = 0; nsl > 0 && g < n; g++)
+            if (r.state[g] == RC_CONTACT_SLIP)
+                ground_block(&gc, 1, d, x, dx, i0 + g, 1, &r, g);
         for (int g = 0; faces && g < n; g++)
             if (d->contact[i0 + g].face != 0)
                 face_contact(m, d, &gc.law, i0 + g, x, dx, T, cg_F, &r, g,
