@@ -48,6 +48,7 @@ typedef struct rc_calib_params {
     double kP, nP, aP;          /* power: P = kP (W/1000)^nP (1 + aP exp(-h/(b R))) */
     double kI, nI, aI;          /* current: I = kI (W/1000)^nI (1 + aI g(h)) */
     double jgcd_t_off_s;        /* powered time of the 2009 validation hop */
+    double jgcd_pulse_s;        /* its rotor.pulse_s under pulse_definition (also B4's) */
     double seq_rpm[RC_CALIB_NSEQ]; /* B4 hop-sequence rotor speeds */
     rc_calib_base base;
     char pulse_definition[16];  /* "profile" (chosen) or "powered" */
@@ -62,11 +63,10 @@ typedef struct rc_calib_params {
 
 /* Set every fitted key of p on a loaded scene (rotor curves, base, battery). */
 int rc_calib_apply(rc_scene *s, const rc_calib_params *p, rc_error *err);
-/* pulse_s that gives powered time t_off at speed rpm under p's definition */
-double rc_calib_pulse_for(const rc_calib_params *p, double rpm, double t_off, double ramp);
 
 typedef struct rc_calib_fit_options {
     const char *scene_dir;   /* where system1.yaml, system2.yaml, jgcd_validation.yaml are */
+    const char *assets_dir;  /* rc_run_options.assets_dir: the default hull's folder (NULL: the build's) */
     int quick;               /* few evaluations (tests, smoke runs) */
     double dt_s;             /* integration step inside the fit (0: RC_DEFAULT_DT_S, the engine's) */
     const char *pulse_definition; /* NULL: "profile" */
@@ -104,6 +104,7 @@ typedef struct rc_calib_table {
     int n, cap;
     int n_fail; /* non-informational rows that fail */
     int n_info_fail;
+    int oom; /* a row could not be stored: the table is incomplete */
 } rc_calib_table;
 
 void rc_calib_table_add(rc_calib_table *t, const char *case_name, const char *quantity,
@@ -115,14 +116,17 @@ void rc_calib_table_print(const rc_calib_table *t, FILE *f);
 
 /* Run systems 1 and 2, the validation hop and the hop sequence from scene_dir
  * (with whatever parameters their files include) into out_dir/<case>/, and
- * fill the table.  0 ok (even with failing rows), else RC_ERR_*. */
-int rc_calib_validate(const char *scene_dir, const char *out_dir, rc_calib_table *t,
-                      rc_error *err);
+ * fill the table.  assets_dir: the default hull's folder, as
+ * rc_run_options.assets_dir (NULL: the build's).  0 ok (even with failing
+ * rows), else RC_ERR_*. */
+int rc_calib_validate(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                      rc_calib_table *t, rc_error *err);
 
 /* `validate --sensitivity`: the table again with each fitted parameter
  * (k_T, ground effect a and b, k_P, n_P, k_I, n_I, a_I, the 2009 pulse width)
  * raised by 1 % (a_I by +0.01), printed to f as the % change of every quantity and written to
  * out_dir/sensitivity.csv; then the fit's residual per target (fitted.yaml). */
-int rc_calib_sensitivity(const char *scene_dir, const char *out_dir, FILE *f, rc_error *err);
+int rc_calib_sensitivity(const char *scene_dir, const char *assets_dir, const char *out_dir,
+                         FILE *f, rc_error *err);
 
 #endif

@@ -5,8 +5,9 @@
  * Order of work: the break-even searches (breakeven.c, each a few dozen
  * cases in a row: the longest items, so they go first and the short cases
  * fill in behind them) and the cases of this process (all, or
- * i % size == rank under MPI, sweep_mpi.c) are handed to `jobs` threads one
- * index at a time (rc_pool_run); each result lands in its slot of an array
+ * i % size == rank under MPI, sweep_mpi.c; the first case of each vehicle
+ * first, sweep_order.c) are handed to `jobs` threads one index at a time
+ * (rc_pool_run); each result lands in its slot of an array
  * indexed by case, so the files written afterwards (by rank 0 only) do not
  * depend on the number of threads or ranks.
  */
@@ -106,10 +107,12 @@ static void eval_case(const work *w, size_t c, rc_case_result *r)
 {
     rc_error err = {0};
     rc_scene *sc = rc_study_case_scene(w->st, c, &err);
-    if (!sc) {
+    if (!sc && err.code == RC_ERR_RUNTIME) /* memory ran short (a bad value is RC_ERR_INPUT) */
+        rc_case_result_nomem(r);
+    if (!sc && err.code != RC_ERR_RUNTIME)
         rc_case_result_fail(r, err.code ? err.code : RC_ERR_INPUT, err.msg);
+    if (!sc)
         return;
-    }
     rc_eval_scene(sc, w->cache_dir, r);
     rc_scene_free(sc);
 }
@@ -122,7 +125,7 @@ static int work_item(size_t i, void *user)
         return w->be[i].oom; /* a void search stops the sweep */
     }
     size_t c = w->todo[i - w->n_be];
-    rc_case_result r;
+    rc_case_result r = {0};
     eval_case(w, c, &r);
     pthread_mutex_lock(&w->mu);
     w->res[c] = r;
@@ -241,6 +244,7 @@ static int plan_work(const rc_study *st, const char *cache_dir, int rank, int si
     }
     for (size_t c = (size_t)rank; c < st->n_cases; c += (size_t)size)
         todo[w->n_todo++] = c;
+    rc_sweep_order(st, todo, w->n_todo);
     for (size_t i = 0; i < w->n_be; i++)
         w->be[i] = (rc_be_item){.st = st, .cache_dir = cache_dir, .v = i};
     w->st = st;
