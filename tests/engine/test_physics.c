@@ -353,6 +353,63 @@ static void test_separated_contact_reloads_in_face(void **state)
     rc_scene_free(s);
 }
 
+/* The contact states are arrays of fields (rc_cstate): adding a contact
+ * moves each field's array up, dropping one compacts them (the state and
+ * the derivative k1 alike), and every contact keeps its own values, vertex
+ * and flags through both. */
+static double layout_value(int iv, int f)
+{
+    return 1e-3 * (iv + 1) + 1e-5 * f;
+}
+
+static void test_contact_state_layout(void **state)
+{
+    (void)state;
+    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0}\n");
+    sim *k = sim_new(s);
+    rc_model *m = &k->m;
+    rc_data *d = &k->d;
+    d->x[RC_X_POS + 2] = -100; /* far above the ground: every vertex clear */
+    for (int c = 0; c < 3; c++) {
+        assert_int_equal(rc_contact_enter(m, d, 0, c), 0);
+        assert_int_equal(d->nc, c + 1);
+        for (int f = 0; f < RC_NX_CONTACT; f++) {
+            for (int o = 0; o < c; o++) /* the earlier ones moved with the growth */
+                assert_true(d->x[rc_cstate(d->nc, f, o)] == layout_value(o, f));
+            d->x[rc_cstate(d->nc, f, c)] = layout_value(c, f);
+            d->k1[rc_cstate(d->nc, f, c)] = -layout_value(c, f);
+        }
+        /* k1 is moved on a drop only (an added contact recomputes it): set
+         * the earlier ones' again in the new layout */
+        for (int o = 0; o < c; o++)
+            for (int f = 0; f < RC_NX_CONTACT; f++)
+                d->k1[rc_cstate(d->nc, f, o)] = -layout_value(o, f);
+    }
+    /* the middle one relaxed and clear: dropped, the last moves down */
+    for (int f = 0; f < RC_NX_CONTACT; f++)
+        d->x[rc_cstate(3, f, 1)] = 0;
+    rc_contact_detect(m, d);
+    assert_int_equal(d->nc, 2);
+    int kept[2] = {0, 2};
+    for (int c = 0; c < 2; c++) {
+        assert_int_equal(d->contact[c].iv, kept[c]);
+        assert_int_equal(d->cidx[kept[c] * m->n_faces], c);
+        for (int j = 0; j < 3; j++)
+            assert_true(d->cvert[j][c] == m->vert_F[kept[c]][j]);
+        for (int f = 0; f < RC_NX_CONTACT; f++) {
+            assert_true(d->x[rc_cstate(2, f, c)] == layout_value(kept[c], f));
+            assert_true(d->k1[rc_cstate(2, f, c)] == -layout_value(kept[c], f));
+            /* contact-major numbering, as error messages count */
+            assert_int_equal(rc_state_slot(RC_NX_BODY + RC_NX_CONTACT * c + f, 2),
+                             rc_cstate(2, f, c));
+        }
+    }
+    assert_int_equal(d->cidx[1 * m->n_faces], -1);
+    assert_true(d->vground[1] == 0 && d->vground[0] == 1 && d->vground[2] == 1);
+    sim_free(k);
+    rc_scene_free(s);
+}
+
 /* The rotor curves' forms (docs/model.md, Rotor): the capped ground effect
  * 1 + a (1 - h / (b R))^2 vanishes beyond b R; the current's height factor
  * (1 + a_I g(h)) uses the thrust's shape g, in both forms. */
@@ -417,6 +474,7 @@ int main(void)
         cmocka_unit_test(test_free_flight_parabola),
         cmocka_unit_test(test_terminal_velocity),
         cmocka_unit_test(test_resting_deflection),
+        cmocka_unit_test(test_contact_state_layout),
         cmocka_unit_test(test_slope_stick_and_slide),
         cmocka_unit_test(test_self_righting),
         cmocka_unit_test(test_step_convergence),
