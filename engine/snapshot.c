@@ -440,7 +440,9 @@ static const char *check_frame(const rc_snap_header *h, const rc_snap_frame *f, 
  * block, computes its CRC and writes it while the simulation goes on.
  * Blocks are written in order by that one thread: the bytes are those of a
  * writer without it (which this one becomes when the thread cannot be
- * started). At most NSLOT blocks (4 MB) are in flight, allocated as needed.
+ * started). At most NSLOT blocks (4 MB) are in flight, allocated as needed;
+ * a written block's buffer is reused first (the last freed: its pages are
+ * in memory already).
  * (Starting each block's write-back with sync_file_range, so that the
  * commit's fsync has less left, was tried: on the loaded test machine it
  * made the run slower, 44 -> 66 ms median for system 1 with snapshots.) */
@@ -457,9 +459,15 @@ struct rc_snap_writer {
     rc_out *out;
     uint64_t n_frames;
     char why[160]; /* the first failure that is not a write's: the stream is refused */
-    wslot slot[NSLOT];
-    unsigned filled; /* blocks handed to the thread so far; slot[filled % NSLOT] is open */
-    unsigned written; /* blocks the thread has written (under mu) */
+    wslot slot[NSLOT]; /* the buffers; slot[0 .. n_used) taken so far */
+    wslot *open;       /* the block being filled */
+    int n_used;
+    /* under mu: full blocks waiting for the thread, queue[head .. tail) mod
+     * NSLOT, and the written ones' buffers for reuse */
+    wslot *queue[NSLOT];
+    unsigned head, tail;
+    wslot *spare[NSLOT];
+    int n_spare;
     int threaded, closing;
     int write_err; /* errno of the first failed write (atomic) */
     pthread_t th;
@@ -523,15 +531,16 @@ static void *writing_thread(void *arg)
     rc_snap_writer *w = arg;
     pthread_mutex_lock(&w->mu);
     for (;;) {
-        while (w->written == w->filled && !w->closing)
+        while (w->head == w->tail && !w->closing)
             pthread_cond_wait(&w->cv, &w->mu);
-        if (w->written == w->filled)
+        if (w->head == w->tail)
             break;
-        wslot *b = &w->slot[w->written % NSLOT];
+        wslot *b = w->queue[w->head % NSLOT];
         pthread_mutex_unlock(&w->mu);
         write_block(w, b);
         pthread_mutex_lock(&w->mu);
-        w->written++;
+        w->head++;
+        w->spare[w->n_spare++] = b;
         pthread_cond_broadcast(&w->cv);
     }
     pthread_mutex_unlock(&w->mu);
@@ -539,27 +548,25 @@ static void *writing_thread(void *arg)
 }
 
 /* Hands the open block over (or writes it, without the thread) and opens
- * the next slot once the thread is done with it. */
+ * the next: a written block's buffer, a new one, or, with NSLOT in flight,
+ * the first the thread frees. */
 static void flush_block(rc_snap_writer *w)
 {
-    wslot *b = &w->slot[w->filled % NSLOT];
+    wslot *b = w->open;
     if (b->frames == 0)
         return;
-    if (!w->threaded) {
+    if (w->threaded) {
+        pthread_mutex_lock(&w->mu);
+        w->queue[w->tail++ % NSLOT] = b;
+        pthread_cond_broadcast(&w->cv);
+        while (w->n_spare == 0 && w->n_used == NSLOT)
+            pthread_cond_wait(&w->cv, &w->mu);
+        w->open = w->n_spare ? w->spare[--w->n_spare] : &w->slot[w->n_used++];
+        pthread_mutex_unlock(&w->mu);
+    } else
         write_block(w, b);
-        b->len = 0;
-        b->frames = 0;
-        return;
-    }
-    pthread_mutex_lock(&w->mu);
-    w->filled++;
-    pthread_cond_broadcast(&w->cv);
-    while (w->filled - w->written >= NSLOT)
-        pthread_cond_wait(&w->cv, &w->mu);
-    pthread_mutex_unlock(&w->mu);
-    wslot *next = &w->slot[w->filled % NSLOT];
-    next->len = 0;
-    next->frames = 0;
+    w->open->len = 0;
+    w->open->frames = 0;
 }
 
 /* Stops the thread once it has written every block handed over. */
@@ -602,6 +609,8 @@ rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, c
         set_err(err, errlen, "%s: cannot write: %s", path, strerror(ENOMEM));
         return NULL;
     }
+    w->open = &w->slot[0];
+    w->n_used = 1;
     if (!(w->out = rc_out_open(path, 0, err, errlen))) {
         free_writer(w);
         return NULL;
@@ -628,7 +637,9 @@ static int reserve(rc_snap_writer *w, wslot *b, size_t more)
 {
     if (b->len + more <= b->cap)
         return 0;
-    size_t cap = b->cap ? b->cap : BLOCK_TARGET_BYTES + FRAME_BYTES + 4;
+    /* room for the frame that closes a block, with a few hundred contacts:
+     * under malloc's mmap threshold, so the buffer is not mapped anew */
+    size_t cap = b->cap ? b->cap : BLOCK_TARGET_BYTES + (32u << 10);
     while (cap < b->len + more)
         cap *= 2;
     unsigned char *nb = realloc(b->buf, cap);
@@ -652,7 +663,7 @@ int rc_snap_writer_frame(rc_snap_writer *w, const rc_snap_frame *f)
         writer_fail(w, why);
         return -1;
     }
-    wslot *b = &w->slot[w->filled % NSLOT];
+    wslot *b = w->open;
     size_t need = FRAME_BYTES + (size_t)f->n_contacts * CONTACT_BYTES;
     /* head, the frame and the CRC's 4 bytes */
     if (reserve(w, b, (b->len ? 0 : BLOCK_HEAD_BYTES) + need + 4))

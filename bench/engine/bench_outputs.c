@@ -6,7 +6,9 @@
  * number formatting of history.csv alone (rc_fmt_g9 against snprintf
  * "%.9g" on the values of the hop's rows); then the commit floor: each
  * file's bytes written again through rc_out (write, fsync, rename, folder
- * fsync) without any formatting, what the file system alone costs.
+ * fsync) without any formatting, what the file system alone costs. Each
+ * configuration also shows the CPU time of the simulating thread (cpu_ms):
+ * the writer thread's work and the disk waits are not in it.
  * Medians and ranges.
  *
  *   bench_outputs [--runs N] [--out DIR] [SCENE]   (default scenes/system1.yaml, /tmp)
@@ -15,12 +17,23 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "bench.h"
 #include "model.h"
 #include "rc_base.h"
 #include "rotochute.h"
+
+/* CPU time of the calling thread (s): what the simulation's own thread
+ * spends, the writer's thread and the waits for the disk left out, so less
+ * moved by the shared machine's load than the wall time. */
+static double thread_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* The floor the file system sets: each file's bytes written again through
  * rc_out (write, fsync, rename over the old copy, fsync of the folder), as
@@ -87,29 +100,36 @@ int main(int argc, char **argv)
     static const char *names[NCFG] = {"simulation only", "summary.json", "+ history.csv",
                                       "+ snapshots.rcs", "all three"};
     const int hist[NCFG] = {0, 0, 1, 0, 1}, snap[NCFG] = {0, 0, 0, 1, 1};
-    double *t = malloc((size_t)runs * NCFG * sizeof *t);
+    double *t = malloc((size_t)runs * NCFG * sizeof *t), *cpu = malloc((size_t)runs * NCFG * sizeof *cpu);
+    if (!t || !cpu)
+        return 1;
     rc_summary sum;
     for (int r = -1; r < runs; r++) /* one warm-up round */
         for (int c = 0; c < NCFG; c++) {
             rc_run_options opt = {.out_dir = c ? out : NULL, .write_history = hist[c],
                                   .write_snapshots = snap[c]};
-            double t0 = bench_now();
+            double t0 = bench_now(), c0 = thread_cpu();
             if (rc_run(s, &opt, &sum, &err)) {
                 fprintf(stderr, "bench_outputs: %s\n", err.msg);
                 return 1;
             }
-            if (r >= 0)
+            if (r >= 0) {
                 t[c * runs + r] = bench_now() - t0;
+                cpu[c * runs + r] = thread_cpu() - c0;
+            }
         }
-    printf("%-18s %9s %9s %9s %8s   (%d interleaved runs, %s)\n", "outputs", "median_ms", "min_ms",
-           "max_ms", "vs_sim", runs, rc_scene_name(s));
-    double base = 0;
+    printf("%-18s %9s %9s %9s %8s %9s %8s   (%d interleaved runs, %s)\n", "outputs", "median_ms",
+           "min_ms", "max_ms", "vs_sim", "cpu_ms", "vs_sim", runs, rc_scene_name(s));
+    double base = 0, cbase = 0;
     for (int c = 0; c < NCFG; c++) {
-        double med = bench_median(t + c * runs, runs);
-        if (c == 0)
+        double med = bench_median(t + c * runs, runs), cmed = bench_median(cpu + c * runs, runs);
+        if (c == 0) {
             base = med;
-        printf("%-18s %9.2f %9.2f %9.2f %+7.0f%%\n", names[c], med * 1e3, t[c * runs] * 1e3,
-               t[c * runs + runs - 1] * 1e3, (med / base - 1) * 100);
+            cbase = cmed;
+        }
+        printf("%-18s %9.2f %9.2f %9.2f %+7.0f%% %9.2f %+7.0f%%\n", names[c], med * 1e3,
+               t[c * runs] * 1e3, t[c * runs + runs - 1] * 1e3, (med / base - 1) * 100, cmed * 1e3,
+               (cmed / cbase - 1) * 100);
     }
     /* the formatting alone, on the hop's own numbers */
     char path[1100];
@@ -154,6 +174,7 @@ int main(int argc, char **argv)
     remove(out);
     free(v);
     free(t);
+    free(cpu);
     rc_scene_free(s);
     return 0;
 }
