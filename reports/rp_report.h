@@ -25,6 +25,11 @@ typedef struct rp_options {
     const char *build;        /* "commit ..., built ..." for the title page, or NULL */
     const char *machine;      /* the machine the report was made on, or NULL */
     int *pages_written;       /* out: the page count of the PDF written, or NULL */
+    /* fixed_time: date the PDF and its title page time_s (seconds since
+     * 1970; the command line passes SOURCE_DATE_EPOCH) instead of now, so
+     * the same inputs give the same bytes */
+    int fixed_time;
+    long long time_s;
 } rp_options;
 
 /* `rotochute report SCENE...`: one report over the given run directories
@@ -38,6 +43,7 @@ typedef struct rp_paper_inputs {
     const char *shaping_around, *shaping_over;                       /* run dirs */
     const char *c2_results, *c3_results, *c4_results, *c5_results, *c7_results;
     const char *c5_ellipses, *c5_breakeven;
+    const char *c2_uncertainty; /* the c2_uncertainty study's derived.csv: the C2 band */
     const char *validation_csv;
 } rp_paper_inputs;
 
