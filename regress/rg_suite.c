@@ -179,7 +179,7 @@ static int run_and_load(job *j, const char *rundir, const char *gdir, rc_contact
         return -1;
     }
     rc_run_options ro = {.out_dir = rundir, .write_history = 0, .write_snapshots = 1,
-                         .quiet = 1, .contact_log = log};
+                         .quiet = 1, .contact_log = log, .assets_dir = o->assets_dir};
     rc_summary sum;
     rc_error e;
     if (rc_run(j->scene, &ro, &sum, &e)) {

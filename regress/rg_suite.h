@@ -27,7 +27,9 @@ typedef struct rg_suite_opts {
     int jobs;
     int clips;  /* MP4 of each failing scene's contact window */
     int quiet;
-    const char *assets_dir; /* the renderer's hull assets (rc_render_opts.assets_dir) */
+    const char *assets_dir; /* the hull assets, for the engine's runs and the renderer
+                             * (rc_run_options and rc_render_opts.assets_dir); NULL =
+                             * the build's */
 } rg_suite_opts;
 
 void rg_suite_opts_init(rg_suite_opts *o);

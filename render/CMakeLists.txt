@@ -7,7 +7,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 
 add_library(rc_render STATIC
-  rr_gl.c rr_math.c rr_mesh.c rr_shaders.c rr_shadow.c rr_markers.c rr_track.c rr_timemap.c rr_camera.c rr_scene.c rr_hud.c rr_fxaa.c rr_yuv.c
+  rr_gl.c rr_math.c rr_mesh.c rr_shaders.c rr_shadow.c rr_markers.c rr_scene_setup.c rr_track.c rr_timemap.c rr_camera.c rr_scene.c rr_hud.c rr_fxaa.c rr_yuv.c
   rr_encoder.c rr_gif.c rr_png.c rr_render.c)
 target_include_directories(rc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_render PRIVATE ${RC_WARNINGS})
