@@ -3,6 +3,7 @@
  * API, sweep, validate, render), then hands the files to rc_reports. */
 #include <dirent.h>
 #include <errno.h>
+#include <getopt.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,6 +17,7 @@
 #include "rc_buildinfo.h"
 #endif
 #endif
+#include "calib.h"
 #include "cli.h"
 #include "opt.h"
 #include "rc_base.h"
@@ -23,6 +25,7 @@
 #include "rp_json.h"
 #include "rp_report.h"
 #include "rp_util.h"
+#include "studies.h"
 
 #define PATHMAX 4096
 
@@ -103,10 +106,11 @@ static int is_file(const char *p)
     return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/* A cached run is usable when both files are there, the engine version
- * matches and the scene resolves to the same parameters as when it ran
- * (WORK/NAME/scene.canonical, rc_scene_canonical: includes and --set count). */
-static int cached(const char *dir, const char *canonical)
+/* A cached run is usable when both files are there and the scene has the
+ * same run identity as when it ran (WORK/NAME/scene.canonical holds
+ * rc_run_identity: the engine version and the resolved parameters, so
+ * includes and --set count), the key of the sweep's cache too. */
+static int cached(const char *dir, const char *identity)
 {
     char sj[PATHMAX], hc[PATHMAX], cf[PATHMAX];
     pfmt(sj, sizeof sj, "%s/summary.json", dir);
@@ -117,16 +121,9 @@ static int cached(const char *dir, const char *canonical)
     rp_error e;
     size_t n;
     char *old = rp_read_file(cf, &n, &e);
-    int same = old && canonical && !strcmp(old, canonical);
+    int same = old && identity && !strcmp(old, identity);
     free(old);
-    if (!same)
-        return 0;
-    rp_json *j = rp_json_load(sj, &e);
-    if (!j)
-        return 0;
-    int ok = (int)rp_json_num(j, "engine_version", -1) == RC_ENGINE_VERSION;
-    rp_json_free(j);
-    return ok;
+    return same;
 }
 
 /* The key frames of an earlier run of the scene are stale once it runs
@@ -162,7 +159,7 @@ static int run_scene(const report_args *a, const char *scene_path, char *dir, si
     }
     char name[256];
     pfmt(dir, cap, "%s/%s", a->work, rc_folder_name(rc_scene_name(s), name, sizeof name));
-    char *canonical = rc_scene_canonical(s);
+    char *canonical = rc_run_identity(s);
     if (!a->rerun && cached(dir, canonical)) {
         fprintf(stderr, "rotochute report: %s: using the cached run in %s\n", scene_path, dir);
         free(canonical);
@@ -293,55 +290,84 @@ static void build_and_machine(char *build, size_t bcap, char *machine, size_t mc
         pfmt(machine, mcap, "unknown machine");
 }
 
+enum { O_OUT = 256, O_FIGURES, O_FORMATS, O_WORK, O_DATA, O_SET, O_JOBS, O_RERUN, O_NOKEY, O_PARTIAL, O_NORENDER };
+
+static const struct option longopts[] = {
+    {"help", no_argument, NULL, 'h'},              {"out", required_argument, NULL, O_OUT},
+    {"figures", required_argument, NULL, O_FIGURES}, {"formats", required_argument, NULL, O_FORMATS},
+    {"work", required_argument, NULL, O_WORK},     {"data", required_argument, NULL, O_DATA},
+    {"set", required_argument, NULL, O_SET},       {"rerun", no_argument, NULL, O_RERUN},
+    {"no-render", no_argument, NULL, O_NORENDER},  {"no-keyframes", no_argument, NULL, O_NOKEY},
+    {"jobs", required_argument, NULL, O_JOBS},     {"partial", no_argument, NULL, O_PARTIAL},
+    {NULL, 0, NULL, 0}};
+
+/* One option into a: 0, -1 after --help, or 2 (bad, one line printed). */
+static int report_option(int c, const char *v, report_args *a)
+{
+    switch (c) {
+    case 'h':
+        usage(stdout);
+        return -1;
+    case O_OUT:
+        a->out = v;
+        return 0;
+    case O_FIGURES:
+        a->figures = v;
+        return 0;
+    case O_FORMATS:
+        a->formats = v;
+        return 0;
+    case O_WORK:
+        a->work = v;
+        return 0;
+    case O_DATA:
+        a->data = v;
+        return 0;
+    case O_SET:
+        if (a->nsets >= 64) {
+            fprintf(stderr, "rotochute report: --set: more than 64 options; expected at most 64\n");
+            return 2;
+        }
+        a->sets[a->nsets++] = v;
+        return 0;
+    case O_JOBS:
+        return opt_int("report", "--jobs", v, 1, 1024, &a->jobs) != 0 ? 2 : 0;
+    case O_RERUN:
+        a->rerun = 1;
+        return 0;
+    case O_NOKEY:
+        a->no_keyframes = 1;
+        a->render = 0;
+        return 0;
+    case O_PARTIAL:
+        a->partial = 1;
+        return 0;
+    case O_NORENDER:
+        a->render = 0;
+        return 0;
+    default:
+        return 2;
+    }
+}
+
 static int parse_args(int argc, char **argv, report_args *a)
 {
     memset(a, 0, sizeof *a);
     a->work = "report-work";
     a->render = 1;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!strcmp(s, "--help") || !strcmp(s, "-h")) {
-            usage(stdout);
-            return -1;
-        } else if (!strcmp(s, "--out") && i + 1 < argc) {
-            a->out = argv[++i];
-        } else if (!strcmp(s, "--figures") && i + 1 < argc) {
-            a->figures = argv[++i];
-        } else if (!strcmp(s, "--formats") && i + 1 < argc) {
-            a->formats = argv[++i];
-        } else if (!strcmp(s, "--work") && i + 1 < argc) {
-            a->work = argv[++i];
-        } else if (!strcmp(s, "--data") && i + 1 < argc) {
-            a->data = argv[++i];
-        } else if (!strcmp(s, "--set") && i + 1 < argc) {
-            if (a->nsets >= 64) {
-                fprintf(stderr, "rotochute report: --set: more than 64 options; expected at most 64\n");
-                return 2;
-            }
-            a->sets[a->nsets++] = argv[++i];
-        } else if (!strcmp(s, "--jobs") && i + 1 < argc) {
-            if (opt_int("report", s, argv[++i], 1, 1024, &a->jobs) != 0)
-                return 2;
-        } else if (!strcmp(s, "--rerun")) {
-            a->rerun = 1;
-        } else if (!strcmp(s, "--no-keyframes")) {
-            a->no_keyframes = 1;
-            a->render = 0;
-        } else if (!strcmp(s, "--partial")) {
-            a->partial = 1;
-        } else if (!strcmp(s, "--no-render")) {
-            a->render = 0;
-        } else if (s[0] == '-') {
-            fprintf(stderr, "rotochute report: unknown option '%s'; expected --out, --figures, "
-                            "--formats, --work, --data, --set, --rerun, --no-render, --no-keyframes, --jobs, "
-                            "--partial\n", s);
-            return 2;
-        } else if (a->ninputs < 64) {
-            a->inputs[a->ninputs++] = s;
-        } else {
-            fprintf(stderr, "rotochute report: '%s': more than 64 inputs; expected at most 64\n", s);
+    const char *v;
+    int c, state = 0;
+    while ((c = opt_next("report", argc, argv, "h", longopts, &state, &v)) != -1) {
+        int r = report_option(c, v, a);
+        if (r)
+            return r;
+    }
+    for (int i = state; i < argc; i++) {
+        if (a->ninputs >= 64) {
+            fprintf(stderr, "rotochute report: '%s': more than 64 inputs; expected at most 64\n", argv[i]);
             return 2;
         }
+        a->inputs[a->ninputs++] = argv[i];
     }
     if (!a->out) {
         fprintf(stderr, "rotochute report: --out FILE.pdf is required\n");
@@ -405,6 +431,41 @@ static int find_study(const char *data, const char *prefix, char *name, size_t c
     return 1;
 }
 
+/* `rotochute sweep STUDY --out OUTDIR --jobs JOBS` through the studies
+ * library (the same cache under OUTDIR/cache): 0, or the sweep's exit
+ * status (2 bad study, 1 runtime failure) after one message. */
+static int sweep_study(const char *study, const char *outdir, int jobs)
+{
+    rc_error err = {0};
+    rc_study *st = rc_study_load(study, &err);
+    if (!st) {
+        fprintf(stderr, "rotochute report: %s\n", err.msg);
+        return 2;
+    }
+    rc_sweep_options o = {.jobs = jobs, .out_dir = outdir, .use_cache = 1};
+    int rc = rc_sweep_run(st, &o, &err);
+    if (rc != RC_OK)
+        fprintf(stderr, "rotochute report: sweep: %s\n", err.msg);
+    rc_study_free(st);
+    return rc == RC_OK ? 0 : rc == RC_ERR_INPUT ? 2 : 1;
+}
+
+/* `rotochute validate --out VDIR --scenes SDIR` through the calibration
+ * library: 0 with VDIR/validation.csv written, else non-zero after one
+ * message (a quantity outside its tolerance still writes the table). */
+static int validate_into(const char *sdir, const char *vdir, const char *vcsv)
+{
+    rc_calib_table t = {0};
+    rc_error err = {0};
+    int rc = rc_calib_validate(sdir, getenv("ROTOCHUTE_ASSETS"), vdir, &t, &err);
+    if (rc == 0)
+        rc = rc_calib_table_write_csv(&t, vcsv, &err);
+    if (rc)
+        fprintf(stderr, "rotochute report: validate: %s\n", err.msg);
+    rc_calib_table_free(&t);
+    return rc;
+}
+
 static int ensure_study(const report_args *a, const char *data, const char *prefix, char *results,
                         size_t cap, char *outdir, size_t ocap, char *notes, size_t ncap)
 {
@@ -420,13 +481,12 @@ static int ensure_study(const report_args *a, const char *data, const char *pref
     pjoin(results, cap, outdir, "results.csv");
     if (is_file(results))
         return 0;
-    char study[PATHMAX], jobs[32];
+    char study[PATHMAX];
     pfmt(study, sizeof study, "%s/scenes/studies/%s.yaml", data, name);
-    pfmt(jobs, sizeof jobs, "%d", a->jobs > 0 ? a->jobs : 2);
-    char *argv[] = {"sweep", study, "--out", outdir, "--jobs", jobs, NULL};
-    fprintf(stderr, "rotochute report: %s missing; running rotochute sweep %s --out %s --jobs %s\n",
+    int jobs = a->jobs > 0 ? a->jobs : 2;
+    fprintf(stderr, "rotochute report: %s missing; running rotochute sweep %s --out %s --jobs %d\n",
             results, study, outdir, jobs);
-    int rc = cmd_sweep(6, argv);
+    int rc = sweep_study(study, outdir, jobs);
     if (rc != 0 || !is_file(results)) {
         fprintf(stderr, "rotochute report: %s: missing and the sweep failed (status %d); run "
                         "`rotochute sweep %s --out %s` and retry\n", results, rc, study, outdir);
@@ -545,12 +605,12 @@ static int paper_mode(const report_args *a, const rp_options *base)
         ensure_keyframes(a, dirs[k], kd);
         dirp[k] = dirs[k];
     }
-    char res[5][PATHMAX], outd[5][PATHMAX];
+    char res[6][PATHMAX], outd[6][PATHMAX];
     /* the papers' studies by name: scenes/studies also holds variants of them
      * (c2_uncertainty, c5_breakeven_kt98, ...) that sort before some */
-    static const char *const prefixes[5] = {"c2_battery_im", "c3_mass", "c4_pulse", "c5_wind",
-                                            "c7_altitude"};
-    for (int k = 0; k < 5; k++) {
+    static const char *const prefixes[6] = {"c2_battery_im", "c3_mass", "c4_pulse", "c5_wind",
+                                            "c7_altitude", "c2_uncertainty"};
+    for (int k = 0; k < 6; k++) {
         int rc = ensure_study(a, data, prefixes[k], res[k], sizeof res[k], outd[k], sizeof outd[k], notes,
                               sizeof notes);
         if (rc)
@@ -574,11 +634,9 @@ static int paper_mode(const report_args *a, const rp_options *base)
     if (!is_file(vcsv)) {
         char sdir[PATHMAX];
         pfmt(sdir, sizeof sdir, "%s/scenes", data);
-        char *argv[] = {"validate", "--out", vdir, "--scenes", sdir, NULL};
         fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir,
                 sdir);
-        int rc = cmd_validate(5, argv);
-        /* validate exits 1 when a quantity fails: the table is still written */
+        int rc = validate_into(sdir, vdir, vcsv);
         if (!is_file(vcsv)) {
             fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` "
                             "failed (status %d); run it and retry\n", vcsv, vdir, rc);
@@ -605,6 +663,10 @@ static int paper_mode(const report_args *a, const rp_options *base)
     in.c5_ellipses = ell[0] ? ell : NULL;
     in.c5_breakeven = be[0] && is_file(be) ? be : NULL;
     in.validation_csv = is_file(vcsv) ? vcsv : NULL;
+    char unc[PATHMAX] = ""; /* the C2 uncertainty band */
+    if (res[5][0])
+        pjoin(unc, sizeof unc, outd[5], "derived.csv");
+    in.c2_uncertainty = unc[0] && is_file(unc) ? unc : NULL;
     rp_options opt = *base;
     opt.notes = notes;
     rp_error err;
@@ -621,12 +683,12 @@ static int paper_mode(const report_args *a, const rp_options *base)
 
 int cmd_report(int argc, char **argv)
 {
+    char cmdline[1024]; /* as typed: the parse below reorders argv */
+    command_line(argc, argv, cmdline, sizeof cmdline);
     report_args a;
     int rc = parse_args(argc, argv, &a);
     if (rc)
         return rc < 0 ? 0 : rc;
-    char cmdline[1024];
-    command_line(argc, argv, cmdline, sizeof cmdline);
     rp_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_pdf = a.out;
@@ -639,6 +701,15 @@ int cmd_report(int argc, char **argv)
     build_and_machine(build, sizeof build, machine, sizeof machine);
     opt.build = build;
     opt.machine = machine;
+    /* reproducible builds: the PDF's dates and the title page from
+     * SOURCE_DATE_EPOCH (the reports library reads no environment) */
+    const char *sde = getenv("SOURCE_DATE_EPOCH");
+    char *sde_end = NULL;
+    long long sde_v = sde && *sde ? strtoll(sde, &sde_end, 10) : -1;
+    if (sde_end && !*sde_end && sde_v >= 0) {
+        opt.fixed_time = 1;
+        opt.time_s = sde_v;
+    }
     char e[1024];
     /* one report at a time in a work folder: a second one waits, then
      * finds the runs cached, and both write the same bytes */
@@ -650,6 +721,7 @@ int cmd_report(int argc, char **argv)
         return 1;
     }
     rc = a.paper ? paper_mode(&a, &opt) : scenes_mode(&a, &opt);
+    rc_studies_finalize(); /* after the last sweep (MPI, when one ran under mpirun) */
     close(lock);
     return rc;
 }

@@ -1,6 +1,6 @@
 # librc_studies: study files, the sweep runner and the trajectory shaping
 # (docs/studies.md), on the optimisers and fits of rc_numerics.
-add_library(rc_studies STATIC study.c sweep.c sweep_cache.c sweep_write.c breakeven.c sweep_mpi.c
+add_library(rc_studies STATIC study.c sweep.c sweep_cache.c sweep_write.c breakeven.c sweep_mpi.c sweep_order.c
             shape.c settle_share.c)
 target_include_directories(rc_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_studies PRIVATE ${RC_WARNINGS})
