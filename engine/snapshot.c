@@ -125,8 +125,8 @@ static uint64_t get_u64(const unsigned char *p)
 static unsigned char *put_fields(unsigned char *p, const void *base, const fdesc *d, size_t nd)
 {
     for (size_t i = 0; i < nd; i++) {
-        const unsigned char *s = (const unsigned char *)base + d[i].off;
         int pad = d[i].off == NO_MEMBER;
+        const unsigned char *s = (const unsigned char *)base + (pad ? 0 : d[i].off);
         for (size_t k = 0; k < d[i].n; k++) {
             if (d[i].type == T_F64) {
                 uint64_t v = 0;
@@ -156,8 +156,8 @@ static const unsigned char *get_fields(const unsigned char *p, void *base, const
                                        size_t nd)
 {
     for (size_t i = 0; i < nd; i++) {
-        unsigned char *s = (unsigned char *)base + d[i].off;
         int pad = d[i].off == NO_MEMBER;
+        unsigned char *s = (unsigned char *)base + (pad ? 0 : d[i].off);
         for (size_t k = 0; k < d[i].n; k++) {
             if (d[i].type == T_F64) {
                 uint64_t v = get_u64(p);
@@ -184,9 +184,13 @@ static const unsigned char *get_fields(const unsigned char *p, void *base, const
  * host is little-endian and the structs lay their fields out as the file
  * does (checked here at compile time: each field at the offset the table
  * gives it); elsewhere they go through put_fields / get_fields. */
+#if defined(__FLOAT_WORD_ORDER__)
+#define FLOATS_LIKE_INTS (__FLOAT_WORD_ORDER__ == __BYTE_ORDER__)
+#else
+#define FLOATS_LIKE_INTS 1 /* clang defines no __FLOAT_WORD_ORDER__: the same order */
+#endif
 #if !defined(RC_SNAP_PORTABLE) && defined(__BYTE_ORDER__) && \
-    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && \
-    __FLOAT_WORD_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && FLOATS_LIKE_INTS
 #define COPY_WHOLE 1
 #define SAME_OFFSET(S, W, T, m, n)                                                               \
     _Static_assert(offsetof(S, m) == offsetof(struct W, m), #S "." #m ": not where the file has it");
