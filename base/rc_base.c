@@ -103,6 +103,8 @@ struct rc_out {
     char *path, *tmp;
     int fd, flags, slot;
     int err_no;    /* first write error (errno), kept for the message */
+    int synced;    /* rc_out_sync done: fp and fd closed, only the rename left
+                    * (1), or failed (-1) */
     FILE *fp;
 };
 
@@ -250,8 +252,15 @@ void rc_out_abort(rc_out *o)
     out_free(o);
 }
 
-int rc_out_commit(rc_out *o, char *err, size_t errlen)
+int rc_out_sync(rc_out *o, char *err, size_t errlen)
 {
+    if (o->synced > 0)
+        return 0;
+    if (o->synced < 0) { /* failed before: closed already */
+        set_err(err, errlen, "%s: cannot write: %s", o->path, strerror(EIO));
+        errno = EIO;
+        return -1;
+    }
     const char *what = "cannot write";
     int e = 0;
     if (fflush(o->fp) != 0 || ferror(o->fp))
@@ -269,31 +278,111 @@ int rc_out_commit(rc_out *o, char *err, size_t errlen)
         what = "cannot close";
     }
     o->fd = -1;
-    if (!e && rename(o->tmp, o->path) != 0) {
-        e = errno;
-        what = "cannot rename into place";
-    }
     if (e) {
         set_err(err, errlen, "%s: %s: %s", o->path, what, strerror(e));
-        unlink(o->tmp);
-        out_free(o);
+        o->synced = -1;
         errno = e;
         return -1;
     }
-    if (!(o->flags & RC_OUT_NOSYNC)) {
-        /* the rename itself durable: sync the folder (not every file system
-         * can, which is not an error of ours) */
-        char dir[RC_PATH_MAX];
-        dir_of(o->path, dir, sizeof dir);
-        int dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-        if (dfd >= 0) {
-            (void)fsync(dfd);
-            close(dfd);
-        }
-    }
-    out_free(o);
+    o->synced = 1;
     return 0;
 }
+
+/* The folder of PATH synced, so that its renames are durable (not every
+ * file system can, which is not an error of ours). */
+static void sync_dir_of(const char *path)
+{
+    char dir[RC_PATH_MAX];
+    dir_of(path, dir, sizeof dir);
+    int dfd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+        (void)fsync(dfd);
+        close(dfd);
+    }
+}
+
+void rc_out_writeback(rc_out *o)
+{
+    if (!o || o->synced || (o->flags & RC_OUT_NOSYNC))
+        return;
+    if (fflush(o->fp) == 0) /* a failure: kept for rc_out_sync */
+        (void)sync_file_range(o->fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+}
+
+/* The file under PATH's final name, held open (or -1) so that the rename
+ * over it does not free its blocks: closed once the set is committed, it
+ * is freed then, outside the set's syncs (on a file system mounted with
+ * discard, the journal commit that frees 5 MB waits for the discard). */
+static int hold_old(const char *path)
+{
+    int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    struct stat st;
+    if (fd >= 0 && (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))) {
+        close(fd);
+        fd = -1;
+    }
+    return fd;
+}
+
+static int rename_into_place(rc_out *o, char *err, size_t errlen)
+{
+    if (rename(o->tmp, o->path) == 0)
+        return 0;
+    int e = errno;
+    set_err(err, errlen, "%s: cannot rename into place: %s", o->path, strerror(e));
+    errno = e;
+    return -1;
+}
+
+enum { SET_MAX = 16 };
+
+int rc_out_commit_set(rc_out *const *o, int n, rc_out *marker, char *err, size_t errlen)
+{
+    rc_out *all[SET_MAX + 1];
+    int old[SET_MAX + 1], m = 0, bad = -1, sync = 0, e = 0;
+    for (int i = 0; i < n; i++)
+        all[m < SET_MAX ? m++ : m - 1] = o[i];
+    if (marker)
+        all[m++] = marker;
+    if (n > SET_MAX) { /* a caller's bug: refused whole */
+        for (int i = 0; i < n; i++)
+            rc_out_abort(o[i]);
+        rc_out_abort(marker);
+        set_err(err, errlen, "%d files in one set, at most %d", n, SET_MAX);
+        errno = EINVAL;
+        return -1;
+    }
+    for (int i = 0; i < m; i++)
+        rc_out_writeback(all[i]);
+    for (int i = 0; i < m && bad < 0; i++)
+        if (rc_out_sync(all[i], err, errlen) != 0)
+            bad = 0, e = errno; /* nothing renamed */
+    for (int i = 0; i < m; i++) {
+        old[i] = bad < 0 ? hold_old(all[i]->path) : -1;
+        sync |= !(all[i]->flags & RC_OUT_NOSYNC);
+    }
+    /* the files, then (once their renames are durable) the marker */
+    for (int i = 0; i < m && bad < 0; i++) {
+        if (marker && i == m - 1 && sync)
+            sync_dir_of(all[0]->path);
+        if (rename_into_place(all[i], err, errlen) != 0)
+            bad = i, e = errno;
+    }
+    if (sync && bad != 0 && m > 0)
+        sync_dir_of(all[0]->path); /* the renames that were done, even on a failure */
+    for (int i = 0; i < m; i++) {
+        if (bad >= 0 && i >= bad)
+            rc_out_abort(all[i]);
+        else
+            out_free(all[i]);
+        if (old[i] >= 0)
+            close(old[i]);
+    }
+    errno = e;
+    return bad < 0 ? 0 : -1;
+}
+
+int rc_out_commit(rc_out *o, char *err, size_t errlen) { return rc_out_commit_set(&o, 1, NULL, err, errlen); }
 
 int rc_out_write_file(const char *path, const void *data, size_t n, int flags, char *err,
                       size_t errlen)

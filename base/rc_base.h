@@ -40,6 +40,28 @@ int rc_out_errno(const rc_out *o);
 /* Flush, fsync, close and rename into place (then fsync the folder). Frees
  * O. Returns 0, or -1 with err set and the temporary removed. */
 int rc_out_commit(rc_out *o, char *err, size_t errlen);
+/* The first half of rc_out_commit, on any one thread: flush, check every
+ * write, fsync and close the temporary, which keeps its temporary name.
+ * Done once (again: 0). Returns 0, or -1 with err set; either way O is then
+ * for rc_out_commit(_group) or rc_out_abort. */
+int rc_out_sync(rc_out *o, char *err, size_t errlen);
+/* Starts writing the temporary's bytes to the disk without waiting (Linux's
+ * sync_file_range; a hint with no error of its own: rc_out_sync checks), so
+ * that syncs which follow find the blocks allocated and in flight and share
+ * one journal commit. Any one thread; not after rc_out_sync (then nothing). */
+void rc_out_writeback(rc_out *o);
+/* Commits the N outputs O[0..n) of one folder as a set, then MARKER (NULL:
+ * none), the file whose name says the set is complete: every temporary is
+ * synced (rc_out_sync, unless done already, perhaps by another thread side
+ * by side), then the N renamed into place and the folder synced, and only
+ * then MARKER renamed and the folder synced again (rc_out_writeback of all
+ * first, so that their syncs share the journal's commits). So N + 1 files cost
+ * their file syncs, which share the journal commits, and two folder syncs,
+ * and the marker never names a file before the set is durable. At most 16
+ * files. Frees them all. Returns 0, or -1 with err set: when a sync fails
+ * nothing is renamed; when a rename fails, the files from that one on (and
+ * the marker) are not renamed. The temporaries not renamed are removed. */
+int rc_out_commit_set(rc_out *const *o, int n, rc_out *marker, char *err, size_t errlen);
 /* Removes the temporary and frees O (NULL is fine). */
 void rc_out_abort(rc_out *o);
 /* 1 when a temporary of PATH (PATH.*.part) is there: for the tests. */

@@ -93,6 +93,78 @@ static void test_commit_and_abort(void **state)
     assert_string_equal(slurp(path), "x");
 }
 
+/* Three outputs a, b and the marker m committed as a set over old copies. */
+static int set_of_three(const char *word, int fail_b, int folder_b, char *err, size_t errlen)
+{
+    char path[3][600];
+    rc_out *o[3];
+    const char *names[3] = {"a", "b", "m"};
+    for (int i = 0; i < 3; i++) {
+        snprintf(path[i], sizeof path[i], "%s/%s", dir, names[i]);
+        o[i] = rc_out_open(path[i], 0, err, errlen);
+        assert_non_null(o[i]);
+        fprintf(rc_out_fp(o[i]), "%s %s", word, names[i]);
+        rc_out_writeback(o[i]);
+    }
+    if (fail_b)
+        rc_out_fail(o[1], ENOSPC);
+    if (folder_b) { /* made after the open: the rename of b fails */
+        unlink(path[1]);
+        assert_int_equal(mkdir(path[1], 0777), 0);
+        char inner[700];
+        snprintf(inner, sizeof inner, "%s/x", path[1]);
+        assert_int_equal(rc_out_write_file(inner, "x", 1, RC_OUT_NOSYNC, err, errlen), 0);
+    }
+    return rc_out_commit_set(o, 2, o[2], err, errlen);
+}
+
+static void test_commit_set(void **state)
+{
+    (void)state;
+    fresh("set");
+    char path[600], err[1024];
+    assert_int_equal(set_of_three("old", 0, 0, err, sizeof err), 0);
+    assert_int_equal(set_of_three("new", 0, 0, err, sizeof err), 0);
+    snprintf(path, sizeof path, "%s/a", dir);
+    assert_string_equal(slurp(path), "new a");
+    snprintf(path, sizeof path, "%s/b", dir);
+    assert_string_equal(slurp(path), "new b");
+    snprintf(path, sizeof path, "%s/m", dir);
+    assert_string_equal(slurp(path), "new m");
+    assert_int_equal(entries(dir), 3);
+    /* one member's write failed: nothing renamed, no temporary left */
+    assert_int_equal(set_of_three("bad", 1, 0, err, sizeof err), -1);
+    assert_non_null(strstr(err, "No space left on device"));
+    snprintf(path, sizeof path, "%s/b", dir);
+    assert_non_null(strstr(err, path));
+    snprintf(path, sizeof path, "%s/a", dir);
+    assert_string_equal(slurp(path), "new a");
+    snprintf(path, sizeof path, "%s/m", dir);
+    assert_string_equal(slurp(path), "new m");
+    assert_int_equal(entries(dir), 3);
+    /* a rename that fails: the files before it are in place, the marker is
+     * not (it never names a set that lacks a file) */
+    snprintf(path, sizeof path, "%s/m", dir);
+    unlink(path); /* withdrawn, as rc_run withdraws summary.json */
+    assert_int_equal(set_of_three("ren", 0, 1, err, sizeof err), -1);
+    assert_non_null(strstr(err, "cannot rename into place"));
+    snprintf(path, sizeof path, "%s/a", dir);
+    assert_string_equal(slurp(path), "ren a");
+    snprintf(path, sizeof path, "%s/m", dir);
+    struct stat st;
+    assert_int_equal(stat(path, &st), -1);
+    assert_int_equal(entries(dir), 2); /* a and the folder b */
+    /* more than 16 files: refused, all removed */
+    rc_out *many[17];
+    for (int i = 0; i < 17; i++) {
+        snprintf(path, sizeof path, "%s/f%d", dir, i);
+        many[i] = rc_out_open(path, 0, err, sizeof err);
+        assert_non_null(many[i]);
+    }
+    assert_int_equal(rc_out_commit_set(many, 17, NULL, err, sizeof err), -1);
+    assert_int_equal(entries(dir), 2);
+}
+
 static void test_open_errors(void **state)
 {
     (void)state;
@@ -270,7 +342,8 @@ static void test_lock_waits(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_commit_and_abort), cmocka_unit_test(test_open_errors),
+        cmocka_unit_test(test_commit_and_abort), cmocka_unit_test(test_commit_set),
+        cmocka_unit_test(test_open_errors),
         cmocka_unit_test(test_planted_symlink),  cmocka_unit_test(test_mkdir_p),
         cmocka_unit_test(test_same_file),        cmocka_unit_test(test_folder_name),
         cmocka_unit_test(test_signal_removes_temporaries), cmocka_unit_test(test_lock_waits),
