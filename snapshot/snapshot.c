@@ -5,6 +5,7 @@
 #include "rc_base.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,6 +14,7 @@
 #include <string.h>
 #include <pthread.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #define TRAILER_BYTES (8 + 8 + 4)
@@ -473,6 +475,7 @@ struct rc_snap_writer {
     wslot *spare[NSLOT];
     int n_spare;
     int threaded, closing;
+    int finish;    /* closing with a commit: the trailer, then the write-back */
     int write_err; /* errno of the first failed write (atomic) */
     pthread_t th;
     pthread_mutex_t mu;
@@ -530,9 +533,40 @@ static void write_block(rc_snap_writer *w, wslot *b)
     write_out(w, b->buf, b->len + 4);
 }
 
+/* The end of a committed stream: the trailer, then the temporary's
+ * write-back started (on the writing thread, while the caller finishes its
+ * other files; the caller's rc_out_sync or rc_out_commit_set syncs it and
+ * reports a failed write). Syncing it here instead made two journal
+ * commits of what is one when the syncs of a set follow the write-backs
+ * of all its files. */
+static void write_end(rc_snap_writer *w)
+{
+    unsigned char t[TRAILER_BYTES];
+    memcpy(t, RC_SNAP_END_MAGIC, 8);
+    put_u64(t + 8, w->n_frames);
+    put_u32(t + 16, crc(0, t, 16));
+    write_out(w, t, sizeof t);
+    rc_out_writeback(w->out);
+}
+
+/* The old stream this one will replace: its cached pages dropped now, while
+ * the simulation runs, rather than when the rename over it frees the file
+ * (the file itself untouched). */
+static void drop_old_pages(const char *path)
+{
+    int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    struct stat st;
+    if (fd < 0)
+        return;
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode))
+        (void)posix_fadvise(fd, 0, 0, POSIX_FADV_DONTNEED);
+    close(fd);
+}
+
 static void *writing_thread(void *arg)
 {
     rc_snap_writer *w = arg;
+    drop_old_pages(rc_out_path(w->out));
     pthread_mutex_lock(&w->mu);
     for (;;) {
         while (w->head == w->tail && !w->closing)
@@ -547,7 +581,10 @@ static void *writing_thread(void *arg)
         w->spare[w->n_spare++] = b;
         pthread_cond_broadcast(&w->cv);
     }
+    int finish = w->finish;
     pthread_mutex_unlock(&w->mu);
+    if (finish)
+        write_end(w);
     return NULL;
 }
 
@@ -573,7 +610,8 @@ static void flush_block(rc_snap_writer *w)
     w->open->frames = 0;
 }
 
-/* Stops the thread once it has written every block handed over. */
+/* Stops the thread once it has written every block handed over (and,
+ * with w->finish, the end). */
 static void stop_thread(rc_snap_writer *w)
 {
     if (!w->threaded)
@@ -683,29 +721,51 @@ int rc_snap_writer_frame(rc_snap_writer *w, const rc_snap_frame *f)
     return __atomic_load_n(&w->write_err, __ATOMIC_ACQUIRE) ? -1 : 0;
 }
 
+void rc_snap_writer_finish(rc_snap_writer *w)
+{
+    if (!w || w->finish || w->why[0])
+        return;
+    flush_block(w);
+    if (!w->threaded) {
+        w->finish = 1;
+        write_end(w);
+        return;
+    }
+    pthread_mutex_lock(&w->mu);
+    w->finish = 1;
+    w->closing = 1;
+    pthread_cond_broadcast(&w->cv);
+    pthread_mutex_unlock(&w->mu);
+}
+
+rc_out *rc_snap_writer_take(rc_snap_writer *w, char *err, size_t errlen)
+{
+    if (!w)
+        return NULL;
+    rc_snap_writer_finish(w);
+    stop_thread(w);
+    rc_out *out = w->out;
+    if (w->why[0]) { /* never a stream that lacks a frame */
+        set_err(err, errlen, "%s: %s", rc_out_path(out), w->why);
+        rc_out_abort(out);
+        out = NULL;
+    }
+    free_writer(w);
+    return out;
+}
+
 int rc_snap_writer_close(rc_snap_writer *w, int commit, char *err, size_t errlen)
 {
-    int rc = 0;
     if (!w)
         return 0;
-    if (commit && !w->why[0])
-        flush_block(w);
-    stop_thread(w);
-    if (commit && w->why[0]) { /* never a stream that lacks a frame */
-        set_err(err, errlen, "%s: %s", rc_out_path(w->out), w->why);
+    if (!commit) {
+        stop_thread(w);
         rc_out_abort(w->out);
-        rc = -1;
-    } else if (commit) {
-        unsigned char t[TRAILER_BYTES];
-        memcpy(t, RC_SNAP_END_MAGIC, 8);
-        put_u64(t + 8, w->n_frames);
-        put_u32(t + 16, crc(0, t, 16));
-        write_out(w, t, sizeof t);
-        rc = rc_out_commit(w->out, err, errlen); /* reports a failed write with its errno */
-    } else
-        rc_out_abort(w->out);
-    free_writer(w);
-    return rc;
+        free_writer(w);
+        return 0;
+    }
+    rc_out *out = rc_snap_writer_take(w, err, errlen);
+    return out ? rc_out_commit(out, err, errlen) : -1;
 }
 
 /* ---- reader ------------------------------------------------------------ */

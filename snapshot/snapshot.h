@@ -115,6 +115,18 @@ rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, c
 int rc_snap_writer_frame(rc_snap_writer *w, const rc_snap_frame *f);
 /* commit != 0: write the trailer and rename into place; 0: delete the part file. */
 int rc_snap_writer_close(rc_snap_writer *w, int commit, char *err, size_t errlen);
+/* rc_snap_writer_close's commit in two halves, for a caller that commits
+ * several files as a set (rc_base.h's rc_out_commit_set):
+ * rc_snap_writer_finish hands the last block, the trailer and the start of
+ * the write-back (rc_out_writeback) to the writer's thread and returns at
+ * once; rc_snap_writer_take waits for them and returns the temporary,
+ * still under its temporary name and not yet synced (rc_out_commit_set
+ * syncs it, and fails with a write's error), or NULL with err set and the
+ * temporary removed when a frame was refused. Take frees W (and finishes
+ * it first when it was not). */
+typedef struct rc_out rc_out;
+void rc_snap_writer_finish(rc_snap_writer *w);
+rc_out *rc_snap_writer_take(rc_snap_writer *w, char *err, size_t errlen);
 
 /* ---- reader ------------------------------------------------------------- */
 typedef struct rc_snap_reader rc_snap_reader;
