@@ -245,32 +245,62 @@ void rc_outputs_hold_step(rc_outputs *o, const rc_model *m, const rc_data *d, lo
     }
 }
 
+/* summary.json's temporary, written (to be synced and renamed by the set). */
+static rc_out *summary_written(const rc_outputs *o, const rc_scene *s, const rc_summary *sum,
+                               char *e2, size_t n)
+{
+    char path[1100];
+    snprintf(path, sizeof path, "%s/summary.json", o->dir);
+    char *json = rc_summary_json(s, sum);
+    rc_out *out = json ? rc_out_open(path, 0, e2, n) : NULL;
+    if (!json)
+        snprintf(e2, n, "%s: out of memory", path);
+    if (out)
+        fwrite(json, 1, strlen(json), rc_out_fp(out)); /* its errors: at the sync */
+    free(json);
+    return out;
+}
+
+/* The files as a set (rc_out_commit_set): the snapshot writer's thread
+ * writes the stream's end and syncs it while this thread writes
+ * summary.json; then history.csv and summary.json are synced, history.csv
+ * and snapshots.rcs renamed into place and the folder synced, and only then
+ * the marker, summary.json, renamed (and the folder synced again): the set
+ * is complete once it carries its name. */
 int rc_outputs_commit(rc_outputs *o, const rc_scene *s, const rc_summary *sum, rc_error *err)
 {
     if (o->dir[0]) {
         char e2[1200];
-        if (o->hist_out) {
-            rc_out *h = o->hist_out;
-            o->hist_out = NULL;
-            o->hist = NULL;
-            if (rc_out_commit(h, e2, sizeof e2))
-                return rc_set_error(err, RC_ERR_RUNTIME, "%s", e2);
-        }
+        rc_out *group[2], *marker;
+        int n = 0;
+        rc_snap_writer_finish(o->snap);
+        o->hist = NULL;
+        if (o->hist_out)
+            group[n++] = o->hist_out;
+        o->hist_out = NULL;
+        marker = summary_written(o, s, sum, e2, sizeof e2);
+        int bad = !marker;
+        if (n)
+            rc_out_writeback(group[0]);
+        rc_out_writeback(marker);
         if (o->snap) {
-            rc_snap_writer *sw = o->snap;
+            char e3[1200];
+            rc_out *snap = rc_snap_writer_take(o->snap, e3, sizeof e3);
             o->snap = NULL;
-            if (rc_snap_writer_close(sw, 1, e2, sizeof e2))
-                return rc_set_error(err, RC_ERR_RUNTIME, "%s", e2);
+            if (snap)
+                group[n++] = snap;
+            else if (!bad) {
+                bad = 1;
+                memcpy(e2, e3, sizeof e2);
+            }
         }
-        /* the marker last: the set is complete once it carries its name */
-        char *json = rc_summary_json(s, sum);
-        char path[1100];
-        snprintf(path, sizeof path, "%s/summary.json", o->dir);
-        if (!json)
-            snprintf(e2, sizeof e2, "%s: out of memory", path);
-        int bad = !json || rc_out_write_file(path, json, strlen(json), 0, e2, sizeof e2);
-        free(json);
-        if (bad)
+        if (bad) {
+            for (int i = 0; i < n; i++)
+                rc_out_abort(group[i]);
+            rc_out_abort(marker);
+            return rc_set_error(err, RC_ERR_RUNTIME, "%s", e2);
+        }
+        if (rc_out_commit_set(group, n, marker, e2, sizeof e2) != 0)
             return rc_set_error(err, RC_ERR_RUNTIME, "%s", e2);
     }
     free(o->sc);

@@ -96,7 +96,18 @@ expect 1 "cannot sync: Input/output error" "render with a failing fsync"
 [ ! -e "$W/s.mp4" ] || fail "s.mp4 left after a failed fsync"
 st=$(status env LD_PRELOAD="$SHIM" RC_FAULT_FSYNC=1 "$RC" run "$S" --out "$W/srun")
 expect 1 "cannot sync" "run with a failing fsync"
-[ ! -e "$W/srun/summary.json" ] || fail "summary.json after a failed fsync"
+for f in summary.json history.csv snapshots.rcs; do
+  [ ! -e "$W/srun/$f" ] || fail "$f after a failed fsync"
+done
+# over a complete folder: the files are committed as a set (rc_out_commit_set),
+# so a failing sync renames none of them; the old ones stay, the marker goes
+"$RC" run "$S" --out "$W/srun2" >/dev/null 2>&1 || fail "run for the failing-fsync case"
+cp "$W/srun2/history.csv" "$W/srun2.h" && cp "$W/srun2/snapshots.rcs" "$W/srun2.s"
+st=$(status env LD_PRELOAD="$SHIM" RC_FAULT_FSYNC=1 "$RC" run "$S" --set sim.t_end_s=8 --out "$W/srun2")
+expect 1 "cannot sync" "run over a complete folder with a failing fsync"
+[ ! -e "$W/srun2/summary.json" ] || fail "summary.json kept after a failed fsync"
+cmp -s "$W/srun2/history.csv" "$W/srun2.h" || fail "history.csv replaced although a sync failed"
+cmp -s "$W/srun2/snapshots.rcs" "$W/srun2.s" || fail "snapshots.rcs replaced although a sync failed"
 no_parts "$W"
 
 # a real full file system, when this machine lets us mount one
