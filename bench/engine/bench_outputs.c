@@ -6,7 +6,8 @@
  * number formatting of history.csv alone (rc_fmt_g9 against snprintf
  * "%.9g" on the values of the hop's rows); then the commit floor: each
  * file's bytes written again through rc_out (write, fsync, rename, folder
- * fsync) without any formatting, what the file system alone costs. Each
+ * fsync) without any formatting, what the file system alone costs, and the
+ * three committed as one set, as rc_run does (rc_out_commit_set). Each
  * configuration also shows the CPU time of the simulating thread (cpu_ms):
  * the writer thread's work and the disk waits are not in it.
  * Medians and ranges.
@@ -35,42 +36,89 @@ static double thread_cpu(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The whole of PATH (NULL when it cannot be read). */
+static char *slurp(const char *path, size_t *n)
+{
+    FILE *in = fopen(path, "rb");
+    char *data = NULL;
+    *n = 0;
+    if (in && fseek(in, 0, SEEK_END) == 0) {
+        long len = ftell(in);
+        data = len > 0 ? malloc((size_t)len) : NULL;
+        rewind(in);
+        *n = data && fread(data, 1, (size_t)len, in) == (size_t)len ? (size_t)len : 0;
+    }
+    if (in)
+        fclose(in);
+    if (!*n) {
+        free(data);
+        data = NULL;
+    }
+    return data;
+}
+
+/* The three files' bytes committed as rc_run commits them, a set
+ * (rc_out_commit_set: write-back started for all, their syncs, the two
+ * renames, a folder sync, the marker's rename, a folder sync), over the
+ * old copies. Returns the seconds, or -1. */
+static double commit_set_once(const char *out, const char *const files[3], char *const data[3],
+                              const size_t n[3])
+{
+    rc_out *o[3];
+    char path[1200], e2[1300];
+    double t0 = bench_now();
+    for (int i = 0; i < 3; i++) {
+        snprintf(path, sizeof path, "%s/floor.%s", out, files[i]);
+        o[i] = rc_out_open(path, 0, e2, sizeof e2);
+        if (!o[i])
+            return -1;
+        fwrite(data[i], 1, n[i], rc_out_fp(o[i]));
+        rc_out_writeback(o[i]);
+    }
+    return rc_out_commit_set(o, 2, o[2], e2, sizeof e2) ? -1 : bench_now() - t0;
+}
+
 /* The floor the file system sets: each file's bytes written again through
- * rc_out (write, fsync, rename over the old copy, fsync of the folder), as
- * rc_run commits them, with no formatting at all. */
+ * rc_out (write, fsync, rename over the old copy, fsync of the folder), one
+ * file after the other, with no formatting at all; then the three as the
+ * set rc_run commits. */
 static void commit_floor(const char *out, const char *const files[3])
 {
-    char path[1100];
+    char path[1100], copy[1200], e2[1300];
+    char *data[3];
+    size_t n[3];
     printf("%-18s %9s %9s %9s %9s   (write + fsync + rename + folder fsync, 5 runs)\n", "commit floor",
            "median_ms", "min_ms", "max_ms", "bytes");
+    int ok = 1;
     for (int i = 0; i < 3; i++) {
         snprintf(path, sizeof path, "%s/%s", out, files[i]);
-        FILE *in = fopen(path, "rb");
-        size_t n = 0;
-        char *data = NULL;
-        if (in && fseek(in, 0, SEEK_END) == 0) {
-            long len = ftell(in);
-            data = len > 0 ? malloc((size_t)len) : NULL;
-            rewind(in);
-            n = data && fread(data, 1, (size_t)len, in) == (size_t)len ? (size_t)len : 0;
-        }
-        if (in)
-            fclose(in);
-        char copy[1200], e2[1300];
+        data[i] = slurp(path, &n[i]);
         snprintf(copy, sizeof copy, "%s/floor.%s", out, files[i]);
         double tw[5];
-        int ok = n > 0 && rc_out_write_file(copy, data, n, 0, e2, sizeof e2) == 0; /* the old copy */
-        for (int r = 0; ok && r < 5; r++) {
+        int fok = data[i] && rc_out_write_file(copy, data[i], n[i], 0, e2, sizeof e2) == 0; /* the old copy */
+        for (int r = 0; fok && r < 5; r++) {
             double t0 = bench_now();
-            ok = rc_out_write_file(copy, data, n, 0, e2, sizeof e2) == 0;
+            fok = rc_out_write_file(copy, data[i], n[i], 0, e2, sizeof e2) == 0;
             tw[r] = bench_now() - t0;
         }
-        if (ok) {
+        if (fok) {
             double med = bench_median(tw, 5);
-            printf("%-18s %9.2f %9.2f %9.2f %9zu\n", files[i], med * 1e3, tw[0] * 1e3, tw[4] * 1e3, n);
+            printf("%-18s %9.2f %9.2f %9.2f %9zu\n", files[i], med * 1e3, tw[0] * 1e3, tw[4] * 1e3, n[i]);
         }
+        ok &= fok;
+    }
+    double ts[5];
+    for (int r = 0; ok && r < 5; r++)
+        ok = (ts[r] = commit_set_once(out, files, data, n)) >= 0;
+    if (ok) {
+        double med = bench_median(ts, 5);
+        printf("%-18s %9.2f %9.2f %9.2f   (the three as one set: 3 file syncs sharing commits, 2 folder syncs)\n",
+               "as a set", med * 1e3, ts[0] * 1e3, ts[4] * 1e3);
+    }
+    for (int i = 0; i < 3; i++) {
+        snprintf(copy, sizeof copy, "%s/floor.%s", out, files[i]);
         remove(copy);
-        free(data);
+        free(data[i]);
     }
 }
 
