@@ -9,7 +9,7 @@ find_package(Threads REQUIRED)
 add_library(rc_render STATIC
   rr_gl.c rr_math.c rr_mesh.c rr_shaders.c rr_shadow.c rr_markers.c rr_scene_setup.c rr_track.c rr_timemap.c rr_camera.c rr_scene.c rr_hud.c rr_fxaa.c rr_yuv.c
   rr_encoder.c rr_gif.c rr_png.c rr_render.c)
-rc_public_headers(rc_render rc_render.h rr_encoder.h)
+rc_public_headers(rc_render rc_render.h rr_encoder.h rc_render_process.h)
 target_compile_options(rc_render PRIVATE ${RC_WARNINGS})
 # the CPU anti-aliasing filter runs over every pixel of every frame
 set_source_files_properties(rr_fxaa.c rr_yuv.c PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
