@@ -401,7 +401,7 @@ static void main_hud(cairo_t *cr, int w, int h, int nviews, const rr_hud_info *h
     snprintf(R[nr++], 64, "power  %6.1f W", hi->power_W);
     snprintf(R[nr++], 64, "charge %6.3f mAh", hi->charge_mAh);
     snprintf(R[nr++], 64, "pitch  %6.1f deg", hi->pitch_deg);
-    snprintf(R[nr++], 64, "ground %d stick %d slip", hi->n_stick, hi->n_slip);
+    snprintf(R[nr++], 64, "stick  %d  slip %d", hi->n_stick, hi->n_slip);
     if (hi->wind_mps > 0.01)
         snprintf(R[nr++], 64, "wind   %6.2f m/s", hi->wind_mps);
     cairo_set_font_size(cr, fs);
@@ -439,7 +439,7 @@ static void main_hud(cairo_t *cr, int w, int h, int nviews, const rr_hud_info *h
                  hi->t_s, fb, hi->phase ? hi->phase : "-", hi->altitude_m, hi->vz_mps,
                  hi->range_m);
         snprintf(r2, sizeof r2, "rotor %.0f r/min %s | thrust %.2f N | power %.1f W | charge "
-                 "%.3f mAh | pitch %.1f deg | ground %d stick %d slip",
+                 "%.3f mAh | pitch %.1f deg | stick %d  slip %d",
                  hi->rotor_rpm, hi->powered ? "on" : "off", hi->thrust_N, hi->power_W,
                  hi->charge_mAh, hi->pitch_deg, hi->n_stick, hi->n_slip);
         /* shrink to fit the width */

@@ -239,6 +239,25 @@ static int inset_for(const rr_view *v, rr_view *in)
     return 1;
 }
 
+/* Camera cam's view v (viewport set) of the sampled and prepared frame at
+ * time t, with the side view's inset close-up; the vehicle's box and the
+ * inset for the HUD into hv. */
+static void draw_view(job *j, rr_view *v, rr_cam_kind cam, double t, rr_hud_view *hv)
+{
+    rr_cam_setup(v, cam, j->tr, j->f.cg_m, t);
+    rr_scene_draw_view(j->sc, &j->f, v);
+    rr_scene_vehicle_rect(j->sc, &j->f, v, hv->vehicle);
+    rr_view in;
+    if (inset_for(v, &in)) {
+        rr_cam_closeup(&in, j->tr, j->f.cg_m);
+        rr_scene_draw_view(j->sc, &j->f, &in);
+        hv->inset[0] = in.x;
+        hv->inset[1] = in.y;
+        hv->inset[2] = in.w;
+        hv->inset[3] = in.h;
+    }
+}
+
 /* Renders the picture at snapshot time t into the scene's buffer (frame i of
  * the video, or UINT64_MAX for a still). */
 static int render_at(job *j, double t, uint64_t i, uint8_t **px, int *stride, char *err,
@@ -253,20 +272,8 @@ static int render_at(job *j, double t, uint64_t i, uint8_t **px, int *stride, ch
     int ss = o->supersample > 1 ? o->supersample : 1;
     layout(o->n_cameras, ss * o->width, ss * o->height, o->hud, views);
     rr_scene_prepare(j->sc, &j->f);
-    for (int k = 0; k < o->n_cameras; k++) {
-        rr_cam_setup(&views[k], (rr_cam_kind)o->cameras[k], j->tr, j->f.cg_m, t);
-        rr_scene_draw_view(j->sc, &j->f, &views[k]);
-        rr_scene_vehicle_rect(j->sc, &j->f, &views[k], hv[k].vehicle);
-        rr_view in;
-        if (inset_for(&views[k], &in)) {
-            rr_cam_closeup(&in, j->tr, j->f.cg_m);
-            rr_scene_draw_view(j->sc, &j->f, &in);
-            hv[k].inset[0] = in.x;
-            hv[k].inset[1] = in.y;
-            hv[k].inset[2] = in.w;
-            hv[k].inset[3] = in.h;
-        }
-    }
+    for (int k = 0; k < o->n_cameras; k++)
+        draw_view(j, &views[k], (rr_cam_kind)o->cameras[k], t, &hv[k]);
     *px = rr_scene_finish(j->sc, stride);
     if (ss > 1) {
         downsample(*px, *stride, ss, j->ss_buf, o->width, o->height);
@@ -297,27 +304,38 @@ static int render_at(job *j, double t, uint64_t i, uint8_t **px, int *stride, ch
     return 0;
 }
 
+/* Launch, apex, touchdown and rest in a 2x2 sheet from the first camera,
+ * with the side view's inset close-up (so the vehicle shows in a wide
+ * frame, e.g. a 39 m climb); captions give the time and, once the motor
+ * runs, the time from power-on. */
 static int contact_sheet(job *j, char *err, size_t errlen)
 {
     const rc_render_opts *o = j->o;
-    const double times[4] = {j->tr->t_launch, j->tr->t_apex, j->tr->t_touchdown, j->tr->t_rest};
+    const rr_track *tr = j->tr;
+    const double times[4] = {tr->t_launch, tr->t_apex, tr->t_touchdown, tr->t_rest};
     const char *names[4] = {"launch", "apex", "touchdown", "rest"};
     rr_view v[4];
+    rr_hud_view hv[4];
+    memset(hv, 0, sizeof hv);
     layout(4, o->width, o->height, 0, v);
     rr_cam_kind cam = (rr_cam_kind)o->cameras[0];
     for (int k = 0; k < 4; k++) {
         if (rc_snap_reader_sample(j->rd, times[k], &j->f, err, errlen) != 0)
             return 2;
         rr_scene_prepare(j->sc, &j->f);
-        rr_cam_setup(&v[k], cam, j->tr, j->f.cg_m, times[k]);
-        rr_scene_draw_view(j->sc, &j->f, &v[k]);
+        draw_view(j, &v[k], cam, times[k], &hv[k]);
     }
     int stride;
     uint8_t *px = rr_scene_finish(j->sc, &stride);
-    rr_hud_draw(px, o->width, o->height, stride, NULL, v, NULL, 4, j->tr, j->h, NULL, 0, NULL);
+    rr_hud_draw(px, o->width, o->height, stride, NULL, v, hv, 4, tr, j->h, NULL, 0, NULL);
     for (int k = 0; k < 4; k++) {
-        char cap[128];
-        snprintf(cap, sizeof cap, "%s  t = %.3f s  (%s)", names[k], times[k], j->h->scene_name);
+        char cap[160];
+        if (tr->t_power >= 0)
+            snprintf(cap, sizeof cap, "%s  %.3f s, power-on %+.3f s", names[k], times[k],
+                     times[k] - tr->t_power);
+        else
+            snprintf(cap, sizeof cap, "%s  t = %.3f s  (%s)", names[k], times[k],
+                     j->h->scene_name);
         rr_hud_caption(px, o->width, o->height, stride, v[k].x, v[k].y, v[k].w, v[k].h, cap);
     }
     return rr_png_write(o->contact_sheet, px, o->width, o->height, stride, err, errlen) ? 1 : 0;

@@ -33,8 +33,10 @@ static int scan_run(rc_snap_reader *r, rr_track *tr, uint64_t step, uint64_t *i_
         }
         if (i % step == 0 && i / step < tr->n)
             memcpy(tr->pos + 3 * (i / step), f.cg_m, 3 * sizeof(double));
-        if ((f.flags & RC_SNAP_POWERED) && *i_pow == UINT64_MAX)
+        if ((f.flags & RC_SNAP_POWERED) && *i_pow == UINT64_MAX) {
             *i_pow = i;
+            tr->t_power = f.t_s;
+        }
         if (-f.cg_m[2] > best_alt) {
             best_alt = -f.cg_m[2];
             *i_apex = i;
@@ -160,7 +162,7 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
     tr->smooth = calloc(3 * tr->n, sizeof(double));
     if (!tr->pos || !tr->smooth)
         goto oom;
-    tr->t_launch = tr->t_apex = tr->t_touchdown = tr->t_rest = -1;
+    tr->t_launch = tr->t_apex = tr->t_touchdown = tr->t_rest = tr->t_power = -1;
     uint64_t i_pow, i_apex;
     if (scan_run(r, tr, step, &i_pow, &i_apex, err, errlen) != 0)
         goto fail;

@@ -18,6 +18,7 @@ typedef struct rr_track {
     double launch_xyz[3];
     /* key moments (s): launch, apex, touchdown, rest; -1 if absent */
     double t_launch, t_apex, t_touchdown, t_rest;
+    double t_power; /* the first powered snapshot (s); -1 if the motor never runs */
     double touchdown_xyz[3];
     int has_touchdown;
 } rr_track;
