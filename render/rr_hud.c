@@ -268,6 +268,14 @@ static void side_rulers(cairo_t *cr, const rr_view *v, const rr_track *tr, doubl
     while (rs * ppm_x < 5.5 * fs && rs < 100)
         rs = nice_step(rs * 2.01, 1);
     double top = ceil(apex / as) * as, rend = ceil(range / rs) * rs;
+    /* a top tick far above the view (a tall hop framed with little room)
+     * would take the whole ruler out: end it at the highest tick in view */
+    for (double px_, py_; top > as;) {
+        const double pt[3] = {xr, yc, -top};
+        if (project(v, pt, &px_, &py_))
+            break;
+        top -= as;
+    }
     const double pa[3] = {xr, yc, 0}, pb[3] = {xr, yc, -top};
     cairo_set_line_width(cr, fmax(1.0, fs / 8));
     if (project(v, pa, &a[0], &a[1]) && project(v, pb, &b[0], &b[1])) {
