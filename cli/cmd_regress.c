@@ -103,6 +103,10 @@ int cmd_regress(int argc, char **argv)
     }
     char err[1024] = "";
     o.assets_dir = getenv("ROTOCHUTE_ASSETS"); /* the library reads no environment */
+    const char *sde = getenv("SOURCE_DATE_EPOCH"); /* reproducible summary.pdf dates */
+    char *sde_end = NULL;
+    long long sde_v = sde && *sde ? strtoll(sde, &sde_end, 10) : -1;
+    o.time_s = sde_end && !*sde_end && sde_v >= 0 ? sde_v : -1;
     int rc = rg_suite_run(&o, err, sizeof err);
     if (err[0])
         fprintf(stderr, "rotochute regress: %s\n", err);

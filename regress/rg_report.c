@@ -259,8 +259,8 @@ int rg_plot_traces(const char *png, const rg_golden *g, const rc_trace_row *rows
 }
 
 /* ---- PDF ------------------------------------------------------------------ */
-int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, int *pages,
-                 char *err, size_t errlen)
+int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, long long time_s,
+                 int *pages, char *err, size_t errlen)
 {
     rp_error e;
     rp_doc *d = rp_doc_open(path, "rotochute regress: contact behaviour",
@@ -269,6 +269,8 @@ int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, 
         snprintf(err, errlen, "%s", e.msg);
         return -1;
     }
+    if (time_s >= 0)
+        rp_doc_set_time(d, time_s);
     int nf, ne;
     count_status(r, n, &nf, &ne);
     char buf[RG_PATH + 128];

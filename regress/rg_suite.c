@@ -39,6 +39,7 @@ void rg_suite_opts_init(rg_suite_opts *o)
     o->out_dir = "out/regress";
     o->jobs = 1;
     o->clips = 1;
+    o->time_s = -1;
 }
 
 static int mkdirs(const char *path) { return rc_mkdir_p(path, NULL, 0); }
@@ -683,7 +684,7 @@ int rg_suite_run(const rg_suite_opts *o, char *err, size_t errlen)
         wr = rg_write_junit(path, res, n, err, errlen);
     snprintf(path, sizeof path, "%s/summary.pdf", o->out_dir);
     if (!wr)
-        wr = rg_write_pdf(path, res, n, o->update, &pages, err, errlen);
+        wr = rg_write_pdf(path, res, n, o->update, o->time_s, &pages, err, errlen);
     if (wr) {
         status = 1;
         goto out;

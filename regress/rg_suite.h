@@ -27,6 +27,8 @@ typedef struct rg_suite_opts {
     int jobs;
     int clips;  /* MP4 of each failing scene's contact window */
     int quiet;
+    long long time_s;       /* summary.pdf's date (s since 1970); < 0: now (the CLI
+                             * passes SOURCE_DATE_EPOCH) */
     const char *assets_dir; /* the hull assets, for the engine's runs and the renderer
                              * (rc_run_options and rc_render_opts.assets_dir); NULL =
                              * the build's */
@@ -76,8 +78,8 @@ int rg_suite_run(const rg_suite_opts *o, char *err, size_t errlen);
 int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int update,
                           char *err, size_t errlen);
 int rg_write_junit(const char *path, const rg_scene_result *r, int n, char *err, size_t errlen);
-int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, int *pages,
-                 char *err, size_t errlen);
+int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, long long time_s,
+                 int *pages, char *err, size_t errlen);
 /* trace plot of the failed quantities (expected, actual, tolerance band) */
 int rg_plot_traces(const char *png, const rg_golden *g, const rc_trace_row *rows, size_t n,
                    const rg_trace_result *tr, char *err, size_t errlen);
