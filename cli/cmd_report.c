@@ -21,6 +21,7 @@
 #include "cli.h"
 #include "opt.h"
 #include "rc_base.h"
+#include "rc_render.h"
 #include "rotochute.h"
 #include "rp_json.h"
 #include "rp_report.h"
@@ -49,6 +50,7 @@ typedef struct report_args {
     const char *inputs[64];
     int ninputs;
     int paper;
+    const char *assets; /* rc_run_options.assets_dir: $ROTOCHUTE_ASSETS, or an installed copy's */
 } report_args;
 
 static void usage(FILE *fp)
@@ -183,6 +185,7 @@ static int run_scene(const report_args *a, const char *scene_path, char *dir, si
     opt.write_history = 1;
     opt.write_snapshots = 1;
     opt.quiet = 1;
+    opt.assets_dir = a->assets;
     rc_summary sum;
     int rc = rc_run(s, &opt, &sum, &err);
     rc_scene_free(s);
@@ -245,12 +248,19 @@ static void ensure_keyframes(const report_args *a, const char *dir, const char *
         return;
     pjoin(sheet, sizeof sheet, kd, "contact_sheet.png");
     int obstacles = run_has_obstacles(dir);
-    char *argv[] = {"render", snaps, "--contact-sheet", sheet, "--camera", "side", NULL};
-    int argc = obstacles ? 6 : 4;
     fprintf(stderr, "rotochute report: rendering key frames: rotochute render %s --contact-sheet %s%s\n",
             snaps, sheet, obstacles ? " --camera side" : "");
-    if (cmd_render(argc, argv) != 0)
-        fprintf(stderr, "rotochute report: key frames not rendered; the report notes it\n");
+    /* what `rotochute render SNAPS --contact-sheet SHEET [--camera side]` does */
+    rc_render_opts o;
+    rc_render_opts_init(&o);
+    o.verbose = 1;
+    o.time_auto = 1;
+    o.contact_sheet = sheet;
+    o.assets_dir = a->assets;
+    char err[1024] = "";
+    if ((obstacles && rc_render_parse_cameras("side", &o) != 0) || rc_render(snaps, &o, err, sizeof err) != 0)
+        fprintf(stderr, "rotochute report: key frames not rendered (%s); the report notes it\n",
+                err[0] ? err : "failed");
 }
 
 /* "wrote FILE (N pages, 2.9 MB)" */
@@ -355,6 +365,7 @@ static int parse_args(int argc, char **argv, report_args *a)
     memset(a, 0, sizeof *a);
     a->work = "report-work";
     a->render = 1;
+    a->assets = getenv("ROTOCHUTE_ASSETS"); /* read here only: the libraries read no environment */
     const char *v;
     int c, state = 0;
     while ((c = opt_next("report", argc, argv, "h", longopts, &state, &v)) != -1) {
@@ -434,7 +445,7 @@ static int find_study(const char *data, const char *prefix, char *name, size_t c
 /* `rotochute sweep STUDY --out OUTDIR --jobs JOBS` through the studies
  * library (the same cache under OUTDIR/cache): 0, or the sweep's exit
  * status (2 bad study, 1 runtime failure) after one message. */
-static int sweep_study(const char *study, const char *outdir, int jobs)
+static int sweep_study(const char *study, const char *outdir, int jobs, const char *assets)
 {
     rc_error err = {0};
     rc_study *st = rc_study_load(study, &err);
@@ -442,7 +453,7 @@ static int sweep_study(const char *study, const char *outdir, int jobs)
         fprintf(stderr, "rotochute report: %s\n", err.msg);
         return 2;
     }
-    rc_sweep_options o = {.jobs = jobs, .out_dir = outdir, .use_cache = 1};
+    rc_sweep_options o = {.jobs = jobs, .out_dir = outdir, .use_cache = 1, .assets_dir = assets};
     int rc = rc_sweep_run(st, &o, &err);
     if (rc != RC_OK)
         fprintf(stderr, "rotochute report: sweep: %s\n", err.msg);
@@ -453,11 +464,11 @@ static int sweep_study(const char *study, const char *outdir, int jobs)
 /* `rotochute validate --out VDIR --scenes SDIR` through the calibration
  * library: 0 with VDIR/validation.csv written, else non-zero after one
  * message (a quantity outside its tolerance still writes the table). */
-static int validate_into(const char *sdir, const char *vdir, const char *vcsv)
+static int validate_into(const char *sdir, const char *assets, const char *vdir, const char *vcsv)
 {
     rc_calib_table t = {0};
     rc_error err = {0};
-    int rc = rc_calib_validate(sdir, vdir, &t, &err);
+    int rc = rc_calib_validate(sdir, assets, vdir, &t, &err);
     if (rc == 0)
         rc = rc_calib_table_write_csv(&t, vcsv, &err);
     if (rc)
@@ -486,7 +497,7 @@ static int ensure_study(const report_args *a, const char *data, const char *pref
     int jobs = a->jobs > 0 ? a->jobs : 2;
     fprintf(stderr, "rotochute report: %s missing; running rotochute sweep %s --out %s --jobs %d\n",
             results, study, outdir, jobs);
-    int rc = sweep_study(study, outdir, jobs);
+    int rc = sweep_study(study, outdir, jobs, a->assets);
     if (rc != 0 || !is_file(results)) {
         fprintf(stderr, "rotochute report: %s: missing and the sweep failed (status %d); run "
                         "`rotochute sweep %s --out %s` and retry\n", results, rc, study, outdir);
@@ -566,8 +577,10 @@ static int find_data(const report_args *a, char *out, size_t cap)
 
 static int scenes_mode(const report_args *a, rp_options *opt);
 
-static int paper_mode(const report_args *a, const rp_options *base)
+static int paper_mode(const report_args *args, const rp_options *base)
 {
+    report_args pa = *args; /* with the assets folder found below */
+    const report_args *a = &pa;
     char data[PATHMAX];
     if (find_data(a, data, sizeof data) < 0)
         return 2;
@@ -578,11 +591,10 @@ static int paper_mode(const report_args *a, const rp_options *base)
     }
     /* the hull assets of an installed copy live beside its scenes */
     char assets[PATHMAX];
-    if (!getenv("ROTOCHUTE_ASSETS") && pjoin(assets, sizeof assets, data, "assets") == 0 &&
-        strcmp(data, ".") && is_dir(assets)) {
+    if (!pa.assets && pjoin(assets, sizeof assets, data, "assets") == 0 && strcmp(data, ".") && is_dir(assets)) {
         char probe[PATHMAX];
         if (pjoin(probe, sizeof probe, assets, "hull_contact.csv") == 0 && is_file(probe))
-            setenv("ROTOCHUTE_ASSETS", assets, 0);
+            pa.assets = assets;
     }
     static const char *const scene_names[6] = {"system1", "system2", "jgcd_validation",
                                                "hop_sequence", "shaping_around", "shaping_over"};
@@ -636,7 +648,7 @@ static int paper_mode(const report_args *a, const rp_options *base)
         pfmt(sdir, sizeof sdir, "%s/scenes", data);
         fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir,
                 sdir);
-        int rc = validate_into(sdir, vdir, vcsv);
+        int rc = validate_into(sdir, a->assets, vdir, vcsv);
         if (!is_file(vcsv)) {
             fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` "
                             "failed (status %d); run it and retry\n", vcsv, vdir, rc);

@@ -102,6 +102,7 @@ int cmd_sweep(int argc, char **argv)
         so.out = out;
         so.max_evals = (int)evals;
         so.verbose = progress >= 0;
+        so.assets_dir = getenv("ROTOCHUTE_ASSETS"); /* the libraries read no environment */
         int rc = rc_shape_run(&so, &err);
         if (rc != RC_OK)
             fprintf(stderr, "rotochute sweep --shape: %s\n", err.msg);
@@ -134,6 +135,8 @@ int cmd_sweep(int argc, char **argv)
     opt.use_cache = use_cache;
     opt.max_new = max_new;
     opt.progress = progress;
+    opt.assets_dir = getenv("ROTOCHUTE_ASSETS");
+    opt.mpi = getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK"); /* under mpirun */
     int rc = rc_sweep_run(st, &opt, &err);
     if (rc != RC_OK)
         fprintf(stderr, "rotochute sweep: %s\n", err.msg);

@@ -42,7 +42,7 @@ static double be_eval(double w, void *ctx)
         set_error(it, err.msg);
     } else {
         rc_case_result r;
-        rc_eval_scene(sc, it->cache_dir, &r);
+        rc_eval_scene(sc, it->cache_dir, it->assets_dir, &r);
         if (r.code == RC_OK)
             q = rc_result_get(&r, b->quantity);
         else if (rc_case_result_oom(&r))

@@ -45,6 +45,7 @@
 
 typedef struct shape_ctx {
     const rc_scene *base; /* with the real cylinder */
+    const char *assets;   /* rc_run_options.assets_dir */
     rc_shape_geometry cyl;
     int around;
     int evals;
@@ -181,8 +182,8 @@ static void path_sample(const rc_sample *s, void *user)
         pm->best = d;
 }
 
-int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, rc_summary *sum, double *clearance,
-                 rc_error *err)
+int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, const char *assets_dir, rc_summary *sum,
+                 double *clearance, rc_error *err)
 {
     path_min pm = {g, around, HUGE_VAL};
     rc_run_options o = {0};
@@ -190,12 +191,14 @@ int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, rc_
     o.quiet = 1;
     o.on_sample = path_sample;
     o.user = &pm;
+    o.assets_dir = assets_dir;
     int rc = rc_run(sc, &o, sum, err);
     *clearance = rc == RC_OK ? pm.best : NAN;
     return rc;
 }
 
-static void evaluate(const rc_scene *base, const rc_shape_geometry *g, int around, const double *x, shape_eval *e)
+static void evaluate(const rc_scene *base, const char *assets, const rc_shape_geometry *g, int around, const double *x,
+                     shape_eval *e)
 {
     memset(e, 0, sizeof *e);
     rc_error err = {0};
@@ -212,7 +215,7 @@ static void evaluate(const rc_scene *base, const rc_shape_geometry *g, int aroun
     }
     rc_summary sum;
     double d;
-    e->code = rc_shape_fly(sc, g, around, &sum, &d, &err);
+    e->code = rc_shape_fly(sc, g, around, assets, &sum, &d, &err);
     rc_scene_free(sc);
     if (e->code != RC_OK || isnan(d)) {
         e->j = 1e8;
@@ -235,7 +238,7 @@ static double objective(const double *x, void *vctx)
 {
     shape_ctx *c = vctx;
     shape_eval e;
-    evaluate(c->base, &c->cyl, c->around, x, &e);
+    evaluate(c->base, c->assets, &c->cyl, c->around, x, &e);
     c->evals++;
     if (e.j < c->best_j) {
         c->best_j = e.j;
@@ -257,6 +260,7 @@ static double halton(int index, int base)
 
 typedef struct sampler {
     const rc_scene *base;
+    const char *assets;
     rc_shape_geometry cyl;
     int around;
     double x[NSAMPLE][NPAR], j[NSAMPLE];
@@ -266,7 +270,7 @@ static int run_sample(size_t i, void *user)
 {
     sampler *s = user;
     shape_eval e;
-    evaluate(s->base, &s->cyl, s->around, s->x[i], &e);
+    evaluate(s->base, s->assets, &s->cyl, s->around, s->x[i], &e);
     s->j[i] = e.j; /* each index written by one thread: the same whatever the order */
     return 0;
 }
@@ -351,6 +355,7 @@ static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc
     if (!smp)
         return -1;
     smp->base = base;
+    smp->assets = o->assets_dir;
     smp->cyl = *g;
     smp->around = around;
     static const int primes[NPAR] = {2, 3, 5, 7, 11, 13, 17};
@@ -383,6 +388,7 @@ static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc
     memset(st, 0, NS * sizeof *st);
     for (int i = 0; i < NS; i++) {
         st[i].ctx.base = base;
+        st[i].ctx.assets = o->assets_dir;
         st[i].ctx.cyl = *g;
         st[i].ctx.around = around;
         st[i].ctx.best_j = HUGE_VAL;
@@ -398,7 +404,8 @@ static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc
 
 /* The figures of x flown with the real cylinder (what the scene's header
  * reports). */
-static void fly_real(const rc_scene *base, const rc_shape_geometry *g, int around, const double *x, shape_eval *real)
+static void fly_real(const rc_scene *base, const char *assets, const rc_shape_geometry *g, int around, const double *x,
+                     shape_eval *real)
 {
     rc_error e2 = {0};
     rc_scene *fin = make_scene(base, x, around, g, &e2);
@@ -409,6 +416,7 @@ static void fly_real(const rc_scene *base, const rc_shape_geometry *g, int aroun
     memset(&sum, 0, sizeof sum);
     rc_run_options ro = {0};
     ro.quiet = 1;
+    ro.assets_dir = assets;
     real->code = rc_run(fin, &ro, &sum, &e2);
     real->clearance = sum.min_obstacle_clearance_m;
     real->contact = sum.obstacle_contact;
@@ -460,7 +468,7 @@ static int write_shaped(const rc_shape_options *o, const char *out, const rc_sha
 
 /* Fly the written file itself: it must give the figures reported in it
  * (catches scene-file semantics that differ from rc_scene_set). */
-static int verify_written(const char *out, const shape_eval *real, rc_error *err)
+static int verify_written(const char *out, const char *assets, const shape_eval *real, rc_error *err)
 {
     rc_error e2 = {0};
     rc_scene *back = rc_scene_load(out, &e2);
@@ -470,6 +478,7 @@ static int verify_written(const char *out, const shape_eval *real, rc_error *err
     memset(&sum, 0, sizeof sum);
     rc_run_options ro = {0};
     ro.quiet = 1;
+    ro.assets_dir = assets;
     int rc2 = rc_run(back, &ro, &sum, &e2);
     rc_scene_free(back);
     if (rc2 != RC_OK || sum.obstacle_contact != real->contact ||
@@ -516,8 +525,8 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
     }
     const double *x = st[b].ctx.best_x;
     shape_eval real, opt;
-    evaluate(base, &g, around, x, &opt);
-    fly_real(base, &g, around, x, &real); /* the committed scene has the real cylinder */
+    evaluate(base, o->assets_dir, &g, around, x, &opt);
+    fly_real(base, o->assets_dir, &g, around, x, &real); /* the committed scene has the real cylinder */
     int rc = write_shaped(o, out, &g, around, x, total, &opt, &real, err);
     rc_scene_free(base);
     if (rc != RC_OK)
@@ -526,7 +535,7 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
         fprintf(stderr,
                 "shape %s: wrote %s: clearance %.3f m, contact %d, rest (%.2f, %.2f) m, alt %.2f m, charge %.3f mAh\n",
                 o->kind, out, real.clearance, real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
-    if (verify_written(out, &real, err) != RC_OK)
+    if (verify_written(out, o->assets_dir, &real, err) != RC_OK)
         return RC_ERR_RUNTIME;
     if (real.code == RC_OK && !real.contact && real.clearance > 0)
         return RC_OK;

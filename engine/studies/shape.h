@@ -10,6 +10,7 @@ typedef struct rc_shape_options {
     const char *base;  /* base scene (default scenes/shaping_base.yaml) */
     const char *out;   /* shaped scene to write (default scenes/shaping_KIND.yaml) */
     int max_evals;     /* optimiser budget per start (0: 800) */
+    const char *assets_dir; /* rc_run_options.assets_dir of every flight (NULL: the build's) */
     int verbose;
 } rc_shape_options;
 
@@ -29,9 +30,9 @@ double rc_shape_point_clearance(const rc_shape_geometry *g, int around, double x
 
 /* Fly sc and give the smallest rc_shape_point_clearance of its CG path,
  * sampled at 50 Hz (rc_run's on_sample), with the summary.  Returns rc_run's
- * code; *clearance NAN unless RC_OK.  Reentrant: the optimiser calls it from
+ * code; *clearance NAN unless RC_OK; assets_dir as rc_run_options.assets_dir.  Reentrant: the optimiser calls it from
  * several threads at once. */
-int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, rc_summary *sum, double *clearance,
-                 rc_error *err);
+int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, const char *assets_dir, rc_summary *sum,
+                 double *clearance, rc_error *err);
 
 #endif

@@ -50,8 +50,9 @@ typedef struct rc_case_result {
 int rc_run_shared(const rc_scene *sc, const rc_run_options *opt, rc_summary *sum, rc_error *err);
 void rc_settle_share_enable(int on);
 
-/* Evaluate one scene with the cache in cache_dir (NULL: no cache). */
-int rc_eval_scene(const rc_scene *sc, const char *cache_dir, rc_case_result *res);
+/* Evaluate one scene with the cache in cache_dir (NULL: no cache);
+ * assets_dir as rc_run_options.assets_dir (NULL: the build's). */
+int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir, rc_case_result *res);
 void rc_case_result_clear(rc_case_result *r);
 /* Value of named column in a result; NAN when missing / error. */
 double rc_result_get(const rc_case_result *r, const char *column);
@@ -62,6 +63,9 @@ typedef struct rc_sweep_options {
     int use_cache;        /* 1: read and write the cache */
     long max_new;         /* > 0: stop (exit status 1) after that many new cases (tests) */
     int progress;         /* -1 none, 0 auto (bar on a TTY, lines otherwise), 1 lines */
+    const char *assets_dir; /* rc_run_options.assets_dir of every case (NULL: the build's) */
+    int mpi;              /* 1: started by mpirun (the caller looks: OMPI_COMM_WORLD_SIZE,
+                           * PMI_SIZE, PMIX_RANK); the cases are shared over the ranks */
 } rc_sweep_options;
 
 /* Run the whole study: results.csv, then derived.csv / ellipses.csv /

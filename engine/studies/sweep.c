@@ -91,6 +91,7 @@ static void progress_tick(progress *pg, size_t done, size_t total, size_t cached
 typedef struct work {
     const rc_study *st;
     const char *cache_dir;
+    const char *assets_dir;
     rc_case_result *res;
     size_t *todo;       /* case indices of this process */
     size_t n_todo;
@@ -113,7 +114,7 @@ static void eval_case(const work *w, size_t c, rc_case_result *r)
         rc_case_result_fail(r, err.code ? err.code : RC_ERR_INPUT, err.msg);
     if (!sc)
         return;
-    rc_eval_scene(sc, w->cache_dir, r);
+    rc_eval_scene(sc, w->cache_dir, w->assets_dir, r);
     rc_scene_free(sc);
 }
 
@@ -230,7 +231,8 @@ static void free_work(work *w, size_t n_cases)
 
 /* The pool's items: this process's cases and (rank 0) the break-even
  * searches. */
-static int plan_work(const rc_study *st, const char *cache_dir, int rank, int size, work *w, rc_error *err)
+static int plan_work(const rc_study *st, const char *cache_dir, const char *assets_dir, int rank, int size, work *w,
+                     rc_error *err)
 {
     size_t n = st->n_cases ? st->n_cases : 1;
     size_t *todo = calloc(n, sizeof *todo);
@@ -246,23 +248,24 @@ static int plan_work(const rc_study *st, const char *cache_dir, int rank, int si
         todo[w->n_todo++] = c;
     rc_sweep_order(st, todo, w->n_todo);
     for (size_t i = 0; i < w->n_be; i++)
-        w->be[i] = (rc_be_item){.st = st, .cache_dir = cache_dir, .v = i};
+        w->be[i] = (rc_be_item){.st = st, .cache_dir = cache_dir, .assets_dir = assets_dir, .v = i};
     w->st = st;
     w->cache_dir = cache_dir;
+    w->assets_dir = assets_dir;
     return RC_OK;
 }
 
 int rc_sweep_run(const rc_study *st, const rc_sweep_options *opt, rc_error *err)
 {
     int rank, size;
-    rc_sweep_mpi_setup(&rank, &size);
+    rc_sweep_mpi_setup(opt->mpi, &rank, &size);
     char cache_dir[4200];
     if (prepare_dir(opt, rank, cache_dir, sizeof cache_dir, err) != RC_OK)
         return RC_ERR_RUNTIME;
     work w;
     memset(&w, 0, sizeof w);
     w.max_new = opt->max_new;
-    int rc = plan_work(st, opt->use_cache ? cache_dir : NULL, rank, size, &w, err);
+    int rc = plan_work(st, opt->use_cache ? cache_dir : NULL, opt->assets_dir, rank, size, &w, err);
     int prog = rank == 0 ? opt->progress : -1;
     if (rc == RC_OK && rank == 0 && prog >= 0 && size > 1)
         fprintf(stderr, "sweep %s: %zu cases over %d MPI ranks x %d threads\n", st->name, st->n_cases, size,

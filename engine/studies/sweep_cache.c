@@ -245,13 +245,14 @@ static void cache_write(const char *file, const char *canon, const rc_case_resul
 }
 
 /* Run sc without files into *res. */
-static int run_case(const rc_scene *sc, rc_case_result *res)
+static int run_case(const rc_scene *sc, const char *assets_dir, rc_case_result *res)
 {
     rc_summary sum;
     memset(&sum, 0, sizeof sum);
     rc_error err = {0};
     rc_run_options opt = {0};
     opt.quiet = 1;
+    opt.assets_dir = assets_dir;
     int rc = rc_run_shared(sc, &opt, &sum, &err);
     if (rc != RC_OK)
         return rc_case_result_fail(res, rc, err.msg);
@@ -264,11 +265,11 @@ static int run_case(const rc_scene *sc, rc_case_result *res)
     return RC_OK;
 }
 
-int rc_eval_scene(const rc_scene *sc, const char *cache_dir, rc_case_result *res)
+int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir, rc_case_result *res)
 {
     memset(res, 0, sizeof *res);
     if (!cache_dir) /* no canonical text and no hash: they only name the entry */
-        return run_case(sc, res);
+        return run_case(sc, assets_dir, res);
     char *canon = rc_scene_canonical(sc);
     if (!canon)
         return rc_case_result_nomem(res);
@@ -280,7 +281,7 @@ int rc_eval_scene(const rc_scene *sc, const char *cache_dir, rc_case_result *res
         free(canon);
         return res->code;
     }
-    int rc = run_case(sc, res);
+    int rc = run_case(sc, assets_dir, res);
     /* runtime failures (I/O, a missing engine, memory) may be transient: not cached */
     if (rc != RC_ERR_RUNTIME)
         cache_write(file, canon, res);

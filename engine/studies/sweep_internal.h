@@ -30,6 +30,7 @@ int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es, const
 typedef struct rc_be_item {
     const rc_study *st;
     const char *cache_dir;
+    const char *assets_dir;
     size_t v;          /* index into breakeven.values */
     double root, q_at_root;
     int evals, status; /* RC_BE_* */
@@ -45,7 +46,7 @@ int rc_sweep_write_breakeven(const rc_study *st, const rc_be_item *items, const 
 void rc_sweep_order(const rc_study *st, size_t *todo, size_t n);
 
 /* MPI (sweep_mpi.c): rank 0 of 1 without mpirun or without MPI support. */
-void rc_sweep_mpi_setup(int *rank, int *size);
+void rc_sweep_mpi_setup(int use, int *rank, int *size);
 /* The largest `stopped` over the ranks. */
 int rc_sweep_mpi_any(int stopped, int size);
 /* Every rank's results into rank 0's res (the other ranks send theirs).

@@ -2,8 +2,9 @@
  * sweep_mpi.c - a sweep over MPI ranks (mpirun -np N rotochute sweep ...).
  *
  * Each rank runs the cases i with i % size == rank; the ranks then send
- * their results to rank 0, which writes the files. Without mpirun (or in a
- * build without MPI) the process is rank 0 of 1 and nothing here runs.
+ * their results to rank 0, which writes the files. Without mpirun (the
+ * caller says: rc_sweep_options.mpi) or in a build without MPI the process
+ * is rank 0 of 1 and nothing here runs.
  */
 #include "sweep_internal.h"
 
@@ -13,19 +14,16 @@
 
 #ifdef RC_HAVE_MPI
 #include <mpi.h>
-
-static int mpi_launched(void)
-{
-    return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK");
-}
 #endif
 
-void rc_sweep_mpi_setup(int *rank, int *size)
+void rc_sweep_mpi_setup(int use, int *rank, int *size)
 {
     *rank = 0;
     *size = 1;
-#ifdef RC_HAVE_MPI
-    if (!mpi_launched())
+#ifndef RC_HAVE_MPI
+    (void)use;
+#else
+    if (!use)
         return;
     int init = 0;
     MPI_Initialized(&init);

@@ -142,7 +142,7 @@ static void test_samples_match_history(void **state)
     assert_float_equal(c.best, best, 1e-7);
     /* and rc_shape_fly gives the same without files */
     double d;
-    assert_int_equal(rc_shape_fly(sc, &g, 0, &sum, &d, &err), RC_OK);
+    assert_int_equal(rc_shape_fly(sc, &g, 0, NULL, &sum, &d, &err), RC_OK);
     assert_true(d == c.best);
     rc_scene_free(sc);
 }
@@ -169,7 +169,7 @@ static void *clr_worker(void *arg)
         rc_summary sum;
         rc_error err = {0};
         double d;
-        if (rc_shape_fly(j->sc, &j->g, around, &sum, &d, &err) != RC_OK || !(d == j->want[around]))
+        if (rc_shape_fly(j->sc, &j->g, around, NULL, &sum, &d, &err) != RC_OK || !(d == j->want[around]))
             j->bad++;
     }
     return NULL;
@@ -187,7 +187,7 @@ static void test_clearance_reentrant(void **state)
     double want[2];
     rc_summary sum;
     for (int a = 0; a < 2; a++)
-        assert_int_equal(rc_shape_fly(sc, &g, a, &sum, &want[a], &err), RC_OK);
+        assert_int_equal(rc_shape_fly(sc, &g, a, NULL, &sum, &want[a], &err), RC_OK);
     assert_true(isfinite(want[0]) && isfinite(want[1]));
     assert_true(want[0] != want[1]);
     clr_job job[CLR_THREADS];

@@ -172,8 +172,8 @@ static void test_cache_and_resume(void **state)
     rc_scene *sc = rc_study_case_scene(st, 7, &err);
     assert_non_null(sc);
     rc_case_result hit, miss;
-    rc_eval_scene(sc, cache, &hit);
-    rc_eval_scene(sc, NULL, &miss);
+    rc_eval_scene(sc, cache, NULL, &hit);
+    rc_eval_scene(sc, NULL, NULL, &miss);
     assert_true(hit.cached);
     assert_false(miss.cached);
     assert_int_equal(hit.code, miss.code);
@@ -182,7 +182,7 @@ static void test_cache_and_resume(void **state)
     /* another parameter value is another cache entry */
     assert_int_equal(rc_scene_set(sc, "rotor.speed_rpm", "2550", &err), RC_OK);
     rc_case_result other;
-    rc_eval_scene(sc, cache, &other);
+    rc_eval_scene(sc, cache, NULL, &other);
     assert_false(other.cached);
     rc_case_result_clear(&hit);
     rc_case_result_clear(&miss);
