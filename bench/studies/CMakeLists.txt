@@ -6,3 +6,9 @@ add_custom_target(bench_studies
   DEPENDS rotochute
   USES_TERMINAL
   COMMENT "Benchmark: section C studies, --jobs 1 and 2")
+
+# bench_schedule JOBS STUDY.yaml...: how well the hand-out order keeps JOBS
+# threads busy, from each item's CPU time on one thread (no machine effects).
+add_executable(bench_schedule bench_schedule.c)
+target_compile_options(bench_schedule PRIVATE ${RC_WARNINGS})
+target_link_libraries(bench_schedule PRIVATE rc_studies)
