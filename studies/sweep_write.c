@@ -116,34 +116,43 @@ int rc_sweep_nomem(rc_error *err, const char *what)
     return RC_ERR_RUNTIME;
 }
 
-/* group[c]: the first case index with the same per-key values as case c */
-static void derived_groups(const rc_study *st, const rc_derived_spec *d, size_t *group)
+/* group[c]: the first case index with the same per-key values as case c,
+ * in one pass: the per keys' axis indices as one mixed-radix number index
+ * first[] (n_cases entries; their product is at most n_cases). */
+static void derived_groups(const rc_study *st, const rc_derived_spec *d, size_t *group, size_t *first)
 {
+    size_t n_groups = 1;
+    for (size_t a = 0; a < st->n_axes; a++) {
+        int used = 0;
+        for (size_t j = 0; j < d->n_per; j++)
+            used |= st->key_axis[d->per[j]] == a;
+        if (used)
+            n_groups *= st->axis_len[a];
+    }
+    for (size_t g = 0; g < n_groups; g++)
+        first[g] = NO_INDEX;
     for (size_t c = 0; c < st->n_cases; c++) {
-        group[c] = c;
-        for (size_t g = 0; g < c; g++) {
-            if (group[g] != g) /* compare with each group's first member only */
-                continue;
-            int same = 1;
-            for (size_t j = 0; j < d->n_per && same; j++) {
-                size_t ax = st->key_axis[d->per[j]];
-                same = rc_study_axis_index(st, g, ax) == rc_study_axis_index(st, c, ax);
-            }
-            if (same) {
-                group[c] = g;
-                break;
-            }
+        size_t k = 0;
+        for (size_t a = 0; a < st->n_axes; a++) {
+            int used = 0;
+            for (size_t j = 0; j < d->n_per; j++)
+                used |= st->key_axis[d->per[j]] == a;
+            if (used)
+                k = k * st->axis_len[a] + rc_study_axis_index(st, c, a);
         }
+        if (first[k] == NO_INDEX)
+            first[k] = c;
+        group[c] = first[k];
     }
 }
 
-/* The rows of one derived optimum; tmp holds 4 arrays of n_cases. */
+/* The rows of one derived optimum; tmp holds 5 arrays of n_cases. */
 static void write_derived_one(FILE *f, const rc_study *st, const rc_derived_spec *d, const rc_case_result *res,
                               size_t *tmp)
 {
     size_t n = st->n_cases, *best = tmp, *nok = tmp + n, *ncase = tmp + 2 * n, *group = tmp + 3 * n;
     size_t qi = rc_result_column_index(d->quantity);
-    derived_groups(st, d, group);
+    derived_groups(st, d, group, tmp + 4 * n);
     for (size_t c = 0; c < n; c++) {
         best[c] = NO_INDEX;
         nok[c] = ncase[c] = 0;
@@ -185,7 +194,7 @@ static void write_derived_one(FILE *f, const rc_study *st, const rc_derived_spec
 
 int rc_sweep_write_derived(const rc_study *st, const rc_case_result *res, const char *dir, rc_error *err)
 {
-    size_t *tmp = calloc(4 * (st->n_cases ? st->n_cases : 1), sizeof *tmp);
+    size_t *tmp = calloc(5 * (st->n_cases ? st->n_cases : 1), sizeof *tmp);
     if (!tmp)
         return rc_sweep_nomem(err, "derived.csv");
     rc_out *of;
