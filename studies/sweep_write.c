@@ -119,27 +119,27 @@ int rc_sweep_nomem(rc_error *err, const char *what)
 /* group[c]: the first case index with the same per-key values as case c,
  * in one pass: the per keys' axis indices as one mixed-radix number index
  * first[] (n_cases entries; their product is at most n_cases). */
+static int per_axis(const rc_study *st, const rc_derived_spec *d, size_t a)
+{
+    for (size_t j = 0; j < d->n_per; j++)
+        if (st->key_axis[d->per[j]] == a)
+            return 1;
+    return 0;
+}
+
 static void derived_groups(const rc_study *st, const rc_derived_spec *d, size_t *group, size_t *first)
 {
     size_t n_groups = 1;
-    for (size_t a = 0; a < st->n_axes; a++) {
-        int used = 0;
-        for (size_t j = 0; j < d->n_per; j++)
-            used |= st->key_axis[d->per[j]] == a;
-        if (used)
+    for (size_t a = 0; a < st->n_axes; a++)
+        if (per_axis(st, d, a))
             n_groups *= st->axis_len[a];
-    }
     for (size_t g = 0; g < n_groups; g++)
         first[g] = NO_INDEX;
     for (size_t c = 0; c < st->n_cases; c++) {
         size_t k = 0;
-        for (size_t a = 0; a < st->n_axes; a++) {
-            int used = 0;
-            for (size_t j = 0; j < d->n_per; j++)
-                used |= st->key_axis[d->per[j]] == a;
-            if (used)
+        for (size_t a = 0; a < st->n_axes; a++)
+            if (per_axis(st, d, a))
                 k = k * st->axis_len[a] + rc_study_axis_index(st, c, a);
-        }
         if (first[k] == NO_INDEX)
             first[k] = c;
         group[c] = first[k];
