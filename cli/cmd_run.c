@@ -79,6 +79,10 @@ int cmd_run(int argc, char **argv)
             return 0;
         case O_SCHEMA: {
             char *md = rc_schema_markdown();
+            if (!md) {
+                fprintf(stderr, "rotochute run: --schema: out of memory\n");
+                return 1;
+            }
             fputs(md, stdout);
             free(md);
             return 0;

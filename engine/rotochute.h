@@ -66,7 +66,7 @@ int rc_scene_get_obstacle(const rc_scene *s, int i, int *kind, double p[10]);
 /* All resolved parameters as canonical "key = value" lines, sorted, with
  * numbers printed round-trip exact (%.17g).  Identical text <=> identical run:
  * the sweep cache hashes it together with RC_ENGINE_VERSION. */
-char *rc_scene_canonical(const rc_scene *s); /* malloc'd */
+char *rc_scene_canonical(const rc_scene *s); /* malloc'd; NULL when out of memory */
 
 /* Per-hop figures of merit (docs/spec.md 8.4). */
 typedef struct rc_hop_summary {

@@ -5,7 +5,6 @@
  */
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,6 +13,7 @@
 #include "model.h"
 #include "yaml_doc.h"
 #include "snapshot.h"
+#include "rc_sb.h"
 
 #define P(f) offsetof(rc_params, f)
 #define NO NAN
@@ -793,55 +793,32 @@ int rc_scene_set_arg(rc_scene *s, const char *kv, rc_error *err)
 }
 
 /* ---- canonical text ----------------------------------------------------- */
-typedef struct sbuf {
-    char *b;
-    size_t n, cap;
-} sbuf;
-
-static void sb_printf(sbuf *s, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-static void sb_printf(sbuf *s, const char *fmt, ...)
-{
-    va_list ap;
-    for (;;) {
-        va_start(ap, fmt);
-        int k = vsnprintf(s->b + s->n, s->cap - s->n, fmt, ap);
-        va_end(ap);
-        if (k >= 0 && s->n + (size_t)k < s->cap) {
-            s->n += (size_t)k;
-            return;
-        }
-        s->cap = s->cap * 2 + (size_t)k + 64;
-        s->b = realloc(s->b, s->cap);
-    }
-}
-
 /* A number: round-trip exact; in JSON a non-finite value is null (JSON has
  * no infinity; the canonical text keeps inf so that it still tells runs apart). */
-static void sb_num(sbuf *sb, double v, int json)
+static void sb_num(rc_sb *sb, double v, int json)
 {
     if (isnan(v) || (json && !isfinite(v)))
-        sb_printf(sb, "null");
+        rc_sb_printf(sb, "null");
     else
-        sb_printf(sb, "%.17g", v);
+        rc_sb_printf(sb, "%.17g", v);
 }
 
-static void sb_series(sbuf *sb, const rc_series *s, int json)
+static void sb_series(rc_sb *sb, const rc_series *s, int json)
 {
-    sb_printf(sb, "[");
+    rc_sb_printf(sb, "[");
     for (int i = 0; i < s->n; i++) {
-        sb_printf(sb, "%s[", i ? ", " : "");
+        rc_sb_printf(sb, "%s[", i ? ", " : "");
         sb_num(sb, s->t[i], json);
-        sb_printf(sb, ", ");
+        rc_sb_printf(sb, ", ");
         sb_num(sb, s->v[i], json);
-        sb_printf(sb, "]");
+        rc_sb_printf(sb, "]");
     }
-    sb_printf(sb, "]");
+    rc_sb_printf(sb, "]");
 }
 
 /* Writes the value of schema entry i in YAML flow syntax (json: as JSON).
  * Strings are quoted and escaped as JSON strings, which YAML also reads. */
-static void sb_value(sbuf *sb, const rc_params *p, const rc_key *k, int json)
+static void sb_value(rc_sb *sb, const rc_params *p, const rc_key *k, int json)
 {
     const char *base = (const char *)p + k->offset;
     switch (k->type) {
@@ -849,11 +826,14 @@ static void sb_value(sbuf *sb, const rc_params *p, const rc_key *k, int json)
         sb_num(sb, *(const double *)base, json);
         break;
     case RC_T_INT:
-        sb_printf(sb, "%d", *(const int *)base);
+        rc_sb_printf(sb, "%d", *(const int *)base);
         break;
     case RC_T_STR: {
         char *q = rc_json_quote(base);
-        sb_printf(sb, "%s", q ? q : "null");
+        if (q)
+            rc_sb_puts(sb, q);
+        else
+            sb->failed = 1; /* out of memory: rc_sb_take returns NULL */
         free(q);
         break;
     }
@@ -862,7 +842,7 @@ static void sb_value(sbuf *sb, const rc_params *p, const rc_key *k, int json)
         if (s->n)
             sb_series(sb, s, json);
         else if (!strcmp(k->key, "rotor.speed_table"))
-            sb_printf(sb, "null");
+            rc_sb_printf(sb, "null");
         else
             sb_num(sb, s->value, json);
         break;
@@ -872,73 +852,70 @@ static void sb_value(sbuf *sb, const rc_params *p, const rc_key *k, int json)
         if (s->n)
             sb_series(sb, s, json);
         else
-            sb_printf(sb, "null");
+            rc_sb_printf(sb, "null");
         break;
     }
     case RC_T_OBSTACLES:
-        sb_printf(sb, "[");
+        rc_sb_printf(sb, "[");
         for (int i = 0; i < p->n_obstacles; i++) {
             const rc_obstacle *o = &p->obstacles[i];
-            sb_printf(sb, "%s{type: %d, p: [", i ? ", " : "", o->kind);
+            rc_sb_printf(sb, "%s{type: %d, p: [", i ? ", " : "", o->kind);
             for (int j = 0; j < 10; j++)
-                sb_printf(sb, "%s%.17g", j ? ", " : "", o->p[j]);
-            sb_printf(sb, "]}");
+                rc_sb_printf(sb, "%s%.17g", j ? ", " : "", o->p[j]);
+            rc_sb_printf(sb, "]}");
         }
-        sb_printf(sb, "]");
+        rc_sb_printf(sb, "]");
         break;
     }
 }
 
 char *rc_scene_canonical(const rc_scene *s)
 {
-    sbuf sb = {malloc(4096), 0, 4096};
-    sb.b[0] = 0;
+    rc_sb sb = {0};
     for (size_t i = 0; i < NKEYS; i++) {
-        sb_printf(&sb, "%s = ", schema[i].key);
+        rc_sb_printf(&sb, "%s = ", schema[i].key);
         sb_value(&sb, &s->p, &schema[i], 0);
-        sb_printf(&sb, "\n");
+        rc_sb_printf(&sb, "\n");
     }
-    return sb.b;
+    return rc_sb_take(&sb);
 }
 
 /* JSON object of every parameter (for summary.json). */
 char *rc_scene_params_json(const rc_scene *s, const char *indent);
 char *rc_scene_params_json(const rc_scene *s, const char *indent)
 {
-    sbuf sb = {malloc(4096), 0, 4096};
-    sb.b[0] = 0;
-    sb_printf(&sb, "{\n");
+    rc_sb sb = {0};
+    rc_sb_printf(&sb, "{\n");
     for (size_t i = 0; i < NKEYS; i++) {
         const rc_key *k = &schema[i];
-        sb_printf(&sb, "%s  \"%s\": ", indent, k->key);
+        rc_sb_printf(&sb, "%s  \"%s\": ", indent, k->key);
         if (k->type == RC_T_OBSTACLES) {
-            sb_printf(&sb, "[");
+            rc_sb_printf(&sb, "[");
             for (int j = 0; j < s->p.n_obstacles; j++) {
                 const rc_obstacle *o = &s->p.obstacles[j];
                 const char *t = o->kind == RC_OBS_PLANE ? "plane" : o->kind == RC_OBS_BOX ? "box" : "cylinder";
-                sb_printf(&sb, "%s{\"type\": \"%s\", \"p\": [", j ? ", " : "", t);
+                rc_sb_printf(&sb, "%s{\"type\": \"%s\", \"p\": [", j ? ", " : "", t);
                 for (int q = 0; q < 10; q++) {
-                    sb_printf(&sb, "%s", q ? ", " : "");
+                    rc_sb_printf(&sb, "%s", q ? ", " : "");
                     sb_num(&sb, o->p[q], 1);
                 }
-                sb_printf(&sb, "]}");
+                rc_sb_printf(&sb, "]}");
             }
-            sb_printf(&sb, "]");
+            rc_sb_printf(&sb, "]");
         } else
             sb_value(&sb, &s->p, k, 1);
-        sb_printf(&sb, "%s\n", i + 1 < NKEYS ? "," : "");
+        rc_sb_printf(&sb, "%s\n", i + 1 < NKEYS ? "," : "");
     }
-    sb_printf(&sb, "%s}", indent);
-    return sb.b;
+    rc_sb_printf(&sb, "%s}", indent);
+    return rc_sb_take(&sb);
 }
 
 /* Markdown table of the schema (docs/scene.md). */
 char *rc_schema_markdown(void);
 char *rc_schema_markdown(void)
 {
-    sbuf sb = {malloc(8192), 0, 8192};
-    sb.b[0] = 0;
-    sb_printf(&sb, "| key | type | unit | default | valid range | meaning |\n|---|---|---|---|---|---|\n");
+    rc_sb sb = {0};
+    rc_sb_printf(&sb, "| key | type | unit | default | valid range | meaning |\n|---|---|---|---|---|---|\n");
     for (size_t i = 0; i < NKEYS; i++) {
         const rc_key *k = &schema[i];
         const char *t = k->type == RC_T_NUM ? "number" : k->type == RC_T_INT ? "integer"
@@ -958,7 +935,7 @@ char *rc_schema_markdown(void)
             snprintf(range, sizeof range, "[%g, %g]", k->min, k->max);
         else
             snprintf(range, sizeof range, "-");
-        sb_printf(&sb, "| `%s` | %s | %s | %s | %s | %s |\n", k->key, t, k->unit, def, range, k->doc);
+        rc_sb_printf(&sb, "| `%s` | %s | %s | %s | %s | %s |\n", k->key, t, k->unit, def, range, k->doc);
     }
-    return sb.b;
+    return rc_sb_take(&sb);
 }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "model.h"
+#include "rc_sb.h"
 
 char *rc_scene_params_json(const rc_scene *s, const char *indent);
 
@@ -90,63 +91,21 @@ char *rc_json_quote(const char *s)
     return out;
 }
 
-/* The text of summary.json as it grows; oom once an allocation failed (the
- * text is then dropped: rc_summary_json returns NULL, no partial file). */
-typedef struct jbuf {
-    char *b;
-    size_t n, cap;
-    int oom;
-} jbuf;
-
-static void num(jbuf *j, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void num(jbuf *j, const char *fmt, ...)
-{
-    va_list ap;
-    while (!j->oom) {
-        va_start(ap, fmt);
-        int k = vsnprintf(j->b + j->n, j->cap - j->n, fmt, ap);
-        va_end(ap);
-        if (k >= 0 && j->n + (size_t)k < j->cap) {
-            j->n += (size_t)k;
-            return;
-        }
-        size_t cap = j->cap * 2 + (k > 0 ? (size_t)k : 0);
-        char *nb = k < 0 ? NULL : realloc(j->b, cap);
-        if (!nb) {
-            j->oom = 1;
-            return;
-        }
-        j->b = nb;
-        j->cap = cap;
-    }
-}
-
-/* Appends the strings of a NULL-terminated list. */
-static void put(jbuf *j, ...)
+/* Appends the strings of a NULL-terminated list. summary.json's text grows in
+ * an rc_sb: once an allocation failed rc_summary_json returns NULL (no
+ * partial file). */
+static void put(rc_sb *j, ...)
 {
     va_list ap;
     va_start(ap, j);
-    for (const char *t; !j->oom && (t = va_arg(ap, const char *));) {
-        size_t k = strlen(t);
-        if (j->n + k >= j->cap) {
-            size_t cap = 2 * j->cap + k;
-            char *nb = realloc(j->b, cap);
-            if (!nb) {
-                j->oom = 1;
-                break;
-            }
-            j->b = nb;
-            j->cap = cap;
-        }
-        memcpy(j->b + j->n, t, k + 1);
-        j->n += k;
-    }
+    for (const char *t; (t = va_arg(ap, const char *));)
+        rc_sb_puts(j, t);
     va_end(ap);
 }
 
 /* The figures of one hop as "KEY": VALUE lines; numbers as %.9g writes them
  * (rc_fmt_g9: the same bytes, without a printf per figure). */
-static void hop_json(jbuf *j, const rc_hop_summary *h, const char *ind)
+static void hop_json(rc_sb *j, const rc_hop_summary *h, const char *ind)
 {
     size_t nf = sizeof fields / sizeof fields[0];
     for (size_t i = 0; i < nf; i++) {
@@ -171,45 +130,41 @@ static void hop_json(jbuf *j, const rc_hop_summary *h, const char *ind)
 }
 
 /* "KEY": V, with V a %.9g number or null when not finite */
-static void finite_or_null(jbuf *j, const char *key, double v)
+static void finite_or_null(rc_sb *j, const char *key, double v)
 {
     if (isfinite(v))
-        num(j, "  \"%s\": %.9g,\n", key, v);
+        rc_sb_printf(j, "  \"%s\": %.9g,\n", key, v);
     else
-        num(j, "  \"%s\": null,\n", key);
+        rc_sb_printf(j, "  \"%s\": null,\n", key);
 }
 
 char *rc_summary_json(const rc_scene *s, const rc_summary *sum)
 {
-    jbuf j = {malloc(8192), 0, 8192, 0};
+    rc_sb j = {0};
     char *qname = rc_json_quote(rc_scene_name(s));
     char *qfile = rc_json_quote(rc_scene_path(s) ? rc_scene_path(s) : "");
     char *pj = rc_scene_params_json(s, "  ");
-    j.oom = !j.b || !qname || !qfile || !pj;
-    num(&j, "{\n  \"rotochute_version\": \"%s\",\n  \"engine_version\": %d,\n", RC_VERSION_STRING,
+    j.failed = !qname || !qfile || !pj;
+    rc_sb_printf(&j, "{\n  \"rotochute_version\": \"%s\",\n  \"engine_version\": %d,\n", RC_VERSION_STRING,
         RC_ENGINE_VERSION);
-    num(&j, "  \"scene\": %s,\n  \"scene_file\": %s,\n", qname, qfile);
+    rc_sb_printf(&j, "  \"scene\": %s,\n  \"scene_file\": %s,\n", qname, qfile);
     if (sum->n_hops > 0)
         hop_json(&j, &sum->hop[0], "  ");
-    num(&j, "  \"n_hops\": %d,\n  \"hops\": [\n", sum->n_hops);
+    rc_sb_printf(&j, "  \"n_hops\": %d,\n  \"hops\": [\n", sum->n_hops);
     for (int i = 0; i < sum->n_hops; i++) {
-        num(&j, "    {\n");
+        rc_sb_printf(&j, "    {\n");
         hop_json(&j, &sum->hop[i], "      ");
-        num(&j, "      \"hop\": %d\n    }%s\n", i, i + 1 < sum->n_hops ? "," : "");
+        rc_sb_printf(&j, "      \"hop\": %d\n    }%s\n", i, i + 1 < sum->n_hops ? "," : "");
     }
-    num(&j, "  ],\n");
+    rc_sb_printf(&j, "  ],\n");
     finite_or_null(&j, "sim_time_s", sum->sim_time_s);
-    num(&j, "  \"steps\": %ld,\n", sum->steps);
-    num(&j, "  \"max_contacts\": %d,\n", sum->max_contacts);
+    rc_sb_printf(&j, "  \"steps\": %ld,\n", sum->steps);
+    rc_sb_printf(&j, "  \"max_contacts\": %d,\n", sum->max_contacts);
     finite_or_null(&j, "min_obstacle_clearance_m", sum->min_obstacle_clearance_m);
-    num(&j, "  \"obstacle_contact\": %d,\n", sum->obstacle_contact);
-    num(&j, "  \"parameters\": %s\n}\n", pj);
+    rc_sb_printf(&j, "  \"obstacle_contact\": %d,\n", sum->obstacle_contact);
+    rc_sb_printf(&j, "  \"parameters\": %s\n}\n", pj);
     free(qname);
     free(qfile);
     free(pj);
-    if (j.oom) {
-        free(j.b);
-        return NULL;
-    }
-    return j.b;
+    return rc_sb_take(&j);
 }

@@ -7,6 +7,7 @@
  */
 #include "rc_base.h"
 #include "rc_pool.h"
+#include "rc_sb.h"
 #include "rg_suite.h"
 
 #include <dirent.h>
@@ -59,22 +60,6 @@ static void add_failure(rg_scene_result *r, const char *kind, const char *what, 
     va_start(ap, fmt);
     vsnprintf(f->text, sizeof f->text, fmt, ap);
     va_end(ap);
-}
-
-static void appendf(char **buf, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void appendf(char **buf, const char *fmt, ...)
-{
-    char line[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(line, sizeof line, fmt, ap);
-    va_end(ap);
-    size_t old = *buf ? strlen(*buf) : 0, add = strlen(line);
-    char *n = realloc(*buf, old + add + 1);
-    if (!n)
-        return;
-    memcpy(n + old, line, add + 1);
-    *buf = n;
 }
 
 /* file-name form of a moment label: "stick#2" -> "stick-2" */
@@ -418,16 +403,28 @@ static void moved_events(const rg_scene_result *res, const rg_golden *g, const r
     gnew->n_events = w;
 }
 
-/* --update: what moved against golden g, as lines of res->moved. */
-static void describe_moves(rg_scene_result *res, const rg_golden *g, const rg_golden *gnew)
+/* The lines of M as res->moved: 0, or -1 with res->error when out of memory. */
+static int moved_text(rg_scene_result *res, rc_sb *m)
 {
+    res->moved = rc_sb_take(m);
+    if (res->moved)
+        return 0;
+    snprintf(res->error, sizeof res->error, "out of memory listing what moved");
+    return -1;
+}
+
+/* --update: what moved against golden g, as lines of res->moved.  0, or -1
+ * with res->error. */
+static int describe_moves(rg_scene_result *res, const rg_golden *g, const rg_golden *gnew)
+{
+    rc_sb m = {0};
     if (!res->have_golden) {
-        appendf(&res->moved, "  new golden: %d events, %d images, %zu trace rows over %.2f-%.2f s\n",
+        rc_sb_printf(&m, "  new golden: %d events, %d images, %zu trace rows over %.2f-%.2f s\n",
                 gnew->n_events, gnew->n_images, gnew->n_rows, gnew->window[0], gnew->window[1]);
-        return;
+        return moved_text(res, &m);
     }
     for (int i = 0; i < res->n_fail; i++)
-        appendf(&res->moved, "  %s\n", res->fail[i].text);
+        rc_sb_printf(&m, "  %s\n", res->fail[i].text);
     /* and what moved within its tolerance, by how much */
     char line[1024] = "";
     size_t len = 0;
@@ -449,16 +446,17 @@ static void describe_moves(rg_scene_result *res, const rg_golden *g, const rg_go
                                     strcmp(rc_trace_unit(q), "-") ? rc_trace_unit(q) : "");
     }
     if (len)
-        appendf(&res->moved, "  within tolerance: %s\n", line);
+        rc_sb_printf(&m, "  within tolerance: %s\n", line);
     else if (!res->n_fail)
-        appendf(&res->moved, "  unchanged\n");
+        rc_sb_printf(&m, "  unchanged\n");
     /* every image that moved at all, even within tolerance */
     for (int i = 0; i < res->n_images; i++) {
         const rg_image_outcome *io = &res->img[i];
         if (io->found && io->pass && (io->r.n_diff || io->r.n_aa))
-            appendf(&res->moved, "  %s@%s: %ld pixels moved (%ld anti-aliased), within tolerance\n",
+            rc_sb_printf(&m, "  %s@%s: %ld pixels moved (%ld anti-aliased), within tolerance\n",
                     io->spec.camera, io->spec.moment, io->r.n_diff, io->r.n_aa);
     }
+    return moved_text(res, &m);
 }
 
 /* --update: the new golden (events, window, traces, images) into gdir.  0,
@@ -496,8 +494,7 @@ static int bless(rg_scene_result *res, const rg_golden *g, rg_golden *gnew,
         snprintf(res->error, sizeof res->error, "%s", err);
         return -1;
     }
-    describe_moves(res, g, gnew);
-    return 0;
+    return describe_moves(res, g, gnew);
 }
 
 static void run_scene(job *j)

@@ -10,11 +10,11 @@
 #include <errno.h>
 #include <math.h>
 #include <setjmp.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <yaml.h>
 
+#include "rc_sb.h"
 #include "yaml_doc.h"
 
 #define NO_INDEX ((size_t)-1)
@@ -45,29 +45,6 @@ static void *xcalloc(size_t n, size_t sz) { return checked(calloc(n ? n : 1, sz)
 /* realloc; on failure the old block stays where it was (still freed with the study) */
 static void *xrealloc(void *p, size_t n) { return checked(realloc(p, n)); }
 
-/* ---- growable string ---------------------------------------------------- */
-
-typedef struct sbuf {
-    char *s;
-    size_t n, cap;
-} sbuf;
-
-static void sb_add(sbuf *b, const char *t, size_t n)
-{
-    if (b->n + n + 1 > b->cap) {
-        size_t cap = b->cap ? b->cap : 64;
-        while (cap < b->n + n + 1)
-            cap *= 2;
-        b->s = xrealloc(b->s, cap);
-        b->cap = cap;
-    }
-    memcpy(b->s + b->n, t, n);
-    b->n += n;
-    b->s[b->n] = '\0';
-}
-
-static void sb_str(sbuf *b, const char *t) { sb_add(b, t, strlen(t)); }
-
 /* ---- parse context ---------------------------------------------------- */
 
 typedef struct pctx {
@@ -87,10 +64,10 @@ static const char *scalar(const yaml_node_t *n)
 }
 
 /* Flow-syntax text of a node, as rc_scene_set expects. */
-static void flow(pctx *p, const yaml_node_t *n, sbuf *b)
+static void flow(pctx *p, const yaml_node_t *n, rc_sb *b)
 {
     if (!n) {
-        sb_str(b, "null");
+        rc_sb_puts(b, "null");
         return;
     }
     switch (n->type) {
@@ -99,52 +76,50 @@ static void flow(pctx *p, const yaml_node_t *n, sbuf *b)
         int quoted = n->data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
                      n->data.scalar.style == YAML_DOUBLE_QUOTED_SCALAR_STYLE;
         if (!quoted) {
-            sb_str(b, v);
+            rc_sb_puts(b, v);
         } else {
-            sb_str(b, "\"");
+            rc_sb_puts(b, "\"");
             for (const char *c = v; *c; c++) {
                 if (*c == '"' || *c == '\\')
-                    sb_add(b, "\\", 1);
-                sb_add(b, c, 1);
+                    rc_sb_append(b, "\\", 1);
+                rc_sb_append(b, c, 1);
             }
-            sb_str(b, "\"");
+            rc_sb_puts(b, "\"");
         }
         break;
     }
     case YAML_SEQUENCE_NODE: {
-        sb_str(b, "[");
+        rc_sb_puts(b, "[");
         for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top; it++) {
             if (it != n->data.sequence.items.start)
-                sb_str(b, ", ");
+                rc_sb_puts(b, ", ");
             flow(p, node(p, *it), b);
         }
-        sb_str(b, "]");
+        rc_sb_puts(b, "]");
         break;
     }
     case YAML_MAPPING_NODE: {
-        sb_str(b, "{");
+        rc_sb_puts(b, "{");
         for (yaml_node_pair_t *pr = n->data.mapping.pairs.start; pr < n->data.mapping.pairs.top; pr++) {
             if (pr != n->data.mapping.pairs.start)
-                sb_str(b, ", ");
+                rc_sb_puts(b, ", ");
             flow(p, node(p, pr->key), b);
-            sb_str(b, ": ");
+            rc_sb_puts(b, ": ");
             flow(p, node(p, pr->value), b);
         }
-        sb_str(b, "}");
+        rc_sb_puts(b, "}");
         break;
     }
     default:
-        sb_str(b, "null");
+        rc_sb_puts(b, "null");
     }
 }
 
 static char *flow_text(pctx *p, const yaml_node_t *n)
 {
-    sbuf b = {0};
+    rc_sb b = {0};
     flow(p, n, &b);
-    if (!b.s)
-        return xstrdup("");
-    return b.s;
+    return checked(rc_sb_take(&b));
 }
 
 static int get_number(pctx *p, const yaml_node_t *n, const char *key, double *out)
@@ -185,14 +160,15 @@ static int check_keys(pctx *p, const yaml_node_t *m, const char *where, const ch
         for (const char *const *a = allowed; ks && *a; a++)
             ok |= strcmp(ks, *a) == 0;
         if (!ok) {
-            sbuf b = {0};
+            rc_sb b = {0};
             for (const char *const *a = allowed; *a; a++) {
                 if (a != allowed)
-                    sb_str(&b, ", ");
-                sb_str(&b, *a);
+                    rc_sb_puts(&b, ", ");
+                rc_sb_puts(&b, *a);
             }
-            int r = fail(p, kn, where, "unknown key '%s'; expected one of %s", ks ? ks : "?", b.s);
-            free(b.s);
+            char *list = checked(rc_sb_take(&b));
+            int r = fail(p, kn, where, "unknown key '%s'; expected one of %s", ks ? ks : "?", list);
+            free(list);
             return r;
         }
     }
