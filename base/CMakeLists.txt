@@ -2,7 +2,7 @@
 # signals, the one worker pool and the one string builder; the C library and threads only, linked by
 # the snapshot module, engine, render, reports and the CLI.
 find_package(Threads REQUIRED)
-add_library(rc_base STATIC rc_base.c rc_pool.c rc_sb.c)
+add_library(rc_base STATIC rc_base.c rc_pool.c rc_sb.c rc_csv.c)
 target_include_directories(rc_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_base PRIVATE ${RC_WARNINGS})
-target_link_libraries(rc_base PUBLIC Threads::Threads)
+target_link_libraries(rc_base PUBLIC Threads::Threads m)

@@ -1,63 +1,55 @@
 /* hull.c - the contact vertices (assets/hull_contact.csv, from assets/hullgen). */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "model.h"
+#include "rc_csv.h"
 #include "yaml_doc.h"
 
+/* The header names the columns (any order, other columns such as `part`
+ * ignored); '#' lines are comments (hullgen's provenance). */
 int rc_hull_load(rc_model *m, const char *path, rc_error *err)
 {
     FILE *fp = rc_input_open(path, "hull vertex", 16L << 20, err);
     if (!fp)
         return -1;
-    char line[512];
-    int ln = 0, header = 0;
+    rc_csv t;
+    int rc = rc_csv_read(&t, fp, path, RC_CSV_COMMENTS, err->msg, sizeof err->msg);
+    fclose(fp);
+    static const char *const cols[3] = {"sl_m", "bl_m", "wl_m"};
+    if (!rc && rc_csv_require(&t, cols, 3, err->msg, sizeof err->msg) < 0)
+        rc = RC_CSV_BAD;
     m->nv = 0;
     m->hull_radius = 0;
-    while (fgets(line, sizeof line, fp)) {
-        ln++;
-        if (line[0] == '#' || line[0] == '\n')
-            continue;
-        if (!header) {
-            header = 1;
-            if (strncmp(line, "sl_m,bl_m,wl_m", 14) != 0) {
-                snprintf(err->msg, sizeof err->msg,
-                         "%s:%d: expected the header 'sl_m,bl_m,wl_m,part'", path, ln);
-                err->code = RC_ERR_INPUT;
-                fclose(fp);
-                return -1;
-            }
-            continue;
-        }
+    int c[3] = {rc_csv_col(&t, cols[0]), rc_csv_col(&t, cols[1]), rc_csv_col(&t, cols[2])};
+    for (size_t r = 0; !rc && r < t.nrows; r++) {
         double v[3];
-        char *p = line, *end;
-        for (int i = 0; i < 3; i++) {
-            v[i] = strtod(p, &end);
-            if (end == p || (*end != ',' && i < 2) || !isfinite(v[i]) || fabs(v[i]) > 10) {
+        for (int i = 0; i < 3 && !rc; i++) {
+            v[i] = rc_csv_num(&t, r, c[i]);
+            if (!isfinite(v[i]) || fabs(v[i]) > 10) {
                 snprintf(err->msg, sizeof err->msg,
-                         "%s:%d: expected three numbers sl_m,bl_m,wl_m within 10 m", path, ln);
-                err->code = RC_ERR_INPUT;
-                fclose(fp);
-                return -1;
+                         "%s:%zu: %s '%.40s'; expected three numbers sl_m,bl_m,wl_m within 10 m",
+                         path, t.line[r], cols[i], rc_csv_str(&t, r, c[i]));
+                rc = RC_CSV_BAD;
             }
-            p = end + 1;
         }
-        if (m->nv >= RC_MAX_VERTICES) {
-            snprintf(err->msg, sizeof err->msg, "%s:%d: more than %d vertices", path, ln,
-                     RC_MAX_VERTICES);
-            err->code = RC_ERR_INPUT;
-            fclose(fp);
-            return -1;
+        if (!rc && m->nv >= RC_MAX_VERTICES) {
+            snprintf(err->msg, sizeof err->msg, "%s:%zu: more than %d vertices; expected at most %d",
+                     path, t.line[r], RC_MAX_VERTICES, RC_MAX_VERTICES);
+            rc = RC_CSV_BAD;
         }
-        memcpy(m->vert_F[m->nv++], v, sizeof v);
+        if (!rc)
+            memcpy(m->vert_F[m->nv++], v, sizeof v);
     }
-    fclose(fp);
-    if (m->nv < 3) {
+    rc_csv_free(&t);
+    if (!rc && m->nv < 3) {
         snprintf(err->msg, sizeof err->msg, "%s: %d vertices; expected at least 3", path, m->nv);
-        err->code = RC_ERR_INPUT;
+        rc = RC_CSV_BAD;
+    }
+    if (rc) {
+        rc_text_one_line(err->msg);
+        err->code = rc == RC_CSV_NOREAD ? RC_ERR_RUNTIME : RC_ERR_INPUT;
         return -1;
     }
     return 0;

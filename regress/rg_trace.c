@@ -12,7 +12,7 @@
 
 #include "rc_base.h"
 #include "rg_image.h"
-#include "rp_csv.h"
+#include "rc_csv.h"
 #include "rp_json.h"
 
 /* pose columns after the quantities in traces.csv */
@@ -387,12 +387,9 @@ static int read_traces(rg_golden *g, const char *dir, char *err, size_t errlen)
 {
     char path[2048];
     snprintf(path, sizeof path, "%s/traces.csv", dir);
-    rp_error e;
-    rp_table t;
-    if (rp_table_load(&t, path, &e)) {
-        snprintf(err, errlen, "%s", e.msg);
+    rc_csv t;
+    if (rc_csv_load(&t, path, 0, err, errlen))
         return -1;
-    }
     int rc = -1;
     const char *names[RC_TR_COUNT + 6];
     names[0] = "t_s";
@@ -400,8 +397,10 @@ static int read_traces(rg_golden *g, const char *dir, char *err, size_t errlen)
         names[1 + q] = rc_trace_name(q);
     for (int k = 0; k < 5; k++)
         names[1 + RC_TR_COUNT + k] = pose_cols[k];
-    if (rp_table_require_numeric(&t, names, RC_TR_COUNT + 6, &e) || t.nrows < 2) {
-        snprintf(err, errlen, "%s", t.nrows < 2 ? "traces.csv: fewer than two rows" : e.msg);
+    if (rc_csv_require_numeric(&t, names, RC_TR_COUNT + 6, err, errlen))
+        goto out;
+    if (t.nrows < 2) {
+        snprintf(err, errlen, "%s: %zu rows; expected at least two", path, t.nrows);
         goto out;
     }
     g->rows = calloc(t.nrows, sizeof *g->rows);
@@ -411,15 +410,15 @@ static int read_traces(rg_golden *g, const char *dir, char *err, size_t errlen)
     }
     int col[RC_TR_COUNT + 6];
     for (int k = 0; k < RC_TR_COUNT + 6; k++)
-        col[k] = rp_table_col(&t, names[k]);
+        col[k] = rc_csv_col(&t, names[k]);
     for (size_t i = 0; i < t.nrows; i++) {
         rc_trace_row *r = &g->rows[i];
-        r->t_s = rp_table_num(&t, i, col[0]);
+        r->t_s = rc_csv_num(&t, i, col[0]);
         for (int q = 0; q < RC_TR_COUNT; q++)
-            r->v[q] = rp_table_num(&t, i, col[1 + q]);
-        r->z_m = rp_table_num(&t, i, col[1 + RC_TR_COUNT]);
+            r->v[q] = rc_csv_num(&t, i, col[1 + q]);
+        r->z_m = rc_csv_num(&t, i, col[1 + RC_TR_COUNT]);
         for (int k = 0; k < 4; k++)
-            r->quat[k] = rp_table_num(&t, i, col[2 + RC_TR_COUNT + k]);
+            r->quat[k] = rc_csv_num(&t, i, col[2 + RC_TR_COUNT + k]);
         if (i > 0 && !(r->t_s > g->rows[i - 1].t_s)) {
             snprintf(err, errlen, "%s:%zu: t_s: not increasing; expected strictly increasing times",
                      path, t.line[i]);
@@ -429,7 +428,7 @@ static int read_traces(rg_golden *g, const char *dir, char *err, size_t errlen)
     g->n_rows = t.nrows;
     rc = 0;
 out:
-    rp_table_free(&t);
+    rc_csv_free(&t);
     return rc;
 }
 

@@ -5,7 +5,7 @@
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-png pangocairo)
 pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET libqpdf)
 add_library(rc_reports STATIC
-  rp_util.c rp_csv.c rp_json.c rp_ticks.c rp_style.c rp_text.c rp_legend.c rp_axes.c rp_lines.c
+  rp_util.c rp_json.c rp_ticks.c rp_style.c rp_text.c rp_legend.c rp_axes.c rp_lines.c
   rp_heat.c rp_axes3d.c rp_fig.c rp_pdf.c rp_doc.c rp_run.c rp_pub.c rp_report.c rp_paper.c)
 target_include_directories(rc_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rc_reports PRIVATE ${RC_WARNINGS})

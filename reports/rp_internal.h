@@ -16,12 +16,12 @@ typedef struct rp_toc {
 /* The papers' numbers (validation.csv), rp_pub.c. */
 #define RP_MAX_CASES 16
 typedef struct rp_pub {
-    const rp_table *t;
+    const rc_csv *t;
     int cc, cq, cu, cp, cs, ce, ctol, cpass, cnote;
     char cases[RP_MAX_CASES][64], scenes[RP_MAX_CASES][64];
     int ncase;
 } rp_pub;
-int rpi_pub_init(rp_pub *p, const rp_table *val, const char *val_csv);
+int rpi_pub_init(rp_pub *p, const rc_csv *val, const char *val_csv);
 const char *rpi_pub_case(const rp_pub *p, const char *scene); /* NULL: no case */
 /* quantity starts with the words of prefix ("peak thrust" matches "peak thrust (N)") */
 int rpi_pub_match(const char *quantity, const char *prefix);

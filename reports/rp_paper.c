@@ -19,31 +19,31 @@ static int near(double a, double b)
     return fabs(a - b) <= 1e-6 * (1.0 + fabs(b));
 }
 
-static int row_passes(const rp_table *t, size_t r, const filter *f, size_t nf)
+static int row_passes(const rc_csv *t, size_t r, const filter *f, size_t nf)
 {
-    if (!rp_table_row_ok(t, r))
+    if (!rc_csv_row_ok(t, r))
         return 0;
     for (size_t k = 0; k < nf; k++) {
-        int c = rp_table_col(t, f[k].key);
+        int c = rc_csv_col(t, f[k].key);
         if (c < 0 || isnan(f[k].value))
             continue;
-        if (!near(rp_table_num(t, r, c), f[k].value))
+        if (!near(rc_csv_num(t, r, c), f[k].value))
             return 0;
     }
     return 1;
 }
 
 /* distinct values of key over rows passing the filters */
-static size_t uniq(const rp_table *t, const char *key, const filter *f, size_t nf, double *out)
+static size_t uniq(const rc_csv *t, const char *key, const filter *f, size_t nf, double *out)
 {
-    int c = rp_table_col(t, key);
+    int c = rc_csv_col(t, key);
     size_t n = 0;
     if (c < 0)
         return 0;
     for (size_t r = 0; r < t->nrows; r++) {
         if (!row_passes(t, r, f, nf))
             continue;
-        double v = rp_table_num(t, r, c);
+        double v = rc_csv_num(t, r, c);
         if (isnan(v))
             continue;
         size_t k = 0;
@@ -62,7 +62,7 @@ static size_t uniq(const rp_table *t, const char *key, const filter *f, size_t n
 }
 
 /* The study value closest to `want` (NaN when the key is not swept). */
-static double pick(const rp_table *t, const char *key, double want)
+static double pick(const rc_csv *t, const char *key, double want)
 {
     double u[MAXU];
     size_t n = uniq(t, key, NULL, 0, u);
@@ -75,7 +75,7 @@ static double pick(const rp_table *t, const char *key, double want)
     return best;
 }
 
-static const char *row_class(const rp_table *t, size_t r);
+static const char *row_class(const rc_csv *t, size_t r);
 
 /* z(x, y) on the grid of distinct x and y; cells without a row, or whose
  * case did not lift off, are NaN (hatched on the maps). */
@@ -86,13 +86,13 @@ typedef struct grid {
     unsigned char *have; /* a case at the node (the design points) */
 } grid;
 
-static int make_grid(const rp_table *t, const char *xk, const char *yk, const char *zk,
+static int make_grid(const rc_csv *t, const char *xk, const char *yk, const char *zk,
                      const filter *f, size_t nf, grid *g)
 {
     memset(g, 0, sizeof *g);
     g->nx = uniq(t, xk, f, nf, g->x);
     g->ny = uniq(t, yk, f, nf, g->y);
-    int cx = rp_table_col(t, xk), cy = rp_table_col(t, yk), cz = rp_table_col(t, zk);
+    int cx = rc_csv_col(t, xk), cy = rc_csv_col(t, yk), cz = rc_csv_col(t, zk);
     if (g->nx == 0 || g->ny == 0 || cz < 0)
         return -1;
     g->z = malloc(g->nx * g->ny * sizeof *g->z);
@@ -104,14 +104,14 @@ static int make_grid(const rp_table *t, const char *xk, const char *yk, const ch
     for (size_t r = 0; r < t->nrows; r++) {
         if (!row_passes(t, r, f, nf))
             continue;
-        double xv = rp_table_num(t, r, cx), yv = rp_table_num(t, r, cy);
+        double xv = rc_csv_num(t, r, cx), yv = rc_csv_num(t, r, cy);
         size_t i = 0, j = 0;
         while (i < g->nx && !near(g->x[i], xv))
             i++;
         while (j < g->ny && !near(g->y[j], yv))
             j++;
         if (i < g->nx && j < g->ny) {
-            g->z[j * g->nx + i] = strcmp(row_class(t, r), "no_liftoff") ? rp_table_num(t, r, cz)
+            g->z[j * g->nx + i] = strcmp(row_class(t, r), "no_liftoff") ? rc_csv_num(t, r, cz)
                                                                          : NAN;
             g->have[j * g->nx + i] = 1;
         }
@@ -125,7 +125,7 @@ typedef struct heat_opt {
     int mark_max;    /* mark the largest value (the optimum) */
 } heat_opt;
 
-static void heat_panel_opt(rp_fig *fig, int idx, const rp_table *t, const char *xk,
+static void heat_panel_opt(rp_fig *fig, int idx, const rc_csv *t, const char *xk,
                            const char *xl, const char *yk, const char *yl, const char *zk,
                            const char *zl, const char *title, const filter *f, size_t nf,
                            int cmap, heat_opt o)
@@ -165,7 +165,7 @@ static void heat_panel_opt(rp_fig *fig, int idx, const rp_table *t, const char *
     free(g.have);
 }
 
-static void heat_panel(rp_fig *fig, int idx, const rp_table *t, const char *xk, const char *xl,
+static void heat_panel(rp_fig *fig, int idx, const rc_csv *t, const char *xk, const char *xl,
                        const char *yk, const char *yl, const char *zk, const char *zl,
                        const char *title, const filter *f, size_t nf, int cmap)
 {
@@ -174,7 +174,7 @@ static void heat_panel(rp_fig *fig, int idx, const rp_table *t, const char *xk, 
 }
 
 /* y(x) along one swept key, one line per value of a grouping key */
-static void line_family(rp_axes *ax, const rp_table *t, const char *xk, const char *yk,
+static void line_family(rp_axes *ax, const rc_csv *t, const char *xk, const char *yk,
                         const char *gk, const char *gfmt, const filter *f, size_t nf)
 {
     double gv[MAXU];
@@ -183,7 +183,7 @@ static void line_family(rp_axes *ax, const rp_table *t, const char *xk, const ch
         gv[0] = NAN;
         ng = 1;
     }
-    int cx = rp_table_col(t, xk), cy = rp_table_col(t, yk);
+    int cx = rc_csv_col(t, xk), cy = rc_csv_col(t, yk);
     for (size_t g = 0; g < ng; g++) {
         filter ff[8];
         size_t n = 0;
@@ -197,8 +197,8 @@ static void line_family(rp_axes *ax, const rp_table *t, const char *xk, const ch
         for (size_t i = 0; i < nx; i++) {
             ys[i] = NAN;
             for (size_t r = 0; r < t->nrows; r++)
-                if (row_passes(t, r, ff, n) && near(rp_table_num(t, r, cx), xs[i])) {
-                    ys[i] = rp_table_num(t, r, cy);
+                if (row_passes(t, r, ff, n) && near(rc_csv_num(t, r, cx), xs[i])) {
+                    ys[i] = rc_csv_num(t, r, cy);
                     break;
                 }
         }
@@ -212,32 +212,32 @@ static void line_family(rp_axes *ax, const rp_table *t, const char *xk, const ch
     }
 }
 
-static int load_study(rp_table *t, const char *path, const char *const *need, size_t nneed,
+static int load_study(rc_csv *t, const char *path, const char *const *need, size_t nneed,
                       rp_error *err)
 {
-    if (rp_table_load(t, path, err) < 0)
+    if (rc_csv_load(t, path, 0, err->msg, sizeof err->msg) < 0)
         return -1;
-    if (rp_table_require(t, (const char *const[]){"status"}, 1, err) < 0 ||
-        rp_table_require_numeric(t, need, nneed, err) < 0) {
-        rp_table_free(t);
+    if (rc_csv_require(t, (const char *const[]){"status"}, 1, err->msg, sizeof err->msg) < 0 ||
+        rc_csv_require_numeric(t, need, nneed, err->msg, sizeof err->msg) < 0) {
+        rc_csv_free(t);
         return -1;
     }
     size_t ok = 0;
     for (size_t r = 0; r < t->nrows; r++)
-        ok += (size_t)rp_table_row_ok(t, r);
+        ok += (size_t)rc_csv_row_ok(t, r);
     if (ok == 0) {
         rp_error_set(err, "%s: no case with status ok (%zu rows)", path, t->nrows);
-        rp_table_free(t);
+        rc_csv_free(t);
         return -1;
     }
     return 0;
 }
 
-static void count_note(rp_ctx *c, const rp_table *t)
+static void count_note(rp_ctx *c, const rc_csv *t)
 {
     size_t bad = 0;
     for (size_t r = 0; r < t->nrows; r++)
-        bad += (size_t)!rp_table_row_ok(t, r);
+        bad += (size_t)!rc_csv_row_ok(t, r);
     char buf[512];
     snprintf(buf, sizeof buf, "%zu cases swept, %zu failed (skipped in the figures).", t->nrows,
              bad);
@@ -249,13 +249,13 @@ static void count_note(rp_ctx *c, const rp_table *t)
  * tumble) when present, else from its numbers: no lift-off below 1 cm, a
  * skid when it travels more than ten times as far as it climbs and stays
  * below 0.5 m. */
-static const char *row_class(const rp_table *t, size_t r)
+static const char *row_class(const rc_csv *t, size_t r)
 {
-    int cc = rp_table_col(t, "class");
-    if (cc >= 0 && *rp_table_str(t, r, cc))
-        return rp_table_str(t, r, cc);
-    double alt = rp_table_num(t, r, rp_table_col(t, "max_altitude_m"));
-    double dist = rp_table_num(t, r, rp_table_col(t, "distance_m"));
+    int cc = rc_csv_col(t, "class");
+    if (cc >= 0 && *rc_csv_str(t, r, cc))
+        return rc_csv_str(t, r, cc);
+    double alt = rc_csv_num(t, r, rc_csv_col(t, "max_altitude_m"));
+    double dist = rc_csv_num(t, r, rc_csv_col(t, "distance_m"));
     if (isnan(alt))
         return "hop";
     if (alt < 0.01)
@@ -285,19 +285,19 @@ static const char *key_value(const char *key, double v, char *buf, size_t cap)
 
 /* Flag the cases that skid or tumble instead of hopping (one line, with
  * the worst example). */
-static void flag_classes(rp_ctx *c, const char *area, const rp_table *t, const char *const *keys,
+static void flag_classes(rp_ctx *c, const char *area, const rc_csv *t, const char *const *keys,
                          size_t nkeys)
 {
     static const char *const bad[] = {"skid", "tumble"};
     for (int b = 0; b < 2; b++) {
         size_t n = 0, ex = 0;
         double worst = -1;
-        int cd = rp_table_col(t, "distance_m"), ca = rp_table_col(t, "max_altitude_m");
+        int cd = rc_csv_col(t, "distance_m"), ca = rc_csv_col(t, "max_altitude_m");
         for (size_t r = 0; r < t->nrows; r++) {
-            if (!rp_table_row_ok(t, r) || strcmp(row_class(t, r), bad[b]))
+            if (!rc_csv_row_ok(t, r) || strcmp(row_class(t, r), bad[b]))
                 continue;
             n++;
-            double d = rp_table_num(t, r, cd);
+            double d = rc_csv_num(t, r, cd);
             if (!isnan(d) && d > worst) {
                 worst = d;
                 ex = r;
@@ -308,22 +308,22 @@ static void flag_classes(rp_ctx *c, const char *area, const rp_table *t, const c
         char where[256] = "", what[64];
         size_t used = 0;
         for (size_t k = 0; k < nkeys && used + 40 < sizeof where; k++) {
-            int col = rp_table_col(t, keys[k]);
+            int col = rc_csv_col(t, keys[k]);
             if (col >= 0)
                 used += (size_t)snprintf(where + used, sizeof where - used, "%s%s",
                                          used ? ", " : "",
-                                         key_value(keys[k], rp_table_num(t, ex, col), what,
+                                         key_value(keys[k], rc_csv_num(t, ex, col), what,
                                                    sizeof what));
         }
         rpi_flag(c, area, RP_FIND_FLAG,
                  "%zu case%s %s instead of hopping, e.g. %s: %.2g m altitude, %.3g m distance.", n,
                  n > 1 ? "s" : "", b == 0 ? "skid along the ground" : "tumble", where,
-                 rp_table_num(t, ex, ca), rp_table_num(t, ex, cd));
+                 rc_csv_num(t, ex, ca), rc_csv_num(t, ex, cd));
     }
 }
 
 /* An optimum on the edge of the swept range of a key. */
-static int on_edge(const rp_table *t, const char *key, double v, double *lo, double *hi)
+static int on_edge(const rc_csv *t, const char *key, double v, double *lo, double *hi)
 {
     double u[MAXU];
     size_t n = uniq(t, key, NULL, 0, u);
@@ -346,7 +346,7 @@ static int on_edge(const rp_table *t, const char *key, double v, double *lo, dou
 #define L_OFF "IM offset (cm)"
 
 /* ---- C2: battery / IM ----------------------------------------------------- */
-static void c2_maps(rp_ctx *c, const rp_table *t, double bat, double imm)
+static void c2_maps(rp_ctx *c, const rc_csv *t, double bat, double imm)
 {
     filter f[2] = {{K_BAT, bat}, {K_IMM, imm}};
     char title[200], cap[480];
@@ -377,22 +377,22 @@ typedef struct c2_best {
     size_t nm;
 } c2_best;
 
-static void c2_optimum(const rp_table *t, double bat, c2_best *b)
+static void c2_optimum(const rc_csv *t, double bat, c2_best *b)
 {
     filter fb[1] = {{K_BAT, bat}};
     b->nm = uniq(t, K_IMM, fb, 1, b->ms);
-    int cr = rp_table_col(t, K_RPM), ctr = rp_table_col(t, "total_range_m"), co = rp_table_col(t, K_OFF);
+    int cr = rc_csv_col(t, K_RPM), ctr = rc_csv_col(t, "total_range_m"), co = rc_csv_col(t, K_OFF);
     for (size_t k = 0; k < b->nm; k++) {
         b->rpm[k] = b->tr[k] = b->off[k] = NAN;
         filter fm[2] = {{K_BAT, bat}, {K_IMM, b->ms[k]}};
         for (size_t r = 0; r < t->nrows; r++) {
             if (!row_passes(t, r, fm, 2))
                 continue;
-            double tr = rp_table_num(t, r, ctr);
+            double tr = rc_csv_num(t, r, ctr);
             if (isnan(b->tr[k]) || tr > b->tr[k]) {
                 b->tr[k] = tr;
-                b->rpm[k] = rp_table_num(t, r, cr);
-                b->off[k] = rp_table_num(t, r, co);
+                b->rpm[k] = rc_csv_num(t, r, cr);
+                b->off[k] = rc_csv_num(t, r, co);
             }
         }
     }
@@ -400,7 +400,7 @@ static void c2_optimum(const rp_table *t, double bat, c2_best *b)
 
 /* The optimum on the edge of the swept speeds or offsets: a flag, with the
  * IM mass of the best total range among those on the edge as the example. */
-static void c2_flags(rp_ctx *c, const rp_table *t, const c2_best *b)
+static void c2_flags(rp_ctx *c, const rc_csv *t, const c2_best *b)
 {
     size_t nedge = 0, kedge = 0, kbest = 0;
     double lo = NAN, hi = NAN, olo = NAN, ohi = NAN;
@@ -433,15 +433,15 @@ static void c2_flags(rp_ctx *c, const rp_table *t, const c2_best *b)
 /* The uncertainty band of the optimum per IM mass: the min..max of the
  * optimum speed (best_value) and the total range there (best) over the rows
  * of derived.csv whose group (`per`) holds that IM mass. */
-static size_t c2_band(const rp_table *unc, double *ms, double *slo, double *shi, double *rlo,
+static size_t c2_band(const rc_csv *unc, double *ms, double *slo, double *shi, double *rlo,
                       double *rhi)
 {
-    int cper = rp_table_col(unc, "per"), cbv = rp_table_col(unc, "best_value"),
-        cb = rp_table_col(unc, "best");
+    int cper = rc_csv_col(unc, "per"), cbv = rc_csv_col(unc, "best_value"),
+        cb = rc_csv_col(unc, "best");
     size_t n = 0;
     for (size_t r = 0; r < unc->nrows; r++) {
-        const char *m = strstr(rp_table_str(unc, r, cper), K_IMM "=");
-        double sp = rp_table_num(unc, r, cbv), tr = rp_table_num(unc, r, cb);
+        const char *m = strstr(rc_csv_str(unc, r, cper), K_IMM "=");
+        double sp = rc_csv_num(unc, r, cbv), tr = rc_csv_num(unc, r, cb);
         if (!m || !isfinite(sp) || !isfinite(tr))
             continue;
         double mv = strtod(m + strlen(K_IMM "="), NULL);
@@ -474,7 +474,7 @@ static size_t c2_band(const rp_table *unc, double *ms, double *slo, double *shi,
     return n;
 }
 
-static void c2_lines(rp_ctx *c, const rp_table *t, const rp_table *unc, double bat, double imm)
+static void c2_lines(rp_ctx *c, const rc_csv *t, const rc_csv *unc, double bat, double imm)
 {
     double off6 = pick(t, K_OFF, 6);
     rpi_subsection(c, "Hops per battery and the optimum per IM mass");
@@ -541,7 +541,7 @@ static void c2_lines(rp_ctx *c, const rp_table *t, const rp_table *unc, double b
     rpi_emit(c, fig, "c2_lines", 0, cap);
 }
 
-static void c2_section(rp_ctx *c, const rp_table *t, const rp_table *unc)
+static void c2_section(rp_ctx *c, const rc_csv *t, const rc_csv *unc)
 {
     count_note(c, t);
     double bat = pick(t, K_BAT, 250), imm = pick(t, K_IMM, 6);
@@ -552,22 +552,22 @@ static void c2_section(rp_ctx *c, const rp_table *t, const rp_table *unc)
 
 /* ---- C3: mass ----------------------------------------------------------------- */
 /* The optimum per mass fraction: best total range, its speed and offset. */
-static void c3_optimum(const rp_table *t, const double *m, size_t nm, double *best, double *brpm,
+static void c3_optimum(const rc_csv *t, const double *m, size_t nm, double *best, double *brpm,
                        double *boff)
 {
-    int co = rp_table_col(t, K_OFF), cr = rp_table_col(t, K_RPM),
-        ctr = rp_table_col(t, "total_range_m");
+    int co = rc_csv_col(t, K_OFF), cr = rc_csv_col(t, K_RPM),
+        ctr = rc_csv_col(t, "total_range_m");
     for (size_t k = 0; k < nm; k++) {
         best[k] = brpm[k] = boff[k] = NAN;
         filter f[1] = {{K_MS, m[k]}};
         for (size_t r = 0; r < t->nrows; r++) {
             if (!row_passes(t, r, f, 1))
                 continue;
-            double v = rp_table_num(t, r, ctr);
+            double v = rc_csv_num(t, r, ctr);
             if (isnan(best[k]) || v > best[k]) {
                 best[k] = v;
-                brpm[k] = rp_table_num(t, r, cr);
-                boff[k] = rp_table_num(t, r, co);
+                brpm[k] = rc_csv_num(t, r, cr);
+                boff[k] = rc_csv_num(t, r, co);
             }
         }
     }
@@ -578,7 +578,7 @@ static double pct_of(double m)
     return m <= 2 ? m * 100 : m;
 }
 
-static void c3_section(rp_ctx *c, const rp_table *t)
+static void c3_section(rp_ctx *c, const rc_csv *t)
 {
     count_note(c, t);
     double m[MAXU];
@@ -613,9 +613,9 @@ static void c3_section(rp_ctx *c, const rp_table *t)
     rp_fig *fig = rp_fig_new((int)(shown + 2) / 2, 2);
     /* one colour scale for the panels the reader compares */
     double zlo = INFINITY, zhi = -INFINITY;
-    int ctr0 = rp_table_col(t, "total_range_m");
+    int ctr0 = rc_csv_col(t, "total_range_m");
     for (size_t r = 0; r < t->nrows; r++) {
-        double v = rp_table_row_ok(t, r) ? rp_table_num(t, r, ctr0) : NAN;
+        double v = rc_csv_row_ok(t, r) ? rc_csv_num(t, r, ctr0) : NAN;
         if (isfinite(v)) {
             zlo = fmin(zlo, v);
             zhi = fmax(zhi, v);
@@ -652,7 +652,7 @@ static void c3_section(rp_ctx *c, const rp_table *t)
 }
 
 /* ---- C4: pulse width ----------------------------------------------------------- */
-static void c4_section(rp_ctx *c, const rp_table *t)
+static void c4_section(rp_ctx *c, const rc_csv *t)
 {
     count_note(c, t);
     double imm = pick(t, K_IMM, 6);
@@ -664,7 +664,7 @@ static void c4_section(rp_ctx *c, const rp_table *t)
     flag_classes(c, "C4 pulse width", t, keys, 3);
     size_t nbad = 0;
     for (size_t r = 0; r < t->nrows; r++)
-        nbad += rp_table_row_ok(t, r) && strcmp(row_class(t, r), "hop") ? 1u : 0u;
+        nbad += rc_csv_row_ok(t, r) && strcmp(row_class(t, r), "hop") ? 1u : 0u;
     if (!nbad)
         rpi_flag(c, "C4 pulse width", RP_FIND_OK, "every case hops.");
     rp_fig *fig = rp_fig_new(2, 2);
@@ -684,8 +684,8 @@ static void c4_section(rp_ctx *c, const rp_table *t)
     filter fp[1] = {{K_PULSE, p2}};
     double mm[MAXU];
     size_t nm = uniq(t, K_IMM, fp, 1, mm);
-    int ca = rp_table_col(t, "max_altitude_m"), ctr = rp_table_col(t, "total_range_m"),
-        cr = rp_table_col(t, K_RPM);
+    int ca = rc_csv_col(t, "max_altitude_m"), ctr = rc_csv_col(t, "total_range_m"),
+        cr = rc_csv_col(t, K_RPM);
     for (size_t k = 0; k < (nm ? nm : 1); k++) {
         filter fm[2] = {{K_PULSE, p2}, {K_IMM, nm ? mm[k] : NAN}};
         double rpm[MAXU];
@@ -694,9 +694,9 @@ static void c4_section(rp_ctx *c, const rp_table *t)
         for (size_t i = 0; i < nr; i++) {
             xs[i] = ys[i] = NAN;
             for (size_t r = 0; r < t->nrows; r++)
-                if (row_passes(t, r, fm, 2) && near(rp_table_num(t, r, cr), rpm[i])) {
-                    xs[i] = rp_table_num(t, r, ca);
-                    ys[i] = rp_table_num(t, r, ctr);
+                if (row_passes(t, r, fm, 2) && near(rc_csv_num(t, r, cr), rpm[i])) {
+                    xs[i] = rc_csv_num(t, r, ca);
+                    ys[i] = rc_csv_num(t, r, ctr);
                     break;
                 }
         }
@@ -727,9 +727,9 @@ static void c4_section(rp_ctx *c, const rp_table *t)
 /* ---- C5: wind ---------------------------------------------------------------- */
 /* The landing points of every wind speed (rest points from the origin
  * launch, as the ellipses are fitted); returns the largest distance. */
-static double c5_points(rp_axes *ax, const rp_table *t, const double *ws, size_t nw)
+static double c5_points(rp_axes *ax, const rc_csv *t, const double *ws, size_t nw)
 {
-    int cx = rp_table_col(t, "range_m"), cy = rp_table_col(t, "cross_range_m");
+    int cx = rc_csv_col(t, "range_m"), cy = rc_csv_col(t, "cross_range_m");
     double maxr = 0;
     for (size_t k = 0; k < nw; k++) {
         filter f[1] = {{K_WS, ws[k]}};
@@ -737,8 +737,8 @@ static double c5_points(rp_axes *ax, const rp_table *t, const double *ws, size_t
         size_t n = 0;
         for (size_t r = 0; xs && ys && r < t->nrows; r++)
             if (row_passes(t, r, f, 1)) {
-                xs[n] = rp_table_num(t, r, cx);
-                ys[n] = rp_table_num(t, r, cy);
+                xs[n] = rc_csv_num(t, r, cx);
+                ys[n] = rc_csv_num(t, r, cy);
                 if (isfinite(xs[n]) && isfinite(ys[n]))
                     maxr = fmax(maxr, hypot(xs[n], ys[n]));
                 n++;
@@ -754,29 +754,29 @@ static double c5_points(rp_axes *ax, const rp_table *t, const double *ws, size_t
 }
 
 /* The fitted ellipses, each in its wind speed's colour. */
-static void c5_ellipses(rp_axes *ax, const rp_table *ell, const double *ws, size_t nw)
+static void c5_ellipses(rp_axes *ax, const rc_csv *ell, const double *ws, size_t nw)
 {
-    int e_ws = rp_table_col(ell, "wind_speed_mps"), e_cx = rp_table_col(ell, "center_x_m"),
-        e_cy = rp_table_col(ell, "center_y_m"), e_a = rp_table_col(ell, "semi_major_m"),
-        e_b = rp_table_col(ell, "semi_minor_m"), e_ang = rp_table_col(ell, "angle_deg");
+    int e_ws = rc_csv_col(ell, "wind_speed_mps"), e_cx = rc_csv_col(ell, "center_x_m"),
+        e_cy = rc_csv_col(ell, "center_y_m"), e_a = rc_csv_col(ell, "semi_major_m"),
+        e_b = rc_csv_col(ell, "semi_minor_m"), e_ang = rc_csv_col(ell, "angle_deg");
     for (size_t r = 0; r < ell->nrows; r++) {
-        double w = rp_table_num(ell, r, e_ws);
+        double w = rc_csv_num(ell, r, e_ws);
         size_t k = 0;
         while (k < nw && !near(ws[k], w))
             k++;
         rp_style st = rp_line_style((int)k, RP_SOLID);
         st.width = 1.2;
-        rp_axes_ellipse(ax, rp_table_num(ell, r, e_cx), rp_table_num(ell, r, e_cy),
-                        rp_table_num(ell, r, e_a), rp_table_num(ell, r, e_b),
-                        rp_table_num(ell, r, e_ang), st, NULL);
+        rp_axes_ellipse(ax, rc_csv_num(ell, r, e_cx), rc_csv_num(ell, r, e_cy),
+                        rc_csv_num(ell, r, e_a), rc_csv_num(ell, r, e_b),
+                        rc_csv_num(ell, r, e_ang), st, NULL);
     }
 }
 
 /* Start point, still-air landing point and the wind directions (azimuth
  * from +x toward +y), arrows of length L. */
-static void c5_marks(rp_axes *ax, const rp_table *t, const double *ws, size_t nw, double L)
+static void c5_marks(rp_axes *ax, const rc_csv *t, const double *ws, size_t nw, double L)
 {
-    int cx = rp_table_col(t, "range_m"), cy = rp_table_col(t, "cross_range_m");
+    int cx = rc_csv_col(t, "range_m"), cy = rc_csv_col(t, "cross_range_m");
     double zx = 0, zy = 0;
     rp_axes_scatter(ax, &zx, &zy, 1, RP_MARK_DIAMOND, rp_rgb(0, 0, 0), 8, "start");
     /* still air: the rows at 0 m/s when the study has them, else the mean
@@ -787,9 +787,9 @@ static void c5_marks(rp_axes *ax, const rp_table *t, const double *ws, size_t nw
         double sx = 0, sy = 0;
         size_t n0 = 0;
         for (size_t r = 0; r < t->nrows; r++)
-            if (row_passes(t, r, f0, 1) && isfinite(rp_table_num(t, r, cx))) {
-                sx += rp_table_num(t, r, cx);
-                sy += rp_table_num(t, r, cy);
+            if (row_passes(t, r, f0, 1) && isfinite(rc_csv_num(t, r, cx))) {
+                sx += rc_csv_num(t, r, cx);
+                sy += rc_csv_num(t, r, cy);
                 n0++;
             }
         if (n0) {
@@ -827,12 +827,12 @@ static void c5_marks(rp_axes *ax, const rp_table *t, const double *ws, size_t nw
 
 /* The fitted ellipses as a table, and a flag for a residual far above its
  * neighbours' (the fit, or the sweep, is suspect there). */
-static void c5_ellipse_table(rp_ctx *c, const rp_table *ell)
+static void c5_ellipse_table(rp_ctx *c, const rc_csv *ell)
 {
-    int cols[8] = {rp_table_col(ell, "wind_speed_mps"), rp_table_col(ell, "n_points"),
-                   rp_table_col(ell, "center_x_m"),     rp_table_col(ell, "center_y_m"),
-                   rp_table_col(ell, "semi_major_m"),   rp_table_col(ell, "semi_minor_m"),
-                   rp_table_col(ell, "angle_deg"),      rp_table_col(ell, "residual_m")};
+    int cols[8] = {rc_csv_col(ell, "wind_speed_mps"), rc_csv_col(ell, "n_points"),
+                   rc_csv_col(ell, "center_x_m"),     rc_csv_col(ell, "center_y_m"),
+                   rc_csv_col(ell, "semi_major_m"),   rc_csv_col(ell, "semi_minor_m"),
+                   rc_csv_col(ell, "angle_deg"),      rc_csv_col(ell, "residual_m")};
     const char *hdr[] = {"wind (m/s)", "points", "centre x (m)", "centre y (m)",
                          "semi-major (m)", "semi-minor (m)", "angle (deg)", "residual (m)"};
     size_t ne = ell->nrows;
@@ -841,13 +841,13 @@ static void c5_ellipse_table(rp_ctx *c, const rp_table *ell)
     for (size_t r = 0; cells && res && r < ne; r++) {
         for (int k = 0; k < 8; k++) {
             char v[64];
-            double x = rp_table_num(ell, r, cols[k]);
+            double x = rc_csv_num(ell, r, cols[k]);
             snprintf(v, sizeof v, isnan(x) ? "-" : k == 1 ? "%.0f" : "%.3g", x);
             if ((k == 2 || k == 3 || k == 6) && fabs(x) < 5e-4) /* 1e-7 m is a zero */
                 snprintf(v, sizeof v, "0");
             cells[r * 8 + (size_t)k] = rp_strdup(v);
         }
-        res[r] = rp_table_num(ell, r, cols[7]);
+        res[r] = rc_csv_num(ell, r, cols[7]);
     }
     if (cells && res)
         rp_doc_table(c->doc, 8, NULL, hdr, (const char *const *)cells, ne, 7.5, NULL, NULL);
@@ -870,12 +870,12 @@ static void c5_ellipse_table(rp_ctx *c, const rp_table *ell)
                      "the ellipse at %g m/s fits its landing points with a residual of %.3g m, "
                      "%.0f times its neighbours' (%.3g m): the landing points are not an "
                      "ellipse there.",
-                     rp_table_num(ell, r, cols[0]), res[r], res[r] / (nb / nn), nb / nn);
+                     rc_csv_num(ell, r, cols[0]), res[r], res[r] / (nb / nn), nb / nn);
     }
     if (ne && res && !flagged && isfinite(res[worst]))
         rpi_flag(c, "C5 wind", RP_FIND_OK,
                  "%zu dispersion ellipses fitted; the largest residual %.3g m (at %g m/s).", ne,
-                 res[worst], rp_table_num(ell, worst, cols[0]));
+                 res[worst], rc_csv_num(ell, worst, cols[0]));
     for (size_t k = 0; cells && k < ne * 8; k++)
         free(cells[k]);
     free(cells);
@@ -883,21 +883,21 @@ static void c5_ellipse_table(rp_ctx *c, const rp_table *ell)
 }
 
 /* The dispersion's growth with the wind: the fitted semi-axes per speed. */
-static void c5_axes_panel(rp_axes *a, const rp_table *ell)
+static void c5_axes_panel(rp_axes *a, const rc_csv *ell)
 {
     rp_axes_title(a, "dispersion vs wind speed");
     rp_axes_xlabel(a, "wind speed (m/s)");
     rp_axes_ylabel(a, "ellipse semi-axis (m)");
-    int cw = rp_table_col(ell, "wind_speed_mps");
+    int cw = rc_csv_col(ell, "wind_speed_mps");
     static const char *const cols[2] = {"semi_major_m", "semi_minor_m"};
     static const char *const labs[2] = {"semi-major", "semi-minor"};
     for (int k = 0; k < 2; k++) {
         double xs[MAXU], ys[MAXU];
         size_t n = 0;
-        int cc = rp_table_col(ell, cols[k]);
+        int cc = rc_csv_col(ell, cols[k]);
         for (size_t r = 0; r < ell->nrows && n < MAXU; r++, n++) {
-            xs[n] = rp_table_num(ell, r, cw);
-            ys[n] = rp_table_num(ell, r, cc);
+            xs[n] = rc_csv_num(ell, r, cw);
+            ys[n] = rc_csv_num(ell, r, cc);
         }
         rp_style st = rp_line_style(k, k ? RP_DASHED : RP_SOLID);
         st.marker = k ? RP_MARK_SQUARE : RP_MARK_CIRCLE;
@@ -906,19 +906,19 @@ static void c5_axes_panel(rp_axes *a, const rp_table *ell)
     rp_axes_legend(a, RP_LEGEND_NW);
 }
 
-static void c5_breakeven(rp_ctx *c, const rp_table *be, const rp_table *ell)
+static void c5_breakeven(rp_ctx *c, const rc_csv *be, const rc_csv *ell)
 {
     rp_fig *f2 = rp_fig_new(1, ell ? 2 : 1);
     rp_axes *b = rp_fig_axes(f2, 0);
     rp_axes_title(b, "break-even head wind");
     rp_axes_xlabel(b, "IM mass (g), at 6 cm");
     rp_axes_ylabel(b, "head wind to land at the start (m/s)");
-    int cm = rp_table_col(be, "im_mass_g"), ch = rp_table_col(be, "head_wind_mps");
+    int cm = rc_csv_col(be, "im_mass_g"), ch = rc_csv_col(be, "head_wind_mps");
     double xs[MAXU], ys[MAXU];
     size_t n = 0;
     for (size_t r = 0; r < be->nrows && n < MAXU; r++) {
-        xs[n] = rp_table_num(be, r, cm);
-        ys[n] = rp_table_num(be, r, ch);
+        xs[n] = rc_csv_num(be, r, cm);
+        ys[n] = rc_csv_num(be, r, ch);
         n++;
     }
     rp_style st = rp_line_style(3, RP_SOLID);
@@ -934,7 +934,7 @@ static void c5_breakeven(rp_ctx *c, const rp_table *be, const rp_table *ell)
                    "(root search on the wind speed).");
 }
 
-static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const rp_table *be)
+static void c5_section(rp_ctx *c, const rc_csv *t, const rc_csv *ell, const rc_csv *be)
 {
     count_note(c, t);
     rpi_subsection(c, "Landing points and dispersion ellipses");
@@ -967,7 +967,7 @@ static void c5_section(rp_ctx *c, const rp_table *t, const rp_table *ell, const 
 }
 
 /* ---- C7: 2009 altitude study ---------------------------------------------- */
-static void c7_study(rp_ctx *c, const rp_table *t)
+static void c7_study(rp_ctx *c, const rc_csv *t)
 {
     count_note(c, t);
     rp_fig *fig = rp_fig_new(1, 1);
@@ -978,12 +978,12 @@ static void c7_study(rp_ctx *c, const rp_table *t)
     line_family(a, t, K_RPM, "max_altitude_m", K_PULSE, " s pulse", NULL, 0);
     static const char *const keys[] = {K_RPM, K_PULSE};
     flag_classes(c, "C7 altitude study", t, keys, 2);
-    int ca = rp_table_col(t, "max_altitude_m");
+    int ca = rc_csv_col(t, "max_altitude_m");
     double amax = NAN;
     size_t nok = 0;
     for (size_t r = 0; r < t->nrows; r++)
-        if (rp_table_row_ok(t, r) && ++nok && !(rp_table_num(t, r, ca) <= amax))
-            amax = rp_table_num(t, r, ca);
+        if (rc_csv_row_ok(t, r) && ++nok && !(rc_csv_num(t, r, ca) <= amax))
+            amax = rc_csv_num(t, r, ca);
     rpi_flag(c, "C7 altitude study", RP_FIND_OK, "%zu cases flown; max altitude up to %.3g m.",
              nok, amax);
     /* the rest of the page when it holds a readable plot, else 280 pt on the next */
@@ -1002,7 +1002,7 @@ typedef struct vctx {
 static int vcolor(const void *ctx, size_t row, size_t col, rp_color *c)
 {
     const vctx *v = ctx;
-    const char *pass = rp_table_str(v->p->t, row, v->p->cpass);
+    const char *pass = rc_csv_str(v->p->t, row, v->p->cpass);
     (void)col;
     if (!strcmp(pass, "1")) {
         *c = rp_rgb(0.85, 0.94, 0.85);
@@ -1032,7 +1032,7 @@ static void with_unit(char *buf, size_t cap, double v, const char *unit)
         snprintf(buf, cap, "%.4g %s", v, unit);
 }
 
-static void validation_section(rp_ctx *c, const rp_table *t)
+static void validation_section(rp_ctx *c, const rc_csv *t)
 {
     const rp_pub *p = c->pub;
     if (!p)
@@ -1044,9 +1044,9 @@ static void validation_section(rp_ctx *c, const rp_table *t)
     if (!cells)
         return;
     for (size_t r = 0; r < t->nrows; r++) {
-        const char *unit = rp_table_str(t, r, p->cu), *ps = rp_table_str(t, r, p->cpass);
-        double pub = rp_table_num(t, r, p->cp), sim = rp_table_num(t, r, p->cs),
-               err = rp_table_num(t, r, p->ce), tol = rp_table_num(t, r, p->ctol);
+        const char *unit = rc_csv_str(t, r, p->cu), *ps = rc_csv_str(t, r, p->cpass);
+        double pub = rc_csv_num(t, r, p->cp), sim = rc_csv_num(t, r, p->cs),
+               err = rc_csv_num(t, r, p->ce), tol = rc_csv_num(t, r, p->ctol);
         int rel = rpi_pub_relative(p, r), inf = rpi_pub_informational(p, r);
         char b[5][128];
         with_unit(b[0], sizeof b[0], pub, unit);
@@ -1067,14 +1067,14 @@ static void validation_section(rp_ctx *c, const rp_table *t)
             with_unit(b[3], sizeof b[3], tol, !strncmp(unit, "1=", 2) ? "" : unit);
         int ok = !strcmp(ps, "1");
         snprintf(b[4], sizeof b[4], "%s", ok ? "pass" : inf ? "outside (informational)" : "FAIL");
-        cells[r * NC] = rp_strdup(rp_table_str(t, r, p->cc));
-        cells[r * NC + 1] = rp_strdup(rp_table_str(t, r, p->cq));
+        cells[r * NC] = rp_strdup(rc_csv_str(t, r, p->cc));
+        cells[r * NC + 1] = rp_strdup(rc_csv_str(t, r, p->cq));
         cells[r * NC + 2] = rp_strdup(b[0]);
         cells[r * NC + 3] = rp_strdup(b[1]);
         cells[r * NC + 4] = rp_strdup(b[2]);
         cells[r * NC + 5] = rp_strdup(b[4]);
         char note[512];
-        snprintf(note, sizeof note, "tolerance %s; %s", b[3], rp_table_str(t, r, p->cnote));
+        snprintf(note, sizeof note, "tolerance %s; %s", b[3], rc_csv_str(t, r, p->cnote));
         cells[r * NC + 6] = rp_strdup(note);
         pass += ok ? 1u : 0u;
         fail += !ok && !inf ? 1u : 0u;
@@ -1093,13 +1093,13 @@ static void validation_section(rp_ctx *c, const rp_table *t)
         size_t worst = (size_t)-1, nrow = 0, nout = 0, ninf = 0;
         double wr = -1;
         for (size_t r = 0; r < t->nrows; r++) {
-            if (strcmp(rp_table_str(t, r, p->cc), p->cases[k]))
+            if (strcmp(rc_csv_str(t, r, p->cc), p->cases[k]))
                 continue;
-            int inf = rpi_pub_informational(p, r), ok = !strcmp(rp_table_str(t, r, p->cpass), "1");
+            int inf = rpi_pub_informational(p, r), ok = !strcmp(rc_csv_str(t, r, p->cpass), "1");
             nrow += inf ? 0u : 1u;
             nout += !ok && !inf ? 1u : 0u;
             ninf += !ok && inf ? 1u : 0u;
-            double ratio = fabs(rp_table_num(t, r, p->ce)) / rp_table_num(t, r, p->ctol);
+            double ratio = fabs(rc_csv_num(t, r, p->ce)) / rc_csv_num(t, r, p->ctol);
             if (inf || !isfinite(ratio))
                 continue;
             if (ratio > wr) {
@@ -1110,12 +1110,12 @@ static void validation_section(rp_ctx *c, const rp_table *t)
         char area[96], what[200] = "no compared quantity";
         snprintf(area, sizeof area, "%s (validation)", p->scenes[k]);
         if (worst != (size_t)-1) {
-            const char *unit = rp_table_str(t, worst, p->cu);
+            const char *unit = rc_csv_str(t, worst, p->cu);
             char pb[64], mb[64];
-            with_unit(pb, sizeof pb, rp_table_num(t, worst, p->cp), unit);
-            with_unit(mb, sizeof mb, rp_table_num(t, worst, p->cs), unit);
+            with_unit(pb, sizeof pb, rc_csv_num(t, worst, p->cp), unit);
+            with_unit(mb, sizeof mb, rc_csv_num(t, worst, p->cs), unit);
             snprintf(what, sizeof what, "worst: %s, model %s vs paper %s (%.0f %% of its tolerance)",
-                     rp_table_str(t, worst, p->cq), mb, pb, 100 * wr);
+                     rc_csv_str(t, worst, p->cq), mb, pb, 100 * wr);
         }
         char inf_s[96] = "";
         if (ninf)
@@ -1140,7 +1140,7 @@ static void validation_section(rp_ctx *c, const rp_table *t)
 typedef struct paper {
     rp_run runs[6];
     int have[6];
-    rp_table c2, c3, c4, c5, c7, ell, be, val, unc;
+    rc_csv c2, c3, c4, c5, c7, ell, be, val, unc;
     int hc2, hc3, hc4, hc5, hc7, hell, hbe, hval, hunc;
     rp_pub pub;
 } paper;
@@ -1150,24 +1150,24 @@ static void paper_free(paper *p)
     for (int k = 0; k < 6; k++)
         if (p->have[k])
             rp_run_free(&p->runs[k]);
-    if (p->hc2) rp_table_free(&p->c2);
-    if (p->hc3) rp_table_free(&p->c3);
-    if (p->hc4) rp_table_free(&p->c4);
-    if (p->hc5) rp_table_free(&p->c5);
-    if (p->hc7) rp_table_free(&p->c7);
-    if (p->hell) rp_table_free(&p->ell);
-    if (p->hbe) rp_table_free(&p->be);
-    if (p->hval) rp_table_free(&p->val);
-    if (p->hunc) rp_table_free(&p->unc);
+    if (p->hc2) rc_csv_free(&p->c2);
+    if (p->hc3) rc_csv_free(&p->c3);
+    if (p->hc4) rc_csv_free(&p->c4);
+    if (p->hc5) rc_csv_free(&p->c5);
+    if (p->hc7) rc_csv_free(&p->c7);
+    if (p->hell) rc_csv_free(&p->ell);
+    if (p->hbe) rc_csv_free(&p->be);
+    if (p->hval) rc_csv_free(&p->val);
+    if (p->hunc) rc_csv_free(&p->unc);
 }
 
-static int load_plain(rp_table *t, const char *path, const char *const *need, size_t n,
+static int load_plain(rc_csv *t, const char *path, const char *const *need, size_t n,
                       rp_error *err)
 {
-    if (rp_table_load(t, path, err) < 0)
+    if (rc_csv_load(t, path, 0, err->msg, sizeof err->msg) < 0)
         return -1;
-    if (rp_table_require_numeric(t, need, n, err) < 0) {
-        rp_table_free(t);
+    if (rc_csv_require_numeric(t, need, n, err->msg, sizeof err->msg) < 0) {
+        rc_csv_free(t);
         return -1;
     }
     return 0;
@@ -1343,14 +1343,14 @@ int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *
         if (load_plain(&p.unc, in->c2_uncertainty, need_unc, 2, err) < 0)
             goto fail;
         p.hunc = 1;
-        if (rp_table_require(&p.unc, (const char *const[]){"per"}, 1, err) < 0)
+        if (rc_csv_require(&p.unc, (const char *const[]){"per"}, 1, err->msg, sizeof err->msg) < 0)
             goto fail;
     }
     if (in->validation_csv) {
-        if (rp_table_load(&p.val, in->validation_csv, err) < 0)
+        if (rc_csv_load(&p.val, in->validation_csv, 0, err->msg, sizeof err->msg) < 0)
             goto fail;
         p.hval = 1;
-        if (rp_table_require(&p.val, need_val, 5, err) < 0)
+        if (rc_csv_require(&p.val, need_val, 5, err->msg, sizeof err->msg) < 0)
             goto fail;
         rpi_pub_init(&p.pub, &p.val, in->validation_csv);
     }

@@ -12,19 +12,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-int rpi_pub_init(rp_pub *p, const rp_table *val, const char *val_csv)
+int rpi_pub_init(rp_pub *p, const rc_csv *val, const char *val_csv)
 {
     memset(p, 0, sizeof *p);
     p->t = val;
-    p->cc = rp_table_col(val, "case");
-    p->cq = rp_table_col(val, "quantity");
-    p->cu = rp_table_col(val, "unit");
-    p->cp = rp_table_col(val, "published");
-    p->cs = rp_table_col(val, "simulated");
-    p->ce = rp_table_col(val, "error");
-    p->ctol = rp_table_col(val, "tolerance");
-    p->cpass = rp_table_col(val, "pass");
-    p->cnote = rp_table_col(val, "note");
+    p->cc = rc_csv_col(val, "case");
+    p->cq = rc_csv_col(val, "quantity");
+    p->cu = rc_csv_col(val, "unit");
+    p->cp = rc_csv_col(val, "published");
+    p->cs = rc_csv_col(val, "simulated");
+    p->ce = rc_csv_col(val, "error");
+    p->ctol = rc_csv_col(val, "tolerance");
+    p->cpass = rc_csv_col(val, "pass");
+    p->cnote = rc_csv_col(val, "note");
     char dir[4096];
     snprintf(dir, sizeof dir, "%s", val_csv);
     char *slash = strrchr(dir, '/');
@@ -33,7 +33,7 @@ int rpi_pub_init(rp_pub *p, const rp_table *val, const char *val_csv)
     else
         snprintf(dir, sizeof dir, ".");
     for (size_t r = 0; r < val->nrows; r++) {
-        const char *cs = rp_table_str(val, r, p->cc);
+        const char *cs = rc_csv_str(val, r, p->cc);
         int k = 0;
         while (k < p->ncase && strcmp(p->cases[k], cs))
             k++;
@@ -94,10 +94,10 @@ size_t rpi_pub_find(const rp_pub *p, const char *scene, int hop, const char *pre
     if (!cs)
         return 0;
     for (size_t r = 0; r < p->t->nrows && n < cap; r++) {
-        if (strcmp(rp_table_str(p->t, r, p->cc), cs))
+        if (strcmp(rc_csv_str(p->t, r, p->cc), cs))
             continue;
         int h;
-        const char *q = strip_hop(rp_table_str(p->t, r, p->cq), &h);
+        const char *q = strip_hop(rc_csv_str(p->t, r, p->cq), &h);
         if (h != hop || !rpi_pub_match(q, prefix))
             continue;
         /* "max forward velocity" must not take "max forward velocity while climbing"
@@ -109,18 +109,18 @@ size_t rpi_pub_find(const rp_pub *p, const char *scene, int hop, const char *pre
 
 int rpi_pub_informational(const rp_pub *p, size_t row)
 {
-    return strstr(rp_table_str(p->t, row, p->cnote), "informational") != NULL;
+    return strstr(rc_csv_str(p->t, row, p->cnote), "informational") != NULL;
 }
 
 int rpi_pub_relative(const rp_pub *p, size_t row)
 {
-    return strncmp(rp_table_str(p->t, row, p->cnote), "absolute", 8) != 0;
+    return strncmp(rc_csv_str(p->t, row, p->cnote), "absolute", 8) != 0;
 }
 
 /* "(measured)" of "max altitude (measured)", or "" */
 const char *rpi_pub_qualifier(const rp_pub *p, size_t row, char *buf, size_t cap)
 {
-    const char *q = rp_table_str(p->t, row, p->cq), *o = strchr(q, '(');
+    const char *q = rc_csv_str(p->t, row, p->cq), *o = strchr(q, '(');
     buf[0] = '\0';
     if (o) {
         const char *e = strchr(o, ')');
@@ -144,7 +144,7 @@ void rpi_pub_cell(const rp_pub *p, const char *scene, int hop, const char *prefi
     for (size_t k = 0; k < n && used + 40 < cap; k++) {
         char qual[64];
         rpi_pub_qualifier(p, rows[k], qual, sizeof qual);
-        double v = rp_table_num(p->t, rows[k], p->cp);
+        double v = rc_csv_num(p->t, rows[k], p->cp);
         used += (size_t)snprintf(buf + used, cap - used, "%s%.4g%s%s%s", k ? ", " : "", v,
                                  qual[0] ? " (" : "", qual, qual[0] ? ")" : "");
     }

@@ -599,20 +599,20 @@ enum { COND_NONE = 0, COND_POWERED, COND_CLIMBING };
 static double hist_extreme(const rp_run *r, const char *col, double t0, double t1, int cond,
                            int sign, double *at)
 {
-    int ct = rp_table_col(&r->hist, "t_s"), cv = rp_table_col(&r->hist, col),
-        cp = rp_table_col(&r->hist, cond == COND_CLIMBING ? "vz_mps" : "powered");
+    int ct = rc_csv_col(&r->hist, "t_s"), cv = rc_csv_col(&r->hist, col),
+        cp = rc_csv_col(&r->hist, cond == COND_CLIMBING ? "vz_mps" : "powered");
     double best = NAN;
     if (at)
         *at = NAN;
     if (ct < 0 || cv < 0)
         return NAN;
     for (size_t i = 0; i < r->hist.nrows; i++) {
-        double t = rp_table_num(&r->hist, i, ct), v = rp_table_num(&r->hist, i, cv);
+        double t = rc_csv_num(&r->hist, i, ct), v = rc_csv_num(&r->hist, i, cv);
         if (!(t >= t0 && t <= t1) || isnan(v))
             continue;
-        if (cond == COND_POWERED && cp >= 0 && rp_table_num(&r->hist, i, cp) < 0.5)
+        if (cond == COND_POWERED && cp >= 0 && rc_csv_num(&r->hist, i, cp) < 0.5)
             continue;
-        if (cond == COND_CLIMBING && !(rp_table_num(&r->hist, i, cp) < 0))
+        if (cond == COND_CLIMBING && !(rc_csv_num(&r->hist, i, cp) < 0))
             continue;
         if (isnan(best) || sign * v > sign * best) {
             best = v;
@@ -626,14 +626,14 @@ static double hist_extreme(const rp_run *r, const char *col, double t0, double t
 /* History column interpolated at time t. */
 static double hist_at(const rp_run *r, const char *col, double t)
 {
-    int ct = rp_table_col(&r->hist, "t_s"), cv = rp_table_col(&r->hist, col);
+    int ct = rc_csv_col(&r->hist, "t_s"), cv = rc_csv_col(&r->hist, col);
     if (ct < 0 || cv < 0 || isnan(t))
         return NAN;
     for (size_t i = 1; i < r->hist.nrows; i++) {
-        double ta = rp_table_num(&r->hist, i - 1, ct), tb = rp_table_num(&r->hist, i, ct);
+        double ta = rc_csv_num(&r->hist, i - 1, ct), tb = rc_csv_num(&r->hist, i, ct);
         if (t >= ta && t <= tb && tb > ta) {
             double f = (t - ta) / (tb - ta);
-            return rp_table_num(&r->hist, i - 1, cv) * (1 - f) + rp_table_num(&r->hist, i, cv) * f;
+            return rc_csv_num(&r->hist, i - 1, cv) * (1 - f) + rc_csv_num(&r->hist, i, cv) * f;
         }
     }
     return NAN;
@@ -1045,12 +1045,12 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
             size_t trow[2];
             if (pm->time_quantity &&
                 rpi_pub_find(c->pub, runs[i]->name, 0, pm->time_quantity, trow, 2))
-                ptime = rp_table_num(c->pub->t, trow[0], c->pub->cp);
+                ptime = rc_csv_num(c->pub->t, trow[0], c->pub->cp);
             double x = !isnan(ptime) ? ptime : at - ton;
             if (isnan(x))
                 continue;
             for (size_t q = 0; q < nrow; q++) {
-                double y = rp_table_num(c->pub->t, rows[q], c->pub->cp) * pm->sign;
+                double y = rc_csv_num(c->pub->t, rows[q], c->pub->cp) * pm->sign;
                 if (isnan(y))
                     continue;
                 rp_axes *ax = rp_fig_axes(f, pm->panel);

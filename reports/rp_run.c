@@ -101,9 +101,9 @@ int rp_run_load(rp_run *r, const char *dir, rp_error *err)
         goto fail;
     }
     snprintf(path, sizeof path, "%s/history.csv", dir);
-    if (rp_table_load(&r->hist, path, err) < 0)
+    if (rc_csv_load(&r->hist, path, 0, err->msg, sizeof err->msg) < 0)
         goto fail;
-    if (rp_table_require_numeric(&r->hist, required_cols, 4, err) < 0)
+    if (rc_csv_require_numeric(&r->hist, required_cols, 4, err->msg, sizeof err->msg) < 0)
         goto fail;
     const char *nm = rp_json_str(r->summary, "scene", NULL);
     if (!nm) {
@@ -130,7 +130,7 @@ void rp_run_free(rp_run *r)
     free(r->name);
     free(r->scene_file);
     rp_json_free(r->summary);
-    rp_table_free(&r->hist);
+    rc_csv_free(&r->hist);
     for (size_t i = 0; i < r->n_keyframes; i++)
         free(r->keyframes[i]);
     free(r->keyframes);
@@ -139,7 +139,7 @@ void rp_run_free(rp_run *r)
 
 double *rp_run_col(const rp_run *r, const char *name, size_t *n)
 {
-    int c = rp_table_col(&r->hist, name);
+    int c = rc_csv_col(&r->hist, name);
     *n = r->hist.nrows;
     if (c < 0)
         return NULL;
@@ -147,6 +147,6 @@ double *rp_run_col(const rp_run *r, const char *name, size_t *n)
     if (!v)
         return NULL;
     for (size_t i = 0; i < r->hist.nrows; i++)
-        v[i] = rp_table_num(&r->hist, i, c);
+        v[i] = rc_csv_num(&r->hist, i, c);
     return v;
 }

@@ -4,7 +4,7 @@
 #define RP_RUN_H
 
 #include <stdint.h>
-#include "rp_csv.h"
+#include "rc_csv.h"
 #include "rp_json.h"
 
 #include "snapshot.h"
@@ -22,7 +22,7 @@ typedef struct rp_run {
     char *name;        /* summary "scene", else the directory's basename */
     char *scene_file;  /* summary "scene_file" or "" */
     rp_json *summary;
-    rp_table hist;
+    rc_csv hist;
     int n_obs;
     rp_obstacle obs[RP_MAX_OBSTACLES];
     char **keyframes;  /* sorted PNG paths in DIR/keyframes/ (and DIR/contact_sheet.png) */

@@ -9,3 +9,8 @@ target_compile_options(test_sb PRIVATE ${RC_WARNINGS} -Wno-missing-prototypes)
 target_link_libraries(test_sb PRIVATE rc_base PkgConfig::CMOCKA)
 target_link_options(test_sb PRIVATE -Wl,--wrap=realloc)
 add_test(NAME base_sb COMMAND test_sb)
+# The CSV reader (base/rc_csv.h): fields, lines, names, numbers, messages.
+add_executable(test_csv test_csv.c)
+target_compile_options(test_csv PRIVATE ${RC_WARNINGS} -Wno-missing-prototypes)
+target_link_libraries(test_csv PRIVATE rc_base PkgConfig::CMOCKA)
+add_test(NAME base_csv COMMAND test_csv)

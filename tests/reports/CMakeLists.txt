@@ -3,7 +3,7 @@
 #   RC_BLESS=1 ctest -R report_golden   (then review and commit the PNGs)
 set(RP_TEST_DEFS RP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
                  RP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
-foreach(t ticks csv golden ellipse build run pages)
+foreach(t ticks json golden ellipse build run pages)
   add_executable(test_reports_${t} test_reports_${t}.c)
   target_compile_options(test_reports_${t} PRIVATE ${RC_WARNINGS})
   target_compile_definitions(test_reports_${t} PRIVATE ${RP_TEST_DEFS})
@@ -18,7 +18,7 @@ add_test(NAME report_cli_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:rotochute>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
 # fontconfig's process-lifetime caches are not ours (-DROTOCHUTE_SANITIZE=ON)
-set_tests_properties(report_ticks report_csv report_golden report_ellipse report_build report_run
+set_tests_properties(report_ticks report_json report_golden report_ellipse report_build report_run
                      report_pages
                      report_cli_errors PROPERTIES
                      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
