@@ -106,9 +106,7 @@ struct rc_out {
     FILE *fp;
 };
 
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
+void rc_set_err(char *err, size_t errlen, const char *fmt, ...)
 {
     if (!err || !errlen)
         return;
@@ -167,11 +165,11 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
     static unsigned counter;
     struct stat st;
     if (!path || !*path) {
-        set_err(err, errlen, "empty output path");
+        rc_set_err(err, errlen, "empty output path");
         return NULL;
     }
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        set_err(err, errlen, "%s: cannot write: %s", path, strerror(EISDIR));
+        rc_set_err(err, errlen, "%s: cannot write: %s", path, strerror(EISDIR));
         errno = EISDIR;
         return NULL;
     }
@@ -180,7 +178,7 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
     rc_out *o = calloc(1, sizeof *o);
     if (!o || n + 40 > RC_PATH_MAX) {
         free(o);
-        set_err(err, errlen, "%.200s: cannot write: %s", path, strerror(o ? ENAMETOOLONG : ENOMEM));
+        rc_set_err(err, errlen, "%.200s: cannot write: %s", path, strerror(o ? ENAMETOOLONG : ENOMEM));
         return NULL;
     }
     o->fd = -1;
@@ -190,7 +188,7 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
     o->tmp = malloc(n + 40);
     if (!o->path || !o->tmp) {
         out_free(o);
-        set_err(err, errlen, "%s: out of memory", path);
+        rc_set_err(err, errlen, "%s: out of memory", path);
         return NULL;
     }
     for (int tries = 0; tries < 100 && o->fd < 0; tries++) {
@@ -205,7 +203,7 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
             registry_drop(o->slot);
             o->slot = -1;
             if (e != EEXIST) {
-                set_err(err, errlen, "%s: cannot create: %s", o->tmp, strerror(e));
+                rc_set_err(err, errlen, "%s: cannot create: %s", o->tmp, strerror(e));
                 out_free(o);
                 errno = e;
                 return NULL;
@@ -213,14 +211,14 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
         }
     }
     if (o->fd < 0) {
-        set_err(err, errlen, "%s: cannot create a temporary beside it: %s", path, strerror(EEXIST));
+        rc_set_err(err, errlen, "%s: cannot create a temporary beside it: %s", path, strerror(EEXIST));
         out_free(o);
         return NULL;
     }
     cookie_io_functions_t io = {NULL, cookie_write, NULL, cookie_close};
     o->fp = fopencookie(o, "w", io);
     if (!o->fp) {
-        set_err(err, errlen, "%s: out of memory", path);
+        rc_set_err(err, errlen, "%s: out of memory", path);
         rc_out_abort(o);
         return NULL;
     }
@@ -274,7 +272,7 @@ int rc_out_commit(rc_out *o, char *err, size_t errlen)
         what = "cannot rename into place";
     }
     if (e) {
-        set_err(err, errlen, "%s: %s: %s", o->path, what, strerror(e));
+        rc_set_err(err, errlen, "%s: %s: %s", o->path, what, strerror(e));
         unlink(o->tmp);
         out_free(o);
         errno = e;
@@ -333,7 +331,7 @@ int rc_mkdir_p(const char *path, char *err, size_t errlen)
     char buf[RC_PATH_MAX];
     size_t n = path ? strlen(path) : 0;
     if (n == 0 || n >= sizeof buf) {
-        set_err(err, errlen, "%.200s: cannot create the folder: %s", path ? path : "",
+        rc_set_err(err, errlen, "%.200s: cannot create the folder: %s", path ? path : "",
                 strerror(n ? ENAMETOOLONG : ENOENT));
         return -1;
     }
@@ -344,7 +342,7 @@ int rc_mkdir_p(const char *path, char *err, size_t errlen)
         char c = buf[i];
         buf[i] = '\0';
         if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-            set_err(err, errlen, "%s: cannot create the folder: %s", buf, strerror(errno));
+            rc_set_err(err, errlen, "%s: cannot create the folder: %s", buf, strerror(errno));
             return -1;
         }
         buf[i] = c;
@@ -352,7 +350,7 @@ int rc_mkdir_p(const char *path, char *err, size_t errlen)
     struct stat st;
     int e = stat(path, &st) != 0 ? errno : !S_ISDIR(st.st_mode) ? ENOTDIR : 0;
     if (e) {
-        set_err(err, errlen, "%s: cannot create the folder: %s", path, strerror(e));
+        rc_set_err(err, errlen, "%s: cannot create the folder: %s", path, strerror(e));
         errno = e;
         return -1;
     }
@@ -403,7 +401,7 @@ int rc_lock_dir(const char *dir, const char *who, char *err, size_t errlen)
 {
     int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) {
-        set_err(err, errlen, "%s: cannot open the folder to lock it: %s", dir, strerror(errno));
+        rc_set_err(err, errlen, "%s: cannot open the folder to lock it: %s", dir, strerror(errno));
         return -1;
     }
     if (flock(fd, LOCK_EX | LOCK_NB) == 0)
@@ -416,7 +414,7 @@ int rc_lock_dir(const char *dir, const char *who, char *err, size_t errlen)
         if (r == 0)
             return fd;
     }
-    set_err(err, errlen, "%s: cannot lock the folder: %s", dir, strerror(errno));
+    rc_set_err(err, errlen, "%s: cannot lock the folder: %s", dir, strerror(errno));
     close(fd);
     return -1;
 }

@@ -48,6 +48,13 @@ int rc_out_has_temporary(const char *path);
 int rc_out_write_file(const char *path, const void *data, size_t n, int flags, char *err,
                       size_t errlen);
 
+/* The message of the base functions: FMT into ERR (ERRLEN bytes, always
+ * terminated); a NULL ERR or a zero ERRLEN is fine (no message). */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+void rc_set_err(char *err, size_t errlen, const char *fmt, ...);
+
 /* mkdir -p: 0 when PATH is (now) a folder, else -1 with err set. */
 int rc_mkdir_p(const char *path, char *err, size_t errlen);
 /* 1 when A and B name the same file: the same device and inode, or, when

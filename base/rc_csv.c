@@ -3,23 +3,11 @@
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "rc_base.h"
 #include "rc_sb.h"
-
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || !errlen)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 static char *dup(const char *s)
 {
@@ -73,7 +61,7 @@ typedef struct csv_parser {
 
 static int oom(csv_parser *p)
 {
-    seterr(p->err, p->errlen, "%s: out of memory", p->name);
+    rc_set_err(p->err, p->errlen, "%s: out of memory", p->name);
     return RC_CSV_NOREAD;
 }
 
@@ -91,7 +79,7 @@ static int read_quoted(csv_parser *p)
     p->i++;
     for (;;) {
         if (p->i >= p->len) {
-            seterr(p->err, p->errlen, "%s:%zu: unterminated quoted field; expected a closing quote",
+            rc_set_err(p->err, p->errlen, "%s:%zu: unterminated quoted field; expected a closing quote",
                    p->name, qline);
             return RC_CSV_BAD;
         }
@@ -111,7 +99,7 @@ static int read_quoted(csv_parser *p)
         p->i++;
     }
     if (!field_end(p)) {
-        seterr(p->err, p->errlen,
+        rc_set_err(p->err, p->errlen,
                "%s:%zu: unexpected character '%c' after a closing quote; expected ',' or the end "
                "of the line",
                p->name, p->line, p->text[p->i]);
@@ -125,7 +113,7 @@ static int read_plain(csv_parser *p)
     size_t start = p->i;
     while (!field_end(p)) {
         if (p->text[p->i] == '"') {
-            seterr(p->err, p->errlen,
+            rc_set_err(p->err, p->errlen,
                    "%s:%zu: stray quote inside an unquoted field; expected the whole field quoted",
                    p->name, p->line);
             return RC_CSV_BAD;
@@ -214,7 +202,7 @@ static int read_rows(csv_parser *p, rc_csv *t, ptrvec *fields, size_t **lines, s
             continue;
         }
         if (row_fields != t->ncols) {
-            seterr(p->err, p->errlen, "%s:%zu: expected %zu fields as in the header, found %zu",
+            rc_set_err(p->err, p->errlen, "%s:%zu: expected %zu fields as in the header, found %zu",
                    p->name, row_line, t->ncols, row_fields);
             return RC_CSV_BAD;
         }
@@ -228,7 +216,7 @@ static int read_rows(csv_parser *p, rc_csv *t, ptrvec *fields, size_t **lines, s
         (*lines)[(*nlines)++] = row_line;
     }
     if (t->ncols == 0) {
-        seterr(p->err, p->errlen, "%s: empty file; expected a header line", p->name);
+        rc_set_err(p->err, p->errlen, "%s: empty file; expected a header line", p->name);
         return RC_CSV_BAD;
     }
     return 0;
@@ -239,14 +227,14 @@ static int finish(rc_csv *t, char *err, size_t errlen)
 {
     for (size_t c = 0; c < t->ncols; c++) {
         if (!t->header[c][0]) {
-            seterr(err, errlen, "%s:%zu: column %zu has an empty name; expected a name",
+            rc_set_err(err, errlen, "%s:%zu: column %zu has an empty name; expected a name",
                    t->path, t->header_line, c + 1);
             return RC_CSV_BAD;
         }
     }
     t->num = malloc((t->nrows * t->ncols + 1) * sizeof *t->num);
     if (!t->num) {
-        seterr(err, errlen, "%s: out of memory", t->path);
+        rc_set_err(err, errlen, "%s: out of memory", t->path);
         return RC_CSV_NOREAD;
     }
     for (size_t k = 0; k < t->nrows * t->ncols; k++)
@@ -289,19 +277,15 @@ int rc_csv_read(rc_csv *t, FILE *fp, const char *name, unsigned flags, char *err
 {
     memset(t, 0, sizeof *t);
     rc_sb text = {0};
-    char chunk[65536];
-    size_t k;
-    while ((k = fread(chunk, 1, sizeof chunk, fp)) > 0)
-        rc_sb_append(&text, chunk, k);
-    if (ferror(fp)) {
-        seterr(err, errlen, "%s: read error: %s", name, strerror(errno));
+    if (rc_sb_read(&text, fp) < 0 && ferror(fp)) {
+        rc_set_err(err, errlen, "%s: read error: %s", name, strerror(errno));
         rc_sb_free(&text);
         return RC_CSV_NOREAD;
     }
     size_t len = text.n;
     char *s = rc_sb_take(&text);
     if (!s) {
-        seterr(err, errlen, "%s: out of memory", name);
+        rc_set_err(err, errlen, "%s: out of memory", name);
         return RC_CSV_NOREAD;
     }
     int rc = rc_csv_parse(t, s, len, name, flags, err, errlen);
@@ -314,7 +298,7 @@ int rc_csv_load(rc_csv *t, const char *path, unsigned flags, char *err, size_t e
     memset(t, 0, sizeof *t);
     FILE *fp = fopen(path, "rb");
     if (!fp) {
-        seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        rc_set_err(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return RC_CSV_NOREAD;
     }
     int rc = rc_csv_read(t, fp, path, flags, err, errlen);
@@ -359,7 +343,7 @@ int rc_csv_require(const rc_csv *t, const char *const *names, size_t n, char *er
         }
         if (used >= sizeof cols - 1)
             strcpy(cols + sizeof cols - 5, "...");
-        seterr(err, errlen, "%s:%zu: missing column '%s' (header has: %s)", t->path,
+        rc_set_err(err, errlen, "%s:%zu: missing column '%s' (header has: %s)", t->path,
                t->header_line, names[k], cols);
         return RC_CSV_BAD;
     }
@@ -380,7 +364,7 @@ int rc_csv_require_numeric(const rc_csv *t, const char *const *names, size_t n, 
             double v = rc_csv_num(t, r, c);
             /* "nan"/"inf" written by a printf are numbers; empty or text is not */
             if (isnan(v) && strcmp(s, "nan") && strcmp(s, "-nan") && strcmp(s, "NaN")) {
-                seterr(err, errlen, "%s:%zu: column '%s': '%s' is not a number; expected a number",
+                rc_set_err(err, errlen, "%s:%zu: column '%s': '%s' is not a number; expected a number",
                        t->path, t->line[r], names[k], s);
                 return RC_CSV_BAD;
             }

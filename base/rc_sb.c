@@ -70,6 +70,16 @@ int rc_sb_printf(rc_sb *b, const char *fmt, ...)
     return 0;
 }
 
+int rc_sb_read(rc_sb *b, FILE *fp)
+{
+    char chunk[65536];
+    size_t k;
+    while ((k = fread(chunk, 1, sizeof chunk, fp)) > 0)
+        if (rc_sb_append(b, chunk, k) < 0)
+            return -1;
+    return ferror(fp) ? -1 : 0;
+}
+
 char *rc_sb_take(rc_sb *b)
 {
     if (b->failed || (!b->s && reserve(b, 0) < 0)) {

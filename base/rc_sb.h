@@ -9,6 +9,7 @@
 #define RC_SB_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 typedef struct rc_sb {
     char *s;      /* the text (NULL before the first append) */
@@ -28,6 +29,11 @@ int rc_sb_append(rc_sb *b, const char *s, size_t n); /* N bytes of S (may hold N
 int rc_sb_puts(rc_sb *b, const char *s);
 int rc_sb_putc(rc_sb *b, char c);
 int rc_sb_printf(rc_sb *b, const char *fmt, ...) RC_SB_PRINTF(2, 3);
+
+/* Appends the rest of the stream FP (read in chunks, any bytes). 0 at its
+ * end; -1 on a read error (errno says which; ferror(FP) is set) or when the
+ * builder is (now) failed. */
+int rc_sb_read(rc_sb *b, FILE *fp);
 
 /* The text, now the caller's to free ("" when nothing was appended); the
  * builder is reset. NULL when the builder failed (its memory is freed). */

@@ -285,7 +285,8 @@ void rc_mass_compose(const rc_model *m, double im_mass_kg, double im_offset_m, d
                      double pitch_rad, rc_mass *out);
 int rc_mat3_inverse(const double A[9], double out[9]);
 
-/* hull.c */
+/* hull.c: the contact vertices of PATH (a CSV with columns sl_m, bl_m, wl_m).
+ * 0, or -1 with err (code RC_ERR_INPUT, RC_ERR_RUNTIME when out of memory). */
 int rc_hull_load(rc_model *m, const char *path, rc_error *err);
 
 /* rotor.c */

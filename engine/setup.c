@@ -50,7 +50,7 @@ int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file,
         snprintf(path, sizeof path, "%s/hull_contact.csv",
                  assets_dir && *assets_dir ? assets_dir : RC_ASSET_DIR);
     if (rc_hull_load(m, path, err))
-        return RC_ERR_INPUT;
+        return err->code; /* RC_ERR_INPUT, or RC_ERR_RUNTIME when out of memory */
     for (int i = 0; i < m->nv; i++)
         for (int k = 0; k < 3; k++)
             m->vert_soa[k][i] = m->vert_F[i][k];

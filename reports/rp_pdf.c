@@ -13,34 +13,22 @@
 #include <cairo-pdf.h>
 #include <qpdf/qpdf-c.h>
 #include "rc_base.h"
+#include "rc_sb.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+/* cairo's PDF bytes, in memory until qpdf rewrites them */
 struct rp_pdf_sink {
-    unsigned char *buf;
-    size_t len, cap;
-    int oom;
+    rc_sb pdf;
 };
 
 static cairo_status_t sink_write(void *closure, const unsigned char *data, unsigned int n)
 {
     rp_pdf_sink *s = closure;
-    if (s->len + n > s->cap) {
-        size_t cap = s->cap ? s->cap : 1 << 16;
-        while (cap < s->len + n)
-            cap *= 2;
-        unsigned char *nb = realloc(s->buf, cap);
-        if (!nb) {
-            s->oom = 1;
-            return CAIRO_STATUS_NO_MEMORY;
-        }
-        s->buf = nb;
-        s->cap = cap;
-    }
-    memcpy(s->buf + s->len, data, n);
-    s->len += n;
+    if (rc_sb_append(&s->pdf, (const char *)data, n) < 0)
+        return CAIRO_STATUS_NO_MEMORY;
     return CAIRO_STATUS_SUCCESS;
 }
 
@@ -72,13 +60,13 @@ void rp_pdf_sink_free(rp_pdf_sink *s)
 {
     if (!s)
         return;
-    free(s->buf);
+    rc_sb_free(&s->pdf);
     free(s);
 }
 
 int rp_pdf_sink_write(rp_pdf_sink *s, const char *path, rp_error *err)
 {
-    if (s->oom || s->len == 0) {
+    if (s->pdf.failed || s->pdf.n == 0) {
         rp_error_set(err, "%s: out of memory while writing the PDF", path);
         rp_pdf_sink_free(s);
         return -1;
@@ -88,7 +76,7 @@ int rp_pdf_sink_write(rp_pdf_sink *s, const char *path, rp_error *err)
     /* the repair of cairo's table is expected: its warnings are not ours */
     qpdf_set_suppress_warnings(q, QPDF_TRUE);
     int rc = -1;
-    if (qpdf_read_memory(q, path, (const char *)s->buf, (unsigned long long)s->len, NULL) &
+    if (qpdf_read_memory(q, path, s->pdf.s, (unsigned long long)s->pdf.n, NULL) &
         QPDF_ERRORS) {
         rp_error_set(err, "%s: cannot rewrite the PDF: %s", path,
                      qpdf_get_error_full_text(q, qpdf_get_error(q)));

@@ -1,6 +1,7 @@
 /* rp_util.c - error buffer and file helpers. */
 #include "rp_util.h"
 #include "rc_base.h"
+#include "rc_sb.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -59,32 +60,20 @@ char *rp_read_file(const char *path, size_t *len, rp_error *err)
         rp_error_set(err, "%s: cannot open: %s", path, strerror(errno));
         return NULL;
     }
-    size_t cap = 65536, n = 0;
-    char *buf = malloc(cap + 1);
-    for (;;) {
-        if (!buf) {
-            fclose(fp);
-            rp_error_set(err, "%s: out of memory", path);
-            return NULL;
-        }
-        size_t got = fread(buf + n, 1, cap - n, fp);
-        n += got;
-        if (n < cap)
-            break;
-        cap *= 2;
-        char *nb = realloc(buf, cap + 1);
-        if (!nb)
-            free(buf);
-        buf = nb;
-    }
-    int bad = ferror(fp);
+    rc_sb text = {0};
+    int bad = rc_sb_read(&text, fp) < 0 && ferror(fp);
     fclose(fp);
+    size_t n = text.n;
     if (bad) {
-        free(buf);
+        rc_sb_free(&text);
         rp_error_set(err, "%s: read error", path);
         return NULL;
     }
-    buf[n] = '\0';
+    char *buf = rc_sb_take(&text);
+    if (!buf) {
+        rp_error_set(err, "%s: out of memory", path);
+        return NULL;
+    }
     if (len)
         *len = n;
     return buf;

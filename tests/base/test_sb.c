@@ -1,5 +1,5 @@
 /* test_sb - rc_sb grows through appends of every size, keeps the text
- * NUL-terminated and byte-exact, and reports out of memory (a realloc made
+ * NUL-terminated and byte-exact (also when reading a stream), and reports out of memory (a realloc made
  * to fail through -Wl,--wrap=realloc) as a failed builder whose take is
  * NULL, with nothing leaked. */
 #include <setjmp.h>
@@ -90,12 +90,34 @@ static void out_of_memory_is_sticky(void **state)
     }
 }
 
+/* a stream longer than one read chunk, NUL bytes and all */
+static void reads_a_whole_stream(void **state)
+{
+    (void)state;
+    FILE *fp = tmpfile();
+    assert_non_null(fp);
+    for (int i = 0; i < 200000; i++)
+        fputc(i % 251, fp);
+    rewind(fp);
+    rc_sb b = {0};
+    assert_int_equal(rc_sb_puts(&b, "head:"), 0);
+    assert_int_equal(rc_sb_read(&b, fp), 0);
+    fclose(fp);
+    assert_int_equal(b.n, 5 + 200000);
+    for (int i = 0; i < 200000; i++)
+        if ((unsigned char)b.s[5 + i] != i % 251)
+            fail_msg("byte %d differs", i);
+    assert_int_equal(b.s[b.n], '\0');
+    rc_sb_free(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(empty_take_is_empty_string),
         cmocka_unit_test(appends_match_a_reference),
         cmocka_unit_test(out_of_memory_is_sticky),
+        cmocka_unit_test(reads_a_whole_stream),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -68,15 +68,13 @@ static char *slurp(const char *path, size_t *n)
         exit(2);
     }
     rc_sb b = {0};
-    char chunk[65536];
-    size_t k;
-    while ((k = fread(chunk, 1, sizeof chunk, fp)) > 0)
-        rc_sb_append(&b, chunk, k);
+    int bad = rc_sb_read(&b, fp);
     fclose(fp);
     *n = b.n;
     char *s = rc_sb_take(&b);
-    if (!s) {
-        fprintf(stderr, "snap_doc: out of memory\n");
+    if (bad || !s) {
+        free(s);
+        fprintf(stderr, "%s: cannot read (or out of memory)\n", path);
         exit(2);
     }
     return s;
