@@ -12,6 +12,7 @@
 #include <cmocka.h>
 
 #include "calib_internal.h"
+#include "rc_csv.h"
 
 /* two hops, flights [1, 2] and [5, 6] s; samples every 0.25 s with u = t,
  * pitch = 10 - (t - 1.5)^2 (its flight-1 minimum at both ends), climbing
@@ -59,17 +60,6 @@ static rc_scene *short_scene(void)
     return s;
 }
 
-/* column index of name in a history.csv header, -1 if none */
-static int column(char *header, const char *name)
-{
-    int k = 0;
-    char *save = NULL;
-    for (char *t = strtok_r(header, ",\n", &save); t; t = strtok_r(NULL, ",\n", &save), k++)
-        if (!strcmp(t, name))
-            return k;
-    return -1;
-}
-
 /* the trace is history.csv's samples: same rows, and each value printed as
  * the file prints it (%.9g) gives the file's text */
 static void trace_is_history(void **st)
@@ -90,39 +80,35 @@ static void trace_is_history(void **st)
     assert_int_equal(c.rc, 0);
     assert_true(c.tr.n > 1000);
     snprintf(path, sizeof path, "%s/history.csv", dir);
-    FILE *f = fopen(path, "r");
-    assert_non_null(f);
+    rc_csv h;
+    char e[1024];
+    if (rc_csv_load(&h, path, 0, e, sizeof e))
+        fail_msg("%s", e);
     static const char *names[7] = {"t_s", "u_mps", "theta_deg", "vz_mps", "rotor_speed_rpm",
                                    "ground_effect", "powered"};
-    char line[8192], head[8192];
     int col[7];
-    assert_non_null(fgets(line, sizeof line, f));
     for (int j = 0; j < 7; j++) {
-        strcpy(head, line);
-        col[j] = column(head, names[j]);
+        col[j] = rc_csv_col(&h, names[j]);
         assert_true(col[j] >= 0);
     }
     size_t row = 0;
     int powered = 0;
-    while (fgets(line, sizeof line, f)) {
+    for (; row < h.nrows; row++) {
         assert_true(row < c.tr.n);
-        const rc_trace_pt *p = &c.tr.pt[row++];
+        const rc_trace_pt *p = &c.tr.pt[row];
         double v[7] = {p->t_s, p->u_mps, p->theta_deg, p->vz_mps, p->rotor_speed_rpm,
                        p->ground_effect, p->powered};
         powered += p->powered;
         for (int j = 0; j < 7; j++) {
-            strcpy(head, line);
-            char *save = NULL, *t = strtok_r(head, ",\n", &save);
-            for (int k = 0; k < col[j]; k++)
-                t = strtok_r(NULL, ",\n", &save);
+            const char *t = rc_csv_str(&h, row, col[j]);
             char want[64];
             snprintf(want, sizeof want, j == 6 ? "%.0f" : "%.9g", v[j]);
             if (strcmp(t, want))
-                fprintf(stderr, "row %zu %s: file %s, trace %s\n", row, names[j], t, want);
+                fprintf(stderr, "row %zu %s: file %s, trace %s\n", row + 1, names[j], t, want);
             assert_string_equal(t, want);
         }
     }
-    fclose(f);
+    rc_csv_free(&h);
     assert_int_equal(row, c.tr.n);
     assert_true(powered > 100); /* the pulse is in it */
     rc_calib_trace_free(&c.tr);
@@ -148,7 +134,12 @@ static void trace_per_case(void **st)
     for (int i = 0; i < 4; i++) {
         assert_int_equal(c[i].rc, 0);
         assert_int_equal(c[i].tr.n, c[0].tr.n);
-        assert_memory_equal(c[i].tr.pt, c[0].tr.pt, c[0].tr.n * sizeof *c[0].tr.pt);
+        /* field by field: the padding after `powered` is not the run's */
+        for (size_t k = 0; k < c[0].tr.n; k++) {
+            const rc_trace_pt *a = &c[i].tr.pt[k], *b = &c[0].tr.pt[k];
+            assert_memory_equal(&a->t_s, &b->t_s, offsetof(rc_trace_pt, powered));
+            assert_int_equal(a->powered, b->powered);
+        }
         assert_memory_equal(&c[i].sum, &c[0].sum, offsetof(rc_summary, wall_time_s));
     }
     for (int i = 0; i < 4; i++) {

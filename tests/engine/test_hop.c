@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "common.h"
+#include "rc_csv.h"
 
 /* The thrust law the cases below were chosen with (engine 3's fit), pinned so
  * that a recalibration does not move them across class boundaries. */
@@ -45,24 +46,17 @@ typedef struct interval {
 
 static int airborne_intervals(const char *dir, double t_on, interval *iv, int max)
 {
-    char path[1100];
+    char path[1100], err[1024];
     snprintf(path, sizeof path, "%s/history.csv", dir);
-    FILE *fp = fopen(path, "r");
-    assert_non_null(fp);
-    char line[4096];
-    assert_non_null(fgets(line, sizeof line, fp));
-    int col = -1, c = 0;
-    for (char *save = NULL, *tok = strtok_r(line, ",\n", &save); tok; tok = strtok_r(NULL, ",\n", &save), c++)
-        if (!strcmp(tok, "n_contacts"))
-            col = c;
-    assert_true(col > 0);
+    rc_csv h;
+    if (rc_csv_load(&h, path, 0, err, sizeof err))
+        fail_msg("%s", err);
+    int ct = rc_csv_col(&h, "t_s"), cn = rc_csv_col(&h, "n_contacts");
+    assert_true(ct >= 0 && cn > 0);
     int n = 0, air = 0;
-    while (fgets(line, sizeof line, fp) && n < max) {
-        double t = atof(line);
-        char *f = line;
-        for (int k = 0; k < col; k++)
-            f = strchr(f, ',') + 1;
-        int loaded = atoi(f) > 0;
+    for (size_t r = 0; r < h.nrows && n < max; r++) {
+        double t = rc_csv_num(&h, r, ct);
+        int loaded = rc_csv_num(&h, r, cn) > 0;
         if (t < t_on)
             continue;
         if (!loaded && !air) {
@@ -73,7 +67,7 @@ static int airborne_intervals(const char *dir, double t_on, interval *iv, int ma
             air = 0;
         }
     }
-    fclose(fp);
+    rc_csv_free(&h);
     return n;
 }
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <cmocka.h>
 
+#include "rc_csv.h"
 #include "shape.h"
 #include "studies.h"
 
@@ -119,20 +120,18 @@ static void test_samples_match_history(void **state)
         fail_msg("%s", err.msg);
     char path[256];
     snprintf(path, sizeof path, "%s/history.csv", dir);
-    FILE *f = fopen(path, "r");
-    assert_non_null(f);
-    char line[8192];
-    assert_non_null(fgets(line, sizeof line, f));
-    assert_true(!strncmp(line, "t_s,hop,x_m,y_m,z_m,altitude_m,", 31));
+    rc_csv h;
+    char e[1024];
+    if (rc_csv_load(&h, path, 0, e, sizeof e))
+        fail_msg("%s", e);
+    int cx = rc_csv_col(&h, "x_m"), cy = rc_csv_col(&h, "y_m"), ca = rc_csv_col(&h, "altitude_m");
+    assert_true(cx >= 0 && cy >= 0 && ca >= 0);
     double best = HUGE_VAL;
-    int rows = 0;
-    while (fgets(line, sizeof line, f)) {
-        double v[6];
-        assert_int_equal(sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]), 6);
-        best = fmin(best, rc_shape_point_clearance(&g, 0, v[2], v[3], v[5]));
-        rows++;
-    }
-    fclose(f);
+    int rows = (int)h.nrows;
+    for (size_t r = 0; r < h.nrows; r++)
+        best = fmin(best, rc_shape_point_clearance(&g, 0, rc_csv_num(&h, r, cx),
+                                                   rc_csv_num(&h, r, cy), rc_csv_num(&h, r, ca)));
+    rc_csv_free(&h);
     remove(path);
     snprintf(path, sizeof path, "%s/summary.json", dir);
     remove(path);
