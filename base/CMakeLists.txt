@@ -1,6 +1,7 @@
-# The base library (rc_base.h, rc_pool.h, rc_sb.h): output files, folders, locks,
-# signals, the one worker pool and the one string builder; the C library and threads only, linked by
-# the snapshot module, engine, render, reports and the CLI.
+# The base library: output files, folders, locks, signals (rc_base.h), the
+# one worker pool (rc_pool.h), the one string builder (rc_sb.h) and the one
+# CSV reader (rc_csv.h); the C library and threads only, linked by the
+# snapshot module, engine, render, reports and the CLI.
 find_package(Threads REQUIRED)
 add_library(rc_base STATIC rc_base.c rc_pool.c rc_sb.c rc_csv.c)
 target_include_directories(rc_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
