@@ -178,7 +178,8 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
     rc_out *o = calloc(1, sizeof *o);
     if (!o || n + 40 > RC_PATH_MAX) {
         free(o);
-        rc_set_err(err, errlen, "%.200s: cannot write: %s", path, strerror(o ? ENAMETOOLONG : ENOMEM));
+        rc_set_err(err, errlen, "%.200s: cannot write: %s", path,
+                   strerror(o ? ENAMETOOLONG : ENOMEM));
         return NULL;
     }
     o->fd = -1;
@@ -211,7 +212,8 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
         }
     }
     if (o->fd < 0) {
-        rc_set_err(err, errlen, "%s: cannot create a temporary beside it: %s", path, strerror(EEXIST));
+        rc_set_err(err, errlen, "%s: cannot create a temporary beside it: %s", path,
+                   strerror(EEXIST));
         out_free(o);
         return NULL;
     }
@@ -332,7 +334,7 @@ int rc_mkdir_p(const char *path, char *err, size_t errlen)
     size_t n = path ? strlen(path) : 0;
     if (n == 0 || n >= sizeof buf) {
         rc_set_err(err, errlen, "%.200s: cannot create the folder: %s", path ? path : "",
-                strerror(n ? ENAMETOOLONG : ENOENT));
+                   strerror(n ? ENAMETOOLONG : ENOENT));
         return -1;
     }
     memcpy(buf, path, n + 1);

@@ -79,8 +79,9 @@ static int read_quoted(csv_parser *p)
     p->i++;
     for (;;) {
         if (p->i >= p->len) {
-            rc_set_err(p->err, p->errlen, "%s:%zu: unterminated quoted field; expected a closing quote",
-                   p->name, qline);
+            rc_set_err(p->err, p->errlen,
+                       "%s:%zu: unterminated quoted field; expected a closing quote", p->name,
+                       qline);
             return RC_CSV_BAD;
         }
         char c = p->text[p->i];
@@ -364,8 +365,9 @@ int rc_csv_require_numeric(const rc_csv *t, const char *const *names, size_t n, 
             double v = rc_csv_num(t, r, c);
             /* "nan"/"inf" written by a printf are numbers; empty or text is not */
             if (isnan(v) && strcmp(s, "nan") && strcmp(s, "-nan") && strcmp(s, "NaN")) {
-                rc_set_err(err, errlen, "%s:%zu: column '%s': '%s' is not a number; expected a number",
-                       t->path, t->line[r], names[k], s);
+                rc_set_err(err, errlen,
+                           "%s:%zu: column '%s': '%s' is not a number; expected a number",
+                           t->path, t->line[r], names[k], s);
                 return RC_CSV_BAD;
             }
         }

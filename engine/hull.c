@@ -35,8 +35,9 @@ int rc_hull_load(rc_model *m, const char *path, rc_error *err)
             }
         }
         if (!rc && m->nv >= RC_MAX_VERTICES) {
-            snprintf(err->msg, sizeof err->msg, "%s:%zu: more than %d vertices; expected at most %d",
-                     path, t.line[r], RC_MAX_VERTICES, RC_MAX_VERTICES);
+            snprintf(err->msg, sizeof err->msg,
+                     "%s:%zu: more than %d vertices; expected at most %d", path, t.line[r],
+                     RC_MAX_VERTICES, RC_MAX_VERTICES);
             rc = RC_CSV_BAD;
         }
         if (!rc)

@@ -145,8 +145,8 @@ char *rc_summary_json(const rc_scene *s, const rc_summary *sum)
     char *qfile = rc_json_quote(rc_scene_path(s) ? rc_scene_path(s) : "");
     char *pj = rc_scene_params_json(s, "  ");
     j.failed = !qname || !qfile || !pj;
-    rc_sb_printf(&j, "{\n  \"rotochute_version\": \"%s\",\n  \"engine_version\": %d,\n", RC_VERSION_STRING,
-        RC_ENGINE_VERSION);
+    rc_sb_printf(&j, "{\n  \"rotochute_version\": \"%s\",\n  \"engine_version\": %d,\n",
+                 RC_VERSION_STRING, RC_ENGINE_VERSION);
     rc_sb_printf(&j, "  \"scene\": %s,\n  \"scene_file\": %s,\n", qname, qfile);
     if (sum->n_hops > 0)
         hop_json(&j, &sum->hop[0], "  ");

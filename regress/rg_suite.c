@@ -420,7 +420,8 @@ static int describe_moves(rg_scene_result *res, const rg_golden *g, const rg_gol
     rc_sb m = {0};
     if (!res->have_golden) {
         rc_sb_printf(&m, "  new golden: %d events, %d images, %zu trace rows over %.2f-%.2f s\n",
-                gnew->n_events, gnew->n_images, gnew->n_rows, gnew->window[0], gnew->window[1]);
+                     gnew->n_events, gnew->n_images, gnew->n_rows, gnew->window[0],
+                     gnew->window[1]);
         return moved_text(res, &m);
     }
     for (int i = 0; i < res->n_fail; i++)
@@ -454,7 +455,7 @@ static int describe_moves(rg_scene_result *res, const rg_golden *g, const rg_gol
         const rg_image_outcome *io = &res->img[i];
         if (io->found && io->pass && (io->r.n_diff || io->r.n_aa))
             rc_sb_printf(&m, "  %s@%s: %ld pixels moved (%ld anti-aliased), within tolerance\n",
-                    io->spec.camera, io->spec.moment, io->r.n_diff, io->r.n_aa);
+                         io->spec.camera, io->spec.moment, io->r.n_diff, io->r.n_aa);
     }
     return moved_text(res, &m);
 }
