@@ -8,6 +8,7 @@
  */
 #include "sweep_internal.h"
 #include "rc_base.h"
+#include "rc_sb.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -143,14 +144,14 @@ static char *slurp(const char *file)
     FILE *f = fopen(file, "rb");
     if (!f)
         return NULL;
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = len > 0 ? malloc((size_t)len + 1) : NULL;
-    if (buf)
-        buf[fread(buf, 1, (size_t)len, f)] = '\0';
+    rc_sb b = {0};
+    int bad = rc_sb_read(&b, f) < 0;
     fclose(f);
-    return buf;
+    if (bad || b.n == 0) {
+        rc_sb_free(&b);
+        return NULL;
+    }
+    return rc_sb_take(&b);
 }
 
 /* One "name value" line of an entry into *res (vals allocated once "code 0"
