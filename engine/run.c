@@ -11,16 +11,27 @@
 
 #include "run.h"
 
+/* The run writes no files and no samples. */
+static int no_files(const rc_loop *r)
+{
+    return !r->o.dir[0] && !r->o.on_sample;
+}
+
+/* The run starts from a sweep's shared settle (outputs open). */
+static int starts_settled(const rc_loop *r, const rc_run_options *opt)
+{
+    return no_files(r) && opt && rc_settle_fits(opt->settled, r->m);
+}
+
 /* Loop step 1: a sweep's shared settle (settle.c), started from or kept. */
 static void settle_shared(rc_loop *r, const rc_run_options *opt)
 {
-    int no_files = !r->o.dir[0] && !r->o.on_sample; /* nor samples */
     r->settle_out = opt ? opt->settle_out : NULL;
     if (r->settle_out)
         *r->settle_out = NULL;
-    if (!no_files)
+    if (!no_files(r))
         r->settle_out = NULL;
-    if (no_files && opt && rc_settle_fits(opt->settled, r->m)) {
+    if (starts_settled(r, opt)) {
         rc_settle_loop sl;
         rc_settle_restore(opt->settled, &r->d, &sl);
         r->step = sl.step;
@@ -43,12 +54,20 @@ static int run_start(rc_loop *r, const rc_run_options *opt, rc_error *err)
     if (rc_data_init(d, r->m))
         return rc_set_error(err, RC_ERR_RUNTIME, "%s: out of memory for the run's state",
                             r->p->name);
-    rc_initial_state(r->m, d);
     int rc = rc_outputs_open(&r->o, r->m, opt, err);
     if (rc)
         return rc;
-    d->t = 0;
     r->clog = opt ? opt->contact_log : NULL; /* events.c */
+    if (!r->clog && starts_settled(r, opt)) {
+        /* the settled state replaces all of the initial one (settle.c):
+         * only a contact log would see it */
+        r->force_k1 = 1;
+        settle_shared(r, opt);
+        r->rest_since = -1;
+        return RC_OK;
+    }
+    rc_initial_state(r->m, d);
+    d->t = 0;
     rc_evaluate(r->m, d, rc_outputs_want(&r->o) || r->clog);
     if (r->clog)
         rc_contact_log_step(r->clog, r->m, d);
