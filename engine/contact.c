@@ -274,6 +274,40 @@ static RC_INLINE void ground_distances(const rc_data *d, const double T[9], doub
         dist[i] = -(z + T6 * (vx[i] - cg[0]) + T7 * (vy[i] - cg[1]) + T8 * (vz[i] - cg[2]));
 }
 
+/* The first contact that the pass over the contacts in rc_contact_detect
+ * changes (its separated flag, or dropped), at the distances dist of their
+ * vertices from their faces; nc if none. A branch-free pass that the
+ * compiler vectorises: in most steps no contact changes, and the contacts
+ * before the first that does are kept as they are. */
+static RC_INLINE int changing_contact(const rc_data *d, const double *dist)
+{
+    const int nc = d->nc;
+    const double *x = d->x, *sep = d->csep;
+    long any = 0; /* as wide as a double: one lane each */
+    for (int i = 0; i < nc; i++) {
+        double mag = 0; /* the deflections' size, in the pass's order */
+        for (int k = 0; k < RC_NX_CONTACT; k++)
+            mag += fabs(x[rc_cstate(nc, k, i)]);
+        int last_sep = d->contact[i].last == RC_CONTACT_SEPARATING;
+        any |= ((sep[i] != 0) & (dist[i] <= 0)) | ((sep[i] == 0) & (dist[i] > 0) & last_sep) |
+               ((dist[i] > 0) & (mag < 1e-6));
+    }
+    if (!any)
+        return nc;
+    int i = 0;
+    while (i < nc) {
+        double mag = 0;
+        for (int k = 0; k < RC_NX_CONTACT; k++)
+            mag += fabs(x[rc_cstate(nc, k, i)]);
+        int last_sep = d->contact[i].last == RC_CONTACT_SEPARATING;
+        if ((sep[i] != 0 && dist[i] <= 0) || (sep[i] == 0 && dist[i] > 0 && last_sep) ||
+            (dist[i] > 0 && mag < 1e-6))
+            break;
+        i++;
+    }
+    return i;
+}
+
 RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
 {
     int nc0 = d->nc, forced = 0;
@@ -281,12 +315,17 @@ RC_HOT int rc_contact_detect(const rc_model *m, rc_data *d)
     double q[4] = {x[3], x[4], x[5], x[6]}, T[9];
     rc_quat_to_dcm(q, T);
     /* 1. drop contacts that are clear and relaxed */
-    int w = 0, keep[RC_MAX_CONTACTS];
     double gdist[RC_MAX_CONTACTS];
     ground_distances(d, T, gdist);
-    for (int i = 0; i < nc0; i++) {
+    for (int i = 0; m->n_faces > 1 && i < nc0; i++)
+        if (d->contact[i].face != 0)
+            gdist[i] = contact_distance(m, d, i, T);
+    int w = changing_contact(d, gdist), keep[RC_MAX_CONTACTS];
+    for (int i = 0; i < w; i++)
+        keep[i] = i;
+    for (int i = w; i < nc0; i++) {
         rc_contact *c = &d->contact[i];
-        double dist = c->face == 0 ? gdist[i] : contact_distance(m, d, i, T);
+        double dist = gdist[i];
         /* Re-engagement is geometric: a contact that separated and whose
          * vertex left the face stays separated, whatever its deflections and
          * approach speed, until the vertex is back on or in the face (the
@@ -711,6 +750,20 @@ static RC_INLINE double hermite_root(double g0, double r0, double g1, double r1,
     return s;
 }
 
+/* Whether hermite_root(g0, r0, g1, r1, h) is surely after best, so that the
+ * entry that comes first need not find it: H(s) >= g0 - M s on [0, 1], with
+ * M = |m0| + 2 |c2| + 3 |c3| >= |H'|, so the root is at least g0 / M; a
+ * margin of 1e-6 covers the root-finder's tolerance and the rounding of
+ * both (the roots it finds are unchanged, only fewer of them sought). */
+static RC_INLINE int root_after(double g0, double r0, double g1, double r1, double h,
+                                double best)
+{
+    double m0 = h * r0, m1 = h * r1;
+    double c2 = -3 * g0 - 2 * m0 + 3 * g1 - m1, c3 = 2 * g0 + m0 - 2 * g1 + m1;
+    double M = fabs(m0) + 2 * fabs(c2) + 3 * fabs(c3);
+    return g0 > (best + 1e-6) * M;
+}
+
 /* The attitude at the step's start x0, once (*have), when an entry needs it. */
 static RC_INLINE void step_start_dcm(const double *x0, double T0[9], int *have)
 {
@@ -739,6 +792,8 @@ RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double
             double r0, r1;
             double g0 = vertex_gap(m, d, x0, T0, face, iv, &r0);
             double g1 = vertex_gap(m, d, x, T, face, iv, &r1);
+            if (g0 > 0 && g1 <= 0 && root_after(g0, r0, g1, r1, h, best))
+                continue;
             double s = g0 > 0 && g1 <= 0 ? hermite_root(g0, r0, g1, r1, h) : 0;
             if (s < best) {
                 best = s;
@@ -758,6 +813,8 @@ RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double
         if (g1 > 0)
             continue;
         double g0 = vertex_gap(m, d, x0, T0, c->face, c->iv, &r0);
+        if (g0 > 0 && root_after(g0, r0, g1, r1, h, best))
+            continue;
         double s = g0 > 0 ? hermite_root(g0, r0, g1, r1, h) : 0;
         if (s < best) {
             best = s;
