@@ -44,14 +44,19 @@ const char *rc_hop_class_name(int c)
 
 /* Angle of the body axis from the vertical and the azimuth (from +x toward
  * +y) toward which the top of the vehicle leans (-K_B, T: body to inertial). */
-static void tilt_of(const double T[9], double *tilt_deg, double *azimuth_deg)
+static double tilt_deg_of(const double T[9])
 {
     double c = T[8];
     if (c > 1)
         c = 1;
     if (c < -1)
         c = -1;
-    *tilt_deg = acos(c) * DEG;
+    return acos(c) * DEG;
+}
+
+static void tilt_of(const double T[9], double *tilt_deg, double *azimuth_deg)
+{
+    *tilt_deg = tilt_deg_of(T);
     double ax = -T[2], ay = -T[5];
     *azimuth_deg = ax * ax + ay * ay > 0 ? atan2(ay, ax) * DEG : 0;
 }
@@ -147,9 +152,7 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
     if (d->omega_rpm > 0 && T[8] < k->min_cos_spin)
         k->min_cos_spin = T[8];
     if (k->touched) {
-        double tilt, az;
-        tilt_of(T, &tilt, &az);
-        h->max_landing_tilt_deg = fmax(h->max_landing_tilt_deg, tilt);
+        h->max_landing_tilt_deg = fmax(h->max_landing_tilt_deg, tilt_deg_of(T));
         return;
     }
     int airborne = d->f.n_loaded == 0;

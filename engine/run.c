@@ -101,8 +101,7 @@ static int step_prepare(rc_loop *r)
         k1_ready = 0;
     if (d->nc > r->sum->max_contacts)
         r->sum->max_contacts = d->nc;
-    int n = RC_NX_BODY + RC_NX_CONTACT * d->nc;
-    memcpy(d->xgood, d->x, (size_t)n * sizeof(double));
+    memcpy(d->xgood, d->x, RC_NX_BODY * sizeof(double)); /* rc_check_state's message */
     rc_outputs_keep_frame(&r->o);
     return k1_ready;
 }

@@ -97,7 +97,7 @@ void rc_initial_state(const rc_model *m, rc_data *d);
  * inside it ends a substep exactly there, a vertex entry cuts it at the
  * crossing. Ends at (step + 1) dt with the blade angle advanced. */
 void rc_grid_step(const rc_model *m, rc_data *d, long step, int k1_ready);
-/* The divergence check (9.5) of the state after a step; xgood the state
+/* The divergence check (9.5) of the state after a step; xgood the body state (RC_NX_BODY)
  * before it, at last_good_t. RC_OK, or RC_ERR_DIVERGED with *err. */
 int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, double last_good_t,
                    rc_error *err);
