@@ -5,7 +5,7 @@
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-png pangocairo)
 pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET libqpdf)
 add_library(rc_reports STATIC
-  rp_util.c rp_csv.c rp_json.c rp_ticks.c rp_style.c rp_text.c rp_legend.c rp_axes.c rp_lines.c
+  rp_util.c rp_json.c rp_ticks.c rp_style.c rp_text.c rp_legend.c rp_axes.c rp_lines.c
   rp_heat.c rp_axes3d.c rp_fig.c rp_pdf.c rp_doc.c rp_run.c rp_pub.c rp_report.c rp_paper.c)
 rc_public_headers(rc_reports rp_report.h rp_plot.h rp_doc.h rp_json.h rp_csv.h rp_util.h)
 target_compile_options(rc_reports PRIVATE ${RC_WARNINGS})
