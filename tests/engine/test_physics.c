@@ -410,6 +410,56 @@ static void test_contact_state_layout(void **state)
     rc_scene_free(s);
 }
 
+/* The entry check finds the first vertex to cross into the ground of all
+ * that cross in a step, wherever it stands in the vertex order, and when it
+ * crossed: the body, tilted, sinks 10 mm at 1 m/s without turning, so each
+ * vertex's gap is linear in time (the Hermite exact) and the lowest one,
+ * 1 mm above the ground at the start, crosses at a tenth of the step; the
+ * roots of the others, later, are not needed (contact.c, root_after). */
+static void test_entry_finds_earliest(void **state)
+{
+    (void)state;
+    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0}\n");
+    sim *k = sim_new(s);
+    rc_model *m = &k->m;
+    rc_data *d = &k->d;
+    double *x = d->x, q[4] = {1, 0.031, -0.017, 0.2};
+    rc_quat_normalize(q);
+    memcpy(x + RC_X_QUAT, q, sizeof q);
+    double T[9];
+    rc_quat_to_dcm(q, T);
+    int low = 0, n_in = 0, first_in = -1;
+    double z[RC_MAX_VERTICES], h = 0.01, w = 1.0, lead = 1e-3;
+    for (int i = 0; i < m->nv; i++) {
+        double rb[3] = {m->vert_F[i][0] - d->mass.cg_F[0], m->vert_F[i][1] - d->mass.cg_F[1],
+                        m->vert_F[i][2] - d->mass.cg_F[2]};
+        z[i] = T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
+        if (z[i] > z[low])
+            low = i;
+    }
+    for (int i = 0; i < m->nv; i++)
+        if (z[low] - z[i] < w * h - lead) {
+            n_in++;
+            if (first_in < 0)
+                first_in = i;
+        }
+    assert_true(n_in >= 3);      /* several cross in the step */
+    assert_true(first_in < low); /* and the first to cross is not the first listed */
+    double vi[3] = {0, 0, w}; /* sinking (z down), inertial */
+    rc_mtv(T, vi, x + RC_X_VEL);
+    double x0[RC_NX_BODY];
+    x[RC_X_POS + 2] = -z[low] - lead;
+    memcpy(x0, x, sizeof x0);
+    x[RC_X_POS + 2] += w * h;
+    int face = -1, iv = -1;
+    double sc = rc_contact_entry(m, d, x0, h, &face, &iv);
+    assert_int_equal(face, 0);
+    assert_int_equal(iv, low);
+    assert_true(fabs(sc - lead / (w * h)) < 1e-9);
+    sim_free(k);
+    rc_scene_free(s);
+}
+
 /* The rotor curves' forms (docs/model.md, Rotor): the capped ground effect
  * 1 + a (1 - h / (b R))^2 vanishes beyond b R; the current's height factor
  * (1 + a_I g(h)) uses the thrust's shape g, in both forms. */
@@ -482,6 +532,7 @@ int main(void)
         cmocka_unit_test(test_hop_sequence),
         cmocka_unit_test(test_wind_and_im_trends),
         cmocka_unit_test(test_separated_contact_reloads_in_face),
+        cmocka_unit_test(test_entry_finds_earliest),
         cmocka_unit_test(test_rotor_curve_forms),
         cmocka_unit_test(test_aero_state_source),
     };
