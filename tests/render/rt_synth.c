@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "snapshot.h"
+#include "../common/test_file.h"
 
 static void quat_pitch_yaw(double theta, double psi, double q[4])
 {
@@ -126,18 +127,5 @@ int rt_synth_write(const char *path, double duration_s, double rate_hz)
 
 unsigned char *rt_slurp(const char *p, size_t *n)
 {
-    *n = 0;
-    FILE *fp = fopen(p, "rb");
-    if (!fp)
-        return NULL;
-    fseek(fp, 0, SEEK_END);
-    long len = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    unsigned char *b = len >= 0 ? malloc((size_t)len + 1) : NULL;
-    if (b) {
-        *n = fread(b, 1, (size_t)len, fp);
-        b[*n] = 0;
-    }
-    fclose(fp);
-    return b;
+    return (unsigned char *)test_slurp(p, n);
 }

@@ -53,6 +53,19 @@ static void run(const rc_scene *s, const rc_settled *from, rc_settled **keep, rc
         fail_msg("rc_run: %s", err.msg);
 }
 
+/* a settles and keeps its end state (returned); b runs settled afresh
+ * (fresh) and from a's kept state (from_a) */
+static rc_settled *settle_and_share(const rc_scene *a, rc_summary *sa, const rc_scene *b,
+                                    rc_summary *fresh, rc_summary *from_a)
+{
+    rc_settled *st = NULL;
+    run(a, NULL, &st, sa);
+    assert_non_null(st);
+    run(b, NULL, NULL, fresh);
+    run(b, st, NULL, from_a);
+    return st;
+}
+
 /* scene with `donor` sets settles; scene with `taker` sets starts from it */
 static void check_pair(const char *scene, const char *const *donor, int nd,
                        const char *const *taker, int nt)
@@ -61,12 +74,8 @@ static void check_pair(const char *scene, const char *const *donor, int nd,
     char *ka = rc_settle_key(a), *kb = rc_settle_key(b);
     assert_non_null(ka);
     assert_string_equal(ka, kb);
-    rc_settled *st = NULL;
     rc_summary sa, fresh, shared;
-    run(a, NULL, &st, &sa);
-    assert_non_null(st);
-    run(b, NULL, NULL, &fresh);
-    run(b, st, NULL, &shared);
+    rc_settled *st = settle_and_share(a, &sa, b, &fresh, &shared);
     assert_same_summary(&shared, &fresh, scene);
     /* the donor from its own kept state, too */
     run(a, st, NULL, &shared);
@@ -123,12 +132,8 @@ static void test_kept_state_is_used(void **state)
      * hops differently than when it settles itself */
     const char *other[] = {"vehicle.im_offset_cm=0", "vehicle.im_mass_g=0"};
     rc_scene *a = load("system2", other, 2), *b = load("system2", NULL, 0);
-    rc_settled *st = NULL;
     rc_summary sa, fresh, foreign;
-    run(a, NULL, &st, &sa);
-    assert_non_null(st);
-    run(b, NULL, NULL, &fresh);
-    run(b, st, NULL, &foreign);
+    rc_settled *st = settle_and_share(a, &sa, b, &fresh, &foreign);
     assert_true(foreign.hop[0].range_m != fresh.hop[0].range_m ||
                 foreign.hop[0].launch_pitch_deg != fresh.hop[0].launch_pitch_deg);
     /* with files the kept state is neither used nor made */

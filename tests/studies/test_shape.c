@@ -16,7 +16,8 @@
 #include "shape.h"
 #include "studies.h"
 
-static void check(const char *name)
+/* A bundled scene (scenes/NAME); fails the test when it does not load. */
+static rc_scene *bundled_scene(const char *name)
 {
     char path[2048];
     snprintf(path, sizeof path, "%s/scenes/%s", RC_SOURCE_DIR, name);
@@ -24,6 +25,13 @@ static void check(const char *name)
     rc_scene *sc = rc_scene_load(path, &err);
     if (!sc)
         fail_msg("%s", err.msg);
+    return sc;
+}
+
+static void check(const char *name)
+{
+    rc_scene *sc = bundled_scene(name);
+    rc_error err = {0};
     rc_summary sum;
     memset(&sum, 0, sizeof sum);
     rc_run_options o = {0};
@@ -71,17 +79,6 @@ static void test_point_clearance(void **state)
     NEAR(rc_shape_point_clearance(&g, 1, 1.0, 0.55, 1.9), 0.3 - 0.2);   /* around: as if infinitely tall */
 }
 
-static rc_scene *free_flight(const char *name)
-{
-    char path[2048];
-    snprintf(path, sizeof path, "%s/scenes/%s", RC_SOURCE_DIR, name);
-    rc_error err = {0};
-    rc_scene *sc = rc_scene_load(path, &err);
-    if (!sc)
-        fail_msg("%s", err.msg);
-    return sc;
-}
-
 /* The clearance of a path, from rc_run's samples, equals the one computed
  * from the history.csv the same run writes (9 digits), row for row. */
 typedef struct collect {
@@ -101,7 +98,7 @@ static void collect_sample(const rc_sample *s, void *user)
 static void test_samples_match_history(void **state)
 {
     (void)state;
-    rc_scene *sc = free_flight("shaping_over.yaml");
+    rc_scene *sc = bundled_scene("shaping_over.yaml");
     rc_shape_geometry g;
     assert_int_equal(rc_shape_cylinder(sc, &g), 0);
     char dir[] = "/tmp/rc_test_shape_XXXXXX";
@@ -177,7 +174,7 @@ static void *clr_worker(void *arg)
 static void test_clearance_reentrant(void **state)
 {
     (void)state;
-    rc_scene *sc = free_flight("shaping_over.yaml");
+    rc_scene *sc = bundled_scene("shaping_over.yaml");
     rc_shape_geometry g;
     assert_int_equal(rc_shape_cylinder(sc, &g), 0);
     rc_error err = {0};
@@ -211,7 +208,7 @@ static void test_clearance_reentrant(void **state)
 static void test_getters(void **state)
 {
     (void)state;
-    rc_scene *sc = free_flight("shaping_around.yaml");
+    rc_scene *sc = bundled_scene("shaping_around.yaml");
     double a[8], b[8];
     int n = rc_scene_get_table(sc, "rotor.speed_table", a, b, 8);
     assert_int_equal(n, 3);

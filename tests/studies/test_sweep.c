@@ -13,20 +13,17 @@
 
 #include "studies.h"
 #include "sweep_internal.h"
+#include "../common/test_file.h"
 
-static char *slurp(const char *path)
+/* dir/name read whole; the test fails when it cannot be read */
+static char *slurp_in(const char *dir, const char *name)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    size_t got = fread(b, 1, (size_t)n, f);
-    b[got] = '\0';
-    fclose(f);
-    return b;
+    char p[2100];
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    char *t = test_slurp(p, NULL);
+    if (!t)
+        fail_msg("cannot read %s", p);
+    return t;
 }
 
 static void rm_rf(const char *dir)
@@ -68,6 +65,19 @@ static rc_study *load(const char *name)
     return st;
 }
 
+/* tests/studies/data/NAME does not load: an input error whose message holds
+ * needle */
+static void expect_load_error(const char *name, const char *needle)
+{
+    char path[2048];
+    snprintf(path, sizeof path, "%s/tests/studies/data/%s", RC_SOURCE_DIR, name);
+    rc_error err = {0};
+    assert_null(rc_study_load(path, &err));
+    assert_int_equal(err.code, RC_ERR_INPUT);
+    if (!strstr(err.msg, needle))
+        fail_msg("%s: \"%s\" does not say \"%s\"", name, err.msg, needle);
+}
+
 static int run(const rc_study *st, const char *dir, int jobs, int cache, long max_new)
 {
     rc_sweep_options o = {.jobs = jobs, .out_dir = dir, .use_cache = cache, .max_new = max_new, .progress = -1};
@@ -96,19 +106,14 @@ static void test_expansion(void **state)
 static void test_bad_key(void **state)
 {
     (void)state;
-    char path[2048];
-    snprintf(path, sizeof path, "%s/tests/studies/data/bad_key.yaml", RC_SOURCE_DIR);
-    rc_error err = {0};
-    assert_null(rc_study_load(path, &err));
-    assert_int_equal(err.code, RC_ERR_INPUT);
-    assert_non_null(strstr(err.msg, "bad_key.yaml:4: rotor.no_such_key:"));
+    expect_load_error("bad_key.yaml", "bad_key.yaml:4: rotor.no_such_key:");
 }
 
 static void test_jobs_identical_and_errors(void **state)
 {
     (void)state;
     rc_study *st = load("tiny.yaml");
-    char a[2048], b[2048], fa[2100], fb[2100];
+    char a[2048], b[2048];
     snprintf(a, sizeof a, "%s/sweep_j1", RC_WORK_DIR);
     snprintf(b, sizeof b, "%s/sweep_j2", RC_WORK_DIR);
     rm_rf(a);
@@ -117,11 +122,7 @@ static void test_jobs_identical_and_errors(void **state)
     assert_int_equal(run(st, b, 2, 0, 0), RC_OK);
     const char *files[] = {"results.csv", "derived.csv"};
     for (int i = 0; i < 2; i++) {
-        snprintf(fa, sizeof fa, "%s/%s", a, files[i]);
-        snprintf(fb, sizeof fb, "%s/%s", b, files[i]);
-        char *ta = slurp(fa), *tb = slurp(fb);
-        assert_non_null(ta);
-        assert_non_null(tb);
+        char *ta = slurp_in(a, files[i]), *tb = slurp_in(b, files[i]);
         assert_string_equal(ta, tb);
         if (i == 0) {
             /* header by name, 4 ok rows, 2 error rows with the message */
@@ -145,7 +146,7 @@ static void test_cache_and_resume(void **state)
 {
     (void)state;
     rc_study *st = load("medium.yaml");
-    char fresh[2048], resumed[2048], cache[2100], f1[2100], f2[2100];
+    char fresh[2048], resumed[2048], cache[2100], f2[2100];
     snprintf(fresh, sizeof fresh, "%s/sweep_fresh", RC_WORK_DIR);
     snprintf(resumed, sizeof resumed, "%s/sweep_resumed", RC_WORK_DIR);
     rm_rf(fresh);
@@ -160,10 +161,7 @@ static void test_cache_and_resume(void **state)
     /* resume: the rest is computed, the bytes equal the fresh run */
     assert_int_equal(run(st, resumed, 2, 1, 0), RC_OK);
     assert_int_equal(count_files(cache), 24);
-    snprintf(f1, sizeof f1, "%s/results.csv", fresh);
-    char *t1 = slurp(f1), *t2 = slurp(f2);
-    assert_non_null(t1);
-    assert_non_null(t2);
+    char *t1 = slurp_in(fresh, "results.csv"), *t2 = slurp_in(resumed, "results.csv");
     assert_string_equal(t1, t2);
     free(t1);
     free(t2);
@@ -197,15 +195,11 @@ static void test_two_ellipse_sets(void **state)
 {
     (void)state;
     rc_study *st = load("two_ellipses.yaml");
-    char d[2048], f1[2100], f2[2100];
+    char d[2048];
     snprintf(d, sizeof d, "%s/sweep_ellipses", RC_WORK_DIR);
     rm_rf(d);
     assert_int_equal(run(st, d, 2, 0, 0), RC_OK);
-    snprintf(f1, sizeof f1, "%s/ellipses.csv", d);
-    snprintf(f2, sizeof f2, "%s/ellipses_touchdown.csv", d);
-    char *a = slurp(f1), *b = slurp(f2);
-    assert_non_null(a);
-    assert_non_null(b);
+    char *a = slurp_in(d, "ellipses.csv"), *b = slurp_in(d, "ellipses_touchdown.csv");
     const char *hdr = "wind_speed_mps,n_points,center_x_m,";
     assert_true(strncmp(a, hdr, strlen(hdr)) == 0 && strncmp(b, hdr, strlen(hdr)) == 0);
     /* one group of six points in both, fitted */
@@ -218,12 +212,7 @@ static void test_two_ellipse_sets(void **state)
     free(a);
     free(b);
     rc_study_free(st);
-    char path[2048];
-    snprintf(path, sizeof path, "%s/tests/studies/data/dup_ellipses.yaml", RC_SOURCE_DIR);
-    rc_error err = {0};
-    assert_null(rc_study_load(path, &err));
-    assert_int_equal(err.code, RC_ERR_INPUT);
-    assert_non_null(strstr(err.msg, "ellipses.name"));
+    expect_load_error("dup_ellipses.yaml", "ellipses.name");
 }
 
 /* xF values (set: and sweep:) are F times the base scene's value, resolved
@@ -243,11 +232,7 @@ static void test_relative_values(void **state)
     assert_true(rc_scene_get_number(sc, "rotor.pulse_s") == 2.5);
     rc_scene_free(sc);
     rc_study_free(st);
-    char path[2048];
-    snprintf(path, sizeof path, "%s/tests/studies/data/relative_bad.yaml", RC_SOURCE_DIR);
-    assert_null(rc_study_load(path, &err));
-    assert_int_equal(err.code, RC_ERR_INPUT);
-    assert_non_null(strstr(err.msg, "xFACTOR"));
+    expect_load_error("relative_bad.yaml", "xFACTOR");
 }
 
 /* The first case of each vehicle goes first (sweep_order.c), the rest in
@@ -265,18 +250,14 @@ static void test_settle_order(void **state)
     rc_sweep_order(st, part, 3);
     assert_int_equal(part[0], 1);
     assert_int_equal(part[2], 5);
-    char a[2048], b[2048], fa[2100], fb[2100];
+    char a[2048], b[2048];
     snprintf(a, sizeof a, "%s/order_j1", RC_WORK_DIR);
     snprintf(b, sizeof b, "%s/order_j3", RC_WORK_DIR);
     rm_rf(a);
     rm_rf(b);
     assert_int_equal(run(st, a, 1, 0, 0), RC_OK);
     assert_int_equal(run(st, b, 3, 0, 0), RC_OK);
-    snprintf(fa, sizeof fa, "%s/results.csv", a);
-    snprintf(fb, sizeof fb, "%s/results.csv", b);
-    char *ta = slurp(fa), *tb = slurp(fb);
-    assert_non_null(ta);
-    assert_non_null(tb);
+    char *ta = slurp_in(a, "results.csv"), *tb = slurp_in(b, "results.csv");
     assert_string_equal(ta, tb);
     assert_int_equal(count(ta, ",ok,"), 6);
     free(ta);
