@@ -1,6 +1,8 @@
 /* Physics against analytic cases and invariants (docs/spec.md 3, 4, 6). */
 #include "common.h"
 
+#include <unistd.h>
+
 #define VEHICLE90                                                                          \
     "vehicle: {mass_g: 90, cg_sl_cm: 0, cg_wl_cm: 20, ixx_gcm2: 4000, iyy_gcm2: 4300,"     \
     " izz_gcm2: 1000, ixy_gcm2: 0, ixz_gcm2: 0, iyz_gcm2: 0, battery_mAh: 250}\n"
@@ -13,15 +15,36 @@ static rc_scene *body_scene(const char *extra)
     return scene_from(buf);
 }
 
+/* The body upright and still at altitude -z_m (extra: more scene text). */
+static sim *upright_body(const char *extra, double z_m, rc_scene **s)
+{
+    char buf[512];
+    snprintf(buf, sizeof buf, "%ssim: {initial_z_m: %g, initial_pitch_deg: 0, initial_roll_deg: 0}\n",
+             extra, z_m);
+    *s = body_scene(buf);
+    sim *k = sim_new(*s);
+    k->d.x[2] = z_m;
+    return k;
+}
+
+/* A 5 x 5 flat-bottomed box hull (2 cm spacing, bottom at WL 25.4 cm) in a
+ * new file named after the mkstemp template path. */
+static void box_hull_tmp(char *path)
+{
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    write_box_hull(path, 5, 2.0, 25.4);
+}
+
 /* No aero, no contact: the CG follows the parabola exactly (RK4 is exact for
  * a quadratic) and the mechanical energy is conserved. */
 static void test_free_flight_parabola(void **state)
 {
     (void)state;
-    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_z_m: -100, initial_pitch_deg: 0, initial_roll_deg: 0}\n");
-    sim *k = sim_new(s);
+    rc_scene *s;
+    sim *k = upright_body("aero: {rho_kgpm3: 0}\n", -100, &s);
     double *x = k->d.x;
-    x[2] = -100;
     x[7] = 2.0;  /* u */
     x[8] = -1.0; /* v */
     x[9] = -5.0; /* w: climbing */
@@ -48,10 +71,9 @@ static void test_free_flight_parabola(void **state)
 static void test_terminal_velocity(void **state)
 {
     (void)state;
-    rc_scene *s = body_scene("sim: {initial_z_m: -1000, initial_pitch_deg: 0, initial_roll_deg: 0}\n");
-    sim *k = sim_new(s);
+    rc_scene *s;
+    sim *k = upright_body("", -1000, &s);
     double *x = k->d.x;
-    x[2] = -1000;
     double m = k->d.mass.m, g = s->p.gravity;
     double vt = sqrt(2 * m * g / (s->p.rho * k->m.S * s->p.cd_unpowered));
     double dt = 1e-3;
@@ -71,9 +93,7 @@ static void test_resting_deflection(void **state)
 {
     (void)state;
     char path[] = "/tmp/rc_test_box_XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    write_box_hull(path, 5, 2.0, 25.4);
+    box_hull_tmp(path);
     char extra[512];
     snprintf(extra, sizeof extra,
              "vehicle.hull: %s\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0, settle_height_cm: 0.1}\n",
@@ -108,9 +128,7 @@ static void test_resting_deflection(void **state)
 static double slope_run(double alpha_deg, double mu, double seconds, double *speed)
 {
     char path[] = "/tmp/rc_test_slope_XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    write_box_hull(path, 5, 2.0, 25.4);
+    box_hull_tmp(path);
     double a = alpha_deg * M_PI / 180;
     char extra[1024];
     snprintf(extra, sizeof extra,
