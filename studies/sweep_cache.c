@@ -8,6 +8,7 @@
  */
 #include "sweep_internal.h"
 #include "rc_base.h"
+#include "rc_sb.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -143,14 +144,14 @@ static char *slurp(const char *file)
     FILE *f = fopen(file, "rb");
     if (!f)
         return NULL;
-    fseek(f, 0, SEEK_END);
-    long len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = len > 0 ? malloc((size_t)len + 1) : NULL;
-    if (buf)
-        buf[fread(buf, 1, (size_t)len, f)] = '\0';
+    rc_sb b = {0};
+    int bad = rc_sb_read(&b, f) < 0;
     fclose(f);
-    return buf;
+    if (bad || b.n == 0) {
+        rc_sb_free(&b);
+        return NULL;
+    }
+    return rc_sb_take(&b);
 }
 
 /* One "name value" line of an entry into *res (vals allocated once "code 0"
@@ -245,13 +246,14 @@ static void cache_write(const char *file, const char *canon, const rc_case_resul
 }
 
 /* Run sc without files into *res. */
-static int run_case(const rc_scene *sc, rc_case_result *res)
+static int run_case(const rc_scene *sc, const char *assets_dir, rc_case_result *res)
 {
     rc_summary sum;
     memset(&sum, 0, sizeof sum);
     rc_error err = {0};
     rc_run_options opt = {0};
     opt.quiet = 1;
+    opt.assets_dir = assets_dir;
     int rc = rc_run_shared(sc, &opt, &sum, &err);
     if (rc != RC_OK)
         return rc_case_result_fail(res, rc, err.msg);
@@ -264,11 +266,11 @@ static int run_case(const rc_scene *sc, rc_case_result *res)
     return RC_OK;
 }
 
-int rc_eval_scene(const rc_scene *sc, const char *cache_dir, rc_case_result *res)
+int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir, rc_case_result *res)
 {
     memset(res, 0, sizeof *res);
     if (!cache_dir) /* no canonical text and no hash: they only name the entry */
-        return run_case(sc, res);
+        return run_case(sc, assets_dir, res);
     char *canon = rc_scene_canonical(sc);
     if (!canon)
         return rc_case_result_nomem(res);
@@ -280,7 +282,7 @@ int rc_eval_scene(const rc_scene *sc, const char *cache_dir, rc_case_result *res
         free(canon);
         return res->code;
     }
-    int rc = run_case(sc, res);
+    int rc = run_case(sc, assets_dir, res);
     /* runtime failures (I/O, a missing engine, memory) may be transient: not cached */
     if (rc != RC_ERR_RUNTIME)
         cache_write(file, canon, res);
