@@ -363,7 +363,7 @@ int rc_out_commit_set(rc_out *const *o, int n, rc_out *marker, char *err, size_t
     }
     /* the files, then (once their renames are durable) the marker */
     for (int i = 0; i < m && bad < 0; i++) {
-        if (marker && i == m - 1 && sync)
+        if (marker && i == m - 1 && i > 0 && sync)
             sync_dir_of(all[0]->path);
         if (rename_into_place(all[i], err, errlen) != 0)
             bad = i, e = errno;
