@@ -522,7 +522,7 @@ static int has_scenes(const char *dir)
     return pjoin(p, sizeof p, dir, "scenes/system1.yaml") == 0 && is_file(p);
 }
 
-static int find_data(const report_args *a, char *out, size_t cap)
+static int find_data(const report_args *a, char *out, size_t cap, int quiet)
 {
     char tried[2048] = "";
     size_t used = 0;
@@ -570,8 +570,42 @@ static int find_data(const report_args *a, char *out, size_t cap)
         if (used + strlen(cand[k]) + 4 < sizeof tried)
             used += (size_t)pfmt(tried + used, sizeof tried - used, "%s%s", used ? ", " : "", cand[k]);
     }
-    fprintf(stderr, "rotochute report: paper: cannot find the bundled scenes (scenes/system1.yaml) "
-                    "in %s; pass --data DIR, the folder holding scenes/\n", tried);
+    if (!quiet)
+        fprintf(stderr, "rotochute report: paper: cannot find the bundled scenes "
+                        "(scenes/system1.yaml) in %s; pass --data DIR, the folder holding scenes/\n",
+                tried);
+    return -1;
+}
+
+/* The hull assets of an installed copy live beside its scenes: DATA/assets
+ * when the caller gave none (the built-in folder otherwise). */
+static void data_assets(report_args *pa, const char *data, char *assets, size_t cap)
+{
+    if (!pa->assets && pjoin(assets, cap, data, "assets") == 0 && strcmp(data, ".") && is_dir(assets)) {
+        char probe[PATHMAX];
+        if (pjoin(probe, sizeof probe, assets, "hull_contact.csv") == 0 && is_file(probe))
+            pa->assets = assets;
+    }
+}
+
+/* WORK/validation/validation.csv, from `rotochute validate` through the
+ * calibration library when it is not there yet: 0 when the file exists. */
+static int ensure_validation(const report_args *a, const char *data, char *vcsv, size_t cap, int *rc)
+{
+    char vdir[PATHMAX];
+    pfmt(vdir, sizeof vdir, "%s/validation", a->work);
+    pjoin(vcsv, cap, vdir, "validation.csv");
+    *rc = 0;
+    if (is_file(vcsv))
+        return 0;
+    char sdir[PATHMAX];
+    pfmt(sdir, sizeof sdir, "%s/scenes", data);
+    fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir, sdir);
+    *rc = validate_into(sdir, a->assets, vdir, vcsv);
+    if (is_file(vcsv))
+        return 0;
+    fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` failed (status "
+                    "%d); run it and retry\n", vcsv, vdir, *rc);
     return -1;
 }
 
@@ -582,20 +616,15 @@ static int paper_mode(const report_args *args, const rp_options *base)
     report_args pa = *args; /* with the assets folder found below */
     const report_args *a = &pa;
     char data[PATHMAX];
-    if (find_data(a, data, sizeof data) < 0)
+    if (find_data(a, data, sizeof data, 0) < 0)
         return 2;
     char e[1024];
     if (rc_mkdir_p(a->work, e, sizeof e) != 0) {
         fprintf(stderr, "rotochute report: %s\n", e);
         return 1;
     }
-    /* the hull assets of an installed copy live beside its scenes */
     char assets[PATHMAX];
-    if (!pa.assets && pjoin(assets, sizeof assets, data, "assets") == 0 && strcmp(data, ".") && is_dir(assets)) {
-        char probe[PATHMAX];
-        if (pjoin(probe, sizeof probe, assets, "hull_contact.csv") == 0 && is_file(probe))
-            pa.assets = assets;
-    }
+    data_assets(&pa, data, assets, sizeof assets);
     static const char *const scene_names[6] = {"system1", "system2", "jgcd_validation",
                                                "hop_sequence", "shaping_around", "shaping_over"};
     char dirs[6][PATHMAX];
@@ -640,24 +669,14 @@ static int paper_mode(const report_args *args, const rp_options *base)
             ell[0] = '\0';
         }
     }
-    char vdir[PATHMAX], vcsv[PATHMAX];
-    pfmt(vdir, sizeof vdir, "%s/validation", a->work);
-    pjoin(vcsv, sizeof vcsv, vdir, "validation.csv");
-    if (!is_file(vcsv)) {
-        char sdir[PATHMAX];
-        pfmt(sdir, sizeof sdir, "%s/scenes", data);
-        fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir,
-                sdir);
-        int rc = validate_into(sdir, a->assets, vdir, vcsv);
-        if (!is_file(vcsv)) {
-            fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` "
-                            "failed (status %d); run it and retry\n", vcsv, vdir, rc);
-            if (!a->partial)
-                return 2;
-            size_t used = strlen(notes);
-            pfmt(notes + used, sizeof notes - used,
-                 "%s: missing (rotochute validate failed): the validation table is skipped.\n", vcsv);
-        }
+    char vcsv[PATHMAX];
+    int vrc;
+    if (ensure_validation(a, data, vcsv, sizeof vcsv, &vrc) < 0) {
+        if (!a->partial)
+            return 2;
+        size_t used = strlen(notes);
+        pfmt(notes + used, sizeof notes - used,
+             "%s: missing (rotochute validate failed): the validation table is skipped.\n", vcsv);
     }
     rp_paper_inputs in;
     memset(&in, 0, sizeof in);
@@ -800,6 +819,19 @@ static int scenes_mode(const report_args *a, rp_options *opt)
         ensure_keyframes(a, dirs[i], kdirs[i]);
         dirp[i] = dirs[i];
         kdp[i] = kdirs[i];
+    }
+    /* the papers' numbers for the runs that are validated configurations:
+     * the validation table of the work folder (made when missing) */
+    report_args va = *a;
+    char data[PATHMAX], assets[PATHMAX], vcsv[PATHMAX];
+    int vrc;
+    if (find_data(&va, data, sizeof data, 1) < 0)
+        fprintf(stderr, "rotochute report: no bundled scenes found (pass --data DIR): the papers' "
+                        "numbers are left out\n");
+    else {
+        data_assets(&va, data, assets, sizeof assets);
+        if (ensure_validation(&va, data, vcsv, sizeof vcsv, &vrc) == 0)
+            opt->validation_csv = vcsv;
     }
     rp_error err;
     memset(&err, 0, sizeof err);

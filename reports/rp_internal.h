@@ -19,21 +19,30 @@ typedef struct rp_pub {
     const rc_csv *t;
     int cc, cq, cu, cp, cs, ce, ctol, cpass, cnote;
     char cases[RP_MAX_CASES][64], scenes[RP_MAX_CASES][64];
+    rp_json *sums[RP_MAX_CASES]; /* each case's summary.json, or NULL */
     int ncase;
 } rp_pub;
 int rpi_pub_init(rp_pub *p, const rc_csv *val, const char *val_csv);
-const char *rpi_pub_case(const rp_pub *p, const char *scene); /* NULL: no case */
+void rpi_pub_free(rp_pub *p);
+/* The validation case a run is: the same scene name and, where the case's
+ * summary.json gives them, the same parameters (a --set or an edited copy of
+ * the scene is not the paper's configuration). -1: none, and why says why
+ * ("no published counterpart: ..."; why may be NULL). */
+int rpi_pub_counterpart(const rp_pub *p, const rp_run *r, char *why, size_t cap);
+const char *rpi_pub_case(const rp_pub *p, const rp_run *r); /* NULL: no case */
+/* "3.2 m", "228", "yes" */
+void rpi_with_unit(char *buf, size_t cap, double v, const char *unit);
 /* quantity starts with the words of prefix ("peak thrust" matches "peak thrust (N)") */
 int rpi_pub_match(const char *quantity, const char *prefix);
 /* Rows of the run's case whose quantity (after "hop N ", which must equal
  * hop; 0: none) starts with prefix. */
-size_t rpi_pub_find(const rp_pub *p, const char *scene, int hop, const char *prefix, size_t *rows,
+size_t rpi_pub_find(const rp_pub *p, const rp_run *r, int hop, const char *prefix, size_t *rows,
                     size_t cap);
 int rpi_pub_informational(const rp_pub *p, size_t row);
 int rpi_pub_relative(const rp_pub *p, size_t row);
 const char *rpi_pub_qualifier(const rp_pub *p, size_t row, char *buf, size_t cap);
 /* "2.6" or "1.57 (paper's sim), 1.73 (measured)" or "-" */
-void rpi_pub_cell(const rp_pub *p, const char *scene, int hop, const char *prefix, char *buf,
+void rpi_pub_cell(const rp_pub *p, const rp_run *r, int hop, const char *prefix, char *buf,
                   size_t cap);
 
 /* A finding for the first page: an area, a verdict, how serious. */
@@ -67,6 +76,10 @@ typedef struct rp_ctx {
  * current page in a framed box. */
 void rpi_flag(rp_ctx *c, const char *area, int level, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
+/* Case k of c->pub against the papers, for the Findings page: how many
+ * quantities are outside their tolerance and the worst deviation (area: the
+ * Findings row's area). */
+void rpi_pub_case_flag(rp_ctx *c, int k, const char *area);
 /* The Findings page (one page, from the layout pass). */
 void rpi_findings_page(rp_ctx *c, const char *intro);
 

@@ -1019,19 +1019,6 @@ static int vcolor(const void *ctx, size_t row, size_t col, rp_color *c)
     return 0;
 }
 
-/* "3.2 m", "228", "1 (yes)" */
-static void with_unit(char *buf, size_t cap, double v, const char *unit)
-{
-    if (isnan(v))
-        snprintf(buf, cap, "-");
-    else if (!*unit || !strcmp(unit, "-"))
-        snprintf(buf, cap, "%.4g", v);
-    else if (!strncmp(unit, "1=", 2)) /* a yes/no check */
-        snprintf(buf, cap, "%s", v == 1 ? "yes" : v == 0 ? "no" : "?");
-    else
-        snprintf(buf, cap, "%.4g %s", v, unit);
-}
-
 static void validation_section(rp_ctx *c, const rc_csv *t)
 {
     const rp_pub *p = c->pub;
@@ -1049,8 +1036,8 @@ static void validation_section(rp_ctx *c, const rc_csv *t)
                err = rc_csv_num(t, r, p->ce), tol = rc_csv_num(t, r, p->ctol);
         int rel = rpi_pub_relative(p, r), inf = rpi_pub_informational(p, r);
         char b[5][128];
-        with_unit(b[0], sizeof b[0], pub, unit);
-        with_unit(b[1], sizeof b[1], sim, unit);
+        rpi_with_unit(b[0], sizeof b[0], pub, unit);
+        rpi_with_unit(b[1], sizeof b[1], sim, unit);
         if (isnan(err))
             snprintf(b[2], sizeof b[2], "-");
         else if (rel)
@@ -1064,7 +1051,7 @@ static void validation_section(rp_ctx *c, const rc_csv *t)
         else if (rel)
             snprintf(b[3], sizeof b[3], "%.0f %%", 100 * tol);
         else
-            with_unit(b[3], sizeof b[3], tol, !strncmp(unit, "1=", 2) ? "" : unit);
+            rpi_with_unit(b[3], sizeof b[3], tol, !strncmp(unit, "1=", 2) ? "" : unit);
         int ok = !strcmp(ps, "1");
         snprintf(b[4], sizeof b[4], "%s", ok ? "pass" : inf ? "outside (informational)" : "FAIL");
         cells[r * NC] = rp_strdup(rc_csv_str(t, r, p->cc));
@@ -1090,42 +1077,9 @@ static void validation_section(rp_ctx *c, const rc_csv *t)
     rp_doc_paragraph(c->doc, buf, 9);
     /* per case: the worst deviation, for the Findings page */
     for (int k = 0; k < p->ncase; k++) {
-        size_t worst = (size_t)-1, nrow = 0, nout = 0, ninf = 0;
-        double wr = -1;
-        for (size_t r = 0; r < t->nrows; r++) {
-            if (strcmp(rc_csv_str(t, r, p->cc), p->cases[k]))
-                continue;
-            int inf = rpi_pub_informational(p, r), ok = !strcmp(rc_csv_str(t, r, p->cpass), "1");
-            nrow += inf ? 0u : 1u;
-            nout += !ok && !inf ? 1u : 0u;
-            ninf += !ok && inf ? 1u : 0u;
-            double ratio = fabs(rc_csv_num(t, r, p->ce)) / rc_csv_num(t, r, p->ctol);
-            if (inf || !isfinite(ratio))
-                continue;
-            if (ratio > wr) {
-                wr = ratio;
-                worst = r;
-            }
-        }
-        char area[96], what[200] = "no compared quantity";
+        char area[96];
         snprintf(area, sizeof area, "%s (validation)", p->scenes[k]);
-        if (worst != (size_t)-1) {
-            const char *unit = rc_csv_str(t, worst, p->cu);
-            char pb[64], mb[64];
-            with_unit(pb, sizeof pb, rc_csv_num(t, worst, p->cp), unit);
-            with_unit(mb, sizeof mb, rc_csv_num(t, worst, p->cs), unit);
-            snprintf(what, sizeof what, "worst: %s, model %s vs paper %s (%.0f %% of its tolerance)",
-                     rc_csv_str(t, worst, p->cq), mb, pb, 100 * wr);
-        }
-        char inf_s[96] = "";
-        if (ninf)
-            snprintf(inf_s, sizeof inf_s, "; %zu informational outside (tensions in the papers)", ninf);
-        if (nout)
-            rpi_flag(c, area, RP_FIND_FLAG, "%zu of %zu quantities outside tolerance; %s%s.", nout,
-                     nrow, what, inf_s);
-        else
-            rpi_flag(c, area, ninf ? RP_FIND_NOTE : RP_FIND_OK,
-                     "all %zu compared quantities within tolerance; %s%s.", nrow, what, inf_s);
+        rpi_pub_case_flag(c, k, area);
     }
     vctx v = {p};
     static const char *const shown[NC] = {"case", "quantity", "paper", "model", "error",
@@ -1158,6 +1112,7 @@ static void paper_free(paper *p)
     if (p->hell) rc_csv_free(&p->ell);
     if (p->hbe) rc_csv_free(&p->be);
     if (p->hval) rc_csv_free(&p->val);
+    if (p->hval) rpi_pub_free(&p->pub);
     if (p->hunc) rc_csv_free(&p->unc);
 }
 

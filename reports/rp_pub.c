@@ -47,18 +47,79 @@ int rpi_pub_init(rp_pub *p, const rc_csv *val, const char *val_csv)
         rp_json *j = rp_file_exists(sj) ? rp_json_load(sj, &e) : NULL;
         if (j)
             snprintf(p->scenes[k], sizeof p->scenes[k], "%s", rp_json_str(j, "scene", cs));
-        rp_json_free(j);
+        p->sums[k] = j;
         p->ncase++;
     }
     return 0;
 }
 
-const char *rpi_pub_case(const rp_pub *p, const char *scene)
+void rpi_pub_free(rp_pub *p)
 {
-    for (int k = 0; p && k < p->ncase; k++)
-        if (!strcmp(p->scenes[k], scene))
-            return p->cases[k];
-    return NULL;
+    for (int k = 0; k < p->ncase; k++)
+        rp_json_free(p->sums[k]);
+    memset(p->sums, 0, sizeof p->sums);
+}
+
+/* The first key whose value differs between the two parameter sets (the
+ * scene's own name aside), in the case's order, then keys only the run has:
+ * 1 and the key and both values in buf, or 0 when they are the same. */
+static int param_diff(const rp_json *mine, const rp_json *theirs, char *buf, size_t cap)
+{
+    for (int pass = 0; pass < 2; pass++) {
+        const rp_json *a = pass ? mine : theirs, *b = pass ? theirs : mine;
+        for (size_t k = 0; k < a->n; k++) {
+            if (!strcmp(a->keys[k], "name"))
+                continue;
+            char va[256], vb[256] = "(not set)";
+            rp_json_format(&a->items[k], va, sizeof va);
+            const rp_json *o = rp_json_get(b, a->keys[k]);
+            if (o)
+                rp_json_format(o, vb, sizeof vb);
+            if (o && !strcmp(va, vb))
+                continue;
+            snprintf(buf, cap, "%s = %s here, %s in the validation run", a->keys[k],
+                     pass ? va : vb, pass ? vb : va);
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int rpi_pub_counterpart(const rp_pub *p, const rp_run *r, char *why, size_t cap)
+{
+    char tmp[8];
+    if (!why) {
+        why = tmp;
+        cap = sizeof tmp;
+    }
+    snprintf(why, cap, "no published counterpart: %s is none of the validated configurations",
+             r->name);
+    for (int k = 0; p && k < p->ncase; k++) {
+        if (strcmp(p->scenes[k], r->name))
+            continue;
+        const rp_json *theirs = p->sums[k] ? rp_json_get(p->sums[k], "parameters") : NULL;
+        const rp_json *mine = rp_json_get(r->summary, "parameters");
+        char d[600];
+        if (theirs && theirs->type == RP_JOBJ && (!mine || mine->type != RP_JOBJ)) {
+            snprintf(why, cap, "no published counterpart: the run's summary.json gives no "
+                               "parameters to compare with the paper's %s", r->name);
+            return -1;
+        }
+        if (theirs && theirs->type == RP_JOBJ && param_diff(mine, theirs, d, sizeof d)) {
+            snprintf(why, cap, "no published counterpart: parameters differ from the paper's %s "
+                               "(%s)", r->name, d);
+            return -1;
+        }
+        why[0] = '\0';
+        return k;
+    }
+    return -1;
+}
+
+const char *rpi_pub_case(const rp_pub *p, const rp_run *r)
+{
+    int k = rpi_pub_counterpart(p, r, NULL, 0);
+    return k < 0 ? NULL : p->cases[k];
 }
 
 /* "hop 2 max altitude" -> hop 2, "max altitude" */
@@ -86,10 +147,10 @@ int rpi_pub_match(const char *quantity, const char *prefix)
     return quantity[n] == '\0' || !strncmp(quantity + n, " (", 2) || quantity[n] == ',';
 }
 
-size_t rpi_pub_find(const rp_pub *p, const char *scene, int hop, const char *prefix, size_t *rows,
+size_t rpi_pub_find(const rp_pub *p, const rp_run *run, int hop, const char *prefix, size_t *rows,
                     size_t cap)
 {
-    const char *cs = rpi_pub_case(p, scene);
+    const char *cs = rpi_pub_case(p, run);
     size_t n = 0;
     if (!cs)
         return 0;
@@ -130,11 +191,11 @@ const char *rpi_pub_qualifier(const rp_pub *p, size_t row, char *buf, size_t cap
     return buf;
 }
 
-void rpi_pub_cell(const rp_pub *p, const char *scene, int hop, const char *prefix, char *buf,
+void rpi_pub_cell(const rp_pub *p, const rp_run *run, int hop, const char *prefix, char *buf,
                   size_t cap)
 {
     size_t rows[4];
-    size_t n = p ? rpi_pub_find(p, scene, hop, prefix, rows, 4) : 0;
+    size_t n = p ? rpi_pub_find(p, run, hop, prefix, rows, 4) : 0;
     buf[0] = '\0';
     if (n == 0) {
         snprintf(buf, cap, "-");
@@ -148,4 +209,58 @@ void rpi_pub_cell(const rp_pub *p, const char *scene, int hop, const char *prefi
         used += (size_t)snprintf(buf + used, cap - used, "%s%.4g%s%s%s", k ? ", " : "", v,
                                  qual[0] ? " (" : "", qual, qual[0] ? ")" : "");
     }
+}
+
+/* "3.2 m", "228", "1 (yes)" */
+void rpi_with_unit(char *buf, size_t cap, double v, const char *unit)
+{
+    if (isnan(v))
+        snprintf(buf, cap, "-");
+    else if (!*unit || !strcmp(unit, "-"))
+        snprintf(buf, cap, "%.4g", v);
+    else if (!strncmp(unit, "1=", 2)) /* a yes/no check */
+        snprintf(buf, cap, "%s", v == 1 ? "yes" : v == 0 ? "no" : "?");
+    else
+        snprintf(buf, cap, "%.4g %s", v, unit);
+}
+
+void rpi_pub_case_flag(rp_ctx *c, int k, const char *area)
+{
+    const rp_pub *p = c->pub;
+    const rc_csv *t = p->t;
+    size_t worst = (size_t)-1, nrow = 0, nout = 0, ninf = 0;
+    double wr = -1;
+    for (size_t r = 0; r < t->nrows; r++) {
+        if (strcmp(rc_csv_str(t, r, p->cc), p->cases[k]))
+            continue;
+        int inf = rpi_pub_informational(p, r), ok = !strcmp(rc_csv_str(t, r, p->cpass), "1");
+        nrow += inf ? 0u : 1u;
+        nout += !ok && !inf ? 1u : 0u;
+        ninf += !ok && inf ? 1u : 0u;
+        double ratio = fabs(rc_csv_num(t, r, p->ce)) / rc_csv_num(t, r, p->ctol);
+        if (inf || !isfinite(ratio))
+            continue;
+        if (ratio > wr) {
+            wr = ratio;
+            worst = r;
+        }
+    }
+    char what[200] = "no compared quantity";
+    if (worst != (size_t)-1) {
+        const char *unit = rc_csv_str(t, worst, p->cu);
+        char pb[64], mb[64];
+        rpi_with_unit(pb, sizeof pb, rc_csv_num(t, worst, p->cp), unit);
+        rpi_with_unit(mb, sizeof mb, rc_csv_num(t, worst, p->cs), unit);
+        snprintf(what, sizeof what, "worst: %s, model %s vs paper %s (%.0f %% of its tolerance)",
+                 rc_csv_str(t, worst, p->cq), mb, pb, 100 * wr);
+    }
+    char inf_s[96] = "";
+    if (ninf)
+        snprintf(inf_s, sizeof inf_s, "; %zu informational outside (tensions in the papers)", ninf);
+    if (nout)
+        rpi_flag(c, area, RP_FIND_FLAG, "%zu of %zu quantities outside tolerance; %s%s.", nout,
+                 nrow, what, inf_s);
+    else
+        rpi_flag(c, area, ninf ? RP_FIND_NOTE : RP_FIND_OK,
+                 "all %zu compared quantities within tolerance; %s%s.", nrow, what, inf_s);
 }

@@ -689,7 +689,7 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
         return;
     int pub = 0;
     for (size_t i = 0; c->pub && i < n; i++)
-        pub |= rpi_pub_case(c->pub, runs[i]->name) != NULL;
+        pub |= rpi_pub_case(c->pub, runs[i]) != NULL;
     size_t per = pub ? 2 : 1, nr = sizeof fom_rows / sizeof fom_rows[0], nc = 1 + n * per;
     char **cells = calloc(nr * nc, sizeof *cells);
     char hdr_buf[8][96];
@@ -724,7 +724,7 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
                 for (int q = 0; q < 4 && !strcmp(v, "-"); q++) {
                     const char *pq = q % 2 ? fom_rows[r].pub2 : fom_rows[r].pub;
                     if (pq)
-                        rpi_pub_cell(c->pub, runs[i]->name, q / 2, pq, v, sizeof v);
+                        rpi_pub_cell(c->pub, runs[i], q / 2, pq, v, sizeof v);
                 }
                 any |= strcmp(v, "-") != 0;
                 row[2 + i * per] = rp_strdup(v);
@@ -772,7 +772,7 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
                 snprintf(v, sizeof v, isnan(x) ? "-" : "%.4g", x);
                 cl[h * hc + col++] = rp_strdup(v);
                 if (pub && hk[k].pub) {
-                    rpi_pub_cell(c->pub, runs[i]->name, (int)h + 1, hk[k].pub, v, sizeof v);
+                    rpi_pub_cell(c->pub, runs[i], (int)h + 1, hk[k].pub, v, sizeof v);
                     cl[h * hc + col++] = rp_strdup(v);
                 }
             }
@@ -1024,7 +1024,7 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
         rpi_time_window(runs[i], &ton, &tend);
         for (size_t k = 0; k < sizeof pub_marks / sizeof pub_marks[0]; k++) {
             const pub_mark *pm = &pub_marks[k];
-            size_t rows[4], nrow = rpi_pub_find(c->pub, runs[i]->name, 0, pm->quantity, rows, 4);
+            size_t rows[4], nrow = rpi_pub_find(c->pub, runs[i], 0, pm->quantity, rows, 4);
             if (!nrow)
                 continue;
             const hist_panel *hp = &panels[pm->panel];
@@ -1044,7 +1044,7 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
             }
             size_t trow[2];
             if (pm->time_quantity &&
-                rpi_pub_find(c->pub, runs[i]->name, 0, pm->time_quantity, trow, 2))
+                rpi_pub_find(c->pub, runs[i], 0, pm->time_quantity, trow, 2))
                 ptime = rc_csv_num(c->pub->t, trow[0], c->pub->cp);
             double x = !isnan(ptime) ? ptime : at - ton;
             if (isnan(x))
@@ -1244,6 +1244,21 @@ typedef struct scenes_arg {
     const char *sub;
 } scenes_arg;
 
+/* A run against the papers: its validation case's worst deviation, or why
+ * it has none (only when the report has the validation table). */
+static void pub_finding(rp_ctx *c, const rp_run *r)
+{
+    if (!c->pub)
+        return;
+    char why[400], area[96];
+    int k = rpi_pub_counterpart(c->pub, r, why, sizeof why);
+    snprintf(area, sizeof area, "%s vs the papers", r->name);
+    if (k >= 0)
+        rpi_pub_case_flag(c, k, area);
+    else
+        rpi_flag(c, area, RP_FIND_NOTE, "%s.", why);
+}
+
 static void scenes_body(rp_ctx *c, void *argp)
 {
     const scenes_arg *a = argp;
@@ -1261,8 +1276,10 @@ static void scenes_body(rp_ctx *c, void *argp)
     rpi_section(c, "Figures of merit");
     for (size_t g = 0; g < n; g += 4)
         rpi_summary_table(c, a->ptr + g, n - g < 4 ? n - g : 4);
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         rpi_run_findings(c, &runs[i]);
+        pub_finding(c, &runs[i]);
+    }
     rpi_section(c, "Trajectories");
     /* scenes with obstacles get the shaping pages; the others share figures */
     rp_run **plain = calloc(n, sizeof *plain);
@@ -1306,8 +1323,10 @@ int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t 
     }
     rp_run *runs = calloc(n, sizeof *runs);
     rp_run **ptr = calloc(n, sizeof *ptr);
-    int rc = -1;
+    int rc = -1, hval = 0; /* hval: 1 the table loaded, 2 and its cases */
     size_t loaded = 0;
+    rc_csv val;
+    rp_pub pub;
     if (!runs || !ptr) {
         rp_error_set(err, "report: out of memory");
         goto done;
@@ -1324,8 +1343,23 @@ int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t 
     for (size_t i = 0; i < n && used + 80 < sizeof sub; i++)
         used += (size_t)snprintf(sub + used, sizeof sub - used, "%s%s", i ? ", " : "", runs[i].name);
     scenes_arg a = {runs, ptr, n, sub};
-    rc = rpi_two_pass(opt, "Hopping rotochute: design review", err, scenes_body, &a, NULL);
+    if (opt->validation_csv) {
+        static const char *const need[] = {"case", "quantity", "published", "simulated", "pass"};
+        if (rc_csv_load(&val, opt->validation_csv, 0, err->msg, sizeof err->msg) < 0)
+            goto done;
+        hval = 1;
+        if (rc_csv_require(&val, need, 5, err->msg, sizeof err->msg) < 0)
+            goto done;
+        rpi_pub_init(&pub, &val, opt->validation_csv);
+        hval = 2;
+    }
+    rc = rpi_two_pass(opt, "Hopping rotochute: design review", err, scenes_body, &a,
+                      hval ? &pub : NULL);
 done:
+    if (hval == 2)
+        rpi_pub_free(&pub);
+    if (hval)
+        rc_csv_free(&val);
     for (size_t i = 0; i < loaded; i++)
         rp_run_free(&runs[i]);
     free(runs);

@@ -22,6 +22,11 @@ typedef struct rp_options {
     /* scene reports: per run directory, the folder of its key frames instead
      * of RUN/keyframes (NULL, or NULL entries: RUN/keyframes) */
     const char *const *keyframe_dirs;
+    /* scene reports: the papers' numbers (`rotochute validate`'s
+     * validation.csv, its case folders beside it), or NULL: a run that is
+     * one of its cases gets them beside the model's, the others say that
+     * they have no published counterpart */
+    const char *validation_csv;
     const char *build;        /* "commit ..., built ..." for the title page, or NULL */
     const char *machine;      /* the machine the report was made on, or NULL */
     int *pages_written;       /* out: the page count of the PDF written, or NULL */
