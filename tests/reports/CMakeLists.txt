@@ -26,3 +26,8 @@ set_tests_properties(report_ticks report_json report_golden report_ellipse repor
 add_test(NAME report_json_names
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/json_names.sh $<TARGET_FILE:rotochute>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/json_names)
+# A validated configuration's scene report shows the papers' numbers; a
+# changed scene says it has none.
+add_test(NAME report_pub_scene
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pub_scene.sh $<TARGET_FILE:rotochute>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pub_scene)
