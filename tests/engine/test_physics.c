@@ -1,6 +1,8 @@
 /* Physics against analytic cases and invariants (docs/spec.md 3, 4, 6). */
 #include "common.h"
 
+#include <unistd.h>
+
 #define VEHICLE90                                                                          \
     "vehicle: {mass_g: 90, cg_sl_cm: 0, cg_wl_cm: 20, ixx_gcm2: 4000, iyy_gcm2: 4300,"     \
     " izz_gcm2: 1000, ixy_gcm2: 0, ixz_gcm2: 0, iyz_gcm2: 0, battery_mAh: 250}\n"
@@ -13,15 +15,36 @@ static rc_scene *body_scene(const char *extra)
     return scene_from(buf);
 }
 
+/* The body upright and still at altitude -z_m (extra: more scene text). */
+static sim *upright_body(const char *extra, double z_m, rc_scene **s)
+{
+    char buf[512];
+    snprintf(buf, sizeof buf, "%ssim: {initial_z_m: %g, initial_pitch_deg: 0, initial_roll_deg: 0}\n",
+             extra, z_m);
+    *s = body_scene(buf);
+    sim *k = sim_new(*s);
+    k->d.x[2] = z_m;
+    return k;
+}
+
+/* A 5 x 5 flat-bottomed box hull (2 cm spacing, bottom at WL 25.4 cm) in a
+ * new file named after the mkstemp template path. */
+static void box_hull_tmp(char *path)
+{
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    write_box_hull(path, 5, 2.0, 25.4);
+}
+
 /* No aero, no contact: the CG follows the parabola exactly (RK4 is exact for
  * a quadratic) and the mechanical energy is conserved. */
 static void test_free_flight_parabola(void **state)
 {
     (void)state;
-    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_z_m: -100, initial_pitch_deg: 0, initial_roll_deg: 0}\n");
-    sim *k = sim_new(s);
+    rc_scene *s;
+    sim *k = upright_body("aero: {rho_kgpm3: 0}\n", -100, &s);
     double *x = k->d.x;
-    x[2] = -100;
     x[7] = 2.0;  /* u */
     x[8] = -1.0; /* v */
     x[9] = -5.0; /* w: climbing */
@@ -48,10 +71,9 @@ static void test_free_flight_parabola(void **state)
 static void test_terminal_velocity(void **state)
 {
     (void)state;
-    rc_scene *s = body_scene("sim: {initial_z_m: -1000, initial_pitch_deg: 0, initial_roll_deg: 0}\n");
-    sim *k = sim_new(s);
+    rc_scene *s;
+    sim *k = upright_body("", -1000, &s);
     double *x = k->d.x;
-    x[2] = -1000;
     double m = k->d.mass.m, g = s->p.gravity;
     double vt = sqrt(2 * m * g / (s->p.rho * k->m.S * s->p.cd_unpowered));
     double dt = 1e-3;
@@ -71,9 +93,7 @@ static void test_resting_deflection(void **state)
 {
     (void)state;
     char path[] = "/tmp/rc_test_box_XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    write_box_hull(path, 5, 2.0, 25.4);
+    box_hull_tmp(path);
     char extra[512];
     snprintf(extra, sizeof extra,
              "vehicle.hull: %s\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0, settle_height_cm: 0.1}\n",
@@ -108,9 +128,7 @@ static void test_resting_deflection(void **state)
 static double slope_run(double alpha_deg, double mu, double seconds, double *speed)
 {
     char path[] = "/tmp/rc_test_slope_XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    write_box_hull(path, 5, 2.0, 25.4);
+    box_hull_tmp(path);
     double a = alpha_deg * M_PI / 180;
     char extra[1024];
     snprintf(extra, sizeof extra,
@@ -410,6 +428,56 @@ static void test_contact_state_layout(void **state)
     rc_scene_free(s);
 }
 
+/* The entry check finds the first vertex to cross into the ground of all
+ * that cross in a step, wherever it stands in the vertex order, and when it
+ * crossed: the body, tilted, sinks 10 mm at 1 m/s without turning, so each
+ * vertex's gap is linear in time (the Hermite exact) and the lowest one,
+ * 1 mm above the ground at the start, crosses at a tenth of the step; the
+ * roots of the others, later, are not needed (contact.c, root_after). */
+static void test_entry_finds_earliest(void **state)
+{
+    (void)state;
+    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0}\n");
+    sim *k = sim_new(s);
+    rc_model *m = &k->m;
+    rc_data *d = &k->d;
+    double *x = d->x, q[4] = {1, 0.031, -0.017, 0.2};
+    rc_quat_normalize(q);
+    memcpy(x + RC_X_QUAT, q, sizeof q);
+    double T[9];
+    rc_quat_to_dcm(q, T);
+    int low = 0, n_in = 0, first_in = -1;
+    double z[RC_MAX_VERTICES], h = 0.01, w = 1.0, lead = 1e-3;
+    for (int i = 0; i < m->nv; i++) {
+        double rb[3] = {m->vert_F[i][0] - d->mass.cg_F[0], m->vert_F[i][1] - d->mass.cg_F[1],
+                        m->vert_F[i][2] - d->mass.cg_F[2]};
+        z[i] = T[6] * rb[0] + T[7] * rb[1] + T[8] * rb[2];
+        if (z[i] > z[low])
+            low = i;
+    }
+    for (int i = 0; i < m->nv; i++)
+        if (z[low] - z[i] < w * h - lead) {
+            n_in++;
+            if (first_in < 0)
+                first_in = i;
+        }
+    assert_true(n_in >= 3);      /* several cross in the step */
+    assert_true(first_in < low); /* and the first to cross is not the first listed */
+    double vi[3] = {0, 0, w}; /* sinking (z down), inertial */
+    rc_mtv(T, vi, x + RC_X_VEL);
+    double x0[RC_NX_BODY];
+    x[RC_X_POS + 2] = -z[low] - lead;
+    memcpy(x0, x, sizeof x0);
+    x[RC_X_POS + 2] += w * h;
+    int face = -1, iv = -1;
+    double sc = rc_contact_entry(m, d, x0, h, &face, &iv);
+    assert_int_equal(face, 0);
+    assert_int_equal(iv, low);
+    assert_true(fabs(sc - lead / (w * h)) < 1e-9);
+    sim_free(k);
+    rc_scene_free(s);
+}
+
 /* The rotor curves' forms (docs/model.md, Rotor): the capped ground effect
  * 1 + a (1 - h / (b R))^2 vanishes beyond b R; the current's height factor
  * (1 + a_I g(h)) uses the thrust's shape g, in both forms. */
@@ -482,6 +550,7 @@ int main(void)
         cmocka_unit_test(test_hop_sequence),
         cmocka_unit_test(test_wind_and_im_trends),
         cmocka_unit_test(test_separated_contact_reloads_in_face),
+        cmocka_unit_test(test_entry_finds_earliest),
         cmocka_unit_test(test_rotor_curve_forms),
         cmocka_unit_test(test_aero_state_source),
     };
