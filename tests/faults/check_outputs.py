@@ -37,7 +37,9 @@ for top in dirs:
             with open(os.path.join(root, "summary.json")) as f:
                 s = json.load(f)
             # the marker names a complete set: what the run was asked to write is there
-            for need in ("history.csv", "snapshots.rcs"):
+            # (a report's validation cases, WORK/validation/CASE, are asked for no snapshots)
+            val_case = os.path.basename(os.path.dirname(os.path.abspath(root))) == "validation"
+            for need in ("history.csv",) if val_case else ("history.csv", "snapshots.rcs"):
                 if need not in names:
                     bad.append(f"{root}: summary.json without {need}")
         for n in files:
