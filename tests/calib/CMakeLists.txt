@@ -1,13 +1,5 @@
 # Tests of librc_calib (docs/calibration.md).
-set(_defs RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RC_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-foreach(t mass table validate trace)
-  add_executable(test_calib_${t} test_${t}.c)
-  target_compile_options(test_calib_${t} PRIVATE ${RC_WARNINGS})
-  target_compile_definitions(test_calib_${t} PRIVATE ${_defs})
-  target_link_libraries(test_calib_${t} PRIVATE rc_calib PkgConfig::CMOCKA m)
-  add_test(NAME calib_${t} COMMAND test_calib_${t})
-  set_tests_properties(calib_${t} PROPERTIES TIMEOUT 120 LABELS calib)
-endforeach()
+rc_cmocka_tests(calib rc_calib mass table validate trace)
 
 # The command line: `rotochute validate` passes on the committed parameters
 # (exit 0), and `rotochute calibrate --quick` is deterministic.

@@ -28,16 +28,23 @@ add_test(NAME engine_links_no_graphics
 add_test(NAME engine_schema_doc_current
   COMMAND sh -c "$<TARGET_FILE:rotochute> run --schema | while IFS= read -r l; do grep -qxF -- \"$l\" '${CMAKE_SOURCE_DIR}/docs/scene.md' || { echo \"docs/scene.md lacks: $l (regenerate with rotochute run --schema)\"; exit 1; }; done")
 
+# rc_test_variants(NAME SRC V1 LIB1 V2 LIB2 ...): the one program SRC built
+# once per variant, as NAME_V linked with LIB, for tests that compare them.
+function(rc_test_variants name src)
+  set(rest ${ARGN})
+  while(rest)
+    list(POP_FRONT rest v lib)
+    add_executable(${name}_${v} ${src})
+    target_compile_options(${name}_${v} PRIVATE ${RC_WARNINGS})
+    target_link_libraries(${name}_${v} PRIVATE ${lib})
+  endwhile()
+endfunction()
+
 # The hot functions' per-CPU clones (model.h, RC_HOT) must write the same
 # bytes as the build without them: same history, snapshots and summary for a
 # scene with flight, landing, rocking and rest, and for one with obstacles
 # and several hops.
-foreach(v cloned noclones)
-  add_executable(run_scene_${v} run_scene.c)
-  target_compile_options(run_scene_${v} PRIVATE ${RC_WARNINGS})
-endforeach()
-target_link_libraries(run_scene_cloned PRIVATE rc_engine)
-target_link_libraries(run_scene_noclones PRIVATE rc_engine_noclones)
+rc_test_variants(run_scene run_scene.c cloned rc_engine noclones rc_engine_noclones)
 add_test(NAME engine_clones_agree
   COMMAND sh -c "set -e; d=engine_clones_agree.out; rm -rf $d; \
 for s in system1 hop_sequence; do \
@@ -65,12 +72,7 @@ target_include_directories(rc_snapshot_portable PUBLIC ${CMAKE_SOURCE_DIR}/engin
 target_compile_definitions(rc_snapshot_portable PRIVATE RC_SNAP_PORTABLE=1)
 target_compile_options(rc_snapshot_portable PRIVATE ${RC_WARNINGS})
 target_link_libraries(rc_snapshot_portable PUBLIC rc_base m Threads::Threads PRIVATE ZLIB::ZLIB)
-foreach(v default portable)
-  add_executable(snap_copy_${v} snap_copy.c)
-  target_compile_options(snap_copy_${v} PRIVATE ${RC_WARNINGS})
-endforeach()
-target_link_libraries(snap_copy_default PRIVATE rc_snapshot)
-target_link_libraries(snap_copy_portable PRIVATE rc_snapshot_portable)
+rc_test_variants(snap_copy snap_copy.c default rc_snapshot portable rc_snapshot_portable)
 add_test(NAME snapshot_copy_paths
   COMMAND sh -c "set -e; d=snapshot_copy_paths.out; rm -rf $d; mkdir -p $d; \
 $<TARGET_FILE:rotochute> run '${CMAKE_SOURCE_DIR}/scenes/hop_sequence.yaml' --out $d/run --no-history 2>/dev/null; \

@@ -1,13 +1,5 @@
 # Tests of librc_studies (docs/studies.md).
-set(_defs RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" RC_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-foreach(t sweep shape settle)
-  add_executable(test_studies_${t} test_${t}.c)
-  target_compile_options(test_studies_${t} PRIVATE ${RC_WARNINGS})
-  target_compile_definitions(test_studies_${t} PRIVATE ${_defs})
-  target_link_libraries(test_studies_${t} PRIVATE rc_studies PkgConfig::CMOCKA m)
-  add_test(NAME studies_${t} COMMAND test_studies_${t})
-  set_tests_properties(studies_${t} PROPERTIES TIMEOUT 120 LABELS studies)
-endforeach()
+rc_cmocka_tests(studies rc_studies sweep shape settle)
 
 set(_mpirun "")
 if(RC_STUDIES_MPI AND MPIEXEC_EXECUTABLE)
