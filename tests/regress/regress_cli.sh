@@ -8,6 +8,14 @@ cp -r "$SRC/tests/golden/contact" "$W/golden"
 SC=(--scene drop_upright --scene skid --scene slope_above)
 reg() { "$R" regress --goldens "$W/golden" --jobs 2 --quiet "$@"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# perturbed NAME KEY=VALUE: the three scenes with one parameter set, report
+# in $W/NAME.txt and $W/NAME/; they must fail (exit 1)
+perturbed() {
+  local name=$1 rc=0
+  "$R" regress --goldens "$W/golden" --jobs 2 "${SC[@]}" --no-clips --out "$W/$name" \
+      --set "$2" >"$W/$name.txt" 2>&1 || rc=$?
+  [ $rc -eq 1 ] || fail "$name: exit $rc, expected 1"
+}
 # the three as blessed: pass
 reg "${SC[@]}" --no-clips --out "$W/base" || fail "the committed goldens do not pass"
 grep -q '"result": "pass"' "$W/base/summary.json" || fail "summary.json: not pass"
@@ -15,12 +23,7 @@ xmllint --noout "$W/base/junit.xml"
 grep -q 'tests="3" failures="0" errors="0"' "$W/base/junit.xml" || fail "junit counts (pass)"
 
 # k1n doubled: every landing changes (penetration, bounces, rest), so all three fail
-set +e
-"$R" regress --goldens "$W/golden" --jobs 2 "${SC[@]}" --no-clips --out "$W/k1n" \
-    --set contact.k1n_Npm=424 >"$W/k1n.txt" 2>&1
-rc=$?
-set -e
-[ $rc -eq 1 ] || fail "k1n: exit $rc, expected 1"
+perturbed k1n contact.k1n_Npm=424
 for s in drop_upright skid slope_above; do
   grep -q "^$s *FAIL" "$W/k1n.txt" || fail "k1n: $s not reported as failing"
 done
@@ -40,12 +43,7 @@ pages=$(pdfinfo "$W/k1n/summary.pdf" | awk '/^Pages:/ {print $2}')
 [ "$pages" -ge 4 ] || fail "k1n: summary.pdf has $pages pages"
 
 # mu halved: the vertical drop does not care; the skid and the slide do
-set +e
-"$R" regress --goldens "$W/golden" --jobs 2 "${SC[@]}" --no-clips --out "$W/mu" \
-    --set contact.mu=1.5 >"$W/mu.txt" 2>&1
-rc=$?
-set -e
-[ $rc -eq 1 ] || fail "mu: exit $rc, expected 1"
+perturbed mu contact.mu=1.5
 grep -q '^drop_upright *pass' "$W/mu.txt" || fail "mu: drop_upright should pass"
 grep -q '^skid *FAIL' "$W/mu.txt" || fail "mu: skid should fail"
 grep -q '^slope_above *FAIL' "$W/mu.txt" || fail "mu: slope_above should fail"
