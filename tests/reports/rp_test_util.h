@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "snapshot.h"
 
@@ -85,6 +86,20 @@ static inline FILE *rp_test_create(const char *dir, const char *rel)
     return fp;
 }
 
+/* The file run/file of a run folder under dir opened for writing; the
+ * folder is made when file is summary.json (the first one written). */
+static inline FILE *rp_test_run_file(const char *dir, const char *run, const char *file)
+{
+    char rel[512];
+    if (!strcmp(file, "summary.json")) {
+        char d[2400];
+        snprintf(d, sizeof d, "%.2100s/%.250s", dir, run);
+        mkdir(d, 0777);
+    }
+    snprintf(rel, sizeof rel, "%.250s/%.250s", run, file);
+    return rp_test_create(dir, rel);
+}
+
 /* A C5 results file: landing points on ellipses about (cx, 0), semi-axes
  * ax w and ay w at wind speed 0.5 w (w = 1..nw), every 30 deg of azimuth. */
 static inline void rp_test_wind_points(FILE *fp, int nw, double cx, double ax, double ay)
@@ -142,6 +157,18 @@ static inline int rp_test_snapshots(const char *path, const char *name, const rc
         }
     }
     return rc_snap_writer_close(w, 1, msg, n) ? -1 : 0;
+}
+
+/* dir/run/snapshots.rcs: one frame at rest with the one obstacle obs (the
+ * test stops when it cannot be written). */
+static inline void rp_test_run_obstacle(const char *dir, const char *run, const rc_snap_obstacle *obs)
+{
+    char rcs[4200], msg[512];
+    snprintf(rcs, sizeof rcs, "%s/%s/snapshots.rcs", dir, run);
+    if (rp_test_snapshots(rcs, run, obs, 1, 1, msg, sizeof msg)) {
+        fprintf(stderr, "%s\n", msg);
+        abort();
+    }
 }
 
 #endif

@@ -35,12 +35,7 @@ static FILE *create(const char *rel)
 
 static void make_run(const char *name, double alt, double range, int cylinder)
 {
-    char p[4096];
-    path(p, sizeof p, name);
-    mkdir(p, 0777);
-    char rel[256];
-    snprintf(rel, sizeof rel, "%s/summary.json", name);
-    FILE *fp = create(rel);
+    FILE *fp = rp_test_run_file(tmp, name, "summary.json");
     fprintf(fp, "{\n  \"rotochute_version\": \"0.1.0\", \"engine_version\": 1,\n"
                 "  \"scene\": \"%s\", \"scene_file\": \"scenes/%s.yaml\",\n"
                 "  \"max_altitude_m\": %g, \"range_m\": %g, \"launch_pitch_deg\": -0.8,\n"
@@ -51,8 +46,7 @@ static void make_run(const char *name, double alt, double range, int cylinder)
                 "\"name\": \"%s\", \"obstacles\": []}\n}\n",
             name, name, alt, range, range, name);
     fclose(fp);
-    snprintf(rel, sizeof rel, "%s/history.csv", name);
-    fp = create(rel);
+    fp = rp_test_run_file(tmp, name, "history.csv");
     /* columns deliberately not in the engine's order */
     fprintf(fp, "altitude_m,t_s,hop,x_m,y_m,theta_deg,psi_deg,vx_mps,vy_mps,vz_mps,"
                 "rotor_speed_rpm,thrust_N,power_W,im_azimuth_deg,im_pitch_deg\n");
@@ -143,10 +137,7 @@ static int setup(void **state)
     make_studies();
     /* a cylinder in around/snapshots.rcs, written by the one snapshot writer */
     rc_snap_obstacle cyl = {.kind = RC_OBS_CYLINDER, .p = {7, 0, 5, 5, 0, 0, 0, 0, 0, 0}};
-    char rcs[4200], msg[512];
-    snprintf(rcs, sizeof rcs, "%s/around/snapshots.rcs", tmp);
-    if (rp_test_snapshots(rcs, "around", &cyl, 1, 1, msg, sizeof msg))
-        fail_msg("%s", msg);
+    rp_test_run_obstacle(tmp, "around", &cyl);
     return 0;
 }
 

@@ -45,11 +45,7 @@ static FILE *create(const char *rel)
 static void make_run(const char *name, double alt, double range, double rest_pitch,
                      const char *cls, int cylinder)
 {
-    char p[4096], rel[256];
-    path(p, sizeof p, name);
-    mkdir(p, 0777);
-    snprintf(rel, sizeof rel, "%s/summary.json", name);
-    FILE *fp = create(rel);
+    FILE *fp = rp_test_run_file(tmp, name, "summary.json");
     fprintf(fp,
             "{\"rotochute_version\": \"0.1.0\", \"engine_version\": 1, \"scene\": \"%s\",\n"
             " \"scene_file\": \"scenes/%s.yaml\", \"max_altitude_m\": %g, \"range_m\": %g,\n"
@@ -62,8 +58,7 @@ static void make_run(const char *name, double alt, double range, double rest_pit
             "   \"vehicle.im_mass_g\": %d, \"rotor.speed_table\": null, \"obstacles\": []}}\n",
             name, name, alt, range, range, cls, fabs(rest_pitch) < 45, name, cylinder ? 10 : 6);
     fclose(fp);
-    snprintf(rel, sizeof rel, "%s/history.csv", name);
-    fp = create(rel);
+    fp = rp_test_run_file(tmp, name, "history.csv");
     fprintf(fp, "t_s,hop,x_m,y_m,altitude_m,phi_deg,theta_deg,u_mps,vz_mps,rotor_speed_rpm,"
                 "thrust_N,power_W,powered,im_azimuth_deg,im_pitch_deg\n");
     for (int i = 0; i <= 600; i++) {
@@ -80,10 +75,7 @@ static void make_run(const char *name, double alt, double range, double rest_pit
         return;
     rc_snap_obstacle cyl = {.kind = RC_OBS_CYLINDER,
                             .p = {range / 2, 0, 1, 5, 0, 0, 0, 0, 0, 0}}; /* 5 m high, on the ground */
-    char rcs[4200], msg[512];
-    snprintf(rcs, sizeof rcs, "%s/%s/snapshots.rcs", tmp, name);
-    if (rp_test_snapshots(rcs, name, &cyl, 1, 1, msg, sizeof msg))
-        fail_msg("%s", msg);
+    rp_test_run_obstacle(tmp, name, &cyl);
 }
 
 static void make_inputs(void)
