@@ -123,26 +123,6 @@ void rg_golden_free(rg_golden *g)
     g->n_rows = 0;
 }
 
-double rg_rows_at(const rc_trace_row *rows, size_t n, int q, double t)
-{
-    if (n == 0)
-        return NAN;
-    if (t <= rows[0].t_s)
-        return rows[0].v[q];
-    if (t >= rows[n - 1].t_s)
-        return rows[n - 1].v[q];
-    size_t lo = 0, hi = n - 1; /* rows[lo].t <= t < rows[hi].t */
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (rows[mid].t_s <= t)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    double u = (t - rows[lo].t_s) / (rows[hi].t_s - rows[lo].t_s);
-    return rows[lo].v[q] + (rows[hi].v[q] - rows[lo].v[q]) * u;
-}
-
 /* the row before or at t */
 static size_t row_index(const rc_trace_row *rows, size_t n, double t)
 {
@@ -155,6 +135,19 @@ static size_t row_index(const rc_trace_row *rows, size_t n, double t)
             hi = mid;
     }
     return lo;
+}
+
+double rg_rows_at(const rc_trace_row *rows, size_t n, int q, double t)
+{
+    if (n == 0)
+        return NAN;
+    if (t <= rows[0].t_s)
+        return rows[0].v[q];
+    if (t >= rows[n - 1].t_s)
+        return rows[n - 1].v[q];
+    size_t lo = row_index(rows, n, t), hi = lo + 1; /* rows[lo].t <= t < rows[hi].t */
+    double u = (t - rows[lo].t_s) / (rows[hi].t_s - rows[lo].t_s);
+    return rows[lo].v[q] + (rows[hi].v[q] - rows[lo].v[q]) * u;
 }
 
 int rg_golden_set_traces(rg_golden *g, const rc_trace_row *rows, size_t n)
