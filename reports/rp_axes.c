@@ -16,7 +16,7 @@ rp_axes *rpp_axes_new(void)
 void rpp_set_str(char **dst, const char *s)
 {
     free(*dst);
-    *dst = s ? rp_strdup(s) : NULL;
+    *dst = s ? strdup(s) : NULL;
 }
 
 void rp_axes_title(rp_axes *ax, const char *t) { rpp_set_str(&ax->title, t); }
@@ -84,7 +84,7 @@ int rpp_series_line(series *s, const double *x, const double *y, const double *z
     s->x = rpp_dup_doubles(x, n);
     s->y = rpp_dup_doubles(y, n);
     s->z = z ? rpp_dup_doubles(z, n) : NULL;
-    s->label = label ? rp_strdup(label) : NULL;
+    s->label = label ? strdup(label) : NULL;
     return s->x && s->y && (s->z || !z) ? 0 : -1;
 }
 
@@ -142,7 +142,7 @@ int rp_axes_ellipse(rp_axes *ax, double cx, double cy, double a, double b, doubl
     s->e[2] = fabs(a);
     s->e[3] = fabs(b);
     s->e[4] = angle_deg;
-    s->label = label ? rp_strdup(label) : NULL;
+    s->label = label ? strdup(label) : NULL;
     return 0;
 }
 
@@ -157,7 +157,7 @@ int rp_axes_arrow(rp_axes *ax, double x0, double y0, double x1, double y1, rp_st
     s->e[1] = y0;
     s->e[2] = x1;
     s->e[3] = y1;
-    s->label = label ? rp_strdup(label) : NULL;
+    s->label = label ? strdup(label) : NULL;
     return 0;
 }
 
@@ -172,7 +172,7 @@ int rp_axes_text(rp_axes *ax, double x, double y, const char *str, double size_p
     s->e[2] = size_pt > 0 ? size_pt : 8;
     s->ha = halign;
     s->va = valign;
-    s->label = rp_strdup(str ? str : "");
+    s->label = strdup(str ? str : "");
     return 0;
 }
 

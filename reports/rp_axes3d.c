@@ -42,7 +42,7 @@ static series *solid3(rp_axes3d *ax, int kind, rp_color c, const char *label)
     s->st.color = c;
     s->st.width = 0.8;
     s->st.fill = 1;
-    s->label = label ? rp_strdup(label) : NULL;
+    s->label = label ? strdup(label) : NULL;
     return s;
 }
 

@@ -47,7 +47,7 @@ rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp
     if (!path) { /* dry run: lay the document out, write nothing */
         d->surf = cairo_pdf_surface_create_for_stream(NULL, NULL, RP_PAGE_W, RP_PAGE_H);
     } else {
-        d->path = rp_strdup(path);
+        d->path = strdup(path);
         d->surf = rp_pdf_surface_create(RP_PAGE_W, RP_PAGE_H, -1, &d->sink);
     }
     if (!d->surf || cairo_surface_status(d->surf) != CAIRO_STATUS_SUCCESS) {
@@ -65,7 +65,7 @@ rp_doc *rp_doc_open(const char *path, const char *title, const char *subject, rp
     if (subject)
         cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_SUBJECT, subject);
     cairo_pdf_surface_set_metadata(d->surf, CAIRO_PDF_METADATA_CREATOR, "rotochute report");
-    d->title = title ? rp_strdup(title) : NULL;
+    d->title = title ? strdup(title) : NULL;
     d->cr = cairo_create(d->surf);
     d->page = 1;
     d->y = RP_MARGIN;

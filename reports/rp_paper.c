@@ -845,7 +845,7 @@ static void c5_ellipse_table(rp_ctx *c, const rc_csv *ell)
             snprintf(v, sizeof v, isnan(x) ? "-" : k == 1 ? "%.0f" : "%.3g", x);
             if ((k == 2 || k == 3 || k == 6) && fabs(x) < 5e-4) /* 1e-7 m is a zero */
                 snprintf(v, sizeof v, "0");
-            cells[r * 8 + (size_t)k] = rp_strdup(v);
+            cells[r * 8 + (size_t)k] = strdup(v);
         }
         res[r] = rc_csv_num(ell, r, cols[7]);
     }
@@ -1067,15 +1067,15 @@ static void validation_section(rp_ctx *c, const rc_csv *t)
             with_unit(b[3], sizeof b[3], tol, !strncmp(unit, "1=", 2) ? "" : unit);
         int ok = !strcmp(ps, "1");
         snprintf(b[4], sizeof b[4], "%s", ok ? "pass" : inf ? "outside (informational)" : "FAIL");
-        cells[r * NC] = rp_strdup(rc_csv_str(t, r, p->cc));
-        cells[r * NC + 1] = rp_strdup(rc_csv_str(t, r, p->cq));
-        cells[r * NC + 2] = rp_strdup(b[0]);
-        cells[r * NC + 3] = rp_strdup(b[1]);
-        cells[r * NC + 4] = rp_strdup(b[2]);
-        cells[r * NC + 5] = rp_strdup(b[4]);
+        cells[r * NC] = strdup(rc_csv_str(t, r, p->cc));
+        cells[r * NC + 1] = strdup(rc_csv_str(t, r, p->cq));
+        cells[r * NC + 2] = strdup(b[0]);
+        cells[r * NC + 3] = strdup(b[1]);
+        cells[r * NC + 4] = strdup(b[2]);
+        cells[r * NC + 5] = strdup(b[4]);
         char note[512];
         snprintf(note, sizeof note, "tolerance %s; %s", b[3], rc_csv_str(t, r, p->cnote));
-        cells[r * NC + 6] = rp_strdup(note);
+        cells[r * NC + 6] = strdup(note);
         pass += ok ? 1u : 0u;
         fail += !ok && !inf ? 1u : 0u;
         info += !ok && inf ? 1u : 0u;

@@ -230,10 +230,10 @@ void rpi_findings_page(rp_ctx *c, const char *intro)
         used += h;
         char pg[16];
         snprintf(pg, sizeof pg, "%d", f->page);
-        cells[shown * 4] = rp_strdup(f->area);
-        cells[shown * 4 + 1] = rp_strdup(f->text);
-        cells[shown * 4 + 2] = rp_strdup(f->level == RP_FIND_FLAG ? "check" : f->level == RP_FIND_NOTE ? "note" : "agrees");
-        cells[shown * 4 + 3] = rp_strdup(pg);
+        cells[shown * 4] = strdup(f->area);
+        cells[shown * 4 + 1] = strdup(f->text);
+        cells[shown * 4 + 2] = strdup(f->level == RP_FIND_FLAG ? "check" : f->level == RP_FIND_NOTE ? "note" : "agrees");
+        cells[shown * 4 + 3] = strdup(pg);
         shown++;
     }
     find_ctx fc = {c->prevf};
@@ -314,16 +314,16 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
         for (size_t i = 0; i < n && cells; i++) {
             const rp_json *hops = rp_json_get(runs[i].summary, "hops");
             char v[64];
-            cells[i * 6] = rp_strdup(runs[i].name);
-            cells[i * 6 + 1] = rp_strdup(runs[i].scene_file);
+            cells[i * 6] = strdup(runs[i].name);
+            cells[i * 6 + 1] = strdup(runs[i].scene_file);
             snprintf(v, sizeof v, "%zu", hops && hops->type == RP_JARR ? hops->n : (size_t)1);
-            cells[i * 6 + 2] = rp_strdup(v);
+            cells[i * 6 + 2] = strdup(v);
             snprintf(v, sizeof v, "%.3g", rp_json_num(runs[i].summary, "max_altitude_m", NAN));
-            cells[i * 6 + 3] = rp_strdup(v);
+            cells[i * 6 + 3] = strdup(v);
             snprintf(v, sizeof v, "%.3g", rp_json_num(runs[i].summary, "range_m", NAN));
-            cells[i * 6 + 4] = rp_strdup(v);
+            cells[i * 6 + 4] = strdup(v);
             snprintf(v, sizeof v, "%.4g", rp_json_num(runs[i].summary, "total_range_m", NAN));
-            cells[i * 6 + 5] = rp_strdup(v);
+            cells[i * 6 + 5] = strdup(v);
         }
         if (cells)
             rp_doc_table(d, 6, wid, hdr, (const char *const *)cells, n, 8.5, NULL, NULL);
@@ -342,14 +342,14 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
         char **cells = calloc(n * 7, sizeof *cells);
         for (size_t i = 0; i < n && cells; i++) {
             const rp_json *p = rp_json_get(runs[i].summary, "parameters");
-            cells[i * 7] = rp_strdup(runs[i].name);
+            cells[i * 7] = strdup(runs[i].name);
             char spd[64], pls[64];
             rpi_effective_rotor(p, spd, sizeof spd, pls, sizeof pls);
             for (int k = 0; k < 6; k++) {
                 char v[128];
                 rp_json_format(rp_json_get(p, keys[k]), v, sizeof v);
                 const char *shown = k == 0 ? spd : k == 1 ? pls : v[0] ? v : "-";
-                cells[i * 7 + 1 + (size_t)k] = rp_strdup(shown);
+                cells[i * 7 + 1 + (size_t)k] = strdup(shown);
             }
         }
         rp_doc_heading(d, "Key parameters (the rest: the parameters table)", 11.5);
@@ -520,14 +520,14 @@ void rpi_param_compare(rp_ctx *c, rp_run *const *runs, size_t n)
         }
         if (strcmp(sec, prev_sec)) { /* a section row */
             snprintf(prev_sec, sizeof prev_sec, "%s", sec);
-            cells[rows * nc] = rp_strdup(sec[0] ? sec : "(top level)");
+            cells[rows * nc] = strdup(sec[0] ? sec : "(top level)");
             for (size_t i = 0; i < n; i++)
-                cells[rows * nc + 1 + i] = rp_strdup("");
+                cells[rows * nc + 1 + i] = strdup("");
             rows++;
         }
-        cells[rows * nc] = rp_strdup(dot ? dot + 1 : keys[k]);
+        cells[rows * nc] = strdup(dot ? dot + 1 : keys[k]);
         for (size_t i = 0; i < n; i++)
-            cells[rows * nc + 1 + i] = rp_strdup(vals[i]);
+            cells[rows * nc + 1 + i] = strdup(vals[i]);
         rows++;
     }
     const char *hdr[9] = {"key"};
@@ -578,8 +578,8 @@ void rpi_param_tables(rp_ctx *c, rp_run *runs, size_t n)
                 rp_json_format(&p->items[k], v, sizeof v);
             if (k < p->n && !v[0])
                 snprintf(v, sizeof v, "\"\""); /* an empty string, not a missing value */
-            cells[2 * k] = rp_strdup(k < p->n ? p->keys[k] : "");
-            cells[2 * k + 1] = rp_strdup(v);
+            cells[2 * k] = strdup(k < p->n ? p->keys[k] : "");
+            cells[2 * k + 1] = strdup(v);
         }
         const char *hdr[2 * PAIRS] = {"key", "value", "key", "value", "key", "value"};
         double wid[2 * PAIRS] = {1.6, 0.75, 1.6, 0.75, 1.6, 0.75};
@@ -711,13 +711,13 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
     for (size_t r = 0; r < nr; r++) {
         char *row[9] = {0};
         int any = 0;
-        row[0] = rp_strdup(fom_rows[r].label);
+        row[0] = strdup(fom_rows[r].label);
         for (size_t i = 0; i < n; i++) {
             char v[160];
             double x = rpi_fom(runs[i], runs[i]->summary, fom_rows[r].key);
             snprintf(v, sizeof v, isnan(x) ? "-" : "%.4g", x);
             any |= !isnan(x);
-            row[1 + i * per] = rp_strdup(v);
+            row[1 + i * per] = strdup(v);
             if (pub) {
                 snprintf(v, sizeof v, "-");
                 /* a sequence's paper numbers are per hop: hop 1's here */
@@ -727,7 +727,7 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
                         rpi_pub_cell(c->pub, runs[i]->name, q / 2, pq, v, sizeof v);
                 }
                 any |= strcmp(v, "-") != 0;
-                row[2 + i * per] = rp_strdup(v);
+                row[2 + i * per] = strdup(v);
             }
         }
         if (!any) { /* a row no run has: left out */
@@ -766,14 +766,14 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
             char v[96];
             size_t col = 0;
             snprintf(v, sizeof v, "%zu", h + 1);
-            cl[h * hc + col++] = rp_strdup(v);
+            cl[h * hc + col++] = strdup(v);
             for (size_t k = 0; k < nk; k++) {
                 double x = rpi_fom(runs[i], &hops->items[h], hk[k].key);
                 snprintf(v, sizeof v, isnan(x) ? "-" : "%.4g", x);
-                cl[h * hc + col++] = rp_strdup(v);
+                cl[h * hc + col++] = strdup(v);
                 if (pub && hk[k].pub) {
                     rpi_pub_cell(c->pub, runs[i]->name, (int)h + 1, hk[k].pub, v, sizeof v);
-                    cl[h * hc + col++] = rp_strdup(v);
+                    cl[h * hc + col++] = strdup(v);
                 }
             }
         }

@@ -36,7 +36,7 @@ static void list_keyframes_in(rp_run *r, const char *path)
             }
             char full[4352];
             snprintf(full, sizeof full, "%s/%s", path, de->d_name);
-            r->keyframes[r->n_keyframes++] = rp_strdup(full);
+            r->keyframes[r->n_keyframes++] = strdup(full);
         }
         closedir(dp);
         if (r->n_keyframes)
@@ -90,7 +90,7 @@ void rp_run_keyframes_from(rp_run *r, const char *dir)
 int rp_run_load(rp_run *r, const char *dir, rp_error *err)
 {
     memset(r, 0, sizeof *r);
-    r->dir = rp_strdup(dir);
+    r->dir = strdup(dir);
     char path[4096];
     snprintf(path, sizeof path, "%s/summary.json", dir);
     r->summary = rp_json_load(path, err);
@@ -110,8 +110,8 @@ int rp_run_load(rp_run *r, const char *dir, rp_error *err)
         const char *slash = strrchr(dir, '/');
         nm = slash && slash[1] ? slash + 1 : dir;
     }
-    r->name = rp_strdup(nm);
-    r->scene_file = rp_strdup(rp_json_str(r->summary, "scene_file", ""));
+    r->name = strdup(nm);
+    r->scene_file = strdup(rp_json_str(r->summary, "scene_file", ""));
     snprintf(path, sizeof path, "%s/snapshots.rcs", dir);
     int no = rp_read_obstacles(path, r->obs, RP_MAX_OBSTACLES, err);
     if (no < 0)

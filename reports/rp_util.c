@@ -44,15 +44,6 @@ void rp_error_set(rp_error *err, const char *fmt, ...)
     va_end(ap);
 }
 
-char *rp_strdup(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 char *rp_read_file(const char *path, size_t *len, rp_error *err)
 {
     FILE *fp = fopen(path, "rb");

@@ -17,7 +17,6 @@ typedef struct rp_error {
 #endif
 
 void rp_error_set(rp_error *err, const char *fmt, ...) RP_PRINTF(2, 3);
-char *rp_strdup(const char *s);
 /* Read a whole file; NULL and *err filled when it cannot be read. */
 char *rp_read_file(const char *path, size_t *len, rp_error *err);
 int rp_file_exists(const char *path);

@@ -10,11 +10,12 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 static void set_error(rc_be_item *it, const char *msg)
 {
     free(it->error);
-    it->error = rc_sweep_strdup(msg && msg[0] ? msg : "error");
+    it->error = strdup(msg && msg[0] ? msg : "error");
     if (!it->error)
         it->oom = 1;
 }

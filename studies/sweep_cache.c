@@ -17,15 +17,6 @@
 
 #define NO_INDEX ((size_t)-1)
 
-char *rc_sweep_strdup(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *d = malloc(n);
-    if (d)
-        memcpy(d, s, n);
-    return d;
-}
-
 /* 128-bit content hash (two independent 64-bit FNV-1a/mix streams); 33
  * bytes of out. */
 static void hash_text(const char *a, const char *b, char out[33])
@@ -108,7 +99,7 @@ int rc_case_result_fail(rc_case_result *r, int code, const char *msg)
     memset(r, 0, sizeof *r);
     r->done = 1;
     r->code = code ? code : RC_ERR_RUNTIME;
-    r->error = rc_sweep_strdup(msg && msg[0] ? msg : "simulation failed");
+    r->error = strdup(msg && msg[0] ? msg : "simulation failed");
     return r->error ? r->code : rc_case_result_nomem(r);
 }
 
@@ -169,7 +160,7 @@ static int cache_line(char *line, rc_case_result *res, size_t *seen)
             return -1;
     } else if (strcmp(k, "error") == 0) {
         free(res->error);
-        if (!(res->error = rc_sweep_strdup(v)))
+        if (!(res->error = strdup(v)))
             return -1;
     } else if (res->vals) {
         size_t i = rc_result_column_index(k);

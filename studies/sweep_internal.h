@@ -6,8 +6,6 @@
 
 #include "study_internal.h"
 
-/* strdup; NULL when memory is short */
-char *rc_sweep_strdup(const char *s);
 /* Fills *err with "out of memory for WHAT" and returns RC_ERR_RUNTIME. */
 int rc_sweep_nomem(rc_error *err, const char *what);
 
