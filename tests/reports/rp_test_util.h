@@ -114,6 +114,17 @@ static inline void rp_test_wind_points(FILE *fp, int nw, double cx, double ax, d
         }
 }
 
+/* The C5 ellipses file that goes with rp_test_wind_points(fp, nw, cx, ax,
+ * ay): one fitted ellipse per wind speed, residual[w - 1] its residual. */
+static inline void rp_test_wind_ellipses(FILE *fp, int nw, double cx, double ax, double ay,
+                                         const double *residual)
+{
+    fprintf(fp, "wind_speed_mps,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,"
+                "angle_deg,residual_m\n");
+    for (int w = 1; w <= nw; w++)
+        fprintf(fp, "%g,12,%g,0,%g,%g,0,%g\n", 0.5 * w, cx, ax * w, ay * w, residual[w - 1]);
+}
+
 static inline cairo_surface_t *rp_test_canvas(int w, int h, cairo_t **cr)
 {
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);

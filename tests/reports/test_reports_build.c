@@ -106,8 +106,7 @@ static void make_studies(void)
     rp_test_wind_points(fp, 2, 0.9, 0.8, 0.4);
     fclose(fp);
     fp = create("studies/ellipses.csv");
-    fprintf(fp, "wind_speed_mps,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,angle_deg,residual_m\n"
-                "0.5,12,0.9,0,0.8,0.4,0,0.001\n1,12,0.9,0,1.6,0.8,0,0.002\n");
+    rp_test_wind_ellipses(fp, 2, 0.9, 0.8, 0.4, (const double[]){0.001, 0.002});
     fclose(fp);
     fp = create("studies/breakeven.csv");
     fprintf(fp, "im_mass_g,head_wind_mps\n0,0.3\n2,0.45\n4,0.6\n6,0.7\n8,0.8\n10,0.85\n");

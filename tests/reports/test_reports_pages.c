@@ -114,10 +114,7 @@ static void make_inputs(void)
     rp_test_wind_points(fp, 4, 2, 0.5, 0.5);
     fclose(fp);
     fp = create("ellipses.csv");
-    fprintf(fp, "wind_speed_mps,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,"
-                "angle_deg,residual_m\n");
-    for (int w = 1; w <= 4; w++)
-        fprintf(fp, "%g,12,2,0,%g,%g,0,%g\n", 0.5 * w, 0.5 * w, 0.5 * w, w == 2 ? 0.75 : 0.01);
+    rp_test_wind_ellipses(fp, 4, 2, 0.5, 0.5, (const double[]){0.01, 0.75, 0.01, 0.01});
     fclose(fp);
     /* validation: sys1 with one row outside and one informational row */
     fp = create("validation.csv");
