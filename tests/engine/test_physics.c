@@ -27,6 +27,13 @@ static sim *upright_body(const char *extra, double z_m, rc_scene **s)
     return k;
 }
 
+/* The body upright, no air (its scene in *s). */
+static sim *airless_upright(rc_scene **s)
+{
+    *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0}\n");
+    return sim_new(*s);
+}
+
 /* A 5 x 5 flat-bottomed box hull (2 cm spacing, bottom at WL 25.4 cm) in a
  * new file named after the mkstemp template path. */
 static void box_hull_tmp(char *path)
@@ -333,8 +340,8 @@ static void contact_case(const rc_model *m, rc_data *d, double zlow, double alt_
 static void test_separated_contact_reloads_in_face(void **state)
 {
     (void)state;
-    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0}\n");
-    sim *k = sim_new(s);
+    rc_scene *s;
+    sim *k = airless_upright(&s);
     rc_model *m = &k->m;
     rc_data *d = &k->d;
     int iv = 0;
@@ -383,8 +390,8 @@ static double layout_value(int iv, int f)
 static void test_contact_state_layout(void **state)
 {
     (void)state;
-    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0}\n");
-    sim *k = sim_new(s);
+    rc_scene *s;
+    sim *k = airless_upright(&s);
     rc_model *m = &k->m;
     rc_data *d = &k->d;
     d->x[RC_X_POS + 2] = -100; /* far above the ground: every vertex clear */
@@ -437,8 +444,8 @@ static void test_contact_state_layout(void **state)
 static void test_entry_finds_earliest(void **state)
 {
     (void)state;
-    rc_scene *s = body_scene("aero: {rho_kgpm3: 0}\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0}\n");
-    sim *k = sim_new(s);
+    rc_scene *s;
+    sim *k = airless_upright(&s);
     rc_model *m = &k->m;
     rc_data *d = &k->d;
     double *x = d->x, q[4] = {1, 0.031, -0.017, 0.2};

@@ -103,10 +103,17 @@ static void test_expansion(void **state)
     rc_study_free(st);
 }
 
-static void test_bad_key(void **state)
+/* Studies that do not load: each an input error that says what is wrong. */
+static void test_bad_studies(void **state)
 {
     (void)state;
-    expect_load_error("bad_key.yaml", "bad_key.yaml:4: rotor.no_such_key:");
+    static const char *const bad[][2] = {
+        {"bad_key.yaml", "bad_key.yaml:4: rotor.no_such_key:"}, /* with file and line */
+        {"dup_ellipses.yaml", "ellipses.name"},                  /* two sets of one name */
+        {"relative_bad.yaml", "xFACTOR"},                         /* a bare x */
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        expect_load_error(bad[i][0], bad[i][1]);
 }
 
 static void test_jobs_identical_and_errors(void **state)
@@ -212,11 +219,10 @@ static void test_two_ellipse_sets(void **state)
     free(a);
     free(b);
     rc_study_free(st);
-    expect_load_error("dup_ellipses.yaml", "ellipses.name");
 }
 
 /* xF values (set: and sweep:) are F times the base scene's value, resolved
- * to numbers when the study loads; a bare x is an input error. */
+ * to numbers when the study loads (a bare x: test_bad_studies). */
 static void test_relative_values(void **state)
 {
     (void)state;
@@ -232,7 +238,6 @@ static void test_relative_values(void **state)
     assert_true(rc_scene_get_number(sc, "rotor.pulse_s") == 2.5);
     rc_scene_free(sc);
     rc_study_free(st);
-    expect_load_error("relative_bad.yaml", "xFACTOR");
 }
 
 /* The first case of each vehicle goes first (sweep_order.c), the rest in
@@ -269,7 +274,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_expansion),
-        cmocka_unit_test(test_bad_key),
+        cmocka_unit_test(test_bad_studies),
         cmocka_unit_test(test_jobs_identical_and_errors),
         cmocka_unit_test(test_settle_order),
         cmocka_unit_test(test_cache_and_resume),
