@@ -152,9 +152,8 @@ static rp_paper_inputs inputs(char bufs[][4096])
 /* ---- what the plotting layer drew -------------------------------------- */
 #define MAXREC 40000
 typedef struct rec {
-    int kind, page;
-    double x0, y0, x1, y1, cx0, cy0, cx1, cy1;
-    char what[400];
+    rp_extent e;    /* as drawn; e.what points to text */
+    char text[400]; /* a copy of the text ("" for none) */
 } rec;
 static rec *recs;
 static int nrec;
@@ -165,17 +164,9 @@ static void hook(void *ctx, const rp_extent *e)
     if (nrec >= MAXREC)
         return;
     rec *r = &recs[nrec++];
-    r->kind = e->kind;
-    r->page = e->page;
-    r->x0 = e->x0;
-    r->y0 = e->y0;
-    r->x1 = e->x1;
-    r->y1 = e->y1;
-    r->cx0 = e->cx0;
-    r->cy0 = e->cy0;
-    r->cx1 = e->cx1;
-    r->cy1 = e->cy1;
-    snprintf(r->what, sizeof r->what, "%s", e->what ? e->what : "");
+    r->e = *e;
+    snprintf(r->text, sizeof r->text, "%s", e->what ? e->what : "");
+    r->e.what = r->text;
 }
 
 static int build_paper(const char *out)
@@ -205,7 +196,7 @@ static int last_pass_start(void)
 {
     int start = 0;
     for (int i = 1; i < nrec; i++)
-        if (recs[i].page < recs[i - 1].page)
+        if (recs[i].e.page < recs[i - 1].e.page)
             start = i;
     return start;
 }
@@ -213,8 +204,8 @@ static int last_pass_start(void)
 static int page_of(const char *text, int from)
 {
     for (int i = from; i < nrec; i++)
-        if (strstr(recs[i].what, text))
-            return recs[i].page;
+        if (strstr(recs[i].e.what, text))
+            return recs[i].e.page;
     return -1;
 }
 
@@ -239,7 +230,7 @@ static void test_findings_flags(void **state)
     for (size_t k = 0; k < sizeof needles / sizeof needles[0]; k++) {
         int found = 0;
         for (int i = s; i < nrec && !found; i++)
-            found = recs[i].page == 2 && strstr(recs[i].what, needles[k]) != NULL;
+            found = recs[i].e.page == 2 && strstr(recs[i].e.what, needles[k]) != NULL;
         if (!found)
             fail_msg("Findings page lacks '%s'", needles[k]);
     }
@@ -249,14 +240,14 @@ static void test_findings_flags(void **state)
     for (size_t k = 0; k < sizeof cells / sizeof cells[0]; k++) {
         int found = 0;
         for (int i = s; i < nrec && !found; i++)
-            found = !strcmp(recs[i].what, cells[k]);
+            found = !strcmp(recs[i].e.what, cells[k]);
         if (!found)
             fail_msg("no figures-of-merit cell '%s' (the paper's number)", cells[k]);
     }
     /* and the sys1 run itself is fine */
     int ok = 0;
     for (int i = s; i < nrec; i++)
-        ok |= recs[i].page == 2 && strstr(recs[i].what, "sys1 hops and lands upright") != NULL;
+        ok |= recs[i].e.page == 2 && strstr(recs[i].e.what, "sys1 hops and lands upright") != NULL;
     assert_true(ok);
 }
 
@@ -268,7 +259,7 @@ static void check_layout(const char *what)
                  top = 20, bottom = RP_PAGE_H - 16;
     int bad = 0;
     for (int i = 0; i < nrec; i++) {
-        const rec *r = &recs[i];
+        const rp_extent *r = &recs[i].e;
         int outside = r->x0 < left - slack || r->x1 > right + slack || r->y0 < top - slack ||
                       r->y1 > bottom + slack;
         int clipped = r->x0 < r->cx0 - slack || r->x1 > r->cx1 + slack ||
