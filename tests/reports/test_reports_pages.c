@@ -45,11 +45,7 @@ static FILE *create(const char *rel)
 static void make_run(const char *name, double alt, double range, double rest_pitch,
                      const char *cls, int cylinder)
 {
-    char p[4096], rel[256];
-    path(p, sizeof p, name);
-    mkdir(p, 0777);
-    snprintf(rel, sizeof rel, "%s/summary.json", name);
-    FILE *fp = create(rel);
+    FILE *fp = rp_test_run_file(tmp, name, "summary.json");
     fprintf(fp,
             "{\"rotochute_version\": \"0.1.0\", \"engine_version\": 1, \"scene\": \"%s\",\n"
             " \"scene_file\": \"scenes/%s.yaml\", \"max_altitude_m\": %g, \"range_m\": %g,\n"
@@ -62,8 +58,7 @@ static void make_run(const char *name, double alt, double range, double rest_pit
             "   \"vehicle.im_mass_g\": %d, \"rotor.speed_table\": null, \"obstacles\": []}}\n",
             name, name, alt, range, range, cls, fabs(rest_pitch) < 45, name, cylinder ? 10 : 6);
     fclose(fp);
-    snprintf(rel, sizeof rel, "%s/history.csv", name);
-    fp = create(rel);
+    fp = rp_test_run_file(tmp, name, "history.csv");
     fprintf(fp, "t_s,hop,x_m,y_m,altitude_m,phi_deg,theta_deg,u_mps,vz_mps,rotor_speed_rpm,"
                 "thrust_N,power_W,powered,im_azimuth_deg,im_pitch_deg\n");
     for (int i = 0; i <= 600; i++) {
@@ -80,10 +75,7 @@ static void make_run(const char *name, double alt, double range, double rest_pit
         return;
     rc_snap_obstacle cyl = {.kind = RC_OBS_CYLINDER,
                             .p = {range / 2, 0, 1, 5, 0, 0, 0, 0, 0, 0}}; /* 5 m high, on the ground */
-    char rcs[4200], msg[512];
-    snprintf(rcs, sizeof rcs, "%s/%s/snapshots.rcs", tmp, name);
-    if (rp_test_snapshots(rcs, name, &cyl, 1, 1, msg, sizeof msg))
-        fail_msg("%s", msg);
+    rp_test_run_obstacle(tmp, name, &cyl);
 }
 
 static void make_inputs(void)
@@ -122,10 +114,7 @@ static void make_inputs(void)
     rp_test_wind_points(fp, 4, 2, 0.5, 0.5);
     fclose(fp);
     fp = create("ellipses.csv");
-    fprintf(fp, "wind_speed_mps,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,"
-                "angle_deg,residual_m\n");
-    for (int w = 1; w <= 4; w++)
-        fprintf(fp, "%g,12,2,0,%g,%g,0,%g\n", 0.5 * w, 0.5 * w, 0.5 * w, w == 2 ? 0.75 : 0.01);
+    rp_test_wind_ellipses(fp, 4, 2, 0.5, 0.5, (const double[]){0.01, 0.75, 0.01, 0.01});
     fclose(fp);
     /* validation: sys1 with one row outside and one informational row */
     fp = create("validation.csv");
@@ -163,9 +152,8 @@ static rp_paper_inputs inputs(char bufs[][4096])
 /* ---- what the plotting layer drew -------------------------------------- */
 #define MAXREC 40000
 typedef struct rec {
-    int kind, page;
-    double x0, y0, x1, y1, cx0, cy0, cx1, cy1;
-    char what[400];
+    rp_extent e;    /* as drawn; e.what points to text */
+    char text[400]; /* a copy of the text ("" for none) */
 } rec;
 static rec *recs;
 static int nrec;
@@ -176,17 +164,9 @@ static void hook(void *ctx, const rp_extent *e)
     if (nrec >= MAXREC)
         return;
     rec *r = &recs[nrec++];
-    r->kind = e->kind;
-    r->page = e->page;
-    r->x0 = e->x0;
-    r->y0 = e->y0;
-    r->x1 = e->x1;
-    r->y1 = e->y1;
-    r->cx0 = e->cx0;
-    r->cy0 = e->cy0;
-    r->cx1 = e->cx1;
-    r->cy1 = e->cy1;
-    snprintf(r->what, sizeof r->what, "%s", e->what ? e->what : "");
+    r->e = *e;
+    snprintf(r->text, sizeof r->text, "%s", e->what ? e->what : "");
+    r->e.what = r->text;
 }
 
 static int build_paper(const char *out)
@@ -216,7 +196,7 @@ static int last_pass_start(void)
 {
     int start = 0;
     for (int i = 1; i < nrec; i++)
-        if (recs[i].page < recs[i - 1].page)
+        if (recs[i].e.page < recs[i - 1].e.page)
             start = i;
     return start;
 }
@@ -224,8 +204,8 @@ static int last_pass_start(void)
 static int page_of(const char *text, int from)
 {
     for (int i = from; i < nrec; i++)
-        if (strstr(recs[i].what, text))
-            return recs[i].page;
+        if (strstr(recs[i].e.what, text))
+            return recs[i].e.page;
     return -1;
 }
 
@@ -250,7 +230,7 @@ static void test_findings_flags(void **state)
     for (size_t k = 0; k < sizeof needles / sizeof needles[0]; k++) {
         int found = 0;
         for (int i = s; i < nrec && !found; i++)
-            found = recs[i].page == 2 && strstr(recs[i].what, needles[k]) != NULL;
+            found = recs[i].e.page == 2 && strstr(recs[i].e.what, needles[k]) != NULL;
         if (!found)
             fail_msg("Findings page lacks '%s'", needles[k]);
     }
@@ -260,14 +240,14 @@ static void test_findings_flags(void **state)
     for (size_t k = 0; k < sizeof cells / sizeof cells[0]; k++) {
         int found = 0;
         for (int i = s; i < nrec && !found; i++)
-            found = !strcmp(recs[i].what, cells[k]);
+            found = !strcmp(recs[i].e.what, cells[k]);
         if (!found)
             fail_msg("no figures-of-merit cell '%s' (the paper's number)", cells[k]);
     }
     /* and the sys1 run itself is fine */
     int ok = 0;
     for (int i = s; i < nrec; i++)
-        ok |= recs[i].page == 2 && strstr(recs[i].what, "sys1 hops and lands upright") != NULL;
+        ok |= recs[i].e.page == 2 && strstr(recs[i].e.what, "sys1 hops and lands upright") != NULL;
     assert_true(ok);
 }
 
@@ -279,7 +259,7 @@ static void check_layout(const char *what)
                  top = 20, bottom = RP_PAGE_H - 16;
     int bad = 0;
     for (int i = 0; i < nrec; i++) {
-        const rec *r = &recs[i];
+        const rp_extent *r = &recs[i].e;
         int outside = r->x0 < left - slack || r->x1 > right + slack || r->y0 < top - slack ||
                       r->y1 > bottom + slack;
         int clipped = r->x0 < r->cx0 - slack || r->x1 > r->cx1 + slack ||
