@@ -11,7 +11,12 @@ target_compile_options(rc_engine PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # the compiler may compute both sides of its selects and inline sqrt: neither
 # option changes a value (no reassociation, no contraction), only errno and
 # the floating-point exception flags, which nothing reads.
-set_source_files_properties(contact.c PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# And the zero rates of the ground's z components (ground_kernel's ds4, ds7)
+# stay stores in the vectorised loop: made into memset calls (rep stos, tens
+# of cycles to start for a few dozen contacts) they took a twentieth of the
+# kernel's time; the option changes no arithmetic.
+set_source_files_properties(contact.c PROPERTIES COMPILE_OPTIONS
+    "-fno-math-errno;-fno-trapping-math;-fno-tree-loop-distribute-patterns")
 # Only the C library, libm, libyaml and the snapshot module: no graphics,
 # video or PDF library may appear here (test engine_links_no_graphics checks).
 target_link_libraries(rc_engine PUBLIC rc_snapshot rc_base m PRIVATE PkgConfig::YAML)
