@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "snapshot.h"
 
@@ -85,6 +86,20 @@ static inline FILE *rp_test_create(const char *dir, const char *rel)
     return fp;
 }
 
+/* The file run/file of a run folder under dir opened for writing; the
+ * folder is made when file is summary.json (the first one written). */
+static inline FILE *rp_test_run_file(const char *dir, const char *run, const char *file)
+{
+    char rel[512];
+    if (!strcmp(file, "summary.json")) {
+        char d[2400];
+        snprintf(d, sizeof d, "%.2100s/%.250s", dir, run);
+        mkdir(d, 0777);
+    }
+    snprintf(rel, sizeof rel, "%.250s/%.250s", run, file);
+    return rp_test_create(dir, rel);
+}
+
 /* A C5 results file: landing points on ellipses about (cx, 0), semi-axes
  * ax w and ay w at wind speed 0.5 w (w = 1..nw), every 30 deg of azimuth. */
 static inline void rp_test_wind_points(FILE *fp, int nw, double cx, double ax, double ay)
@@ -97,6 +112,17 @@ static inline void rp_test_wind_points(FILE *fp, int nw, double cx, double ax, d
             fprintf(fp, "%d,%g,%d,ok,,%g,%g\n", k, 0.5 * w, az, cx + ax * w * cos(a),
                     ay * w * sin(a));
         }
+}
+
+/* The C5 ellipses file that goes with rp_test_wind_points(fp, nw, cx, ax,
+ * ay): one fitted ellipse per wind speed, residual[w - 1] its residual. */
+static inline void rp_test_wind_ellipses(FILE *fp, int nw, double cx, double ax, double ay,
+                                         const double *residual)
+{
+    fprintf(fp, "wind_speed_mps,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,"
+                "angle_deg,residual_m\n");
+    for (int w = 1; w <= nw; w++)
+        fprintf(fp, "%g,12,%g,0,%g,%g,0,%g\n", 0.5 * w, cx, ax * w, ay * w, residual[w - 1]);
 }
 
 static inline cairo_surface_t *rp_test_canvas(int w, int h, cairo_t **cr)
@@ -142,6 +168,18 @@ static inline int rp_test_snapshots(const char *path, const char *name, const rc
         }
     }
     return rc_snap_writer_close(w, 1, msg, n) ? -1 : 0;
+}
+
+/* dir/run/snapshots.rcs: one frame at rest with the one obstacle obs (the
+ * test stops when it cannot be written). */
+static inline void rp_test_run_obstacle(const char *dir, const char *run, const rc_snap_obstacle *obs)
+{
+    char rcs[4200], msg[512];
+    snprintf(rcs, sizeof rcs, "%s/%s/snapshots.rcs", dir, run);
+    if (rp_test_snapshots(rcs, run, obs, 1, 1, msg, sizeof msg)) {
+        fprintf(stderr, "%s\n", msg);
+        abort();
+    }
 }
 
 #endif
