@@ -72,14 +72,14 @@ done
 echo "killed $mid times mid-way; every final-named file whole"
 
 # SIGINT: exit 130, no temporary, and the resumed sweep has the same bytes.
-# 444 cases (a few seconds), so that the interrupt lands mid-way however
+# 884 cases (a second or more), so that the interrupt lands mid-way however
 # fast the engine is (medium.yaml's 24 cases now end within one poll).
 cat >"$W/long.yaml" <<EOF
 base: $S
 set:
   rotor.pulse_s: 0.5
 sweep:
-  rotor.speed_rpm: {from: 2500, to: 3600, step: 10}
+  rotor.speed_rpm: {from: 2500, to: 3600, step: 5}
   vehicle.im_offset_cm: [2, 3, 4, 5]
 EOF
 "$RC" sweep "$W/long.yaml" --jobs 2 --no-cache --out "$W/fresh" --quiet || fail "fresh long"
@@ -99,7 +99,7 @@ st=$?
 [ -z "$(find "$W/int" -name '*.part')" ] || fail "SIGINT left temporaries: $(find "$W/int" -name '*.part')"
 [ ! -e "$W/int/results.csv" ] || fail "results.csv after SIGINT"
 n=$(ls "$W/int/cache" | grep -c '\.sum$')
-[ "$n" -lt 444 ] || fail "SIGINT came after the sweep's last case"
+[ "$n" -lt 884 ] || fail "SIGINT came after the sweep's last case"
 "$RC" sweep "$W/long.yaml" --jobs 2 --out "$W/int" --progress lines 2>"$W/resume.log" || fail "resume"
 cmp "$W/fresh/results.csv" "$W/int/results.csv" || fail "resumed results.csv differs"
 grep -q "cached $n" "$W/resume.log" || fail "resume did not reuse the $n cached cases: $(tail -1 "$W/resume.log")"

@@ -38,8 +38,18 @@ grep -q "bad_key.yaml:4: rotor.no_such_key:" "$WORK/bad.log" || fail "message: $
 [ ! -e "$WORK/bad/results.csv" ] || fail "results.csv left after bad input"
 
 # interrupted for real (SIGKILL) then resumed
-"$RC" sweep "$T/medium.yaml" --jobs 2 --no-cache --out "$WORK/fresh" --quiet || fail "fresh medium"
-"$RC" sweep "$T/medium.yaml" --jobs 1 --out "$WORK/killed" --quiet &
+# 442 cases (a second or more on one job), so that the kill lands mid-way however
+# fast the engine is (medium.yaml's 24 cases now end within one poll).
+cat >"$WORK/long.yaml" <<EOF
+base: $SRC/scenes/system1.yaml
+set:
+  rotor.pulse_s: 0.5
+sweep:
+  rotor.speed_rpm: {from: 2500, to: 3600, step: 5}
+  vehicle.im_offset_cm: [2, 4]
+EOF
+"$RC" sweep "$WORK/long.yaml" --jobs 2 --no-cache --out "$WORK/fresh" --quiet || fail "fresh long"
+"$RC" sweep "$WORK/long.yaml" --jobs 1 --out "$WORK/killed" --quiet &
 pid=$!
 i=0
 while [ $i -lt 300 ]; do   # kill it once a few cases are in the cache (30 s at most)
@@ -52,8 +62,8 @@ kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
 n=$(ls "$WORK/killed/cache" 2>/dev/null | grep -c '\.sum$')
 echo "killed after $n cached cases"
-[ "$n" -ge 3 ] && [ "$n" -lt 24 ] || fail "kill came too late or too early ($n cases cached)"
+[ "$n" -ge 3 ] && [ "$n" -lt 442 ] || fail "kill came too late or too early ($n cases cached)"
 [ ! -e "$WORK/killed/results.csv" ] || fail "results.csv exists after the kill"
-"$RC" sweep "$T/medium.yaml" --jobs 2 --out "$WORK/killed" --quiet || fail "resume"
+"$RC" sweep "$WORK/long.yaml" --jobs 2 --out "$WORK/killed" --quiet || fail "resume"
 cmp "$WORK/fresh/results.csv" "$WORK/killed/results.csv" || fail "resumed sweep differs"
 echo "sweep_cli: all checks passed"
