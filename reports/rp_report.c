@@ -230,10 +230,10 @@ void rpi_findings_page(rp_ctx *c, const char *intro)
         used += h;
         char pg[16];
         snprintf(pg, sizeof pg, "%d", f->page);
-        cells[shown * 4] = rp_strdup(f->area);
-        cells[shown * 4 + 1] = rp_strdup(f->text);
-        cells[shown * 4 + 2] = rp_strdup(f->level == RP_FIND_FLAG ? "check" : f->level == RP_FIND_NOTE ? "note" : "agrees");
-        cells[shown * 4 + 3] = rp_strdup(pg);
+        cells[shown * 4] = strdup(f->area);
+        cells[shown * 4 + 1] = strdup(f->text);
+        cells[shown * 4 + 2] = strdup(f->level == RP_FIND_FLAG ? "check" : f->level == RP_FIND_NOTE ? "note" : "agrees");
+        cells[shown * 4 + 3] = strdup(pg);
         shown++;
     }
     find_ctx fc = {c->prevf};
@@ -314,16 +314,16 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
         for (size_t i = 0; i < n && cells; i++) {
             const rp_json *hops = rp_json_get(runs[i].summary, "hops");
             char v[64];
-            cells[i * 6] = rp_strdup(runs[i].name);
-            cells[i * 6 + 1] = rp_strdup(runs[i].scene_file);
+            cells[i * 6] = strdup(runs[i].name);
+            cells[i * 6 + 1] = strdup(runs[i].scene_file);
             snprintf(v, sizeof v, "%zu", hops && hops->type == RP_JARR ? hops->n : (size_t)1);
-            cells[i * 6 + 2] = rp_strdup(v);
+            cells[i * 6 + 2] = strdup(v);
             snprintf(v, sizeof v, "%.3g", rp_json_num(runs[i].summary, "max_altitude_m", NAN));
-            cells[i * 6 + 3] = rp_strdup(v);
+            cells[i * 6 + 3] = strdup(v);
             snprintf(v, sizeof v, "%.3g", rp_json_num(runs[i].summary, "range_m", NAN));
-            cells[i * 6 + 4] = rp_strdup(v);
+            cells[i * 6 + 4] = strdup(v);
             snprintf(v, sizeof v, "%.4g", rp_json_num(runs[i].summary, "total_range_m", NAN));
-            cells[i * 6 + 5] = rp_strdup(v);
+            cells[i * 6 + 5] = strdup(v);
         }
         if (cells)
             rp_doc_table(d, 6, wid, hdr, (const char *const *)cells, n, 8.5, NULL, NULL);
@@ -342,14 +342,14 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
         char **cells = calloc(n * 7, sizeof *cells);
         for (size_t i = 0; i < n && cells; i++) {
             const rp_json *p = rp_json_get(runs[i].summary, "parameters");
-            cells[i * 7] = rp_strdup(runs[i].name);
+            cells[i * 7] = strdup(runs[i].name);
             char spd[64], pls[64];
             rpi_effective_rotor(p, spd, sizeof spd, pls, sizeof pls);
             for (int k = 0; k < 6; k++) {
                 char v[128];
                 rp_json_format(rp_json_get(p, keys[k]), v, sizeof v);
                 const char *shown = k == 0 ? spd : k == 1 ? pls : v[0] ? v : "-";
-                cells[i * 7 + 1 + (size_t)k] = rp_strdup(shown);
+                cells[i * 7 + 1 + (size_t)k] = strdup(shown);
             }
         }
         rp_doc_heading(d, "Key parameters (the rest: the parameters table)", 11.5);
@@ -520,14 +520,14 @@ void rpi_param_compare(rp_ctx *c, rp_run *const *runs, size_t n)
         }
         if (strcmp(sec, prev_sec)) { /* a section row */
             snprintf(prev_sec, sizeof prev_sec, "%s", sec);
-            cells[rows * nc] = rp_strdup(sec[0] ? sec : "(top level)");
+            cells[rows * nc] = strdup(sec[0] ? sec : "(top level)");
             for (size_t i = 0; i < n; i++)
-                cells[rows * nc + 1 + i] = rp_strdup("");
+                cells[rows * nc + 1 + i] = strdup("");
             rows++;
         }
-        cells[rows * nc] = rp_strdup(dot ? dot + 1 : keys[k]);
+        cells[rows * nc] = strdup(dot ? dot + 1 : keys[k]);
         for (size_t i = 0; i < n; i++)
-            cells[rows * nc + 1 + i] = rp_strdup(vals[i]);
+            cells[rows * nc + 1 + i] = strdup(vals[i]);
         rows++;
     }
     const char *hdr[9] = {"key"};
@@ -578,8 +578,8 @@ void rpi_param_tables(rp_ctx *c, rp_run *runs, size_t n)
                 rp_json_format(&p->items[k], v, sizeof v);
             if (k < p->n && !v[0])
                 snprintf(v, sizeof v, "\"\""); /* an empty string, not a missing value */
-            cells[2 * k] = rp_strdup(k < p->n ? p->keys[k] : "");
-            cells[2 * k + 1] = rp_strdup(v);
+            cells[2 * k] = strdup(k < p->n ? p->keys[k] : "");
+            cells[2 * k + 1] = strdup(v);
         }
         const char *hdr[2 * PAIRS] = {"key", "value", "key", "value", "key", "value"};
         double wid[2 * PAIRS] = {1.6, 0.75, 1.6, 0.75, 1.6, 0.75};
@@ -689,7 +689,7 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
         return;
     int pub = 0;
     for (size_t i = 0; c->pub && i < n; i++)
-        pub |= rpi_pub_case(c->pub, runs[i]->name) != NULL;
+        pub |= rpi_pub_case(c->pub, runs[i]) != NULL;
     size_t per = pub ? 2 : 1, nr = sizeof fom_rows / sizeof fom_rows[0], nc = 1 + n * per;
     char **cells = calloc(nr * nc, sizeof *cells);
     char hdr_buf[8][96];
@@ -711,23 +711,23 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
     for (size_t r = 0; r < nr; r++) {
         char *row[9] = {0};
         int any = 0;
-        row[0] = rp_strdup(fom_rows[r].label);
+        row[0] = strdup(fom_rows[r].label);
         for (size_t i = 0; i < n; i++) {
             char v[160];
             double x = rpi_fom(runs[i], runs[i]->summary, fom_rows[r].key);
             snprintf(v, sizeof v, isnan(x) ? "-" : "%.4g", x);
             any |= !isnan(x);
-            row[1 + i * per] = rp_strdup(v);
+            row[1 + i * per] = strdup(v);
             if (pub) {
                 snprintf(v, sizeof v, "-");
                 /* a sequence's paper numbers are per hop: hop 1's here */
                 for (int q = 0; q < 4 && !strcmp(v, "-"); q++) {
                     const char *pq = q % 2 ? fom_rows[r].pub2 : fom_rows[r].pub;
                     if (pq)
-                        rpi_pub_cell(c->pub, runs[i]->name, q / 2, pq, v, sizeof v);
+                        rpi_pub_cell(c->pub, runs[i], q / 2, pq, v, sizeof v);
                 }
                 any |= strcmp(v, "-") != 0;
-                row[2 + i * per] = rp_strdup(v);
+                row[2 + i * per] = strdup(v);
             }
         }
         if (!any) { /* a row no run has: left out */
@@ -766,14 +766,14 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
             char v[96];
             size_t col = 0;
             snprintf(v, sizeof v, "%zu", h + 1);
-            cl[h * hc + col++] = rp_strdup(v);
+            cl[h * hc + col++] = strdup(v);
             for (size_t k = 0; k < nk; k++) {
                 double x = rpi_fom(runs[i], &hops->items[h], hk[k].key);
                 snprintf(v, sizeof v, isnan(x) ? "-" : "%.4g", x);
-                cl[h * hc + col++] = rp_strdup(v);
+                cl[h * hc + col++] = strdup(v);
                 if (pub && hk[k].pub) {
-                    rpi_pub_cell(c->pub, runs[i]->name, (int)h + 1, hk[k].pub, v, sizeof v);
-                    cl[h * hc + col++] = rp_strdup(v);
+                    rpi_pub_cell(c->pub, runs[i], (int)h + 1, hk[k].pub, v, sizeof v);
+                    cl[h * hc + col++] = strdup(v);
                 }
             }
         }
@@ -1024,7 +1024,7 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
         rpi_time_window(runs[i], &ton, &tend);
         for (size_t k = 0; k < sizeof pub_marks / sizeof pub_marks[0]; k++) {
             const pub_mark *pm = &pub_marks[k];
-            size_t rows[4], nrow = rpi_pub_find(c->pub, runs[i]->name, 0, pm->quantity, rows, 4);
+            size_t rows[4], nrow = rpi_pub_find(c->pub, runs[i], 0, pm->quantity, rows, 4);
             if (!nrow)
                 continue;
             const hist_panel *hp = &panels[pm->panel];
@@ -1044,7 +1044,7 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
             }
             size_t trow[2];
             if (pm->time_quantity &&
-                rpi_pub_find(c->pub, runs[i]->name, 0, pm->time_quantity, trow, 2))
+                rpi_pub_find(c->pub, runs[i], 0, pm->time_quantity, trow, 2))
                 ptime = rc_csv_num(c->pub->t, trow[0], c->pub->cp);
             double x = !isnan(ptime) ? ptime : at - ton;
             if (isnan(x))
@@ -1244,6 +1244,21 @@ typedef struct scenes_arg {
     const char *sub;
 } scenes_arg;
 
+/* A run against the papers: its validation case's worst deviation, or why
+ * it has none (only when the report has the validation table). */
+static void pub_finding(rp_ctx *c, const rp_run *r)
+{
+    if (!c->pub)
+        return;
+    char why[400], area[96];
+    int k = rpi_pub_counterpart(c->pub, r, why, sizeof why);
+    snprintf(area, sizeof area, "%s vs the papers", r->name);
+    if (k >= 0)
+        rpi_pub_case_flag(c, k, area);
+    else
+        rpi_flag(c, area, RP_FIND_NOTE, "%s.", why);
+}
+
 static void scenes_body(rp_ctx *c, void *argp)
 {
     const scenes_arg *a = argp;
@@ -1261,8 +1276,10 @@ static void scenes_body(rp_ctx *c, void *argp)
     rpi_section(c, "Figures of merit");
     for (size_t g = 0; g < n; g += 4)
         rpi_summary_table(c, a->ptr + g, n - g < 4 ? n - g : 4);
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
         rpi_run_findings(c, &runs[i]);
+        pub_finding(c, &runs[i]);
+    }
     rpi_section(c, "Trajectories");
     /* scenes with obstacles get the shaping pages; the others share figures */
     rp_run **plain = calloc(n, sizeof *plain);
@@ -1306,8 +1323,10 @@ int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t 
     }
     rp_run *runs = calloc(n, sizeof *runs);
     rp_run **ptr = calloc(n, sizeof *ptr);
-    int rc = -1;
+    int rc = -1, hval = 0; /* hval: 1 the table loaded, 2 and its cases */
     size_t loaded = 0;
+    rc_csv val;
+    rp_pub pub;
     if (!runs || !ptr) {
         rp_error_set(err, "report: out of memory");
         goto done;
@@ -1324,8 +1343,23 @@ int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t 
     for (size_t i = 0; i < n && used + 80 < sizeof sub; i++)
         used += (size_t)snprintf(sub + used, sizeof sub - used, "%s%s", i ? ", " : "", runs[i].name);
     scenes_arg a = {runs, ptr, n, sub};
-    rc = rpi_two_pass(opt, "Hopping rotochute: design review", err, scenes_body, &a, NULL);
+    if (opt->validation_csv) {
+        static const char *const need[] = {"case", "quantity", "published", "simulated", "pass"};
+        if (rc_csv_load(&val, opt->validation_csv, 0, err->msg, sizeof err->msg) < 0)
+            goto done;
+        hval = 1;
+        if (rc_csv_require(&val, need, 5, err->msg, sizeof err->msg) < 0)
+            goto done;
+        rpi_pub_init(&pub, &val, opt->validation_csv);
+        hval = 2;
+    }
+    rc = rpi_two_pass(opt, "Hopping rotochute: design review", err, scenes_body, &a,
+                      hval ? &pub : NULL);
 done:
+    if (hval == 2)
+        rpi_pub_free(&pub);
+    if (hval)
+        rc_csv_free(&val);
     for (size_t i = 0; i < loaded; i++)
         rp_run_free(&runs[i]);
     free(runs);
