@@ -64,8 +64,8 @@ static void on_signal(int sig)
         if (__atomic_load_n(&slot_state[i], __ATOMIC_ACQUIRE) == 2)
             unlink(slot_path[i]);
     for (int k = 0; k < 3; k++)
-        if (sigs[k] == sig && prev_sa[k].sa_handler != SIG_DFL && prev_sa[k].sa_handler != SIG_IGN &&
-            prev_sa[k].sa_handler != on_signal)
+        if (sigs[k] == sig && prev_sa[k].sa_handler != SIG_DFL &&
+            prev_sa[k].sa_handler != SIG_IGN && prev_sa[k].sa_handler != on_signal)
             prev_sa[k].sa_handler(sig); /* the other copy's: it exits */
     _exit(128 + sig);
 }
@@ -83,7 +83,10 @@ static void install(void)
         sigaction(sigs[k], &sa, &prev_sa[k]);
 }
 
-void rc_cleanup_on_signals(void) { install(); }
+void rc_cleanup_on_signals(void)
+{
+    install();
+}
 
 /* At the first output of this copy: when another copy's handler is in place
  * (the program asked for the clean-up), chain to it. */
@@ -102,8 +105,8 @@ static void join_cleanup(void)
 struct rc_out {
     char *path, *tmp;
     int fd, flags, slot;
-    int err_no;    /* first write error (errno), kept for the message */
-    int synced;    /* rc_out_sync done: fp and fd closed, only the rename left
+    int err_no; /* first write error (errno), kept for the message */
+    int synced; /* rc_out_sync done: fp and fd closed, only the rename left
                     * (1), or failed (-1) */
     FILE *fp;
 };
@@ -229,10 +232,22 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
     return o;
 }
 
-FILE *rc_out_fp(rc_out *o) { return o->fp; }
-const char *rc_out_tmp(const rc_out *o) { return o->tmp; }
-const char *rc_out_path(const rc_out *o) { return o->path; }
-int rc_out_errno(const rc_out *o) { return o ? o->err_no : 0; }
+FILE *rc_out_fp(rc_out *o)
+{
+    return o->fp;
+}
+const char *rc_out_tmp(const rc_out *o)
+{
+    return o->tmp;
+}
+const char *rc_out_path(const rc_out *o)
+{
+    return o->path;
+}
+int rc_out_errno(const rc_out *o)
+{
+    return o ? o->err_no : 0;
+}
 
 void rc_out_fail(rc_out *o, int errnum)
 {
@@ -382,7 +397,10 @@ int rc_out_commit_set(rc_out *const *o, int n, rc_out *marker, char *err, size_t
     return bad < 0 ? 0 : -1;
 }
 
-int rc_out_commit(rc_out *o, char *err, size_t errlen) { return rc_out_commit_set(&o, 1, NULL, err, errlen); }
+int rc_out_commit(rc_out *o, char *err, size_t errlen)
+{
+    return rc_out_commit_set(&o, 1, NULL, err, errlen);
+}
 
 int rc_out_write_file(const char *path, const void *data, size_t n, int flags, char *err,
                       size_t errlen)

@@ -67,8 +67,7 @@ static int oom(csv_parser *p)
 
 static int field_end(const csv_parser *p)
 {
-    return p->i >= p->len || p->text[p->i] == ',' || p->text[p->i] == '\n' ||
-           p->text[p->i] == '\r';
+    return p->i >= p->len || p->text[p->i] == ',' || p->text[p->i] == '\n' || p->text[p->i] == '\r';
 }
 
 /* A quoted field from the opening quote: doubled quotes are one, newlines
@@ -100,10 +99,11 @@ static int read_quoted(csv_parser *p)
         p->i++;
     }
     if (!field_end(p)) {
-        rc_set_err(p->err, p->errlen,
-               "%s:%zu: unexpected character '%c' after a closing quote; expected ',' or the end "
-               "of the line",
-               p->name, p->line, p->text[p->i]);
+        rc_set_err(
+            p->err, p->errlen,
+            "%s:%zu: unexpected character '%c' after a closing quote; expected ',' or the end "
+            "of the line",
+            p->name, p->line, p->text[p->i]);
         return RC_CSV_BAD;
     }
     return 0;
@@ -114,9 +114,10 @@ static int read_plain(csv_parser *p)
     size_t start = p->i;
     while (!field_end(p)) {
         if (p->text[p->i] == '"') {
-            rc_set_err(p->err, p->errlen,
-                   "%s:%zu: stray quote inside an unquoted field; expected the whole field quoted",
-                   p->name, p->line);
+            rc_set_err(
+                p->err, p->errlen,
+                "%s:%zu: stray quote inside an unquoted field; expected the whole field quoted",
+                p->name, p->line);
             return RC_CSV_BAD;
         }
         p->i++;
@@ -204,7 +205,7 @@ static int read_rows(csv_parser *p, rc_csv *t, ptrvec *fields, size_t **lines, s
         }
         if (row_fields != t->ncols) {
             rc_set_err(p->err, p->errlen, "%s:%zu: expected %zu fields as in the header, found %zu",
-                   p->name, row_line, t->ncols, row_fields);
+                       p->name, row_line, t->ncols, row_fields);
             return RC_CSV_BAD;
         }
         if (*nlines == caplines) {
@@ -229,7 +230,7 @@ static int finish(rc_csv *t, char *err, size_t errlen)
     for (size_t c = 0; c < t->ncols; c++) {
         if (!t->header[c][0]) {
             rc_set_err(err, errlen, "%s:%zu: column %zu has an empty name; expected a name",
-                   t->path, t->header_line, c + 1);
+                       t->path, t->header_line, c + 1);
             return RC_CSV_BAD;
         }
     }
@@ -336,8 +337,7 @@ int rc_csv_require(const rc_csv *t, const char *const *names, size_t n, char *er
         char cols[400] = "";
         size_t used = 0;
         for (size_t c = 0; c < t->ncols && used + 1 < sizeof cols; c++) {
-            int w = snprintf(cols + used, sizeof cols - used, "%s%s", c ? ", " : "",
-                             t->header[c]);
+            int w = snprintf(cols + used, sizeof cols - used, "%s%s", c ? ", " : "", t->header[c]);
             if (w < 0)
                 break;
             used += (size_t)w;
@@ -345,7 +345,7 @@ int rc_csv_require(const rc_csv *t, const char *const *names, size_t n, char *er
         if (used >= sizeof cols - 1)
             strcpy(cols + sizeof cols - 5, "...");
         rc_set_err(err, errlen, "%s:%zu: missing column '%s' (header has: %s)", t->path,
-               t->header_line, names[k], cols);
+                   t->header_line, names[k], cols);
         return RC_CSV_BAD;
     }
     return 0;
@@ -366,8 +366,8 @@ int rc_csv_require_numeric(const rc_csv *t, const char *const *names, size_t n, 
             /* "nan"/"inf" written by a printf are numbers; empty or text is not */
             if (isnan(v) && strcmp(s, "nan") && strcmp(s, "-nan") && strcmp(s, "NaN")) {
                 rc_set_err(err, errlen,
-                           "%s:%zu: column '%s': '%s' is not a number; expected a number",
-                           t->path, t->line[r], names[k], s);
+                           "%s:%zu: column '%s': '%s' is not a number; expected a number", t->path,
+                           t->line[r], names[k], s);
                 return RC_CSV_BAD;
             }
         }

@@ -28,7 +28,7 @@ enum {
 };
 
 typedef struct rc_csv {
-    char *path;         /* the name used in messages */
+    char *path; /* the name used in messages */
     size_t ncols, nrows;
     size_t header_line; /* the file line of the header (1-based) */
     char **header;      /* ncols */
@@ -54,7 +54,7 @@ int rc_csv_require(const rc_csv *t, const char *const *names, size_t n, char *er
  * (or nan, -nan, NaN as a printf writes them) in these columns. */
 int rc_csv_require_numeric(const rc_csv *t, const char *const *names, size_t n, char *err,
                            size_t errlen);
-double rc_csv_num(const rc_csv *t, size_t row, int col); /* NaN when col < 0 */
+double rc_csv_num(const rc_csv *t, size_t row, int col);      /* NaN when col < 0 */
 const char *rc_csv_str(const rc_csv *t, size_t row, int col); /* "" when col < 0 */
 /* A row counts unless it has a `status` column whose value is not "ok". */
 int rc_csv_row_ok(const rc_csv *t, size_t row);

@@ -40,9 +40,15 @@ int rc_sb_append(rc_sb *b, const char *s, size_t n)
     return 0;
 }
 
-int rc_sb_puts(rc_sb *b, const char *s) { return rc_sb_append(b, s, strlen(s)); }
+int rc_sb_puts(rc_sb *b, const char *s)
+{
+    return rc_sb_append(b, s, strlen(s));
+}
 
-int rc_sb_putc(rc_sb *b, char c) { return rc_sb_append(b, &c, 1); }
+int rc_sb_putc(rc_sb *b, char c)
+{
+    return rc_sb_append(b, &c, 1);
+}
 
 /* Straight into the free space; a second vsnprintf only when it did not fit. */
 int rc_sb_printf(rc_sb *b, const char *fmt, ...)

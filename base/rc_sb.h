@@ -12,10 +12,10 @@
 #include <stdio.h>
 
 typedef struct rc_sb {
-    char *s;      /* the text (NULL before the first append) */
-    size_t n;     /* its length, the NUL not counted */
-    size_t cap;   /* bytes allocated */
-    int failed;   /* set by the first failed allocation, never cleared */
+    char *s;    /* the text (NULL before the first append) */
+    size_t n;   /* its length, the NUL not counted */
+    size_t cap; /* bytes allocated */
+    int failed; /* set by the first failed allocation, never cleared */
 } rc_sb;
 
 #if defined(__GNUC__)

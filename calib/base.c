@@ -52,8 +52,8 @@ void rc_calib_compose(const rc_calib_base *b, double bat_g, double im_g, double 
         Jt[i] += J[i];
     double M = b->mass_g + bat_g + im_g;
     double cx = (b->mass_g * b->cg_sl_cm + bat_g * b->battery_sl_cm + im_g * im_off) / M;
-    double cz = (b->mass_g * b->cg_wl_cm + bat_g * b->battery_wl_cm + im_g * RC_CALIB_PIVOT_WL_CM) /
-                M;
+    double cz =
+        (b->mass_g * b->cg_wl_cm + bat_g * b->battery_wl_cm + im_g * RC_CALIB_PIVOT_WL_CM) / M;
     out[0] = M;
     out[1] = cx;
     out[2] = cz;
@@ -76,8 +76,10 @@ void rc_calib_base_from_table2(rc_calib_base *b)
     b->mass_g = 0.5 * (mb[0] + mb[1]);
     /* m_b z_b + m_bat,i z_bat = rz_i */
     b->battery_wl_cm = (rz[0] - rz[1]) / (c[0].battery_g - c[1].battery_g);
-    b->cg_wl_cm = 0.5 * ((rz[0] - c[0].battery_g * b->battery_wl_cm) +
-                         (rz[1] - c[1].battery_g * b->battery_wl_cm)) / b->mass_g;
+    b->cg_wl_cm = 0.5 *
+                  ((rz[0] - c[0].battery_g * b->battery_wl_cm) +
+                   (rz[1] - c[1].battery_g * b->battery_wl_cm)) /
+                  b->mass_g;
     /* SL and Ixz together: unknowns u = m_b x_b, v = x_bat, J = base Ixz about F;
      *   M_i cx_i = u + m_bat,i v + m_IM,i x_IM,i                      (2 equations)
      *   Ixz_i = J + v m_bat,i (cz_i - z_bat) + u cz_i + m_IM,i x_IM,i (cz_i - z_IM)  (2)
@@ -94,8 +96,8 @@ void rc_calib_base_from_table2(rc_calib_base *b)
         A[2 + i][0] = w * c[i].cg_wl_cm;
         A[2 + i][1] = w * c[i].battery_g * (c[i].cg_wl_cm - b->battery_wl_cm);
         A[2 + i][2] = w;
-        y[2 + i] = w * (c[i].ixz - c[i].im_g * c[i].im_offset_cm *
-                                       (c[i].cg_wl_cm - RC_CALIB_PIVOT_WL_CM));
+        y[2 + i] =
+            w * (c[i].ixz - c[i].im_g * c[i].im_offset_cm * (c[i].cg_wl_cm - RC_CALIB_PIVOT_WL_CM));
     }
     double sol[3] = {NAN, NAN, NAN}; /* left NaN if singular: the two configurations differ */
     rc_lstsq(&A[0][0], y, 4, 3, sol);

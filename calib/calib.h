@@ -21,10 +21,10 @@
 
 /* ---- base vehicle (docs/data.md A3/A4 -> base.* and battery.* keys) ---- */
 typedef struct rc_calib_base {
-    double mass_g, cg_sl_cm, cg_wl_cm;     /* base vehicle: no IM, no battery */
-    double ixx, iyy, izz, ixz;             /* about its own CG, tensor elements, g cm^2 */
-    double battery_sl_cm, battery_wl_cm;   /* battery mass centre */
-    double kxx, kyy, kzz;                  /* battery own inertia per gram, cm^2 */
+    double mass_g, cg_sl_cm, cg_wl_cm;   /* base vehicle: no IM, no battery */
+    double ixx, iyy, izz, ixz;           /* about its own CG, tensor elements, g cm^2 */
+    double battery_sl_cm, battery_wl_cm; /* battery mass centre */
+    double kxx, kyy, kzz;                /* battery own inertia per gram, cm^2 */
 } rc_calib_base;
 
 /* Table 2 of the performance paper (the two composite configurations). */
@@ -44,11 +44,11 @@ void rc_calib_compose(const rc_calib_base *b, double battery_g, double im_g, dou
 /* ---- fitted parameters ---- */
 #define RC_CALIB_NSEQ 4
 typedef struct rc_calib_params {
-    double kT, ge_a, ge_b;      /* thrust: T = kT W^2 (1 + a exp(-h/(b R))) */
-    double kP, nP, aP;          /* power: P = kP (W/1000)^nP (1 + aP exp(-h/(b R))) */
-    double kI, nI, aI;          /* current: I = kI (W/1000)^nI (1 + aI g(h)) */
-    double jgcd_t_off_s;        /* powered time of the 2009 validation hop */
-    double jgcd_pulse_s;        /* its rotor.pulse_s under pulse_definition (also B4's) */
+    double kT, ge_a, ge_b;         /* thrust: T = kT W^2 (1 + a exp(-h/(b R))) */
+    double kP, nP, aP;             /* power: P = kP (W/1000)^nP (1 + aP exp(-h/(b R))) */
+    double kI, nI, aI;             /* current: I = kI (W/1000)^nI (1 + aI g(h)) */
+    double jgcd_t_off_s;           /* powered time of the 2009 validation hop */
+    double jgcd_pulse_s;           /* its rotor.pulse_s under pulse_definition (also B4's) */
     double seq_rpm[RC_CALIB_NSEQ]; /* B4 hop-sequence rotor speeds */
     rc_calib_base base;
     char pulse_definition[16];  /* "profile" (chosen) or "powered" */
@@ -65,14 +65,15 @@ typedef struct rc_calib_params {
 int rc_calib_apply(rc_scene *s, const rc_calib_params *p, rc_error *err);
 
 typedef struct rc_calib_fit_options {
-    const char *scene_dir;   /* where system1.yaml, system2.yaml, jgcd_validation.yaml are */
-    const char *assets_dir;  /* rc_run_options.assets_dir: the default hull's folder (NULL: the build's) */
-    int quick;               /* few evaluations (tests, smoke runs) */
-    double dt_s;             /* integration step inside the fit (0: RC_DEFAULT_DT_S, the engine's) */
-    const char *pulse_definition; /* NULL: "profile" */
+    const char *scene_dir; /* where system1.yaml, system2.yaml, jgcd_validation.yaml are */
+    const char
+        *assets_dir; /* rc_run_options.assets_dir: the default hull's folder (NULL: the build's) */
+    int quick;       /* few evaluations (tests, smoke runs) */
+    double dt_s;     /* integration step inside the fit (0: RC_DEFAULT_DT_S, the engine's) */
+    const char *pulse_definition;  /* NULL: "profile" */
     const char *ge_model;          /* NULL: "capped" (the committed choice) */
     const char *aero_state_source; /* NULL: "power" */
-    FILE *log;               /* progress (NULL: quiet) */
+    FILE *log;                     /* progress (NULL: quiet) */
 } rc_calib_fit_options;
 
 /* The whole fit from a fixed start; deterministic. 0 ok, else RC_ERR_*. */
@@ -96,8 +97,8 @@ typedef struct rc_vrow {
 } rc_vrow;
 
 /* error = rel ? (sim - pub) / |pub| : sim - pub; pass = finite and |error| <= tol. */
-void rc_calib_compare(double published, double simulated, double tol, int relative,
-                      double *error, int *pass);
+void rc_calib_compare(double published, double simulated, double tol, int relative, double *error,
+                      int *pass);
 
 typedef struct rc_calib_table {
     rc_vrow *rows;

@@ -10,7 +10,7 @@
  * memory as the run delivers them (rc_run_options.on_sample): the full
  * doubles of the samples history.csv would hold, no file. */
 typedef struct rc_trace_pt {
-    double t_s, u_mps, theta_deg, vz_mps; /* body u, pitch, inertial vz (z down) */
+    double t_s, u_mps, theta_deg, vz_mps;  /* body u, pitch, inertial vz (z down) */
     double rotor_speed_rpm, ground_effect; /* ground_effect: the thrust factor G */
     int powered;
 } rc_trace_pt;

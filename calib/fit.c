@@ -70,17 +70,27 @@ int rc_calib_apply(rc_scene *s, const rc_calib_params *p, rc_error *err)
         const char *k;
         double v;
     } kv[] = {
-        {"rotor.thrust_coeff_N_per_rpm2", p->kT}, {"rotor.ge_gain", p->ge_a},
-        {"rotor.ge_length", p->ge_b},             {"rotor.power_coeff_W", p->kP},
-        {"rotor.power_exp", p->nP},               {"rotor.power_ge_gain", p->aP},
-        {"rotor.power_ge_length", p->ge_b},       {"rotor.current_coeff_A", p->kI},
-        {"rotor.current_exp", p->nI},             {"rotor.current_ge_gain", p->aI},
+        {"rotor.thrust_coeff_N_per_rpm2", p->kT},
+        {"rotor.ge_gain", p->ge_a},
+        {"rotor.ge_length", p->ge_b},
+        {"rotor.power_coeff_W", p->kP},
+        {"rotor.power_exp", p->nP},
+        {"rotor.power_ge_gain", p->aP},
+        {"rotor.power_ge_length", p->ge_b},
+        {"rotor.current_coeff_A", p->kI},
+        {"rotor.current_exp", p->nI},
+        {"rotor.current_ge_gain", p->aI},
         {"base.mass_g", p->base.mass_g},
-        {"base.cg_sl_cm", p->base.cg_sl_cm},      {"base.cg_wl_cm", p->base.cg_wl_cm},
-        {"base.ixx_gcm2", p->base.ixx},           {"base.iyy_gcm2", p->base.iyy},
-        {"base.izz_gcm2", p->base.izz},           {"base.ixz_gcm2", p->base.ixz},
-        {"battery.sl_cm", p->base.battery_sl_cm}, {"battery.wl_cm", p->base.battery_wl_cm},
-        {"battery.kxx_cm2", p->base.kxx},         {"battery.kyy_cm2", p->base.kyy},
+        {"base.cg_sl_cm", p->base.cg_sl_cm},
+        {"base.cg_wl_cm", p->base.cg_wl_cm},
+        {"base.ixx_gcm2", p->base.ixx},
+        {"base.iyy_gcm2", p->base.iyy},
+        {"base.izz_gcm2", p->base.izz},
+        {"base.ixz_gcm2", p->base.ixz},
+        {"battery.sl_cm", p->base.battery_sl_cm},
+        {"battery.wl_cm", p->base.battery_wl_cm},
+        {"battery.kxx_cm2", p->base.kxx},
+        {"battery.kyy_cm2", p->base.kyy},
         {"battery.kzz_cm2", p->base.kzz},
     };
     for (size_t i = 0; i < sizeof kv / sizeof kv[0]; i++)
@@ -102,7 +112,7 @@ typedef struct fitctx {
     FILE *log;
     int evals;
     rc_summary sum[NCASE];
-    double ramp; /* the 2009 scene's rotor.ramp_rpm_per_s */
+    double ramp;     /* the 2009 scene's rotor.ramp_rpm_per_s */
     double ge_b_max; /* capped ground effect: no effect beyond 2 R (Cheeseman-Bennett data) */
 } fitctx;
 
@@ -111,7 +121,7 @@ typedef struct curctx {
     const rc_trace *tr[NHOPS];  /* 1 kHz samples: systems 1 and 2 (the power fit's), B4 1-4 */
     double cap_mAh[NHOPS];      /* the scenes' vehicle.battery_mAh (B4: the 2009 hop's) */
     rc_trace b4[RC_CALIB_NSEQ]; /* the B4 hops' own */
-    double a; /* the thrust's ground-effect gain: the shape g = (G - 1) / a */
+    double a;                   /* the thrust's ground-effect gain: the shape g = (G - 1) / a */
 } curctx;
 
 /* the hop count of hop i: its charge is the current summed over its powered
@@ -161,8 +171,8 @@ static double fit_current(const curctx *c, rc_calib_params *p)
 static void case_pulses(const fitctx *c, const rc_calib_params *p, double pulse[NCASE])
 {
     for (int i = 0; i < NCASE; i++)
-        pulse[i] = isnan(fit_pulse[i]) ? pulse_for(p, fit_rpm[i], p->jgcd_t_off_s, c->ramp)
-                                       : fit_pulse[i];
+        pulse[i] =
+            isnan(fit_pulse[i]) ? pulse_for(p, fit_rpm[i], p->jgcd_t_off_s, c->ramp) : fit_pulse[i];
 }
 
 /* fit case i's scene with p, the fit's step, pulse and (unless NaN) rotor
@@ -244,7 +254,8 @@ static double dyn_obj(const double *x, void *vc)
     p.ge_b = x[2];
     p.jgcd_t_off_s = x[3];
     if (!(x[0] > 0.3 && x[0] < 5) || !(p.ge_a >= 0 && p.ge_a <= 10) ||
-        !(p.ge_b >= 0.05 && p.ge_b <= (c->ge_b_max > 0 ? c->ge_b_max : 5)) || !(p.jgcd_t_off_s >= 0.3 && p.jgcd_t_off_s <= 3))
+        !(p.ge_b >= 0.05 && p.ge_b <= (c->ge_b_max > 0 ? c->ge_b_max : 5)) ||
+        !(p.jgcd_t_off_s >= 0.3 && p.jgcd_t_off_s <= 3))
         return HUGE_VAL;
     rc_error err = {0};
     c->evals++;
@@ -300,8 +311,7 @@ static double pow_obj(const double *x, void *vc)
     return f;
 }
 
-static void residual_text(const fitctx *c, rc_calib_params *p, const powctx *pw,
-                          const curctx *cur)
+static void residual_text(const fitctx *c, rc_calib_params *p, const powctx *pw, const curctx *cur)
 {
     static const char *cname[NCASE] = {"system1", "system2", "jgcd2009"};
     size_t n = 0, cap = sizeof p->residuals;
@@ -312,20 +322,21 @@ static void residual_text(const fitctx *c, rc_calib_params *p, const powctx *pw,
         const struct {
             const char *q;
             double pub, sim;
-        } r[7] = {{"max altitude m", tgt_alt[i], h->max_altitude_m},
-                  {"climb powered m/s", tgt_climb[i], h->max_climb_rate_powered_mps},
-                  {"peak thrust N", tgt_thrust[i], h->peak_thrust_N},
-                  {i == 2 ? "distance m" : "range m", tgt_range[i], i == 2 ? h->distance_m : h->range_m},
-                  {"peak power W", tgt_power[i], pk},
-                  {"apex time s", TGT_APEX_2009, h->t_max_altitude_s - h->t_on_s},
-                  {"min u powered m/s", TGT_UOFF_2009, h->min_body_u_powered_mps}};
+        } r[7] = {
+            {"max altitude m", tgt_alt[i], h->max_altitude_m},
+            {"climb powered m/s", tgt_climb[i], h->max_climb_rate_powered_mps},
+            {"peak thrust N", tgt_thrust[i], h->peak_thrust_N},
+            {i == 2 ? "distance m" : "range m", tgt_range[i], i == 2 ? h->distance_m : h->range_m},
+            {"peak power W", tgt_power[i], pk},
+            {"apex time s", TGT_APEX_2009, h->t_max_altitude_s - h->t_on_s},
+            {"min u powered m/s", TGT_UOFF_2009, h->min_body_u_powered_mps}};
         for (int k = 0; k < (i == 2 ? 7 : 5) && n + 100 < cap; k++)
             n += (size_t)snprintf(p->residuals + n, cap - n, "%-9s %-20s %9.4g %9.4g %+6.1f%%\n",
                                   cname[i], r[k].q, r[k].pub, r[k].sim,
                                   100 * (r[k].sim - r[k].pub) / fabs(r[k].pub));
     }
-    static const char *hname[NHOPS] = {"system1", "system2", "B4 hop 1", "B4 hop 2", "B4 hop 3",
-                                       "B4 hop 4"};
+    static const char *hname[NHOPS] = {"system1",  "system2",  "B4 hop 1",
+                                       "B4 hop 2", "B4 hop 3", "B4 hop 4"};
     for (int i = 0; i < NHOPS && n + 100 < cap; i++) {
         double hops = hops_of(cur, i, p->kI, p->nI, p->aI);
         n += (size_t)snprintf(p->residuals + n, cap - n, "%-9s %-20s %9.4g %9.4g %+6.1f%%\n",
@@ -371,9 +382,17 @@ static void fit_start(const rc_calib_fit_options *o, fitctx *c)
     int capped = !strcmp(ge_model, "capped");
     /* thrust and the 2009 power-off time (stage 1; capped: G = 1.24 at the
      * resting hub height, 1.2 R), power (stage 2), current (stage 4) */
-    c->p = (rc_calib_params){.kT = 1.45e-7, .ge_a = capped ? 1.5 : 0.5, .ge_b = capped ? 1.8 : 1.0,
-                             .jgcd_t_off_s = 1.1, .kP = 0.5, .nP = 3.5, .aP = 0.3,
-                             .kI = 0.2, .nI = 2.5, .aI = 0, .dt_fit_s = c->dt};
+    c->p = (rc_calib_params){.kT = 1.45e-7,
+                             .ge_a = capped ? 1.5 : 0.5,
+                             .ge_b = capped ? 1.8 : 1.0,
+                             .jgcd_t_off_s = 1.1,
+                             .kP = 0.5,
+                             .nP = 3.5,
+                             .aP = 0.3,
+                             .kI = 0.2,
+                             .nI = 2.5,
+                             .aI = 0,
+                             .dt_fit_s = c->dt};
     rc_calib_params *p = &c->p;
     snprintf(p->pulse_definition, sizeof p->pulse_definition, "%s",
              o->pulse_definition ? o->pulse_definition : "profile");

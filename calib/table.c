@@ -9,8 +9,8 @@
 #include "rc_base.h"
 #include "rc_pool.h"
 
-void rc_calib_compare(double published, double simulated, double tol, int relative,
-                      double *error, int *pass)
+void rc_calib_compare(double published, double simulated, double tol, int relative, double *error,
+                      int *pass)
 {
     double e = simulated - published;
     if (relative)
@@ -158,8 +158,9 @@ static void trace_sample(const rc_sample *s, void *user)
         t->pt = np;
         t->cap = cap;
     }
-    t->pt[t->n++] = (rc_trace_pt){s->t_s, s->u_mps, s->theta_deg, s->vz_mps,
-                                  s->rotor_speed_rpm, s->ground_effect, s->powered};
+    t->pt[t->n++] =
+        (rc_trace_pt){s->t_s,           s->u_mps,  s->theta_deg, s->vz_mps, s->rotor_speed_rpm,
+                      s->ground_effect, s->powered};
 }
 
 void rc_calib_trace_free(rc_trace *t)

@@ -70,8 +70,10 @@ int rc_calib_sensitivity(const char *scene_dir, const char *assets_dir, const ch
         if (!csv) {
             err->code = rc = RC_ERR_RUNTIME;
         } else {
-            fprintf(f, "Change of each validation quantity (%% of its value) for +1 %% of each fitted "
-                       "parameter:\n%-13s %-44s", "case", "quantity");
+            fprintf(f,
+                    "Change of each validation quantity (%% of its value) for +1 %% of each fitted "
+                    "parameter:\n%-13s %-44s",
+                    "case", "quantity");
             fprintf(csv, "case,quantity,simulated");
             for (size_t k = 0; k < N_SENS; k++) {
                 fprintf(f, " %8.8s", sens_keys[k].what);
@@ -85,8 +87,9 @@ int rc_calib_sensitivity(const char *scene_dir, const char *assets_dir, const ch
                 fprintf(csv, "%s,\"%s\",%.9g", r->case_name, r->quantity, r->simulated);
                 for (size_t k = 0; k < N_SENS; k++) {
                     double v = i < tk[k].n ? tk[k].rows[i].simulated : NAN;
-                    double d = fabs(r->simulated) > 0 ? 100 * (v - r->simulated) / fabs(r->simulated)
-                                                      : (v == r->simulated ? 0 : NAN);
+                    double d = fabs(r->simulated) > 0
+                                   ? 100 * (v - r->simulated) / fabs(r->simulated)
+                                   : (v == r->simulated ? 0 : NAN);
                     fprintf(f, " %+8.2f", d);
                     fprintf(csv, ",%.6g", d);
                 }
@@ -142,45 +145,68 @@ typedef struct qspec {
  * (docs/calibration.md, "Windows"): "while powered" = power-on to power-off,
  * "in flight" = lift-off to touchdown, "at touchdown" = the located first
  * contact. */
-static const qspec b1[] = { /* system 1 */
-    {"launch pitch", "deg", -0.8, FLD(launch_pitch_deg), 0.3, 0, 0, "at rest before the pulse; hull geometry and mass properties, not fitted"},
+static const qspec b1[] = {
+    /* system 1 */
+    {"launch pitch", "deg", -0.8, FLD(launch_pitch_deg), 0.3, 0, 0,
+     "at rest before the pulse; hull geometry and mass properties, not fitted"},
     {"max altitude", "m", 3.2, FLD(max_altitude_m), 0.10, 1, 0, "fit target; over the hop"},
     {"range", "m", 0.9, FLD(range_m), 0.20, 1, 0, "fit target; launch to rest"},
-    {"min pitch while powered", "deg", -7.6, FLD(min_pitch_powered_deg), 0.30, 1, 0, "power-on to power-off"},
-    {"pitch reverses before impact", "1=yes", 1, TRACE(Q_PITCH_REVERSES), 0, 0, 0, "pitch at touchdown at least 1 deg above its flight minimum"},
-    {"max body u (forward velocity)", "m/s", 0.58, FLD(max_body_u_mps), 0.30, 1, 0, "in flight (B1 names no window)"},
-    {"max climb rate while powered", "m/s", 5.35, FLD(max_climb_rate_powered_mps), 0.15, 1, 0, "fit target; B1: -5.35 m/s while powered; power-on to power-off"},
+    {"min pitch while powered", "deg", -7.6, FLD(min_pitch_powered_deg), 0.30, 1, 0,
+     "power-on to power-off"},
+    {"pitch reverses before impact", "1=yes", 1, TRACE(Q_PITCH_REVERSES), 0, 0, 0,
+     "pitch at touchdown at least 1 deg above its flight minimum"},
+    {"max body u (forward velocity)", "m/s", 0.58, FLD(max_body_u_mps), 0.30, 1, 0,
+     "in flight (B1 names no window)"},
+    {"max climb rate while powered", "m/s", 5.35, FLD(max_climb_rate_powered_mps), 0.15, 1, 0,
+     "fit target; B1: -5.35 m/s while powered; power-on to power-off"},
     {"touchdown speed", "m/s", 5.9, FLD(touchdown_speed_mps), 0.15, 1, 0, "at touchdown"},
     {"peak thrust", "N", 2.6, FLD(peak_thrust_N), 0.15, 1, 0, "fit target, in ground effect"},
-    {"time of peak thrust after power-on", "s", 0.33, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0, "B1 tension note: peak at 2.33 s, power on at 2.0 s"},
-    {"peak power", "W", 111, FLD(peak_power_W), 0.15, 1, 0, "tension: a ground-effect peak; fitted with its own power law, current fitted separately"},
+    {"time of peak thrust after power-on", "s", 0.33, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0,
+     "B1 tension note: peak at 2.33 s, power on at 2.0 s"},
+    {"peak power", "W", 111, FLD(peak_power_W), 0.15, 1, 0,
+     "tension: a ground-effect peak; fitted with its own power law, current fitted separately"},
     {"hops per battery", "-", 228, FLD(hops_per_battery), 0.15, 1, 0, "fit target (current law)"},
     {"total range", "m", 205, FLD(total_range_m), 0.15, 1, 0, "hops x distance"},
 };
-static const qspec b2[] = { /* system 2 */
-    {"launch pitch", "deg", -2.4, FLD(launch_pitch_deg), 0.3, 0, 0, "at rest before the pulse; hull geometry and mass properties, not fitted"},
+static const qspec b2[] = {
+    /* system 2 */
+    {"launch pitch", "deg", -2.4, FLD(launch_pitch_deg), 0.3, 0, 0,
+     "at rest before the pulse; hull geometry and mass properties, not fitted"},
     {"max altitude", "m", 17.4, FLD(max_altitude_m), 0.10, 1, 0, "fit target; over the hop"},
     {"range", "m", 11.9, FLD(range_m), 0.20, 1, 0, "fit target; launch to rest"},
-    {"max body u while climbing", "m/s", 2.49, TRACE(Q_U_MAX_CLIMB), 0.30, 1, 0, "in flight while the climb rate is positive"},
+    {"max body u while climbing", "m/s", 2.49, TRACE(Q_U_MAX_CLIMB), 0.30, 1, 0,
+     "in flight while the climb rate is positive"},
     {"body u at touchdown", "m/s", 2.86, FLD(touchdown_body_u_mps), 0.30, 1, 0, "at touchdown"},
-    {"max climb rate while powered", "m/s", 3.6, FLD(max_climb_rate_powered_mps), 0.15, 1, 0, "fit target; B2: about -3.6 m/s, nearly constant while powered; power-on to power-off"},
+    {"max climb rate while powered", "m/s", 3.6, FLD(max_climb_rate_powered_mps), 0.15, 1, 0,
+     "fit target; B2: about -3.6 m/s, nearly constant while powered; power-on to power-off"},
     {"touchdown speed", "m/s", 6.2, FLD(touchdown_speed_mps), 0.15, 1, 0, "at touchdown"},
     {"peak thrust", "N", 1.61, FLD(peak_thrust_N), 0.15, 1, 0, "fit target, in ground effect"},
-    {"time of peak thrust after power-on", "s", 0.25, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0, "B1 tension note: peak at 2.25 s"},
+    {"time of peak thrust after power-on", "s", 0.25, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0,
+     "B1 tension note: peak at 2.25 s"},
     {"peak power", "W", 39, FLD(peak_power_W), 0.15, 1, 0, "fit target (power law)"},
     {"hops per battery", "-", 33, FLD(hops_per_battery), 0.15, 1, 0, "fit target (current law)"},
     {"total range", "m", 391, FLD(total_range_m), 0.15, 1, 0, "hops x distance"},
 };
-static const qspec b3[] = { /* the 2009 validation hop (its 289 hops and 237 m are B4 hop 1's) */
-    {"max altitude (measured)", "m", 0.77, FLD(max_altitude_m), 0.10, 1, 0, "fit target; over the hop"},
-    {"distance (paper's sim)", "m", 1.57, FLD(distance_m), 0.20, 1, 0, "fit target (sets the unpublished pulse with the apex time and u at power-off); launch to rest; flies aft"},
+static const qspec b3[] = {
+    /* the 2009 validation hop (its 289 hops and 237 m are B4 hop 1's) */
+    {"max altitude (measured)", "m", 0.77, FLD(max_altitude_m), 0.10, 1, 0,
+     "fit target; over the hop"},
+    {"distance (paper's sim)", "m", 1.57, FLD(distance_m), 0.20, 1, 0,
+     "fit target (sets the unpublished pulse with the apex time and u at power-off); launch to "
+     "rest; flies aft"},
     {"distance (measured)", "m", 1.73, FLD(distance_m), 0.20, 1, 0, "launch to rest"},
-    {"max pitch in flight (paper's sim)", "deg", 14.5, FLD(max_pitch_deg), 0.30, 1, 0, "power-on to touchdown"},
-    {"max pitch in flight (measured)", "deg", 8.5, FLD(max_pitch_deg), 0.30, 1, 1, "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim"},
-    {"min body u while powered (sim)", "m/s", -1.66, FLD(min_body_u_powered_mps), 0.30, 1, 0, "fit target; power-on to power-off (B3: falls almost linearly while powered)"},
-    {"min body u while powered (measured)", "m/s", -1.6, FLD(min_body_u_powered_mps), 0.30, 1, 0, "power-on to power-off"},
-    {"time of max altitude after power-on (measured)", "s", 1.6, SINCE_ON(t_max_altitude_s), 0.20, 1, 0, "fit target"},
-    {"climb-rate plateau while powered", "m/s", 0.9, FLD(max_climb_rate_powered_mps), 0.15, 1, 0, "fit target; power-on to power-off"},
+    {"max pitch in flight (paper's sim)", "deg", 14.5, FLD(max_pitch_deg), 0.30, 1, 0,
+     "power-on to touchdown"},
+    {"max pitch in flight (measured)", "deg", 8.5, FLD(max_pitch_deg), 0.30, 1, 1,
+     "tension: sim 14.5 vs measured 8.5 deg; the model follows the paper's sim"},
+    {"min body u while powered (sim)", "m/s", -1.66, FLD(min_body_u_powered_mps), 0.30, 1, 0,
+     "fit target; power-on to power-off (B3: falls almost linearly while powered)"},
+    {"min body u while powered (measured)", "m/s", -1.6, FLD(min_body_u_powered_mps), 0.30, 1, 0,
+     "power-on to power-off"},
+    {"time of max altitude after power-on (measured)", "s", 1.6, SINCE_ON(t_max_altitude_s), 0.20,
+     1, 0, "fit target"},
+    {"climb-rate plateau while powered", "m/s", 0.9, FLD(max_climb_rate_powered_mps), 0.15, 1, 0,
+     "fit target; power-on to power-off"},
     {"peak thrust", "N", 1.17, FLD(peak_thrust_N), 0.15, 1, 0, "fit target, in ground effect"},
     {"time of peak thrust after power-on", "s", 0.26, SINCE_ON(t_peak_thrust_s), 0.05, 0, 0, ""},
     {"peak power", "W", 22.2, FLD(peak_power_W), 0.15, 1, 0, "fit target (power law)"},
@@ -225,15 +251,19 @@ static void add_sequence(rc_calib_table *t, const rc_summary *q)
         const rc_hop_summary *hs = i < nh ? &q->hop[i] : NULL;
         double nan = NAN;
         snprintf(name, sizeof name, "hop %d max altitude", i + 1);
-        ADD(t, cs, name, "m", alt[i], hs ? hs->max_altitude_m : nan, 0.10, 1, 0, "fitted by this hop's rotor speed");
+        ADD(t, cs, name, "m", alt[i], hs ? hs->max_altitude_m : nan, 0.10, 1, 0,
+            "fitted by this hop's rotor speed");
         snprintf(name, sizeof name, "hop %d distance", i + 1);
-        ADD(t, cs, name, "m", dist[i], hs ? hs->distance_m : nan, 0.20, 1, 1, "B4: trend checks only");
+        ADD(t, cs, name, "m", dist[i], hs ? hs->distance_m : nan, 0.20, 1, 1,
+            "B4: trend checks only");
         snprintf(name, sizeof name, "hop %d hops per battery", i + 1);
         ADD(t, cs, name, "-", hops[i], hs ? hs->hops_per_battery : nan, 0.15, 1, 0,
-            i == 0 ? "fit target (current law); B3's 289 hops are this hop's" : "fit target (current law)");
+            i == 0 ? "fit target (current law); B3's 289 hops are this hop's"
+                   : "fit target (current law)");
         snprintf(name, sizeof name, "hop %d total range", i + 1);
         ADD(t, cs, name, "m", tr[i], hs ? hs->total_range_m : nan, 0.15, 1, 1,
-            i == 0 ? "hops x distance; B3's 237 m are this hop's; B4 distances: trend checks only" : "hops x distance; B4 distances: trend checks only");
+            i == 0 ? "hops x distance; B3's 237 m are this hop's; B4 distances: trend checks only"
+                   : "hops x distance; B4 distances: trend checks only");
         if (hs && i > 0) {
             if (!(hs->max_altitude_m > q->hop[i - 1].max_altitude_m))
                 up_alt = 0;
@@ -249,7 +279,8 @@ static void add_sequence(rc_calib_table *t, const rc_summary *q)
     ADD(t, cs, "distance rises hop to hop", "1=yes", 1, up_dist, 0, 0, 0, "B4 trend");
     ADD(t, cs, "hops per battery fall hop to hop", "1=yes", 1, down_hops, 0, 0, 0, "B4 trend");
     ADD(t, cs, "mean |yaw| per hop", "deg", 1.32, nh ? yaw / nh : NAN, 0.5, 1, 1,
-        "B4: trend checks only; no rotor torque in the model (docs/spec.md 5.5); the yaw comes from the landing");
+        "B4: trend checks only; no rotor torque in the model (docs/spec.md 5.5); the yaw comes "
+        "from the landing");
 }
 
 /* Case i's scene from scene_dir, with key scaled by factor (see validate_scaled). */
@@ -302,7 +333,8 @@ static int validate_scaled(const char *scene_dir, const char *assets_dir, const 
         static const struct {
             const qspec *q;
             size_t n;
-        } rows[3] = {{b1, sizeof b1 / sizeof b1[0]}, {b2, sizeof b2 / sizeof b2[0]},
+        } rows[3] = {{b1, sizeof b1 / sizeof b1[0]},
+                     {b2, sizeof b2 / sizeof b2[0]},
                      {b3, sizeof b3 / sizeof b3[0]}};
         for (int i = 0; i < 3; i++) {
             rc_hist_hop h;

@@ -16,8 +16,7 @@ static int put_file(const char *path, const char *text, rc_error *err)
     return 0;
 }
 
-int rc_calib_write(const char *path, const rc_calib_params *p, const char *residuals,
-                   rc_error *err)
+int rc_calib_write(const char *path, const rc_calib_params *p, const char *residuals, rc_error *err)
 {
     size_t cap = 16384 + (residuals ? 2 * strlen(residuals) : 0);
     char *b = malloc(cap);
@@ -51,7 +50,8 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
         "  # level during the pulse).  Objective %.4g.\n"
         "  current_coeff_A: %.6g           # k_I at 1000 r/min\n"
         "  current_exp: %-23.6g# n_I\n"
-        "  current_ge_gain: %-19.6g# a_I: I = k_I (W/1000)^n_I (1 + a_I g(h)), g the thrust's shape\n"
+        "  current_ge_gain: %-19.6g# a_I: I = k_I (W/1000)^n_I (1 + a_I g(h)), g the thrust's "
+        "shape\n"
         "  pulse_definition: %s           # docs/calibration.md: the published numbers favour it\n"
         "  ge_model: %s                    # ground-effect form (docs/calibration.md)\n"
         "aero:\n"
@@ -73,12 +73,15 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
         "  kxx_cm2: %.6g          # own inertia per gram (negative solutions clamped to 0)\n"
         "  kyy_cm2: %.6g\n"
         "  kzz_cm2: %.6g\n",
-        p->dt_fit_s, p->evals_dyn, p->f_dyn, p->kT, p->ge_a, p->ge_b, p->f_pow, p->kP, p->nP,
-        p->aP, p->ge_b, p->f_cur, p->kI, p->nI, p->aI, p->pulse_definition, p->ge_model, p->aero_state_source, m->mass_g, m->cg_sl_cm,
-        m->cg_wl_cm, m->ixx, m->iyy, m->izz, m->ixz, m->battery_sl_cm, m->battery_wl_cm, m->kxx,
-        m->kyy, m->kzz);
+        p->dt_fit_s, p->evals_dyn, p->f_dyn, p->kT, p->ge_a, p->ge_b, p->f_pow, p->kP, p->nP, p->aP,
+        p->ge_b, p->f_cur, p->kI, p->nI, p->aI, p->pulse_definition, p->ge_model,
+        p->aero_state_source, m->mass_g, m->cg_sl_cm, m->cg_wl_cm, m->ixx, m->iyy, m->izz, m->ixz,
+        m->battery_sl_cm, m->battery_wl_cm, m->kxx, m->kyy, m->kzz);
     if (residuals && n < cap) {
-        n += (size_t)snprintf(b + n, cap - n, "# Residuals of the fit (at the fit step; `rotochute validate` gives the full table at\n# the scenes' step): case, quantity, published, fitted, error.\n");
+        n += (size_t)snprintf(
+            b + n, cap - n,
+            "# Residuals of the fit (at the fit step; `rotochute validate` gives the full table "
+            "at\n# the scenes' step): case, quantity, published, fitted, error.\n");
         for (const char *s = residuals; *s && n + 4 < cap;) {
             const char *e = strchr(s, '\n');
             size_t len = e ? (size_t)(e - s) : strlen(s);
@@ -112,15 +115,16 @@ int rc_calib_write(const char *path, const rc_calib_params *p, const char *resid
     }
     if (!rc) {
         char f[4200];
-        int k = snprintf(b, cap,
-                         "# The 2009 hop sequence (docs/data.md B4): rotor speeds not published.\n"
-                         "# Written by `rotochute calibrate`: each speed found by Brent's method so\n"
-                         "# that the hop's max altitude is 1.07, 1.83, 2.55, 3.11 m, with the\n"
-                         "# validation hop's pulse width (%.6g s).\n"
-                         "include: %s\n"
-                         "rotor:\n"
-                         "  pulses: [",
-                         pulse, base);
+        int k =
+            snprintf(b, cap,
+                     "# The 2009 hop sequence (docs/data.md B4): rotor speeds not published.\n"
+                     "# Written by `rotochute calibrate`: each speed found by Brent's method so\n"
+                     "# that the hop's max altitude is 1.07, 1.83, 2.55, 3.11 m, with the\n"
+                     "# validation hop's pulse width (%.6g s).\n"
+                     "include: %s\n"
+                     "rotor:\n"
+                     "  pulses: [",
+                     pulse, base);
         for (int i = 0; i < RC_CALIB_NSEQ; i++)
             k += snprintf(b + k, cap - (size_t)k, "%s[%.1f, %.6g]", i ? ", " : "", p->seq_rpm[i],
                           pulse);

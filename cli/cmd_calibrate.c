@@ -11,17 +11,18 @@
 
 static void usage(FILE *f)
 {
-    fprintf(f,
-            "usage: rotochute calibrate [--out FILE] [--scenes DIR] [--quick] [--dt S]\n"
-            "                           [--pulse-definition profile|powered] [--ge-model exp|capped]\n"
-            "                           [--aero-state power|rotor] [--quiet]\n"
-            "Fits the rotor thrust, power and current curves, the base vehicle and the 2009\n"
-            "validation hop's power-off time to docs/data.md section B from a fixed start\n"
-            "(deterministic), prints the residuals and writes FILE (default\n"
-            "scenes/params/fitted.yaml) plus jgcd2009.yaml and jgcd2009_sequence.yaml next to\n"
-            "it (temporary name, then rename).  --scenes: where system1.yaml, system2.yaml and\n"
-            "jgcd_validation.yaml are (default: scenes).  --quick: few evaluations (smoke test).\n"
-            "--dt: integration step inside the fit (default: the engine's, 0.002 s).\n");
+    fprintf(
+        f,
+        "usage: rotochute calibrate [--out FILE] [--scenes DIR] [--quick] [--dt S]\n"
+        "                           [--pulse-definition profile|powered] [--ge-model exp|capped]\n"
+        "                           [--aero-state power|rotor] [--quiet]\n"
+        "Fits the rotor thrust, power and current curves, the base vehicle and the 2009\n"
+        "validation hop's power-off time to docs/data.md section B from a fixed start\n"
+        "(deterministic), prints the residuals and writes FILE (default\n"
+        "scenes/params/fitted.yaml) plus jgcd2009.yaml and jgcd2009_sequence.yaml next to\n"
+        "it (temporary name, then rename).  --scenes: where system1.yaml, system2.yaml and\n"
+        "jgcd_validation.yaml are (default: scenes).  --quick: few evaluations (smoke test).\n"
+        "--dt: integration step inside the fit (default: the engine's, 0.002 s).\n");
 }
 
 int cmd_calibrate(int argc, char **argv)

@@ -34,34 +34,51 @@ static int bad(const char *msg, const char *arg)
 }
 
 enum {
-    O_CAMERA = 256, O_SIZE, O_FPS, O_SPEED, O_TIME, O_PREVIEW, O_POSTER, O_FRAMES, O_FRAME_TIMES, O_SHEET, O_CRF,
-    O_PRESET, O_THREADS, O_BFRAMES, O_JOBS, O_MSAA, O_AA, O_SHADOW, O_NOHUD, O_QUIET
+    O_CAMERA = 256,
+    O_SIZE,
+    O_FPS,
+    O_SPEED,
+    O_TIME,
+    O_PREVIEW,
+    O_POSTER,
+    O_FRAMES,
+    O_FRAME_TIMES,
+    O_SHEET,
+    O_CRF,
+    O_PRESET,
+    O_THREADS,
+    O_BFRAMES,
+    O_JOBS,
+    O_MSAA,
+    O_AA,
+    O_SHADOW,
+    O_NOHUD,
+    O_QUIET
 };
 
-static const struct option longopts[] = {
-    {"help", no_argument, NULL, 'h'},
-    {"out", required_argument, NULL, 'o'},
-    {"camera", required_argument, NULL, O_CAMERA},
-    {"size", required_argument, NULL, O_SIZE},
-    {"fps", required_argument, NULL, O_FPS},
-    {"speed", required_argument, NULL, O_SPEED},
-    {"time", required_argument, NULL, O_TIME},
-    {"preview", required_argument, NULL, O_PREVIEW},
-    {"poster", required_argument, NULL, O_POSTER},
-    {"frames", required_argument, NULL, O_FRAMES},
-    {"frame-times", required_argument, NULL, O_FRAME_TIMES},
-    {"contact-sheet", required_argument, NULL, O_SHEET},
-    {"crf", required_argument, NULL, O_CRF},
-    {"preset", required_argument, NULL, O_PRESET},
-    {"threads", required_argument, NULL, O_THREADS},
-    {"bframes", required_argument, NULL, O_BFRAMES},
-    {"jobs", required_argument, NULL, O_JOBS},
-    {"msaa", required_argument, NULL, O_MSAA},
-    {"aa", required_argument, NULL, O_AA},
-    {"shadow-size", required_argument, NULL, O_SHADOW},
-    {"no-hud", no_argument, NULL, O_NOHUD},
-    {"quiet", no_argument, NULL, O_QUIET},
-    {NULL, 0, NULL, 0}};
+static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                         {"out", required_argument, NULL, 'o'},
+                                         {"camera", required_argument, NULL, O_CAMERA},
+                                         {"size", required_argument, NULL, O_SIZE},
+                                         {"fps", required_argument, NULL, O_FPS},
+                                         {"speed", required_argument, NULL, O_SPEED},
+                                         {"time", required_argument, NULL, O_TIME},
+                                         {"preview", required_argument, NULL, O_PREVIEW},
+                                         {"poster", required_argument, NULL, O_POSTER},
+                                         {"frames", required_argument, NULL, O_FRAMES},
+                                         {"frame-times", required_argument, NULL, O_FRAME_TIMES},
+                                         {"contact-sheet", required_argument, NULL, O_SHEET},
+                                         {"crf", required_argument, NULL, O_CRF},
+                                         {"preset", required_argument, NULL, O_PRESET},
+                                         {"threads", required_argument, NULL, O_THREADS},
+                                         {"bframes", required_argument, NULL, O_BFRAMES},
+                                         {"jobs", required_argument, NULL, O_JOBS},
+                                         {"msaa", required_argument, NULL, O_MSAA},
+                                         {"aa", required_argument, NULL, O_AA},
+                                         {"shadow-size", required_argument, NULL, O_SHADOW},
+                                         {"no-hud", no_argument, NULL, O_NOHUD},
+                                         {"quiet", no_argument, NULL, O_QUIET},
+                                         {NULL, 0, NULL, 0}};
 
 static int size_option(const char *v, rc_render_opts *o)
 {
@@ -94,7 +111,7 @@ static int file_option(const char *v, const char *suffix, const char *what, cons
 
 static int preset_option(const char *v, rc_render_opts *o)
 {
-    static const char *const presets[] = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+    static const char *const presets[] = {"ultrafast", "superfast", "veryfast", "faster",  "fast",
                                           "medium",    "slow",      "slower",   "veryslow"};
     int ok = 0;
     for (size_t k = 0; k < sizeof presets / sizeof presets[0]; k++)
@@ -143,7 +160,9 @@ static int render_option(int c, const char *v, rc_render_opts *o, double *times)
         return opt_int("render", "--fps", v, 1, 240, &o->fps) != 0 ? 2 : 0;
     case O_SPEED:
         o->time_auto = 0; /* a constant factor */
-        return opt_double("render", "--speed", v, 1e-6, 1000, "a playback speed", &o->speed) != 0 ? 2 : 0;
+        return opt_double("render", "--speed", v, 1e-6, 1000, "a playback speed", &o->speed) != 0
+                   ? 2
+                   : 0;
     case O_TIME:
         if (strcmp(v, "auto") && strcmp(v, "constant"))
             return bad("unknown --time (auto, constant)", v);
@@ -157,8 +176,8 @@ static int render_option(int c, const char *v, rc_render_opts *o, double *times)
         o->frames_dir = v;
         return 0;
     case O_FRAME_TIMES:
-        if (opt_doubles("render", "--frame-times", v, -RC_SNAP_MAX_TIME_S, RC_SNAP_MAX_TIME_S, times, MAX_TIMES,
-                        &n) != 0)
+        if (opt_doubles("render", "--frame-times", v, -RC_SNAP_MAX_TIME_S, RC_SNAP_MAX_TIME_S,
+                        times, MAX_TIMES, &n) != 0)
             return 2;
         o->frame_times = times;
         o->n_frame_times = n;

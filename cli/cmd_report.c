@@ -249,7 +249,8 @@ static void ensure_keyframes(const report_args *a, const char *dir, const char *
         return;
     pjoin(sheet, sizeof sheet, kd, "contact_sheet.png");
     int obstacles = run_has_obstacles(dir);
-    fprintf(stderr, "rotochute report: rendering key frames: rotochute render %s --contact-sheet %s%s\n",
+    fprintf(stderr,
+            "rotochute report: rendering key frames: rotochute render %s --contact-sheet %s%s\n",
             snaps, sheet, obstacles ? " --camera side" : "");
     /* what `rotochute render SNAPS --contact-sheet SHEET [--camera side]` does */
     rc_render_opts o;
@@ -259,7 +260,8 @@ static void ensure_keyframes(const report_args *a, const char *dir, const char *
     o.contact_sheet = sheet;
     o.assets_dir = a->assets;
     char err[1024] = "";
-    if ((obstacles && rc_render_parse_cameras("side", &o) != 0) || rc_render(snaps, &o, err, sizeof err) != 0)
+    if ((obstacles && rc_render_parse_cameras("side", &o) != 0) ||
+        rc_render(snaps, &o, err, sizeof err) != 0)
         fprintf(stderr, "rotochute report: key frames not rendered (%s); the report notes it\n",
                 err[0] ? err : "failed");
 }
@@ -301,16 +303,33 @@ static void build_and_machine(char *build, size_t bcap, char *machine, size_t mc
         pfmt(machine, mcap, "unknown machine");
 }
 
-enum { O_OUT = 256, O_FIGURES, O_FORMATS, O_WORK, O_DATA, O_SET, O_JOBS, O_RERUN, O_NOKEY, O_PARTIAL, O_NORENDER };
+enum {
+    O_OUT = 256,
+    O_FIGURES,
+    O_FORMATS,
+    O_WORK,
+    O_DATA,
+    O_SET,
+    O_JOBS,
+    O_RERUN,
+    O_NOKEY,
+    O_PARTIAL,
+    O_NORENDER
+};
 
-static const struct option longopts[] = {
-    {"help", no_argument, NULL, 'h'},              {"out", required_argument, NULL, O_OUT},
-    {"figures", required_argument, NULL, O_FIGURES}, {"formats", required_argument, NULL, O_FORMATS},
-    {"work", required_argument, NULL, O_WORK},     {"data", required_argument, NULL, O_DATA},
-    {"set", required_argument, NULL, O_SET},       {"rerun", no_argument, NULL, O_RERUN},
-    {"no-render", no_argument, NULL, O_NORENDER},  {"no-keyframes", no_argument, NULL, O_NOKEY},
-    {"jobs", required_argument, NULL, O_JOBS},     {"partial", no_argument, NULL, O_PARTIAL},
-    {NULL, 0, NULL, 0}};
+static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                         {"out", required_argument, NULL, O_OUT},
+                                         {"figures", required_argument, NULL, O_FIGURES},
+                                         {"formats", required_argument, NULL, O_FORMATS},
+                                         {"work", required_argument, NULL, O_WORK},
+                                         {"data", required_argument, NULL, O_DATA},
+                                         {"set", required_argument, NULL, O_SET},
+                                         {"rerun", no_argument, NULL, O_RERUN},
+                                         {"no-render", no_argument, NULL, O_NORENDER},
+                                         {"no-keyframes", no_argument, NULL, O_NOKEY},
+                                         {"jobs", required_argument, NULL, O_JOBS},
+                                         {"partial", no_argument, NULL, O_PARTIAL},
+                                         {NULL, 0, NULL, 0}};
 
 /* One option into a: 0, -1 after --help, or 2 (bad, one line printed). */
 static int report_option(int c, const char *v, report_args *a)
@@ -376,7 +395,8 @@ static int parse_args(int argc, char **argv, report_args *a)
     }
     for (int i = state; i < argc; i++) {
         if (a->ninputs >= 64) {
-            fprintf(stderr, "rotochute report: '%s': more than 64 inputs; expected at most 64\n", argv[i]);
+            fprintf(stderr, "rotochute report: '%s': more than 64 inputs; expected at most 64\n",
+                    argv[i]);
             return 2;
         }
         a->inputs[a->ninputs++] = argv[i];
@@ -486,7 +506,7 @@ static int ensure_study(const report_args *a, const char *data, const char *pref
     if (!find_study(data, prefix, name, sizeof name)) {
         size_t used = strlen(notes);
         pfmt(notes + used, ncap - used,
-                 "No study file scenes/studies/%s*.yaml: its figures are skipped.\n", prefix);
+             "No study file scenes/studies/%s*.yaml: its figures are skipped.\n", prefix);
         return 0;
     }
     pfmt(outdir, ocap, "%s/studies/%s", a->work, name);
@@ -500,8 +520,10 @@ static int ensure_study(const report_args *a, const char *data, const char *pref
             results, study, outdir, jobs);
     int rc = sweep_study(study, outdir, jobs, a->assets);
     if (rc != 0 || !is_file(results)) {
-        fprintf(stderr, "rotochute report: %s: missing and the sweep failed (status %d); run "
-                        "`rotochute sweep %s --out %s` and retry\n", results, rc, study, outdir);
+        fprintf(stderr,
+                "rotochute report: %s: missing and the sweep failed (status %d); run "
+                "`rotochute sweep %s --out %s` and retry\n",
+                results, rc, study, outdir);
         if (a->partial) {
             size_t used = strlen(notes);
             pfmt(notes + used, ncap - used, "%s: missing (sweep failed): skipped.\n", results);
@@ -533,8 +555,10 @@ static int find_data(const report_args *a, char *out, size_t cap, int quiet)
     if (a->data) {
         if (has_scenes(a->data))
             return pcopy(out, cap, a->data);
-        fprintf(stderr, "rotochute report: --data %s: no scenes/system1.yaml there; expected the "
-                        "folder holding the bundled scenes/\n", a->data);
+        fprintf(stderr,
+                "rotochute report: --data %s: no scenes/system1.yaml there; expected the "
+                "folder holding the bundled scenes/\n",
+                a->data);
         return -1;
     }
     const char *env = getenv("ROTOCHUTE_DATA");
@@ -569,11 +593,13 @@ static int find_data(const report_args *a, char *out, size_t cap, int quiet)
             return pcopy(out, cap, real);
         }
         if (used + strlen(cand[k]) + 4 < sizeof tried)
-            used += (size_t)pfmt(tried + used, sizeof tried - used, "%s%s", used ? ", " : "", cand[k]);
+            used +=
+                (size_t)pfmt(tried + used, sizeof tried - used, "%s%s", used ? ", " : "", cand[k]);
     }
     if (!quiet)
-        fprintf(stderr, "rotochute report: paper: cannot find the bundled scenes "
-                        "(scenes/system1.yaml) in %s; pass --data DIR, the folder holding scenes/\n",
+        fprintf(stderr,
+                "rotochute report: paper: cannot find the bundled scenes "
+                "(scenes/system1.yaml) in %s; pass --data DIR, the folder holding scenes/\n",
                 tried);
     return -1;
 }
@@ -582,7 +608,8 @@ static int find_data(const report_args *a, char *out, size_t cap, int quiet)
  * when the caller gave none (the built-in folder otherwise). */
 static void data_assets(report_args *pa, const char *data, char *assets, size_t cap)
 {
-    if (!pa->assets && pjoin(assets, cap, data, "assets") == 0 && strcmp(data, ".") && is_dir(assets)) {
+    if (!pa->assets && pjoin(assets, cap, data, "assets") == 0 && strcmp(data, ".") &&
+        is_dir(assets)) {
         char probe[PATHMAX];
         if (pjoin(probe, sizeof probe, assets, "hull_contact.csv") == 0 && is_file(probe))
             pa->assets = assets;
@@ -591,7 +618,8 @@ static void data_assets(report_args *pa, const char *data, char *assets, size_t 
 
 /* WORK/validation/validation.csv, from `rotochute validate` through the
  * calibration library when it is not there yet: 0 when the file exists. */
-static int ensure_validation(const report_args *a, const char *data, char *vcsv, size_t cap, int *rc)
+static int ensure_validation(const report_args *a, const char *data, char *vcsv, size_t cap,
+                             int *rc)
 {
     char vdir[PATHMAX];
     pfmt(vdir, sizeof vdir, "%s/validation", a->work);
@@ -601,12 +629,15 @@ static int ensure_validation(const report_args *a, const char *data, char *vcsv,
         return 0;
     char sdir[PATHMAX];
     pfmt(sdir, sizeof sdir, "%s/scenes", data);
-    fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir, sdir);
+    fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir,
+            sdir);
     *rc = validate_into(sdir, a->assets, vdir, vcsv);
     if (is_file(vcsv))
         return 0;
-    fprintf(stderr, "rotochute report: %s: missing and `rotochute validate --out %s` failed (status "
-                    "%d); run it and retry\n", vcsv, vdir, *rc);
+    fprintf(stderr,
+            "rotochute report: %s: missing and `rotochute validate --out %s` failed (status "
+            "%d); run it and retry\n",
+            vcsv, vdir, *rc);
     return -1;
 }
 
@@ -626,7 +657,7 @@ static int paper_mode(const report_args *args, const rp_options *base)
     }
     char assets[PATHMAX];
     data_assets(&pa, data, assets, sizeof assets);
-    static const char *const scene_names[6] = {"system1", "system2", "jgcd_validation",
+    static const char *const scene_names[6] = {"system1",      "system2",        "jgcd_validation",
                                                "hop_sequence", "shaping_around", "shaping_over"};
     char dirs[6][PATHMAX];
     const char *dirp[6] = {0};
@@ -650,11 +681,11 @@ static int paper_mode(const report_args *args, const rp_options *base)
     char res[6][PATHMAX], outd[6][PATHMAX];
     /* the papers' studies by name: scenes/studies also holds variants of them
      * (c2_uncertainty, c5_breakeven_kt98, ...) that sort before some */
-    static const char *const prefixes[6] = {"c2_battery_im", "c3_mass", "c4_pulse", "c5_wind",
-                                            "c7_altitude", "c2_uncertainty"};
+    static const char *const prefixes[6] = {"c2_battery_im", "c3_mass",     "c4_pulse",
+                                            "c5_wind",       "c7_altitude", "c2_uncertainty"};
     for (int k = 0; k < 6; k++) {
-        int rc = ensure_study(a, data, prefixes[k], res[k], sizeof res[k], outd[k], sizeof outd[k], notes,
-                              sizeof notes);
+        int rc = ensure_study(a, data, prefixes[k], res[k], sizeof res[k], outd[k], sizeof outd[k],
+                              notes, sizeof notes);
         if (rc)
             return rc;
     }
@@ -663,8 +694,10 @@ static int paper_mode(const report_args *args, const rp_options *base)
         pjoin(ell, sizeof ell, outd[3], "ellipses.csv");
         pjoin(be, sizeof be, outd[3], "breakeven.csv");
         if (!is_file(ell)) {
-            fprintf(stderr, "rotochute report: %s: missing (the C5 sweep writes it); run "
-                            "`rotochute sweep` on the C5 study again\n", ell);
+            fprintf(stderr,
+                    "rotochute report: %s: missing (the C5 sweep writes it); run "
+                    "`rotochute sweep` on the C5 study again\n",
+                    ell);
             if (!a->partial)
                 return 2;
             ell[0] = '\0';
@@ -771,8 +804,10 @@ static int clobbers(const report_args *a, const char *input, int is_dir)
         else
             pfmt(f, sizeof f, "%s", input);
         if (rc_same_file(a->out, f)) {
-            fprintf(stderr, "rotochute report: --out %s would overwrite the input %s; expected "
-                            "another name\n", a->out, f);
+            fprintf(stderr,
+                    "rotochute report: --out %s would overwrite the input %s; expected "
+                    "another name\n",
+                    a->out, f);
             return 1;
         }
     }
@@ -802,8 +837,10 @@ static int scenes_mode(const report_args *a, rp_options *opt)
             }
         } else if (is_dir(a->inputs[i])) {
             /* docs/formats.md: summary.json, written last, marks a complete run folder */
-            fprintf(stderr, "rotochute report: %s: no summary.json, so not a complete run folder "
-                            "(its run failed or was stopped); run the scene again\n", a->inputs[i]);
+            fprintf(stderr,
+                    "rotochute report: %s: no summary.json, so not a complete run folder "
+                    "(its run failed or was stopped); run the scene again\n",
+                    a->inputs[i]);
             return 2;
         } else if (is_file(a->inputs[i])) {
             rc = run_scene(a, a->inputs[i], dirs[i], sizeof dirs[i]);
@@ -813,8 +850,10 @@ static int scenes_mode(const report_args *a, rp_options *opt)
                 return 2;
             pfmt(kdirs[i], sizeof kdirs[i], "%s/keyframes", dirs[i]);
         } else {
-            fprintf(stderr, "rotochute report: %s: neither a scene file nor a run directory "
-                            "with summary.json\n", a->inputs[i]);
+            fprintf(stderr,
+                    "rotochute report: %s: neither a scene file nor a run directory "
+                    "with summary.json\n",
+                    a->inputs[i]);
             return 2;
         }
         ensure_keyframes(a, dirs[i], kdirs[i]);

@@ -15,12 +15,13 @@ char *rc_schema_markdown(void);
 
 static void usage(FILE *fp)
 {
-    fprintf(fp,
-            "usage: rotochute run SCENE.yaml [--set KEY=VALUE]... [--out DIR] [--no-history]\n"
-            "                     [--no-snapshots] [--snapshot-hz HZ] [--video FILE [RENDER OPTIONS]]\n"
-            "       rotochute run --schema     (print every scene key as a Markdown table)\n"
-            "Writes DIR/summary.json, DIR/history.csv and DIR/snapshots.rcs (default DIR:\n"
-            "out/SCENE-NAME). Exit status: 0 ok, 2 bad input, 3 diverged.\n");
+    fprintf(
+        fp,
+        "usage: rotochute run SCENE.yaml [--set KEY=VALUE]... [--out DIR] [--no-history]\n"
+        "                     [--no-snapshots] [--snapshot-hz HZ] [--video FILE [RENDER OPTIONS]]\n"
+        "       rotochute run --schema     (print every scene key as a Markdown table)\n"
+        "Writes DIR/summary.json, DIR/history.csv and DIR/snapshots.rcs (default DIR:\n"
+        "out/SCENE-NAME). Exit status: 0 ok, 2 bad input, 3 diverged.\n");
 }
 
 /* More --set options than any scene has keys, many times over. */
@@ -28,12 +29,15 @@ static void usage(FILE *fp)
 
 enum { O_SET = 256, O_OUT, O_NOHIST, O_NOSNAP, O_SNAPHZ, O_VIDEO, O_SCHEMA };
 
-static const struct option longopts[] = {
-    {"help", no_argument, NULL, 'h'},             {"schema", no_argument, NULL, O_SCHEMA},
-    {"set", required_argument, NULL, O_SET},      {"out", required_argument, NULL, O_OUT},
-    {"no-history", no_argument, NULL, O_NOHIST},  {"no-snapshots", no_argument, NULL, O_NOSNAP},
-    {"snapshot-hz", required_argument, NULL, O_SNAPHZ}, {"video", required_argument, NULL, O_VIDEO},
-    {NULL, 0, NULL, 0}};
+static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                         {"schema", no_argument, NULL, O_SCHEMA},
+                                         {"set", required_argument, NULL, O_SET},
+                                         {"out", required_argument, NULL, O_OUT},
+                                         {"no-history", no_argument, NULL, O_NOHIST},
+                                         {"no-snapshots", no_argument, NULL, O_NOSNAP},
+                                         {"snapshot-hz", required_argument, NULL, O_SNAPHZ},
+                                         {"video", required_argument, NULL, O_VIDEO},
+                                         {NULL, 0, NULL, 0}};
 
 /* Where --video is: what follows its value are render options, which the
  * run's scan must not see. argc when there is none. */
@@ -115,7 +119,8 @@ int cmd_run(int argc, char **argv)
     if (state < vi)
         scene_path = argv[state];
     if (state + 1 < vi) {
-        fprintf(stderr, "rotochute run: unexpected argument '%s'; expected one SCENE file\n", argv[state + 1]);
+        fprintf(stderr, "rotochute run: unexpected argument '%s'; expected one SCENE file\n",
+                argv[state + 1]);
         return 2;
     }
     if (!scene_path) {
@@ -152,17 +157,21 @@ int cmd_run(int argc, char **argv)
     for (int k = 0; k < 3; k++) {
         char f[1100];
         snprintf(f, sizeof f, "%s/%s", out, names[k]);
-        if (rc_same_file(f, scene_path) || rc_same_file(video, f) || rc_same_file(video, scene_path)) {
-            fprintf(stderr, "rotochute run: %s would overwrite %s; expected another --out or --video\n",
-                    rc_same_file(f, scene_path) ? f : video,
-                    rc_same_file(video, f) ? f : scene_path);
+        if (rc_same_file(f, scene_path) || rc_same_file(video, f) ||
+            rc_same_file(video, scene_path)) {
+            fprintf(
+                stderr, "rotochute run: %s would overwrite %s; expected another --out or --video\n",
+                rc_same_file(f, scene_path) ? f : video, rc_same_file(video, f) ? f : scene_path);
             rc_scene_free(s);
             return 2;
         }
     }
     /* the engine reads no environment: the default hull's folder is given */
-    rc_run_options opt = {.out_dir = out, .write_history = hist, .write_snapshots = snaps,
-                          .snapshot_hz = snap_hz, .assets_dir = getenv("ROTOCHUTE_ASSETS")};
+    rc_run_options opt = {.out_dir = out,
+                          .write_history = hist,
+                          .write_snapshots = snaps,
+                          .snapshot_hz = snap_hz,
+                          .assets_dir = getenv("ROTOCHUTE_ASSETS")};
     /* bad input (a hull file, mass properties) is refused before the folder exists */
     if (rc_run_validate(s, &opt, &err) != RC_OK) {
         fprintf(stderr, "rotochute: %s\n", err.msg);
@@ -190,8 +199,8 @@ int cmd_run(int argc, char **argv)
     fprintf(stderr,
             "%s: %d hop%s; hop 1: max altitude %.3f m, range %.3f m, distance %.3f m, launch pitch "
             "%.2f deg, %.1f hops per battery; %ld steps in %.1f ms -> %s/\n",
-            rc_scene_name(s), sum.n_hops, sum.n_hops == 1 ? "" : "s", h->max_altitude_m,
-            h->range_m, h->distance_m, h->launch_pitch_deg, h->hops_per_battery, sum.steps,
+            rc_scene_name(s), sum.n_hops, sum.n_hops == 1 ? "" : "s", h->max_altitude_m, h->range_m,
+            h->distance_m, h->launch_pitch_deg, h->hops_per_battery, sum.steps,
             sum.wall_time_s * 1e3, out);
     rc_scene_free(s);
     if (video) {

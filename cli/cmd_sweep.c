@@ -13,9 +13,11 @@
 
 static void usage(FILE *f)
 {
-    fputs("usage: rotochute sweep STUDY.yaml [--jobs N] [--out DIR] [--no-cache] [--quiet] [--progress lines]\n"
+    fputs("usage: rotochute sweep STUDY.yaml [--jobs N] [--out DIR] [--no-cache] [--quiet] "
+          "[--progress lines]\n"
           "                       [--dry-run] [--max-new N] [--no-shared-settle]\n"
-          "       rotochute sweep --shape around|over [--base SCENE] [--out SCENE.yaml] [--evals N] [--jobs N]\n"
+          "       rotochute sweep --shape around|over [--base SCENE] [--out SCENE.yaml] [--evals "
+          "N] [--jobs N]\n"
           "Runs every case of a study (scenes/studies/*.yaml) into DIR/results.csv (default\n"
           "out/studies/NAME), reusing DIR/cache; identical bytes for any --jobs and under mpirun.\n"
           "--shape searches rotor-speed and IM histories that take the vehicle around / over the\n"
@@ -23,16 +25,32 @@ static void usage(FILE *f)
           f);
 }
 
-enum { O_OUT = 256, O_DRY, O_NOCACHE, O_NOSHARE, O_QUIET, O_PROGRESS, O_MAXNEW, O_SHAPE, O_BASE, O_EVALS };
+enum {
+    O_OUT = 256,
+    O_DRY,
+    O_NOCACHE,
+    O_NOSHARE,
+    O_QUIET,
+    O_PROGRESS,
+    O_MAXNEW,
+    O_SHAPE,
+    O_BASE,
+    O_EVALS
+};
 
-static const struct option longopts[] = {
-    {"help", no_argument, NULL, 'h'},           {"jobs", required_argument, NULL, 'j'},
-    {"out", required_argument, NULL, O_OUT},    {"dry-run", no_argument, NULL, O_DRY},
-    {"no-cache", no_argument, NULL, O_NOCACHE}, {"no-shared-settle", no_argument, NULL, O_NOSHARE},
-    {"quiet", no_argument, NULL, O_QUIET},      {"progress", required_argument, NULL, O_PROGRESS},
-    {"max-new", required_argument, NULL, O_MAXNEW}, {"shape", required_argument, NULL, O_SHAPE},
-    {"base", required_argument, NULL, O_BASE},  {"evals", required_argument, NULL, O_EVALS},
-    {NULL, 0, NULL, 0}};
+static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                         {"jobs", required_argument, NULL, 'j'},
+                                         {"out", required_argument, NULL, O_OUT},
+                                         {"dry-run", no_argument, NULL, O_DRY},
+                                         {"no-cache", no_argument, NULL, O_NOCACHE},
+                                         {"no-shared-settle", no_argument, NULL, O_NOSHARE},
+                                         {"quiet", no_argument, NULL, O_QUIET},
+                                         {"progress", required_argument, NULL, O_PROGRESS},
+                                         {"max-new", required_argument, NULL, O_MAXNEW},
+                                         {"shape", required_argument, NULL, O_SHAPE},
+                                         {"base", required_argument, NULL, O_BASE},
+                                         {"evals", required_argument, NULL, O_EVALS},
+                                         {NULL, 0, NULL, 0}};
 
 int cmd_sweep(int argc, char **argv)
 {
@@ -136,7 +154,8 @@ int cmd_sweep(int argc, char **argv)
     opt.max_new = max_new;
     opt.progress = progress;
     opt.assets_dir = getenv("ROTOCHUTE_ASSETS");
-    opt.mpi = getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") || getenv("PMIX_RANK"); /* under mpirun */
+    opt.mpi = getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE") ||
+              getenv("PMIX_RANK"); /* under mpirun */
     int rc = rc_sweep_run(st, &opt, &err);
     if (rc != RC_OK)
         fprintf(stderr, "rotochute sweep: %s\n", err.msg);

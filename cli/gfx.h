@@ -10,9 +10,9 @@
 #ifndef RC_CLI_GFX_H
 #define RC_CLI_GFX_H
 
-#define RC_GFX_COMMANDS(X)                                                              \
-    X(render, "render a snapshot stream to MP4 / PNG frames")                           \
-    X(report, "build the design-review PDF")                                             \
+#define RC_GFX_COMMANDS(X)                                    \
+    X(render, "render a snapshot stream to MP4 / PNG frames") \
+    X(report, "build the design-review PDF")                  \
     X(regress, "compare the contact scenes with their goldens (numbers and images)")
 
 /* The module's file name, looked for next to the executable (/proc/self/exe)

@@ -82,8 +82,8 @@ void *cli_gfx_open(const char *who)
             "rotochute %s: needs the graphics module %s, which could not be loaded: %s (%s); "
             "%s (%s). Build it (cmake --build BUILD --target rotochute-gfx) next to the "
             "rotochute executable, or install both\n",
-            who, RC_GFX_MODULE, tried[0], dir[0] ? why[0] : "executable's folder unknown",
-            tried[1], why[1]);
+            who, RC_GFX_MODULE, tried[0], dir[0] ? why[0] : "executable's folder unknown", tried[1],
+            why[1]);
     return NULL;
 }
 
@@ -94,8 +94,10 @@ static void *gfx_symbol(const char *who, const char *sym)
         return NULL;
     void *f = dlsym(h, sym);
     if (!f)
-        fprintf(stderr, "rotochute %s: the graphics module %s has no %s (a module from another "
-                        "build?): %s\n", who, RC_GFX_MODULE, sym, dlerror());
+        fprintf(stderr,
+                "rotochute %s: the graphics module %s has no %s (a module from another "
+                "build?): %s\n",
+                who, RC_GFX_MODULE, sym, dlerror());
     return f;
 }
 

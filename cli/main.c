@@ -17,7 +17,7 @@ static const struct {
 #define GFX_ENTRY(name, help) {#name, NULL, help},
     RC_GFX_COMMANDS(GFX_ENTRY)
 #undef GFX_ENTRY
-    {"sweep", cmd_sweep, "run a study file over its swept parameters"},
+        {"sweep", cmd_sweep, "run a study file over its swept parameters"},
     {"validate", cmd_validate, "compare the model with the published numbers"},
     {"calibrate", cmd_calibrate, "fit the rotor, power and current curves"},
 };

@@ -72,11 +72,12 @@ static void opt_name(const struct option *lo, int v, char *out, size_t n)
     snprintf(out, n, "-%c", v > 32 && v < 127 ? v : '?');
 }
 
-int opt_next(const char *cmd, int argc, char **argv, const char *shortopts, const struct option *longopts,
-             int *state, const char **val)
+int opt_next(const char *cmd, int argc, char **argv, const char *shortopts,
+             const struct option *longopts, int *state, const char **val)
 {
     char sh[128];
-    snprintf(sh, sizeof sh, ":%s", shortopts); /* ':' for a missing value, no messages of getopt's own */
+    snprintf(sh, sizeof sh, ":%s",
+             shortopts); /* ':' for a missing value, no messages of getopt's own */
     if (*state == 0) {
         optind = 0; /* glibc: start afresh (another command may have scanned) */
         opterr = 0;
@@ -98,11 +99,13 @@ int opt_next(const char *cmd, int argc, char **argv, const char *shortopts, cons
         char list[600] = "", bad[8];
         size_t used = 0;
         for (const struct option *lo = longopts; lo->name && used < sizeof list; lo++)
-            used += (size_t)snprintf(list + used, sizeof list - used, "%s--%s", used ? ", " : "", lo->name);
+            used += (size_t)snprintf(list + used, sizeof list - used, "%s--%s", used ? ", " : "",
+                                     lo->name);
         snprintf(bad, sizeof bad, "-%c", optopt > 32 && optopt < 127 ? optopt : '?');
         const char *text = optopt ? bad : argv[optind - 1];
         char line[900];
-        snprintf(line, sizeof line, "rotochute %s: unknown option '%.100s'; expected one of %s", cmd, text, list);
+        snprintf(line, sizeof line, "rotochute %s: unknown option '%.100s'; expected one of %s",
+                 cmd, text, list);
         rc_text_one_line(line);
         fprintf(stderr, "%s\n", line);
         return '?';
@@ -130,7 +133,8 @@ int opt_double(const char *cmd, const char *opt, const char *text, double lo, do
 {
     double v;
     if (to_double(text, &v))
-        return opt_refuse(cmd, opt, text, "not a finite number; expected %s in [%g, %g]", what, lo, hi);
+        return opt_refuse(cmd, opt, text, "not a finite number; expected %s in [%g, %g]", what, lo,
+                          hi);
     if (v < lo || v > hi)
         return opt_refuse(cmd, opt, text, "out of range; expected %s in [%g, %g]", what, lo, hi);
     *out = v;
@@ -148,9 +152,11 @@ int opt_long(const char *cmd, const char *opt, const char *text, long lo, long h
         ok = !*end && errno != ERANGE;
     }
     if (!ok)
-        return opt_refuse(cmd, opt, text, "not a whole number; expected an integer in [%ld, %ld]", lo, hi);
+        return opt_refuse(cmd, opt, text, "not a whole number; expected an integer in [%ld, %ld]",
+                          lo, hi);
     if (v < lo || v > hi)
-        return opt_refuse(cmd, opt, text, "out of range; expected an integer in [%ld, %ld]", lo, hi);
+        return opt_refuse(cmd, opt, text, "out of range; expected an integer in [%ld, %ld]", lo,
+                          hi);
     *out = v;
     return 0;
 }
@@ -180,9 +186,11 @@ int opt_size(const char *cmd, const char *opt, const char *text, int lo, int hi,
         }
     }
     if (!ok)
-        return opt_refuse(cmd, opt, text, "not WxH; expected two integers in [%d, %d] such as 1280x720", lo, hi);
+        return opt_refuse(cmd, opt, text,
+                          "not WxH; expected two integers in [%d, %d] such as 1280x720", lo, hi);
     if (v[0] < lo || v[0] > hi || v[1] < lo || v[1] > hi)
-        return opt_refuse(cmd, opt, text, "out of range; expected width and height in [%d, %d]", lo, hi);
+        return opt_refuse(cmd, opt, text, "out of range; expected width and height in [%d, %d]", lo,
+                          hi);
     *w = (int)v[0];
     *h = (int)v[1];
     return 0;
@@ -199,13 +207,16 @@ int opt_doubles(const char *cmd, const char *opt, const char *text, double lo, d
         char item[64];
         double v;
         if (len == 0 || len >= sizeof item)
-            return opt_refuse(cmd, opt, text, "item %d is %s; expected comma-separated numbers in [%g, %g]",
-                          k + 1, len ? "too long" : "empty", lo, hi);
+            return opt_refuse(cmd, opt, text,
+                              "item %d is %s; expected comma-separated numbers in [%g, %g]", k + 1,
+                              len ? "too long" : "empty", lo, hi);
         memcpy(item, s, len);
         item[len] = 0;
         if (to_double(item, &v) || v < lo || v > hi)
-            return opt_refuse(cmd, opt, text, "item %d '%s' is not a number in [%g, %g]; expected "
-                          "comma-separated numbers in that range", k + 1, item, lo, hi);
+            return opt_refuse(cmd, opt, text,
+                              "item %d '%s' is not a number in [%g, %g]; expected "
+                              "comma-separated numbers in that range",
+                              k + 1, item, lo, hi);
         if (k >= max)
             return opt_refuse(cmd, opt, text, "more than %d items; expected at most %d", max, max);
         out[k++] = v;
@@ -228,7 +239,8 @@ int opt_choice(const char *cmd, const char *opt, const char *text, const char *c
             return 0;
         }
         if (used < sizeof list)
-            used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "", choices[i]);
+            used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "",
+                                     choices[i]);
     }
     return opt_refuse(cmd, opt, text, "unknown value; expected one of %s", list);
 }

@@ -32,8 +32,8 @@ int opt_arg(const char *cmd, int argc, char **argv, int *i, const char *name, co
  * option '--x'; expected one of --a, --b, ...") or a missing value
  * ("rotochute CMD: --out: no value; expected --out VALUE"). */
 struct option;
-int opt_next(const char *cmd, int argc, char **argv, const char *shortopts, const struct option *longopts,
-             int *state, const char **val);
+int opt_next(const char *cmd, int argc, char **argv, const char *shortopts,
+             const struct option *longopts, int *state, const char **val);
 
 /* Number conversions; what describes the expected value ("a rate in Hz"). */
 int opt_double(const char *cmd, const char *opt, const char *text, double lo, double hi,

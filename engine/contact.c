@@ -60,8 +60,8 @@ double rc_face_distance(const rc_model *m, int face, const double p[3], double n
         double rho = sqrt(dx * dx + dy * dy);
         double ztop = q[4] - q[3]; /* z is down: the top is at base - height */
         double e_side = rho - q[2];
-        double e_top = ztop - p[2];   /* >0 above the top */
-        double e_bot = p[2] - q[4];   /* >0 below the base (under ground) */
+        double e_top = ztop - p[2]; /* >0 above the top */
+        double e_bot = p[2] - q[4]; /* >0 below the base (under ground) */
         double e_v = fmax(e_top, e_bot);
         if (e_side > 0 && e_v > 0) {
             double nn = sqrt(e_side * e_side + e_v * e_v);
@@ -129,8 +129,8 @@ static RC_INLINE int ground_candidates(const rc_model *m, const rc_data *d, cons
 
 /* Penetration of vertex iv into face (> 0) when it has no contact with it
  * yet, else 0; also the face normal.  rb: the vertex from the CG, body axes. */
-static RC_INLINE double new_contact_depth(const rc_model *m, const rc_data *d, const double T[9], int face,
-                                int iv, const double rb[3], double n[3])
+static RC_INLINE double new_contact_depth(const rc_model *m, const rc_data *d, const double T[9],
+                                          int face, int iv, const double rb[3], double n[3])
 {
     const double *x = d->x;
     if (face == 0) {
@@ -160,7 +160,7 @@ typedef struct entering {
 } entering;
 
 static RC_INLINE int find_entering(const rc_model *m, const rc_data *d, const double T[9], int face,
-                         entering *e)
+                                   entering *e)
 {
     const double *x = d->x, *cg = d->mass.cg_F;
     double cgi[3] = {x[0], x[1], x[2]};
@@ -394,10 +394,28 @@ static RC_INLINE void law_coef_init(const rc_params *p, law_coef *k)
     double c1t = p->c1t, c2t = p->c2t, k1t = p->k1t, k2t = p->k2t;
     double cn = c1n + c2n, ct = c1t + c2t;
     double icn = 1 / cn, ict = 1 / ct;
-    *k = (law_coef){c1n, c2n, k1n, k2n, c1t, c2t, k1t, k2t, icn, ict,
-                    c2n * k1n * icn, c1n * k2n * icn, c1n * c2n * icn,
-                    c2t * k1t * ict, c1t * k2t * ict, c1t * c2t * ict,
-                    k1n / c1n, k2n / c2n, k1t / c1t, k2t / c2t, p->mu, c1t * c2t / ct};
+    *k = (law_coef){c1n,
+                    c2n,
+                    k1n,
+                    k2n,
+                    c1t,
+                    c2t,
+                    k1t,
+                    k2t,
+                    icn,
+                    ict,
+                    c2n * k1n * icn,
+                    c1n * k2n * icn,
+                    c1n * c2n * icn,
+                    c2t * k1t * ict,
+                    c1t * k2t * ict,
+                    c1t * c2t * ict,
+                    k1n / c1n,
+                    k2n / c2n,
+                    k1t / c1t,
+                    k2t / c2t,
+                    p->mu,
+                    c1t * c2t / ct};
 }
 
 /* The stick/slip/separate law of docs/spec.md 6 for one contact, the one
@@ -418,9 +436,9 @@ static RC_INLINE void law_coef_init(const rc_params *p, law_coef *k)
  * that sticks or separates, and a slipping one (the state says so) must be
  * evaluated again with slip_form 1. */
 static RC_INLINE double contact_law(const law_coef *k, int nt, int slip_form, double s1n,
-                                   double s2n, double un, const double *s1t, const double *s2t,
-                                   const double *ut, double sep, double *bn_out, double *Fn,
-                                   double *Ft, double *dn, double *d1t, double *d2t)
+                                    double s2n, double un, const double *s1t, const double *s2t,
+                                    const double *ut, double sep, double *bn_out, double *Fn,
+                                    double *Ft, double *dn, double *d1t, double *d2t)
 {
     double bn = k->bn1 * s1n + k->bn2 * s2n + k->bn3 * un;
     int sepa = (bn <= 0) | (sep != 0);
@@ -446,10 +464,10 @@ static RC_INLINE double contact_law(const law_coef *k, int nt, int slip_form, do
         } else
             Ft[j] = sepa ? 0 : bt[j];
         double rel = ut[j] - wt;
-        d1t[j] = sepa ? -k->rt1 * s1t[j]
-                      : (k->c2t * rel - k->k1t * s1t[j] + k->k2t * s2t[j]) * k->ict;
-        d2t[j] = sepa ? -k->rt2 * s2t[j]
-                      : (k->c1t * rel + k->k1t * s1t[j] - k->k2t * s2t[j]) * k->ict;
+        d1t[j] =
+            sepa ? -k->rt1 * s1t[j] : (k->c2t * rel - k->k1t * s1t[j] + k->k2t * s2t[j]) * k->ict;
+        d2t[j] =
+            sepa ? -k->rt2 * s2t[j] : (k->c1t * rel + k->k1t * s1t[j] - k->k2t * s2t[j]) * k->ict;
     }
     *Fn = sepa ? 0 : bn;
     dn[0] = sepa ? -k->rn1 * s1n : (k->c2n * un - k->k1n * s1n + k->k2n * s2n) * k->icn;
@@ -484,20 +502,17 @@ typedef struct ground_coef {
  * vz (rc_data.csep, cvert); the rates into ds0..ds7, the rest into o from
  * o0. Every array is its own parameter, restrict: the compiler may then take
  * 4 or 8 contacts at a time without checking them for overlap. */
-static RC_INLINE void ground_kernel(const ground_coef *restrict k, int slip_form, int n,
-                                    const double *restrict s0, const double *restrict s1,
-                                    const double *restrict s2, const double *restrict s3,
-                                    const double *restrict s5, const double *restrict s6,
-                                    const double *restrict sep, const double *restrict vx,
-                                    const double *restrict vy, const double *restrict vz,
-                                    double *restrict ds0, double *restrict ds1,
-                                    double *restrict ds2, double *restrict ds3,
-                                    double *restrict ds4, double *restrict ds5,
-                                    double *restrict ds6, double *restrict ds7,
-                                    ground_out *restrict o, int o0)
+static RC_INLINE void
+ground_kernel(const ground_coef *restrict k, int slip_form, int n, const double *restrict s0,
+              const double *restrict s1, const double *restrict s2, const double *restrict s3,
+              const double *restrict s5, const double *restrict s6, const double *restrict sep,
+              const double *restrict vx, const double *restrict vy, const double *restrict vz,
+              double *restrict ds0, double *restrict ds1, double *restrict ds2,
+              double *restrict ds3, double *restrict ds4, double *restrict ds5,
+              double *restrict ds6, double *restrict ds7, ground_out *restrict o, int o0)
 {
-    const double T0 = k->T[0], T1 = k->T[1], T2 = k->T[2], T3 = k->T[3], T4 = k->T[4],
-                 T5 = k->T[5], T6 = k->T[6], T7 = k->T[7], T8 = k->T[8];
+    const double T0 = k->T[0], T1 = k->T[1], T2 = k->T[2], T3 = k->T[3], T4 = k->T[4], T5 = k->T[5],
+                 T6 = k->T[6], T7 = k->T[7], T8 = k->T[8];
     const double v0 = k->vI[0], v1 = k->vI[1], v2 = k->vI[2], w0 = k->wI[0], w1 = k->wI[1],
                  w2 = k->wI[2], cg0 = k->cg[0], cg1 = k->cg[1], cg2 = k->cg[2];
     const law_coef *law = &k->law;
@@ -546,10 +561,10 @@ static RC_INLINE void ground_block(const ground_coef *k, int slip_form, const rc
     int nc = d->nc;
     const double *xs = x + rc_cstate(nc, 0, i0);
     double *dxs = dx + rc_cstate(nc, 0, i0);
-    ground_kernel(k, slip_form, n, xs, xs + nc, xs + 2 * nc, xs + 3 * nc, xs + 5 * nc,
-                  xs + 6 * nc, d->csep + i0, d->cvert[0] + i0, d->cvert[1] + i0,
-                  d->cvert[2] + i0, dxs, dxs + nc, dxs + 2 * nc, dxs + 3 * nc, dxs + 4 * nc,
-                  dxs + 5 * nc, dxs + 6 * nc, dxs + 7 * nc, r, r0);
+    ground_kernel(k, slip_form, n, xs, xs + nc, xs + 2 * nc, xs + 3 * nc, xs + 5 * nc, xs + 6 * nc,
+                  d->csep + i0, d->cvert[0] + i0, d->cvert[1] + i0, d->cvert[2] + i0, dxs, dxs + nc,
+                  dxs + 2 * nc, dxs + 3 * nc, dxs + 4 * nc, dxs + 5 * nc, dxs + 6 * nc,
+                  dxs + 7 * nc, r, r0);
 }
 
 /* A ground contact's point and forces, from the kernel's results r[g]. */
@@ -706,8 +721,8 @@ RC_HOT void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, do
 }
 
 /* Gap (> 0 clear) of vertex iv from face at state x, and its rate of change. */
-static RC_INLINE double vertex_gap(const rc_model *m, const rc_data *d, const double *x, const double T[9],
-                         int face, int iv, double *rate)
+static RC_INLINE double vertex_gap(const rc_model *m, const rc_data *d, const double *x,
+                                   const double T[9], int face, int iv, double *rate)
 {
     const double *cg = d->mass.cg_F;
     double rb[3] = {m->vert_F[iv][0] - cg[0], m->vert_F[iv][1] - cg[1], m->vert_F[iv][2] - cg[2]};
@@ -755,8 +770,7 @@ static RC_INLINE double hermite_root(double g0, double r0, double g1, double r1,
  * M = |m0| + 2 |c2| + 3 |c3| >= |H'|, so the root is at least g0 / M; a
  * margin of 1e-6 covers the root-finder's tolerance and the rounding of
  * both (the roots it finds are unchanged, only fewer of them sought). */
-static RC_INLINE int root_after(double g0, double r0, double g1, double r1, double h,
-                                double best)
+static RC_INLINE int root_after(double g0, double r0, double g1, double r1, double h, double best)
 {
     double m0 = h * r0, m1 = h * r1;
     double c2 = -3 * g0 - 2 * m0 + 3 * g1 - m1, c3 = 2 * g0 + m0 - 2 * g1 + m1;
@@ -776,7 +790,7 @@ static RC_INLINE void step_start_dcm(const double *x0, double T0[9], int *have)
 }
 
 RC_HOT double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
-                        int *face_out, int *iv_out)
+                               int *face_out, int *iv_out)
 {
     const double *x = d->x;
     double T[9], T0[9];

@@ -30,7 +30,7 @@ static void disc_tilt(const double kb[3], double tilt[2])
 }
 
 RC_HOT void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
-                   rc_contact *out)
+                          rc_contact *out)
 {
     const rc_params *p = m->p;
     const rc_mass *ms = &d->mass;

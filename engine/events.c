@@ -13,9 +13,9 @@
 static const char *const ev_names[RC_EV_COUNT] = {"touchdown", "max_penetration", "stick",
                                                   "liftoff", "rest"};
 static const char *const tr_names[RC_TR_COUNT] = {
-    "contacts", "stick", "slip", "normal_N", "friction_N", "penetration_mm",
-    "cg_height_m", "tilt_deg", "x_m", "y_m", "speed_mps", "rate_dps"};
-static const char *const tr_units[RC_TR_COUNT] = {"-", "-", "-", "N", "N", "mm",
+    "contacts",    "stick",    "slip", "normal_N", "friction_N", "penetration_mm",
+    "cg_height_m", "tilt_deg", "x_m",  "y_m",      "speed_mps",  "rate_dps"};
+static const char *const tr_units[RC_TR_COUNT] = {"-", "-",   "-", "N", "N",   "mm",
                                                   "m", "deg", "m", "m", "m/s", "deg/s"};
 
 const char *rc_event_kind_name(int kind)
@@ -131,9 +131,9 @@ void rc_contact_log_step(rc_contact_log *log, const rc_model *m, const rc_data *
     rc_mv(d->mass.I, x + RC_X_RATE, Iw);
     double ke = 0.5 * d->mass.m * rc_dot(vi, vi) + 0.5 * rc_dot(x + RC_X_RATE, Iw);
     const rc_params *p = m->p;
-    r->still = loaded > 0 && (ke < p->rest_kinetic_J ||
-                              (r->v[RC_TR_SPEED_MPS] < p->rest_speed_mps &&
-                               r->v[RC_TR_RATE_DPS] < p->rest_rate_dps));
+    r->still =
+        loaded > 0 && (ke < p->rest_kinetic_J || (r->v[RC_TR_SPEED_MPS] < p->rest_speed_mps &&
+                                                  r->v[RC_TR_RATE_DPS] < p->rest_rate_dps));
     if (log->n_rows == 1)
         return; /* the initial state: contacts are not detected yet */
 

@@ -38,8 +38,8 @@ enum rc_event_kind {
 };
 
 typedef struct rc_contact_event {
-    int kind;     /* enum rc_event_kind */
-    int index;    /* 1-based occurrence of its kind */
+    int kind;  /* enum rc_event_kind */
+    int index; /* 1-based occurrence of its kind */
     double t_s;
     double value; /* max_penetration: metres; touchdown: CG speed at the contact, m/s; else 0 */
 } rc_contact_event;
@@ -74,11 +74,11 @@ typedef struct rc_contact_log {
     size_t n_rows, cap_rows;
     rc_contact_event *ev;
     size_t n_ev, cap_ev;
-    int oom;            /* an allocation failed: the log is incomplete */
+    int oom; /* an allocation failed: the log is incomplete */
     /* tracking */
-    int loaded_prev;    /* previous row had loaded contacts (-1 before the first) */
+    int loaded_prev; /* previous row had loaded contacts (-1 before the first) */
     int slip_prev;
-    int touched;        /* first touchdown seen */
+    int touched; /* first touchdown seen */
     int count[RC_EV_COUNT];
     double pen_max, t_pen_max;
 } rc_contact_log;
@@ -89,9 +89,9 @@ void rc_contact_log_free(rc_contact_log *log);
  * Returns 0, or -1 when the log is incomplete (out of memory). */
 int rc_contact_log_finish(rc_contact_log *log);
 
-const char *rc_event_kind_name(int kind);   /* "touchdown", ... */
-int rc_event_kind_parse(const char *name);  /* -1 when unknown */
-const char *rc_trace_name(int q);           /* "contacts", "normal_N", ... */
+const char *rc_event_kind_name(int kind);  /* "touchdown", ... */
+int rc_event_kind_parse(const char *name); /* -1 when unknown */
+const char *rc_trace_name(int q);          /* "contacts", "normal_N", ... */
 const char *rc_trace_unit(int q);
 
 /* engine side (run.c): one row at the state d->t of d after an evaluation

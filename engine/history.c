@@ -22,18 +22,50 @@
 #define DEG (180.0 / M_PI)
 
 /* The columns of history.csv, in order: the fields of rc_sample. */
-#define F(name, is_int) {#name, offsetof(rc_sample, name), is_int}
+#define F(name, is_int)                          \
+    {                                            \
+#name, offsetof(rc_sample, name), is_int \
+    }
 static const struct {
     const char *name;
     size_t offset;
     int is_int; /* an int; else a double written as %.9g */
-} cols[] = {F(t_s, 0), F(hop, 1), F(x_m, 0), F(y_m, 0), F(z_m, 0), F(altitude_m, 0), F(phi_deg, 0),
-            F(theta_deg, 0), F(psi_deg, 0), F(u_mps, 0), F(v_mps, 0), F(w_mps, 0), F(vx_mps, 0),
-            F(vy_mps, 0), F(vz_mps, 0), F(p_dps, 0), F(q_dps, 0), F(r_dps, 0), F(rotor_speed_rpm, 0),
-            F(thrust_N, 0), F(power_W, 0), F(current_A, 0), F(charge_mAh, 0), F(ground_effect, 0),
-            F(rotor_phi_deg, 0), F(rotor_theta_deg, 0), F(im_azimuth_deg, 0), F(im_pitch_deg, 0),
-            F(im_offset_cm, 0), F(im_mass_g, 0), F(cg_sl_cm, 0), F(cg_wl_cm, 0), F(n_contacts, 1),
-            F(n_slip, 1), F(contact_force_N, 0), F(powered, 1)};
+} cols[] = {F(t_s, 0),
+            F(hop, 1),
+            F(x_m, 0),
+            F(y_m, 0),
+            F(z_m, 0),
+            F(altitude_m, 0),
+            F(phi_deg, 0),
+            F(theta_deg, 0),
+            F(psi_deg, 0),
+            F(u_mps, 0),
+            F(v_mps, 0),
+            F(w_mps, 0),
+            F(vx_mps, 0),
+            F(vy_mps, 0),
+            F(vz_mps, 0),
+            F(p_dps, 0),
+            F(q_dps, 0),
+            F(r_dps, 0),
+            F(rotor_speed_rpm, 0),
+            F(thrust_N, 0),
+            F(power_W, 0),
+            F(current_A, 0),
+            F(charge_mAh, 0),
+            F(ground_effect, 0),
+            F(rotor_phi_deg, 0),
+            F(rotor_theta_deg, 0),
+            F(im_azimuth_deg, 0),
+            F(im_pitch_deg, 0),
+            F(im_offset_cm, 0),
+            F(im_mass_g, 0),
+            F(cg_sl_cm, 0),
+            F(cg_wl_cm, 0),
+            F(n_contacts, 1),
+            F(n_slip, 1),
+            F(contact_force_N, 0),
+            F(powered, 1)};
 #undef F
 enum { NCOL = sizeof cols / sizeof cols[0] };
 
@@ -107,9 +139,9 @@ size_t rc_fmt_g9(char *buf, double v)
      * below correct it */
     uint64_t bits;
     memcpy(&bits, &a, sizeof bits);
-    int e2 = (int)(bits >> 52) - 1023;  /* a = m 2^e2, 1 <= m < 2 (a is normal here) */
-    int e = (e2 * 78913) >> 18;         /* floor(e2 log10 2), exact for |e2| < 2^11 */
-    double s = scale10(a, e - 8); /* ~ a / 10^(e-8), in [1e8, 1e9) if e is right */
+    int e2 = (int)(bits >> 52) - 1023; /* a = m 2^e2, 1 <= m < 2 (a is normal here) */
+    int e = (e2 * 78913) >> 18;        /* floor(e2 log10 2), exact for |e2| < 2^11 */
+    double s = scale10(a, e - 8);      /* ~ a / 10^(e-8), in [1e8, 1e9) if e is right */
     if (s < 1e8) {
         e--;
         s = scale10(a, e - 8);

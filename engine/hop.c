@@ -167,8 +167,8 @@ void rc_hop_update(rc_hop_summary *h, rc_hop_track *k, const rc_model *m, const 
             flight_reset(k);
         }
         flight_add(k, x + RC_X_VEL, vi, T);
-        if (!k->lifted && (d->t - k->air_start >= p->liftoff_min_s - 1e-12 ||
-                           alt >= m->liftoff_height)) {
+        if (!k->lifted &&
+            (d->t - k->air_start >= p->liftoff_min_s - 1e-12 || alt >= m->liftoff_height)) {
             k->lifted = 1;
             h->t_liftoff_s = k->air_start;
         }

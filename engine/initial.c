@@ -93,8 +93,7 @@ static double golden(const rc_model *m, const rc_mass *ms, double a, double b, d
     return 0.5 * (a + b);
 }
 
-static void rest_attitude(const rc_model *m, const rc_mass *ms, double *phi, double *th,
-                          double *zc)
+static void rest_attitude(const rc_model *m, const rc_mass *ms, double *phi, double *th, double *zc)
 {
     const double lim = 30 / DEG;
     *phi = 0;

@@ -90,15 +90,33 @@ void rc_grid_step(const rc_model *m, rc_data *d, long step, int k1_ready)
 
 static const char *state_name(int i)
 {
-    static const char *names[RC_NX_BODY] = {
-        [RC_X_POS] = "x", "y", "z", [RC_X_QUAT] = "q0", "q1", "q2", "q3",
-        [RC_X_VEL] = "u", "v", "w", [RC_X_RATE] = "p", "q", "r",
-        [RC_X_DISC] = "disc_x", "disc_y", "disc_z", [RC_X_CHARGE] = "charge"};
+    static const char *names[RC_NX_BODY] = {[RC_X_POS] = "x",
+                                            "y",
+                                            "z",
+                                            [RC_X_QUAT] = "q0",
+                                            "q1",
+                                            "q2",
+                                            "q3",
+                                            [RC_X_VEL] = "u",
+                                            "v",
+                                            "w",
+                                            [RC_X_RATE] = "p",
+                                            "q",
+                                            "r",
+                                            [RC_X_DISC] = "disc_x",
+                                            "disc_y",
+                                            "disc_z",
+                                            [RC_X_CHARGE] = "charge"};
     if (i < RC_NX_BODY)
         return names[i];
-    static const char *cn[RC_NX_CONTACT] = {[RC_C_S1N] = "s1n", [RC_C_S2N] = "s2n",
-                                             [RC_C_S1T] = "s1t_x", "s1t_y", "s1t_z",
-                                             [RC_C_S2T] = "s2t_x", "s2t_y", "s2t_z"};
+    static const char *cn[RC_NX_CONTACT] = {[RC_C_S1N] = "s1n",
+                                            [RC_C_S2N] = "s2n",
+                                            [RC_C_S1T] = "s1t_x",
+                                            "s1t_y",
+                                            "s1t_z",
+                                            [RC_C_S2T] = "s2t_x",
+                                            "s2t_y",
+                                            "s2t_z"};
     return cn[(i - RC_NX_BODY) % RC_NX_CONTACT];
 }
 
@@ -145,8 +163,8 @@ int rc_check_state(const rc_model *m, const rc_data *d, const double *xgood, dou
                                 "%s: simulation diverged at t = %.6f s: state %s is %s (%.6g); "
                                 "last good state at t = %.6f s: %s; try a smaller sim.dt_s",
                                 p->name, d->t, which,
-                                bad == 2 ? "a deflection beyond the hull's size" : "not finite",
-                                xi, last_good_t, st);
+                                bad == 2 ? "a deflection beyond the hull's size" : "not finite", xi,
+                                last_good_t, st);
         }
     }
     return RC_OK;

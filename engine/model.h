@@ -67,8 +67,8 @@ typedef struct rc_series {
 } rc_series;
 
 typedef struct rc_obstacle {
-    int kind;      /* RC_OBS_* of snapshot.h */
-    double p[10];  /* as in snapshot.h */
+    int kind;     /* RC_OBS_* of snapshot.h */
+    double p[10]; /* as in snapshot.h */
 } rc_obstacle;
 
 /* Every scene key lives here, in the unit its name says. NAN = "not given". */
@@ -97,14 +97,15 @@ typedef struct rc_params {
     char aero_state_source[RC_STR_MAX]; /* "power" or "rotor" ("" = power) */
     /* rotor */
     double speed_rpm, pulse_s, ramp_rpm_per_s, lag_tau_s, rotor_radius_cm;
-    char pulse_definition[RC_STR_MAX]; /* "profile" or "powered" */
-    char ge_model[RC_STR_MAX];          /* "exp" or "capped" ("" = exp) */
-    rc_series speed_table; /* n > 0 replaces the trapezoid */
-    rc_series pulses;      /* multi-hop: t = speed_rpm, v = pulse_s per hop */
+    char pulse_definition[RC_STR_MAX];       /* "profile" or "powered" */
+    char ge_model[RC_STR_MAX];               /* "exp" or "capped" ("" = exp) */
+    rc_series speed_table;                   /* n > 0 replaces the trapezoid */
+    rc_series pulses;                        /* multi-hop: t = speed_rpm, v = pulse_s per hop */
     double thrust_coeff, ge_gain, ge_length; /* T = k Omega^2 (1 + a exp(-h/(b R))) */
     double power_coeff_W, power_exp, power_ge_gain, power_ge_length;
-    double current_coeff_A, current_exp; /* I = k_I (Omega/1000)^n_I (1 + a_I g(h)); k_I = 0 -> P/V */
-    double current_ge_gain;               /* a_I */
+    double current_coeff_A,
+        current_exp;        /* I = k_I (Omega/1000)^n_I (1 + a_I g(h)); k_I = 0 -> P/V */
+    double current_ge_gain; /* a_I */
     int rotor_gyro;
     /* wind */
     double wind_speed_mps, wind_azimuth_deg, wind_down_mps;
@@ -145,31 +146,31 @@ const rc_key *rc_schema(size_t *n);
 
 /* ---- the model: constants of one run, SI units, body axes about F ---- */
 typedef struct rc_mass {
-    double m;          /* kg */
-    double cg_F[3];    /* CG from F, body, m */
-    double I[9];       /* inertia tensor about the CG, kg m^2, row-major */
+    double m;       /* kg */
+    double cg_F[3]; /* CG from F, body, m */
+    double I[9];    /* inertia tensor about the CG, kg m^2, row-major */
     double Iinv[9];
-    double im_F[3];    /* IM position from F */
+    double im_F[3]; /* IM position from F */
 } rc_mass;
 
 typedef struct rc_model {
     const rc_params *p;
     int nv;
-    double vert_F[RC_MAX_VERTICES][3]; /* contact vertices from F, m */
+    double vert_F[RC_MAX_VERTICES][3];   /* contact vertices from F, m */
     double vert_soa[3][RC_MAX_VERTICES]; /* the same, one array per axis (vectorised scans) */
-    double hull_radius; /* max vertex distance from F, m (for broad phase) */
+    double hull_radius;                  /* max vertex distance from F, m (for broad phase) */
     double hub_F[3], pivot_F[3];
     double S, D, R; /* aero reference area, length, rotor radius */
     /* the scene's other lengths and masses that the run uses, in SI (the
      * scene's cm and g converted here once: the step converts no units) */
-    double height;         /* vehicle.height_cm: the largest deflection (9.5), m */
-    double cage_diameter;  /* vehicle.cage_diameter_cm, m */
+    double height;                         /* vehicle.height_cm: the largest deflection (9.5), m */
+    double cage_diameter;                  /* vehicle.cage_diameter_cm, m */
     double cp_powered_wl, cp_unpowered_wl; /* aero.cp_*_wl_cm, m */
-    double im_mass;        /* vehicle.im_mass_g times vehicle.mass_scale, kg */
-    double im_offset;      /* vehicle.im_offset_cm, m */
-    double settle_height;  /* sim.settle_height_cm, m */
-    double liftoff_height; /* sim.liftoff_height_cm, m */
-    double skid_distance;  /* sim.skid_distance_cm, m */
+    double im_mass;                        /* vehicle.im_mass_g times vehicle.mass_scale, kg */
+    double im_offset;                      /* vehicle.im_offset_cm, m */
+    double settle_height;                  /* sim.settle_height_cm, m */
+    double liftoff_height;                 /* sim.liftoff_height_cm, m */
+    double skid_distance;                  /* sim.skid_distance_cm, m */
     /* base for composition, SI, body about F */
     double base_m, base_cg_F[3], base_I[9]; /* base inertia about its own CG */
     double batt_m, batt_F[3], batt_I[9];
@@ -182,12 +183,11 @@ typedef struct rc_model {
 /* A contact point: vertex iv against face (0 ground, k obstacle k-1). */
 typedef struct rc_contact {
     int iv, face; /* its deflections live in rc_data.x (rc_cstate) */
-    int last; /* state at its latest force evaluation, -1 before the first */
+    int last;     /* state at its latest force evaluation, -1 before the first */
     /* outputs of the last force evaluation */
     double point[3], n[3], Fn[3], Ft[3];
     int state; /* RC_CONTACT_* */
 } rc_contact;
-
 
 typedef struct rc_forces {
     double F[3], M[3]; /* body axes, about CG */
@@ -201,7 +201,7 @@ typedef struct rc_forces {
 
 typedef struct rc_data {
     double t;
-    double *x;  /* state, RC_NX_BODY + RC_NX_CONTACT * nc (rc_cstate) */
+    double *x; /* state, RC_NX_BODY + RC_NX_CONTACT * nc (rc_cstate) */
     int nc;
     /* per contact, as arrays that the force kernel reads 4 or 8 at a time:
      * its vertex from F (body axes: vert_F[iv]), and 1 while it is separated
@@ -212,9 +212,9 @@ typedef struct rc_data {
     /* per vertex: 1 while it has a ground contact (cidx[iv * n_faces] >= 0),
      * else 0, for the vectorised scan for new ground contacts */
     double vground[RC_MAX_VERTICES];
-    int clear; /* set by advance(): no vertex lies in a face it has no contact with */
-    double entry_t;               /* the first located vertex entry of the grid step, or NAN */
-    double entry_x[RC_NX_BODY];  /* and the body state there */
+    int clear;      /* set by advance(): no vertex lies in a face it has no contact with */
+    double entry_t; /* the first located vertex entry of the grid step, or NAN */
+    double entry_x[RC_NX_BODY]; /* and the body state there */
     rc_contact *contact;
     int *cidx; /* nv x n_faces: index into contact[] or -1 */
     /* scratch for RK4 (no allocation inside the step) */
@@ -269,8 +269,8 @@ char *rc_json_quote(const char *s);
 /* The model of p; a relative vehicle.hull is found beside scene_file (NULL:
  * from the working folder), the default hull in assets_dir (NULL or "": the
  * build's RC_ASSET_DIR). RC_OK, or RC_ERR_INPUT with *err. */
-int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file,
-                   const char *assets_dir, rc_error *err);
+int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file, const char *assets_dir,
+                   rc_error *err);
 /* rc_model_build with the build's assets folder */
 int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_error *err);
 /* Allocates the state and the buffers (the state at the origin, level, at
@@ -321,14 +321,14 @@ int rc_contact_detect(const rc_model *m, rc_data *d);
  * at which the first vertex not in contact, or of a separated contact,
  * crossed into a face, and which (cubic Hermite on its gap and gap rate);
  * +inf when none crossed. */
-double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h,
-                        int *face, int *iv);
+double rc_contact_entry(const rc_model *m, const rc_data *d, const double *x0, double h, int *face,
+                        int *iv);
 /* Adds the contact of vertex iv with face (if absent), at its penetration;
  * a separated contact of that vertex (rc_data.csep) re-engages. */
 int rc_contact_enter(const rc_model *m, rc_data *d, int face, int iv);
 void rc_contact_forces(const rc_model *m, rc_data *d, const double *x, double *dx,
-                       const double T[9], const double cg_F[3], double F_body[3],
-                       double M_body[3], rc_forces *f, rc_contact *out);
+                       const double T[9], const double cg_F[3], double F_body[3], double M_body[3],
+                       rc_forces *f, rc_contact *out);
 double rc_face_distance(const rc_model *m, int face, const double p[3], double n[3]);
 
 /* sleep.c: may the landed body sleep? quiet_s: how long its kinetic energy

@@ -179,7 +179,6 @@ void rc_outputs_abort(rc_outputs *o)
     o->sc = NULL;
 }
 
-
 /* A frame the writer cannot take makes rc_snap_writer_close refuse the
  * stream with the reason (snapshot.h), so the run need not stop here. */
 static void snap_frame(rc_outputs *o, const rc_snap_frame *f)

@@ -70,45 +70,45 @@ char *rc_scene_canonical(const rc_scene *s); /* malloc'd; NULL when out of memor
 
 /* Per-hop figures of merit (docs/spec.md 8.4). */
 typedef struct rc_hop_summary {
-    double t_on_s;             /* power on */
-    double t_rest_s;           /* at rest again (or end of run) */
-    double launch_pitch_deg;   /* pitch (3-2-1 theta) at rest before the pulse */
-    double launch_tilt_deg;    /* angle of the body axis from the vertical, at rest before the pulse */
+    double t_on_s;           /* power on */
+    double t_rest_s;         /* at rest again (or end of run) */
+    double launch_pitch_deg; /* pitch (3-2-1 theta) at rest before the pulse */
+    double launch_tilt_deg; /* angle of the body axis from the vertical, at rest before the pulse */
     double launch_tilt_azimuth_deg; /* toward which the top leans, from +x toward +y */
     double launch_x_m, launch_y_m, launch_alt_m;
-    double max_altitude_m;     /* CG above its launch height */
+    double max_altitude_m; /* CG above its launch height */
     double t_max_altitude_s;
-    double range_m;            /* signed, inertial x, launch to rest */
-    double cross_range_m;      /* signed, inertial y */
-    double distance_m;         /* horizontal distance launch to rest */
+    double range_m;       /* signed, inertial x, launch to rest */
+    double cross_range_m; /* signed, inertial y */
+    double distance_m;    /* horizontal distance launch to rest */
     double touchdown_x_m, touchdown_y_m, touchdown_t_s;
     double touchdown_speed_mps, touchdown_vertical_mps, touchdown_horizontal_mps;
-    double t_liftoff_s;        /* start of the flight (docs/model.md), NAN without one */
-    double flight_time_s;      /* lift-off to first touchdown */
+    double t_liftoff_s;          /* start of the flight (docs/model.md), NAN without one */
+    double flight_time_s;        /* lift-off to first touchdown */
     double touchdown_body_u_mps; /* body-axis u at touchdown */
     double peak_thrust_N, t_peak_thrust_s;
     double peak_power_W;
-    double charge_mAh;         /* integral of current over the hop */
-    double hops_per_battery;   /* capacity / charge */
-    double total_range_m;      /* hops x distance */
-    double min_pitch_deg, max_pitch_deg;           /* over the hop */
+    double charge_mAh;                   /* integral of current over the hop */
+    double hops_per_battery;             /* capacity / charge */
+    double total_range_m;                /* hops x distance */
+    double min_pitch_deg, max_pitch_deg; /* over the hop */
     double min_pitch_powered_deg, max_pitch_powered_deg;
-    double min_body_u_mps, max_body_u_mps;        /* body-axis u (the papers' forward
+    double min_body_u_mps, max_body_u_mps;                 /* body-axis u (the papers' forward
                                                      velocity) over the flight */
     double min_body_u_powered_mps, max_body_u_powered_mps; /* ... from power-on to power-off */
     double min_heading_speed_mps, max_heading_speed_mps;   /* inertial horizontal velocity along
                                                      the body heading (I_B), over the flight */
-    double max_horizontal_speed_mps;              /* |inertial horizontal velocity|, over the flight */
-    double max_climb_rate_mps;                    /* max of -vz_inertial over the flight */
-    double max_climb_rate_powered_mps;            /* ... from power-on to power-off */
+    double max_horizontal_speed_mps;   /* |inertial horizontal velocity|, over the flight */
+    double max_climb_rate_mps;         /* max of -vz_inertial over the flight */
+    double max_climb_rate_powered_mps; /* ... from power-on to power-off */
     double climb_rate_at_power_off_mps;
-    double yaw_change_deg;                        /* rest to rest */
-    int landed_upright;                           /* |tilt| < 30 deg at rest */
-    int rested;                                   /* came to rest before t_end */
-    double touchdown_tilt_deg;                    /* tilt (body axis from vertical) at touchdown */
-    double max_landing_tilt_deg;                  /* largest tilt from touchdown to rest */
-    double max_tilt_spinning_deg;                 /* largest tilt while the rotor turns */
-    int class_;                                   /* RC_CLASS_*; "class" in the files */
+    double yaw_change_deg;        /* rest to rest */
+    int landed_upright;           /* |tilt| < 30 deg at rest */
+    int rested;                   /* came to rest before t_end */
+    double touchdown_tilt_deg;    /* tilt (body axis from vertical) at touchdown */
+    double max_landing_tilt_deg;  /* largest tilt from touchdown to rest */
+    double max_tilt_spinning_deg; /* largest tilt while the rotor turns */
+    int class_;                   /* RC_CLASS_*; "class" in the files */
 } rc_hop_summary;
 
 /* What a hop was (docs/model.md): no lift-off; moved along the ground without
@@ -123,7 +123,7 @@ typedef struct rc_summary {
     int n_hops;
     rc_hop_summary hop[RC_MAX_HOPS];
     double sim_time_s;
-    double wall_time_s;        /* not written to files: not deterministic */
+    double wall_time_s; /* not written to files: not deterministic */
     long steps;
     int max_contacts;
     double min_obstacle_clearance_m; /* min hull-vertex distance to any declared obstacle
@@ -139,11 +139,11 @@ typedef struct rc_settled rc_settled;
 typedef struct rc_sample {
     double t_s;
     int hop;
-    double x_m, y_m, z_m, altitude_m;      /* CG, inertial (z down); altitude = -z */
-    double phi_deg, theta_deg, psi_deg;    /* 3-2-1 Euler angles */
-    double u_mps, v_mps, w_mps;            /* body-axis velocity */
-    double vx_mps, vy_mps, vz_mps;         /* inertial velocity */
-    double p_dps, q_dps, r_dps;            /* body rates */
+    double x_m, y_m, z_m, altitude_m;   /* CG, inertial (z down); altitude = -z */
+    double phi_deg, theta_deg, psi_deg; /* 3-2-1 Euler angles */
+    double u_mps, v_mps, w_mps;         /* body-axis velocity */
+    double vx_mps, vy_mps, vz_mps;      /* inertial velocity */
+    double p_dps, q_dps, r_dps;         /* body rates */
     double rotor_speed_rpm, thrust_N, power_W, current_A, charge_mAh, ground_effect;
     double rotor_phi_deg, rotor_theta_deg; /* rotor tilt */
     double im_azimuth_deg, im_pitch_deg, im_offset_cm, im_mass_g;
@@ -154,11 +154,11 @@ typedef struct rc_sample {
 } rc_sample;
 
 typedef struct rc_run_options {
-    const char *out_dir;     /* NULL: write nothing */
-    int write_history;       /* history.csv (default on when out_dir) */
-    int write_snapshots;     /* snapshots.rcs */
-    double history_hz;       /* 0: scene's sim.history_hz */
-    double snapshot_hz;      /* 0: scene's sim.snapshot_hz (default 240) */
+    const char *out_dir; /* NULL: write nothing */
+    int write_history;   /* history.csv (default on when out_dir) */
+    int write_snapshots; /* snapshots.rcs */
+    double history_hz;   /* 0: scene's sim.history_hz */
+    double snapshot_hz;  /* 0: scene's sim.snapshot_hz (default 240) */
     int quiet;
     /* Without out_dir only (the files would lack the settle's samples):
      * settled, if not NULL, is where the first hop starts instead of

@@ -164,9 +164,9 @@ static void settle_phase(rc_loop *r)
         r->phase = RC_PHASE_HOP;
         r->rest_since = -1;
         if (r->settle_out && d->hop == 0) {
-            rc_settle_loop sl = {r->step,           r->last_lively,   r->last_good_t,
-                                 r->min_clear,      r->charge0,       r->obstacle_contact,
-                                 sum->max_contacts, sum->hop[0],      r->track};
+            rc_settle_loop sl = {r->step,           r->last_lively, r->last_good_t,
+                                 r->min_clear,      r->charge0,     r->obstacle_contact,
+                                 sum->max_contacts, sum->hop[0],    r->track};
             *r->settle_out = rc_settle_capture(r->m, d, &sl);
         }
     }
@@ -187,9 +187,9 @@ static int run_loop(rc_loop *r, rc_error *err)
             }
             break;
         }
-        int k1_ready = step_prepare(r);             /* 2: IM, contacts */
+        int k1_ready = step_prepare(r); /* 2: IM, contacts */
         double bn_prev = d->f.bn_max;
-        rc_grid_step(r->m, d, r->step, k1_ready);   /* 3: RK4, events, entries */
+        rc_grid_step(r->m, d, r->step, k1_ready); /* 3: RK4, events, entries */
         if (d->nc > sum->max_contacts)
             sum->max_contacts = d->nc;
         r->step++;
@@ -197,11 +197,11 @@ static int run_loop(rc_loop *r, rc_error *err)
         if (rc)
             return rc;
         r->last_good_t = d->t;
-        step_outputs(r);                            /* 5, 6: evaluate, write */
-        rc_rest rs = rc_rest_update(r);             /* 7: rest, quiet, sleep */
+        step_outputs(r);                                            /* 5, 6: evaluate, write */
+        rc_rest rs = rc_rest_update(r);                             /* 7: rest, quiet, sleep */
         if (r->phase == RC_PHASE_HOP && hop_phase(r, &rs, bn_prev)) /* 8 */
             break;
-        if (r->phase == RC_PHASE_SETTLE && rs.at_rest)               /* 9 */
+        if (r->phase == RC_PHASE_SETTLE && rs.at_rest) /* 9 */
             settle_phase(r);
     }
     return RC_OK;

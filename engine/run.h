@@ -66,14 +66,14 @@ typedef struct rc_loop {
     rc_outputs o;
     rc_contact_log *clog; /* NULL, or the per-step contact log (events.h) */
     rc_summary *sum;
-    long step;      /* grid steps taken; d.t = step * dt */
+    long step; /* grid steps taken; d.t = step * dt */
     enum rc_phase phase;
-    int force_k1;   /* the schedule changed: the next step recomputes k1 */
-    double rest_since;  /* start of the present still stretch (8.1), -1 if not still */
-    double last_lively; /* last time the kinetic energy was above sim.rest_kinetic_J (8.2) */
-    double charge0;     /* charge drawn at the hop's power-on */
-    double last_good_t; /* the last state that passed the divergence check */
-    double min_clear;   /* run figures: least obstacle clearance ... */
+    int force_k1;         /* the schedule changed: the next step recomputes k1 */
+    double rest_since;    /* start of the present still stretch (8.1), -1 if not still */
+    double last_lively;   /* last time the kinetic energy was above sim.rest_kinetic_J (8.2) */
+    double charge0;       /* charge drawn at the hop's power-on */
+    double last_good_t;   /* the last state that passed the divergence check */
+    double min_clear;     /* run figures: least obstacle clearance ... */
     int obstacle_contact; /* ... and any contact with an obstacle */
     rc_hop_track track;
     rc_settled **settle_out; /* NULL, or where the first settle's end state goes */

@@ -29,8 +29,8 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
     return rc_model_build(m, p, scene_file, NULL, err);
 }
 
-int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file,
-                   const char *assets_dir, rc_error *err)
+int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file, const char *assets_dir,
+                   rc_error *err)
 {
     memset(m, 0, sizeof *m);
     m->p = p;

@@ -10,22 +10,64 @@
 
 char *rc_scene_params_json(const rc_scene *s, const char *indent);
 
-#define F(name) {#name, offsetof(rc_hop_summary, name), 0}
-#define FI(name) {#name, offsetof(rc_hop_summary, name), 1}
+#define F(name)                                  \
+    {                                            \
+#name, offsetof(rc_hop_summary, name), 0 \
+    }
+#define FI(name)                                 \
+    {                                            \
+#name, offsetof(rc_hop_summary, name), 1 \
+    }
 static const rc_summary_field fields[] = {
-    F(max_altitude_m), F(t_max_altitude_s), F(range_m), F(cross_range_m), F(distance_m),
-    F(touchdown_x_m), F(touchdown_y_m), F(touchdown_t_s), F(touchdown_speed_mps),
-    F(touchdown_vertical_mps), F(touchdown_horizontal_mps), F(touchdown_body_u_mps),
-    F(launch_pitch_deg), F(launch_tilt_deg), F(launch_tilt_azimuth_deg), F(t_liftoff_s),
-    F(flight_time_s), F(peak_thrust_N), F(t_peak_thrust_s), F(peak_power_W), F(charge_mAh),
-    F(hops_per_battery), F(total_range_m), F(min_pitch_deg), F(max_pitch_deg),
-    F(min_pitch_powered_deg), F(max_pitch_powered_deg), F(min_body_u_mps), F(max_body_u_mps),
-    F(min_body_u_powered_mps), F(max_body_u_powered_mps), F(min_heading_speed_mps),
-    F(max_heading_speed_mps), F(max_horizontal_speed_mps), F(max_climb_rate_mps), F(max_climb_rate_powered_mps),
-    F(climb_rate_at_power_off_mps), F(yaw_change_deg), FI(landed_upright), FI(rested),
-    F(touchdown_tilt_deg), F(max_landing_tilt_deg),
-    F(max_tilt_spinning_deg), {"class", offsetof(rc_hop_summary, class_), RC_FIELD_CLASS},
-    F(t_on_s), F(t_rest_s), F(launch_x_m), F(launch_y_m), F(launch_alt_m),
+    F(max_altitude_m),
+    F(t_max_altitude_s),
+    F(range_m),
+    F(cross_range_m),
+    F(distance_m),
+    F(touchdown_x_m),
+    F(touchdown_y_m),
+    F(touchdown_t_s),
+    F(touchdown_speed_mps),
+    F(touchdown_vertical_mps),
+    F(touchdown_horizontal_mps),
+    F(touchdown_body_u_mps),
+    F(launch_pitch_deg),
+    F(launch_tilt_deg),
+    F(launch_tilt_azimuth_deg),
+    F(t_liftoff_s),
+    F(flight_time_s),
+    F(peak_thrust_N),
+    F(t_peak_thrust_s),
+    F(peak_power_W),
+    F(charge_mAh),
+    F(hops_per_battery),
+    F(total_range_m),
+    F(min_pitch_deg),
+    F(max_pitch_deg),
+    F(min_pitch_powered_deg),
+    F(max_pitch_powered_deg),
+    F(min_body_u_mps),
+    F(max_body_u_mps),
+    F(min_body_u_powered_mps),
+    F(max_body_u_powered_mps),
+    F(min_heading_speed_mps),
+    F(max_heading_speed_mps),
+    F(max_horizontal_speed_mps),
+    F(max_climb_rate_mps),
+    F(max_climb_rate_powered_mps),
+    F(climb_rate_at_power_off_mps),
+    F(yaw_change_deg),
+    FI(landed_upright),
+    FI(rested),
+    F(touchdown_tilt_deg),
+    F(max_landing_tilt_deg),
+    F(max_tilt_spinning_deg),
+    {"class", offsetof(rc_hop_summary, class_), RC_FIELD_CLASS},
+    F(t_on_s),
+    F(t_rest_s),
+    F(launch_x_m),
+    F(launch_y_m),
+    F(launch_alt_m),
 };
 
 const rc_summary_field *rc_summary_fields(size_t *n)

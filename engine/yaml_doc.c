@@ -78,7 +78,10 @@ typedef struct chk {
     rc_error *err;
 } chk;
 
-static size_t sat_add(size_t a, size_t b) { return a > (size_t)-1 - b ? (size_t)-1 : a + b; }
+static size_t sat_add(size_t a, size_t b)
+{
+    return a > (size_t)-1 - b ? (size_t)-1 : a + b;
+}
 
 typedef struct keyref {
     const yaml_node_t *n;
@@ -94,7 +97,8 @@ static int key_cmp(const void *a, const void *b)
     if (lx != ly)
         return lx < ly ? -1 : 1;
     /* equal keys: the earlier one first, so that the later is reported */
-    return x->start_mark.index < y->start_mark.index ? -1 : x->start_mark.index > y->start_mark.index;
+    return x->start_mark.index < y->start_mark.index ? -1
+                                                     : x->start_mark.index > y->start_mark.index;
 }
 
 /* Keys of one mapping: scalars, short, each once (sorted: n log n, not n^2). */
@@ -110,12 +114,14 @@ static int check_keys(chk *c, const yaml_node_t *m, const char *key)
         const yaml_node_t *kn = yaml_document_get_node(c->doc, m->data.mapping.pairs.start[i].key);
         if (kn->type != YAML_SCALAR_NODE) {
             free(k);
-            return rc_yaml_fail(c->err, c->file, kn, key, "a %s used as a key; expected a plain name",
+            return rc_yaml_fail(c->err, c->file, kn, key,
+                                "a %s used as a key; expected a plain name",
                                 kn->type == YAML_SEQUENCE_NODE ? "list" : "mapping");
         }
         if (strlen((const char *)kn->data.scalar.value) != kn->data.scalar.length) {
             free(k);
-            return rc_yaml_fail(c->err, c->file, kn, key, "a key holds a NUL byte; expected a plain name");
+            return rc_yaml_fail(c->err, c->file, kn, key,
+                                "a key holds a NUL byte; expected a plain name");
         }
         if (kn->data.scalar.length > RC_YAML_MAX_KEY) {
             free(k);
@@ -168,9 +174,10 @@ static int visit(chk *c, int id, int level, const char *key)
                             "aliases only to complete nodes");
     if (c->state[i] == 2) { /* reached again through an alias */
         if (level + c->height[i] > RC_YAML_MAX_DEPTH)
-            return rc_yaml_fail(c->err, c->file, n, k,
-                                "nested deeper than %d levels through an alias; expected at most %d",
-                                RC_YAML_MAX_DEPTH, RC_YAML_MAX_DEPTH);
+            return rc_yaml_fail(
+                c->err, c->file, n, k,
+                "nested deeper than %d levels through an alias; expected at most %d",
+                RC_YAML_MAX_DEPTH, RC_YAML_MAX_DEPTH);
         return 0;
     }
     c->nodes[i] = 1;
@@ -182,17 +189,20 @@ static int visit(chk *c, int id, int level, const char *key)
         return 0;
     }
     if (level + 1 > RC_YAML_MAX_DEPTH)
-        return rc_yaml_fail(c->err, c->file, n, k, "nested deeper than %d levels; expected at most %d",
-                            RC_YAML_MAX_DEPTH, RC_YAML_MAX_DEPTH);
+        return rc_yaml_fail(c->err, c->file, n, k,
+                            "nested deeper than %d levels; expected at most %d", RC_YAML_MAX_DEPTH,
+                            RC_YAML_MAX_DEPTH);
     c->state[i] = 1;
     if (n->type == YAML_SEQUENCE_NODE) {
-        for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top; it++)
+        for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
+             it++)
             if (visit_child(c, id, *it, level + 1, key))
                 return -1;
     } else if (n->type == YAML_MAPPING_NODE) {
         if (check_keys(c, n, k))
             return -1;
-        for (yaml_node_pair_t *pr = n->data.mapping.pairs.start; pr < n->data.mapping.pairs.top; pr++) {
+        for (yaml_node_pair_t *pr = n->data.mapping.pairs.start; pr < n->data.mapping.pairs.top;
+             pr++) {
             const yaml_node_t *kn = yaml_document_get_node(c->doc, pr->key);
             if (visit_child(c, id, pr->key, level + 1, key) ||
                 visit_child(c, id, pr->value, level + 1, (const char *)kn->data.scalar.value))
@@ -205,7 +215,8 @@ static int visit(chk *c, int id, int level, const char *key)
         return rc_yaml_fail(c->err, c->file, n, k,
                             "%s%zu nodes and %zu bytes of text once its aliases are expanded; "
                             "expected at most %d nodes and %u bytes",
-                            c->nodes[i] == (size_t)-1 || c->text[i] == (size_t)-1 ? "more than " : "",
+                            c->nodes[i] == (size_t)-1 || c->text[i] == (size_t)-1 ? "more than "
+                                                                                  : "",
                             c->nodes[i], c->text[i], RC_YAML_MAX_NODES, RC_YAML_MAX_TEXT);
     return 0;
 }
@@ -215,8 +226,14 @@ static int check_doc(yaml_document_t *doc, const char *file, const char *what, r
     size_t n = (size_t)(doc->nodes.top - doc->nodes.start);
     if (n == 0)
         return 0;
-    chk c = {doc, calloc(n, 1), calloc(n, sizeof(size_t)), calloc(n, sizeof(size_t)),
-             calloc(n, sizeof(int)), file, what, err};
+    chk c = {doc,
+             calloc(n, 1),
+             calloc(n, sizeof(size_t)),
+             calloc(n, sizeof(size_t)),
+             calloc(n, sizeof(int)),
+             file,
+             what,
+             err};
     int rc;
     if (!c.state || !c.nodes || !c.text || !c.height)
         rc = rc_yaml_fail(err, file, NULL, what, "out of memory");
@@ -259,7 +276,8 @@ int rc_yaml_load(yaml_parser_t *parser, yaml_document_t *doc, const char *file, 
     }
     yaml_node_t *root = yaml_document_get_root_node(&next);
     if (root) {
-        rc_yaml_fail(err, file, root, what, "a second YAML document; expected one document per file");
+        rc_yaml_fail(err, file, root, what,
+                     "a second YAML document; expected one document per file");
         yaml_document_delete(&next);
         yaml_document_delete(doc);
         return -1;

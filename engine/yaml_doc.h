@@ -20,11 +20,11 @@
 
 #include "rotochute.h"
 
-#define RC_YAML_MAX_DEPTH 32          /* mapping/sequence levels, the root is 1 */
-#define RC_YAML_MAX_KEY 128           /* bytes of a mapping key */
-#define RC_YAML_MAX_NODES 1000000     /* nodes after alias expansion */
-#define RC_YAML_MAX_TEXT (16u << 20)  /* scalar bytes after alias expansion */
-#define RC_YAML_MAX_FILE (16L << 20)  /* bytes of a YAML file */
+#define RC_YAML_MAX_DEPTH 32         /* mapping/sequence levels, the root is 1 */
+#define RC_YAML_MAX_KEY 128          /* bytes of a mapping key */
+#define RC_YAML_MAX_NODES 1000000    /* nodes after alias expansion */
+#define RC_YAML_MAX_TEXT (16u << 20) /* scalar bytes after alias expansion */
+#define RC_YAML_MAX_FILE (16L << 20) /* bytes of a YAML file */
 
 /* Opens a YAML input file: a regular file (not a folder, FIFO or device such
  * as /dev/zero, which would never end) of at most RC_YAML_MAX_FILE bytes.
@@ -44,7 +44,7 @@ int rc_yaml_fail(rc_error *err, const char *file, const yaml_node_t *n, const ch
  * decides whether that is an error); a second document is an error. what
  * names the input in messages without a key ("scene", "study"). Returns 0,
  * or -1 with *err filled and nothing left to free. */
-int rc_yaml_load(yaml_parser_t *parser, yaml_document_t *doc, const char *file,
-                 const char *what, rc_error *err);
+int rc_yaml_load(yaml_parser_t *parser, yaml_document_t *doc, const char *file, const char *what,
+                 rc_error *err);
 
 #endif

@@ -55,19 +55,21 @@ static void scene_words(FILE *fp)
             word(fp, dot + 1);
         }
     }
-    static const char *const more[] = {"include", "type", "plane", "box", "cylinder", "point_m",
-                                       "normal", "half_extent_m", "center_m", "half_m", "x_m", "y_m",
-                                       "radius_m", "height_m", "base_z_m", "profile", "powered", NULL};
+    static const char *const more[] = {
+        "include",  "type",          "plane",    "box",     "cylinder", "point_m",
+        "normal",   "half_extent_m", "center_m", "half_m",  "x_m",      "y_m",
+        "radius_m", "height_m",      "base_z_m", "profile", "powered",  NULL};
     for (int i = 0; more[i]; i++)
         word(fp, more[i]);
 }
 
 static void yaml_words(FILE *fp)
 {
-    static const char *const t[] = {": ", "- ", "\n  ", "[", "]", "{", "}", ", ", "&a ", "*a", "---\n",
-                                    "...\n", "? ", "!!str ", "!!float ", "\"", "'", "|\n", ">\n", "#",
-                                    ".inf", "-.inf", ".nan", "nan", "1e308", "-0", "0x10", "null", "~",
-                                    "true", "<<: ", "%YAML 1.1\n", NULL};
+    static const char *const t[] = {
+        ": ",   "- ",    "\n  ",  "[",     "]",           "{",        "}",     ", ", "&a ",
+        "*a",   "---\n", "...\n", "? ",    "!!str ",      "!!float ", "\"",    "'",  "|\n",
+        ">\n",  "#",     ".inf",  "-.inf", ".nan",        "nan",      "1e308", "-0", "0x10",
+        "null", "~",     "true",  "<<: ",  "%YAML 1.1\n", NULL};
     for (int i = 0; t[i]; i++)
         word(fp, t[i]);
 }
@@ -156,11 +158,35 @@ int main(int argc, char **argv)
     yaml_words(fp);
     fclose(fp);
     fp = open_out(dir, "study.dict");
-    static const char *const study[] = {"name", "description", "base", "set", "sweep", "collect",
-                                        "derived", "ellipses", "breakeven", "from", "to", "step", "zip",
-                                        "argmax", "argmin", "over", "per", "x", "y", "values", "search",
-                                        "column", "quantity", "bracket", "tol", "max_iter",
-                                        "../system1.yaml", "../system2.yaml", NULL};
+    static const char *const study[] = {"name",
+                                        "description",
+                                        "base",
+                                        "set",
+                                        "sweep",
+                                        "collect",
+                                        "derived",
+                                        "ellipses",
+                                        "breakeven",
+                                        "from",
+                                        "to",
+                                        "step",
+                                        "zip",
+                                        "argmax",
+                                        "argmin",
+                                        "over",
+                                        "per",
+                                        "x",
+                                        "y",
+                                        "values",
+                                        "search",
+                                        "column",
+                                        "quantity",
+                                        "bracket",
+                                        "tol",
+                                        "max_iter",
+                                        "../system1.yaml",
+                                        "../system2.yaml",
+                                        NULL};
     for (int i = 0; study[i]; i++)
         word(fp, study[i]);
     scene_words(fp);
@@ -168,16 +194,18 @@ int main(int argc, char **argv)
     yaml_words(fp);
     fclose(fp);
     fp = open_out(dir, "csv.dict");
-    static const char *const csv[] = {",", "\"", "\"\"", "\r\n", "\n", "status", "ok", "error", "nan",
-                                      "inf", "-inf", "1e308", "1e-320", "t_s", "x_m", NULL};
+    static const char *const csv[] = {",",      "\"",    "\"\"", "\r\n", "\n",   "status",
+                                      "ok",     "error", "nan",  "inf",  "-inf", "1e308",
+                                      "1e-320", "t_s",   "x_m",  NULL};
     for (int i = 0; csv[i]; i++)
         word(fp, csv[i]);
     result_words(fp);
     fclose(fp);
     fp = open_out(dir, "json.dict");
-    static const char *const js[] = {"{", "}", "[", "]", ":", ",", "\"", "\\\"", "\\\\", "\\u0000",
-                                     "\\ud800", "true", "false", "null", "1e400", "-0", "0.5e-3",
-                                     "\"scene\"", "\"hops\"", "\"params\"", NULL};
+    static const char *const js[] = {
+        "{",     "}",    "[",       "]",         ":",        ",",          "\"",
+        "\\\"",  "\\\\", "\\u0000", "\\ud800",   "true",     "false",      "null",
+        "1e400", "-0",   "0.5e-3",  "\"scene\"", "\"hops\"", "\"params\"", NULL};
     for (int i = 0; js[i]; i++)
         word(fp, js[i]);
     result_words(fp);

@@ -17,7 +17,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     rc_scene *s = rc_scene_clone(base);
     char *save = NULL;
     int n = 0;
-    for (char *line = strtok_r(text, "\n", &save); line && n < 64; line = strtok_r(NULL, "\n", &save), n++)
+    for (char *line = strtok_r(text, "\n", &save); line && n < 64;
+         line = strtok_r(NULL, "\n", &save), n++)
         if (rc_scene_set_arg(s, line, &err) != RC_OK)
             fuzz_expect_input_error(err.code, err.msg);
     free(rc_scene_canonical(s));

@@ -59,7 +59,8 @@ char *fuzz_string(const uint8_t *data, size_t size)
 void fuzz_expect_input_error(int code, const char *msg)
 {
     if (code != RC_ERR_INPUT || !msg[0] || strchr(msg, '\n')) {
-        fprintf(stderr, "fuzz: refusal with code %d and message '%s'; expected code %d and one line\n",
+        fprintf(stderr,
+                "fuzz: refusal with code %d and message '%s'; expected code %d and one line\n",
                 code, msg, RC_ERR_INPUT);
         abort();
     }

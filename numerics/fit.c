@@ -149,8 +149,8 @@ int rc_fit_ellipse(const double *x, const double *y, size_t n, rc_ellipse *e)
         Mp[2][c] = M[0][c] / 2.0;
     }
     double tr = Mp[0][0] + Mp[1][1] + Mp[2][2];
-    double c1 = Mp[0][0] * Mp[1][1] - Mp[0][1] * Mp[1][0] + Mp[0][0] * Mp[2][2] - Mp[0][2] * Mp[2][0] +
-                Mp[1][1] * Mp[2][2] - Mp[1][2] * Mp[2][1];
+    double c1 = Mp[0][0] * Mp[1][1] - Mp[0][1] * Mp[1][0] + Mp[0][0] * Mp[2][2] -
+                Mp[0][2] * Mp[2][0] + Mp[1][1] * Mp[2][2] - Mp[1][2] * Mp[2][1];
     double det = Mp[0][0] * (Mp[1][1] * Mp[2][2] - Mp[1][2] * Mp[2][1]) -
                  Mp[0][1] * (Mp[1][0] * Mp[2][2] - Mp[1][2] * Mp[2][0]) +
                  Mp[0][2] * (Mp[1][0] * Mp[2][1] - Mp[1][1] * Mp[2][0]);
@@ -167,7 +167,8 @@ int rc_fit_ellipse(const double *x, const double *y, size_t n, rc_ellipse *e)
         double v[3] = {0}, vn = 0;
         for (int i = 0; i < 3; i++) {
             const double *p = A[i], *q = A[(i + 1) % 3];
-            double w[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+            double w[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2],
+                           p[0] * q[1] - p[1] * q[0]};
             double wn = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
             if (wn > vn)
                 vn = wn, v[0] = w[0], v[1] = w[1], v[2] = w[2];
@@ -232,7 +233,8 @@ int rc_fit_ellipse(const double *x, const double *y, size_t n, rc_ellipse *e)
     double cA = A / s2, cB = B / s2, cC = C / s2;
     double cD = D / sc - 2.0 * A * mx / s2 - B * my / s2;
     double cE = E / sc - 2.0 * C * my / s2 - B * mx / s2;
-    double cF = A * mx * mx / s2 + B * mx * my / s2 + C * my * my / s2 - D * mx / sc - E * my / sc + F;
+    double cF =
+        A * mx * mx / s2 + B * mx * my / s2 + C * my * my / s2 - D * mx / sc - E * my / sc + F;
     double nn = sqrt(cA * cA + cB * cB + cC * cC + cD * cD + cE * cE + cF * cF);
     double cc[6] = {cA, cB, cC, cD, cE, cF};
     for (int i = 0; i < 6; i++)

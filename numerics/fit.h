@@ -8,9 +8,9 @@
 typedef struct rc_ellipse {
     double center_x, center_y;
     double semi_major, semi_minor;
-    double angle_deg;  /* major axis from +x toward +y, in (-90, 90] */
-    double residual;   /* RMS Sampson (first-order geometric) distance, units of x */
-    double conic[6];   /* A x^2 + B xy + C y^2 + D x + E y + F = 0, unit norm */
+    double angle_deg; /* major axis from +x toward +y, in (-90, 90] */
+    double residual;  /* RMS Sampson (first-order geometric) distance, units of x */
+    double conic[6];  /* A x^2 + B xy + C y^2 + D x + E y + F = 0, unit norm */
 } rc_ellipse;
 
 /* Direct least-squares ellipse fit (Fitzgibbon et al. 1999, in the

@@ -119,8 +119,8 @@ int rc_nelder_mead(rc_objective f, void *ctx, size_t n, double *x, const double 
     return 0;
 }
 
-int rc_brent(rc_fun1 f, void *ctx, double a, double b, double fa, double fb, double tol, int max_iter,
-             double *root, int *evals)
+int rc_brent(rc_fun1 f, void *ctx, double a, double b, double fa, double fb, double tol,
+             int max_iter, double *root, int *evals)
 {
     int ne = 0;
     if (evals)

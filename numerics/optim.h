@@ -12,9 +12,9 @@
 typedef double (*rc_objective)(const double *x, void *ctx);
 
 typedef struct rc_nm_options {
-    int max_evals;   /* 0: 200 * n */
-    double ftol;     /* stop when the simplex's f spread is below (0: 1e-10) */
-    double xtol;     /* and its vertices are within xtol of the best (0: 1e-8) */
+    int max_evals; /* 0: 200 * n */
+    double ftol;   /* stop when the simplex's f spread is below (0: 1e-10) */
+    double xtol;   /* and its vertices are within xtol of the best (0: 1e-8) */
 } rc_nm_options;
 
 typedef struct rc_nm_result {
@@ -36,7 +36,7 @@ typedef double (*rc_fun1)(double x, void *ctx);
  * zero).  Stops when the bracket is below tol.  Returns 0 and *root, or -1
  * when not bracketed, f returned NaN, or max_iter was reached (*root then the
  * best estimate).  *evals counts calls of f. */
-int rc_brent(rc_fun1 f, void *ctx, double a, double b, double fa, double fb, double tol, int max_iter,
-             double *root, int *evals);
+int rc_brent(rc_fun1 f, void *ctx, double a, double b, double fa, double fb, double tol,
+             int max_iter, double *root, int *evals);
 
 #endif

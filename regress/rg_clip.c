@@ -34,8 +34,7 @@
 
 static int write_stream(const char *path, const rc_snap_header *h0, rc_snap_reader *rd,
                         const rg_golden *g, size_t i0, size_t i1, const rc_trace_row *rows,
-                        size_t n, const rg_trace_result *tr, int expected, char *err,
-                        size_t errlen)
+                        size_t n, const rg_trace_result *tr, int expected, char *err, size_t errlen)
 {
     rc_snap_header h = *h0;
     h.rate_hz = g->trace_hz;
@@ -109,11 +108,11 @@ int rg_make_clip(const char *path, const rg_golden *g, const char *snapshots,
     snprintf(sa, sizeof sa, "%s/clip_actual.rcs", work);
     snprintf(de, sizeof de, "%s/clip_expected", work);
     snprintf(da, sizeof da, "%s/clip_actual", work);
-    int rc = write_stream(se, rc_snap_reader_header(rd), rd, g, i0, i1, rows, n, tr, 1, err,
-                          errlen);
+    int rc =
+        write_stream(se, rc_snap_reader_header(rd), rd, g, i0, i1, rows, n, tr, 1, err, errlen);
     if (!rc)
-        rc = write_stream(sa, rc_snap_reader_header(rd), rd, g, i0, i1, rows, n, tr, 0, err,
-                          errlen);
+        rc =
+            write_stream(sa, rc_snap_reader_header(rd), rd, g, i0, i1, rows, n, tr, 0, err, errlen);
     rc_snap_reader_close(rd);
     if (rc)
         return -1;

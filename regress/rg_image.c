@@ -130,13 +130,13 @@ static int antialiased(const rg_image *im, int x, int y, const rg_image *other)
            (many_siblings(im, hix, hiy) && many_siblings(other, hix, hiy));
 }
 
-int rg_image_compare(const rg_image *a, const rg_image *b, const rg_image_opts *o,
-                     uint8_t *diff, rg_image_result *r, char *err, size_t errlen)
+int rg_image_compare(const rg_image *a, const rg_image *b, const rg_image_opts *o, uint8_t *diff,
+                     rg_image_result *r, char *err, size_t errlen)
 {
     memset(r, 0, sizeof *r);
     if (a->w != b->w || a->h != b->h) {
-        snprintf(err, errlen, "image sizes differ: expected %dx%d, actual %dx%d", a->w, a->h,
-                 b->w, b->h);
+        snprintf(err, errlen, "image sizes differ: expected %dx%d, actual %dx%d", a->w, a->h, b->w,
+                 b->h);
         return -1;
     }
     if (a->w <= 0 || a->h <= 0) {
@@ -226,7 +226,8 @@ double rg_ssim(const rg_image *a, const rg_image *b)
         return NAN;
     }
     for (int y = 0; y < bh * BLK; y++) {
-        const uint8_t *A = a->rgb + (size_t)y * (size_t)w * 3, *B = b->rgb + (size_t)y * (size_t)w * 3;
+        const uint8_t *A = a->rgb + (size_t)y * (size_t)w * 3,
+                      *B = b->rgb + (size_t)y * (size_t)w * 3;
         int32_t *row = blk + (size_t)(y / BLK) * (size_t)bw * 5;
         for (int bx = 0; bx < bw; bx++) {
             int32_t su = 0, sv = 0, suu = 0, svv = 0, suv = 0;

@@ -33,8 +33,8 @@ void rg_image_opts_init(rg_image_opts *o);
  * bytes, the difference picture: differing pixels red, anti-aliasing yellow,
  * the rest a faded grey copy of a.  Returns 0, or -1 with err (size
  * mismatch, no memory). */
-int rg_image_compare(const rg_image *a, const rg_image *b, const rg_image_opts *o,
-                     uint8_t *diff, rg_image_result *r, char *err, size_t errlen);
+int rg_image_compare(const rg_image *a, const rg_image *b, const rg_image_opts *o, uint8_t *diff,
+                     rg_image_result *r, char *err, size_t errlen);
 
 /* Mean SSIM of the luma of two same-size images (8x8 windows, stride 4). */
 double rg_ssim(const rg_image *a, const rg_image *b);

@@ -37,11 +37,21 @@ static void xml_str(FILE *fp, const char *s)
 {
     for (; *s; s++) {
         switch (*s) {
-        case '<': fputs("&lt;", fp); break;
-        case '>': fputs("&gt;", fp); break;
-        case '&': fputs("&amp;", fp); break;
-        case '"': fputs("&quot;", fp); break;
-        case '\'': fputs("&apos;", fp); break;
+        case '<':
+            fputs("&lt;", fp);
+            break;
+        case '>':
+            fputs("&gt;", fp);
+            break;
+        case '&':
+            fputs("&amp;", fp);
+            break;
+        case '"':
+            fputs("&quot;", fp);
+            break;
+        case '\'':
+            fputs("&apos;", fp);
+            break;
         default:
             if ((unsigned char)*s >= 0x20 || *s == '\n' || *s == '\t')
                 fputc(*s, fp);
@@ -74,15 +84,15 @@ static void count_status(const rg_scene_result *r, int n, int *nf, int *ne)
 }
 
 /* A summary file (through a temporary) and the tallies it reports. */
-static FILE *open_summary(const char *path, const rg_scene_result *r, int n, rc_out **part,
-                          int *nf, int *ne, char *err, size_t errlen)
+static FILE *open_summary(const char *path, const rg_scene_result *r, int n, rc_out **part, int *nf,
+                          int *ne, char *err, size_t errlen)
 {
     count_status(r, n, nf, ne);
     return open_part(path, part, err, errlen);
 }
 
-int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int update,
-                          char *err, size_t errlen)
+int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int update, char *err,
+                          size_t errlen)
 {
     rc_out *part;
     int nf, ne;
@@ -90,9 +100,14 @@ int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int
     if (!fp)
         return -1;
     /* the verdict and what failed first, so that its first lines tell */
-    fprintf(fp, "{\n  \"result\": \"%s\",\n  \"scenes\": %d,\n  \"passed\": %d,\n  \"failed\": %d,\n  \"errors\": %d,\n  \"update\": %s,\n",
-            ne ? "error" : nf ? "fail" : update ? "updated" : "pass", n,
-            update ? 0 : n - nf - ne, nf, ne, update ? "true" : "false");
+    fprintf(fp,
+            "{\n  \"result\": \"%s\",\n  \"scenes\": %d,\n  \"passed\": %d,\n  \"failed\": %d,\n  "
+            "\"errors\": %d,\n  \"update\": %s,\n",
+            ne       ? "error"
+            : nf     ? "fail"
+            : update ? "updated"
+                     : "pass",
+            n, update ? 0 : n - nf - ne, nf, ne, update ? "true" : "false");
     fprintf(fp, "  \"failed_scenes\": [");
     for (int i = 0, k = 0; i < n; i++)
         if (r[i].status == RG_FAIL || r[i].status == RG_ERROR) {
@@ -133,7 +148,9 @@ int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int
             const rg_image_outcome *io = &s->img[k];
             if (!io->found || !s->have_golden)
                 continue;
-            fprintf(fp, "%s{\"image\": \"%s@%s\", \"diff_pixels\": %ld, \"aa_pixels\": %ld, \"ssim\": %.6f}",
+            fprintf(fp,
+                    "%s{\"image\": \"%s@%s\", \"diff_pixels\": %ld, \"aa_pixels\": %ld, \"ssim\": "
+                    "%.6f}",
                     m++ ? ", " : "", io->spec.camera, io->spec.moment, io->r.n_diff, io->r.n_aa,
                     io->r.ssim);
         }
@@ -151,17 +168,21 @@ int rg_write_junit(const char *path, const rg_scene_result *r, int n, char *err,
     if (!fp)
         return -1;
     fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    fprintf(fp, "<testsuites name=\"rotochute regress\" tests=\"%d\" failures=\"%d\" errors=\"%d\">\n",
+    fprintf(fp,
+            "<testsuites name=\"rotochute regress\" tests=\"%d\" failures=\"%d\" errors=\"%d\">\n",
             n, nf, ne);
-    fprintf(fp, "  <testsuite name=\"contact\" tests=\"%d\" failures=\"%d\" errors=\"%d\" skipped=\"0\">\n",
-            n, nf, ne);
+    fprintf(
+        fp,
+        "  <testsuite name=\"contact\" tests=\"%d\" failures=\"%d\" errors=\"%d\" skipped=\"0\">\n",
+        n, nf, ne);
     for (int i = 0; i < n; i++) {
         const rg_scene_result *s = &r[i];
         fprintf(fp, "    <testcase classname=\"regress.contact\" name=\"");
         xml_str(fp, s->name);
         fprintf(fp, "\"");
         if (s->status == RG_FAIL) {
-            fprintf(fp, ">\n      <failure type=\"regression\" message=\"%d check%s out of tolerance: ",
+            fprintf(fp,
+                    ">\n      <failure type=\"regression\" message=\"%d check%s out of tolerance: ",
                     s->n_fail, s->n_fail == 1 ? "" : "s");
             for (int k = 0; k < s->n_fail && k < 8; k++) {
                 fputs(k ? ", " : "", fp);
@@ -263,8 +284,8 @@ int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, 
                  int *pages, char *err, size_t errlen)
 {
     rp_error e;
-    rp_doc *d = rp_doc_open(path, "rotochute regress: contact behaviour",
-                            "contact regression summary", &e);
+    rp_doc *d =
+        rp_doc_open(path, "rotochute regress: contact behaviour", "contact regression summary", &e);
     if (!d) {
         snprintf(err, errlen, "%s", e.msg);
         return -1;
@@ -282,7 +303,10 @@ int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, 
              "tolerance, the difference images (red: differing pixels, yellow: anti-aliasing, "
              "not counted; over a faded copy of the expected image) and the traces (expected, "
              "actual aligned on the events, tolerance shaded).",
-             update ? "Goldens blessed (--update)" : ne ? "ERROR" : nf ? "REGRESSION" : "All pass",
+             update ? "Goldens blessed (--update)"
+             : ne   ? "ERROR"
+             : nf   ? "REGRESSION"
+                    : "All pass",
              n, n - nf - ne, nf, ne);
     rp_doc_paragraph(d, buf, 10);
     const char *hdr[3] = {"scene", "verdict", "failed checks"};
@@ -331,18 +355,19 @@ int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, 
             }
         }
         if (s->plot[0])
-            rp_doc_image(d, s->plot, 330, "traces: expected (blue), actual (red, dashed), tolerance band");
+            rp_doc_image(d, s->plot, 330,
+                         "traces: expected (blue), actual (red, dashed), tolerance band");
         for (int k = 0; k < s->n_images; k++) {
             const rg_image_outcome *io = &s->img[k];
             if (!io->diff[0])
                 continue;
-            snprintf(buf, sizeof buf, "%s@%s: difference (%ld pixels, SSIM %.4f)",
-                     io->spec.camera, io->spec.moment, io->r.n_diff, io->r.ssim);
+            snprintf(buf, sizeof buf, "%s@%s: difference (%ld pixels, SSIM %.4f)", io->spec.camera,
+                     io->spec.moment, io->r.n_diff, io->r.ssim);
             rp_doc_image(d, io->diff, 200, buf);
         }
         if (s->clip[0]) {
-            snprintf(buf, sizeof buf, "clip of the contact window (expected left, actual right): %s",
-                     s->clip);
+            snprintf(buf, sizeof buf,
+                     "clip of the contact window (expected left, actual right): %s", s->clip);
             rp_doc_paragraph(d, buf, 8);
         }
     }

@@ -43,7 +43,10 @@ void rg_suite_opts_init(rg_suite_opts *o)
     o->time_s = -1;
 }
 
-static int mkdirs(const char *path) { return rc_mkdir_p(path, NULL, 0); }
+static int mkdirs(const char *path)
+{
+    return rc_mkdir_p(path, NULL, 0);
+}
 
 static void add_failure(rg_scene_result *r, const char *kind, const char *what, const char *fmt,
                         ...) __attribute__((format(printf, 4, 5)));
@@ -164,8 +167,12 @@ static int run_and_load(job *j, const char *rundir, const char *gdir, rc_contact
         snprintf(res->error, sizeof res->error, "%s: cannot create: %s", rundir, strerror(errno));
         return -1;
     }
-    rc_run_options ro = {.out_dir = rundir, .write_history = 0, .write_snapshots = 1,
-                         .quiet = 1, .contact_log = log, .assets_dir = o->assets_dir};
+    rc_run_options ro = {.out_dir = rundir,
+                         .write_history = 0,
+                         .write_snapshots = 1,
+                         .quiet = 1,
+                         .contact_log = log,
+                         .assets_dir = o->assets_dir};
     rc_summary sum;
     rc_error e;
     if (rc_run(j->scene, &ro, &sum, &e)) {
@@ -202,8 +209,8 @@ static void check_traces(rg_scene_result *res, const rg_golden *g, const rc_cont
         char what[96];
         if (!v->found) {
             add_failure(res, "event", v->label,
-                        "%s: missing (golden at t = %.4f s); the run has no such event",
-                        v->label, v->t_expected);
+                        "%s: missing (golden at t = %.4f s); the run has no such event", v->label,
+                        v->t_expected);
             continue;
         }
         if (!v->time_ok) {
@@ -241,8 +248,8 @@ static void check_traces(rg_scene_result *res, const rg_golden *g, const rc_cont
 /* The key moments of spec at the run's own event times, drawn by the
  * contact and side cameras into DIR/frames_CAMERA.  0, or -1 with
  * res->error. */
-static int render_images(job *j, const rg_golden *spec, const rc_contact_log *log,
-                         const char *dir, const char *snap)
+static int render_images(job *j, const rg_golden *spec, const rc_contact_log *log, const char *dir,
+                         const char *snap)
 {
     rg_scene_result *res = j->res;
     char err[1024] = "";
@@ -362,8 +369,8 @@ out:
 }
 
 /* A failed scene's trace plot and (unless --update or --no-clips) clip. */
-static void failure_pictures(job *j, const rg_golden *g, const rc_contact_log *log,
-                             const char *dir, const char *snap)
+static void failure_pictures(job *j, const rg_golden *g, const rc_contact_log *log, const char *dir,
+                             const char *snap)
 {
     rg_scene_result *res = j->res;
     char err[1024] = "";
@@ -434,8 +441,8 @@ static int describe_moves(rg_scene_result *res, const rg_golden *g, const rg_gol
         const rg_event_result *v = &res->tr.ev[i];
         /* shifts below 0.05 ms are not moves */
         if (v->found && v->time_ok && fabs(v->t_actual - v->t_expected) >= 5e-5 && len < 900)
-            len += (size_t)snprintf(line + len, sizeof line - len, "%s%s %+.4f s",
-                                    len ? ", " : "", v->label, v->t_actual - v->t_expected);
+            len += (size_t)snprintf(line + len, sizeof line - len, "%s%s %+.4f s", len ? ", " : "",
+                                    v->label, v->t_actual - v->t_expected);
     }
     for (int q = 0; q < RC_TR_COUNT; q++) {
         const rg_quantity_result *v = &res->tr.q[q];
@@ -595,7 +602,8 @@ int rg_suite_run(const rg_suite_opts *o, char *err, size_t errlen)
         closedir(d);
         qsort(names, (size_t)n, sizeof *names, cmp_str);
         if (n == 0) {
-            snprintf(err, errlen, "%s: no scenes (NAME.yaml); expected at least one", o->scenes_dir);
+            snprintf(err, errlen, "%s: no scenes (NAME.yaml); expected at least one",
+                     o->scenes_dir);
             return 2;
         }
     }

@@ -25,7 +25,7 @@ typedef struct rg_suite_opts {
     int n_sets;
     int update;
     int jobs;
-    int clips;  /* MP4 of each failing scene's contact window */
+    int clips; /* MP4 of each failing scene's contact window */
     int quiet;
     long long time_s;       /* summary.pdf's date (s since 1970); < 0: now (the CLI
                              * passes SOURCE_DATE_EPOCH) */
@@ -63,7 +63,7 @@ typedef struct rg_scene_result {
     int n_images;
     rg_image_outcome img[RG_MAX_IMAGES];
     int n_fail;
-    rg_failure *fail; /* n_fail */
+    rg_failure *fail;   /* n_fail */
     char plot[RG_PATH]; /* trace plot PNG, "" when none */
     char clip[RG_PATH]; /* MP4, "" when none */
     char *moved;        /* --update: what changed, text */
@@ -75,8 +75,8 @@ typedef struct rg_scene_result {
 int rg_suite_run(const rg_suite_opts *o, char *err, size_t errlen);
 
 /* summaries (rg_report.c), into out_dir; 0 or -1 with err */
-int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int update,
-                          char *err, size_t errlen);
+int rg_write_summary_json(const char *path, const rg_scene_result *r, int n, int update, char *err,
+                          size_t errlen);
 int rg_write_junit(const char *path, const rg_scene_result *r, int n, char *err, size_t errlen);
 int rg_write_pdf(const char *path, const rg_scene_result *r, int n, int update, long long time_s,
                  int *pages, char *err, size_t errlen);

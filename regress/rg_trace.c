@@ -57,26 +57,34 @@ const rc_contact_event *rg_find_event(const rc_contact_event *ev, size_t n, int 
 
 /* default tolerances per quantity: {abs, rel} (docs/regress.md) */
 static const rg_tol default_tol[RC_TR_COUNT] = {
-    [RC_TR_CONTACTS] = {2, 0.1},       [RC_TR_STICK] = {3, 0.2},
-    [RC_TR_SLIP] = {3, 0.2},           [RC_TR_NORMAL_N] = {0.05, 0.05},
-    [RC_TR_FRICTION_N] = {0.05, 0.1},  [RC_TR_PEN_MM] = {0.3, 0.05},
-    [RC_TR_HEIGHT_M] = {0.002, 0.02},  [RC_TR_TILT_DEG] = {1.0, 0.05},
-    [RC_TR_X_M] = {0.005, 0.02},       [RC_TR_Y_M] = {0.005, 0.02},
-    [RC_TR_SPEED_MPS] = {0.02, 0.05},  [RC_TR_RATE_DPS] = {5, 0.1},
+    [RC_TR_CONTACTS] = {2, 0.1},      [RC_TR_STICK] = {3, 0.2},
+    [RC_TR_SLIP] = {3, 0.2},          [RC_TR_NORMAL_N] = {0.05, 0.05},
+    [RC_TR_FRICTION_N] = {0.05, 0.1}, [RC_TR_PEN_MM] = {0.3, 0.05},
+    [RC_TR_HEIGHT_M] = {0.002, 0.02}, [RC_TR_TILT_DEG] = {1.0, 0.05},
+    [RC_TR_X_M] = {0.005, 0.02},      [RC_TR_Y_M] = {0.005, 0.02},
+    [RC_TR_SPEED_MPS] = {0.02, 0.05}, [RC_TR_RATE_DPS] = {5, 0.1},
 };
 
 static void default_event_tol(int kind, rg_tol *t, rg_tol *v)
 {
     *v = (rg_tol){0, 0};
     switch (kind) {
-    case RC_EV_TOUCHDOWN: *t = (rg_tol){0.004, 0.01}; break;
+    case RC_EV_TOUCHDOWN:
+        *t = (rg_tol){0.004, 0.01};
+        break;
     case RC_EV_MAX_PENETRATION:
         *t = (rg_tol){0.006, 0.02};
         *v = (rg_tol){0.0002, 0.05};
         break;
-    case RC_EV_LIFTOFF: *t = (rg_tol){0.006, 0.02}; break;
-    case RC_EV_STICK: *t = (rg_tol){0.01, 0.05}; break;
-    default: *t = (rg_tol){0.2, 0.1}; break; /* rest */
+    case RC_EV_LIFTOFF:
+        *t = (rg_tol){0.006, 0.02};
+        break;
+    case RC_EV_STICK:
+        *t = (rg_tol){0.01, 0.05};
+        break;
+    default:
+        *t = (rg_tol){0.2, 0.1};
+        break; /* rest */
     }
 }
 
@@ -288,7 +296,9 @@ static int read_header(const rp_json *j, rg_golden *g, const char *path, char *e
     if (!g->scene[0])
         return bad(err, errlen, path, "scene: missing; expected the scene's name");
     if (!(g->trace_hz > 0 && g->trace_hz <= 1e5) || !(g->slack_s >= 0 && g->slack_s < 10))
-        return bad(err, errlen, path, "trace_hz / slack_s: missing or out of range; expected 0 < trace_hz <= 1e5, 0 <= slack_s < 10");
+        return bad(err, errlen, path,
+                   "trace_hz / slack_s: missing or out of range; expected 0 < trace_hz <= 1e5, 0 "
+                   "<= slack_s < 10");
     const rp_json *v = rp_json_get(j, "window_s");
     if (!v || v->type != RP_JARR || v->n != 2 || v->items[0].type != RP_JNUM ||
         v->items[1].type != RP_JNUM || !(v->items[1].num > v->items[0].num))
@@ -299,8 +309,10 @@ static int read_header(const rp_json *j, rg_golden *g, const char *path, char *e
     for (int q = 0; q < RC_TR_COUNT; q++) {
         const rp_json *t = v ? rp_json_get(v, rc_trace_name(q)) : NULL;
         if (!t || read_tol(t, "abs", "rel", &g->tol[q]))
-            return bad(err, errlen, path, "tolerances.%s: missing or negative; expected {\"abs\": A, \"rel\": R}, A, R >= 0",
-                       rc_trace_name(q));
+            return bad(
+                err, errlen, path,
+                "tolerances.%s: missing or negative; expected {\"abs\": A, \"rel\": R}, A, R >= 0",
+                rc_trace_name(q));
     }
     return 0;
 }
@@ -321,8 +333,8 @@ static const rp_json *list_at(const rp_json *j, const char *key, size_t max, con
 /* golden.json's events: 0 or -1 with err. */
 static int read_events(const rp_json *j, rg_golden *g, const char *path, char *err, size_t errlen)
 {
-    const rp_json *v = list_at(j, "events", RG_MAX_EVENTS, "{event, t_s, t_abs_s, t_rel}", path,
-                               err, errlen);
+    const rp_json *v =
+        list_at(j, "events", RG_MAX_EVENTS, "{event, t_s, t_abs_s, t_rel}", path, err, errlen);
     if (!v)
         return -1;
     for (size_t i = 0; i < v->n; i++) {
@@ -333,12 +345,17 @@ static int read_events(const rp_json *j, rg_golden *g, const char *path, char *e
         if (rg_event_label_parse(label, &s->kind, &s->index) || !isfinite(s->t_s) ||
             read_tol(o, "t_abs_s", "t_rel", &s->t_tol))
             return bad(err, errlen, path,
-                       "events[%zu] ('%s'): expected {\"event\": touchdown|max_penetration|stick|liftoff|rest[#N], \"t_s\", \"t_abs_s\", \"t_rel\"}",
+                       "events[%zu] ('%s'): expected {\"event\": "
+                       "touchdown|max_penetration|stick|liftoff|rest[#N], \"t_s\", \"t_abs_s\", "
+                       "\"t_rel\"}",
                        i, label);
         if (s->kind == RC_EV_MAX_PENETRATION) {
             s->value = rp_json_num(o, "value", NAN);
             if (!isfinite(s->value) || read_tol(o, "value_abs", "value_rel", &s->v_tol))
-                return bad(err, errlen, path, "events[%zu] (max_penetration): expected \"value\", \"value_abs\", \"value_rel\"", i);
+                return bad(err, errlen, path,
+                           "events[%zu] (max_penetration): expected \"value\", \"value_abs\", "
+                           "\"value_rel\"",
+                           i);
         }
         g->n_events++;
     }
@@ -348,9 +365,9 @@ static int read_events(const rp_json *j, rg_golden *g, const char *path, char *e
 /* golden.json's images: 0 or -1 with err. */
 static int read_images(const rp_json *j, rg_golden *g, const char *path, char *err, size_t errlen)
 {
-    const rp_json *v = list_at(j, "images", RG_MAX_IMAGES,
-                               "{moment, camera, threshold, max_diff_fraction, min_ssim}", path,
-                               err, errlen);
+    const rp_json *v =
+        list_at(j, "images", RG_MAX_IMAGES,
+                "{moment, camera, threshold, max_diff_fraction, min_ssim}", path, err, errlen);
     if (!v)
         return -1;
     for (size_t i = 0; i < v->n; i++) {
@@ -361,13 +378,16 @@ static int read_images(const rp_json *j, rg_golden *g, const char *path, char *e
         s->threshold = rp_json_num(o, "threshold", NAN);
         s->max_diff_fraction = rp_json_num(o, "max_diff_fraction", NAN);
         s->min_ssim = rp_json_num(o, "min_ssim", NAN);
-        if (rg_event_label_parse(mo, &kind, &index) || (strcmp(cam, "contact") && strcmp(cam, "side")) ||
+        if (rg_event_label_parse(mo, &kind, &index) ||
+            (strcmp(cam, "contact") && strcmp(cam, "side")) ||
             !(s->threshold >= 0 && s->threshold <= 1) ||
             !(s->max_diff_fraction >= 0 && s->max_diff_fraction <= 1) ||
             !(s->min_ssim >= -1 && s->min_ssim <= 1))
-            return bad(err, errlen, path,
-                       "images[%zu]: expected {\"moment\": an event label, \"camera\": contact|side, \"threshold\": 0..1, \"max_diff_fraction\": 0..1, \"min_ssim\": -1..1}",
-                       i);
+            return bad(
+                err, errlen, path,
+                "images[%zu]: expected {\"moment\": an event label, \"camera\": contact|side, "
+                "\"threshold\": 0..1, \"max_diff_fraction\": 0..1, \"min_ssim\": -1..1}",
+                i);
         snprintf(s->moment, sizeof s->moment, "%s", mo);
         snprintf(s->camera, sizeof s->camera, "%s", cam);
         g->n_images++;
@@ -517,8 +537,10 @@ void rg_compare_traces(const rg_golden *g, const rc_trace_row *rows, size_t n_ro
             int ok = (k == 0 || (s->t_s > r->anchor_e[k - 1] && a->t_s > r->anchor_a[k - 1])) &&
                      (k == r->n_anchor || (s->t_s < r->anchor_e[k] && a->t_s < r->anchor_a[k]));
             if (ok) {
-                memmove(r->anchor_e + k + 1, r->anchor_e + k, (size_t)(r->n_anchor - k) * sizeof(double));
-                memmove(r->anchor_a + k + 1, r->anchor_a + k, (size_t)(r->n_anchor - k) * sizeof(double));
+                memmove(r->anchor_e + k + 1, r->anchor_e + k,
+                        (size_t)(r->n_anchor - k) * sizeof(double));
+                memmove(r->anchor_a + k + 1, r->anchor_a + k,
+                        (size_t)(r->n_anchor - k) * sizeof(double));
                 r->anchor_e[k] = s->t_s;
                 r->anchor_a[k] = a->t_s;
                 r->n_anchor++;

@@ -20,11 +20,11 @@ typedef struct rg_tol {
 } rg_tol;
 
 typedef struct rg_event_spec {
-    int kind, index;   /* rc_event_kind, occurrence (1-based) */
-    double t_s;        /* golden time */
-    double value;      /* golden value (max_penetration: m; else 0) */
-    rg_tol t_tol;      /* on the time since the first touchdown */
-    rg_tol v_tol;      /* on the value (max_penetration only) */
+    int kind, index; /* rc_event_kind, occurrence (1-based) */
+    double t_s;      /* golden time */
+    double value;    /* golden value (max_penetration: m; else 0) */
+    rg_tol t_tol;    /* on the time since the first touchdown */
+    rg_tol v_tol;    /* on the value (max_penetration only) */
 } rg_event_spec;
 
 typedef struct rg_image_spec {
@@ -36,10 +36,10 @@ typedef struct rg_image_spec {
 } rg_image_spec;
 
 typedef struct rg_golden {
-    char scene[RG_NAME];      /* scene name (file scenes/contact/NAME.yaml) */
+    char scene[RG_NAME]; /* scene name (file scenes/contact/NAME.yaml) */
     double trace_hz;
-    double window[2];         /* the contact window, s */
-    double slack_s;           /* time slack of the trace comparison */
+    double window[2]; /* the contact window, s */
+    double slack_s;   /* time slack of the trace comparison */
     rg_tol tol[RC_TR_COUNT];
     int n_events;
     rg_event_spec ev[RG_MAX_EVENTS];
@@ -71,11 +71,11 @@ int rg_golden_set_traces(rg_golden *g, const rc_trace_row *rows, size_t n);
 
 /* ---- comparison --------------------------------------------------------- */
 typedef struct rg_quantity_result {
-    long n_fail;          /* samples outside the tolerance */
+    long n_fail; /* samples outside the tolerance */
     long n_samples;
-    double worst;         /* largest |actual - expected| - allowed (<= 0 when all pass) */
+    double worst; /* largest |actual - expected| - allowed (<= 0 when all pass) */
     double worst_t, worst_expected, worst_actual, worst_allowed;
-    double max_abs_diff;  /* largest |actual - expected| (for --update's report) */
+    double max_abs_diff; /* largest |actual - expected| (for --update's report) */
 } rg_quantity_result;
 
 typedef struct rg_event_result {

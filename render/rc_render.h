@@ -18,35 +18,35 @@ typedef struct rc_render_opts {
     const char *preview;       /* looping GIF preview (launch, apex, landing), or NULL */
     const char *poster;        /* PNG of the touchdown frame, or NULL */
     int preview_width, preview_height, preview_fps; /* default 480x270, 10 fps */
-    int width, height;         /* default 1280x720; even */
-    int fps;                   /* default 30 */
-    double speed;              /* playback speed, default 1 (0.25 = slow motion) */
-    int time_auto;             /* 1: event-aware time (slow motion around
+    int width, height;                              /* default 1280x720; even */
+    int fps;                                        /* default 30 */
+    double speed;                       /* playback speed, default 1 (0.25 = slow motion) */
+    int time_auto;                      /* 1: event-aware time (slow motion around
                                 * contact events, fast-forward at rest; see
                                 * rr_timemap.h); 0 (default): constant speed */
     int cameras[RC_RENDER_MAX_CAMERAS]; /* rr_cam_kind values; several = split screen */
     int n_cameras;
-    int crf;            /* default 20 */
-    const char *preset; /* default "superfast" */
-    int threads;        /* x264 threads, default 1 (the bytes depend on it) */
-    int bframes;        /* x264 B-frames, default 0; -1 = the preset's */
-    int workers;        /* frames drawn in parallel, each on its own OSMesa
+    int crf;                /* default 20 */
+    const char *preset;     /* default "superfast" */
+    int threads;            /* x264 threads, default 1 (the bytes depend on it) */
+    int bframes;            /* x264 B-frames, default 0; -1 = the preset's */
+    int workers;            /* frames drawn in parallel, each on its own OSMesa
                          * context; 0 = one per CPU (at most 8); the bytes do
                          * not depend on it */
-    int msaa;           /* samples (>= 2: MSAA); default 0 */
-    int supersample;    /* 1 (default) .. 4: draw at that many times the width
+    int msaa;               /* samples (>= 2: MSAA); default 0 */
+    int supersample;        /* 1 (default) .. 4: draw at that many times the width
                          * and height and average blocks (a reference picture
                          * for bench_aa; 4 = 16 samples a pixel) */
-    int fxaa;           /* with msaa 0: FXAA post-process; default 1 */
-    int shadow_size;    /* default 1024 (a 7 m square); 0 = none */
-    int hud;            /* default 1 */
+    int fxaa;               /* with msaa 0: FXAA post-process; default 1 */
+    int shadow_size;        /* default 1024 (a 7 m square); 0 = none */
+    int hud;                /* default 1 */
     const char *assets_dir; /* hull_visual.obj and hull_visual_lod.obj; NULL =
                              * the build's assets folder (the CLI passes
                              * $ROTOCHUTE_ASSETS) */
-    int verbose;        /* progress on stderr: a line per 10 % (updated in place
+    int verbose;            /* progress on stderr: a line per 10 % (updated in place
                          * on a terminal) and a final line */
-    uint64_t max_frames;/* 0 = all (benchmarks) */
-    int render_only;    /* benchmarks: draw every video frame, write nothing */
+    uint64_t max_frames;    /* 0 = all (benchmarks) */
+    int render_only;        /* benchmarks: draw every video frame, write nothing */
     /* called after each video/every-frame frame is complete (tests: RSS);
      * from a render worker's thread, one call at a time, in frame order */
     void (*on_frame)(void *user, uint64_t i, uint64_t n);

@@ -17,7 +17,10 @@ int rr_cam_parse(const char *name)
 
 static void rr_cam_matrices(rr_view *v, double aspect, double znear, double zfar);
 
-const char *rr_cam_name(rr_cam_kind k) { return (k >= 0 && k < RR_CAM_COUNT) ? names[k] : "?"; }
+const char *rr_cam_name(rr_cam_kind k)
+{
+    return (k >= 0 && k < RR_CAM_COUNT) ? names[k] : "?";
+}
 
 void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg[3], double t)
 {

@@ -96,12 +96,11 @@ static int x264_asm_flags(char *out, size_t n)
     struct {
         int flag;
         const char *name;
-    } const map[] = {{AV_CPU_FLAG_MMXEXT, "MMX2"}, {AV_CPU_FLAG_SSE3, "SSE3"},
-                     {AV_CPU_FLAG_SSSE3, "SSSE3"}, {AV_CPU_FLAG_SSE4, "SSE4.1"},
-                     {AV_CPU_FLAG_SSE42, "SSE4.2"}, {AV_CPU_FLAG_AVX, "AVX"},
-                     {AV_CPU_FLAG_XOP, "XOP"},     {AV_CPU_FLAG_FMA4, "FMA4"},
-                     {AV_CPU_FLAG_FMA3, "FMA3"},   {AV_CPU_FLAG_BMI2, "BMI2"},
-                     {AV_CPU_FLAG_AVX2, "AVX2"}};
+    } const map[] = {
+        {AV_CPU_FLAG_MMXEXT, "MMX2"}, {AV_CPU_FLAG_SSE3, "SSE3"},    {AV_CPU_FLAG_SSSE3, "SSSE3"},
+        {AV_CPU_FLAG_SSE4, "SSE4.1"}, {AV_CPU_FLAG_SSE42, "SSE4.2"}, {AV_CPU_FLAG_AVX, "AVX"},
+        {AV_CPU_FLAG_XOP, "XOP"},     {AV_CPU_FLAG_FMA4, "FMA4"},    {AV_CPU_FLAG_FMA3, "FMA3"},
+        {AV_CPU_FLAG_BMI2, "BMI2"},   {AV_CPU_FLAG_AVX2, "AVX2"}};
     if (f & AV_CPU_FLAG_SSE2)
         snprintf(out, n, "%s", (f & AV_CPU_FLAG_SSE2SLOW) ? "SSE2Slow" : "SSE2Fast");
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
@@ -117,8 +116,7 @@ static int x264_asm_flags(char *out, size_t n)
 #endif
 }
 
-rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *err,
-                            size_t errlen)
+rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *err, size_t errlen)
 {
     AVDictionary *opts = NULL;
     int r;

@@ -18,8 +18,7 @@ typedef struct rr_encoder_opts {
 
 /* Opens PATH.part; yuv420p, BT.709 primaries/transfer/matrix, limited range,
  * +faststart, bit-exact muxing. */
-rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *err,
-                            size_t errlen);
+rr_encoder *rr_encoder_open(const char *path, const rr_encoder_opts *o, char *err, size_t errlen);
 /* One BGRA frame, top row first: converted to Y'CbCr on the caller's thread
  * into one of three slots (blocking while all three wait), then encoded on
  * the encoder's thread.  One caller at a time, frames in order. */

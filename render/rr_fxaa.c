@@ -71,10 +71,10 @@ static inline float luma_of(const uint8_t *p) /* BGRA */
 }
 
 /* the set lanes of a 4-bit mask, lowest first, and their count */
-static const int lanes[16][4] = {
-    {0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
-    {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
-    {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+static const int lanes[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0},
+                                 {2, 0, 0, 0}, {0, 2, 0, 0}, {1, 2, 0, 0}, {0, 1, 2, 0},
+                                 {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+                                 {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
 static const int nlanes[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
 /* Where the listed pixels of a row are: those before np are of row y - 1,
@@ -170,8 +170,8 @@ void rr_fxaa_apply(rr_fxaa *f, const uint8_t *src, uint8_t *dst, int stride)
     size_t W2 = (size_t)w + RR_PAD;
     halves hv = {.run = f->run};
     for (int k = 0; k < 2; k++)
-        hv.jb[k] = (job){src, dst, f->ring + 8 * (size_t)k * W2, f->xs + (size_t)k * W2, w, h,
-                         stride, k == 0 ? 0 : h / 2, k == 0 ? h / 2 : h};
+        hv.jb[k] = (job){src, dst,    f->ring + 8 * (size_t)k * W2, f->xs + (size_t)k * W2, w,
+                         h,   stride, k == 0 ? 0 : h / 2,           k == 0 ? h / 2 : h};
     if (f->threads == 1) {
         hv.jb[0].y1 = h;
         f->run(&hv.jb[0]);

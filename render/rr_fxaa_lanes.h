@@ -27,11 +27,23 @@ typedef float vf __attribute__((vector_size(4 * RR_N)));
 typedef int vi __attribute__((vector_size(4 * RR_N)));
 
 #if RR_N == 8
-#define RR_IOTA {0, 1, 2, 3, 4, 5, 6, 7}
-static inline vf splat(float v) { return (vf){v, v, v, v, v, v, v, v}; }
+#define RR_IOTA                \
+    {                          \
+        0, 1, 2, 3, 4, 5, 6, 7 \
+    }
+static inline vf splat(float v)
+{
+    return (vf){v, v, v, v, v, v, v, v};
+}
 #else
-#define RR_IOTA {0, 1, 2, 3}
-static inline vf splat(float v) { return (vf){v, v, v, v}; }
+#define RR_IOTA    \
+    {              \
+        0, 1, 2, 3 \
+    }
+static inline vf splat(float v)
+{
+    return (vf){v, v, v, v};
+}
 #endif
 
 /* min and max by comparison (fminf and fmaxf are libm calls without
@@ -41,12 +53,18 @@ static inline vf splat(float v) { return (vf){v, v, v, v}; }
 #elif RR_SSE2
 #define RR_MINMAX(op, cmp) return (vf)_mm_##op##_ps((__m128)a, (__m128)b)
 #else
-#define RR_MINMAX(op, cmp)                                                                         \
-    vi m = a cmp b;                                                                                \
+#define RR_MINMAX(op, cmp) \
+    vi m = a cmp b;        \
     return (vf)((m & (vi)a) | (~m & (vi)b))
 #endif
-static inline vf vmn(vf a, vf b) { RR_MINMAX(min, <); }
-static inline vf vmx(vf a, vf b) { RR_MINMAX(max, >); }
+static inline vf vmn(vf a, vf b)
+{
+    RR_MINMAX(min, <);
+}
+static inline vf vmx(vf a, vf b)
+{
+    RR_MINMAX(max, >);
+}
 #undef RR_MINMAX
 /* to int like lrintf: by the current rounding mode */
 static inline vi rnd(vf v)
@@ -75,9 +93,18 @@ static inline int movemask(vi m) /* bit k: lane k is set */
     return r;
 #endif
 }
-static inline vf vabs(vf v) { return (vf)((vi)v & 0x7fffffff); }
-static inline vf tof(vi v) { return __builtin_convertvector(v, vf); }
-static inline vf sel(vi m, vf a, vf b) { return (vf)((m & (vi)a) | (~m & (vi)b)); }
+static inline vf vabs(vf v)
+{
+    return (vf)((vi)v & 0x7fffffff);
+}
+static inline vf tof(vi v)
+{
+    return __builtin_convertvector(v, vf);
+}
+static inline vf sel(vi m, vf a, vf b)
+{
+    return (vf)((m & (vi)a) | (~m & (vi)b));
+}
 static inline vf ldf(const float *p)
 {
     vf v;
@@ -278,12 +305,12 @@ static void *run(void *arg)
     float *ring = j->ring;
     if (y0 >= y1)
         return NULL;
-#define RR_RING(r) (ring + (size_t)((unsigned)(r) & 3) * (size_t)W2 + 1)
-#define RR_LUMA(r)                                                                                 \
-    do {                                                                                           \
-        int r_ = (r), c_ = r_ < 0 ? 0 : r_ >= h ? h - 1 : r_;                                      \
-        luma_row(src + (size_t)c_ * (size_t)stride, RR_RING(r_), RR_RING(r_) + 4 * (size_t)W2,     \
-                 r_ >= y0 && r_ < y1 ? dst + (size_t)r_ * (size_t)stride : NULL, w);               \
+#define RR_RING(r) (ring + (size_t)((unsigned)(r)&3) * (size_t)W2 + 1)
+#define RR_LUMA(r)                                                                             \
+    do {                                                                                       \
+        int r_ = (r), c_ = r_ < 0 ? 0 : r_ >= h ? h - 1 : r_;                                  \
+        luma_row(src + (size_t)c_ * (size_t)stride, RR_RING(r_), RR_RING(r_) + 4 * (size_t)W2, \
+                 r_ >= y0 && r_ < y1 ? dst + (size_t)r_ * (size_t)stride : NULL, w);           \
     } while (0)
     RR_LUMA(y0 - 1);
     RR_LUMA(y0);

@@ -69,8 +69,8 @@ static int open_graph(rr_gif *g, int fps, char *err, size_t errlen)
         goto done;
     }
     g->graph->nb_threads = 1;
-    snprintf(args, sizeof args, "video_size=%dx%d:pix_fmt=%d:time_base=1/%d:pixel_aspect=1/1",
-             g->w, g->h, AV_PIX_FMT_BGRA, fps);
+    snprintf(args, sizeof args, "video_size=%dx%d:pix_fmt=%d:time_base=1/%d:pixel_aspect=1/1", g->w,
+             g->h, AV_PIX_FMT_BGRA, fps);
     r = avfilter_graph_create_filter(&g->src, avfilter_get_by_name("buffer"), "in", args, NULL,
                                      g->graph);
     if (r < 0) {

@@ -19,13 +19,20 @@ static pthread_mutex_t ctx_mu = PTHREAD_MUTEX_INITIALIZER;
 
 static OSMesaContext try_context(int profile, int major, int minor)
 {
-    const int attribs[] = {OSMESA_FORMAT,        OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,    24,
-                           OSMESA_STENCIL_BITS,  0,
-                           OSMESA_ACCUM_BITS,    0,
-                           OSMESA_PROFILE,       profile,
-                           OSMESA_CONTEXT_MAJOR_VERSION, major,
-                           OSMESA_CONTEXT_MINOR_VERSION, minor,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           profile,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           major,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           minor,
                            0};
     pthread_mutex_lock(&ctx_mu);
     OSMesaContext c = OSMesaCreateContextAttribs(attribs, NULL);
@@ -68,8 +75,7 @@ rr_gl *rr_gl_create(char *err, size_t errlen)
         return NULL;
     }
     const char *rend = (const char *)glGetString(GL_RENDERER);
-    snprintf(g->desc, sizeof g->desc, "OpenGL %d.%d %s (%s)", maj, min, prof,
-             rend ? rend : "?");
+    snprintf(g->desc, sizeof g->desc, "OpenGL %d.%d %s (%s)", maj, min, prof, rend ? rend : "?");
     return g;
 }
 
@@ -87,7 +93,10 @@ void rr_gl_destroy(rr_gl *g)
     free(g);
 }
 
-const char *rr_gl_describe(const rr_gl *g) { return g->desc; }
+const char *rr_gl_describe(const rr_gl *g)
+{
+    return g->desc;
+}
 
 /* 0 when GL object o (a shader or a program) reports status st; otherwise
  * its info log into err after what, and o deleted. */

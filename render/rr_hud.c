@@ -444,9 +444,9 @@ static void main_hud(cairo_t *cr, int w, int h, int nviews, const rr_hud_info *h
         cairo_fill(cr);
         char r1[400], r2[400];
         snprintf(r1, sizeof r1, "t %.3f s | %s | %s | alt %.3f m | vz %.2f m/s | range %.3f m",
-                 hi->t_s, fb, hi->phase ? hi->phase : "-", hi->altitude_m, hi->vz_mps,
-                 hi->range_m);
-        snprintf(r2, sizeof r2, "rotor %.0f r/min %s | thrust %.2f N | power %.1f W | charge "
+                 hi->t_s, fb, hi->phase ? hi->phase : "-", hi->altitude_m, hi->vz_mps, hi->range_m);
+        snprintf(r2, sizeof r2,
+                 "rotor %.0f r/min %s | thrust %.2f N | power %.1f W | charge "
                  "%.3f mAh | pitch %.1f deg | stick %d  slip %d",
                  hi->rotor_rpm, hi->powered ? "on" : "off", hi->thrust_N, hi->power_W,
                  hi->charge_mAh, hi->pitch_deg, hi->n_stick, hi->n_slip);

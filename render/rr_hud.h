@@ -11,7 +11,7 @@
 
 typedef struct rr_hud_info {
     const char *scene;
-    const char *phase; /* settling, powered, coasting, contact, rest */
+    const char *phase;  /* settling, powered, coasting, contact, rest */
     double t_s, factor; /* simulation time; playback factor (sim s per video s) */
     double altitude_m, vz_mps, range_m, rotor_rpm, thrust_N, power_W, pitch_deg, charge_mAh,
         wind_mps;

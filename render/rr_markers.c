@@ -25,8 +25,8 @@ void rr_markers_free(rr_markers *m)
 }
 
 /* Appends template tpl transformed by x -> R*(sc.*x) + t to batch b. */
-static void batch_add(rr_cpu_mesh *b, const rr_cpu_mesh *tpl, const double R[9],
-                      const double t[3], const double sc[3])
+static void batch_add(rr_cpu_mesh *b, const rr_cpu_mesh *tpl, const double R[9], const double t[3],
+                      const double sc[3])
 {
     uint32_t base = (uint32_t)b->nv;
     for (size_t i = 0; i < tpl->nv; i++) {

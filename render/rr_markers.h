@@ -9,14 +9,7 @@
 #include "rr_mesh.h"
 #include "snapshot.h"
 
-enum {
-    RR_MK_STICK = 0,
-    RR_MK_SLIP,
-    RR_MK_SEP,
-    RR_MK_NORMAL,
-    RR_MK_FRICTION,
-    RR_MK_COUNT
-};
+enum { RR_MK_STICK = 0, RR_MK_SLIP, RR_MK_SEP, RR_MK_NORMAL, RR_MK_FRICTION, RR_MK_COUNT };
 
 typedef struct rr_markers {
     rr_cpu_mesh batch[RR_MK_COUNT];

@@ -67,7 +67,10 @@ double rr_v3_dot(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
-double rr_v3_norm(const double a[3]) { return sqrt(rr_v3_dot(a, a)); }
+double rr_v3_norm(const double a[3])
+{
+    return sqrt(rr_v3_dot(a, a));
+}
 void rr_v3_normalize(double a[3])
 {
     double n = rr_v3_norm(a);

@@ -3,7 +3,9 @@
 #ifndef RR_MATH_H
 #define RR_MATH_H
 
-typedef struct { float m[16]; } rr_mat4; /* column-major, m[col*4+row] */
+typedef struct {
+    float m[16];
+} rr_mat4; /* column-major, m[col*4+row] */
 
 rr_mat4 rr_mat4_identity(void);
 rr_mat4 rr_mat4_mul(rr_mat4 a, rr_mat4 b); /* a*b */

@@ -308,8 +308,8 @@ int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t 
                 snprintf(err, errlen, "out of memory");
                 goto end;
             }
-            if (sscanf(buf + 2, "%lf %lf %lf", &pos[3 * np], &pos[3 * np + 1],
-                       &pos[3 * np + 2]) != 3) {
+            if (sscanf(buf + 2, "%lf %lf %lf", &pos[3 * np], &pos[3 * np + 1], &pos[3 * np + 2]) !=
+                3) {
                 snprintf(err, errlen, "%s:%ld: bad vertex", path, lineno);
                 goto end;
             }
@@ -319,9 +319,10 @@ int rr_hull_load(const char *path, double cage_r, rr_hull *h, char *err, size_t 
         } else if (buf[0] == 'g' && buf[1] == ' ') {
             char name[64] = "";
             sscanf(buf + 2, "%63s", name);
-            group = !strcmp(name, "base") ? 1 : !strcmp(name, "cushion") ? 2
-                    : !strcmp(name, "cage")                               ? 3
-                                                                          : 0;
+            group = !strcmp(name, "base")      ? 1
+                    : !strcmp(name, "cushion") ? 2
+                    : !strcmp(name, "cage")    ? 3
+                                               : 0;
         } else if (buf[0] == 'f' && buf[1] == ' ') {
             rr_cpu_mesh *m = group == 2 ? &h->cushion : group == 3 ? &h->cage : &h->base;
             uint32_t **map = group == 2 ? &map_c : &map_b;
@@ -414,8 +415,7 @@ void rr_vertex_layout(void)
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)0);
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          (void *)(3 * sizeof(float)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), (void *)(3 * sizeof(float)));
 }
 
 int rr_mesh_upload(rr_mesh *g, const rr_cpu_mesh *m)

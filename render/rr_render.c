@@ -191,9 +191,9 @@ static void hud_info(const job *j, const rc_snap_frame *f, rr_hud_info *hi)
     rc_quat_to_euler321(f->quat, &phi, &th, &psi);
     hi->pitch_deg = th * 180 / M_PI;
     hi->charge_mAh = f->charge_mAh;
-    hi->wind_mps = sqrt(j->h->wind_mps[0] * j->h->wind_mps[0] +
-                        j->h->wind_mps[1] * j->h->wind_mps[1] +
-                        j->h->wind_mps[2] * j->h->wind_mps[2]);
+    hi->wind_mps =
+        sqrt(j->h->wind_mps[0] * j->h->wind_mps[0] + j->h->wind_mps[1] * j->h->wind_mps[1] +
+             j->h->wind_mps[2] * j->h->wind_mps[2]);
     hi->factor = rr_timemap_factor(j->tm, f->t_s);
     hi->phase = rr_timemap_phase(j->tm, f->t_s, f->flags);
     hi->powered = (f->flags & RC_SNAP_POWERED) != 0;
@@ -334,8 +334,7 @@ static int contact_sheet(job *j, char *err, size_t errlen)
             snprintf(cap, sizeof cap, "%s  %.3f s, power-on %+.3f s", names[k], times[k],
                      times[k] - tr->t_power);
         else
-            snprintf(cap, sizeof cap, "%s  t = %.3f s  (%s)", names[k], times[k],
-                     j->h->scene_name);
+            snprintf(cap, sizeof cap, "%s  t = %.3f s  (%s)", names[k], times[k], j->h->scene_name);
         rr_hud_caption(px, o->width, o->height, stride, v[k].x, v[k].y, v[k].w, v[k].h, cap);
     }
     return rr_png_write(o->contact_sheet, px, o->width, o->height, stride, err, errlen) ? 1 : 0;
@@ -479,8 +478,7 @@ static int job_frame(job *j, uint64_t i, char *err, size_t errlen)
 /* The preview's frames: the event-aware map at the preview's rate, kept
  * only around launch, apex and landing (the whole run, at most 6 s, when the
  * run has no hop). */
-static int preview_times(const job *j, int fps, double **out, size_t *n, char *err,
-                         size_t errlen)
+static int preview_times(const job *j, int fps, double **out, size_t *n, char *err, size_t errlen)
 {
     rr_tm_sample *smp = NULL;
     size_t ns = 0;
@@ -659,9 +657,10 @@ static int plan_within_bounds(double duration_s, double frames, const rc_render_
     if (o->max_frames && frames > (double)o->max_frames)
         frames = (double)o->max_frames;
     if (!(frames <= MAX_PLANNED_FRAMES)) {
-        snprintf(err, errlen, "%.6g s of snapshots at %d fps and %.6gx speed is %.3g frames; "
-                 "expected at most %.0f (raise --speed or lower --fps)", duration_s, o->fps,
-                 o->speed, frames, MAX_PLANNED_FRAMES);
+        snprintf(err, errlen,
+                 "%.6g s of snapshots at %d fps and %.6gx speed is %.3g frames; "
+                 "expected at most %.0f (raise --speed or lower --fps)",
+                 duration_s, o->fps, o->speed, frames, MAX_PLANNED_FRAMES);
         return -1;
     }
     if (!((double)o->width * o->height <= MAX_FRAME_PIXELS) || o->width < 1 || o->height < 1) {
@@ -676,14 +675,13 @@ static int plan_within_bounds(double duration_s, double frames, const rc_render_
 static int check_opts(const rc_render_opts *o, char *err, size_t errlen)
 {
     if (o->width < 16 || o->height < 16 || o->width > 7680 || o->height > 4320) {
-        snprintf(err, errlen, "size %dx%d out of range (16x16 .. 7680x4320)", o->width,
-                 o->height);
+        snprintf(err, errlen, "size %dx%d out of range (16x16 .. 7680x4320)", o->width, o->height);
         return 2;
     }
     if ((o->width & 1) || (o->height & 1)) {
         snprintf(err, errlen,
-                 "size %dx%d: width and height must be even (H.264 yuv420p); try %dx%d",
-                 o->width, o->height, o->width + (o->width & 1), o->height + (o->height & 1));
+                 "size %dx%d: width and height must be even (H.264 yuv420p); try %dx%d", o->width,
+                 o->height, o->width + (o->width & 1), o->height + (o->height & 1));
         return 2;
     }
     if (o->supersample < 0 || o->supersample > 4 ||
@@ -700,7 +698,8 @@ static int check_opts(const rc_render_opts *o, char *err, size_t errlen)
     }
     if (!o->video && !o->frames_dir && !o->contact_sheet && !o->render_only && !o->poster &&
         !o->preview) {
-        snprintf(err, errlen, "nothing to write: give a video, a frames directory or a contact sheet");
+        snprintf(err, errlen,
+                 "nothing to write: give a video, a frames directory or a contact sheet");
         return 2;
     }
     return 0;
@@ -776,9 +775,13 @@ static void report_done(const pool *P, int nw, double dt)
         fprintf(stderr, "\n");
     struct stat st;
     double mb = o->video && stat(o->video, &st) == 0 ? (double)st.st_size / 1e6 : 0;
-    fprintf(stderr, "render: %s: %.2f MB, %.2f s of video (%llu frames at %dx%d, %d fps, %s) "
-            "in %.1f s (%.1f frames/s, %d workers)\n", o->video ? o->video : o->frames_dir ? o->frames_dir : "-", mb,
-            (double)P->n / o->fps, (unsigned long long)P->n, o->width, o->height, o->fps,
+    fprintf(stderr,
+            "render: %s: %.2f MB, %.2f s of video (%llu frames at %dx%d, %d fps, %s) "
+            "in %.1f s (%.1f frames/s, %d workers)\n",
+            o->video        ? o->video
+            : o->frames_dir ? o->frames_dir
+                            : "-",
+            mb, (double)P->n / o->fps, (unsigned long long)P->n, o->width, o->height, o->fps,
             o->time_auto ? "time auto" : "constant speed", dt, dt > 0 ? (double)P->n / dt : 0.0,
             nw);
 }
@@ -809,8 +812,8 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
     if (o->frames_dir && rc_mkdir_p(o->frames_dir, err, errlen) != 0)
         goto end;
     P.every_frame_png = o->frames_dir && o->n_frame_times == 0;
-    P.stills = (o->frames_dir && o->n_frame_times > 0) || o->contact_sheet || o->poster ||
-               o->preview;
+    P.stills =
+        (o->frames_dir && o->n_frame_times > 0) || o->contact_sheet || o->poster || o->preview;
     if (o->video || P.every_frame_png || o->render_only) {
         P.n = tm.n;
         if (o->max_frames && P.n > o->max_frames)
@@ -825,7 +828,8 @@ int rc_render(const char *snapshots, const rc_render_opts *o, char *err, size_t 
      * other's rasterisation */
     P.nw = nw;
     if (o->video) {
-        rr_encoder_opts eo = {o->width, o->height, o->fps, o->crf, o->preset, o->threads, o->bframes};
+        rr_encoder_opts eo = {o->width,  o->height,  o->fps,    o->crf,
+                              o->preset, o->threads, o->bframes};
         P.enc = rr_encoder_open(o->video, &eo, err, errlen);
         if (!P.enc)
             goto end;

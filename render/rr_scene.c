@@ -225,8 +225,8 @@ static void build_contacts(rr_scene *s, const rc_snap_frame *f)
     rr_markers_build(&s->mk, f);
     for (int k = 0; k < 5; k++) {
         glBindBuffer(GL_ARRAY_BUFFER, s->cb_vbo[k]);
-        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(s->mk.batch[k].nv * 6 * sizeof(float)), s->mk.batch[k].v,
-                     GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(s->mk.batch[k].nv * 6 * sizeof(float)),
+                     s->mk.batch[k].v, GL_STREAM_DRAW);
         glBindVertexArray(s->cb_vao[k]);
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s->cb_ebo[k]);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(s->mk.batch[k].ni * sizeof(uint32_t)),
@@ -305,8 +305,7 @@ static void bind_view(rr_scene *s, GLuint fb, const rr_view *v)
         glEnable(GL_SCISSOR_TEST);
 }
 
-static void ground_uniforms(rr_scene *s, const rr_view *v, const prog_lit *g, GLint amb,
-                            GLint diff)
+static void ground_uniforms(rr_scene *s, const rr_view *v, const prog_lit *g, GLint amb, GLint diff)
 {
     glUseProgram(g->id);
     rr_mat4 I = rr_mat4_identity();
@@ -573,8 +572,8 @@ void rr_scene_draw_view(rr_scene *s, const rc_snap_frame *f, const rr_view *v)
             double da[3];
             rr_v3_sub(v->eye, v->at, da);
             double dat = rr_v3_norm(da);
-            int chase = v->kind == RR_CAM_FOLLOW || v->kind == RR_CAM_ORBIT ||
-                        v->kind == RR_CAM_CONTACT;
+            int chase =
+                v->kind == RR_CAM_FOLLOW || v->kind == RR_CAM_ORBIT || v->kind == RR_CAM_CONTACT;
             glUniform2f(p->fade, (float)(chase ? fmin(0.45 * dat, 0.8) : 0.6),
                         (float)(chase ? fmin(0.75 * dat, 1.4) : 1.2));
             glBindVertexArray(s->path.vao);

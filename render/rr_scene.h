@@ -14,15 +14,15 @@
 typedef struct rr_scene rr_scene;
 
 typedef struct rr_scene_opts {
-    int width, height; /* image size */
-    int msaa;          /* samples; <= 1 = no anti-aliasing */
-    int shadow_size;   /* shadow map texels a side; 0 = no shadows */
-    int fxaa;          /* with msaa <= 1: FXAA post-process instead */
-    int fxaa_threads;  /* 1 or 2 threads for that filter (same bytes) */
-    int fxaa_lanes;    /* its vector width: 0 the widest the CPU has, 4 (same bytes) */
+    int width, height;      /* image size */
+    int msaa;               /* samples; <= 1 = no anti-aliasing */
+    int shadow_size;        /* shadow map texels a side; 0 = no shadows */
+    int fxaa;               /* with msaa <= 1: FXAA post-process instead */
+    int fxaa_threads;       /* 1 or 2 threads for that filter (same bytes) */
+    int fxaa_lanes;         /* its vector width: 0 the widest the CPU has, 4 (same bytes) */
     const char *assets_dir; /* hull_visual.obj and hull_visual_lod.obj; NULL or
                              * "" = the build's RC_ASSET_DIR */
-    int px_scale;      /* image pixels per output pixel (a supersampled
+    int px_scale;           /* image pixels per output pixel (a supersampled
                         * reference: 4); what is sized in pixels (grid lines,
                         * the level of detail) is sized in output pixels; 0 = 1 */
 } rr_scene_opts;

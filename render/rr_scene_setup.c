@@ -46,8 +46,6 @@ static int fbo_complete(char *err, size_t errlen, const char *what)
     return 0;
 }
 
-
-
 /* Compiles fragment shader fs (no #version line) with SHADOWS and MATTE
  * defined as given, links it with vs, and looks up its uniforms. */
 static int variant(prog_lit *p, const char *vs, const char *fs, int shadows, int matte, char *err,
@@ -144,8 +142,8 @@ static void make_ground(rr_scene *s)
     glBindVertexArray(s->gq_vao);
     glGenBuffers(1, &s->gq_vbo);
     glBindBuffer(GL_ARRAY_BUFFER, s->gq_vbo);
-    glBufferData(GL_ARRAY_BUFFER, (4 + GROUND_NPOLY * RR_SHADOW_POLY_MAX) * 6 * sizeof(float),
-                 NULL, GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (4 + GROUND_NPOLY * RR_SHADOW_POLY_MAX) * 6 * sizeof(float), NULL,
+                 GL_STREAM_DRAW);
     rr_vertex_layout();
     glBindVertexArray(0);
     s->gx[0] = cx - E;
@@ -346,9 +344,8 @@ void rr_scene_destroy(rr_scene *s)
 {
     if (!s)
         return;
-    rr_mesh *ms[] = {&s->base, &s->cushion, &s->cage,     &s->cyl,         &s->cone,
-                     &s->sphere, &s->box,   &s->disc,     &s->path,        &s->lod_base,
-                     &s->lod_cushion, &s->lod_cage};
+    rr_mesh *ms[] = {&s->base, &s->cushion, &s->cage, &s->cyl,      &s->cone,        &s->sphere,
+                     &s->box,  &s->disc,    &s->path, &s->lod_base, &s->lod_cushion, &s->lod_cage};
     for (size_t i = 0; i < sizeof ms / sizeof ms[0]; i++)
         rr_mesh_free(ms[i]);
     if (s->lit.id)
@@ -394,4 +391,7 @@ void rr_scene_destroy(rr_scene *s)
     free(s);
 }
 
-int rr_scene_samples(const rr_scene *s) { return s->samples; }
+int rr_scene_samples(const rr_scene *s)
+{
+    return s->samples;
+}

@@ -34,7 +34,8 @@ const char *const RR_FS_LIT =
     "  if (u_mode == 1) { o = u_color; return; }\n"
     "  if (u_mode == 3) {\n" /* the path: gone nearer than u_fade.x, dithered out to u_fade.y */
     "    float d = length(u_eye - v_w);\n"
-    "    float th = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));\n"
+    "    float th = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, "
+    "0.00583715))));\n"
     "    if ((d - u_fade.x) / (u_fade.y - u_fade.x) < th) discard;\n"
     "  }\n"
     "  vec3 V = normalize(u_eye - v_w);\n"
@@ -79,9 +80,11 @@ const char *const RR_FS_GROUND =
     "  vec2 g = v_g; vec2 fw = max(fwidth(g) * u_px, vec2(1e-5)); float fm = max(fw.x, fw.y);\n"
     "  vec2 ifw = 1.0 / fw;\n"
     "  vec2 f1 = abs(fract(g + 0.5) - 0.5) * ifw;\n"
-    "  float l1 = (1.0 - min(min(f1.x, f1.y) * (1.0 / 1.5), 1.0)) * clamp((0.12 - fm) * 12.5, 0.0, 1.0);\n"
+    "  float l1 = (1.0 - min(min(f1.x, f1.y) * (1.0 / 1.5), 1.0)) * clamp((0.12 - fm) * 12.5, 0.0, "
+    "1.0);\n"
     "  vec2 f2 = abs(fract(g * 10.0 + 0.5) - 0.5) * (0.1 * ifw);\n"
-    "  float l2 = fm < 0.06 ? (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 20.0 * fm, 0.0, 1.0) : 0.0;\n"
+    "  float l2 = fm < 0.06 ? (1.0 - min(min(f2.x, f2.y), 1.0)) * clamp(1.5 - 20.0 * fm, 0.0, 1.0) "
+    ": 0.0;\n"
     "  vec3 base = mix(u_color.rgb * (1.0 - 0.12 * l2), vec3(0.96, 0.96, 0.92), l1 * 0.85);\n"
     "  float sh = 1.0;\n"
     "#if SHADOWS\n"
@@ -97,17 +100,17 @@ const char *const RR_FS_GROUND =
     "}\n";
 
 const char *const RR_VS_DEPTH = "#version 330 core\n"
-                              "layout(location=0) in vec3 a_pos;\n"
-                              "uniform mat4 u_model; uniform mat4 u_light;\n"
-                              "void main(){ gl_Position = u_light*u_model*vec4(a_pos,1.0); }\n";
+                                "layout(location=0) in vec3 a_pos;\n"
+                                "uniform mat4 u_model; uniform mat4 u_light;\n"
+                                "void main(){ gl_Position = u_light*u_model*vec4(a_pos,1.0); }\n";
 const char *const RR_FS_DEPTH = "#version 330 core\nvoid main(){}\n";
 
 /* The sky as a polygon of up to 6 NDC vertices (a fan): the part of the
  * image where a ray can miss the ground (draw_sky). */
-const char *const RR_VS_SKYPOLY =
-    "#version 330 core\n"
-    "uniform vec2 u_poly[6]; out vec2 v_ndc;\n"
-    "void main(){ vec2 p = u_poly[gl_VertexID]; v_ndc = p; gl_Position = vec4(p, 0.999999, 1.0); }\n";
+const char *const RR_VS_SKYPOLY = "#version 330 core\n"
+                                  "uniform vec2 u_poly[6]; out vec2 v_ndc;\n"
+                                  "void main(){ vec2 p = u_poly[gl_VertexID]; v_ndc = p; "
+                                  "gl_Position = vec4(p, 0.999999, 1.0); }\n";
 const char *const RR_FS_SKY =
     "#version 330 core\n"
     "in vec2 v_ndc; uniform vec3 u_f; uniform vec3 u_r; uniform vec3 u_u; uniform vec2 u_t;\n"

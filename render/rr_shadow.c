@@ -62,7 +62,7 @@ void rr_box_obstacle(const rc_snap_obstacle *ob, rr_box3 *b)
 int rr_shadow_reaches(const double ldir[3], const rr_box3 *c, const rr_box3 *r)
 {
     if (!(c->lo[0] <= c->hi[0]) || !(r->lo[0] <= r->hi[0]) || ldir[2] >= 0)
-        return 1; /* empty or no sun above: be conservative */
+        return 1;                             /* empty or no sun above: be conservative */
     double T = fmax(c->lo[2] / ldir[2], 0.0); /* the highest point reaches z = 0 */
     for (int i = 0; i < 3; i++) {
         double a = c->lo[i] - T * ldir[i], b = c->hi[i] - T * ldir[i];
@@ -107,8 +107,8 @@ static double cross2(const double o[2], const double a[2], const double b[2])
 static int hull2(double p[][2], int n, double h[][2])
 {
     for (int i = 1; i < n; i++) /* insertion sort by x, then y */
-        for (int j = i; j > 0 && (p[j][0] < p[j - 1][0] ||
-                                  (p[j][0] == p[j - 1][0] && p[j][1] < p[j - 1][1]));
+        for (int j = i;
+             j > 0 && (p[j][0] < p[j - 1][0] || (p[j][0] == p[j - 1][0] && p[j][1] < p[j - 1][1]));
              j--) {
             double t0 = p[j][0], t1 = p[j][1];
             p[j][0] = p[j - 1][0];

@@ -31,7 +31,10 @@ void rr_tm_params_default(rr_tm_params *p, int fps, double rate_hz)
     p->rate_hz = rate_hz;
 }
 
-static int grounded(const rr_tm_sample *s) { return !(s->flags & RC_SNAP_AIRBORNE); }
+static int grounded(const rr_tm_sample *s)
+{
+    return !(s->flags & RC_SNAP_AIRBORNE);
+}
 
 static void add_event(rr_tm_events *e, int kind, double t)
 {
@@ -99,7 +102,10 @@ static double smooth01(double x)
 
 /* The contact windows: [t - 0.3 L, t + 0.7 L] with L sim seconds, at least
  * 1.1 s of video at the slow factor. */
-static double window_len(const rr_timemap *tm) { return fmax(0.15, 1.1 * tm->slow_eff); }
+static double window_len(const rr_timemap *tm)
+{
+    return fmax(0.15, 1.1 * tm->slow_eff);
+}
 
 void rr_timemap_window(const rr_timemap *tm, int k, double *a, double *b)
 {
@@ -125,9 +131,9 @@ double rr_timemap_factor(const rr_timemap *tm, double t)
             continue;
         double a, b;
         rr_timemap_window(tm, k, &a, &b);
-        double w = t < a ? 1 - smooth01((a - t) / RAMP_SLOW_S)
-                 : t > b ? 1 - smooth01((t - b) / RAMP_SLOW_S)
-                         : 1;
+        double w = t < a   ? 1 - smooth01((a - t) / RAMP_SLOW_S)
+                   : t > b ? 1 - smooth01((t - b) / RAMP_SLOW_S)
+                           : 1;
         m = fmin(m, w * ls);
     }
     double f = exp(base + m);

@@ -22,9 +22,9 @@
 /* What the map needs of one snapshot. */
 typedef struct rr_tm_sample {
     double t;
-    uint32_t flags;       /* RC_SNAP_* */
+    uint32_t flags; /* RC_SNAP_* */
     uint32_t n_contacts;
-    uint32_t n_slip;      /* contacts in RC_CONTACT_SLIP */
+    uint32_t n_slip; /* contacts in RC_CONTACT_SLIP */
 } rr_tm_sample;
 
 enum rr_tm_event_kind { RR_EV_TOUCHDOWN = 0, RR_EV_BOUNCE, RR_EV_STICK, RR_EV_REST };
@@ -51,20 +51,20 @@ typedef struct rr_tm_events {
 
 typedef struct rr_tm_params {
     int fps;
-    double speed;     /* linear mode: the constant factor */
-    int automatic;    /* 1: event-aware map; 0: linear */
-    double slow;      /* auto: factor in contact windows, default 1/8 */
-    double fast;      /* auto: factor before power and at rest, default 8 */
-    double rate_hz;   /* snapshot rate (bounds the slow factor) */
+    double speed;   /* linear mode: the constant factor */
+    int automatic;  /* 1: event-aware map; 0: linear */
+    double slow;    /* auto: factor in contact windows, default 1/8 */
+    double fast;    /* auto: factor before power and at rest, default 8 */
+    double rate_hz; /* snapshot rate (bounds the slow factor) */
 } rr_tm_params;
 
 typedef struct rr_timemap {
-    size_t n;         /* frames */
-    double *t;        /* n: snapshot time of frame i */
-    double *factor;   /* n: playback factor at frame i */
+    size_t n;       /* frames */
+    double *t;      /* n: snapshot time of frame i */
+    double *factor; /* n: playback factor at frame i */
     rr_tm_events e;
     rr_tm_params p;
-    double slow_eff;  /* the slow factor used: max(slow, 1.001 fps / rate) */
+    double slow_eff; /* the slow factor used: max(slow, 1.001 fps / rate) */
     double t0, t1;
 } rr_timemap;
 

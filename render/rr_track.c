@@ -177,7 +177,8 @@ int rr_track_build(rc_snap_reader *r, rr_track *tr, char *err, size_t errlen)
     if (tr->t_touchdown < 0)
         tr->t_touchdown = tr->t1;
     /* direction of travel: first to last point, default +x */
-    double dx = tr->pos[3 * (tr->n - 1)] - tr->pos[0], dy = tr->pos[3 * (tr->n - 1) + 1] - tr->pos[1];
+    double dx = tr->pos[3 * (tr->n - 1)] - tr->pos[0],
+           dy = tr->pos[3 * (tr->n - 1) + 1] - tr->pos[1];
     double d = hypot(dx, dy);
     tr->dir[0] = d > 0.05 ? dx / d : 1;
     tr->dir[1] = d > 0.05 ? dy / d : 0;

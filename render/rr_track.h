@@ -8,13 +8,13 @@
 #include "snapshot.h"
 
 typedef struct rr_track {
-    double t0, t1;      /* first and last snapshot time */
-    double dt;          /* path sample spacing (s) */
-    size_t n;           /* path samples */
-    double *pos;        /* 3n: CG at t0 + k dt (decimated snapshots) */
-    double *smooth;     /* 3n: low-passed CG (centred window), for cameras */
-    double lo[3], hi[3];/* CG bounds over the run */
-    double dir[2];      /* unit horizontal direction of travel (x, y) */
+    double t0, t1;       /* first and last snapshot time */
+    double dt;           /* path sample spacing (s) */
+    size_t n;            /* path samples */
+    double *pos;         /* 3n: CG at t0 + k dt (decimated snapshots) */
+    double *smooth;      /* 3n: low-passed CG (centred window), for cameras */
+    double lo[3], hi[3]; /* CG bounds over the run */
+    double dir[2];       /* unit horizontal direction of travel (x, y) */
     double launch_xyz[3];
     /* key moments (s): launch, apex, touchdown, rest; -1 if absent */
     double t_launch, t_apex, t_touchdown, t_rest;

@@ -39,7 +39,8 @@ RR_CLONES void rr_bgra_to_yuv420_bt709(const uint8_t *bgra, int stride, int w, i
         uint8_t *Y = dst[0] + (size_t)y * (size_t)ls[0];
         for (int x = 0; x < w; x++) {
             uint32_t p = pixel(s + 4 * x);
-            int32_t b = (int32_t)(p & 255), g = (int32_t)(p >> 8 & 255), r = (int32_t)(p >> 16 & 255);
+            int32_t b = (int32_t)(p & 255), g = (int32_t)(p >> 8 & 255),
+                    r = (int32_t)(p >> 16 & 255);
             Y[x] = (uint8_t)((11966 * r + 40254 * g + 4064 * b + (16 << 16) + 32768) >> 16);
         }
     }

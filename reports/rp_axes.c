@@ -19,12 +19,30 @@ void rpp_set_str(char **dst, const char *s)
     *dst = s ? strdup(s) : NULL;
 }
 
-void rp_axes_title(rp_axes *ax, const char *t) { rpp_set_str(&ax->title, t); }
-void rp_axes_xlabel(rp_axes *ax, const char *t) { rpp_set_str(&ax->xlabel, t); }
-void rp_axes_ylabel(rp_axes *ax, const char *t) { rpp_set_str(&ax->ylabel, t); }
-void rp_axes_equal(rp_axes *ax, int on) { ax->equal = on; }
-void rp_axes_grid(rp_axes *ax, int on) { ax->grid = on; }
-void rp_axes_legend(rp_axes *ax, int loc) { ax->legend = loc; }
+void rp_axes_title(rp_axes *ax, const char *t)
+{
+    rpp_set_str(&ax->title, t);
+}
+void rp_axes_xlabel(rp_axes *ax, const char *t)
+{
+    rpp_set_str(&ax->xlabel, t);
+}
+void rp_axes_ylabel(rp_axes *ax, const char *t)
+{
+    rpp_set_str(&ax->ylabel, t);
+}
+void rp_axes_equal(rp_axes *ax, int on)
+{
+    ax->equal = on;
+}
+void rp_axes_grid(rp_axes *ax, int on)
+{
+    ax->grid = on;
+}
+void rp_axes_legend(rp_axes *ax, int loc)
+{
+    ax->legend = loc;
+}
 
 void rp_axes_margin(rp_axes *ax, double xfrac, double yfrac)
 {
@@ -118,8 +136,8 @@ int rp_axes_band(rp_axes *ax, const double *x, const double *ylo, const double *
     return rpp_series_line(rpp_add_series(ax, S_BAND), x, ylo, yhi, n, st, label);
 }
 
-int rp_axes_scatter(rp_axes *ax, const double *x, const double *y, size_t n, int marker,
-                    rp_color c, double size_pt, const char *label)
+int rp_axes_scatter(rp_axes *ax, const double *x, const double *y, size_t n, int marker, rp_color c,
+                    double size_pt, const char *label)
 {
     rp_style st;
     memset(&st, 0, sizeof st);
@@ -175,7 +193,6 @@ int rp_axes_text(rp_axes *ax, double x, double y, const char *str, double size_p
     s->label = strdup(str ? str : "");
     return 0;
 }
-
 
 void rpp_axes_free(rp_axes *ax)
 {
@@ -263,7 +280,6 @@ static void data_bounds(const rp_axes *ax, double *xlo, double *xhi, double *ylo
     }
 }
 
-
 int rp_axes_data_to_device(const rp_axes *ax, double x, double y, double *dx, double *dy)
 {
     if (!ax->drawn)
@@ -272,7 +288,6 @@ int rp_axes_data_to_device(const rp_axes *ax, double x, double y, double *dx, do
     *dy = rpp_map_y(ax, y);
     return 0;
 }
-
 
 /* The plot rectangle inside (x, y, w, h): room for the tick labels, the
  * axis labels, the title, a colour bar and an outside legend. */
@@ -372,8 +387,8 @@ static void axes_view(rp_axes *ax, int heat, axis_ticks *xt, axis_ticks *yt)
 }
 
 /* White plot area, the map, the grid and the series, clipped to the frame. */
-static void axes_plot_area(const rp_axes *ax, cairo_t *cr, const series *heat,
-                           const heat_scale *hs, const axis_ticks *xt, const axis_ticks *yt)
+static void axes_plot_area(const rp_axes *ax, cairo_t *cr, const series *heat, const heat_scale *hs,
+                           const axis_ticks *xt, const axis_ticks *yt)
 {
     cairo_rectangle(cr, ax->px, ax->py, ax->pw, ax->ph);
     cairo_set_source_rgb(cr, 1, 1, 1);
@@ -444,8 +459,8 @@ static void axes_frame(const rp_axes *ax, cairo_t *cr, double x, const axis_tick
         rp_text(cr, lx, ax->py + ax->ph / 2, ax->ylabel, LABEL_FONT, RP_CENTER, RP_BOTTOM, 90, 0);
     }
     if (ax->title)
-        rp_text(cr, ax->px + ax->pw / 2, ax->py - 6, ax->title, TITLE_FONT, RP_CENTER, RP_BOTTOM,
-                0, 1);
+        rp_text(cr, ax->px + ax->pw / 2, ax->py - 6, ax->title, TITLE_FONT, RP_CENTER, RP_BOTTOM, 0,
+                1);
 }
 
 void rpp_axes_draw(rp_axes *ax, cairo_t *cr, double x, double y, double w, double h)

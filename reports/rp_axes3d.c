@@ -17,9 +17,18 @@ struct rp_axes3d {
     double lo[3], hi[3], ox, oy, sc, L[3], cth, sth;
 };
 
-void rp_axes3d_title(rp_axes3d *ax, const char *t) { rpp_set_str(&ax->title, t); }
-void rp_axes3d_equal_xy(rp_axes3d *ax, int on) { ax->equal_xy = on; }
-void rp_axes3d_legend(rp_axes3d *ax, int loc) { ax->legend = loc; }
+void rp_axes3d_title(rp_axes3d *ax, const char *t)
+{
+    rpp_set_str(&ax->title, t);
+}
+void rp_axes3d_equal_xy(rp_axes3d *ax, int on)
+{
+    ax->equal_xy = on;
+}
+void rp_axes3d_legend(rp_axes3d *ax, int loc)
+{
+    ax->legend = loc;
+}
 
 void rp_axes3d_labels(rp_axes3d *ax, const char *x, const char *y, const char *z)
 {
@@ -93,7 +102,8 @@ void rpp_axes3d_free(rp_axes3d *ax)
 /* oblique (cabinet-like) projection of a data point into device space */
 static void proj(const rp_axes3d *ax, double x, double y, double z, double *X, double *Y)
 {
-    double n[3] = {(x - ax->lo[0]) / (ax->hi[0] - ax->lo[0]), (y - ax->lo[1]) / (ax->hi[1] - ax->lo[1]),
+    double n[3] = {(x - ax->lo[0]) / (ax->hi[0] - ax->lo[0]),
+                   (y - ax->lo[1]) / (ax->hi[1] - ax->lo[1]),
                    (z - ax->lo[2]) / (ax->hi[2] - ax->lo[2])};
     double u = n[0] * ax->L[0] + n[1] * ax->L[1] * ax->cth;
     double v = n[2] * ax->L[2] + n[1] * ax->L[1] * ax->sth;
@@ -319,15 +329,16 @@ static void axes3d_ticks(const rp_axes3d *ax, double lo[3], double hi[3], ticks3
 {
     for (int k = 0; k < 3; k++) {
         double tol = 0.005 * (hi[k] - lo[k]);
-        tk->n[k] = rp_nice_ticks(lo[k] + tol, hi[k] - tol, k == 1 ? 4 : 6, tk->t[k], 64,
-                                 &tk->step[k]);
+        tk->n[k] =
+            rp_nice_ticks(lo[k] + tol, hi[k] - tol, k == 1 ? 4 : 6, tk->t[k], 64, &tk->step[k]);
         if (tk->n[k] >= 2 && !(ax->equal_xy && k < 2)) {
             lo[k] = tk->t[k][0];
             hi[k] = tk->t[k][tk->n[k] - 1];
         }
     }
     if (ax->equal_xy) {
-        double s0 = fmax(tk->t[0][tk->n[0] - 1] - tk->t[0][0], tk->t[1][tk->n[1] - 1] - tk->t[1][0]);
+        double s0 =
+            fmax(tk->t[0][tk->n[0] - 1] - tk->t[0][0], tk->t[1][tk->n[1] - 1] - tk->t[1][0]);
         for (int k = 0; k < 2; k++) {
             double c = 0.5 * (tk->t[k][0] + tk->t[k][tk->n[k] - 1]);
             lo[k] = c - s0 / 2;
@@ -368,10 +379,18 @@ static void axes3d_panes(cairo_t *cr, const rp_axes3d *ax, const ticks3 *tk)
 {
     const double *lo = ax->lo, *hi = ax->hi;
     double X, Y;
-    double pane[3][4][3] = {
-        {{lo[0], lo[1], lo[2]}, {hi[0], lo[1], lo[2]}, {hi[0], hi[1], lo[2]}, {lo[0], hi[1], lo[2]}},
-        {{lo[0], hi[1], lo[2]}, {hi[0], hi[1], lo[2]}, {hi[0], hi[1], hi[2]}, {lo[0], hi[1], hi[2]}},
-        {{lo[0], lo[1], lo[2]}, {lo[0], hi[1], lo[2]}, {lo[0], hi[1], hi[2]}, {lo[0], lo[1], hi[2]}}};
+    double pane[3][4][3] = {{{lo[0], lo[1], lo[2]},
+                             {hi[0], lo[1], lo[2]},
+                             {hi[0], hi[1], lo[2]},
+                             {lo[0], hi[1], lo[2]}},
+                            {{lo[0], hi[1], lo[2]},
+                             {hi[0], hi[1], lo[2]},
+                             {hi[0], hi[1], hi[2]},
+                             {lo[0], hi[1], hi[2]}},
+                            {{lo[0], lo[1], lo[2]},
+                             {lo[0], hi[1], lo[2]},
+                             {lo[0], hi[1], hi[2]},
+                             {lo[0], lo[1], hi[2]}}};
     for (int p = 0; p < 3; p++) {
         for (int v = 0; v < 4; v++) {
             proj(ax, pane[p][v][0], pane[p][v][1], pane[p][v][2], &X, &Y);
@@ -552,7 +571,6 @@ void rpp_axes3d_draw(rp_axes3d *ax, cairo_t *cr, double x, double y, double w, d
     }
     cairo_restore(cr);
 }
-
 
 rp_axes3d *rpp_axes3d_new(void)
 {

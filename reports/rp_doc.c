@@ -84,7 +84,10 @@ cairo_t *rp_doc_cr(rp_doc *d)
     return d->cr;
 }
 
-int rp_doc_page_number(const rp_doc *d) { return d->page; }
+int rp_doc_page_number(const rp_doc *d)
+{
+    return d->page;
+}
 
 void rp_doc_contents_line(rp_doc *d, int level, const char *title, int page)
 {
@@ -115,8 +118,14 @@ void rp_doc_contents_line(rp_doc *d, int level, const char *title, int page)
     cairo_tag_end(cr, CAIRO_TAG_LINK);
     d->y += lh;
 }
-double rp_doc_y(const rp_doc *d) { return d->y; }
-void rp_doc_set_y(rp_doc *d, double y) { d->y = y; }
+double rp_doc_y(const rp_doc *d)
+{
+    return d->y;
+}
+void rp_doc_set_y(rp_doc *d, double y)
+{
+    d->y = y;
+}
 
 void rp_doc_new_page(rp_doc *d)
 {

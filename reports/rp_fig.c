@@ -45,7 +45,10 @@ void rp_fig_free(rp_fig *f)
     free(f);
 }
 
-void rp_fig_title(rp_fig *f, const char *t) { rpp_set_str(&f->title, t); }
+void rp_fig_title(rp_fig *f, const char *t)
+{
+    rpp_set_str(&f->title, t);
+}
 
 rp_axes *rp_fig_axes(rp_fig *f, int i)
 {
@@ -117,7 +120,8 @@ int rp_fig_export(rp_fig *f, const char *path, const char *format, double w_pt, 
         surf = cairo_svg_surface_create_for_stream(rp_out_write, rc_out_fp(out), w_pt, h_pt);
     } else if (!strcmp(format, "png")) {
         double s = (dpi > 0 ? dpi : 150) / 72.0;
-        surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(w_pt * s), (int)ceil(h_pt * s));
+        surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(w_pt * s),
+                                          (int)ceil(h_pt * s));
         png = 1;
     } else {
         rp_error_set(err, "%s: unknown figure format '%s' (pdf, svg or png)", path, format);

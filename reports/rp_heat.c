@@ -53,7 +53,6 @@ int rp_axes_heatmap(rp_axes *ax, const double *x, size_t nx, const double *y, si
     return s->x && s->y && s->z ? 0 : -1;
 }
 
-
 /* Bilinear interpolation on a rectilinear grid; NaN outside or next to NaN. */
 static size_t bracket(const double *v, size_t n, double x)
 {
@@ -89,7 +88,6 @@ static double heat_eval(const series *s, double x, double y)
     double z01 = s->z[j1 * s->nx + i], z11 = s->z[j1 * s->nx + i1];
     return (1 - fy) * ((1 - fx) * z00 + fx * z10) + fy * ((1 - fx) * z01 + fx * z11);
 }
-
 
 /* z on the colour axis: log10 on a log scale (non-positive: no colour) */
 static double heat_t(const heat_scale *hs, double z)
@@ -270,7 +268,8 @@ static void draw_contours(const rp_axes *ax, const series *s, cairo_t *cr, const
         double lv = hs->lev[L];
         for (size_t j = 0; j + 1 < s->ny; j++) {
             for (size_t i = 0; i + 1 < s->nx; i++) {
-                double zc[4] = {heat_t(hs, s->z[j * s->nx + i]), heat_t(hs, s->z[j * s->nx + i + 1]),
+                double zc[4] = {heat_t(hs, s->z[j * s->nx + i]),
+                                heat_t(hs, s->z[j * s->nx + i + 1]),
                                 heat_t(hs, s->z[(j + 1) * s->nx + i + 1]),
                                 heat_t(hs, s->z[(j + 1) * s->nx + i])};
                 double xc[4] = {s->x[i], s->x[i + 1], s->x[i + 1], s->x[i]};
@@ -302,7 +301,7 @@ static void draw_contours(const rp_axes *ax, const series *s, cairo_t *cr, const
 }
 
 void rpp_draw_colorbar(const series *s, const heat_scale *hs, cairo_t *cr, double x, double y,
-                          double w, double h, const char *label)
+                       double w, double h, const char *label)
 {
     cairo_save(cr);
     if (hs->nlev >= 2) {
@@ -327,7 +326,8 @@ void rpp_draw_colorbar(const series *s, const heat_scale *hs, cairo_t *cr, doubl
     cairo_rectangle(cr, x, y, w, h);
     cairo_stroke(cr);
     double t[64], step;
-    int n = hs->log ? hs->nlev : rpp_ticks_within(hs->lo, hs->hi, rpp_max_intervals(h, 28), t, 64, &step);
+    int n = hs->log ? hs->nlev
+                    : rpp_ticks_within(hs->lo, hs->hi, rpp_max_intervals(h, 28), t, 64, &step);
     if (hs->log)
         memcpy(t, hs->lev, (size_t)n * sizeof t[0]);
     double maxw = 0;

@@ -60,12 +60,12 @@ typedef struct rp_ctx {
     rp_error *err;
     int failed; /* first export error; reported at the end */
     int nfig;
-    int dry;    /* layout pass: no file, no figure export */
+    int dry;                /* layout pass: no file, no figure export */
     rp_toc toc[RP_MAX_TOC]; /* sections as laid out by this pass */
     int ntoc;
-    const rp_toc *prev;     /* the layout pass's sections, for the contents page */
+    const rp_toc *prev; /* the layout pass's sections, for the contents page */
     int nprev;
-    const rp_pub *pub;      /* the papers' numbers, or NULL */
+    const rp_pub *pub;                /* the papers' numbers, or NULL */
     rp_finding find[RP_MAX_FINDINGS]; /* found by this pass */
     int nfind;
     const rp_finding *prevf; /* the layout pass's findings, for the Findings page */
@@ -115,8 +115,7 @@ double rpi_fom(const rp_run *r, const rp_json *hop, const char *key);
  * the end of the crop (last touchdown + 1 s of rest, or the data's end). */
 void rpi_time_window(const rp_run *r, double *ton, double *tend);
 /* 3-D path + altitude/cross range, then the eight time histories. */
-void rpi_trajectories(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag,
-                      const char *what);
+void rpi_trajectories(rp_ctx *c, rp_run *const *runs, size_t n, const char *tag, const char *what);
 /* A shaped trajectory: its flags and the path with its obstacles. */
 void rpi_shaping(rp_ctx *c, rp_run *r, const char *tag);
 /* The control histories (rotor speed, IM angles) of shaped runs on one page. */

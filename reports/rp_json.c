@@ -83,11 +83,21 @@ static char *parse_string(parser *p)
         }
         c = *p->s++;
         switch (c) {
-        case 'n': *o++ = '\n'; break;
-        case 't': *o++ = '\t'; break;
-        case 'r': *o++ = '\r'; break;
-        case 'b': *o++ = '\b'; break;
-        case 'f': *o++ = '\f'; break;
+        case 'n':
+            *o++ = '\n';
+            break;
+        case 't':
+            *o++ = '\t';
+            break;
+        case 'r':
+            *o++ = '\r';
+            break;
+        case 'b':
+            *o++ = '\b';
+            break;
+        case 'f':
+            *o++ = '\f';
+            break;
         case 'u': {
             /* exactly four hex digits: anything else would let this loop
              * and the length scan above disagree on where the string ends */
@@ -100,12 +110,16 @@ static char *parse_string(parser *p)
                     return NULL;
                 }
                 p->s++;
-                cp = cp * 16u + (unsigned)(h >= 'a' ? h - 'a' + 10 : h >= 'A' ? h - 'A' + 10 : h - '0');
+                cp = cp * 16u + (unsigned)(h >= 'a'   ? h - 'a' + 10
+                                           : h >= 'A' ? h - 'A' + 10
+                                                      : h - '0');
             }
             put_utf8(&o, cp & 0xFFFF);
             break;
         }
-        default: *o++ = c; break;
+        default:
+            *o++ = c;
+            break;
         }
     }
     p->s++;
@@ -348,10 +362,18 @@ void rp_json_format(const rp_json *v, char *buf, size_t cap)
     if (!v)
         return;
     switch (v->type) {
-    case RP_JNULL: snprintf(buf, cap, "null"); break;
-    case RP_JBOOL: snprintf(buf, cap, "%s", v->num != 0 ? "true" : "false"); break;
-    case RP_JNUM: snprintf(buf, cap, "%.6g", v->num); break;
-    case RP_JSTR: snprintf(buf, cap, "%s", v->str); break;
+    case RP_JNULL:
+        snprintf(buf, cap, "null");
+        break;
+    case RP_JBOOL:
+        snprintf(buf, cap, "%s", v->num != 0 ? "true" : "false");
+        break;
+    case RP_JNUM:
+        snprintf(buf, cap, "%.6g", v->num);
+        break;
+    case RP_JSTR:
+        snprintf(buf, cap, "%s", v->str);
+        break;
     case RP_JARR:
     case RP_JOBJ: {
         size_t used = 0;

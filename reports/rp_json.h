@@ -10,11 +10,11 @@ typedef enum { RP_JNULL, RP_JBOOL, RP_JNUM, RP_JSTR, RP_JARR, RP_JOBJ } rp_jtype
 
 typedef struct rp_json {
     rp_jtype type;
-    double num;             /* JNUM, JBOOL (0/1) */
-    char *str;              /* JSTR */
-    size_t n;               /* JARR / JOBJ item count */
-    char **keys;            /* JOBJ: n keys, in file order */
-    struct rp_json *items;  /* JARR / JOBJ: n values */
+    double num;            /* JNUM, JBOOL (0/1) */
+    char *str;             /* JSTR */
+    size_t n;              /* JARR / JOBJ item count */
+    char **keys;           /* JOBJ: n keys, in file order */
+    struct rp_json *items; /* JARR / JOBJ: n values */
 } rp_json;
 
 rp_json *rp_json_load(const char *path, rp_error *err);

@@ -48,15 +48,14 @@ void rpp_legend_draw(cairo_t *cr, const legend_entry *e, int n, double x, double
                 cairo_stroke(cr);
             }
             if (st->marker)
-                rpp_draw_marker(cr, x + 15, yy, st->marker, st->marker_size > 0 ? st->marker_size : 4,
-                            st->color);
+                rpp_draw_marker(cr, x + 15, yy, st->marker,
+                                st->marker_size > 0 ? st->marker_size : 4, st->color);
         }
         cairo_set_source_rgb(cr, 0, 0, 0);
         rp_text(cr, x + 30, yy, e[i].label, LEGEND_FONT, RP_LEFT, RP_MIDDLE, 0, 0);
     }
     cairo_restore(cr);
 }
-
 
 int rpp_collect_legend(const rp_axes *ax, legend_entry *e, int cap)
 {

@@ -76,8 +76,9 @@ void rpp_draw_series(const rp_axes *ax, const series *s, cairo_t *cr)
                 every = s->n / 20;
             for (size_t k = 0; k < s->n; k += every)
                 if (isfinite(s->x[k]) && isfinite(s->y[k]))
-                    rpp_draw_marker(cr, rpp_map_x(ax, s->x[k]), rpp_map_y(ax, s->y[k]), s->st.marker,
-                                s->st.marker_size > 0 ? s->st.marker_size : 4, s->st.color);
+                    rpp_draw_marker(cr, rpp_map_x(ax, s->x[k]), rpp_map_y(ax, s->y[k]),
+                                    s->st.marker, s->st.marker_size > 0 ? s->st.marker_size : 4,
+                                    s->st.color);
         }
         break;
     }
@@ -127,9 +128,10 @@ void rpp_draw_series(const rp_axes *ax, const series *s, cairo_t *cr)
     }
     case S_TEXT:
         cairo_set_source_rgb(cr, 0, 0, 0);
-        rp_text(cr, rpp_map_x(ax, s->e[0]), rpp_map_y(ax, s->e[1]), s->label, s->e[2], s->ha, s->va, 0,
-                0);
+        rp_text(cr, rpp_map_x(ax, s->e[0]), rpp_map_y(ax, s->e[1]), s->label, s->e[2], s->ha, s->va,
+                0, 0);
         break;
-    default: break;
+    default:
+        break;
     }
 }

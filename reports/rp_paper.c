@@ -111,8 +111,8 @@ static int make_grid(const rc_csv *t, const char *xk, const char *yk, const char
         while (j < g->ny && !near(g->y[j], yv))
             j++;
         if (i < g->nx && j < g->ny) {
-            g->z[j * g->nx + i] = strcmp(row_class(t, r), "no_liftoff") ? rc_csv_num(t, r, cz)
-                                                                         : NAN;
+            g->z[j * g->nx + i] =
+                strcmp(row_class(t, r), "no_liftoff") ? rc_csv_num(t, r, cz) : NAN;
             g->have[j * g->nx + i] = 1;
         }
     }
@@ -125,10 +125,9 @@ typedef struct heat_opt {
     int mark_max;    /* mark the largest value (the optimum) */
 } heat_opt;
 
-static void heat_panel_opt(rp_fig *fig, int idx, const rc_csv *t, const char *xk,
-                           const char *xl, const char *yk, const char *yl, const char *zk,
-                           const char *zl, const char *title, const filter *f, size_t nf,
-                           int cmap, heat_opt o)
+static void heat_panel_opt(rp_fig *fig, int idx, const rc_csv *t, const char *xk, const char *xl,
+                           const char *yk, const char *yl, const char *zk, const char *zl,
+                           const char *title, const filter *f, size_t nf, int cmap, heat_opt o)
 {
     rp_axes *ax = rp_fig_axes(fig, idx);
     rp_axes_title(ax, title);
@@ -270,10 +269,10 @@ static const char *key_value(const char *key, double v, char *buf, size_t cap)
 {
     static const struct {
         const char *key, *before, *after;
-    } words[] = {{"rotor.speed_rpm", "", " r/min"},        {"vehicle.im_offset_cm", "IM at ", " cm"},
-                 {"vehicle.im_mass_g", "", " g IM"},       {"vehicle.battery_mAh", "", " mAh"},
-                 {"rotor.pulse_s", "", " s pulse"},        {"vehicle.mass_scale", "mass x", ""},
-                 {"wind.speed_mps", "wind ", " m/s"},      {"wind.azimuth_deg", "wind toward ", " deg"}};
+    } words[] = {{"rotor.speed_rpm", "", " r/min"},   {"vehicle.im_offset_cm", "IM at ", " cm"},
+                 {"vehicle.im_mass_g", "", " g IM"},  {"vehicle.battery_mAh", "", " mAh"},
+                 {"rotor.pulse_s", "", " s pulse"},   {"vehicle.mass_scale", "mass x", ""},
+                 {"wind.speed_mps", "wind ", " m/s"}, {"wind.azimuth_deg", "wind toward ", " deg"}};
     for (size_t k = 0; k < sizeof words / sizeof words[0]; k++)
         if (!strcmp(key, words[k].key)) {
             snprintf(buf, cap, "%s%g%s", words[k].before, v, words[k].after);
@@ -310,10 +309,9 @@ static void flag_classes(rp_ctx *c, const char *area, const rc_csv *t, const cha
         for (size_t k = 0; k < nkeys && used + 40 < sizeof where; k++) {
             int col = rc_csv_col(t, keys[k]);
             if (col >= 0)
-                used += (size_t)snprintf(where + used, sizeof where - used, "%s%s",
-                                         used ? ", " : "",
-                                         key_value(keys[k], rc_csv_num(t, ex, col), what,
-                                                   sizeof what));
+                used +=
+                    (size_t)snprintf(where + used, sizeof where - used, "%s%s", used ? ", " : "",
+                                     key_value(keys[k], rc_csv_num(t, ex, col), what, sizeof what));
         }
         rpi_flag(c, area, RP_FIND_FLAG,
                  "%zu case%s %s instead of hopping, e.g. %s: %.2g m altitude, %.3g m distance.", n,
@@ -555,8 +553,7 @@ static void c2_section(rp_ctx *c, const rc_csv *t, const rc_csv *unc)
 static void c3_optimum(const rc_csv *t, const double *m, size_t nm, double *best, double *brpm,
                        double *boff)
 {
-    int co = rc_csv_col(t, K_OFF), cr = rc_csv_col(t, K_RPM),
-        ctr = rc_csv_col(t, "total_range_m");
+    int co = rc_csv_col(t, K_OFF), cr = rc_csv_col(t, K_RPM), ctr = rc_csv_col(t, "total_range_m");
     for (size_t k = 0; k < nm; k++) {
         best[k] = brpm[k] = boff[k] = NAN;
         filter f[1] = {{K_MS, m[k]}};
@@ -596,16 +593,19 @@ static void c3_section(rp_ctx *c, const rc_csv *t)
     size_t nedge = 0, kedge = 0;
     double lo = NAN, hi = NAN, olo = NAN, ohi = NAN;
     for (size_t k = 0; k < nm; k++)
-        if (isfinite(best[k]) && (on_edge(t, K_RPM, brpm[k], &lo, &hi) |
-                                  on_edge(t, K_OFF, boff[k], &olo, &ohi)) && !nedge++)
+        if (isfinite(best[k]) &&
+            (on_edge(t, K_RPM, brpm[k], &lo, &hi) | on_edge(t, K_OFF, boff[k], &olo, &ohi)) &&
+            !nedge++)
             kedge = k;
     if (nedge)
         rpi_flag(c, "C3 mass", RP_FIND_FLAG,
                  "the optimum lies on the edge of the swept range (%g-%g r/min, %g-%g cm) for "
                  "%zu of %zu masses (e.g. %.0f %%: %g r/min, %g cm): the true optimum may lie "
-                 "outside.", lo, hi, olo, ohi, nedge, nm, pct[kedge], brpm[kedge], boff[kedge]);
+                 "outside.",
+                 lo, hi, olo, ohi, nedge, nm, pct[kedge], brpm[kedge], boff[kedge]);
     else if (nm)
-        rpi_flag(c, "C3 mass", RP_FIND_OK, "the optimum lies inside the swept ranges for every "
+        rpi_flag(c, "C3 mass", RP_FIND_OK,
+                 "the optimum lies inside the swept ranges for every "
                  "mass.");
     static const char *const keys[] = {K_MS, K_RPM, K_OFF};
     flag_classes(c, "C3 mass", t, keys, 3);
@@ -720,7 +720,8 @@ static void c4_section(rp_ctx *c, const rc_csv *t)
              "C4: number of hops, total range and max altitude vs pulse width and rotor speed "
              "(250 mAh, %g g IM at 6 cm; dots: the swept cases); total range vs max altitude at "
              "a %g s pulse, per IM mass (points along rotor speed, labelled in r/min on the "
-             "heaviest IM's curve; the others follow the same order).", imm, p2);
+             "heaviest IM's curve; the others follow the same order).",
+             imm, p2);
     rpi_emit(c, fig, "c4_pulse", 0, cap);
 }
 
@@ -767,8 +768,8 @@ static void c5_ellipses(rp_axes *ax, const rc_csv *ell, const double *ws, size_t
         rp_style st = rp_line_style((int)k, RP_SOLID);
         st.width = 1.2;
         rp_axes_ellipse(ax, rc_csv_num(ell, r, e_cx), rc_csv_num(ell, r, e_cy),
-                        rc_csv_num(ell, r, e_a), rc_csv_num(ell, r, e_b),
-                        rc_csv_num(ell, r, e_ang), st, NULL);
+                        rc_csv_num(ell, r, e_a), rc_csv_num(ell, r, e_b), rc_csv_num(ell, r, e_ang),
+                        st, NULL);
     }
 }
 
@@ -796,7 +797,8 @@ static void c5_marks(rp_axes *ax, const rc_csv *t, const double *ws, size_t nw, 
             sx /= (double)n0;
             sy /= (double)n0;
             char lab[96];
-            snprintf(lab, sizeof lab, ws[0] == 0 ? "still air" : "still air (mean at %g m/s)", ws[0]);
+            snprintf(lab, sizeof lab, ws[0] == 0 ? "still air" : "still air (mean at %g m/s)",
+                     ws[0]);
             rp_axes_scatter(ax, &sx, &sy, 1, RP_MARK_PLUS, rp_rgb(0, 0, 0), 9, lab);
         }
     }
@@ -833,8 +835,8 @@ static void c5_ellipse_table(rp_ctx *c, const rc_csv *ell)
                    rc_csv_col(ell, "center_x_m"),     rc_csv_col(ell, "center_y_m"),
                    rc_csv_col(ell, "semi_major_m"),   rc_csv_col(ell, "semi_minor_m"),
                    rc_csv_col(ell, "angle_deg"),      rc_csv_col(ell, "residual_m")};
-    const char *hdr[] = {"wind (m/s)", "points", "centre x (m)", "centre y (m)",
-                         "semi-major (m)", "semi-minor (m)", "angle (deg)", "residual (m)"};
+    const char *hdr[] = {"wind (m/s)",     "points",         "centre x (m)", "centre y (m)",
+                         "semi-major (m)", "semi-minor (m)", "angle (deg)",  "residual (m)"};
     size_t ne = ell->nrows;
     char **cells = calloc(ne * 8 + 1, sizeof *cells);
     double *res = calloc(ne + 1, sizeof *res);
@@ -984,8 +986,8 @@ static void c7_study(rp_ctx *c, const rc_csv *t)
     for (size_t r = 0; r < t->nrows; r++)
         if (rc_csv_row_ok(t, r) && ++nok && !(rc_csv_num(t, r, ca) <= amax))
             amax = rc_csv_num(t, r, ca);
-    rpi_flag(c, "C7 altitude study", RP_FIND_OK, "%zu cases flown; max altitude up to %.3g m.",
-             nok, amax);
+    rpi_flag(c, "C7 altitude study", RP_FIND_OK, "%zu cases flown; max altitude up to %.3g m.", nok,
+             amax);
     /* the rest of the page when it holds a readable plot, else 280 pt on the next */
     double rest = RP_PAGE_H - RP_MARGIN - rp_doc_y(c->doc) - 24;
     rpi_emit(c, fig, "c7_altitude", rest >= 210 ? fmin(rest, 330) : 280,
@@ -1082,7 +1084,7 @@ static void validation_section(rp_ctx *c, const rc_csv *t)
         rpi_pub_case_flag(c, k, area);
     }
     vctx v = {p};
-    static const char *const shown[NC] = {"case", "quantity", "paper", "model", "error",
+    static const char *const shown[NC] = {"case",    "quantity",          "paper", "model", "error",
                                           "verdict", "tolerance and note"};
     rp_doc_table(c->doc, NC, wid, shown, (const char *const *)cells, t->nrows, 6.5, vcolor, &v);
     for (size_t k = 0; k < t->nrows * NC; k++)
@@ -1104,20 +1106,29 @@ static void paper_free(paper *p)
     for (int k = 0; k < 6; k++)
         if (p->have[k])
             rp_run_free(&p->runs[k]);
-    if (p->hc2) rc_csv_free(&p->c2);
-    if (p->hc3) rc_csv_free(&p->c3);
-    if (p->hc4) rc_csv_free(&p->c4);
-    if (p->hc5) rc_csv_free(&p->c5);
-    if (p->hc7) rc_csv_free(&p->c7);
-    if (p->hell) rc_csv_free(&p->ell);
-    if (p->hbe) rc_csv_free(&p->be);
-    if (p->hval) rc_csv_free(&p->val);
-    if (p->hval) rpi_pub_free(&p->pub);
-    if (p->hunc) rc_csv_free(&p->unc);
+    if (p->hc2)
+        rc_csv_free(&p->c2);
+    if (p->hc3)
+        rc_csv_free(&p->c3);
+    if (p->hc4)
+        rc_csv_free(&p->c4);
+    if (p->hc5)
+        rc_csv_free(&p->c5);
+    if (p->hc7)
+        rc_csv_free(&p->c7);
+    if (p->hell)
+        rc_csv_free(&p->ell);
+    if (p->hbe)
+        rc_csv_free(&p->be);
+    if (p->hval)
+        rc_csv_free(&p->val);
+    if (p->hval)
+        rpi_pub_free(&p->pub);
+    if (p->hunc)
+        rc_csv_free(&p->unc);
 }
 
-static int load_plain(rc_csv *t, const char *path, const char *const *need, size_t n,
-                      rp_error *err)
+static int load_plain(rc_csv *t, const char *path, const char *const *need, size_t n, rp_error *err)
 {
     if (rc_csv_load(t, path, 0, err->msg, sizeof err->msg) < 0)
         return -1;
@@ -1266,8 +1277,8 @@ int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *
 {
     paper p;
     memset(&p, 0, sizeof p);
-    const char *dirs[6] = {in->system1, in->system2, in->jgcd_validation, in->hop_sequence,
-                           in->shaping_around, in->shaping_over};
+    const char *dirs[6] = {in->system1,      in->system2,        in->jgcd_validation,
+                           in->hop_sequence, in->shaping_around, in->shaping_over};
     for (int k = 0; k < 6; k++) {
         if (!dirs[k])
             continue;
@@ -1275,24 +1286,36 @@ int rp_report_paper(const rp_options *opt, const rp_paper_inputs *in, rp_error *
             goto fail;
         p.have[k] = 1;
     }
-    static const char *const need_c2[] = {K_RPM, K_OFF, "distance_m", "launch_pitch_deg",
-                                          "max_altitude_m", "total_range_m", "hops_per_battery"};
+    static const char *const need_c2[] = {K_RPM,
+                                          K_OFF,
+                                          "distance_m",
+                                          "launch_pitch_deg",
+                                          "max_altitude_m",
+                                          "total_range_m",
+                                          "hops_per_battery"};
     static const char *const need_c3[] = {K_RPM, K_OFF, "total_range_m"};
     static const char *const need_c4[] = {K_RPM, K_PULSE, "hops_per_battery", "total_range_m",
                                           "max_altitude_m"};
     static const char *const need_c5[] = {K_WS, K_WAZ, "range_m", "cross_range_m"};
     static const char *const need_c7[] = {K_RPM, "max_altitude_m"};
-    static const char *const need_ell[] = {"wind_speed_mps", "center_x_m", "center_y_m",
-                                           "semi_major_m", "semi_minor_m", "angle_deg"};
+    static const char *const need_ell[] = {"wind_speed_mps", "center_x_m",   "center_y_m",
+                                           "semi_major_m",   "semi_minor_m", "angle_deg"};
     static const char *const need_be[] = {"im_mass_g", "head_wind_mps"};
     static const char *const need_val[] = {"case", "quantity", "published", "simulated", "pass"};
-    if (in->c2_results && !(p.hc2 = !load_study(&p.c2, in->c2_results, need_c2, 7, err))) goto fail;
-    if (in->c3_results && !(p.hc3 = !load_study(&p.c3, in->c3_results, need_c3, 3, err))) goto fail;
-    if (in->c4_results && !(p.hc4 = !load_study(&p.c4, in->c4_results, need_c4, 5, err))) goto fail;
-    if (in->c5_results && !(p.hc5 = !load_study(&p.c5, in->c5_results, need_c5, 4, err))) goto fail;
-    if (in->c7_results && !(p.hc7 = !load_study(&p.c7, in->c7_results, need_c7, 2, err))) goto fail;
-    if (in->c5_ellipses && !(p.hell = !load_plain(&p.ell, in->c5_ellipses, need_ell, 6, err))) goto fail;
-    if (in->c5_breakeven && !(p.hbe = !load_plain(&p.be, in->c5_breakeven, need_be, 2, err))) goto fail;
+    if (in->c2_results && !(p.hc2 = !load_study(&p.c2, in->c2_results, need_c2, 7, err)))
+        goto fail;
+    if (in->c3_results && !(p.hc3 = !load_study(&p.c3, in->c3_results, need_c3, 3, err)))
+        goto fail;
+    if (in->c4_results && !(p.hc4 = !load_study(&p.c4, in->c4_results, need_c4, 5, err)))
+        goto fail;
+    if (in->c5_results && !(p.hc5 = !load_study(&p.c5, in->c5_results, need_c5, 4, err)))
+        goto fail;
+    if (in->c7_results && !(p.hc7 = !load_study(&p.c7, in->c7_results, need_c7, 2, err)))
+        goto fail;
+    if (in->c5_ellipses && !(p.hell = !load_plain(&p.ell, in->c5_ellipses, need_ell, 6, err)))
+        goto fail;
+    if (in->c5_breakeven && !(p.hbe = !load_plain(&p.be, in->c5_breakeven, need_be, 2, err)))
+        goto fail;
     static const char *const need_unc[] = {"best_value", "best"};
     if (in->c2_uncertainty) {
         if (load_plain(&p.unc, in->c2_uncertainty, need_unc, 2, err) < 0)

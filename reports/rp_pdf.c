@@ -76,8 +76,7 @@ int rp_pdf_sink_write(rp_pdf_sink *s, const char *path, rp_error *err)
     /* the repair of cairo's table is expected: its warnings are not ours */
     qpdf_set_suppress_warnings(q, QPDF_TRUE);
     int rc = -1;
-    if (qpdf_read_memory(q, path, s->pdf.s, (unsigned long long)s->pdf.n, NULL) &
-        QPDF_ERRORS) {
+    if (qpdf_read_memory(q, path, s->pdf.s, (unsigned long long)s->pdf.n, NULL) & QPDF_ERRORS) {
         rp_error_set(err, "%s: cannot rewrite the PDF: %s", path,
                      qpdf_get_error_full_text(q, qpdf_get_error(q)));
         goto done;

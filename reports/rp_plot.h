@@ -25,8 +25,15 @@ typedef struct rp_color {
 } rp_color;
 
 enum rp_dash { RP_SOLID = 0, RP_DASHED, RP_DOTTED, RP_DASHDOT, RP_NOLINE };
-enum rp_marker { RP_MARK_NONE = 0, RP_MARK_CIRCLE, RP_MARK_SQUARE, RP_MARK_TRIANGLE,
-                 RP_MARK_CROSS, RP_MARK_PLUS, RP_MARK_DIAMOND };
+enum rp_marker {
+    RP_MARK_NONE = 0,
+    RP_MARK_CIRCLE,
+    RP_MARK_SQUARE,
+    RP_MARK_TRIANGLE,
+    RP_MARK_CROSS,
+    RP_MARK_PLUS,
+    RP_MARK_DIAMOND
+};
 
 typedef struct rp_style {
     rp_color color;
@@ -46,8 +53,15 @@ enum rp_cmap { RP_CMAP_VIRIDIS = 0, RP_CMAP_COOLWARM, RP_CMAP_MAGMA };
 rp_color rp_cmap_eval(int cmap, double t); /* t in [0, 1], clamped */
 
 /* ---- text -------------------------------------------------------------- */
-enum rp_align { RP_LEFT = 0, RP_CENTER = 1, RP_RIGHT = 2, RP_TOP = 0, RP_MIDDLE = 1,
-                RP_BOTTOM = 2, RP_BASELINE = 3 };
+enum rp_align {
+    RP_LEFT = 0,
+    RP_CENTER = 1,
+    RP_RIGHT = 2,
+    RP_TOP = 0,
+    RP_MIDDLE = 1,
+    RP_BOTTOM = 2,
+    RP_BASELINE = 3
+};
 /* Draw UTF-8 text (DejaVu Sans) anchored at (x, y); angle in degrees,
  * counter-clockwise. Returns the advance width. */
 double rp_text(cairo_t *cr, double x, double y, const char *s, double size_pt, int halign,
@@ -64,8 +78,8 @@ double rp_text_wrapped(cairo_t *cr, double x, double y, const char *s, double si
 enum rp_extent_kind { RP_EXTENT_TEXT = 0, RP_EXTENT_MARKER, RP_EXTENT_LEGEND };
 typedef struct rp_extent {
     int kind;
-    const char *what; /* the text, or NULL */
-    int page;         /* as last set by rp_extent_set_page (rp_doc sets it) */
+    const char *what;          /* the text, or NULL */
+    int page;                  /* as last set by rp_extent_set_page (rp_doc sets it) */
     double x0, y0, x1, y1;     /* drawn box */
     double cx0, cy0, cx1, cy1; /* clip box */
 } rp_extent;
@@ -78,8 +92,15 @@ void rp_extent_set_page(int page);
 typedef struct rp_axes rp_axes;
 
 /* RP_LEGEND_OUTSIDE: right of the plot, never over the data. */
-enum rp_legend_loc { RP_LEGEND_BEST = 0, RP_LEGEND_NE, RP_LEGEND_NW, RP_LEGEND_SE,
-                     RP_LEGEND_SW, RP_LEGEND_NONE, RP_LEGEND_OUTSIDE };
+enum rp_legend_loc {
+    RP_LEGEND_BEST = 0,
+    RP_LEGEND_NE,
+    RP_LEGEND_NW,
+    RP_LEGEND_SE,
+    RP_LEGEND_SW,
+    RP_LEGEND_NONE,
+    RP_LEGEND_OUTSIDE
+};
 
 void rp_axes_title(rp_axes *ax, const char *title);
 void rp_axes_xlabel(rp_axes *ax, const char *label);
@@ -90,14 +111,14 @@ void rp_axes_ylim(rp_axes *ax, double lo, double hi);
  * rounded outward, so that no peak or marker sits on the frame; a side at
  * or beyond zero (data that start at 0) is not grown past it. */
 void rp_axes_margin(rp_axes *ax, double xfrac, double yfrac);
-void rp_axes_equal(rp_axes *ax, int on);              /* one data unit = same length */
-void rp_axes_grid(rp_axes *ax, int on);               /* default on */
+void rp_axes_equal(rp_axes *ax, int on); /* one data unit = same length */
+void rp_axes_grid(rp_axes *ax, int on);  /* default on */
 void rp_axes_legend(rp_axes *ax, int loc);
 /* Series. Data are copied. NaN points break a line. Returns 0 or -1 (OOM). */
 int rp_axes_line(rp_axes *ax, const double *x, const double *y, size_t n, rp_style st,
                  const char *label);
-int rp_axes_scatter(rp_axes *ax, const double *x, const double *y, size_t n, int marker,
-                    rp_color c, double size_pt, const char *label);
+int rp_axes_scatter(rp_axes *ax, const double *x, const double *y, size_t n, int marker, rp_color c,
+                    double size_pt, const char *label);
 /* Band: the area between ylo[k] and yhi[k] along x, filled in c at alpha
  * 0.25 (a NaN point breaks it); a patch in the legend. */
 int rp_axes_band(rp_axes *ax, const double *x, const double *ylo, const double *yhi, size_t n,

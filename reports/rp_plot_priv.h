@@ -106,10 +106,10 @@ void rpp_legend_corner(const rp_axes *ax, int loc, double w, double h, double *l
 
 /* ---- heat maps (rp_heat.c) -------------------------------------------------- */
 typedef struct heat_scale {
-    int log;             /* colours and bands in log10(z) */
-    double lo, hi;       /* colour range (log10 when log) */
-    double lev[64];      /* band edges when banded */
-    int nlev;            /* number of edges (bands = nlev - 1), 0 continuous */
+    int log;        /* colours and bands in log10(z) */
+    double lo, hi;  /* colour range (log10 when log) */
+    double lev[64]; /* band edges when banded */
+    int nlev;       /* number of edges (bands = nlev - 1), 0 continuous */
     double step;
 } heat_scale;
 const series *rpp_find_heat(const rp_axes *ax);

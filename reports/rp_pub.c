@@ -77,8 +77,8 @@ static int param_diff(const rp_json *mine, const rp_json *theirs, char *buf, siz
                 rp_json_format(o, vb, sizeof vb);
             if (o && !strcmp(va, vb))
                 continue;
-            snprintf(buf, cap, "%s = %s here, %s in the validation run", a->keys[k],
-                     pass ? va : vb, pass ? vb : va);
+            snprintf(buf, cap, "%s = %s here, %s in the validation run", a->keys[k], pass ? va : vb,
+                     pass ? vb : va);
             return 1;
         }
     }
@@ -101,13 +101,17 @@ int rpi_pub_counterpart(const rp_pub *p, const rp_run *r, char *why, size_t cap)
         const rp_json *mine = rp_json_get(r->summary, "parameters");
         char d[600];
         if (theirs && theirs->type == RP_JOBJ && (!mine || mine->type != RP_JOBJ)) {
-            snprintf(why, cap, "no published counterpart: the run's summary.json gives no "
-                               "parameters to compare with the paper's %s", r->name);
+            snprintf(why, cap,
+                     "no published counterpart: the run's summary.json gives no "
+                     "parameters to compare with the paper's %s",
+                     r->name);
             return -1;
         }
         if (theirs && theirs->type == RP_JOBJ && param_diff(mine, theirs, d, sizeof d)) {
-            snprintf(why, cap, "no published counterpart: parameters differ from the paper's %s "
-                               "(%s)", r->name, d);
+            snprintf(why, cap,
+                     "no published counterpart: parameters differ from the paper's %s "
+                     "(%s)",
+                     r->name, d);
             return -1;
         }
         why[0] = '\0';

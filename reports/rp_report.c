@@ -24,8 +24,7 @@ const char *rpi_date(const rp_options *opt, char *buf, size_t cap)
     return buf;
 }
 
-static int rpi_begin(rp_ctx *c, const rp_options *opt, const char *title, int dry,
-                     rp_error *err)
+static int rpi_begin(rp_ctx *c, const rp_options *opt, const char *title, int dry, rp_error *err)
 {
     memset(c, 0, sizeof *c);
     c->opt = opt;
@@ -116,7 +115,8 @@ void rpi_emit(rp_ctx *c, rp_fig *f, const char *name, double h, const char *capt
         char *save = NULL;
         for (char *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
             char path[4096];
-            snprintf(path, sizeof path, "%s/fig%02d_%s.%s", c->opt->figures_dir, c->nfig, name, tok);
+            snprintf(path, sizeof path, "%s/fig%02d_%s.%s", c->opt->figures_dir, c->nfig, name,
+                     tok);
             double w = RP_PAGE_W - 2 * RP_MARGIN + 12;
             if (rp_fig_export(f, path, tok, w, used, 150, rpi_time(c->opt), c->err) < 0) {
                 c->failed = 1;
@@ -173,8 +173,8 @@ void rpi_flag(rp_ctx *c, const char *area, int level, const char *fmt, ...)
     char shown[400];
     snprintf(shown, sizeof shown, "%s (%s): %s", level == RP_FIND_FLAG ? "\u26A0 Flag" : "Note",
              area, text);
-    double w = RP_PAGE_W - 2 * RP_MARGIN, h = rp_text_wrapped(rp_doc_cr(d), 0, 0, shown, 8.5, 0,
-                                                             w - 14, 0) + 8;
+    double w = RP_PAGE_W - 2 * RP_MARGIN,
+           h = rp_text_wrapped(rp_doc_cr(d), 0, 0, shown, 8.5, 0, w - 14, 0) + 8;
     rp_doc_need(d, h + 6);
     cairo_t *cr = rp_doc_cr(d);
     double y = rp_doc_y(d);
@@ -201,8 +201,9 @@ static int find_color(const void *ctx, size_t row, size_t col, rp_color *c)
     if (col != 2)
         return 0;
     int lv = fc->f[row].level;
-    *c = lv == RP_FIND_FLAG ? rp_rgb(0.98, 0.80, 0.78)
-         : lv == RP_FIND_NOTE ? rp_rgb(0.99, 0.92, 0.75) : rp_rgb(0.82, 0.93, 0.82);
+    *c = lv == RP_FIND_FLAG   ? rp_rgb(0.98, 0.80, 0.78)
+         : lv == RP_FIND_NOTE ? rp_rgb(0.99, 0.92, 0.75)
+                              : rp_rgb(0.82, 0.93, 0.82);
     return 1;
 }
 
@@ -224,7 +225,8 @@ void rpi_findings_page(rp_ctx *c, const char *intro)
     for (int i = 0; cells && i < n; i++) {
         const rp_finding *f = &c->prevf[i];
         double h = rp_text_wrapped(rp_doc_cr(d), 0, 0, f->text, 8, 0,
-                                   (RP_PAGE_W - 2 * RP_MARGIN) * 5.2 / 7.85 - 5, 0) + 6;
+                                   (RP_PAGE_W - 2 * RP_MARGIN) * 5.2 / 7.85 - 5, 0) +
+                   6;
         if (used + h > room)
             break;
         used += h;
@@ -232,7 +234,9 @@ void rpi_findings_page(rp_ctx *c, const char *intro)
         snprintf(pg, sizeof pg, "%d", f->page);
         cells[shown * 4] = strdup(f->area);
         cells[shown * 4 + 1] = strdup(f->text);
-        cells[shown * 4 + 2] = strdup(f->level == RP_FIND_FLAG ? "check" : f->level == RP_FIND_NOTE ? "note" : "agrees");
+        cells[shown * 4 + 2] = strdup(f->level == RP_FIND_FLAG   ? "check"
+                                      : f->level == RP_FIND_NOTE ? "note"
+                                                                 : "agrees");
         cells[shown * 4 + 3] = strdup(pg);
         shown++;
     }
@@ -298,7 +302,8 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
     rp_text(cr, RP_PAGE_W / 2, 204, buf, 10, RP_CENTER, RP_BASELINE, 0, 0);
     if (c->opt->build || c->opt->machine) {
         snprintf(buf, sizeof buf, "%s%s%s", c->opt->build ? c->opt->build : "",
-                 c->opt->build && c->opt->machine ? "  -  " : "", c->opt->machine ? c->opt->machine : "");
+                 c->opt->build && c->opt->machine ? "  -  " : "",
+                 c->opt->machine ? c->opt->machine : "");
         rp_text(cr, RP_PAGE_W / 2, 219, buf, 8.5, RP_CENTER, RP_BASELINE, 0, 0);
     }
     rp_doc_set_y(d, 240);
@@ -308,7 +313,8 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
     }
     if (n) {
         rp_doc_heading(d, "Scenes", 11.5);
-        const char *hdr[] = {"scene", "file", "hops", "max alt. (m)", "range (m)", "total range (m)"};
+        const char *hdr[] = {"scene",        "file",      "hops",
+                             "max alt. (m)", "range (m)", "total range (m)"};
         double wid[] = {1.6, 2.6, 0.6, 1.1, 1.0, 1.3};
         char **cells = calloc(n * 6, sizeof *cells);
         for (size_t i = 0; i < n && cells; i++) {
@@ -332,12 +338,12 @@ void rpi_title_page(rp_ctx *c, const char *title, const char *subtitle, rp_run *
         free(cells);
     }
     if (n) {
-        static const char *const keys[] = {"rotor.speed_rpm", "rotor.pulse_s", "vehicle.im_mass_g",
-                                           "vehicle.im_offset_cm", "vehicle.battery_mAh",
-                                           "wind.speed_mps"};
+        static const char *const keys[] = {"rotor.speed_rpm",     "rotor.pulse_s",
+                                           "vehicle.im_mass_g",   "vehicle.im_offset_cm",
+                                           "vehicle.battery_mAh", "wind.speed_mps"};
         /* the rotor columns say what runs: a speed table or a pulse list
          * replaces rotor.speed_rpm and rotor.pulse_s */
-        const char *hdr[] = {"scene", "speed (r/min)", "pulse (s)", "IM mass (g)",
+        const char *hdr[] = {"scene",          "speed (r/min)", "pulse (s)", "IM mass (g)",
                              "IM offset (cm)", "battery (mAh)", "wind (m/s)"};
         char **cells = calloc(n * 7, sizeof *cells);
         for (size_t i = 0; i < n && cells; i++) {
@@ -583,7 +589,8 @@ void rpi_param_tables(rp_ctx *c, rp_run *runs, size_t n)
         }
         const char *hdr[2 * PAIRS] = {"key", "value", "key", "value", "key", "value"};
         double wid[2 * PAIRS] = {1.6, 0.75, 1.6, 0.75, 1.6, 0.75};
-        rp_doc_table(c->doc, 2 * PAIRS, wid, hdr, (const char *const *)cells, rows, 6.5, NULL, NULL);
+        rp_doc_table(c->doc, 2 * PAIRS, wid, hdr, (const char *const *)cells, rows, 6.5, NULL,
+                     NULL);
         for (size_t k = 0; k < rows * 2 * PAIRS; k++)
             free(cells[k]);
         free(cells);
@@ -669,8 +676,9 @@ double rpi_fom(const rp_run *r, const rp_json *hop, const char *key)
         return hist_extreme(r, "u_mps", ttd - rp_json_num(hop, "flight_time_s", NAN), t1,
                             COND_CLIMBING, 1, NULL);
     if (!strcmp(key, "body_u_touchdown_mps"))
-        return rp_json_get(hop, "touchdown_body_u_mps") ? rp_json_num(hop, "touchdown_body_u_mps", NAN)
-                                                         : hist_at(r, "u_mps", ttd);
+        return rp_json_get(hop, "touchdown_body_u_mps")
+                   ? rp_json_num(hop, "touchdown_body_u_mps", NAN)
+                   : hist_at(r, "u_mps", ttd);
     if (!strcmp(key, "max_heading_speed_mps"))
         return rp_json_num(hop, "max_forward_velocity_mps", NAN);
     return NAN;
@@ -957,7 +965,7 @@ void rpi_time_window(const rp_run *r, double *ton, double *tend)
 
 typedef struct hist_panel {
     const char *col, *label;
-    double scale; /* multiply (1, or -1 for climb rate) */
+    double scale;    /* multiply (1, or -1 for climb rate) */
     int from_launch; /* minus the value at t = 0 (range: from the launch point) */
 } hist_panel;
 
@@ -1033,8 +1041,8 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
             if (pm->at == AT_MAX || pm->at == AT_MIN) {
                 /* the model's extreme of what the panel shows */
                 double sgn = (pm->at == AT_MAX ? 1 : -1) * hp->scale;
-                hist_extreme(runs[i], hp->col, ton, isnan(td) ? tend : td, cond,
-                             sgn > 0 ? 1 : -1, &at);
+                hist_extreme(runs[i], hp->col, ton, isnan(td) ? tend : td, cond, sgn > 0 ? 1 : -1,
+                             &at);
             } else if (pm->at == AT_END) { /* at rest, inside the frame */
                 at = isnan(td) ? tend : fmin(tend, td + 0.5);
             } else if (pm->at == AT_TOUCHDOWN) {
@@ -1043,8 +1051,7 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
                 at = ton;
             }
             size_t trow[2];
-            if (pm->time_quantity &&
-                rpi_pub_find(c->pub, runs[i], 0, pm->time_quantity, trow, 2))
+            if (pm->time_quantity && rpi_pub_find(c->pub, runs[i], 0, pm->time_quantity, trow, 2))
                 ptime = rc_csv_num(c->pub->t, trow[0], c->pub->cp);
             double x = !isnan(ptime) ? ptime : at - ton;
             if (isnan(x))
@@ -1062,15 +1069,17 @@ static void history_figure(rp_ctx *c, rp_run *const *runs, size_t n, const char 
     }
     char name[128], cap[900];
     snprintf(name, sizeof name, "%s_histories", tag);
-    snprintf(cap, sizeof cap,
-             "Time histories from power-on (t = 0, as the papers count), cropped to the hop and 1 s "
-             "of rest after the last touchdown%s%s%s: range and altitude from the launch point, "
-             "pitch, forward velocity as body u (the papers' definition), climb rate (positive "
-             "up), rotor speed, thrust and power.%s",
-             rest[0] ? " (" : "", rest, rest[0] ? ")" : "",
-             marked ? " Black diamonds: the papers' numbers (a square for a second one, such as "
-                      "the measured value beside the paper's simulation), at the paper's time "
-                      "where it states one, else at the model's time of that extreme." : "");
+    snprintf(
+        cap, sizeof cap,
+        "Time histories from power-on (t = 0, as the papers count), cropped to the hop and 1 s "
+        "of rest after the last touchdown%s%s%s: range and altitude from the launch point, "
+        "pitch, forward velocity as body u (the papers' definition), climb rate (positive "
+        "up), rotor speed, thrust and power.%s",
+        rest[0] ? " (" : "", rest, rest[0] ? ")" : "",
+        marked ? " Black diamonds: the papers' numbers (a square for a second one, such as "
+                 "the measured value beside the paper's simulation), at the paper's time "
+                 "where it states one, else at the model's time of that extreme."
+               : "");
     rpi_emit(c, f, name, 0, cap);
 }
 
@@ -1164,16 +1173,16 @@ void rpi_shaping_controls(rp_ctx *c, rp_run *const *runs, size_t n, const char *
             snprintf(lab, sizeof lab, "%s%s%s", runs[i]->name, what[k] ? ", " : "",
                      what[k] ? what[k] : "");
             if (t && v)
-                rp_axes_line(k ? b : a, t, v, m, rp_line_style((int)i, k == 2 ? RP_DASHED : RP_SOLID),
-                             lab);
+                rp_axes_line(k ? b : a, t, v, m,
+                             rp_line_style((int)i, k == 2 ? RP_DASHED : RP_SOLID), lab);
             free(t);
             free(v);
         }
         double clr = rp_json_num(runs[i]->summary, "min_obstacle_clearance_m", NAN);
         int hit = (int)rp_json_num(runs[i]->summary, "obstacle_contact", 0);
         if (used + 160 < sizeof cap)
-            used += (size_t)snprintf(cap + used, sizeof cap - used, "%s %s %.3g m%s",
-                                     i ? ";" : "", runs[i]->name, clr,
+            used += (size_t)snprintf(cap + used, sizeof cap - used, "%s %s %.3g m%s", i ? ";" : "",
+                                     runs[i]->name, clr,
                                      hit ? " (the hull CONTACTED the obstacle)" : "");
     }
     snprintf(cap + used, sizeof cap - used, ".");
@@ -1214,8 +1223,10 @@ void rpi_keyframes(rp_ctx *c, rp_run *const *runs, size_t n)
             base = base ? base + 1 : p;
             char cap[512];
             if (!strcmp(base, "contact_sheet.png")) {
-                snprintf(cap, sizeof cap, "%s: launch, apex, touchdown and rest, rendered from "
-                         "the snapshots%s.", runs[i]->name,
+                snprintf(cap, sizeof cap,
+                         "%s: launch, apex, touchdown and rest, rendered from "
+                         "the snapshots%s.",
+                         runs[i]->name,
                          runs[i]->n_obs ? " by the side camera, which keeps the obstacle in view"
                                         : "");
             } else { /* a file name as words: "apex_side.png" -> "apex side" */
@@ -1341,7 +1352,8 @@ int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t 
     char sub[512] = "";
     size_t used = 0;
     for (size_t i = 0; i < n && used + 80 < sizeof sub; i++)
-        used += (size_t)snprintf(sub + used, sizeof sub - used, "%s%s", i ? ", " : "", runs[i].name);
+        used +=
+            (size_t)snprintf(sub + used, sizeof sub - used, "%s%s", i ? ", " : "", runs[i].name);
     scenes_arg a = {runs, ptr, n, sub};
     if (opt->validation_csv) {
         static const char *const need[] = {"case", "quantity", "published", "simulated", "pass"};

@@ -12,13 +12,13 @@
 #include "rp_util.h"
 
 typedef struct rp_options {
-    const char *out_pdf;      /* written as OUT.part, renamed when complete */
-    const char *figures_dir;  /* NULL: no per-figure export */
-    const char *formats;      /* comma list of pdf,svg,png (NULL: "pdf,svg,png") */
-    const char *version;      /* program version for the title page */
-    const char *command;      /* command line shown on the title page, or NULL */
-    const char *notes;        /* extra lines for the title page (what was skipped), or NULL */
-    int no_keyframes;         /* leave the key-frame images out */
+    const char *out_pdf;     /* written as OUT.part, renamed when complete */
+    const char *figures_dir; /* NULL: no per-figure export */
+    const char *formats;     /* comma list of pdf,svg,png (NULL: "pdf,svg,png") */
+    const char *version;     /* program version for the title page */
+    const char *command;     /* command line shown on the title page, or NULL */
+    const char *notes;       /* extra lines for the title page (what was skipped), or NULL */
+    int no_keyframes;        /* leave the key-frame images out */
     /* scene reports: per run directory, the folder of its key frames instead
      * of RUN/keyframes (NULL, or NULL entries: RUN/keyframes) */
     const char *const *keyframe_dirs;
@@ -27,9 +27,9 @@ typedef struct rp_options {
      * one of its cases gets them beside the model's, the others say that
      * they have no published counterpart */
     const char *validation_csv;
-    const char *build;        /* "commit ..., built ..." for the title page, or NULL */
-    const char *machine;      /* the machine the report was made on, or NULL */
-    int *pages_written;       /* out: the page count of the PDF written, or NULL */
+    const char *build;   /* "commit ..., built ..." for the title page, or NULL */
+    const char *machine; /* the machine the report was made on, or NULL */
+    int *pages_written;  /* out: the page count of the PDF written, or NULL */
     /* fixed_time: date the PDF and its title page time_s (seconds since
      * 1970; the command line passes SOURCE_DATE_EPOCH) instead of now, so
      * the same inputs give the same bytes */
@@ -45,7 +45,7 @@ int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t 
  * and names the note); a path that is given must exist and parse. */
 typedef struct rp_paper_inputs {
     const char *system1, *system2, *jgcd_validation, *hop_sequence; /* run dirs */
-    const char *shaping_around, *shaping_over;                       /* run dirs */
+    const char *shaping_around, *shaping_over;                      /* run dirs */
     const char *c2_results, *c3_results, *c4_results, *c5_results, *c7_results;
     const char *c5_ellipses, *c5_breakeven;
     const char *c2_uncertainty; /* the c2_uncertainty study's derived.csv: the C2 band */

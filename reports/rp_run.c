@@ -56,8 +56,8 @@ int rp_read_obstacles(const char *rcs_path, rp_obstacle *obs, int cap, rp_error 
     }
     const rc_snap_header *h = rc_snap_reader_header(rd);
     if (h->n_obstacles > (uint32_t)cap) {
-        rp_error_set(err, "%s: %u obstacles; the report draws at most %d", rcs_path,
-                     h->n_obstacles, cap);
+        rp_error_set(err, "%s: %u obstacles; the report draws at most %d", rcs_path, h->n_obstacles,
+                     cap);
         rc_snap_reader_close(rd);
         return -1;
     }

@@ -19,13 +19,13 @@ typedef struct rp_obstacle {
 
 typedef struct rp_run {
     char *dir;
-    char *name;        /* summary "scene", else the directory's basename */
-    char *scene_file;  /* summary "scene_file" or "" */
+    char *name;       /* summary "scene", else the directory's basename */
+    char *scene_file; /* summary "scene_file" or "" */
     rp_json *summary;
     rc_csv hist;
     int n_obs;
     rp_obstacle obs[RP_MAX_OBSTACLES];
-    char **keyframes;  /* sorted PNG paths in DIR/keyframes/ (and DIR/contact_sheet.png) */
+    char **keyframes; /* sorted PNG paths in DIR/keyframes/ (and DIR/contact_sheet.png) */
     size_t n_keyframes;
 } rp_run;
 

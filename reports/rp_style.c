@@ -37,7 +37,9 @@ rp_color rp_cmap_eval(int cmap, double t)
 {
     /* anchors sampled from matplotlib's viridis / coolwarm / magma (data) */
 #include "rp_cmaps.inc"
-    const double(*tab)[3] = cmap == RP_CMAP_COOLWARM ? coolwarm : cmap == RP_CMAP_MAGMA ? magma : viridis;
+    const double(*tab)[3] = cmap == RP_CMAP_COOLWARM ? coolwarm
+                            : cmap == RP_CMAP_MAGMA  ? magma
+                                                     : viridis;
     if (!(t >= 0))
         t = 0;
     if (t > 1)
@@ -82,15 +84,17 @@ void rpp_apply_line(cairo_t *cr, const rp_style *st)
         d[3] = 1.6 * w;
         cairo_set_dash(cr, d, 4, 0);
         break;
-    default: cairo_set_dash(cr, NULL, 0, 0); break;
+    default:
+        cairo_set_dash(cr, NULL, 0, 0);
+        break;
     }
 }
-
 
 void rpp_draw_marker(cairo_t *cr, double x, double y, int marker, double size, rp_color c)
 {
     double r = size * 0.5;
-    rpp_record_extent(cr, RP_EXTENT_MARKER, x - r * 1.2, y - r * 1.2, x + r * 1.2, y + r * 1.2, NULL);
+    rpp_record_extent(cr, RP_EXTENT_MARKER, x - r * 1.2, y - r * 1.2, x + r * 1.2, y + r * 1.2,
+                      NULL);
     cairo_new_path(cr);
     cairo_set_dash(cr, NULL, 0, 0);
     cairo_set_line_width(cr, 1.0);
@@ -133,6 +137,7 @@ void rpp_draw_marker(cairo_t *cr, double x, double y, int marker, double size, r
         cairo_line_to(cr, x, y + r);
         cairo_stroke(cr);
         break;
-    default: break;
+    default:
+        break;
     }
 }

@@ -10,7 +10,10 @@ static rp_extent_fn extent_fn;
 static void *extent_ctx;
 static int extent_page;
 
-void rp_extent_set_page(int page) { extent_page = page; }
+void rp_extent_set_page(int page)
+{
+    extent_page = page;
+}
 
 void rp_set_extent_hook(rp_extent_fn fn, void *ctx)
 {
@@ -69,8 +72,7 @@ typedef struct text_state {
 } text_state;
 static _Thread_local text_state ts;
 
-static PangoLayout *text_layout(cairo_t *cr, const char *s, double size_pt, int bold,
-                                double wrap_w)
+static PangoLayout *text_layout(cairo_t *cr, const char *s, double size_pt, int bold, double wrap_w)
 {
     if (!ts.ctx) {
         PangoFontMap *fm = pango_cairo_font_map_get_default();
@@ -84,8 +86,8 @@ static PangoLayout *text_layout(cairo_t *cr, const char *s, double size_pt, int 
         ts.layout = pango_layout_new(ts.ctx);
         for (int b = 0; b < 2; b++) {
             ts.font[b] = pango_font_description_from_string("DejaVu Sans");
-            pango_font_description_set_weight(ts.font[b], b ? PANGO_WEIGHT_BOLD
-                                                            : PANGO_WEIGHT_NORMAL);
+            pango_font_description_set_weight(ts.font[b],
+                                              b ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
         }
     }
     (void)cr;
@@ -120,8 +122,10 @@ double rp_text(cairo_t *cr, double x, double y, const char *s, double size_pt, i
     double dx = halign == RP_CENTER ? -w / 2 : halign == RP_RIGHT ? -w : 0;
     /* vertical anchors from the font size, not the glyphs: labels line up */
     double asc = size_pt * 0.76, desc = size_pt * 0.24;
-    double dy = valign == RP_TOP ? asc : valign == RP_MIDDLE ? (asc - desc) / 2 + desc * 0.5
-                : valign == RP_BOTTOM ? -desc : 0;
+    double dy = valign == RP_TOP      ? asc
+                : valign == RP_MIDDLE ? (asc - desc) / 2 + desc * 0.5
+                : valign == RP_BOTTOM ? -desc
+                                      : 0;
     cairo_save(cr);
     cairo_translate(cr, x, y);
     if (angle_deg != 0)

@@ -106,4 +106,3 @@ int rpp_ticks_within(double lo, double hi, int maxi, double *t, int cap, double 
     }
     return m;
 }
-

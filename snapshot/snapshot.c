@@ -74,8 +74,9 @@ __attribute__((unused)) static const fdesc cont_d[] = {RC_SNAP_CONTACT_FIELDS(D_
 #define NDESC(d) (sizeof d / sizeof d[0])
 
 /* Every table entry has the size of its struct member. */
-#define SIZE_CHECK(S, T, m, n)                                                                   \
-    _Static_assert(sizeof(((S *)0)->m) == SIZE_OF(T, n), #S "." #m ": size differs from the table");
+#define SIZE_CHECK(S, T, m, n)                                                                \
+    _Static_assert(sizeof(((S *)0)->m) == SIZE_OF(T, n), #S "." #m ": size differs from the " \
+                                                            "table");
 #define C_PRE(T, m, n, doc) SIZE_CHECK(rc_snap_preamble, T, m, n)
 #define C_HEAD(T, m, n, doc) SIZE_CHECK(rc_snap_header, T, m, n)
 #define C_OBS(T, m, n, doc) SIZE_CHECK(rc_snap_obstacle, T, m, n)
@@ -194,8 +195,9 @@ static const unsigned char *get_fields(const unsigned char *p, void *base, const
 #if !defined(RC_SNAP_PORTABLE) && defined(__BYTE_ORDER__) && \
     __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && FLOATS_LIKE_INTS
 #define COPY_WHOLE 1
-#define SAME_OFFSET(S, W, T, m, n)                                                               \
-    _Static_assert(offsetof(S, m) == offsetof(struct W, m), #S "." #m ": not where the file has it");
+#define SAME_OFFSET(S, W, T, m, n)                          \
+    _Static_assert(offsetof(S, m) == offsetof(struct W, m), \
+                   #S "." #m ": not where the file has it");
 #define O_FRAME(T, m, n, doc) SAME_OFFSET(rc_snap_frame, rc_snap_frame_wire, T, m, n)
 #define O_CONT(T, m, n, doc) SAME_OFFSET(rc_snap_contact, rc_snap_contact_wire, T, m, n)
 RC_SNAP_FRAME_FIELDS(O_FRAME, C_NONE)
@@ -272,7 +274,7 @@ static void get_contacts(const unsigned char *p, rc_snap_contact *c, uint32_t n)
 
 /* st: the running CRC register (inverted); len >= 64, a multiple of 16. */
 __attribute__((target("pclmul,sse4.1"))) static uint32_t crc_fold(const unsigned char *buf,
-                                                                   size_t len, uint32_t st)
+                                                                  size_t len, uint32_t st)
 {
     const __m128i k1k2 = _mm_set_epi64x(0x01c6e41596LL, 0x0154442bd4LL);
     const __m128i k3k4 = _mm_set_epi64x(0x00ccaa009eLL, 0x01751997d0LL);
@@ -345,7 +347,10 @@ static uint32_t crc(uint32_t c, const unsigned char *p, size_t n)
     return (uint32_t)crc32((uLong)c, p, (uInt)n);
 }
 
-uint32_t rc_snap_crc32(uint32_t c, const void *p, size_t n) { return crc(c, p, n); }
+uint32_t rc_snap_crc32(uint32_t c, const void *p, size_t n)
+{
+    return crc(c, p, n);
+}
 
 /* ---- field bounds (writer and reader) ---------------------------------- */
 static int finite_within(const double *v, int n, double lim)
@@ -366,7 +371,8 @@ static const char *check_header(const rc_snap_header *h, char *buf, size_t n)
     if (!(h->dt_s > 0 && h->dt_s <= 1))
         return BAD("dt_s %g; expected (0, 1] s", h->dt_s);
     const double *len[3] = {&h->vehicle_height_m, &h->cage_diameter_m, &h->rotor_radius_m};
-    static const char *const len_name[3] = {"vehicle_height_m", "cage_diameter_m", "rotor_radius_m"};
+    static const char *const len_name[3] = {"vehicle_height_m", "cage_diameter_m",
+                                            "rotor_radius_m"};
     for (int i = 0; i < 3; i++)
         if (!(*len[i] > 0 && *len[i] <= RC_SNAP_MAX_BODY_M))
             return BAD("%s %g; expected (0, %g] m", len_name[i], *len[i], RC_SNAP_MAX_BODY_M);
@@ -383,14 +389,20 @@ static const char *check_header(const rc_snap_header *h, char *buf, size_t n)
     for (uint32_t i = 0; i < h->n_obstacles; i++) {
         const rc_snap_obstacle *o = &h->obstacles[i];
         if (o->kind < RC_OBS_PLANE || o->kind > RC_OBS_CYLINDER)
-            return BAD("obstacle %u has kind %u; expected 1 plane, 2 box or 3 cylinder", i + 1, o->kind);
+            return BAD("obstacle %u has kind %u; expected 1 plane, 2 box or 3 cylinder", i + 1,
+                       o->kind);
         if (!finite_within(o->p, 10, RC_SNAP_MAX_POS_M))
-            return BAD("obstacle %u has a parameter beyond %g m (or not finite)", i + 1, RC_SNAP_MAX_POS_M);
-        int ok = o->kind == RC_OBS_PLANE ? fabs(o->p[3] * o->p[3] + o->p[4] * o->p[4] + o->p[5] * o->p[5] - 1) < 1e-6 && o->p[6] >= 0
-               : o->kind == RC_OBS_BOX ? o->p[3] > 0 && o->p[4] > 0 && o->p[5] > 0
-                                       : o->p[2] > 0 && o->p[3] > 0;
+            return BAD("obstacle %u has a parameter beyond %g m (or not finite)", i + 1,
+                       RC_SNAP_MAX_POS_M);
+        int ok = o->kind == RC_OBS_PLANE
+                     ? fabs(o->p[3] * o->p[3] + o->p[4] * o->p[4] + o->p[5] * o->p[5] - 1) < 1e-6 &&
+                           o->p[6] >= 0
+                 : o->kind == RC_OBS_BOX ? o->p[3] > 0 && o->p[4] > 0 && o->p[5] > 0
+                                         : o->p[2] > 0 && o->p[3] > 0;
         if (!ok)
-            return BAD("obstacle %u has a zero or negative size (or a plane normal not of unit length)", i + 1);
+            return BAD(
+                "obstacle %u has a zero or negative size (or a plane normal not of unit length)",
+                i + 1);
     }
     return NULL;
 }
@@ -411,14 +423,16 @@ static const char *check_frame(const rc_snap_header *h, const rc_snap_frame *f, 
                 f->quat[3] * f->quat[3];
     if (!finite_within(f->quat, 4, 1.001) || !(fabs(qn - 1) < 1e-3))
         return BAD("attitude quaternion of norm^2 %g; expected a unit quaternion", qn);
-    if (!finite_within(f->cg_F_m, 3, RC_SNAP_MAX_BODY_M) || !finite_within(f->im_F_m, 3, RC_SNAP_MAX_BODY_M))
+    if (!finite_within(f->cg_F_m, 3, RC_SNAP_MAX_BODY_M) ||
+        !finite_within(f->im_F_m, 3, RC_SNAP_MAX_BODY_M))
         return BAD("CG or IM beyond %g m of F (or not finite)", RC_SNAP_MAX_BODY_M);
     if (!finite_within(f->vel_mps, 3, 1e4) || !finite_within(f->omega_rps, 3, 1e6))
         return BAD("velocity beyond 1e4 m/s or body rate beyond 1e6 rad/s (or not finite)");
     if (!finite_within(f->rotor_tilt_rad, 2, 10) || !finite_within(f->blade_angle_rad, 2, 1e12))
         return BAD("rotor tilt beyond 10 rad or blade angle beyond 1e12 rad (or not finite)");
-    if (!(f->rotor_speed_rpm >= 0 && f->rotor_speed_rpm <= 1e6) || !finite_within(&f->thrust_N, 1, 1e6) ||
-        !finite_within(&f->power_W, 1, 1e9) || !finite_within(&f->charge_mAh, 1, 1e9))
+    if (!(f->rotor_speed_rpm >= 0 && f->rotor_speed_rpm <= 1e6) ||
+        !finite_within(&f->thrust_N, 1, 1e6) || !finite_within(&f->power_W, 1, 1e9) ||
+        !finite_within(&f->charge_mAh, 1, 1e9))
         return BAD("rotor speed %g r/min, thrust %g N, power %g W or charge %g mAh out of bounds",
                    f->rotor_speed_rpm, f->thrust_N, f->power_W, f->charge_mAh);
     if (f->flags & ~(RC_SNAP_POWERED | RC_SNAP_AIRBORNE))
@@ -429,8 +443,8 @@ static const char *check_frame(const rc_snap_header *h, const rc_snap_frame *f, 
         return BAD("%u contacts; expected at most %d", f->n_contacts, RC_SNAP_MAX_CONTACTS);
     for (uint32_t k = 0; k < f->n_contacts; k++) {
         const rc_snap_contact *c = &f->contacts[k];
-        if (!finite_within(c->point_m, 3, RC_SNAP_MAX_POS_M) || !finite_within(c->normal_N, 3, 1e9) ||
-            !finite_within(c->friction_N, 3, 1e9))
+        if (!finite_within(c->point_m, 3, RC_SNAP_MAX_POS_M) ||
+            !finite_within(c->normal_N, 3, 1e9) || !finite_within(c->friction_N, 3, 1e9))
             return BAD("contact %u: point beyond %g m or force beyond 1e9 N (or not finite)", k + 1,
                        RC_SNAP_MAX_POS_M);
         if (c->state > RC_CONTACT_SEPARATING || c->face > h->n_obstacles)
@@ -464,7 +478,7 @@ struct rc_snap_writer {
     FILE *fp;
     rc_out *out;
     uint64_t n_frames;
-    char why[160]; /* the first failure that is not a write's: the stream is refused */
+    char why[160];     /* the first failure that is not a write's: the stream is refused */
     wslot slot[NSLOT]; /* the buffers; slot[0 .. n_used) taken so far */
     wslot *open;       /* the block being filled */
     int n_used;
@@ -482,7 +496,10 @@ struct rc_snap_writer {
     pthread_cond_t cv;
 };
 
-static size_t header_bytes(uint32_t n_obs) { return HEADER_FIXED_BYTES + n_obs * OBSTACLE_BYTES; }
+static size_t header_bytes(uint32_t n_obs)
+{
+    return HEADER_FIXED_BYTES + n_obs * OBSTACLE_BYTES;
+}
 
 /* Records the first failure; rc_snap_writer_close then refuses the stream. */
 static void writer_fail(rc_snap_writer *w, const char *why)
@@ -781,16 +798,16 @@ struct rc_snap_reader {
     char *path;
     rc_snap_header h;
     uint64_t n;
-    double t0;            /* time of frame 0 */
-    uint32_t *fblock;     /* block of each frame */
-    uint32_t *foff;       /* offset of each frame inside its block's payload */
-    size_t fcap;          /* entries allocated in fblock and foff */
+    double t0;        /* time of frame 0 */
+    uint32_t *fblock; /* block of each frame */
+    uint32_t *foff;   /* offset of each frame inside its block's payload */
+    size_t fcap;      /* entries allocated in fblock and foff */
     uint64_t n_blocks;
-    size_t bcap;          /* entries allocated in bpos, blen and bfirst */
-    long *bpos;           /* file offset of each block (its magic) */
-    uint32_t *blen;       /* payload bytes of each block */
-    uint64_t *bfirst;     /* first frame of each block */
-    blk_slot slot[2];     /* the last two blocks read (sample() reads two frames) */
+    size_t bcap;      /* entries allocated in bpos, blen and bfirst */
+    long *bpos;       /* file offset of each block (its magic) */
+    uint32_t *blen;   /* payload bytes of each block */
+    uint64_t *bfirst; /* first frame of each block */
+    blk_slot slot[2]; /* the last two blocks read (sample() reads two frames) */
     unsigned long tick;
     rc_snap_contact *contacts;
     uint32_t cap;
@@ -798,7 +815,10 @@ struct rc_snap_reader {
     uint32_t cap2;
 };
 
-static int read_exact(FILE *fp, void *buf, size_t n) { return fread(buf, 1, n, fp) == n ? 0 : -1; }
+static int read_exact(FILE *fp, void *buf, size_t n)
+{
+    return fread(buf, 1, n, fp) == n ? 0 : -1;
+}
 
 #define DECODE_OOM SIZE_MAX
 
@@ -858,7 +878,8 @@ static const unsigned char *load_block(rc_snap_reader *r, uint64_t b, long pos, 
     uint32_t got = crc(0, s->buf + 4, total - 8), want = get_u32(s->buf + total - 4);
     if (memcmp(s->buf, BLOCK_MAGIC, 4) || get_u32(s->buf + 4) != nframes ||
         get_u32(s->buf + 8) != len || !CRC_MATCHES(got, want)) {
-        set_err(err, errlen, "%s: block %llu (file offset %ld) is corrupt: checksum %08x, expected %08x",
+        set_err(err, errlen,
+                "%s: block %llu (file offset %ld) is corrupt: checksum %08x, expected %08x",
                 r->path, (unsigned long long)b + 1, pos, got, want);
         return NULL;
     }
@@ -888,7 +909,9 @@ static FILE *open_regular(const char *path, char *err, size_t errlen)
     int ok = fstat(fileno(fp), &st) == 0;
     if (!ok || !S_ISREG(st.st_mode)) {
         set_err(err, errlen, "%s: cannot open snapshot stream: %s", path,
-                !ok ? strerror(errno) : S_ISDIR(st.st_mode) ? "a folder" : "not a regular file");
+                !ok                   ? strerror(errno)
+                : S_ISDIR(st.st_mode) ? "a folder"
+                                      : "not a regular file");
         fclose(fp);
         return NULL;
     }
@@ -978,8 +1001,10 @@ static int read_trailer(rc_snap_reader *r, long pos, const unsigned char *tag, c
         return -1;
     }
     if (fgetc(r->fp) != EOF) {
-        set_err(err, errlen, "%s: bytes after the snapshot trailer (file offset %ld); "
-                "expected the end of the file", r->path, pos + TRAILER_BYTES);
+        set_err(err, errlen,
+                "%s: bytes after the snapshot trailer (file offset %ld); "
+                "expected the end of the file",
+                r->path, pos + TRAILER_BYTES);
         return -1;
     }
     return 0;
@@ -998,10 +1023,12 @@ static int index_block(rc_snap_reader *r, long pos, const unsigned char *tag, ch
 {
     const char *path = r->path;
     uint32_t nf = get_u32(tag + 4), len = get_u32(tag + 8);
-    if (nf == 0 || len > RC_SNAP_MAX_BLOCK_BYTES || len / FRAME_BYTES < nf || r->n_blocks >= UINT32_MAX) {
-        set_err(err, errlen, "%s: block %llu (file offset %ld) claims %u frames in %u bytes; "
-                "expected 1 to bytes/%d frames and at most %d bytes", path,
-                (unsigned long long)r->n_blocks + 1, pos, nf, len, (int)FRAME_BYTES,
+    if (nf == 0 || len > RC_SNAP_MAX_BLOCK_BYTES || len / FRAME_BYTES < nf ||
+        r->n_blocks >= UINT32_MAX) {
+        set_err(err, errlen,
+                "%s: block %llu (file offset %ld) claims %u frames in %u bytes; "
+                "expected 1 to bytes/%d frames and at most %d bytes",
+                path, (unsigned long long)r->n_blocks + 1, pos, nf, len, (int)FRAME_BYTES,
                 RC_SNAP_MAX_BLOCK_BYTES);
         return -1;
     }
@@ -1011,7 +1038,8 @@ static int index_block(rc_snap_reader *r, long pos, const unsigned char *tag, ch
     size_t b = (size_t)r->n_blocks;
     if (b == r->bcap) {
         size_t c = r->bcap ? 2 * r->bcap : 64;
-        if (grow((void **)&r->bpos, c, sizeof *r->bpos) || grow((void **)&r->blen, c, sizeof *r->blen) ||
+        if (grow((void **)&r->bpos, c, sizeof *r->bpos) ||
+            grow((void **)&r->blen, c, sizeof *r->blen) ||
             grow((void **)&r->bfirst, c, sizeof *r->bfirst))
             return reader_oom(r, err, errlen);
         r->bcap = c;
@@ -1095,9 +1123,10 @@ rc_snap_reader *rc_snap_reader_open(const char *path, char *err, size_t errlen)
             break;
         }
         if (memcmp(tag, BLOCK_MAGIC, 4) || read_exact(fp, tag + 4, 8) != 0) {
-            set_err(err, errlen, "%s: corrupt or truncated snapshot stream at file offset %ld "
-                    "(after %llu frames): expected a block or the end trailer", path, pos,
-                    (unsigned long long)r->n);
+            set_err(err, errlen,
+                    "%s: corrupt or truncated snapshot stream at file offset %ld "
+                    "(after %llu frames): expected a block or the end trailer",
+                    path, pos, (unsigned long long)r->n);
             goto fail;
         }
         if (index_block(r, pos, tag, err, errlen) != 0)
@@ -1113,8 +1142,14 @@ fail:
     return NULL;
 }
 
-const rc_snap_header *rc_snap_reader_header(const rc_snap_reader *r) { return &r->h; }
-uint64_t rc_snap_reader_count(const rc_snap_reader *r) { return r->n; }
+const rc_snap_header *rc_snap_reader_header(const rc_snap_reader *r)
+{
+    return &r->h;
+}
+uint64_t rc_snap_reader_count(const rc_snap_reader *r)
+{
+    return r->n;
+}
 
 static int read_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, rc_snap_contact **buf,
                       uint32_t *cap, char *err, size_t errlen)
@@ -1145,16 +1180,17 @@ static int read_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, rc_snap_c
     return 0;
 }
 
-int rc_snap_reader_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, char *err,
-                         size_t errlen)
+int rc_snap_reader_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, char *err, size_t errlen)
 {
     return read_frame(r, i, f, &r->contacts, &r->cap, err, errlen);
 }
 
-static double lerp(double a, double b, double u) { return a + (b - a) * u; }
+static double lerp(double a, double b, double u)
+{
+    return a + (b - a) * u;
+}
 
-int rc_snap_reader_sample(rc_snap_reader *r, double t, rc_snap_frame *f, char *err,
-                          size_t errlen)
+int rc_snap_reader_sample(rc_snap_reader *r, double t, rc_snap_frame *f, char *err, size_t errlen)
 {
     /* Frames are at a fixed rate from the first frame's time. */
     rc_snap_frame a;

@@ -24,20 +24,20 @@
 /* Bounds every header and frame must keep (writer and reader; the reader
  * refuses a stream beyond them with a message naming the field). */
 #define RC_SNAP_MIN_RATE_HZ 1.0
-#define RC_SNAP_MAX_RATE_HZ 1e5      /* as the scene key sim.snapshot_hz */
-#define RC_SNAP_MAX_TIME_S 1e7       /* |t| of any frame */
-#define RC_SNAP_MAX_POS_M 1e7        /* |coordinate| of CG, contacts and obstacles */
-#define RC_SNAP_MAX_BODY_M 100.0     /* vehicle sizes and body-axis offsets from F */
-#define RC_SNAP_MAX_CONTACTS 65536   /* per frame */
+#define RC_SNAP_MAX_RATE_HZ 1e5    /* as the scene key sim.snapshot_hz */
+#define RC_SNAP_MAX_TIME_S 1e7     /* |t| of any frame */
+#define RC_SNAP_MAX_POS_M 1e7      /* |coordinate| of CG, contacts and obstacles */
+#define RC_SNAP_MAX_BODY_M 100.0   /* vehicle sizes and body-axis offsets from F */
+#define RC_SNAP_MAX_CONTACTS 65536 /* per frame */
 #define RC_SNAP_MAX_HOPS 1000000
 #define RC_SNAP_MAX_BLOCK_BYTES (64u << 20)
 
 /* Obstacle kinds, as declared by the scene (all inertial frame, z down). */
 enum rc_snap_obstacle_kind {
-    RC_OBS_PLANE = 1,    /* p[0..2] point on the face, p[3..5] outward unit normal,
+    RC_OBS_PLANE = 1,   /* p[0..2] point on the face, p[3..5] outward unit normal,
                             p[6] half-extent (m) for drawing, 0 = infinite */
-    RC_OBS_BOX = 2,      /* p[0..2] centre, p[3..5] half sizes along x, y, z */
-    RC_OBS_CYLINDER = 3  /* vertical: p[0..1] axis x, y; p[2] radius; p[3] height;
+    RC_OBS_BOX = 2,     /* p[0..2] centre, p[3..5] half sizes along x, y, z */
+    RC_OBS_CYLINDER = 3 /* vertical: p[0..1] axis x, y; p[2] radius; p[3] height;
                             p[4] z of its base (usually 0) */
 };
 
@@ -60,7 +60,7 @@ typedef struct rc_snap_header {
     double im_pivot_F_m[3];            /* IM pivot S from F, body */
     double wind_mps[3];                /* inertial wind vector (blowing toward) */
     double gravity_mps2;
-    uint32_t n_obstacles;              /* <= RC_SNAP_MAX_OBSTACLES; the ground
+    uint32_t n_obstacles; /* <= RC_SNAP_MAX_OBSTACLES; the ground
                                           plane z = 0 is implicit, not listed */
     rc_snap_obstacle obstacles[RC_SNAP_MAX_OBSTACLES];
 } rc_snap_header;
@@ -68,11 +68,11 @@ typedef struct rc_snap_header {
 enum rc_snap_contact_state { RC_CONTACT_STICK = 0, RC_CONTACT_SLIP = 1, RC_CONTACT_SEPARATING = 2 };
 
 typedef struct rc_snap_contact {
-    double point_m[3];      /* inertial position of the contact point (on the face) */
-    double normal_N[3];     /* normal force on the body, inertial vector */
-    double friction_N[3];   /* friction force on the body, inertial vector */
-    uint32_t state;         /* enum rc_snap_contact_state */
-    uint32_t face;          /* 0 = ground plane, k = obstacle k-1 */
+    double point_m[3];    /* inertial position of the contact point (on the face) */
+    double normal_N[3];   /* normal force on the body, inertial vector */
+    double friction_N[3]; /* friction force on the body, inertial vector */
+    uint32_t state;       /* enum rc_snap_contact_state */
+    uint32_t face;        /* 0 = ground plane, k = obstacle k-1 */
 } rc_snap_contact;
 
 /* Frame flags */
@@ -81,20 +81,20 @@ typedef struct rc_snap_contact {
 
 typedef struct rc_snap_frame {
     double t_s;
-    double cg_m[3];           /* inertial CG position (z down) */
-    double quat[4];           /* body-to-inertial attitude, (w, x, y, z), unit */
-    double cg_F_m[3];         /* CG from F in body axes (moves with the IM) */
-    double vel_mps[3];        /* inertial CG velocity */
-    double omega_rps[3];      /* body rates p, q, r (rad/s) */
-    double rotor_tilt_rad[2]; /* phi_R, theta_R: tip-path plane relative to body */
-    double blade_angle_rad[2];/* upper, lower rotor blade azimuths (counter-rotating) */
+    double cg_m[3];            /* inertial CG position (z down) */
+    double quat[4];            /* body-to-inertial attitude, (w, x, y, z), unit */
+    double cg_F_m[3];          /* CG from F in body axes (moves with the IM) */
+    double vel_mps[3];         /* inertial CG velocity */
+    double omega_rps[3];       /* body rates p, q, r (rad/s) */
+    double rotor_tilt_rad[2];  /* phi_R, theta_R: tip-path plane relative to body */
+    double blade_angle_rad[2]; /* upper, lower rotor blade azimuths (counter-rotating) */
     double rotor_speed_rpm;
     double thrust_N;
     double power_W;
-    double charge_mAh;        /* drawn so far */
-    double im_F_m[3];         /* IM position from F, body axes */
-    uint32_t flags;           /* RC_SNAP_* */
-    uint32_t hop;             /* 0-based hop index in the scene's pulse list */
+    double charge_mAh; /* drawn so far */
+    double im_F_m[3];  /* IM position from F, body axes */
+    uint32_t flags;    /* RC_SNAP_* */
+    uint32_t hop;      /* 0-based hop index in the scene's pulse list */
     uint32_t n_contacts;
     rc_snap_contact *contacts; /* n_contacts entries (reader-owned) */
 } rc_snap_frame;
@@ -141,8 +141,7 @@ const rc_snap_header *rc_snap_reader_header(const rc_snap_reader *r);
 uint64_t rc_snap_reader_count(const rc_snap_reader *r);
 /* Reads frame i (random access via an index built at open) into *f; the
  * contact array stays valid until the next call. Returns 0 or -1 with err. */
-int rc_snap_reader_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, char *err,
-                         size_t errlen);
+int rc_snap_reader_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, char *err, size_t errlen);
 void rc_snap_reader_close(rc_snap_reader *r);
 
 /* Interpolated pose at time t (clamped to the stream): lerp of positions and

@@ -54,8 +54,7 @@ static const rc_settled *find(uint64_t h, const char *key)
     return NULL;
 }
 
-int rc_run_shared(const rc_scene *sc, const rc_run_options *opt_in, rc_summary *sum,
-                  rc_error *err)
+int rc_run_shared(const rc_scene *sc, const rc_run_options *opt_in, rc_summary *sum, rc_error *err)
 {
     rc_run_options opt = *opt_in;
     pthread_mutex_lock(&lock);

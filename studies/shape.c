@@ -97,7 +97,10 @@ static void relative_path(const char *target, const char *from_file, char *out, 
     snprintf(out + len, len < n ? n - len : 0, "%s", t + common + 1);
 }
 
-static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+static double clampd(double v, double lo, double hi)
+{
+    return v < lo ? lo : v > hi ? hi : v;
+}
 
 /* The unknowns' box (the Halton samples span it; decode() clamps to it):
  * [w1 krpm, w2 krpm, T s, angle knots deg]. */
@@ -112,7 +115,8 @@ static void box(int around, double lo[NPAR], double hi[NPAR])
 }
 
 /* Decode the unknowns into the two history tables (flow syntax). */
-static void decode(const double *x, int around, char *speed, size_t ns, char *angle, size_t na, double *pulse)
+static void decode(const double *x, int around, char *speed, size_t ns, char *angle, size_t na,
+                   double *pulse)
 {
     double lo[NPAR], hi[NPAR], c[NPAR];
     box(around, lo, hi);
@@ -123,8 +127,8 @@ static void decode(const double *x, int around, char *speed, size_t ns, char *an
     if (tr > 0.5 * T)
         tr = 0.5 * T;
     snprintf(speed, ns, "[[0, 0], [%.6g, %.6g], [%.6g, %.6g]]", tr, w1, T, w2);
-    snprintf(angle, na, "[[0, %.6g], [%.6g, %.6g], [%.6g, %.6g], [%.6g, %.6g]]", c[3], T / 3.0, c[4],
-             2.0 * T / 3.0, c[5], T, c[6]);
+    snprintf(angle, na, "[[0, %.6g], [%.6g, %.6g], [%.6g, %.6g], [%.6g, %.6g]]", c[3], T / 3.0,
+             c[4], 2.0 * T / 3.0, c[5], T, c[6]);
     *pulse = T;
 }
 
@@ -134,8 +138,8 @@ typedef struct shape_eval {
     char msg[256];
 } shape_eval;
 
-static rc_scene *make_scene(const rc_scene *base, const double *x, int around, const rc_shape_geometry *g,
-                            rc_error *err)
+static rc_scene *make_scene(const rc_scene *base, const double *x, int around,
+                            const rc_shape_geometry *g, rc_error *err)
 {
     char speed[256], angle[512];
     double T;
@@ -152,7 +156,8 @@ static rc_scene *make_scene(const rc_scene *base, const double *x, int around, c
     return sc;
 }
 
-double rc_shape_point_clearance(const rc_shape_geometry *g, int around, double x_m, double y_m, double altitude_m)
+double rc_shape_point_clearance(const rc_shape_geometry *g, int around, double x_m, double y_m,
+                                double altitude_m)
 {
     double dr = hypot(x_m - g->x_m, y_m - g->y_m) - g->radius_m;
     double d;
@@ -182,8 +187,8 @@ static void path_sample(const rc_sample *s, void *user)
         pm->best = d;
 }
 
-int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, const char *assets_dir, rc_summary *sum,
-                 double *clearance, rc_error *err)
+int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, const char *assets_dir,
+                 rc_summary *sum, double *clearance, rc_error *err)
 {
     path_min pm = {g, around, HUGE_VAL};
     rc_run_options o = {0};
@@ -197,8 +202,8 @@ int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, con
     return rc;
 }
 
-static void evaluate(const rc_scene *base, const char *assets, const rc_shape_geometry *g, int around, const double *x,
-                     shape_eval *e)
+static void evaluate(const rc_scene *base, const char *assets, const rc_shape_geometry *g,
+                     int around, const double *x, shape_eval *e)
 {
     memset(e, 0, sizeof *e);
     rc_error err = {0};
@@ -303,7 +308,8 @@ static int warm_start(const char *path, int around, double *x)
         return -1;
     double st[4], sv[4], at[4], av[4];
     int ns = rc_scene_get_table(sc, "rotor.speed_table", st, sv, 4);
-    int na = rc_scene_get_table(sc, around ? "vehicle.im_azimuth_deg" : "vehicle.im_pitch_deg", at, av, 4);
+    int na = rc_scene_get_table(sc, around ? "vehicle.im_azimuth_deg" : "vehicle.im_pitch_deg", at,
+                                av, 4);
     rc_scene_free(sc);
     if (ns != 3 || na != 4) /* the tables decode() writes */
         return -1;
@@ -317,8 +323,8 @@ static int warm_start(const char *path, int around, double *x)
 
 /* The kind ("around" 1, "over" 0), the base scene and its cylinder; -1
  * with *err. */
-static int shape_setup(const rc_shape_options *o, int *around, rc_scene **base, rc_shape_geometry *g,
-                       rc_error *err)
+static int shape_setup(const rc_shape_options *o, int *around, rc_scene **base,
+                       rc_shape_geometry *g, rc_error *err)
 {
     if (o->kind && !strcmp(o->kind, "around"))
         *around = 1;
@@ -326,7 +332,8 @@ static int shape_setup(const rc_shape_options *o, int *around, rc_scene **base, 
         *around = 0;
     else {
         err->code = RC_ERR_INPUT;
-        snprintf(err->msg, sizeof err->msg, "--shape: '%s'; expected around or over", o->kind ? o->kind : "");
+        snprintf(err->msg, sizeof err->msg, "--shape: '%s'; expected around or over",
+                 o->kind ? o->kind : "");
         return -1;
     }
     const char *base_path = o->base ? o->base : "scenes/shaping_base.yaml";
@@ -336,7 +343,8 @@ static int shape_setup(const rc_shape_options *o, int *around, rc_scene **base, 
     if (rc_shape_cylinder(*base, g)) {
         rc_scene_free(*base);
         err->code = RC_ERR_INPUT;
-        snprintf(err->msg, sizeof err->msg, "%.900s: no cylinder obstacle; expected obstacles: [{type: cylinder, ...}]",
+        snprintf(err->msg, sizeof err->msg,
+                 "%.900s: no cylinder obstacle; expected obstacles: [{type: cylinder, ...}]",
                  base_path);
         return -1;
     }
@@ -348,8 +356,8 @@ enum { NS = 4 }; /* Nelder-Mead starts */
 /* The starts: start 0 by hand, the others the best points of a
  * quasi-random sample of the box ([w1 krpm, w2 krpm, T s, angle knots...])
  * flown on two threads. -1 when memory is short. */
-static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc_shape_geometry *g, int around,
-                       start st[NS])
+static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc_shape_geometry *g,
+                       int around, start st[NS])
 {
     sampler *smp = calloc(1, sizeof *smp);
     if (!smp)
@@ -383,7 +391,8 @@ static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc
         }
         pick[k] = b;
         if (o->verbose)
-            fprintf(stderr, "shape %s: start %d from sample %d, J = %.6g\n", o->kind, k + 1, b, smp->j[b]);
+            fprintf(stderr, "shape %s: start %d from sample %d, J = %.6g\n", o->kind, k + 1, b,
+                    smp->j[b]);
     }
     memset(st, 0, NS * sizeof *st);
     for (int i = 0; i < NS; i++) {
@@ -404,8 +413,8 @@ static int pick_starts(const rc_shape_options *o, const rc_scene *base, const rc
 
 /* The figures of x flown with the real cylinder (what the scene's header
  * reports). */
-static void fly_real(const rc_scene *base, const char *assets, const rc_shape_geometry *g, int around, const double *x,
-                     shape_eval *real)
+static void fly_real(const rc_scene *base, const char *assets, const rc_shape_geometry *g,
+                     int around, const double *x, shape_eval *real)
 {
     rc_error e2 = {0};
     rc_scene *fin = make_scene(base, x, around, g, &e2);
@@ -429,8 +438,9 @@ static void fly_real(const rc_scene *base, const char *assets, const rc_shape_ge
 
 /* The shaped scene file: a header with the figures, the base included by a
  * path relative to it, the two history tables. */
-static int write_shaped(const rc_shape_options *o, const char *out, const rc_shape_geometry *g, int around,
-                        const double *x, int total, const shape_eval *opt, const shape_eval *real, rc_error *err)
+static int write_shaped(const rc_shape_options *o, const char *out, const rc_shape_geometry *g,
+                        int around, const double *x, int total, const shape_eval *opt,
+                        const shape_eval *real, rc_error *err)
 {
     char speed[256], angle[512];
     double T;
@@ -444,21 +454,24 @@ static int write_shaped(const rc_shape_options *o, const char *out, const rc_sha
         return RC_ERR_RUNTIME;
     }
     FILE *f = rc_out_fp(of);
-    fprintf(f,
-            "# Trajectory shaping (docs/data.md C6%s): %s the %g m x %g m cylinder with\n"
-            "# rotor-speed and IM-%s histories.  GENERATED by\n"
-            "#   build/rotochute sweep --shape %s%s%s   (from the repository root)\n"
-            "# (%d Halton samples, then Nelder-Mead over 7 knots, %d evaluations from 4 starts, objective in\n"
-            "# studies/shape.c and docs/studies.md).  Do not edit by hand.\n"
-            "# Result: J = %.6g; clearance %.3f m (optimised on the %s: %.3f m),\n"
-            "# obstacle contact %d, rest at (%.2f, %.2f) m, max altitude %.2f m, charge %.3f mAh.\n",
-            around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g->radius_m, g->height_m,
-            around ? "azimuth" : "pitch", around ? "around" : "over", o->base ? " --base " : "",
-            o->base ? o->base : "", NSAMPLE, total, opt->j, real->clearance,
-            around ? "free path vs the footprint" : "free path vs the solid", opt->clearance, real->contact,
-            real->x_rest, real->y_rest, real->max_alt, real->charge);
+    fprintf(
+        f,
+        "# Trajectory shaping (docs/data.md C6%s): %s the %g m x %g m cylinder with\n"
+        "# rotor-speed and IM-%s histories.  GENERATED by\n"
+        "#   build/rotochute sweep --shape %s%s%s   (from the repository root)\n"
+        "# (%d Halton samples, then Nelder-Mead over 7 knots, %d evaluations from 4 starts, "
+        "objective in\n"
+        "# studies/shape.c and docs/studies.md).  Do not edit by hand.\n"
+        "# Result: J = %.6g; clearance %.3f m (optimised on the %s: %.3f m),\n"
+        "# obstacle contact %d, rest at (%.2f, %.2f) m, max altitude %.2f m, charge %.3f mAh.\n",
+        around ? "a" : "b", around ? "around the back of" : "over", 2.0 * g->radius_m, g->height_m,
+        around ? "azimuth" : "pitch", around ? "around" : "over", o->base ? " --base " : "",
+        o->base ? o->base : "", NSAMPLE, total, opt->j, real->clearance,
+        around ? "free path vs the footprint" : "free path vs the solid", opt->clearance,
+        real->contact, real->x_rest, real->y_rest, real->max_alt, real->charge);
     fprintf(f, "name: shaping_%s\ninclude: %s\nrotor:\n  speed_table: %s\nvehicle:\n  %s: %s\n",
-            around ? "around" : "over", inc, speed, around ? "im_azimuth_deg" : "im_pitch_deg", angle);
+            around ? "around" : "over", inc, speed, around ? "im_azimuth_deg" : "im_pitch_deg",
+            angle);
     if (rc_out_commit(of, err->msg, sizeof err->msg) != 0) {
         err->code = RC_ERR_RUNTIME;
         return RC_ERR_RUNTIME;
@@ -468,7 +481,8 @@ static int write_shaped(const rc_shape_options *o, const char *out, const rc_sha
 
 /* Fly the written file itself: it must give the figures reported in it
  * (catches scene-file semantics that differ from rc_scene_set). */
-static int verify_written(const char *out, const char *assets, const shape_eval *real, rc_error *err)
+static int verify_written(const char *out, const char *assets, const shape_eval *real,
+                          rc_error *err)
 {
     rc_error e2 = {0};
     rc_scene *back = rc_scene_load(out, &e2);
@@ -484,9 +498,11 @@ static int verify_written(const char *out, const char *assets, const shape_eval 
     if (rc2 != RC_OK || sum.obstacle_contact != real->contact ||
         fabs(sum.min_obstacle_clearance_m - real->clearance) > 1e-6) {
         err->code = RC_ERR_RUNTIME;
-        snprintf(err->msg, sizeof err->msg,
-                 "%.600s: flying the written file gives clearance %.3f m, contact %d, not %.3f m, %d", out,
-                 sum.min_obstacle_clearance_m, sum.obstacle_contact, real->clearance, real->contact);
+        snprintf(
+            err->msg, sizeof err->msg,
+            "%.600s: flying the written file gives clearance %.3f m, contact %d, not %.3f m, %d",
+            out, sum.min_obstacle_clearance_m, sum.obstacle_contact, real->clearance,
+            real->contact);
         return RC_ERR_RUNTIME;
     }
     return RC_OK;
@@ -518,30 +534,34 @@ int rc_shape_run(const rc_shape_options *o, rc_error *err)
     for (int i = 0; i < NS; i++) {
         total += st[i].ctx.evals;
         if (o->verbose)
-            fprintf(stderr, "shape %s: start %d: J = %.6g after %d evaluations\n", o->kind, i, st[i].ctx.best_j,
-                    st[i].ctx.evals);
+            fprintf(stderr, "shape %s: start %d: J = %.6g after %d evaluations\n", o->kind, i,
+                    st[i].ctx.best_j, st[i].ctx.evals);
         if (st[i].ctx.best_j < st[b].ctx.best_j)
             b = i;
     }
     const double *x = st[b].ctx.best_x;
     shape_eval real, opt;
     evaluate(base, o->assets_dir, &g, around, x, &opt);
-    fly_real(base, o->assets_dir, &g, around, x, &real); /* the committed scene has the real cylinder */
+    fly_real(base, o->assets_dir, &g, around, x,
+             &real); /* the committed scene has the real cylinder */
     int rc = write_shaped(o, out, &g, around, x, total, &opt, &real, err);
     rc_scene_free(base);
     if (rc != RC_OK)
         return rc;
     if (o->verbose)
         fprintf(stderr,
-                "shape %s: wrote %s: clearance %.3f m, contact %d, rest (%.2f, %.2f) m, alt %.2f m, charge %.3f mAh\n",
-                o->kind, out, real.clearance, real.contact, real.x_rest, real.y_rest, real.max_alt, real.charge);
+                "shape %s: wrote %s: clearance %.3f m, contact %d, rest (%.2f, %.2f) m, alt %.2f "
+                "m, charge %.3f mAh\n",
+                o->kind, out, real.clearance, real.contact, real.x_rest, real.y_rest, real.max_alt,
+                real.charge);
     if (verify_written(out, o->assets_dir, &real, err) != RC_OK)
         return RC_ERR_RUNTIME;
     if (real.code == RC_OK && !real.contact && real.clearance > 0)
         return RC_OK;
     err->code = RC_ERR_RUNTIME;
     snprintf(err->msg, sizeof err->msg,
-             "%.600s written, but the best path found does not clear the cylinder (clearance %.3f m, contact %d); "
+             "%.600s written, but the best path found does not clear the cylinder (clearance %.3f "
+             "m, contact %d); "
              "try more --evals",
              out, real.clearance, real.contact);
     return RC_ERR_RUNTIME;

@@ -6,10 +6,10 @@
 #include "rotochute.h"
 
 typedef struct rc_shape_options {
-    const char *kind;  /* "around" (rotor speed + IM azimuth) or "over" (rotor speed + IM pitch) */
-    const char *base;  /* base scene (default scenes/shaping_base.yaml) */
-    const char *out;   /* shaped scene to write (default scenes/shaping_KIND.yaml) */
-    int max_evals;     /* optimiser budget per start (0: 800) */
+    const char *kind; /* "around" (rotor speed + IM azimuth) or "over" (rotor speed + IM pitch) */
+    const char *base; /* base scene (default scenes/shaping_base.yaml) */
+    const char *out;  /* shaped scene to write (default scenes/shaping_KIND.yaml) */
+    int max_evals;    /* optimiser budget per start (0: 800) */
     const char *assets_dir; /* rc_run_options.assets_dir of every flight (NULL: the build's) */
     int verbose;
 } rc_shape_options;
@@ -26,13 +26,14 @@ int rc_shape_cylinder(const rc_scene *sc, rc_shape_geometry *g);
 /* Clearance of the vehicle, taken as a sphere about its CG at (x, y,
  * altitude), from the cylinder g ("around": from its footprint, as if
  * infinitely tall; else from the solid).  Negative inside. */
-double rc_shape_point_clearance(const rc_shape_geometry *g, int around, double x_m, double y_m, double altitude_m);
+double rc_shape_point_clearance(const rc_shape_geometry *g, int around, double x_m, double y_m,
+                                double altitude_m);
 
 /* Fly sc and give the smallest rc_shape_point_clearance of its CG path,
  * sampled at 50 Hz (rc_run's on_sample), with the summary.  Returns rc_run's
  * code; *clearance NAN unless RC_OK; assets_dir as rc_run_options.assets_dir.  Reentrant: the optimiser calls it from
  * several threads at once. */
-int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, const char *assets_dir, rc_summary *sum,
-                 double *clearance, rc_error *err);
+int rc_shape_fly(const rc_scene *sc, const rc_shape_geometry *g, int around, const char *assets_dir,
+                 rc_summary *sum, double *clearance, rc_error *err);
 
 #endif

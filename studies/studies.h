@@ -36,11 +36,11 @@ size_t rc_result_n_columns(void);
 const char *rc_result_column(size_t i);
 
 typedef struct rc_case_result {
-    int done;      /* 0 until computed */
-    int code;      /* RC_OK or RC_ERR_* */
-    int cached;    /* taken from the cache */
-    char *error;   /* malloc'd message when code != RC_OK */
-    double *vals;  /* rc_result_n_columns() values when code == RC_OK */
+    int done;     /* 0 until computed */
+    int code;     /* RC_OK or RC_ERR_* */
+    int cached;   /* taken from the cache */
+    char *error;  /* malloc'd message when code != RC_OK */
+    double *vals; /* rc_result_n_columns() values when code == RC_OK */
 } rc_case_result;
 
 /* rc_run, but a run without files starts from the state at the end of the
@@ -52,19 +52,20 @@ void rc_settle_share_enable(int on);
 
 /* Evaluate one scene with the cache in cache_dir (NULL: no cache);
  * assets_dir as rc_run_options.assets_dir (NULL: the build's). */
-int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir, rc_case_result *res);
+int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir,
+                  rc_case_result *res);
 void rc_case_result_clear(rc_case_result *r);
 /* Value of named column in a result; NAN when missing / error. */
 double rc_result_get(const rc_case_result *r, const char *column);
 
 typedef struct rc_sweep_options {
-    int jobs;             /* threads per process (>= 1) */
-    const char *out_dir;  /* results.csv and friends; cache under out_dir/cache */
-    int use_cache;        /* 1: read and write the cache */
-    long max_new;         /* > 0: stop (exit status 1) after that many new cases (tests) */
-    int progress;         /* -1 none, 0 auto (bar on a TTY, lines otherwise), 1 lines */
+    int jobs;               /* threads per process (>= 1) */
+    const char *out_dir;    /* results.csv and friends; cache under out_dir/cache */
+    int use_cache;          /* 1: read and write the cache */
+    long max_new;           /* > 0: stop (exit status 1) after that many new cases (tests) */
+    int progress;           /* -1 none, 0 auto (bar on a TTY, lines otherwise), 1 lines */
     const char *assets_dir; /* rc_run_options.assets_dir of every case (NULL: the build's) */
-    int mpi;              /* 1: started by mpirun (the caller looks: OMPI_COMM_WORLD_SIZE,
+    int mpi;                /* 1: started by mpirun (the caller looks: OMPI_COMM_WORLD_SIZE,
                            * PMI_SIZE, PMIX_RANK); the cases are shared over the ranks */
 } rc_sweep_options;
 
@@ -78,7 +79,7 @@ void rc_studies_finalize(void);
 
 /* Small helpers shared with the tests. */
 void rc_csv_write_field(FILE *f, const char *s); /* quoted when it must be */
-char *rc_hash_scene(const rc_scene *sc);        /* 32 hex digits, malloc'd */
+char *rc_hash_scene(const rc_scene *sc);         /* 32 hex digits, malloc'd */
 /* What a run's outputs depend on: the engine version line, then the
  * canonical scene (rc_scene_canonical). Two scenes with the same identity
  * give the same bytes: the sweep's cache entries (named by its hash) and the

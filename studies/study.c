@@ -40,10 +40,16 @@ static char *xstrdup(const char *s)
     return d;
 }
 
-static void *xcalloc(size_t n, size_t sz) { return checked(calloc(n ? n : 1, sz)); }
+static void *xcalloc(size_t n, size_t sz)
+{
+    return checked(calloc(n ? n : 1, sz));
+}
 
 /* realloc; on failure the old block stays where it was (still freed with the study) */
-static void *xrealloc(void *p, size_t n) { return checked(realloc(p, n)); }
+static void *xrealloc(void *p, size_t n)
+{
+    return checked(realloc(p, n));
+}
 
 /* ---- parse context ---------------------------------------------------- */
 
@@ -56,7 +62,10 @@ typedef struct pctx {
 /* every message through the one helper: "FILE:LINE: KEY: what is wrong; expected ..." */
 #define fail(p, n, key, ...) rc_yaml_fail((p)->err, (p)->path, n, key, __VA_ARGS__)
 
-static yaml_node_t *node(pctx *p, int id) { return yaml_document_get_node(&p->doc, id); }
+static yaml_node_t *node(pctx *p, int id)
+{
+    return yaml_document_get_node(&p->doc, id);
+}
 
 static const char *scalar(const yaml_node_t *n)
 {
@@ -90,7 +99,8 @@ static void flow(pctx *p, const yaml_node_t *n, rc_sb *b)
     }
     case YAML_SEQUENCE_NODE: {
         rc_sb_puts(b, "[");
-        for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top; it++) {
+        for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top;
+             it++) {
             if (it != n->data.sequence.items.start)
                 rc_sb_puts(b, ", ");
             flow(p, node(p, *it), b);
@@ -100,7 +110,8 @@ static void flow(pctx *p, const yaml_node_t *n, rc_sb *b)
     }
     case YAML_MAPPING_NODE: {
         rc_sb_puts(b, "{");
-        for (yaml_node_pair_t *pr = n->data.mapping.pairs.start; pr < n->data.mapping.pairs.top; pr++) {
+        for (yaml_node_pair_t *pr = n->data.mapping.pairs.start; pr < n->data.mapping.pairs.top;
+             pr++) {
             if (pr != n->data.mapping.pairs.start)
                 rc_sb_puts(b, ", ");
             flow(p, node(p, pr->key), b);
@@ -177,8 +188,8 @@ static int check_keys(pctx *p, const yaml_node_t *m, const char *where, const ch
 
 /* ---- results columns ---------------------------------------------------- */
 
-static const char *const extra_columns[] = {"n_hops", "steps", "sim_time_s", "min_obstacle_clearance_m",
-                                            "obstacle_contact"};
+static const char *const extra_columns[] = {"n_hops", "steps", "sim_time_s",
+                                            "min_obstacle_clearance_m", "obstacle_contact"};
 #define N_EXTRA (sizeof extra_columns / sizeof extra_columns[0])
 
 size_t rc_result_n_columns(void)
@@ -258,15 +269,19 @@ static int parse_values(pctx *p, const yaml_node_t *v, const char *key, char ***
         static const char *const allowed[] = {"from", "to", "step", NULL};
         if (check_keys(p, v, key, allowed))
             return -1;
-        yaml_node_t *fn = map_get(p, v, "from"), *tn = map_get(p, v, "to"), *sn = map_get(p, v, "step");
+        yaml_node_t *fn = map_get(p, v, "from"), *tn = map_get(p, v, "to"),
+                    *sn = map_get(p, v, "step");
         if (!fn || !tn || !sn)
             return fail(p, v, key, "incomplete range; expected {from: A, to: B, step: S}");
         double from, to, step;
-        if (get_number(p, fn, key, &from) || get_number(p, tn, key, &to) || get_number(p, sn, key, &step))
+        if (get_number(p, fn, key, &from) || get_number(p, tn, key, &to) ||
+            get_number(p, sn, key, &step))
             return -1;
         if (step == 0.0 || (to - from) / step < 0.0)
-            return fail(p, sn, key, "step %g never reaches %g from %g; expected a step of the sign of to - from",
-                        step, to, from);
+            return fail(
+                p, sn, key,
+                "step %g never reaches %g from %g; expected a step of the sign of to - from", step,
+                to, from);
         double span = (to - from) / step;
         if (span > 1e6)
             return fail(p, sn, key, "%g values; expected at most 1e6", span);
@@ -282,7 +297,9 @@ static int parse_values(pctx *p, const yaml_node_t *v, const char *key, char ***
         *n_out = n;
         return 0;
     }
-    return fail(p, v, key, "'%s' is a single value; expected a list [..] or a range {from, to, step} (fixed values go under set:)",
+    return fail(p, v, key,
+                "'%s' is a single value; expected a list [..] or a range {from, to, step} (fixed "
+                "values go under set:)",
                 scalar(v) ? scalar(v) : "?");
 }
 
@@ -296,8 +313,8 @@ static void free_values(char **vals, size_t n)
 /* Relative values: "x0.98" stands for 0.98 times the base scene's value of
  * the key (after set:), so a study of the fitted parameters' spread does not
  * go stale when they are refitted; resolved here to the number. */
-static int resolve_relative(pctx *p, rc_study *st, const yaml_node_t *kn, const char *key, char **vals,
-                            size_t n)
+static int resolve_relative(pctx *p, rc_study *st, const yaml_node_t *kn, const char *key,
+                            char **vals, size_t n)
 {
     for (size_t i = 0; i < n; i++) {
         const char *v = vals[i];
@@ -307,9 +324,12 @@ static int resolve_relative(pctx *p, rc_study *st, const yaml_node_t *kn, const 
         double f = strtod(v + 1, &end);
         double b = rc_scene_get_number(st->base, key);
         if (end == v + 1 || *end || !isfinite(f))
-            return fail(p, kn, key, "'%s'; expected a number or xFACTOR (a factor of the base value)", v);
+            return fail(p, kn, key,
+                        "'%s'; expected a number or xFACTOR (a factor of the base value)", v);
         if (!isfinite(b))
-            return fail(p, kn, key, "'%s': the base scene has no number for this key; expected plain values", v);
+            return fail(p, kn, key,
+                        "'%s': the base scene has no number for this key; expected plain values",
+                        v);
         char buf[64]; /* the shortest of %.15g..%.17g that reads back exactly */
         for (int prec = 15; prec <= 17; prec++) {
             snprintf(buf, sizeof buf, "%.*g", prec, b * f);
@@ -324,7 +344,8 @@ static int resolve_relative(pctx *p, rc_study *st, const yaml_node_t *kn, const 
 
 /* Check a swept key: it must be settable for at least one of its values.
  * Values that fail for some cases only become error rows. */
-static int check_settable(pctx *p, rc_study *st, const yaml_node_t *kn, const char *key, char **vals, size_t n)
+static int check_settable(pctx *p, rc_study *st, const yaml_node_t *kn, const char *key,
+                          char **vals, size_t n)
 {
     rc_error e = {0}, first = {0};
     for (size_t i = 0; i < n; i++) {
@@ -342,17 +363,22 @@ static int check_settable(pctx *p, rc_study *st, const yaml_node_t *kn, const ch
 static int parse_sweep(pctx *p, rc_study *st, const yaml_node_t *sw)
 {
     if (sw->type != YAML_MAPPING_NODE)
-        return fail(p, sw, "sweep", "not a mapping; expected key: {from, to, step} | [list] | zip: {...}");
-    for (yaml_node_pair_t *pr = sw->data.mapping.pairs.start; pr < sw->data.mapping.pairs.top; pr++) {
+        return fail(p, sw, "sweep",
+                    "not a mapping; expected key: {from, to, step} | [list] | zip: {...}");
+    for (yaml_node_pair_t *pr = sw->data.mapping.pairs.start; pr < sw->data.mapping.pairs.top;
+         pr++) {
         yaml_node_t *kn = node(p, pr->key), *vn = node(p, pr->value);
         const char *key = scalar(kn);
         if (!key)
             return fail(p, kn, "sweep", "non-scalar key; expected a scene key");
         if (strncmp(key, "zip", 3) == 0) {
             if (vn->type != YAML_MAPPING_NODE)
-                return fail(p, vn, key, "not a mapping; expected {key: [list], key: [list], ...} of equal lengths");
+                return fail(
+                    p, vn, key,
+                    "not a mapping; expected {key: [list], key: [list], ...} of equal lengths");
             size_t len = 0, axis = NO_INDEX;
-            for (yaml_node_pair_t *zp = vn->data.mapping.pairs.start; zp < vn->data.mapping.pairs.top; zp++) {
+            for (yaml_node_pair_t *zp = vn->data.mapping.pairs.start;
+                 zp < vn->data.mapping.pairs.top; zp++) {
                 yaml_node_t *zk = node(p, zp->key), *zv = node(p, zp->value);
                 const char *zks = scalar(zk);
                 if (!zks)
@@ -370,7 +396,8 @@ static int parse_sweep(pctx *p, rc_study *st, const yaml_node_t *sw)
                     for (size_t i = 0; i < n; i++)
                         free(vals[i]);
                     free(vals);
-                    return fail(p, zv, zks, "%zu values in a zip of %zu; expected equal lengths", n, len);
+                    return fail(p, zv, zks, "%zu values in a zip of %zu; expected equal lengths", n,
+                                len);
                 }
                 if (resolve_relative(p, st, zk, zks, vals, n)) {
                     free_values(vals, n);
@@ -404,8 +431,10 @@ static int parse_sweep(pctx *p, rc_study *st, const yaml_node_t *sw)
 static int need_column(pctx *p, const yaml_node_t *n, const char *key, const char *col)
 {
     if (!col || rc_result_column_index(col) == NO_INDEX)
-        return fail(p, n, key, "'%s' is not a result quantity; expected a name of docs/formats.md (summary.json)",
-                    col ? col : "?");
+        return fail(
+            p, n, key,
+            "'%s' is not a result quantity; expected a name of docs/formats.md (summary.json)",
+            col ? col : "?");
     return 0;
 }
 
@@ -429,17 +458,20 @@ static int parse_derived(pctx *p, rc_study *st, const yaml_node_t *dn)
         yaml_node_t *m = node(p, dn->data.sequence.items.start[i]);
         static const char *const allowed[] = {"name", "argmax", "argmin", "over", "per", NULL};
         if (m->type != YAML_MAPPING_NODE)
-            return fail(p, m, "derived", "item is not a mapping; expected {name, argmax|argmin, over, per}");
+            return fail(p, m, "derived",
+                        "item is not a mapping; expected {name, argmax|argmin, over, per}");
         if (check_keys(p, m, "derived", allowed))
             return -1;
         rc_derived_spec *d = &st->derived[st->n_derived++];
-        yaml_node_t *nn = map_get(p, m, "name"), *amax = map_get(p, m, "argmax"), *amin = map_get(p, m, "argmin");
+        yaml_node_t *nn = map_get(p, m, "name"), *amax = map_get(p, m, "argmax"),
+                    *amin = map_get(p, m, "argmin");
         yaml_node_t *over = map_get(p, m, "over"), *per = map_get(p, m, "per");
         if (!nn || !scalar(nn))
             return fail(p, m, "derived", "no name; expected name: TEXT");
         d->name = xstrdup(scalar(nn));
         if (!!amax == !!amin)
-            return fail(p, m, d->name, "need exactly one of argmax / argmin; expected argmax: QUANTITY");
+            return fail(p, m, d->name,
+                        "need exactly one of argmax / argmin; expected argmax: QUANTITY");
         d->maximise = amax != NULL;
         yaml_node_t *q = amax ? amax : amin;
         if (need_column(p, q, d->name, scalar(q)))
@@ -459,12 +491,14 @@ static int parse_derived(pctx *p, rc_study *st, const yaml_node_t *dn)
                 size_t np = (size_t)(per->data.sequence.items.top - per->data.sequence.items.start);
                 d->per = xcalloc(np, sizeof *d->per);
                 for (size_t j = 0; j < np; j++) {
-                    if (need_swept(p, st, node(p, per->data.sequence.items.start[j]), d->name, &d->per[j]))
+                    if (need_swept(p, st, node(p, per->data.sequence.items.start[j]), d->name,
+                                   &d->per[j]))
                         return -1;
                     d->n_per++;
                 }
             } else {
-                return fail(p, per, d->name, "per is a mapping; expected a swept key or a list of them");
+                return fail(p, per, d->name,
+                            "per is a mapping; expected a swept key or a list of them");
             }
         }
     }
@@ -475,26 +509,31 @@ static int parse_one_ellipse(pctx *p, rc_study *st, const yaml_node_t *en)
 {
     static const char *const allowed[] = {"name", "per", "x", "y", NULL};
     if (en->type != YAML_MAPPING_NODE)
-        return fail(p, en, "ellipses", "not a mapping; expected {per: SWEPT_KEY, x: range_m, y: cross_range_m}");
+        return fail(p, en, "ellipses",
+                    "not a mapping; expected {per: SWEPT_KEY, x: range_m, y: cross_range_m}");
     if (check_keys(p, en, "ellipses", allowed))
         return -1;
     if (st->n_ellipses >= RC_MAX_ELLIPSES)
-        return fail(p, en, "ellipses", "more than %d; expected at most %d", RC_MAX_ELLIPSES, RC_MAX_ELLIPSES);
+        return fail(p, en, "ellipses", "more than %d; expected at most %d", RC_MAX_ELLIPSES,
+                    RC_MAX_ELLIPSES);
     rc_ellipse_spec *e = &st->ellipse[st->n_ellipses];
-    yaml_node_t *nm = map_get(p, en, "name"), *per = map_get(p, en, "per"), *x = map_get(p, en, "x"),
-                *y = map_get(p, en, "y");
+    yaml_node_t *nm = map_get(p, en, "name"), *per = map_get(p, en, "per"),
+                *x = map_get(p, en, "x"), *y = map_get(p, en, "y");
     if (!per)
         return fail(p, en, "ellipses", "no per; expected per: SWEPT_KEY");
     if (need_swept(p, st, per, "ellipses.per", &e->per))
         return -1;
     const char *name = nm ? scalar(nm) : "ellipses";
     if (!name || !*name || strspn(name, "abcdefghijklmnopqrstuvwxyz0123456789_") != strlen(name))
-        return fail(p, nm ? nm : en, "ellipses.name", "'%s' is not a file stem; expected a-z, 0-9 and _", name ? name : "?");
+        return fail(p, nm ? nm : en, "ellipses.name",
+                    "'%s' is not a file stem; expected a-z, 0-9 and _", name ? name : "?");
     for (size_t i = 0; i < st->n_ellipses; i++)
         if (!strcmp(st->ellipse[i].name, name))
-            return fail(p, nm ? nm : en, "ellipses.name", "'%s' given twice; expected distinct names", name);
+            return fail(p, nm ? nm : en, "ellipses.name",
+                        "'%s' given twice; expected distinct names", name);
     const char *xs = x ? scalar(x) : "range_m", *ys = y ? scalar(y) : "cross_range_m";
-    if (need_column(p, x ? x : en, "ellipses.x", xs) || need_column(p, y ? y : en, "ellipses.y", ys))
+    if (need_column(p, x ? x : en, "ellipses.x", xs) ||
+        need_column(p, y ? y : en, "ellipses.y", ys))
         return -1;
     e->name = xstrdup(name);
     e->x = xstrdup(xs);
@@ -508,7 +547,8 @@ static int parse_ellipses(pctx *p, rc_study *st, const yaml_node_t *en)
 {
     if (en->type != YAML_SEQUENCE_NODE)
         return parse_one_ellipse(p, st, en);
-    for (yaml_node_item_t *it = en->data.sequence.items.start; it < en->data.sequence.items.top; it++)
+    for (yaml_node_item_t *it = en->data.sequence.items.start; it < en->data.sequence.items.top;
+         it++)
         if (parse_one_ellipse(p, st, node(p, *it)))
             return -1;
     return 0;
@@ -522,16 +562,20 @@ static const char *last_component(const char *k)
 
 static int parse_breakeven(pctx *p, rc_study *st, const yaml_node_t *bn)
 {
-    static const char *const allowed[] = {"per", "values", "search", "column", "set", "quantity",
-                                          "bracket", "tol", "max_iter", NULL};
+    static const char *const allowed[] = {"per",      "values",  "search", "column",   "set",
+                                          "quantity", "bracket", "tol",    "max_iter", NULL};
     rc_breakeven_spec *b = &st->breakeven;
     if (bn->type != YAML_MAPPING_NODE)
-        return fail(p, bn, "breakeven", "not a mapping; expected {per, values, search, set, quantity, bracket}");
+        return fail(p, bn, "breakeven",
+                    "not a mapping; expected {per, values, search, set, quantity, bracket}");
     if (check_keys(p, bn, "breakeven", allowed))
         return -1;
-    yaml_node_t *per = map_get(p, bn, "per"), *vals = map_get(p, bn, "values"), *search = map_get(p, bn, "search");
-    yaml_node_t *col = map_get(p, bn, "column"), *set = map_get(p, bn, "set"), *q = map_get(p, bn, "quantity");
-    yaml_node_t *br = map_get(p, bn, "bracket"), *tol = map_get(p, bn, "tol"), *mi = map_get(p, bn, "max_iter");
+    yaml_node_t *per = map_get(p, bn, "per"), *vals = map_get(p, bn, "values"),
+                *search = map_get(p, bn, "search");
+    yaml_node_t *col = map_get(p, bn, "column"), *set = map_get(p, bn, "set"),
+                *q = map_get(p, bn, "quantity");
+    yaml_node_t *br = map_get(p, bn, "bracket"), *tol = map_get(p, bn, "tol"),
+                *mi = map_get(p, bn, "max_iter");
     if (!per || !scalar(per) || !vals || !search || !scalar(search))
         return fail(p, bn, "breakeven", "incomplete; expected per: KEY, values: [..], search: KEY");
     b->per_key = xstrdup(scalar(per));
@@ -549,13 +593,15 @@ static int parse_breakeven(pctx *p, rc_study *st, const yaml_node_t *bn)
     b->tol = 1e-4;
     b->max_iter = 60;
     if (br) {
-        if (br->type != YAML_SEQUENCE_NODE || br->data.sequence.items.top - br->data.sequence.items.start != 2)
+        if (br->type != YAML_SEQUENCE_NODE ||
+            br->data.sequence.items.top - br->data.sequence.items.start != 2)
             return fail(p, br, "breakeven.bracket", "not a pair; expected [low, high]");
         if (get_number(p, node(p, br->data.sequence.items.start[0]), "breakeven.bracket", &b->lo) ||
             get_number(p, node(p, br->data.sequence.items.start[1]), "breakeven.bracket", &b->hi))
             return -1;
         if (!(b->hi > b->lo))
-            return fail(p, br, "breakeven.bracket", "high <= low; expected [low, high] with low < high");
+            return fail(p, br, "breakeven.bracket",
+                        "high <= low; expected [low, high] with low < high");
     }
     if (tol && (get_number(p, tol, "breakeven.tol", &b->tol) || !(b->tol > 0)))
         return fail(p, tol, "breakeven.tol", "not positive; expected a tolerance > 0");
@@ -570,10 +616,12 @@ static int parse_breakeven(pctx *p, rc_study *st, const yaml_node_t *bn)
             return fail(p, set, "breakeven.set", "not a mapping; expected {key: value}");
         size_t n = (size_t)(set->data.mapping.pairs.top - set->data.mapping.pairs.start);
         b->set = xcalloc(n, sizeof *b->set);
-        for (yaml_node_pair_t *pr = set->data.mapping.pairs.start; pr < set->data.mapping.pairs.top; pr++) {
+        for (yaml_node_pair_t *pr = set->data.mapping.pairs.start; pr < set->data.mapping.pairs.top;
+             pr++) {
             const char *k = scalar(node(p, pr->key));
             if (!k)
-                return fail(p, node(p, pr->key), "breakeven.set", "non-scalar key; expected a scene key");
+                return fail(p, node(p, pr->key), "breakeven.set",
+                            "non-scalar key; expected a scene key");
             b->set[b->n_set].key = xstrdup(k);
             b->set[b->n_set].value = flow_text(p, node(p, pr->value));
             b->n_set++;
@@ -590,7 +638,11 @@ static int parse_breakeven(pctx *p, rc_study *st, const yaml_node_t *bn)
             bad = 3;
     rc_scene_free(c);
     if (bad)
-        return fail(p, bad == 1 ? per : bad == 2 ? search : set, "breakeven", "rejected by the scene: %s", e.msg);
+        return fail(p,
+                    bad == 1   ? per
+                    : bad == 2 ? search
+                               : set,
+                    "breakeven", "rejected by the scene: %s", e.msg);
     b->enabled = 1;
     return 0;
 }
@@ -622,8 +674,9 @@ static int parse_study(pctx *p, rc_study *st)
     yaml_node_t *root = yaml_document_get_root_node(&p->doc);
     if (!root || root->type != YAML_MAPPING_NODE)
         return fail(p, root, "study", "empty or not a mapping; expected base:, set:, sweep:");
-    static const char *const allowed[] = {"name", "description", "base", "set", "sweep", "collect",
-                                          "derived", "ellipses", "breakeven", NULL};
+    static const char *const allowed[] = {"name",      "description", "base",    "set",
+                                          "sweep",     "collect",     "derived", "ellipses",
+                                          "breakeven", NULL};
     if (check_keys(p, root, "study", allowed))
         return -1;
     yaml_node_t *nn = map_get(p, root, "name");
@@ -631,7 +684,8 @@ static int parse_study(pctx *p, rc_study *st)
 
     yaml_node_t *bn = map_get(p, root, "base");
     if (!bn || !scalar(bn))
-        return fail(p, bn ? bn : root, "base", "missing; expected base: PATH (relative to the study file)");
+        return fail(p, bn ? bn : root, "base",
+                    "missing; expected base: PATH (relative to the study file)");
     const char *bs = scalar(bn);
     char *bpath;
     if (bs[0] == '/') {
@@ -652,7 +706,8 @@ static int parse_study(pctx *p, rc_study *st)
     if (set) {
         if (set->type != YAML_MAPPING_NODE)
             return fail(p, set, "set", "not a mapping; expected {key: value, ...}");
-        for (yaml_node_pair_t *pr = set->data.mapping.pairs.start; pr < set->data.mapping.pairs.top; pr++) {
+        for (yaml_node_pair_t *pr = set->data.mapping.pairs.start; pr < set->data.mapping.pairs.top;
+             pr++) {
             yaml_node_t *kn = node(p, pr->key);
             const char *k = scalar(kn);
             if (!k)
@@ -795,10 +850,22 @@ void rc_study_free(rc_study *st)
     free(st);
 }
 
-const char *rc_study_name(const rc_study *st) { return st->name; }
-size_t rc_study_n_cases(const rc_study *st) { return st->n_cases; }
-size_t rc_study_n_keys(const rc_study *st) { return st->n_keys; }
-const char *rc_study_key(const rc_study *st, size_t k) { return st->keys[k]; }
+const char *rc_study_name(const rc_study *st)
+{
+    return st->name;
+}
+size_t rc_study_n_cases(const rc_study *st)
+{
+    return st->n_cases;
+}
+size_t rc_study_n_keys(const rc_study *st)
+{
+    return st->n_keys;
+}
+const char *rc_study_key(const rc_study *st, size_t k)
+{
+    return st->keys[k];
+}
 
 size_t rc_study_axis_index(const rc_study *st, size_t c, size_t axis)
 {

@@ -11,31 +11,31 @@ typedef struct rc_kv {
 
 typedef struct rc_derived_spec {
     char *name;
-    int maximise;       /* 1 argmax, 0 argmin */
-    char *quantity;     /* result column */
-    size_t over;        /* swept key index */
+    int maximise;   /* 1 argmax, 0 argmin */
+    char *quantity; /* result column */
+    size_t over;    /* swept key index */
     size_t n_per;
-    size_t *per;        /* swept key indices */
+    size_t *per; /* swept key indices */
 } rc_derived_spec;
 
 typedef struct rc_ellipse_spec {
-    char *name;         /* output file stem: DIR/<name>.csv */
-    size_t per;         /* swept key index */
-    char *x, *y;        /* result columns */
+    char *name;  /* output file stem: DIR/<name>.csv */
+    size_t per;  /* swept key index */
+    char *x, *y; /* result columns */
 } rc_ellipse_spec;
 #define RC_MAX_ELLIPSES 4
 
 typedef struct rc_breakeven_spec {
     int enabled;
-    char *per_key;      /* scene key, e.g. vehicle.im_mass_g */
-    char *column;       /* CSV column name for it, e.g. im_mass_g */
+    char *per_key; /* scene key, e.g. vehicle.im_mass_g */
+    char *column;  /* CSV column name for it, e.g. im_mass_g */
     size_t n_values;
     char **values;
-    char *wind_key;     /* the key searched, e.g. wind.speed_mps */
-    char *wind_column;  /* e.g. head_wind_mps */
+    char *wind_key;    /* the key searched, e.g. wind.speed_mps */
+    char *wind_column; /* e.g. head_wind_mps */
     size_t n_set;
-    rc_kv *set;         /* extra overrides (wind.azimuth_deg: 180) */
-    char *quantity;     /* result column driven to zero, e.g. range_m */
+    rc_kv *set;     /* extra overrides (wind.azimuth_deg: 180) */
+    char *quantity; /* result column driven to zero, e.g. range_m */
     double lo, hi, tol;
     int max_iter;
 } rc_breakeven_spec;
@@ -43,11 +43,11 @@ typedef struct rc_breakeven_spec {
 struct rc_study {
     char *path;
     char *name;
-    rc_scene *base;       /* base scene with `set:` applied */
+    rc_scene *base; /* base scene with `set:` applied */
     size_t n_keys;
     char **keys;
-    size_t *key_axis;     /* axis of each key */
-    char ***values;       /* values[k][i], i < axis_len[key_axis[k]] */
+    size_t *key_axis; /* axis of each key */
+    char ***values;   /* values[k][i], i < axis_len[key_axis[k]] */
     size_t n_axes;
     size_t *axis_len;
     size_t n_cases;

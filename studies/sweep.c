@@ -34,7 +34,7 @@ static double now_s(void)
 
 typedef struct progress {
     const char *name;
-    int on, tty;        /* on: print at all; tty: a bar redrawn in place */
+    int on, tty; /* on: print at all; tty: a bar redrawn in place */
     double t0, last;
     size_t last_decile;
 } progress;
@@ -49,7 +49,8 @@ static void fmt_time(char *b, size_t n, double s)
         snprintf(b, n, "%dm%02ds", (int)(s / 60), (int)fmod(s, 60));
 }
 
-static void progress_print(const progress *pg, size_t done, size_t total, size_t cached, size_t failed, int final)
+static void progress_print(const progress *pg, size_t done, size_t total, size_t cached,
+                           size_t failed, int final)
 {
     double el = now_s() - pg->t0;
     double rate = el > 0 ? (double)done / el : 0;
@@ -62,10 +63,12 @@ static void progress_print(const progress *pg, size_t done, size_t total, size_t
         for (int i = 0; i < w; i++)
             bar[i] = i < fill ? '#' : '.';
         bar[w] = '\0';
-        fprintf(stderr, "\r%s [%s] %zu/%zu %5.1f%% %7.1f cases/s ETA %-8s (cached %zu, errors %zu)%s", pg->name, bar,
-                done, total, pct, rate, eta, cached, failed, final ? "\n" : "");
+        fprintf(stderr,
+                "\r%s [%s] %zu/%zu %5.1f%% %7.1f cases/s ETA %-8s (cached %zu, errors %zu)%s",
+                pg->name, bar, done, total, pct, rate, eta, cached, failed, final ? "\n" : "");
     } else {
-        fprintf(stderr, "sweep %s: %zu/%zu cases (%.0f%%), %.1f cases/s, ETA %s, cached %zu, errors %zu\n",
+        fprintf(stderr,
+                "sweep %s: %zu/%zu cases (%.0f%%), %.1f cases/s, ETA %s, cached %zu, errors %zu\n",
                 pg->name, done, total, pct, rate, eta, cached, failed);
     }
     fflush(stderr);
@@ -79,7 +82,8 @@ static void progress_tick(progress *pg, size_t done, size_t total, size_t cached
         return;
     double t = now_s();
     size_t decile = total ? 10 * done / total : 10;
-    if ((pg->tty && t - pg->last > 0.2) || (!pg->tty && (decile > pg->last_decile || t - pg->last > 10.0))) {
+    if ((pg->tty && t - pg->last > 0.2) ||
+        (!pg->tty && (decile > pg->last_decile || t - pg->last > 10.0))) {
         progress_print(pg, done, total, cached, failed, 0);
         pg->last = t;
         pg->last_decile = decile;
@@ -93,9 +97,9 @@ typedef struct work {
     const char *cache_dir;
     const char *assets_dir;
     rc_case_result *res;
-    size_t *todo;       /* case indices of this process */
+    size_t *todo; /* case indices of this process */
     size_t n_todo;
-    rc_be_item *be;     /* break-even searches, pool items 0 .. n_be-1 */
+    rc_be_item *be; /* break-even searches, pool items 0 .. n_be-1 */
     size_t n_be;
     long max_new;
     pthread_mutex_t mu; /* guards what follows */
@@ -168,7 +172,8 @@ static int run_work(work *w, int jobs, int prog)
 
 /* DIR, DIR/cache when used, and no results.csv until the new set is
  * complete (it marks a complete folder, docs/formats.md). */
-static int prepare_dir(const rc_sweep_options *opt, int rank, char *cache_dir, size_t cap, rc_error *err)
+static int prepare_dir(const rc_sweep_options *opt, int rank, char *cache_dir, size_t cap,
+                       rc_error *err)
 {
     const char *dir = opt->out_dir;
     snprintf(cache_dir, cap, "%s/cache", dir);
@@ -203,8 +208,8 @@ static void print_collect(const rc_study *st, const rc_case_result *res)
 }
 
 /* rank 0's files; results.csv last: it marks a complete folder */
-static int write_files(const rc_study *st, const rc_case_result *res, const rc_be_item *be, const char *dir,
-                       rc_error *err)
+static int write_files(const rc_study *st, const rc_case_result *res, const rc_be_item *be,
+                       const char *dir, rc_error *err)
 {
     int rc = RC_OK;
     if (st->n_derived)
@@ -231,8 +236,8 @@ static void free_work(work *w, size_t n_cases)
 
 /* The pool's items: this process's cases and (rank 0) the break-even
  * searches. */
-static int plan_work(const rc_study *st, const char *cache_dir, const char *assets_dir, int rank, int size, work *w,
-                     rc_error *err)
+static int plan_work(const rc_study *st, const char *cache_dir, const char *assets_dir, int rank,
+                     int size, work *w, rc_error *err)
 {
     size_t n = st->n_cases ? st->n_cases : 1;
     size_t *todo = calloc(n, sizeof *todo);
@@ -268,8 +273,8 @@ int rc_sweep_run(const rc_study *st, const rc_sweep_options *opt, rc_error *err)
     int rc = plan_work(st, opt->use_cache ? cache_dir : NULL, opt->assets_dir, rank, size, &w, err);
     int prog = rank == 0 ? opt->progress : -1;
     if (rc == RC_OK && rank == 0 && prog >= 0 && size > 1)
-        fprintf(stderr, "sweep %s: %zu cases over %d MPI ranks x %d threads\n", st->name, st->n_cases, size,
-                opt->jobs);
+        fprintf(stderr, "sweep %s: %zu cases over %d MPI ranks x %d threads\n", st->name,
+                st->n_cases, size, opt->jobs);
     int stopped = rc_sweep_mpi_any(rc != RC_OK || run_work(&w, opt->jobs, prog), size);
     if (rc == RC_OK && !stopped && size > 1)
         rc = rc_sweep_mpi_gather(w.res, st->n_cases, rank, size, err);
@@ -277,9 +282,10 @@ int rc_sweep_run(const rc_study *st, const rc_sweep_options *opt, rc_error *err)
         rc = rc_sweep_nomem(err, "a case's result");
     } else if (rc == RC_OK && stopped) {
         err->code = RC_ERR_RUNTIME;
-        snprintf(err->msg, sizeof err->msg,
-                 "%s: stopped after %ld new cases as asked; the cache keeps them, run again to resume", st->name,
-                 opt->max_new);
+        snprintf(
+            err->msg, sizeof err->msg,
+            "%s: stopped after %ld new cases as asked; the cache keeps them, run again to resume",
+            st->name, opt->max_new);
         rc = RC_ERR_RUNTIME;
     } else if (rc == RC_OK && rank == 0) {
         rc = write_files(st, w.res, st->breakeven.enabled ? w.be : NULL, opt->out_dir, err);

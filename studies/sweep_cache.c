@@ -156,7 +156,8 @@ static int cache_line(char *line, rc_case_result *res, size_t *seen)
     const char *k = line, *v = sp + 1;
     if (strcmp(k, "code") == 0) {
         res->code = atoi(v);
-        if (res->code == RC_OK && !res->vals && !(res->vals = calloc(rc_result_n_columns(), sizeof *res->vals)))
+        if (res->code == RC_OK && !res->vals &&
+            !(res->vals = calloc(rc_result_n_columns(), sizeof *res->vals)))
             return -1;
     } else if (strcmp(k, "error") == 0) {
         free(res->error);
@@ -182,7 +183,8 @@ static int cache_read(const char *file, const char *canon, rc_case_result *res)
         return -1;
     rc_case_result r = {.code = -1};
     char *canon_at = strstr(buf, "\ncanonical\n");
-    int ok = canon_at && strcmp(canon_at + 11, canon) == 0 && strncmp(buf, "rotochute-cache 1\n", 18) == 0;
+    int ok = canon_at && strcmp(canon_at + 11, canon) == 0 &&
+             strncmp(buf, "rotochute-cache 1\n", 18) == 0;
     size_t seen = 0;
     if (ok) {
         *canon_at = '\0';
@@ -257,7 +259,8 @@ static int run_case(const rc_scene *sc, const char *assets_dir, rc_case_result *
     return RC_OK;
 }
 
-int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir, rc_case_result *res)
+int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir,
+                  rc_case_result *res)
 {
     memset(res, 0, sizeof *res);
     if (!cache_dir) /* no canonical text and no hash: they only name the entry */

@@ -18,10 +18,12 @@ int rc_case_result_oom(const rc_case_result *r); /* 1: marked out of memory */
 
 /* "nan", "inf", "-inf" or %.9g (no "-0") */
 void rc_write_num(FILE *f, double v);
-int rc_sweep_write_results(const rc_study *st, const rc_case_result *res, const char *dir, rc_error *err);
-int rc_sweep_write_derived(const rc_study *st, const rc_case_result *res, const char *dir, rc_error *err);
-int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es, const rc_case_result *res,
-                            const char *dir, rc_error *err);
+int rc_sweep_write_results(const rc_study *st, const rc_case_result *res, const char *dir,
+                           rc_error *err);
+int rc_sweep_write_derived(const rc_study *st, const rc_case_result *res, const char *dir,
+                           rc_error *err);
+int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es,
+                            const rc_case_result *res, const char *dir, rc_error *err);
 
 /* One break-even search: the wind (breakeven.wind_key) at which the quantity
  * crosses zero for breakeven.values[v]. */
@@ -29,7 +31,7 @@ typedef struct rc_be_item {
     const rc_study *st;
     const char *cache_dir;
     const char *assets_dir;
-    size_t v;          /* index into breakeven.values */
+    size_t v; /* index into breakeven.values */
     double root, q_at_root;
     int evals, status; /* RC_BE_* */
     int oom;           /* memory ran short: the search is void */
@@ -37,7 +39,8 @@ typedef struct rc_be_item {
 } rc_be_item;
 enum { RC_BE_OK, RC_BE_NO_BRACKET, RC_BE_ERROR, RC_BE_NOT_CONVERGED, RC_BE_BELOW_LOW_END };
 void rc_breakeven_solve(rc_be_item *it);
-int rc_sweep_write_breakeven(const rc_study *st, const rc_be_item *items, const char *dir, rc_error *err);
+int rc_sweep_write_breakeven(const rc_study *st, const rc_be_item *items, const char *dir,
+                             rc_error *err);
 
 /* Reorders the n case indices of todo so that the first case of each
  * vehicle (settle) comes first (sweep_order.c); results do not depend on it. */

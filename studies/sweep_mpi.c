@@ -60,7 +60,8 @@ int rc_sweep_mpi_any(int stopped, int size)
 #ifdef RC_HAVE_MPI
 /* This rank's results packed: per case u64 index, i32 code, f64 vals or u32
  * length + message. NULL when memory is short. */
-static unsigned char *pack(const rc_case_result *res, size_t n_cases, int rank, int size, long long *n)
+static unsigned char *pack(const rc_case_result *res, size_t n_cases, int rank, int size,
+                           long long *n)
 {
     size_t nc = rc_result_n_columns(), cap = 0;
     for (size_t c = (size_t)rank; c < n_cases; c += (size_t)size)
@@ -131,7 +132,8 @@ int rc_sweep_mpi_gather(rc_case_result *res, size_t n_cases, int rank, int size,
         unsigned char *buf = pack(res, n_cases, rank, size, &n);
         MPI_Send(&n, 1, MPI_LONG_LONG, 0, 1, MPI_COMM_WORLD);
         for (long long at = 0; buf && at < n; at += CHUNK)
-            MPI_Send(buf + at, (int)(n - at < CHUNK ? n - at : CHUNK), MPI_BYTE, 0, 2, MPI_COMM_WORLD);
+            MPI_Send(buf + at, (int)(n - at < CHUNK ? n - at : CHUNK), MPI_BYTE, 0, 2,
+                     MPI_COMM_WORLD);
         free(buf);
         return buf ? RC_OK : rc_sweep_nomem(err, "the results to send to rank 0");
     }
@@ -142,8 +144,8 @@ int rc_sweep_mpi_gather(rc_case_result *res, size_t n_cases, int rank, int size,
         MPI_Recv(&n, 1, MPI_LONG_LONG, src, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         unsigned char *buf = n >= 0 ? malloc((size_t)n + 1) : NULL;
         for (long long at = 0; at < n; at += CHUNK)
-            MPI_Recv(buf ? buf + at : scratch, (int)(n - at < CHUNK ? n - at : CHUNK), MPI_BYTE, src, 2,
-                     MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            MPI_Recv(buf ? buf + at : scratch, (int)(n - at < CHUNK ? n - at : CHUNK), MPI_BYTE,
+                     src, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         ok = ok && buf && unpack(buf, buf + n, res) == 0;
         free(buf);
     }

@@ -27,7 +27,8 @@ static int axis_settles(const rc_study *st, size_t a, const char *key0)
     for (size_t b = st->n_axes; b-- > a + 1;)
         stride *= st->axis_len[b];
     rc_error err = {0};
-    rc_scene *sc = rc_study_case_scene(st, stride, &err); /* axis a at its second value, the rest first */
+    rc_scene *sc =
+        rc_study_case_scene(st, stride, &err); /* axis a at its second value, the rest first */
     char *key = sc ? rc_settle_key(sc) : NULL;
     int differs = !key || strcmp(key, key0) != 0;
     free(key);

@@ -66,7 +66,8 @@ static int close_part(rc_out *out, rc_error *err)
     return RC_OK;
 }
 
-int rc_sweep_write_results(const rc_study *st, const rc_case_result *res, const char *dir, rc_error *err)
+int rc_sweep_write_results(const rc_study *st, const rc_case_result *res, const char *dir,
+                           rc_error *err)
 {
     rc_out *of;
     FILE *f = open_part(dir, "results.csv", &of, err);
@@ -127,7 +128,8 @@ static int per_axis(const rc_study *st, const rc_derived_spec *d, size_t a)
     return 0;
 }
 
-static void derived_groups(const rc_study *st, const rc_derived_spec *d, size_t *group, size_t *first)
+static void derived_groups(const rc_study *st, const rc_derived_spec *d, size_t *group,
+                           size_t *first)
 {
     size_t n_groups = 1;
     for (size_t a = 0; a < st->n_axes; a++)
@@ -147,8 +149,8 @@ static void derived_groups(const rc_study *st, const rc_derived_spec *d, size_t 
 }
 
 /* The rows of one derived optimum; tmp holds 5 arrays of n_cases. */
-static void write_derived_one(FILE *f, const rc_study *st, const rc_derived_spec *d, const rc_case_result *res,
-                              size_t *tmp)
+static void write_derived_one(FILE *f, const rc_study *st, const rc_derived_spec *d,
+                              const rc_case_result *res, size_t *tmp)
 {
     size_t n = st->n_cases, *best = tmp, *nok = tmp + n, *ncase = tmp + 2 * n, *group = tmp + 3 * n;
     size_t qi = rc_result_column_index(d->quantity);
@@ -164,7 +166,8 @@ static void write_derived_one(FILE *f, const rc_study *st, const rc_derived_spec
             continue;
         nok[g]++;
         double v = res[c].vals[qi];
-        if (best[g] == NO_INDEX || (d->maximise ? v > res[best[g]].vals[qi] : v < res[best[g]].vals[qi]))
+        if (best[g] == NO_INDEX ||
+            (d->maximise ? v > res[best[g]].vals[qi] : v < res[best[g]].vals[qi]))
             best[g] = c;
     }
     for (size_t g = 0; g < n; g++) {
@@ -174,7 +177,8 @@ static void write_derived_one(FILE *f, const rc_study *st, const rc_derived_spec
         size_t len = 0;
         for (size_t j = 0; j < d->n_per; j++)
             len += (size_t)snprintf(per + len, len < sizeof per ? sizeof per - len : 0, "%s%s=%s",
-                                    j ? ";" : "", st->keys[d->per[j]], rc_study_value(st, g, d->per[j]));
+                                    j ? ";" : "", st->keys[d->per[j]],
+                                    rc_study_value(st, g, d->per[j]));
         rc_csv_write_field(f, d->name);
         fputc(',', f);
         rc_csv_write_field(f, per);
@@ -192,7 +196,8 @@ static void write_derived_one(FILE *f, const rc_study *st, const rc_derived_spec
     }
 }
 
-int rc_sweep_write_derived(const rc_study *st, const rc_case_result *res, const char *dir, rc_error *err)
+int rc_sweep_write_derived(const rc_study *st, const rc_case_result *res, const char *dir,
+                           rc_error *err)
 {
     size_t *tmp = calloc(5 * (st->n_cases ? st->n_cases : 1), sizeof *tmp);
     if (!tmp)
@@ -210,12 +215,13 @@ int rc_sweep_write_derived(const rc_study *st, const rc_case_result *res, const 
     return close_part(of, err);
 }
 
-int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es, const rc_case_result *res,
-                          const char *dir, rc_error *err)
+int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es,
+                            const rc_case_result *res, const char *dir, rc_error *err)
 {
     char file[300];
     snprintf(file, sizeof file, "%s.csv", es->name);
-    double *xs = calloc(st->n_cases ? st->n_cases : 1, sizeof *xs), *ys = calloc(st->n_cases ? st->n_cases : 1, sizeof *ys);
+    double *xs = calloc(st->n_cases ? st->n_cases : 1, sizeof *xs),
+           *ys = calloc(st->n_cases ? st->n_cases : 1, sizeof *ys);
     rc_out *of;
     FILE *f = xs && ys ? open_part(dir, file, &of, err) : NULL;
     if (!f) {
@@ -228,7 +234,8 @@ int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es, const
     for (char *c = col; *c; c++)
         if (*c == '.')
             *c = '_';
-    fprintf(f, "%s,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,angle_deg,residual_m\n", col);
+    fprintf(f, "%s,n_points,center_x_m,center_y_m,semi_major_m,semi_minor_m,angle_deg,residual_m\n",
+            col);
     size_t xi = rc_result_column_index(es->x), yi = rc_result_column_index(es->y);
     for (size_t v = 0; v < st->axis_len[ax]; v++) {
         size_t n = 0;
@@ -244,7 +251,8 @@ int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es, const
         rc_fit_ellipse(xs, ys, n, &e);
         rc_csv_write_field(f, st->values[k][v]);
         fprintf(f, ",%zu", n);
-        double out[6] = {e.center_x, e.center_y, e.semi_major, e.semi_minor, e.angle_deg, e.residual};
+        double out[6] = {e.center_x,   e.center_y,  e.semi_major,
+                         e.semi_minor, e.angle_deg, e.residual};
         for (int i = 0; i < 6; i++) {
             fputc(',', f);
             rc_write_num(f, out[i]);
@@ -255,16 +263,18 @@ int rc_sweep_write_ellipses(const rc_study *st, const rc_ellipse_spec *es, const
     return close_part(of, err);
 }
 
-
-int rc_sweep_write_breakeven(const rc_study *st, const rc_be_item *items, const char *dir, rc_error *err)
+int rc_sweep_write_breakeven(const rc_study *st, const rc_be_item *items, const char *dir,
+                             rc_error *err)
 {
-    static const char *const status[] = {"ok", "no_bracket", "error", "not_converged", "below_low_end"};
+    static const char *const status[] = {"ok", "no_bracket", "error", "not_converged",
+                                         "below_low_end"};
     const rc_breakeven_spec *b = &st->breakeven;
     rc_out *of;
     FILE *f = open_part(dir, "breakeven.csv", &of, err);
     if (!f)
         return RC_ERR_RUNTIME;
-    fprintf(f, "%s,%s,%s_at_root,evaluations,status,error\n", b->column, b->wind_column, b->quantity);
+    fprintf(f, "%s,%s,%s_at_root,evaluations,status,error\n", b->column, b->wind_column,
+            b->quantity);
     for (size_t i = 0; i < b->n_values; i++) {
         const rc_be_item *it = &items[i];
         rc_csv_write_field(f, b->values[i]);

@@ -29,7 +29,8 @@ extern char **environ;
 static int split(char *s, char **w)
 {
     int n = 0;
-    for (char *save = NULL, *tok = strtok_r(s, " \t", &save); tok && n < MAX_WORDS - 1; tok = strtok_r(NULL, " \t", &save))
+    for (char *save = NULL, *tok = strtok_r(s, " \t", &save); tok && n < MAX_WORDS - 1;
+         tok = strtok_r(NULL, " \t", &save))
         w[n++] = tok;
     w[n] = NULL;
     return n;

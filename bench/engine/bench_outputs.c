@@ -87,15 +87,16 @@ static void commit_floor(const char *out, const char *const files[3])
     char path[1100], copy[1200], e2[1300];
     char *data[3];
     size_t n[3];
-    printf("%-18s %9s %9s %9s %9s   (write + fsync + rename + folder fsync, 5 runs)\n", "commit floor",
-           "median_ms", "min_ms", "max_ms", "bytes");
+    printf("%-18s %9s %9s %9s %9s   (write + fsync + rename + folder fsync, 5 runs)\n",
+           "commit floor", "median_ms", "min_ms", "max_ms", "bytes");
     int ok = 1;
     for (int i = 0; i < 3; i++) {
         snprintf(path, sizeof path, "%s/%s", out, files[i]);
         data[i] = slurp(path, &n[i]);
         snprintf(copy, sizeof copy, "%s/floor.%s", out, files[i]);
         double tw[5];
-        int fok = data[i] && rc_out_write_file(copy, data[i], n[i], 0, e2, sizeof e2) == 0; /* the old copy */
+        int fok = data[i] &&
+                  rc_out_write_file(copy, data[i], n[i], 0, e2, sizeof e2) == 0; /* the old copy */
         for (int r = 0; fok && r < 5; r++) {
             double t0 = bench_now();
             fok = rc_out_write_file(copy, data[i], n[i], 0, e2, sizeof e2) == 0;
@@ -103,7 +104,8 @@ static void commit_floor(const char *out, const char *const files[3])
         }
         if (fok) {
             double med = bench_median(tw, 5);
-            printf("%-18s %9.2f %9.2f %9.2f %9zu\n", files[i], med * 1e3, tw[0] * 1e3, tw[4] * 1e3, n[i]);
+            printf("%-18s %9.2f %9.2f %9.2f %9zu\n", files[i], med * 1e3, tw[0] * 1e3, tw[4] * 1e3,
+                   n[i]);
         }
         ok &= fok;
     }
@@ -112,7 +114,8 @@ static void commit_floor(const char *out, const char *const files[3])
         ok = (ts[r] = commit_set_once(out, files, data, n)) >= 0;
     if (ok) {
         double med = bench_median(ts, 5);
-        printf("%-18s %9.2f %9.2f %9.2f   (the three as one set: 3 file syncs sharing commits, 2 folder syncs)\n",
+        printf("%-18s %9.2f %9.2f %9.2f   (the three as one set: 3 file syncs sharing commits, 2 "
+               "folder syncs)\n",
                "as a set", med * 1e3, ts[0] * 1e3, ts[4] * 1e3);
     }
     for (int i = 0; i < 3; i++) {
@@ -148,14 +151,15 @@ int main(int argc, char **argv)
     static const char *names[NCFG] = {"simulation only", "summary.json", "+ history.csv",
                                       "+ snapshots.rcs", "all three"};
     const int hist[NCFG] = {0, 0, 1, 0, 1}, snap[NCFG] = {0, 0, 0, 1, 1};
-    double *t = malloc((size_t)runs * NCFG * sizeof *t), *cpu = malloc((size_t)runs * NCFG * sizeof *cpu);
+    double *t = malloc((size_t)runs * NCFG * sizeof *t),
+           *cpu = malloc((size_t)runs * NCFG * sizeof *cpu);
     if (!t || !cpu)
         return 1;
     rc_summary sum;
     for (int r = -1; r < runs; r++) /* one warm-up round */
         for (int c = 0; c < NCFG; c++) {
-            rc_run_options opt = {.out_dir = c ? out : NULL, .write_history = hist[c],
-                                  .write_snapshots = snap[c]};
+            rc_run_options opt = {
+                .out_dir = c ? out : NULL, .write_history = hist[c], .write_snapshots = snap[c]};
             double t0 = bench_now(), c0 = thread_cpu();
             if (rc_run(s, &opt, &sum, &err)) {
                 fprintf(stderr, "bench_outputs: %s\n", err.msg);

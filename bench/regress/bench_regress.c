@@ -107,10 +107,11 @@ int main(int argc, char **argv)
         clo = fmin(clo, c[i]);
         chi = fmax(chi, c[i]);
     }
-    printf("1280x720 comparison (%ld differing, %ld anti-aliased pixels, SSIM %.4f): median %.2f ms "
-           "wall (%.2f-%.2f), %.2f ms CPU (%.2f-%.2f) over %d runs\n",
-           r.n_diff, r.n_aa, r.ssim, 1e3 * bench_median(t, cmp_runs), 1e3 * lo, 1e3 * hi,
-           1e3 * bench_median(c, cmp_runs), 1e3 * clo, 1e3 * chi, cmp_runs);
+    printf(
+        "1280x720 comparison (%ld differing, %ld anti-aliased pixels, SSIM %.4f): median %.2f ms "
+        "wall (%.2f-%.2f), %.2f ms CPU (%.2f-%.2f) over %d runs\n",
+        r.n_diff, r.n_aa, r.ssim, 1e3 * bench_median(t, cmp_runs), 1e3 * lo, 1e3 * hi,
+        1e3 * bench_median(c, cmp_runs), 1e3 * clo, 1e3 * chi, cmp_runs);
     /* the same without the difference picture (only failing images need it) */
     for (int i = 0; i < cmp_runs; i++) {
         double c0 = cpu_now(), t0 = bench_now();

@@ -141,8 +141,8 @@ int main(int argc, char **argv)
         return 2;
     }
     int W = 1280, H = 720;
-    if (argc > 2 && (sscanf(argv[2], "%dx%d", &W, &H) != 2 || W < 16 || H < 16 || W > 1920 ||
-                     H > 1080)) {
+    if (argc > 2 &&
+        (sscanf(argv[2], "%dx%d", &W, &H) != 2 || W < 16 || H < 16 || W > 1920 || H > 1080)) {
         fprintf(stderr, "bench_aa: bad size '%s' (16x16 .. 1920x1080)\n", argv[2]);
         return 2;
     }
@@ -161,8 +161,9 @@ int main(int argc, char **argv)
         return 1;
     const char *cams[3] = {"follow", "side", "contact"};
     const char *modes[3] = {"msaa", "fxaa", "none"};
-    printf("| camera | AA | SSIM (mean of %d frames) | pixels beyond YIQ 0.1 |\n|---|---|---|---|\n",
-           nt);
+    printf(
+        "| camera | AA | SSIM (mean of %d frames) | pixels beyond YIQ 0.1 |\n|---|---|---|---|\n",
+        nt);
     double tot_s[3] = {0}, tot_y[3] = {0};
     for (int c = 0; c < 3; c++) {
         char d[5][64];

@@ -28,7 +28,10 @@ static void put(uint8_t *img, int w, int h, int x, int y, int r, int g, int b)
     p[2] = (uint8_t)r;
 }
 
-static uint8_t u8(double v) { return (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : v + 0.5); }
+static uint8_t u8(double v)
+{
+    return (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : v + 0.5);
+}
 
 /* An aliased w x h BGRA frame, as an unfiltered render looks. */
 static void synth(uint8_t *img, int w, int h)
@@ -88,8 +91,8 @@ static void synth(uint8_t *img, int w, int h)
                 double a = (double)(s >> 8 & 1023) / 1024 * 6.2831853, len = 4 + (s >> 20 & 7);
                 double x0 = cx + (double)(s >> 4 & 7), y0 = cy + (double)(s >> 12 & 7);
                 for (int t = 0; t <= 2 * (int)len; t++)
-                    put(img, w, h, (int)(x0 + 0.5 * t * cos(a)), (int)(y0 + 0.5 * t * sin(a)),
-                        240, 240, 220);
+                    put(img, w, h, (int)(x0 + 0.5 * t * cos(a)), (int)(y0 + 0.5 * t * sin(a)), 240,
+                        240, 220);
             }
 }
 

@@ -131,11 +131,12 @@ int main(int argc, char **argv)
     rc_render_opts_init(&d);
     d.workers = workers;
     printf("bench_render: %s; %dx%d, shadows %d, AA %s, HUD, follow camera, %d render workers; "
-           "%d frames x %d runs, time %s\n", given ? given : "synthetic hop with 3 obstacles", W, H, shadow,
-           aa, rc_render_workers(&d), last_frames, runs, time_auto ? "auto" : "constant");
+           "%d frames x %d runs, time %s\n",
+           given ? given : "synthetic hop with 3 obstacles", W, H, shadow, aa,
+           rc_render_workers(&d), last_frames, runs, time_auto ? "auto" : "constant");
     printf("render only:     %.1f fps (median)\n", bench_median(fr, runs));
-    printf("render + encode: %.1f fps (median; x264 %s crf %d, %d thread)\n", bench_median(fe, runs),
-           preset ? preset : d.preset, d.crf, d.threads);
+    printf("render + encode: %.1f fps (median; x264 %s crf %d, %d thread)\n",
+           bench_median(fe, runs), preset ? preset : d.preset, d.crf, d.threads);
     printf("CPU time per frame (all threads): render %.1f ms, render + encode %.1f ms\n",
            bench_median(cr, runs), bench_median(ce, runs));
     printf("peak RSS:        %.1f MB\n", (double)ru.ru_maxrss / 1024.0);

@@ -107,7 +107,8 @@ int main(int argc, char **argv)
     stat(out2, &st2);
     double fig_wall = tf[runs / 2], fig_cpu = cf[runs / 2];
     printf("report without key frames (the figures matplotlib also draws): median %.3f s wall, "
-           "%.3f s CPU; PDF %.1f kB\n", fig_wall, fig_cpu, (double)st2.st_size / 1024.0);
+           "%.3f s CPU; PDF %.1f kB\n",
+           fig_wall, fig_cpu, (double)st2.st_size / 1024.0);
     free(tf);
     free(cf);
     double *t = calloc((size_t)runs, sizeof *t), *cpu = calloc((size_t)runs, sizeof *cpu);
@@ -116,7 +117,8 @@ int main(int argc, char **argv)
     struct stat st;
     stat(out, &st);
     double med = t[runs / 2];
-    printf("report (cairo, from cache): median %.3f s over %d runs (min %.3f, max %.3f); PDF %.1f kB\n",
+    printf("report (cairo, from cache): median %.3f s over %d runs (min %.3f, max %.3f); PDF %.1f "
+           "kB\n",
            med, runs, t[0], t[runs - 1], (double)st.st_size / 1024.0);
     double cpu_med = cpu[runs / 2];
     printf("report CPU time (this process): median %.3f s\n", cpu_med);
@@ -143,7 +145,8 @@ int main(int argc, char **argv)
     struct rusage ru;
     getrusage(RUSAGE_CHILDREN, &ru);
     double mcpu = ((double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
-                   (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec) / 3.0;
+                   (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec) /
+                  3.0;
     snprintf(cmd, sizeof cmd, "%s/bench_mpl.pdf", work);
     stat(cmd, &st);
     printf("matplotlib (same figures, same CSVs): median %.3f s over 3 runs; PDF %.1f kB\n", m[1],
@@ -159,7 +162,8 @@ int main(int argc, char **argv)
     while (fp && fgets(line, sizeof line, fp))
         if (sscanf(line, "mpl_draw_s %lf", &draw) == 1)
             printf("matplotlib drawing alone (after its imports, last run): %.3f s; ratio to the "
-                   "figures-only report %.1fx\n", draw, draw / fig_wall);
+                   "figures-only report %.1fx\n",
+                   draw, draw / fig_wall);
     if (fp)
         fclose(fp);
     return 0;

@@ -103,8 +103,8 @@ static void bench(const char *path, int jobs)
     memcpy(after + nb, order, nc * sizeof *order);
     memset(free_at, 0, sizeof free_at);
     double aft = replay(t, after, nc + nb, jobs, free_at);
-    printf("%-20s %6zu %4zu %9.3f %9.3f %7.3f %9.3f %7.3f\n", rc_study_name(st), nc, nb, total, before,
-           total / before, aft, total / aft);
+    printf("%-20s %6zu %4zu %9.3f %9.3f %7.3f %9.3f %7.3f\n", rc_study_name(st), nc, nb, total,
+           before, total / before, aft, total / aft);
     free(t), free(order), free(natural), free(after);
     rc_study_free(st);
 }
@@ -118,8 +118,8 @@ int main(int argc, char **argv)
     int jobs = atoi(argv[1]);
     if (jobs < 1 || jobs > 256)
         return 2;
-    printf("%-20s %6s %4s %9s %9s %7s %9s %7s   (CPU s; replayed on %d workers)\n", "study", "cases", "srch",
-           "cpu_s", "before_s", "speedup", "after_s", "speedup", jobs);
+    printf("%-20s %6s %4s %9s %9s %7s %9s %7s   (CPU s; replayed on %d workers)\n", "study",
+           "cases", "srch", "cpu_s", "before_s", "speedup", "after_s", "speedup", jobs);
     for (int i = 2; i < argc; i++)
         bench(argv[i], jobs);
     return 0;

@@ -16,7 +16,8 @@
 static void quoted_fields(void **state)
 {
     (void)state;
-    const char *text = "\xEF\xBB\xBF" "case,status,error,x\r\n"
+    const char *text = "\xEF\xBB\xBF"
+                       "case,status,error,x\r\n"
                        "0,ok,,1.5\r\n"
                        "1,error,\"diverged, at t=\"\"3\"\"\nsecond line\",2\r\n"
                        "\n"
@@ -63,13 +64,16 @@ static void malformed(void **state)
     (void)state;
     expect_error("", 0, RC_CSV_BAD, "bad.csv: empty file; expected a header line");
     expect_error("\n\r\n", 0, RC_CSV_BAD, "bad.csv: empty file");
-    expect_error("a,b\n1,2\n3\n", 0, RC_CSV_BAD, "bad.csv:3: expected 2 fields as in the header, found 1");
+    expect_error("a,b\n1,2\n3\n", 0, RC_CSV_BAD,
+                 "bad.csv:3: expected 2 fields as in the header, found 1");
     expect_error("a,b\n1,\"2\n", 0, RC_CSV_BAD, "bad.csv:2: unterminated quoted field");
     expect_error("a,b\n1,2\"x\n", 0, RC_CSV_BAD, "bad.csv:2: stray quote");
-    expect_error("a,b\n\"1\"x,2\n", 0, RC_CSV_BAD, "bad.csv:2: unexpected character 'x' after a closing quote");
+    expect_error("a,b\n\"1\"x,2\n", 0, RC_CSV_BAD,
+                 "bad.csv:2: unexpected character 'x' after a closing quote");
     expect_error("a,,b\n", 0, RC_CSV_BAD, "bad.csv:1: column 2 has an empty name");
     /* without RC_CSV_COMMENTS a '#' line is a row like any other */
-    expect_error("a,b\n# note\n", 0, RC_CSV_BAD, "bad.csv:2: expected 2 fields as in the header, found 1");
+    expect_error("a,b\n# note\n", 0, RC_CSV_BAD,
+                 "bad.csv:2: expected 2 fields as in the header, found 1");
 }
 
 static void comments_and_header_line(void **state)
@@ -78,7 +82,8 @@ static void comments_and_header_line(void **state)
     const char *text = "# made by a tool\n#, with a comma\nsl_m,bl_m\n1,2\n# inside\n3,4\n";
     rc_csv t;
     char e[256];
-    assert_int_equal(rc_csv_parse(&t, text, strlen(text), "c.csv", RC_CSV_COMMENTS, e, sizeof e), 0);
+    assert_int_equal(rc_csv_parse(&t, text, strlen(text), "c.csv", RC_CSV_COMMENTS, e, sizeof e),
+                     0);
     assert_int_equal(t.header_line, 3);
     assert_int_equal(t.nrows, 2);
     assert_int_equal(t.line[0], 4);

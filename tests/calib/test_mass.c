@@ -53,8 +53,8 @@ static void engine(void **st)
     for (int i = 0; i < 2; i++) {
         char yaml[2048];
         snprintf(yaml, sizeof yaml,
-                 "name: compose\ninclude: %s/scenes/params/fitted.yaml\nvehicle:\n  %s", RC_SOURCE_DIR,
-                 cfg[i]);
+                 "name: compose\ninclude: %s/scenes/params/fitted.yaml\nvehicle:\n  %s",
+                 RC_SOURCE_DIR, cfg[i]);
         rc_error err = {0};
         rc_scene *s = rc_scene_load_string(yaml, "compose", &err);
         if (!s)
@@ -65,8 +65,8 @@ static void engine(void **st)
         assert_int_equal(rc_model_setup(m, &s->p, NULL, &err), 0);
         rc_mass ms;
         rc_mass_compose(m, s->p.im_mass_g * 1e-3, s->p.im_offset_cm * 0.01, 0, 0, &ms);
-        double o[7] = {ms.m * 1e3,       ms.cg_F[0] * 100,  ms.cg_F[2] * 100, ms.I[0] * 1e7,
-                       ms.I[4] * 1e7,    ms.I[8] * 1e7,     ms.I[2] * 1e7};
+        double o[7] = {ms.m * 1e3,    ms.cg_F[0] * 100, ms.cg_F[2] * 100, ms.I[0] * 1e7,
+                       ms.I[4] * 1e7, ms.I[8] * 1e7,    ms.I[2] * 1e7};
         check7(o, &rc_calib_table2[i], "engine");
         free(m);
         rc_scene_free(s);

@@ -24,7 +24,8 @@ static void hops_windows(void **st)
     rc_trace_pt pt[29];
     for (int k = 0; k < 29; k++) {
         double t = 0.25 * k;
-        pt[k] = (rc_trace_pt){t, t, 10 - (t - 1.5) * (t - 1.5), (t < 1.5 || (t > 4 && t < 5.5)) ? -1 : 1, 0, 1, 0};
+        pt[k] = (rc_trace_pt){
+            t, t, 10 - (t - 1.5) * (t - 1.5), (t < 1.5 || (t > 4 && t < 5.5)) ? -1 : 1, 0, 1, 0};
     }
     tr.pt = pt;
     tr.n = tr.cap = 29;
@@ -84,8 +85,8 @@ static void trace_is_history(void **st)
     char e[1024];
     if (rc_csv_load(&h, path, 0, e, sizeof e))
         fail_msg("%s", e);
-    static const char *names[7] = {"t_s", "u_mps", "theta_deg", "vz_mps", "rotor_speed_rpm",
-                                   "ground_effect", "powered"};
+    static const char *names[7] = {
+        "t_s", "u_mps", "theta_deg", "vz_mps", "rotor_speed_rpm", "ground_effect", "powered"};
     int col[7];
     for (int j = 0; j < 7; j++) {
         col[j] = rc_csv_col(&h, names[j]);
@@ -96,7 +97,7 @@ static void trace_is_history(void **st)
     for (; row < h.nrows; row++) {
         assert_true(row < c.tr.n);
         const rc_trace_pt *p = &c.tr.pt[row];
-        double v[7] = {p->t_s, p->u_mps, p->theta_deg, p->vz_mps, p->rotor_speed_rpm,
+        double v[7] = {p->t_s,           p->u_mps,  p->theta_deg, p->vz_mps, p->rotor_speed_rpm,
                        p->ground_effect, p->powered};
         powered += p->powered;
         for (int j = 0; j < 7; j++) {

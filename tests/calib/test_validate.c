@@ -34,24 +34,36 @@ static void validate(void **st)
     rc_calib_table_print(&t, stderr);
     /* the must-pass quantities (issue 3 tolerances) */
     static const char *must[][2] = {
-        {"system1", "launch pitch"},      {"system1", "max altitude"},
-        {"system1", "range"},             {"system1", "peak thrust"},
-        {"system1", "hops per battery"},  {"system1", "total range"},
-        {"system2", "launch pitch"},      {"system2", "max altitude"},
-        {"system2", "range"},             {"system2", "peak thrust"},
-        {"system2", "hops per battery"},  {"system2", "total range"},
-        {"jgcd2009", "max altitude (measured)"}, {"jgcd2009", "peak thrust"},
+        {"system1", "launch pitch"},
+        {"system1", "max altitude"},
+        {"system1", "range"},
+        {"system1", "peak thrust"},
+        {"system1", "hops per battery"},
+        {"system1", "total range"},
+        {"system2", "launch pitch"},
+        {"system2", "max altitude"},
+        {"system2", "range"},
+        {"system2", "peak thrust"},
+        {"system2", "hops per battery"},
+        {"system2", "total range"},
+        {"jgcd2009", "max altitude (measured)"},
+        {"jgcd2009", "peak thrust"},
         {"jgcd2009", "climb-rate plateau while powered"},
-        {"jgcd2009", "distance (paper's sim)"}, {"jgcd2009", "distance (measured)"},
+        {"jgcd2009", "distance (paper's sim)"},
+        {"jgcd2009", "distance (measured)"},
         /* B3's body u is its value while powered (down to power-off), not the
          * flight's minimum at the unpowered touchdown */
         {"jgcd2009", "min body u while powered (sim)"},
         {"jgcd2009", "time of max altitude after power-on (measured)"},
-        {"system1", "max climb rate while powered"}, {"system2", "max climb rate while powered"},
+        {"system1", "max climb rate while powered"},
+        {"system2", "max climb rate while powered"},
         /* B4's hop counts are the current law's data (B3's 289 hops are hop 1's) */
-        {"hop_sequence", "hop 1 hops per battery"}, {"hop_sequence", "hop 2 hops per battery"},
-        {"hop_sequence", "hop 3 hops per battery"}, {"hop_sequence", "hop 4 hops per battery"},
-        {"hop_sequence", "hop 1 max altitude"}, {"hop_sequence", "hop 4 max altitude"},
+        {"hop_sequence", "hop 1 hops per battery"},
+        {"hop_sequence", "hop 2 hops per battery"},
+        {"hop_sequence", "hop 3 hops per battery"},
+        {"hop_sequence", "hop 4 hops per battery"},
+        {"hop_sequence", "hop 1 max altitude"},
+        {"hop_sequence", "hop 4 max altitude"},
         {"hop_sequence", "altitude rises hop to hop"},
     };
     for (size_t i = 0; i < sizeof must / sizeof must[0]; i++) {

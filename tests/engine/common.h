@@ -16,12 +16,12 @@
 #include "model.h"
 #include "rotochute.h"
 
-#define assert_near(a, b, tol)                                                                 \
-    do {                                                                                       \
-        double a_ = (a), b_ = (b), t_ = (tol);                                                 \
-        if (!(fabs(a_ - b_) <= t_))                                                            \
-            fail_msg("%s = %.10g, expected %s = %.10g within %.3g (off by %.3g)", #a, a_, #b,   \
-                     b_, t_, fabs(a_ - b_));                                                   \
+#define assert_near(a, b, tol)                                                                    \
+    do {                                                                                          \
+        double a_ = (a), b_ = (b), t_ = (tol);                                                    \
+        if (!(fabs(a_ - b_) <= t_))                                                               \
+            fail_msg("%s = %.10g, expected %s = %.10g within %.3g (off by %.3g)", #a, a_, #b, b_, \
+                     t_, fabs(a_ - b_));                                                          \
     } while (0)
 
 /* This test program's own temporary folder, made once under the build tree

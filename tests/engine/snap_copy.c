@@ -31,7 +31,8 @@ int main(int argc, char **argv)
     int bad = 0;
     for (uint64_t i = 0; i < rc_snap_reader_count(r) && !bad; i++) {
         rc_snap_frame f;
-        bad = rc_snap_reader_frame(r, i, &f, err, sizeof err) != 0 || rc_snap_writer_frame(w, &f) != 0;
+        bad = rc_snap_reader_frame(r, i, &f, err, sizeof err) != 0 ||
+              rc_snap_writer_frame(w, &f) != 0;
     }
     if (rc_snap_writer_close(w, !bad, err, sizeof err) != 0 || bad) {
         fprintf(stderr, "snap_copy: %s\n", err);

@@ -32,8 +32,8 @@ static void row(rc_sb *b, const char *type, int count, const char *name, const c
         snprintf(t, sizeof t, "%s x %d", !strcmp(type, "U32") ? "u32" : "f64", count);
     else
         snprintf(t, sizeof t, "%s", !strcmp(type, "U32") ? "u32" : "f64");
-    rc_sb_printf(b, "| %s | %s%s%s | %s |\n", t, name[0] == '(' ? "" : "`", name, name[0] == '(' ? "" : "`",
-        doc);
+    rc_sb_printf(b, "| %s | %s%s%s | %s |\n", t, name[0] == '(' ? "" : "`", name,
+                 name[0] == '(' ? "" : "`", doc);
 }
 
 #define ROW(T, m, n, doc) row(b, #T, n, #m, doc);
@@ -43,18 +43,24 @@ static void row(rc_sb *b, const char *type, int count, const char *name, const c
 static void generate(rc_sb *b)
 {
     rc_sb_printf(b, "%s\n", BEGIN_MARK);
-    rc_sb_printf(b, "Header (%zu + %zu x n_obstacles bytes, magic included, then its CRC):\n\n" TABLE_HEAD,
+    rc_sb_printf(
+        b, "Header (%zu + %zu x n_obstacles bytes, magic included, then its CRC):\n\n" TABLE_HEAD,
         RC_SNAP_HEADER_FIXED_BYTES, RC_SNAP_OBSTACLE_BYTES);
     RC_SNAP_PREAMBLE_FIELDS(ROW, PAD_ROW)
     RC_SNAP_HEADER_FIELDS(ROW, PAD_ROW)
-    rc_sb_printf(b, "| %zu x n | (obstacles) | n_obstacles obstacle records (below) |\n", RC_SNAP_OBSTACLE_BYTES);
-    rc_sb_printf(b, "| u32 | (CRC) | CRC32 (zlib's, ISO-HDLC) of every header byte above, magic included |\n");
+    rc_sb_printf(b, "| %zu x n | (obstacles) | n_obstacles obstacle records (below) |\n",
+                 RC_SNAP_OBSTACLE_BYTES);
+    rc_sb_printf(
+        b,
+        "| u32 | (CRC) | CRC32 (zlib's, ISO-HDLC) of every header byte above, magic included |\n");
     rc_sb_printf(b, "\nObstacle (%zu bytes):\n\n" TABLE_HEAD, RC_SNAP_OBSTACLE_BYTES);
     RC_SNAP_OBSTACLE_FIELDS(ROW, PAD_ROW)
-    rc_sb_printf(b, "\nFrame (%zu bytes, then its contacts; frame i at `t0 + i / rate_hz`):\n\n" TABLE_HEAD,
+    rc_sb_printf(
+        b, "\nFrame (%zu bytes, then its contacts; frame i at `t0 + i / rate_hz`):\n\n" TABLE_HEAD,
         RC_SNAP_FRAME_BYTES);
     RC_SNAP_FRAME_FIELDS(ROW, PAD_ROW)
-    rc_sb_printf(b, "| %zu x n | (contacts) | n_contacts contact records (below) |\n", RC_SNAP_CONTACT_BYTES);
+    rc_sb_printf(b, "| %zu x n | (contacts) | n_contacts contact records (below) |\n",
+                 RC_SNAP_CONTACT_BYTES);
     rc_sb_printf(b, "\nContact (%zu bytes):\n\n" TABLE_HEAD, RC_SNAP_CONTACT_BYTES);
     RC_SNAP_CONTACT_FIELDS(ROW, PAD_ROW)
     rc_sb_printf(b, "%s\n", END_MARK);

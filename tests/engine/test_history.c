@@ -62,16 +62,24 @@ static void test_g9_boundaries(void **state)
     (void)state;
     for (int e = -40; e <= 30; e++) {
         double p = pow(10, e);
-        double vs[] = {p, nextafter(p, 0), nextafter(p, INFINITY), p * 0.999999999,
-                       p * 0.9999999995, p * 0.99999999949, p * 0.99999999951,
-                       p * 1.000000005, p * 9.999999995, p * 1.5, p * 0.00001};
+        double vs[] = {p,
+                       nextafter(p, 0),
+                       nextafter(p, INFINITY),
+                       p * 0.999999999,
+                       p * 0.9999999995,
+                       p * 0.99999999949,
+                       p * 0.99999999951,
+                       p * 1.000000005,
+                       p * 9.999999995,
+                       p * 1.5,
+                       p * 0.00001};
         for (size_t i = 0; i < sizeof vs / sizeof vs[0]; i++) {
             same_as_printf(vs[i]);
             same_as_printf(-vs[i]);
         }
     }
     /* ties of the tenth digit, exact in binary, and their neighbours */
-    double ties[] = {123456789.5, 123456788.5, 1234567895.0, 1234567885.0, 0.5, 2.5, 1e8 + 0.5,
+    double ties[] = {123456789.5, 123456788.5, 1234567895.0, 1234567885.0,   0.5, 2.5, 1e8 + 0.5,
                      999999999.5, 99999999.95, 0.1234567895, 0.0001234567895};
     for (size_t i = 0; i < sizeof ties / sizeof ties[0]; i++) {
         double t = ties[i];
@@ -79,9 +87,28 @@ static void test_g9_boundaries(void **state)
         same_as_printf(nextafter(t, 0));
         same_as_printf(nextafter(t, INFINITY));
     }
-    double special[] = {0.0, -0.0, INFINITY, -INFINITY, NAN, -NAN, DBL_MAX, -DBL_MAX, DBL_MIN,
-                        DBL_TRUE_MIN, 1e-30, 1e22, nextafter(1e22, 0), nextafter(1e-30, 0),
-                        1e-5, 1e-4, 9.99999999e-5, 999999999.0, 1e9, 123456789.0, 1.0, -1.0};
+    double special[] = {0.0,
+                        -0.0,
+                        INFINITY,
+                        -INFINITY,
+                        NAN,
+                        -NAN,
+                        DBL_MAX,
+                        -DBL_MAX,
+                        DBL_MIN,
+                        DBL_TRUE_MIN,
+                        1e-30,
+                        1e22,
+                        nextafter(1e22, 0),
+                        nextafter(1e-30, 0),
+                        1e-5,
+                        1e-4,
+                        9.99999999e-5,
+                        999999999.0,
+                        1e9,
+                        123456789.0,
+                        1.0,
+                        -1.0};
     for (size_t i = 0; i < sizeof special / sizeof special[0]; i++)
         same_as_printf(special[i]);
     assert_true(checked > 0);

@@ -78,8 +78,9 @@ static int airborne_intervals(const char *dir, double t_on, interval *iv, int ma
 static void test_weak_hop_measured(void **state)
 {
     (void)state;
-    const char *sets[] = {"rotor.speed_rpm=2200", "rotor.pulse_s=1", "vehicle.im_mass_g=10",
-                          "vehicle.im_offset_cm=6", "vehicle.battery_mAh=250", NULL};
+    const char *sets[] = {"rotor.speed_rpm=2200",    "rotor.pulse_s=1",
+                          "vehicle.im_mass_g=10",    "vehicle.im_offset_cm=6",
+                          "vehicle.battery_mAh=250", NULL};
     rc_scene *s = system_scene("system2.yaml", sets);
     char dir[] = "/tmp/rc_test_hop_XXXXXX";
     assert_non_null(mkdtemp(dir));
@@ -96,8 +97,10 @@ static void test_weak_hop_measured(void **state)
     assert_true(first_long >= 1); /* a short unloading came first */
     assert_int_equal(h->class_, RC_CLASS_HOP);
     /* history rows are the step ends: the located instants lie within a step before */
-    assert_true(h->t_liftoff_s > iv[first_long].t0 - 0.002 - 1e-9 && h->t_liftoff_s <= iv[first_long].t0);
-    assert_true(h->touchdown_t_s > iv[first_long].t1 - 0.002 - 1e-9 && h->touchdown_t_s <= iv[first_long].t1);
+    assert_true(h->t_liftoff_s > iv[first_long].t0 - 0.002 - 1e-9 &&
+                h->t_liftoff_s <= iv[first_long].t0);
+    assert_true(h->touchdown_t_s > iv[first_long].t1 - 0.002 - 1e-9 &&
+                h->touchdown_t_s <= iv[first_long].t1);
     assert_near(h->flight_time_s, h->touchdown_t_s - h->t_liftoff_s, 1e-12);
     assert_true(h->flight_time_s >= s->p.liftoff_min_s);
     char cmd[1200];
@@ -121,8 +124,12 @@ static void test_classes(void **state)
         {"rotor.speed_rpm=1900", "rotor.pulse_s=5", RC_CLASS_TUMBLE},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        const char *sets[] = {cases[i].speed, cases[i].pulse, "vehicle.im_mass_g=10",
-                              "vehicle.im_offset_cm=6", "vehicle.battery_mAh=250", NULL};
+        const char *sets[] = {cases[i].speed,
+                              cases[i].pulse,
+                              "vehicle.im_mass_g=10",
+                              "vehicle.im_offset_cm=6",
+                              "vehicle.battery_mAh=250",
+                              NULL};
         rc_scene *s = system_scene("system2.yaml", sets);
         rc_summary sum;
         run_to(s, NULL, &sum);

@@ -14,8 +14,8 @@ void *__wrap_malloc(size_t n);
 void *__wrap_calloc(size_t k, size_t n);
 void *__wrap_realloc(void *p, size_t n);
 
-static long fail_at = -1;  /* the index of the allocation that fails, -1 none */
-static size_t fail_size;   /* or every allocation of this many bytes, 0 none */
+static long fail_at = -1; /* the index of the allocation that fails, -1 none */
+static size_t fail_size;  /* or every allocation of this many bytes, 0 none */
 static long n_alloc, n_failed;
 
 static int fails(size_t bytes)
@@ -68,8 +68,8 @@ static rc_scene *system1(void)
 static void expect_oom(int rc, const rc_error *err, const char *what)
 {
     if (rc != RC_ERR_RUNTIME || !strstr(err->msg, "out of memory"))
-        fail_msg("%s: rc_run returned %d (%s); expected %d and 'out of memory'", what, rc,
-                 err->msg, RC_ERR_RUNTIME);
+        fail_msg("%s: rc_run returned %d (%s); expected %d and 'out of memory'", what, rc, err->msg,
+                 RC_ERR_RUNTIME);
 }
 
 /* Without files: each of the run's allocations fails in turn. */

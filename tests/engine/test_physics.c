@@ -3,8 +3,8 @@
 
 #include <unistd.h>
 
-#define VEHICLE90                                                                          \
-    "vehicle: {mass_g: 90, cg_sl_cm: 0, cg_wl_cm: 20, ixx_gcm2: 4000, iyy_gcm2: 4300,"     \
+#define VEHICLE90                                                                      \
+    "vehicle: {mass_g: 90, cg_sl_cm: 0, cg_wl_cm: 20, ixx_gcm2: 4000, iyy_gcm2: 4300," \
     " izz_gcm2: 1000, ixy_gcm2: 0, ixz_gcm2: 0, iyz_gcm2: 0, battery_mAh: 250}\n"
 static const char *body90 = VEHICLE90 "rotor: {speed_rpm: 0}\n";
 
@@ -19,8 +19,8 @@ static rc_scene *body_scene(const char *extra)
 static sim *upright_body(const char *extra, double z_m, rc_scene **s)
 {
     char buf[512];
-    snprintf(buf, sizeof buf, "%ssim: {initial_z_m: %g, initial_pitch_deg: 0, initial_roll_deg: 0}\n",
-             extra, z_m);
+    snprintf(buf, sizeof buf,
+             "%ssim: {initial_z_m: %g, initial_pitch_deg: 0, initial_roll_deg: 0}\n", extra, z_m);
     *s = body_scene(buf);
     sim *k = sim_new(*s);
     k->d.x[2] = z_m;
@@ -103,7 +103,8 @@ static void test_resting_deflection(void **state)
     box_hull_tmp(path);
     char extra[512];
     snprintf(extra, sizeof extra,
-             "vehicle.hull: %s\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0, settle_height_cm: 0.1}\n",
+             "vehicle.hull: %s\nsim: {initial_pitch_deg: 0, initial_roll_deg: 0, settle_height_cm: "
+             "0.1}\n",
              path);
     rc_scene *s = body_scene(extra);
     sim *k = sim_new(s);
@@ -221,7 +222,6 @@ static void test_self_righting(void **state)
     righting(0, -135);
 }
 
-
 static rc_scene *system1(void)
 {
     rc_error err;
@@ -270,7 +270,8 @@ static void test_speed_table_equals_trapezoid(void **state)
 {
     (void)state;
     rc_scene *a = system1(), *b = system1();
-    set_or_fail(b, "rotor.speed_table=[[0, 0], [0.33333333333333333, 4000], [0.66666666666666667, 4000]]");
+    set_or_fail(
+        b, "rotor.speed_table=[[0, 0], [0.33333333333333333, 4000], [0.66666666666666667, 4000]]");
     rc_summary sa, sb;
     run_ok(a, &sa);
     run_ok(b, &sb);
@@ -470,7 +471,7 @@ static void test_entry_finds_earliest(void **state)
         }
     assert_true(n_in >= 3);      /* several cross in the step */
     assert_true(first_in < low); /* and the first to cross is not the first listed */
-    double vi[3] = {0, 0, w}; /* sinking (z down), inertial */
+    double vi[3] = {0, 0, w};    /* sinking (z down), inertial */
     rc_mtv(T, vi, x + RC_X_VEL);
     double x0[RC_NX_BODY];
     x[RC_X_POS + 2] = -z[low] - lead;
@@ -491,10 +492,11 @@ static void test_entry_finds_earliest(void **state)
 static void test_rotor_curve_forms(void **state)
 {
     (void)state;
-    rc_scene *s = scene_from(VEHICLE90 "rotor: {thrust_coeff_N_per_rpm2: 1.4e-7, ge_gain: 1.5, ge_length: 1.8,"
-                             " current_coeff_A: 0.1, current_exp: 3, current_ge_gain: -0.5,"
-                             " power_coeff_W: 0.8, power_exp: 3.5, power_ge_gain: 0.4,"
-                             " power_ge_length: 1.8, ge_model: capped}\n");
+    rc_scene *s = scene_from(
+        VEHICLE90 "rotor: {thrust_coeff_N_per_rpm2: 1.4e-7, ge_gain: 1.5, ge_length: 1.8,"
+                  " current_coeff_A: 0.1, current_exp: 3, current_ge_gain: -0.5,"
+                  " power_coeff_W: 0.8, power_exp: 3.5, power_ge_gain: 0.4,"
+                  " power_ge_length: 1.8, ge_model: capped}\n");
     const rc_params *p = &s->p;
     double R = p->rotor_radius_cm * 0.01, w = 3000, x = 3;
     double T, P, I, G;
@@ -523,9 +525,10 @@ static void test_aero_state_source(void **state)
 {
     (void)state;
     for (int src = 0; src < 2; src++) {
-        rc_scene *s = scene_from(src ? VEHICLE90 "rotor: {speed_rpm: 3000, pulse_s: 1, thrust_coeff_N_per_rpm2: 0}\n"
-                                                 "aero: {state_source: rotor}\n"
-                                     : VEHICLE90 "rotor: {speed_rpm: 3000, pulse_s: 1, thrust_coeff_N_per_rpm2: 0}\n");
+        rc_scene *s = scene_from(
+            src ? VEHICLE90 "rotor: {speed_rpm: 3000, pulse_s: 1, thrust_coeff_N_per_rpm2: 0}\n"
+                            "aero: {state_source: rotor}\n"
+                : VEHICLE90 "rotor: {speed_rpm: 3000, pulse_s: 1, thrust_coeff_N_per_rpm2: 0}\n");
         sim *k = sim_new(s);
         rc_data *d = &k->d;
         d->x[2] = -100;

@@ -48,8 +48,8 @@ static void write_file(const char *path, const char *text)
 }
 
 typedef struct bad_case {
-    const char *yaml; /* NULL: missing file */
-    const char *set;  /* extra --set, or NULL */
+    const char *yaml;    /* NULL: missing file */
+    const char *set;     /* extra --set, or NULL */
     const char *want[3]; /* substrings the message must hold */
 } bad_case;
 
@@ -62,19 +62,33 @@ static void test_bad_input(void **state)
         {NULL, NULL, {"scene: cannot open", NULL, NULL}},
         {"rotor:\n  speed_rpm: [1, 2\n", NULL, {"scene.yaml:", "YAML syntax error", NULL}},
         {"rotor:\n  speed_rmp: 3000\n", NULL, {"scene.yaml:2:", "rotor.speed_rmp", "unknown key"}},
-        {"vehicle:\n  im_mass_g: heavy\n", NULL, {"scene.yaml:2:", "vehicle.im_mass_g", "expected a number"}},
+        {"vehicle:\n  im_mass_g: heavy\n",
+         NULL,
+         {"scene.yaml:2:", "vehicle.im_mass_g", "expected a number"}},
         {"vehicle:\n  im_mass_g: -3\n", NULL, {"scene.yaml:2:", "out of range", "[0, 1000] g"}},
         {"vehicle:\n  mass_g: -90\n", NULL, {"vehicle.mass_g", "out of range", NULL}},
-        {"vehicle:\n  battery_mAh: 0\n", NULL, {"scene.yaml:2:", "vehicle.battery_mAh", "out of range"}},
+        {"vehicle:\n  battery_mAh: 0\n",
+         NULL,
+         {"scene.yaml:2:", "vehicle.battery_mAh", "out of range"}},
         {"sim:\n  dt_s: 0\n", NULL, {"scene.yaml:2:", "sim.dt_s", "expected"}},
         {"sim:\n  dt_s: -0.001\n", NULL, {"sim.dt_s", "out of range", NULL}},
-        {"rotor:\n  speed_table: [[0, 0], [0, 3000]]\n", NULL, {"rotor.speed_table", "does not rise", NULL}},
-        {"obstacles:\n  - {type: sphere}\n", NULL, {"scene.yaml:2:", "unknown obstacle type", NULL}},
-        {"rotor:\n  speed_rpm: 3000\n  speed_rpm: 4000\n", NULL, {"scene.yaml:3:", "given twice", NULL}},
-        {"rotor:\n  speed_rpm: 3000\n", "rotor.speed_rpm=fast", {"--set rotor.speed_rpm", "expected a number", NULL}},
+        {"rotor:\n  speed_table: [[0, 0], [0, 3000]]\n",
+         NULL,
+         {"rotor.speed_table", "does not rise", NULL}},
+        {"obstacles:\n  - {type: sphere}\n",
+         NULL,
+         {"scene.yaml:2:", "unknown obstacle type", NULL}},
+        {"rotor:\n  speed_rpm: 3000\n  speed_rpm: 4000\n",
+         NULL,
+         {"scene.yaml:3:", "given twice", NULL}},
+        {"rotor:\n  speed_rpm: 3000\n",
+         "rotor.speed_rpm=fast",
+         {"--set rotor.speed_rpm", "expected a number", NULL}},
         {"rotor:\n  speed_rpm: 3000\n", "rotor.nope=1", {"--set rotor.nope", "unknown key", NULL}},
         {"rotor:\n  speed_rpm: 3000\n", "sim.dt_s", {"--set sim.dt_s", "expected KEY=VALUE", NULL}},
-        {"rotor:\n  speed_rpm: 3000\n", "vehicle.battery_mAh=-5", {"--set vehicle.battery_mAh", "out of range", NULL}},
+        {"rotor:\n  speed_rpm: 3000\n",
+         "vehicle.battery_mAh=-5",
+         {"--set vehicle.battery_mAh", "out of range", NULL}},
         /* a key that would do nothing is refused, in a file and with --set */
         {"rotor:\n  gyro: 1\n", NULL, {"scene.yaml:2:", "rotor.gyro", "expected 0"}},
         {"rotor:\n  speed_rpm: 3000\n", "rotor.gyro=1", {"--set rotor.gyro", "not modelled", NULL}},
@@ -193,9 +207,10 @@ static void test_json_quote(void **state)
         {"sys\"tem \\ 1", "\"sys\\\"tem \\\\ 1\""},
         {"a\tb\nc\rd\be\ff", "\"a\\tb\\nc\\rd\\be\\ff\""},
         {"\x01\x1f\x0b", "\"\\u0001\\u001f\\u000b\""},
-        {"caf\xc3\xa9 \xce\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81", "\"caf\xc3\xa9 \xce\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81\""},
-        {"bad\xff\xc0\xaf", "\"bad\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\""},     /* invalid, overlong */
-        {"\xed\xa0\x80", "\"\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\""},               /* a surrogate */
+        {"caf\xc3\xa9 \xce\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81",
+         "\"caf\xc3\xa9 \xce\xa9 \xe2\x80\x94 \xf0\x9f\x9a\x81\""},
+        {"bad\xff\xc0\xaf", "\"bad\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\""}, /* invalid, overlong */
+        {"\xed\xa0\x80", "\"\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\""},       /* a surrogate */
         {"", "\"\""},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
@@ -206,7 +221,8 @@ static void test_json_quote(void **state)
         free(q);
     }
     /* the whole summary of such a scene: the name escaped once, where it belongs */
-    rc_scene *s = scene_from("name: \"sys\\\"tem \\\\ 1\\t\\u0001 caf\xc3\xa9\"\nsim:\n  t_end_s: 0.05\n");
+    rc_scene *s =
+        scene_from("name: \"sys\\\"tem \\\\ 1\\t\\u0001 caf\xc3\xa9\"\nsim:\n  t_end_s: 0.05\n");
     assert_string_equal(rc_scene_name(s), "sys\"tem \\ 1\t\x01 caf\xc3\xa9");
     rc_summary sum;
     memset(&sum, 0, sizeof sum);
@@ -247,10 +263,8 @@ static void test_assets_dir_option(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_bad_input),
-        cmocka_unit_test(test_json_quote),
-        cmocka_unit_test(test_set_and_canonical),
-        cmocka_unit_test(test_composite_recomputed),
+        cmocka_unit_test(test_bad_input),         cmocka_unit_test(test_json_quote),
+        cmocka_unit_test(test_set_and_canonical), cmocka_unit_test(test_composite_recomputed),
         cmocka_unit_test(test_assets_dir_option),
     };
     return cmocka_run_group_tests_name("scene", tests, NULL, NULL);

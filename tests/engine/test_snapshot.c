@@ -185,8 +185,12 @@ static void test_rejects_out_of_bounds_fields(void **state)
         double value;
         const char *needle;
     } cases[] = {
-        {0, NAN, "time"},         {0, 1e300, "time"},     {1, INFINITY, "CG position"},
-        {1, 1e9, "CG position"},  {2, 2.0, "quaternion"}, {3, NAN, "rotor speed"},
+        {0, NAN, "time"},
+        {0, 1e300, "time"},
+        {1, INFINITY, "CG position"},
+        {1, 1e9, "CG position"},
+        {2, 2.0, "quaternion"},
+        {3, NAN, "rotor speed"},
         {4, 0.5, "expected 0.03 s"}, /* frame 4 not at t0 + 3 / rate */
     };
     rc_snap_header h;
@@ -202,11 +206,21 @@ static void test_rejects_out_of_bounds_fields(void **state)
             f.quat[0] = 1;
             if (i == 3) {
                 switch (cases[c].field) {
-                case 0: f.t_s = cases[c].value; break;
-                case 1: f.cg_m[1] = cases[c].value; break;
-                case 2: f.quat[2] = cases[c].value; break;
-                case 3: f.rotor_speed_rpm = cases[c].value; break;
-                default: f.t_s = cases[c].value; break;
+                case 0:
+                    f.t_s = cases[c].value;
+                    break;
+                case 1:
+                    f.cg_m[1] = cases[c].value;
+                    break;
+                case 2:
+                    f.quat[2] = cases[c].value;
+                    break;
+                case 3:
+                    f.rotor_speed_rpm = cases[c].value;
+                    break;
+                default:
+                    f.t_s = cases[c].value;
+                    break;
                 }
             }
             rc_snap_writer_frame(w, &f);
@@ -268,7 +282,8 @@ static void test_crc_is_zlibs(void **state)
             uint32_t want = (uint32_t)crc32(0, b + off, (uInt)len);
             assert_int_equal(rc_snap_crc32(0, b + off, len), want);
             uint32_t c0 = (uint32_t)crc32(0, b, 7);
-            assert_int_equal(rc_snap_crc32(c0, b + off, len), (uint32_t)crc32(c0, b + off, (uInt)len));
+            assert_int_equal(rc_snap_crc32(c0, b + off, len),
+                             (uint32_t)crc32(c0, b + off, (uInt)len));
         }
     assert_int_equal(rc_snap_crc32(0, b + 3, N), (uint32_t)crc32(0, b + 3, N));
     memset(b, 0xff, 4096);

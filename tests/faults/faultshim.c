@@ -115,5 +115,11 @@ static int fsync_common(int fd, const char *name)
     return real(fd);
 }
 
-int fsync(int fd) { return fsync_common(fd, "fsync"); }
-int fdatasync(int fd) { return fsync_common(fd, "fdatasync"); }
+int fsync(int fd)
+{
+    return fsync_common(fd, "fsync");
+}
+int fdatasync(int fd)
+{
+    return fsync_common(fd, "fdatasync");
+}

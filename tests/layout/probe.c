@@ -2,4 +2,7 @@
  * only (tests/layout/CMakeLists.txt). */
 #include PROBE_HEADER
 int rc_layout_probe(void);
-int rc_layout_probe(void) { return 0; }
+int rc_layout_probe(void)
+{
+    return 0;
+}

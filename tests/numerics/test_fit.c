@@ -20,10 +20,13 @@ static double uniform(void)
     seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
     return ((double)(seed >> 11) + 0.5) / 9007199254740992.0;
 }
-static double gauss(void) { return sqrt(-2.0 * log(uniform())) * cos(2.0 * M_PI * uniform()); }
+static double gauss(void)
+{
+    return sqrt(-2.0 * log(uniform())) * cos(2.0 * M_PI * uniform());
+}
 
-static void make(double cx, double cy, double a, double b, double ang_deg, double noise, size_t n, double *x,
-                 double *y)
+static void make(double cx, double cy, double a, double b, double ang_deg, double noise, size_t n,
+                 double *x, double *y)
 {
     double th = ang_deg * M_PI / 180.0;
     for (size_t i = 0; i < n; i++) {
@@ -122,7 +125,8 @@ static void test_lstsq_normal(void **state)
     (void)state;
     enum { M = 7, N = 3 };
     double A[M * N], y[M], x[N];
-    uint32_t r = 1; /* a fixed pseudo-random matrix (its own LCG: the noise of the ellipse tests is untouched) */
+    uint32_t r =
+        1; /* a fixed pseudo-random matrix (its own LCG: the noise of the ellipse tests is untouched) */
     for (int i = 0; i < M * N + M; i++) {
         r = r * 1664525u + 1013904223u;
         double v = (double)(r >> 8) / 16777216.0 - 0.5;
@@ -135,7 +139,8 @@ static void test_lstsq_normal(void **state)
     for (int j = 0; j < N; j++) {
         double g = 0;
         for (int i = 0; i < M; i++)
-            g += A[i * N + j] * (A[i * N] * x[0] + A[i * N + 1] * x[1] + A[i * N + 2] * x[2] - y[i]);
+            g +=
+                A[i * N + j] * (A[i * N] * x[0] + A[i * N + 1] * x[1] + A[i * N + 2] * x[2] - y[i]);
         assert_true(fabs(g) < 1e-13);
     }
 }
@@ -148,8 +153,8 @@ static void test_lstsq_refused(void **state)
     double x[RC_LSTSQ_MAX + 1] = {7, 7};
     assert_int_equal(rc_lstsq(A, y, 3, 2, x), -1);
     assert_true(x[0] == 7 && x[1] == 7);
-    assert_int_equal(rc_lstsq(A, y, 1, 2, x), -1);                /* fewer equations */
-    assert_int_equal(rc_lstsq(A, y, 3, 0, x), -1);                /* no unknown */
+    assert_int_equal(rc_lstsq(A, y, 1, 2, x), -1);                 /* fewer equations */
+    assert_int_equal(rc_lstsq(A, y, 3, 0, x), -1);                 /* no unknown */
     assert_int_equal(rc_lstsq(A, y, 20, RC_LSTSQ_MAX + 1, x), -1); /* too many */
     assert_true(x[0] == 7 && x[1] == 7);
 }
@@ -157,12 +162,9 @@ static void test_lstsq_refused(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_lstsq_square),
-        cmocka_unit_test(test_lstsq_line),
-        cmocka_unit_test(test_lstsq_normal),
-        cmocka_unit_test(test_lstsq_refused),
-        cmocka_unit_test(test_exact),
-        cmocka_unit_test(test_noisy),
+        cmocka_unit_test(test_lstsq_square), cmocka_unit_test(test_lstsq_line),
+        cmocka_unit_test(test_lstsq_normal), cmocka_unit_test(test_lstsq_refused),
+        cmocka_unit_test(test_exact),        cmocka_unit_test(test_noisy),
         cmocka_unit_test(test_degenerate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -85,11 +85,13 @@ static void test_brent(void **state)
     (void)state;
     double root;
     int ne;
-    assert_int_equal(rc_brent(cubic, NULL, 2, 3, cubic(2, NULL), cubic(3, NULL), 1e-12, 100, &root, &ne), 0);
+    assert_int_equal(
+        rc_brent(cubic, NULL, 2, 3, cubic(2, NULL), cubic(3, NULL), 1e-12, 100, &root, &ne), 0);
     assert_true(fabs(root - 2.0945514815423265) < 1e-10);
     assert_true(ne < 15);
     /* not bracketed */
-    assert_int_equal(rc_brent(cubic, NULL, 3, 4, cubic(3, NULL), cubic(4, NULL), 1e-12, 100, &root, &ne), -1);
+    assert_int_equal(
+        rc_brent(cubic, NULL, 3, 4, cubic(3, NULL), cubic(4, NULL), 1e-12, 100, &root, &ne), -1);
 }
 
 int main(void)

@@ -75,8 +75,8 @@ static void test_free_fall_touchdown(void **state)
 static void test_invariants(void **state)
 {
     (void)state;
-    const char *scenes[] = {"drop_upright", "drop_inverted", "skid", "slope_above", "edge",
-                            "system1_landing"};
+    const char *scenes[] = {"drop_upright", "drop_inverted", "skid",
+                            "slope_above",  "edge",          "system1_landing"};
     for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
         rc_scene *s = load(scenes[k], NULL, 0);
         rc_contact_log log;
@@ -121,7 +121,8 @@ static void test_invariants(void **state)
             if (log.rows[i].t_s >= td->t_s)
                 assert_true(log.rows[i].v[RC_TR_PEN_MM] <= mp->value * 1e3 + 1e-9);
         /* a bounce is a liftoff between two touchdowns */
-        const rc_contact_event *lo = find(&log, RC_EV_LIFTOFF, 1), *td2 = find(&log, RC_EV_TOUCHDOWN, 2);
+        const rc_contact_event *lo = find(&log, RC_EV_LIFTOFF, 1),
+                               *td2 = find(&log, RC_EV_TOUCHDOWN, 2);
         if (lo)
             assert_true(td2 && lo->t_s > td->t_s && td2->t_s > lo->t_s);
         assert_int_equal(count[RC_EV_REST], 1);

@@ -77,8 +77,8 @@ static void test_aa_shift_passes(void **state)
     assert_int_equal(rg_image_compare(&a, &b, &o, NULL, &r, err, sizeof err), 0);
     o.include_aa = 1;
     assert_int_equal(rg_image_compare(&a, &b, &o, NULL, &r_all, err, sizeof err), 0);
-    assert_true(r.n_aa > 10);                 /* the edge was seen as anti-aliasing */
-    assert_true(r.diff_fraction <= 0.001);    /* and does not count */
+    assert_true(r.n_aa > 10);              /* the edge was seen as anti-aliasing */
+    assert_true(r.diff_fraction <= 0.001); /* and does not count */
     assert_true(r_all.n_diff >= r.n_diff + r.n_aa);
     assert_true(r.ssim < 1 && r.ssim > 0.95);
     rg_image_free(&a);
@@ -183,9 +183,12 @@ static void test_png_roundtrip(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_identical),     cmocka_unit_test(test_aa_shift_passes),
-        cmocka_unit_test(test_moved_object_fails), cmocka_unit_test(test_size_mismatch),
-        cmocka_unit_test(test_ssim),          cmocka_unit_test(test_png_roundtrip),
+        cmocka_unit_test(test_identical),
+        cmocka_unit_test(test_aa_shift_passes),
+        cmocka_unit_test(test_moved_object_fails),
+        cmocka_unit_test(test_size_mismatch),
+        cmocka_unit_test(test_ssim),
+        cmocka_unit_test(test_png_roundtrip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -32,7 +32,8 @@ static void make_run(double shift, rc_trace_row *rows, rc_contact_event *ev, siz
         r->v[RC_TR_STICK] = u > 0.8 ? 20 : 0;
         r->v[RC_TR_SLIP] = u > 0.5 && u <= 0.8 ? 20 : 0;
         r->v[RC_TR_PEN_MM] = 5 * exp(-z * z);
-        r->v[RC_TR_HEIGHT_M] = 0.05 + (u < 0.5 ? 0.5 * 9.81 * (0.5 - u) * (0.5 - u) : 0.01 * exp(-(u - 0.5) * 4));
+        r->v[RC_TR_HEIGHT_M] =
+            0.05 + (u < 0.5 ? 0.5 * 9.81 * (0.5 - u) * (0.5 - u) : 0.01 * exp(-(u - 0.5) * 4));
         r->v[RC_TR_TILT_DEG] = 10 * exp(-u) * cos(12 * u);
         r->v[RC_TR_X_M] = 0.3 * u;
         r->v[RC_TR_SPEED_MPS] = fabs(cos(3 * u));
@@ -84,7 +85,8 @@ static void test_identical_and_within_tolerance(void **state)
     /* every quantity moved by 80 % of its tolerance still passes */
     for (int i = 0; i < NR; i++)
         for (int q = 0; q < RC_TR_COUNT; q++)
-            a_rows[i].v[q] += 0.8 * (g.tol[q].abs + g.tol[q].rel * fabs(a_rows[i].v[q])) / (1 + g.tol[q].rel);
+            a_rows[i].v[q] +=
+                0.8 * (g.tol[q].abs + g.tol[q].rel * fabs(a_rows[i].v[q])) / (1 + g.tol[q].rel);
     rg_compare_traces(&g, a_rows, NR, a_ev, a_nev, &r);
     assert_true(r.pass);
     for (int q = 0; q < RC_TR_COUNT; q++)
@@ -109,7 +111,8 @@ static void test_value_beyond_tolerance_names_quantity(void **state)
             assert_int_equal(r.q[q].n_fail, 0);
     assert_true(r.q[RC_TR_TILT_DEG].n_fail > 30 && r.q[RC_TR_TILT_DEG].n_fail < 45);
     assert_true(r.q[RC_TR_TILT_DEG].worst_t > 1.0 && r.q[RC_TR_TILT_DEG].worst_t < 1.2);
-    assert_true(fabs(r.q[RC_TR_TILT_DEG].worst_actual - r.q[RC_TR_TILT_DEG].worst_expected - 3) < 0.05);
+    assert_true(fabs(r.q[RC_TR_TILT_DEG].worst_actual - r.q[RC_TR_TILT_DEG].worst_expected - 3) <
+                0.05);
     rg_golden_free(&g);
 }
 
@@ -211,8 +214,10 @@ static void test_golden_files(void **state)
     char path[600];
     snprintf(path, sizeof path, "%s/golden.json", dir);
     FILE *fp = fopen(path, "w");
-    fputs("{\"format\": 1, \"scene\": \"s\", \"trace_hz\": 100, \"window_s\": [0, 1], \"slack_s\": 0,"
-          " \"tolerances\": {}}", fp);
+    fputs(
+        "{\"format\": 1, \"scene\": \"s\", \"trace_hz\": 100, \"window_s\": [0, 1], \"slack_s\": 0,"
+        " \"tolerances\": {}}",
+        fp);
     fclose(fp);
     assert_int_equal(rg_golden_load(&h, dir, err, sizeof err), -1);
     assert_non_null(strstr(err, "golden.json"));

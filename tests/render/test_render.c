@@ -48,7 +48,8 @@ static int exists(const char *p)
 static int setup(void **state)
 {
     (void)state;
-    snprintf(tmpdir, sizeof tmpdir, "%s/rr_test_XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    snprintf(tmpdir, sizeof tmpdir, "%s/rr_test_XXXXXX",
+             getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
     if (!mkdtemp(tmpdir))
         return -1;
     char p[600];
@@ -391,8 +392,8 @@ static void test_memory_flat(void **state)
     o.on_frame = on_frame;
     o.user = &m;
     assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
-    fprintf(stderr, "RSS: frame 100 %ld kB, frame 1000 %ld kB, peak %ld kB\n", m.at100,
-            m.at1000, m.peak);
+    fprintf(stderr, "RSS: frame 100 %ld kB, frame 1000 %ld kB, peak %ld kB\n", m.at100, m.at1000,
+            m.peak);
     assert_true(m.at100 > 0 && m.at1000 > 0);
     /* < 4 MB growth over 900 frames: a leaked frame buffer (36 kB here)
      * would be 32 MB.  What does grow: the MP4 index (about 60 bytes a
@@ -440,9 +441,18 @@ static void fill(uint8_t *img, int w, int h, int (*dark)(int x, int y))
             p[3] = (uint8_t)(x + y); /* alpha must pass through */
         }
 }
-static int flat(int x, int y) { return (void)x, (void)y, 0; }
-static int vertical(int x, int y) { return (void)y, x < 20; }
-static int shallow(int x, int y) { return 5 * y < 2 * x + 30; } /* staircase, slope 0.4 */
+static int flat(int x, int y)
+{
+    return (void)x, (void)y, 0;
+}
+static int vertical(int x, int y)
+{
+    return (void)y, x < 20;
+}
+static int shallow(int x, int y)
+{
+    return 5 * y < 2 * x + 30;
+} /* staircase, slope 0.4 */
 
 static void test_fxaa(void **state)
 {
@@ -494,8 +504,14 @@ static void test_fxaa(void **state)
 /* The oracle for rr_fxaa_apply: the straightforward scalar FXAA of
  * rr_fxaa.h (the filter's code before it was vectorised), per pixel and
  * channel.  The filter must give exactly its bytes. */
-static float oracle_mn(float a, float b) { return a < b ? a : b; }
-static float oracle_mx(float a, float b) { return a > b ? a : b; }
+static float oracle_mn(float a, float b)
+{
+    return a < b ? a : b;
+}
+static float oracle_mx(float a, float b)
+{
+    return a > b ? a : b;
+}
 static float oracle_luma(const uint8_t *p) /* BGRA */
 {
     return (0.299f * (float)p[2] + 0.587f * (float)p[1] + 0.114f * (float)p[0]) * (1.0f / 255);
@@ -575,9 +591,8 @@ static void fxaa_oracle(const uint8_t *src, uint8_t *dst, int w, int h, int stri
  * colours; random alpha; content up to the borders. */
 static void oracle_card(uint8_t *img, int w, int h, int stride)
 {
-    static const uint8_t pal[8][3] = {{255, 0, 0},    {0, 255, 0},   {0, 0, 255},
-                                      {255, 255, 0},  {0, 255, 255}, {255, 0, 255},
-                                      {250, 250, 250}, {5, 5, 5}};
+    static const uint8_t pal[8][3] = {{255, 0, 0},   {0, 255, 0},   {0, 0, 255},     {255, 255, 0},
+                                      {0, 255, 255}, {255, 0, 255}, {250, 250, 250}, {5, 5, 5}};
     unsigned s = 12345;
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
@@ -713,29 +728,20 @@ static void test_cli(void **state)
     assert_int_equal(cli("render", snap, NULL), 2);
     /* one bad option each: exit 2 */
     static const char *const bad_opts[][2] = {
-        {"--size", "321x180"},
-        {"--size", "abc"},
-        {"--size", "64x64junk"},
-        {"--camera", "drone"},
-        {"--fps", "0"},
-        {"--speed", "-1"},
-        {"--bogus", NULL},
-        {"--preset", "warp"},
-        {"--speed", "nan"},
-        {"--speed", "inf"},
-        {"--speed", "2x"},
-        {"--time", "fast"},
-        {"--time", NULL},
-        {"--preview", "p.png"},
-        {"--poster", "p.gif"},
+        {"--size", "321x180"}, {"--size", "abc"},      {"--size", "64x64junk"},
+        {"--camera", "drone"}, {"--fps", "0"},         {"--speed", "-1"},
+        {"--bogus", NULL},     {"--preset", "warp"},   {"--speed", "nan"},
+        {"--speed", "inf"},    {"--speed", "2x"},      {"--time", "fast"},
+        {"--time", NULL},      {"--preview", "p.png"}, {"--poster", "p.gif"},
     };
     for (size_t k = 0; k < sizeof bad_opts / sizeof bad_opts[0]; k++)
-        assert_int_equal(cli("render", snap, "--out", mp4, bad_opts[k][0], bad_opts[k][1], NULL), 2);
+        assert_int_equal(cli("render", snap, "--out", mp4, bad_opts[k][0], bad_opts[k][1], NULL),
+                         2);
     assert_int_equal(cli("render", snap, "--out", NULL), 2);
     assert_false(exists(mp4));
     assert_false(rc_out_has_temporary(mp4)); /* no temporary */
-    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "160x90", "--fps", "10",
-                         "--speed", "3", "--camera", "side,top", "--quiet", NULL),
+    assert_int_equal(cli("render", snap, "--out", mp4, "--size", "160x90", "--fps", "10", "--speed",
+                         "3", "--camera", "side,top", "--quiet", NULL),
                      0);
     assert_true(exists(mp4));
     probe(mp4, 160, 90, 10, 10);
@@ -1049,16 +1055,16 @@ static void test_progress(void **state)
     tpath(mp4, sizeof mp4, "progress.mp4");
     for (int quiet = 0; quiet < 2; quiet++) {
         snprintf(cmd, sizeof cmd,
-                 "'%s' render '%s' --out '%s' --size 160x90 --fps 10 --jobs 1 %s 2>&1", exe,
-                 snap, mp4, quiet ? "--quiet" : "");
+                 "'%s' render '%s' --out '%s' --size 160x90 --fps 10 --jobs 1 %s 2>&1", exe, snap,
+                 mp4, quiet ? "--quiet" : "");
         FILE *fp = popen(cmd, "r");
         assert_non_null(fp);
         int pct[11] = {0}, final = 0, other = 0;
         while (fgets(line, sizeof line, fp)) {
             int p = -1;
             char tail[64];
-            if (sscanf(line, "render: %d %% (%63[^)])", &p, tail) == 2 && p % 10 == 0 &&
-                p >= 10 && p <= 100 && strstr(tail, "frames/s"))
+            if (sscanf(line, "render: %d %% (%63[^)])", &p, tail) == 2 && p % 10 == 0 && p >= 10 &&
+                p <= 100 && strstr(tail, "frames/s"))
                 pct[p / 10]++;
             else if (!strncmp(line, "render: ", 8) && strstr(line, mp4) && strstr(line, "MB"))
                 final++;
@@ -1081,14 +1087,22 @@ static void test_progress(void **state)
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_golden),        cmocka_unit_test(test_mp4),
-        cmocka_unit_test(test_frame_count),   cmocka_unit_test(test_deterministic),
-        cmocka_unit_test(test_bad_snapshots), cmocka_unit_test(test_osmesa_fail),
-        cmocka_unit_test(test_memory_flat),   cmocka_unit_test(test_contact_sheet),
-        cmocka_unit_test(test_cli),           cmocka_unit_test(test_fxaa),
-        cmocka_unit_test(test_fxaa_render),   cmocka_unit_test(test_fxaa_oracle),
-        cmocka_unit_test(test_system1_hop),   cmocka_unit_test(test_system1_labels),
-        cmocka_unit_test(test_system1_preview), cmocka_unit_test(test_progress),
+        cmocka_unit_test(test_golden),
+        cmocka_unit_test(test_mp4),
+        cmocka_unit_test(test_frame_count),
+        cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_bad_snapshots),
+        cmocka_unit_test(test_osmesa_fail),
+        cmocka_unit_test(test_memory_flat),
+        cmocka_unit_test(test_contact_sheet),
+        cmocka_unit_test(test_cli),
+        cmocka_unit_test(test_fxaa),
+        cmocka_unit_test(test_fxaa_render),
+        cmocka_unit_test(test_fxaa_oracle),
+        cmocka_unit_test(test_system1_hop),
+        cmocka_unit_test(test_system1_labels),
+        cmocka_unit_test(test_system1_preview),
+        cmocka_unit_test(test_progress),
     };
     if (argc > 1)
         cmocka_set_test_filter(argv[1]);

@@ -316,8 +316,8 @@ static void test_side_ruler(void **state)
     static const double hops[3][2] = {{3.38, 0.55}, {1.5, 3.0}, {0.3, 0.0}};
     /* image W x H, view w x h (the 4- and 2-tile splits of 480x270 and
      * 1280x720 above their HUD bands, single views) */
-    static const int sizes[6][4] = {{480, 270, 240, 118}, {480, 270, 240, 236},
-                                    {480, 270, 480, 270}, {640, 360, 640, 360},
+    static const int sizes[6][4] = {{480, 270, 240, 118},  {480, 270, 240, 236},
+                                    {480, 270, 480, 270},  {640, 360, 640, 360},
                                     {1280, 720, 640, 335}, {1280, 720, 1280, 720}};
     double pos[6], smooth[6];
     uint8_t *buf = calloc(1280 * 720, 4);
@@ -363,13 +363,14 @@ static void test_side_ruler(void **state)
             for (int i = 0; i < n; i++) {
                 const double *b = box + 4 * i;
                 if (!(b[0] >= v.x && b[1] >= v.y && b[2] <= v.x + v.w && b[3] <= v.y + v.h))
-                    fail_msg("hop %d, view %dx%d: label %d (%.1f, %.1f)-(%.1f, %.1f) leaves the view",
-                             k, v.w, v.h, i, b[0], b[1], b[2], b[3]);
+                    fail_msg(
+                        "hop %d, view %dx%d: label %d (%.1f, %.1f)-(%.1f, %.1f) leaves the view", k,
+                        v.w, v.h, i, b[0], b[1], b[2], b[3]);
                 below += b[1] > yg; /* the range ruler's */
             }
             if (below < 2)
-                fail_msg("hop %d, view %dx%d: %d range ruler labels; expected at least 2", k,
-                         v.w, v.h, below);
+                fail_msg("hop %d, view %dx%d: %d range ruler labels; expected at least 2", k, v.w,
+                         v.h, below);
         }
     free(buf);
 }

@@ -55,7 +55,8 @@ static inline long rp_golden_compare(cairo_surface_t *img, const char *name)
     cairo_surface_flush(b);
     long diff = 0;
     int sa = cairo_image_surface_get_stride(a), sb = cairo_image_surface_get_stride(b);
-    const unsigned char *pa = cairo_image_surface_get_data(a), *pb = cairo_image_surface_get_data(b);
+    const unsigned char *pa = cairo_image_surface_get_data(a),
+                        *pb = cairo_image_surface_get_data(b);
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++)
             if (memcmp(pa + (size_t)y * (size_t)sa + 4 * (size_t)x,
@@ -66,8 +67,8 @@ static inline long rp_golden_compare(cairo_surface_t *img, const char *name)
     cairo_surface_destroy(ref);
     if (diff) {
         cairo_surface_write_to_png(img, out);
-        fprintf(stderr, "%s: %ld pixels differ; actual in %s (RC_BLESS=1 to accept)\n", gold,
-                diff, out);
+        fprintf(stderr, "%s: %ld pixels differ; actual in %s (RC_BLESS=1 to accept)\n", gold, diff,
+                out);
     }
     return diff;
 }
@@ -172,7 +173,8 @@ static inline int rp_test_snapshots(const char *path, const char *name, const rc
 
 /* dir/run/snapshots.rcs: one frame at rest with the one obstacle obs (the
  * test stops when it cannot be written). */
-static inline void rp_test_run_obstacle(const char *dir, const char *run, const rc_snap_obstacle *obs)
+static inline void rp_test_run_obstacle(const char *dir, const char *run,
+                                        const rc_snap_obstacle *obs)
 {
     char rcs[4200], msg[512];
     snprintf(rcs, sizeof rcs, "%s/%s/snapshots.rcs", dir, run);

@@ -36,14 +36,15 @@ static FILE *create(const char *rel)
 static void make_run(const char *name, double alt, double range, int cylinder)
 {
     FILE *fp = rp_test_run_file(tmp, name, "summary.json");
-    fprintf(fp, "{\n  \"rotochute_version\": \"0.1.0\", \"engine_version\": 1,\n"
-                "  \"scene\": \"%s\", \"scene_file\": \"scenes/%s.yaml\",\n"
-                "  \"max_altitude_m\": %g, \"range_m\": %g, \"launch_pitch_deg\": -0.8,\n"
-                "  \"hops_per_battery\": 228, \"total_range_m\": 205,\n"
-                "  \"min_obstacle_clearance_m\": 0.4, \"obstacle_contact\": 0,\n"
-                "  \"hops\": [{\"range_m\": %g}],\n"
-                "  \"parameters\": {\"rotor.speed_rpm\": 4000, \"vehicle.im_mass_g\": 6, "
-                "\"name\": \"%s\", \"obstacles\": []}\n}\n",
+    fprintf(fp,
+            "{\n  \"rotochute_version\": \"0.1.0\", \"engine_version\": 1,\n"
+            "  \"scene\": \"%s\", \"scene_file\": \"scenes/%s.yaml\",\n"
+            "  \"max_altitude_m\": %g, \"range_m\": %g, \"launch_pitch_deg\": -0.8,\n"
+            "  \"hops_per_battery\": 228, \"total_range_m\": 205,\n"
+            "  \"min_obstacle_clearance_m\": 0.4, \"obstacle_contact\": 0,\n"
+            "  \"hops\": [{\"range_m\": %g}],\n"
+            "  \"parameters\": {\"rotor.speed_rpm\": 4000, \"vehicle.im_mass_g\": 6, "
+            "\"name\": \"%s\", \"obstacles\": []}\n}\n",
             name, name, alt, range, range, name);
     fclose(fp);
     fp = rp_test_run_file(tmp, name, "history.csv");
@@ -75,22 +76,26 @@ static void make_studies(void)
         for (int m = 0; m <= 6; m += 6)
             for (int off = 0; off <= 6; off += 2)
                 for (int rpm = 2000; rpm <= 4000; rpm += 500, k++) {
-                    double d = 0.1 * off * rpm / 4000.0, hops = 1e6 / (rpm * (1 + 0.1 * m)) * bat / 250.0;
+                    double d = 0.1 * off * rpm / 4000.0,
+                           hops = 1e6 / (rpm * (1 + 0.1 * m)) * bat / 250.0;
                     if (k == 7)
-                        fprintf(fp, "%d,%d,%d,%d,%d,error,\"diverged at t=3.1 s, step 6200\",,,,,\n",
-                                k, bat, m, off, rpm);
+                        fprintf(fp,
+                                "%d,%d,%d,%d,%d,error,\"diverged at t=3.1 s, step 6200\",,,,,\n", k,
+                                bat, m, off, rpm);
                     else
                         fprintf(fp, "%d,%d,%d,%d,%d,ok,,%g,%g,%g,%g,%g\n", k, bat, m, off, rpm, d,
                                 -0.2 * off, rpm / 1250.0, d * hops, hops);
                 }
     fclose(fp);
     fp = create("studies/c3.csv");
-    fprintf(fp, "case,vehicle.mass_scale,vehicle.im_offset_cm,rotor.speed_rpm,status,error,total_range_m\n");
+    fprintf(fp, "case,vehicle.mass_scale,vehicle.im_offset_cm,rotor.speed_rpm,status,error,total_"
+                "range_m\n");
     k = 0;
     for (int ms = 6; ms <= 10; ms += 2)
         for (int off = 0; off <= 6; off += 3)
             for (int rpm = 2000; rpm <= 4000; rpm += 1000, k++)
-                fprintf(fp, "%d,%g,%d,%d,ok,,%g\n", k, ms / 10.0, off, rpm, off * rpm / (100.0 * ms));
+                fprintf(fp, "%d,%g,%d,%d,ok,,%g\n", k, ms / 10.0, off, rpm,
+                        off * rpm / (100.0 * ms));
     fclose(fp);
     fp = create("studies/c4.csv");
     fprintf(fp, "case,vehicle.im_mass_g,rotor.pulse_s,rotor.speed_rpm,status,error,"
@@ -144,9 +149,16 @@ static rp_paper_inputs full_inputs(char bufs[][4096])
 {
     rp_paper_inputs in;
     memset(&in, 0, sizeof in);
-    const char *rel[] = {"system1", "system2", "studies/c2.csv", "studies/c3.csv",
-                         "studies/c4.csv", "studies/c5.csv", "studies/ellipses.csv",
-                         "studies/breakeven.csv", "studies/c7.csv", "studies/validation.csv",
+    const char *rel[] = {"system1",
+                         "system2",
+                         "studies/c2.csv",
+                         "studies/c3.csv",
+                         "studies/c4.csv",
+                         "studies/c5.csv",
+                         "studies/ellipses.csv",
+                         "studies/breakeven.csv",
+                         "studies/c7.csv",
+                         "studies/validation.csv",
                          "around"};
     for (int k = 0; k < 11; k++)
         path(bufs[k], 4096, rel[k]);
@@ -237,13 +249,15 @@ static void test_paper_builds_and_reproducible(void **state)
     assert_non_null(find_bytes(a, n1, "/Title (C5. Wind sensitivity)", 29));
     assert_non_null(find_bytes(a, n1, "/Title (C2. Battery and internal-mass study)", 44));
     int links = 0;
-    for (const char *s = a; (s = find_bytes(s, n1 - (size_t)(s - a), "/Subtype /Link", 14)) != NULL; s++)
+    for (const char *s = a; (s = find_bytes(s, n1 - (size_t)(s - a), "/Subtype /Link", 14)) != NULL;
+         s++)
         links++;
     assert_true(links >= 15);
     assert_non_null(find_bytes(a, n1, "/CreationDate (20231114221320", 29));
     /* pages: many sections */
     int pages = 0;
-    for (const char *s = a; (s = find_bytes(s, n1 - (size_t)(s - a), "/Type /Page", 11)) != NULL; s++)
+    for (const char *s = a; (s = find_bytes(s, n1 - (size_t)(s - a), "/Type /Page", 11)) != NULL;
+         s++)
         if (s[11] != 's')
             pages++;
     assert_true(pages >= 15);

@@ -42,8 +42,8 @@ static FILE *create(const char *rel)
 
 /* A hop from power-on at 1 s: climbs to alt, lands at 3 s, rests. The last
  * pitch is rest_pitch (90: on its side). */
-static void make_run(const char *name, double alt, double range, double rest_pitch,
-                     const char *cls, int cylinder)
+static void make_run(const char *name, double alt, double range, double rest_pitch, const char *cls,
+                     int cylinder)
 {
     FILE *fp = rp_test_run_file(tmp, name, "summary.json");
     fprintf(fp,
@@ -73,8 +73,9 @@ static void make_run(const char *name, double alt, double range, double rest_pit
     fclose(fp);
     if (!cylinder)
         return;
-    rc_snap_obstacle cyl = {.kind = RC_OBS_CYLINDER,
-                            .p = {range / 2, 0, 1, 5, 0, 0, 0, 0, 0, 0}}; /* 5 m high, on the ground */
+    rc_snap_obstacle cyl = {
+        .kind = RC_OBS_CYLINDER,
+        .p = {range / 2, 0, 1, 5, 0, 0, 0, 0, 0, 0}}; /* 5 m high, on the ground */
     rp_test_run_obstacle(tmp, name, &cyl);
 }
 
@@ -118,15 +119,16 @@ static void make_inputs(void)
     fclose(fp);
     /* validation: sys1 with one row outside and one informational row */
     fp = create("validation.csv");
-    fprintf(fp, "case,quantity,unit,published,simulated,error,tolerance,pass,note\n"
-                "sys1,max altitude,m,3.2,3.2,0,0.1,1,relative; fit target\n"
-                "sys1,peak thrust,N,2.6,2.5,-0.038,0.15,1,relative\n"
-                "sys1,time of peak thrust after power-on,s,0.33,0.3,-0.03,0.05,1,absolute\n"
-                "sys1,touchdown speed,m/s,5.9,5,-0.153,0.15,0,relative\n"
-                "sys1,range,m,0.9,0.9,0,0.2,1,relative; launch to rest\n"
-                "sys1,max body u (forward velocity),m/s,0.587,0.6,0.02,0.3,1,relative; in flight\n"
-                "sys1,body u at touchdown,m/s,2.861,2.9,0.01,0.3,1,relative; at touchdown\n"
-                "sys1,distance (measured),m,1.7,0.9,-0.47,0.2,0,relative; informational (tension)\n");
+    fprintf(fp,
+            "case,quantity,unit,published,simulated,error,tolerance,pass,note\n"
+            "sys1,max altitude,m,3.2,3.2,0,0.1,1,relative; fit target\n"
+            "sys1,peak thrust,N,2.6,2.5,-0.038,0.15,1,relative\n"
+            "sys1,time of peak thrust after power-on,s,0.33,0.3,-0.03,0.05,1,absolute\n"
+            "sys1,touchdown speed,m/s,5.9,5,-0.153,0.15,0,relative\n"
+            "sys1,range,m,0.9,0.9,0,0.2,1,relative; launch to rest\n"
+            "sys1,max body u (forward velocity),m/s,0.587,0.6,0.02,0.3,1,relative; in flight\n"
+            "sys1,body u at touchdown,m/s,2.861,2.9,0.01,0.3,1,relative; at touchdown\n"
+            "sys1,distance (measured),m,1.7,0.9,-0.47,0.2,0,relative; informational (tension)\n");
     fclose(fp);
 }
 
@@ -134,8 +136,8 @@ static rp_paper_inputs inputs(char bufs[][4096])
 {
     rp_paper_inputs in;
     memset(&in, 0, sizeof in);
-    const char *rel[] = {"sys1", "sideways", "tower", "c2.csv", "c4.csv", "c5.csv",
-                         "ellipses.csv", "validation.csv"};
+    const char *rel[] = {"sys1",   "sideways", "tower",        "c2.csv",
+                         "c4.csv", "c5.csv",   "ellipses.csv", "validation.csv"};
     for (int k = 0; k < 8; k++)
         path(bufs[k], 4096, rel[k]);
     in.system1 = bufs[0];
@@ -218,12 +220,12 @@ static void test_findings_flags(void **state)
     int s = last_pass_start();
     /* every condition, as a line of the Findings page (page 2) */
     static const char *const needles[] = {
-        "on the edge of the swept range",  /* C2 optimum at 4000 r/min, the highest swept */
-        "skid along the ground",           /* C4 class skid: 0.24 m altitude, 20.7 m */
+        "on the edge of the swept range", /* C2 optimum at 4000 r/min, the highest swept */
+        "skid along the ground",          /* C4 class skid: 0.24 m altitude, 20.7 m */
         "0.24 m altitude, 20.7 m",
-        "residual of 0.75 m",              /* C5 at 1 m/s */
+        "residual of 0.75 m", /* C5 at 1 m/s */
         "climbs to 39 m over an obstacle 5 m high",
-        "comes to rest on its side",       /* sideways: pitch 90 at rest */
+        "comes to rest on its side", /* sideways: pitch 90 at rest */
         "classed 'tumble'",
         "1 of 7 quantities outside tolerance", /* sys1: touchdown speed */
     };
@@ -255,22 +257,26 @@ static void test_findings_flags(void **state)
  * band) and not cut by the clip; 0.5 pt of slack for rounding. */
 static void check_layout(const char *what)
 {
-    const double slack = 0.5, left = RP_MARGIN - 14, right = RP_PAGE_W - RP_MARGIN + 14,
-                 top = 20, bottom = RP_PAGE_H - 16;
+    const double slack = 0.5, left = RP_MARGIN - 14, right = RP_PAGE_W - RP_MARGIN + 14, top = 20,
+                 bottom = RP_PAGE_H - 16;
     int bad = 0;
     for (int i = 0; i < nrec; i++) {
         const rp_extent *r = &recs[i].e;
         int outside = r->x0 < left - slack || r->x1 > right + slack || r->y0 < top - slack ||
                       r->y1 > bottom + slack;
-        int clipped = r->x0 < r->cx0 - slack || r->x1 > r->cx1 + slack ||
-                      r->y0 < r->cy0 - slack || r->y1 > r->cy1 + slack;
+        int clipped = r->x0 < r->cx0 - slack || r->x1 > r->cx1 + slack || r->y0 < r->cy0 - slack ||
+                      r->y1 > r->cy1 + slack;
         if (outside || clipped) {
             if (bad++ < 12)
-                fprintf(stderr, "%s: page %d: %s %s '%s' at [%.1f %.1f %.1f %.1f], clip [%.1f %.1f "
-                                "%.1f %.1f]\n", what, r->page, r->kind == RP_EXTENT_TEXT ? "text"
-                                : r->kind == RP_EXTENT_MARKER ? "marker" : "legend",
-                        outside ? "off the page's content box" : "cut by the clip", r->what,
-                        r->x0, r->y0, r->x1, r->y1, r->cx0, r->cy0, r->cx1, r->cy1);
+                fprintf(stderr,
+                        "%s: page %d: %s %s '%s' at [%.1f %.1f %.1f %.1f], clip [%.1f %.1f "
+                        "%.1f %.1f]\n",
+                        what, r->page,
+                        r->kind == RP_EXTENT_TEXT     ? "text"
+                        : r->kind == RP_EXTENT_MARKER ? "marker"
+                                                      : "legend",
+                        outside ? "off the page's content box" : "cut by the clip", r->what, r->x0,
+                        r->y0, r->x1, r->y1, r->cx0, r->cy0, r->cx1, r->cy1);
         }
     }
     if (bad)
@@ -343,8 +349,8 @@ static void page_compare(const char *png, const char *name, int page)
         rg_image d = {act.w, act.h, diff};
         rg_image_save_png(dpath, &d, err, sizeof err);
         fail_msg("page %s (%d): %ld pixels differ (%.3f %%, at most 0.1 %%), SSIM %.4f (at "
-                 "least 0.98); see %s and %s", name, page, r.n_diff, 100 * r.diff_fraction,
-                 r.ssim, png, dpath);
+                 "least 0.98); see %s and %s",
+                 name, page, r.n_diff, 100 * r.diff_fraction, r.ssim, png, dpath);
     }
     free(diff);
     rg_image_free(&act);

@@ -75,7 +75,8 @@ static void test_labels(void **state)
     rp_tick_label(7.5, 2.5, b, sizeof b);
     assert_string_equal(b, "7.5");
     rp_tick_label(-1, 1, b, sizeof b);
-    assert_string_equal(b, "\xE2\x88\x92" "1"); /* U+2212 minus */
+    assert_string_equal(b, "\xE2\x88\x92"
+                           "1"); /* U+2212 minus */
     rp_tick_label(1e-17, 0.2, b, sizeof b);
     assert_string_equal(b, "0.0");
 }

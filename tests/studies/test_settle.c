@@ -90,7 +90,8 @@ static void check_pair(const char *scene, const char *const *donor, int nd,
 static void test_same_bytes(void **state)
 {
     (void)state;
-    const char *d1[] = {"rotor.speed_rpm=3000"}, *t1[] = {"rotor.speed_rpm=3700", "rotor.pulse_s=2.5"};
+    const char *d1[] = {"rotor.speed_rpm=3000"},
+               *t1[] = {"rotor.speed_rpm=3700", "rotor.pulse_s=2.5"};
     check_pair("system1", d1, 1, t1, 2);
     check_pair("system2", d1, 1, t1, 2);
     const char *t2[] = {"rotor.pulse_s=4", "rotor.ramp_rpm_per_s=9000"};
@@ -101,7 +102,8 @@ static void test_same_bytes(void **state)
     check_pair("shaping_around", NULL, 0, t3, 1);
     /* a tilted start that rocks before it rests */
     const char *d4[] = {"sim.initial_pitch_deg=12", "sim.initial_roll_deg=-5"};
-    const char *t4[] = {"sim.initial_pitch_deg=12", "sim.initial_roll_deg=-5", "rotor.speed_rpm=2500"};
+    const char *t4[] = {"sim.initial_pitch_deg=12", "sim.initial_roll_deg=-5",
+                        "rotor.speed_rpm=2500"};
     check_pair("system1", d4, 2, t4, 3);
 }
 
@@ -109,8 +111,11 @@ static void test_key(void **state)
 {
     (void)state;
     const char *none[] = {"rotor.speed_rpm=3000"};
-    const char *differ[][1] = {{"vehicle.im_offset_cm=3"}, {"wind.speed_mps=0.5"},
-                               {"contact.mu=0.4"}, {"sim.dt_s=0.0005"}, {"rotor.lag_tau_s=0.1"}};
+    const char *differ[][1] = {{"vehicle.im_offset_cm=3"},
+                               {"wind.speed_mps=0.5"},
+                               {"contact.mu=0.4"},
+                               {"sim.dt_s=0.0005"},
+                               {"rotor.lag_tau_s=0.1"}};
     rc_scene *a = load("system2", none, 1);
     char *ka = rc_settle_key(a);
     for (size_t i = 0; i < sizeof differ / sizeof differ[0]; i++) {

@@ -44,7 +44,8 @@ static void check(const char *name)
     double xl = sum.hop[0].launch_x_m + sum.hop[0].range_m;
     double yl = sum.hop[0].launch_y_m + sum.hop[0].cross_range_m;
     print_message("%s: clearance %.3f m, contact %d, rest at (%.2f, %.2f), charge %.2f mAh\n", name,
-                  sum.min_obstacle_clearance_m, sum.obstacle_contact, xl, yl, sum.hop[0].charge_mAh);
+                  sum.min_obstacle_clearance_m, sum.obstacle_contact, xl, yl,
+                  sum.hop[0].charge_mAh);
     assert_false(sum.obstacle_contact);
     assert_true(sum.min_obstacle_clearance_m > 0.0);
     assert_true(isfinite(sum.min_obstacle_clearance_m));
@@ -73,10 +74,13 @@ static void test_point_clearance(void **state)
     (void)state;
     rc_shape_geometry g = {.x_m = 1.0, .y_m = 0.0, .radius_m = 0.25, .height_m = 1.5};
     NEAR(rc_shape_point_clearance(&g, 1, 2.0, 0.0, 5.0), 1.0 - 0.25 - 0.2);
-    NEAR(rc_shape_point_clearance(&g, 0, 1.0, 0.0, 2.0), 0.5 - 0.2);    /* above the top */
-    NEAR(rc_shape_point_clearance(&g, 0, 1.0, 0.0, 1.0), -0.25 - 0.2);  /* inside: the side is nearer */
-    NEAR(rc_shape_point_clearance(&g, 0, 1.0, 0.55, 1.9), 0.5 - 0.2);   /* by the rim: 0.3 out, 0.4 up */
-    NEAR(rc_shape_point_clearance(&g, 1, 1.0, 0.55, 1.9), 0.3 - 0.2);   /* around: as if infinitely tall */
+    NEAR(rc_shape_point_clearance(&g, 0, 1.0, 0.0, 2.0), 0.5 - 0.2); /* above the top */
+    NEAR(rc_shape_point_clearance(&g, 0, 1.0, 0.0, 1.0),
+         -0.25 - 0.2); /* inside: the side is nearer */
+    NEAR(rc_shape_point_clearance(&g, 0, 1.0, 0.55, 1.9),
+         0.5 - 0.2); /* by the rim: 0.3 out, 0.4 up */
+    NEAR(rc_shape_point_clearance(&g, 1, 1.0, 0.55, 1.9),
+         0.3 - 0.2); /* around: as if infinitely tall */
 }
 
 /* The clearance of a path, from rc_run's samples, equals the one computed
@@ -165,7 +169,8 @@ static void *clr_worker(void *arg)
         rc_summary sum;
         rc_error err = {0};
         double d;
-        if (rc_shape_fly(j->sc, &j->g, around, NULL, &sum, &d, &err) != RC_OK || !(d == j->want[around]))
+        if (rc_shape_fly(j->sc, &j->g, around, NULL, &sum, &d, &err) != RC_OK ||
+            !(d == j->want[around]))
             j->bad++;
     }
     return NULL;
@@ -213,16 +218,18 @@ static void test_getters(void **state)
     int n = rc_scene_get_table(sc, "rotor.speed_table", a, b, 8);
     assert_int_equal(n, 3);
     assert_true(a[0] == 0 && b[0] == 0 && a[1] < a[2]);
-    assert_int_equal(rc_scene_get_table(sc, "vehicle.im_azimuth_deg", a, b, 2), 4); /* count beyond max */
-    assert_int_equal(rc_scene_get_table(sc, "vehicle.im_pitch_deg", a, b, 8), 0);   /* a constant */
+    assert_int_equal(rc_scene_get_table(sc, "vehicle.im_azimuth_deg", a, b, 2),
+                     4); /* count beyond max */
+    assert_int_equal(rc_scene_get_table(sc, "vehicle.im_pitch_deg", a, b, 8), 0); /* a constant */
     assert_int_equal(rc_scene_get_table(sc, "contact.mu", a, b, 8), -1);
     assert_int_equal(rc_scene_get_table(sc, "no.such_key", a, b, 8), -1);
     rc_error err = {0};
-    assert_int_equal(rc_scene_set(sc, "obstacles",
-                                  "[{type: box, center_m: [5, 0, -0.5], half_m: [0.5, 0.5, 0.5]}, "
-                                  "{type: cylinder, x_m: 2, y_m: -1, radius_m: 0.3, height_m: 1.2}]",
-                                  &err),
-                     0);
+    assert_int_equal(
+        rc_scene_set(sc, "obstacles",
+                     "[{type: box, center_m: [5, 0, -0.5], half_m: [0.5, 0.5, 0.5]}, "
+                     "{type: cylinder, x_m: 2, y_m: -1, radius_m: 0.3, height_m: 1.2}]",
+                     &err),
+        0);
     assert_int_equal(rc_scene_obstacle_count(sc), 2);
     int kind;
     double p[10];

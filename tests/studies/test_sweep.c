@@ -80,7 +80,8 @@ static void expect_load_error(const char *name, const char *needle)
 
 static int run(const rc_study *st, const char *dir, int jobs, int cache, long max_new)
 {
-    rc_sweep_options o = {.jobs = jobs, .out_dir = dir, .use_cache = cache, .max_new = max_new, .progress = -1};
+    rc_sweep_options o = {
+        .jobs = jobs, .out_dir = dir, .use_cache = cache, .max_new = max_new, .progress = -1};
     rc_error err = {0};
     return rc_sweep_run(st, &o, &err);
 }
@@ -109,8 +110,8 @@ static void test_bad_studies(void **state)
     (void)state;
     static const char *const bad[][2] = {
         {"bad_key.yaml", "bad_key.yaml:4: rotor.no_such_key:"}, /* with file and line */
-        {"dup_ellipses.yaml", "ellipses.name"},                  /* two sets of one name */
-        {"relative_bad.yaml", "xFACTOR"},                         /* a bare x */
+        {"dup_ellipses.yaml", "ellipses.name"},                 /* two sets of one name */
+        {"relative_bad.yaml", "xFACTOR"},                       /* a bare x */
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
         expect_load_error(bad[i][0], bad[i][1]);
@@ -133,7 +134,8 @@ static void test_jobs_identical_and_errors(void **state)
         assert_string_equal(ta, tb);
         if (i == 0) {
             /* header by name, 4 ok rows, 2 error rows with the message */
-            assert_true(strncmp(ta, "case,rotor.speed_rpm,vehicle.battery_mAh,status,error,", 54) == 0);
+            assert_true(strncmp(ta, "case,rotor.speed_rpm,vehicle.battery_mAh,status,error,", 54) ==
+                        0);
             assert_int_equal(count(ta, ",ok,"), 4);
             assert_int_equal(count(ta, ",999,error,"), 2);
             assert_non_null(strstr(ta, "\n2,2500,999,error,"));
