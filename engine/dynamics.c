@@ -57,7 +57,7 @@ RC_HOT void rc_derivative(const rc_model *m, rc_data *d, double t, const double 
     double h = -(x[2] + hub_i[2]);
     double thrust = 0, power = 0, current = 0, ge = 1;
     if (d->omega_rpm != 0 || out) /* the curves' exp and pow calls, only when they count */
-        rc_rotor_curves(p, d->omega_rpm, h, &thrust, &power, &current, &ge);
+        rc_rotor_curves(m, d->omega_rpm, h, &thrust, &power, &current, &ge);
     if (!d->powered) {
         power = 0;
         current = 0;

@@ -293,8 +293,8 @@ int rc_hull_load(rc_model *m, const char *path, rc_error *err);
 double rc_series_eval(const rc_series *s, double t);
 void rc_rotor_schedule(const rc_model *m, rc_data *d, double t);
 double rc_rotor_next_event(const rc_model *m, const rc_data *d, double t);
-void rc_rotor_curves(const rc_params *p, double omega_rpm, double h_m, double *thrust,
-                     double *power, double *current, double *ge);
+void rc_rotor_curves(const rc_model *m, double omega_rpm, double h_m, double *thrust, double *power,
+                     double *current, double *ge);
 
 /* dynamics.c */
 /* dx = f(t, x).  With out != NULL also the outputs: each contact's point,

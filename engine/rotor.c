@@ -91,10 +91,11 @@ void rc_rotor_schedule(const rc_model *m, rc_data *d, double t)
         d->omega_rpm = fmax(0, w_off - ramp * (tau - t_off));
 }
 
-void rc_rotor_curves(const rc_params *p, double w, double h, double *T, double *P, double *I,
+void rc_rotor_curves(const rc_model *m, double w, double h, double *T, double *P, double *I,
                      double *ge)
 {
-    double R = p->rotor_radius_cm * 0.01;
+    const rc_params *p = m->p;
+    double R = m->R; /* SI, set once by rc_model_build */
     if (h < 0)
         h = 0;
     double g, gP; /* ground-effect shapes, 1 on the ground, 0 far from it */

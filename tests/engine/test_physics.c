@@ -498,12 +498,19 @@ static void test_rotor_curve_forms(void **state)
                   " power_coeff_W: 0.8, power_exp: 3.5, power_ge_gain: 0.4,"
                   " power_ge_length: 1.8, ge_model: capped}\n");
     const rc_params *p = &s->p;
-    double R = p->rotor_radius_cm * 0.01, w = 3000, x = 3;
+    /* the curves read the model's SI radius, not the scene's centimetres: a
+     * model whose R is twice the scene's shows the ground effect at twice the
+     * height */
+    rc_model *m = calloc(1, sizeof *m);
+    assert_non_null(m);
+    m->p = p;
+    double R = p->rotor_radius_cm * 0.02, w = 3000, x = 3;
+    m->R = R;
     double T, P, I, G;
     for (int i = 0; i < 2; i++) {
         double h = i == 0 ? 0.5 * R : 2.0 * R; /* inside, then beyond 1.8 R */
         double u = 1 - h / (1.8 * R), g = u > 0 ? u * u : 0;
-        rc_rotor_curves(p, w, h, &T, &P, &I, &G);
+        rc_rotor_curves(m, w, h, &T, &P, &I, &G);
         assert_near(G, 1 + 1.5 * g, 1e-12);
         assert_near(T, 1.4e-7 * w * w * (1 + 1.5 * g), 1e-12);
         assert_near(P, 0.8 * pow(x, 3.5) * (1 + 0.4 * g), 1e-9);
@@ -513,9 +520,10 @@ static void test_rotor_curve_forms(void **state)
     }
     set_or_fail(s, "rotor.ge_model=exp");
     double h = 1.2 * R, g = exp(-h / (1.8 * R));
-    rc_rotor_curves(p, w, h, &T, &P, &I, &G);
+    rc_rotor_curves(m, w, h, &T, &P, &I, &G);
     assert_near(G, 1 + 1.5 * g, 1e-12);
     assert_near(I, 0.1 * x * x * x * (1 - 0.5 * g), 1e-12);
+    free(m);
     rc_scene_free(s);
 }
 
