@@ -195,6 +195,10 @@ int cmd_run(int argc, char **argv)
         rc_scene_free(s);
         return rc;
     }
+    char *nulls = rc_summary_nulls(&sum); /* why summary.json holds a null */
+    fputs(nulls ? nulls : "rotochute run: out of memory listing the nulls of summary.json\n",
+          stderr);
+    free(nulls);
     const rc_hop_summary *h = &sum.hop[0];
     fprintf(stderr,
             "%s: %d hop%s; hop 1: max altitude %.3f m, range %.3f m, distance %.3f m, launch pitch "

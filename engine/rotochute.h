@@ -209,4 +209,10 @@ const rc_summary_field *rc_summary_fields(size_t *n);
  * out of memory (nothing partial). */
 char *rc_summary_json(const rc_scene *s, const rc_summary *sum);
 
+/* The numbers of SUM that rc_summary_json writes as null, one log line each
+ * ("summary.json: KEY is not finite (inf: no obstacle); written as null"), for
+ * the caller to print (the library prints nothing); "" when all are finite,
+ * NULL when out of memory. malloc'd. */
+char *rc_summary_nulls(const rc_summary *sum);
+
 #endif

@@ -180,6 +180,39 @@ static void finite_or_null(rc_sb *j, const char *key, double v)
         rc_sb_printf(j, "  \"%s\": null,\n", key);
 }
 
+/* One log line for a number that summary.json writes as null: its key, its
+ * value (nan, inf, -inf) and why, when the engine knows it. */
+static void null_reason(rc_sb *b, const char *key, const char *where, double v, const char *why)
+{
+    if (isfinite(v))
+        return;
+    rc_sb_printf(b, "summary.json: %s%s is not finite (%s%s%s); written as null\n", key, where,
+                 isnan(v) ? "nan"
+                 : v > 0  ? "inf"
+                          : "-inf",
+                 why ? ": " : "", why ? why : "");
+}
+
+char *rc_summary_nulls(const rc_summary *sum)
+{
+    rc_sb b = {0};
+    size_t nf = sizeof fields / sizeof fields[0];
+    for (int i = 0; i < sum->n_hops; i++)
+        for (size_t k = 0; k < nf; k++) {
+            if (fields[k].is_int)
+                continue;
+            double d;
+            memcpy(&d, (const char *)&sum->hop[i] + fields[k].offset, sizeof d);
+            char where[48];
+            snprintf(where, sizeof where, i == 0 ? " (top level and hops[0])" : " (hops[%d])", i);
+            null_reason(&b, fields[k].name, where, d, NULL);
+        }
+    null_reason(&b, "sim_time_s", "", sum->sim_time_s, NULL);
+    null_reason(&b, "min_obstacle_clearance_m", "", sum->min_obstacle_clearance_m,
+                sum->min_obstacle_clearance_m > 0 ? "no obstacle" : NULL);
+    return rc_sb_take(&b);
+}
+
 char *rc_summary_json(const rc_scene *s, const rc_summary *sum)
 {
     rc_sb j = {0};

@@ -237,6 +237,32 @@ static void test_json_quote(void **state)
     rc_scene_free(s);
 }
 
+/* Every number summary.json writes as null is named in the run's log, with
+ * its value and, where known, why (issue 17 item 2); finite ones are not. */
+static void test_summary_nulls_logged(void **state)
+{
+    (void)state;
+    rc_summary sum;
+    memset(&sum, 0, sizeof sum);
+    char *none = rc_summary_nulls(&sum);
+    assert_non_null(none);
+    assert_string_equal(none, "");
+    free(none);
+    sum.n_hops = 2;
+    sum.hop[0].max_altitude_m = NAN;
+    sum.hop[1].range_m = -INFINITY;
+    sum.sim_time_s = 1.5;
+    sum.min_obstacle_clearance_m = INFINITY;
+    char *t = rc_summary_nulls(&sum);
+    assert_non_null(t);
+    assert_string_equal(t, "summary.json: max_altitude_m (top level and hops[0]) is not finite "
+                           "(nan); written as null\n"
+                           "summary.json: range_m (hops[1]) is not finite (-inf); written as null\n"
+                           "summary.json: min_obstacle_clearance_m is not finite (inf: no "
+                           "obstacle); written as null\n");
+    free(t);
+}
+
 /* The default hull comes from rc_run_options.assets_dir or the build's
  * assets folder, never from the environment (a library reads none). */
 static void test_assets_dir_option(void **state)
@@ -263,8 +289,11 @@ static void test_assets_dir_option(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_bad_input),         cmocka_unit_test(test_json_quote),
-        cmocka_unit_test(test_set_and_canonical), cmocka_unit_test(test_composite_recomputed),
+        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_json_quote),
+        cmocka_unit_test(test_summary_nulls_logged),
+        cmocka_unit_test(test_set_and_canonical),
+        cmocka_unit_test(test_composite_recomputed),
         cmocka_unit_test(test_assets_dir_option),
     };
     return cmocka_run_group_tests_name("scene", tests, NULL, NULL);
