@@ -32,7 +32,7 @@ typedef struct rc_scene rc_scene;
 /* Loading.  Both return NULL and fill *err (code RC_ERR_INPUT) on bad input. */
 rc_scene *rc_scene_load(const char *path, rc_error *err);
 rc_scene *rc_scene_load_string(const char *yaml, const char *display_name, rc_error *err);
-rc_scene *rc_scene_clone(const rc_scene *s);
+rc_scene *rc_scene_clone(const rc_scene *s); /* NULL when out of memory */
 void rc_scene_free(rc_scene *s);
 
 /* Override one key, as `--set KEY=VALUE` does ("rotor.speed_rpm", "3500").

@@ -706,7 +706,8 @@ rc_scene *rc_scene_load_string(const char *yaml, const char *display_name, rc_er
 rc_scene *rc_scene_clone(const rc_scene *s)
 {
     rc_scene *c = malloc(sizeof *c);
-    memcpy(c, s, sizeof *c);
+    if (c) /* NULL when out of memory: the callers check */
+        memcpy(c, s, sizeof *c);
     return c;
 }
 

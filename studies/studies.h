@@ -79,7 +79,7 @@ void rc_studies_finalize(void);
 
 /* Small helpers shared with the tests. */
 void rc_csv_write_field(FILE *f, const char *s); /* quoted when it must be */
-char *rc_hash_scene(const rc_scene *sc);         /* 32 hex digits, malloc'd */
+char *rc_hash_scene(const rc_scene *sc);         /* 32 hex digits, malloc'd; NULL: no memory */
 /* What a run's outputs depend on: the engine version line, then the
  * canonical scene (rc_scene_canonical). Two scenes with the same identity
  * give the same bytes: the sweep's cache entries (named by its hash) and the

@@ -45,10 +45,11 @@ static void engine_tag(char *ver, size_t n)
 
 char *rc_hash_scene(const rc_scene *sc)
 {
-    char *canon = rc_scene_canonical(sc), ver[96], *h = malloc(33);
+    /* no text, no key: hashing "" would give every such scene the same one */
+    char *canon = rc_scene_canonical(sc), ver[96], *h = canon ? malloc(33) : NULL;
     engine_tag(ver, sizeof ver);
     if (h)
-        hash_text(ver, canon ? canon : "", h);
+        hash_text(ver, canon, h);
     free(canon);
     return h;
 }

@@ -1,5 +1,7 @@
 # Tests of librc_studies (docs/studies.md).
-rc_cmocka_tests(studies rc_studies sweep shape settle)
+rc_cmocka_tests(studies rc_studies sweep shape settle oom)
+# every allocation goes through test_oom.c's wrappers, which fail the one chosen
+target_link_options(test_studies_oom PRIVATE -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc)
 
 set(_mpirun "")
 if(RC_STUDIES_MPI AND MPIEXEC_EXECUTABLE)
