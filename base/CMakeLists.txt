@@ -1,4 +1,5 @@
 # The base library: output files, folders, locks, signals (rc_base.h), the
+# vector helpers of the engine and renderer (rc_vec.h, header only), the
 # one worker pool (rc_pool.h), the one string builder (rc_sb.h) and the one
 # CSV reader (rc_csv.h); the C library and threads only, linked by the
 # snapshot module, engine, render, reports and the CLI.

@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "rc_vec.h" /* rc_cross, rc_dot, rc_mv, rc_mtv */
 #include "rotochute.h"
 #include "snapshot.h"
 
@@ -359,29 +360,6 @@ static inline int rc_state_slot(int k, int nc)
     if (k < RC_NX_BODY)
         return k;
     return rc_cstate(nc, (k - RC_NX_BODY) % RC_NX_CONTACT, (k - RC_NX_BODY) / RC_NX_CONTACT);
-}
-
-static inline void rc_cross(const double a[3], const double b[3], double o[3])
-{
-    o[0] = a[1] * b[2] - a[2] * b[1];
-    o[1] = a[2] * b[0] - a[0] * b[2];
-    o[2] = a[0] * b[1] - a[1] * b[0];
-}
-static inline double rc_dot(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-static inline void rc_mv(const double M[9], const double v[3], double o[3])
-{
-    o[0] = M[0] * v[0] + M[1] * v[1] + M[2] * v[2];
-    o[1] = M[3] * v[0] + M[4] * v[1] + M[5] * v[2];
-    o[2] = M[6] * v[0] + M[7] * v[1] + M[8] * v[2];
-}
-static inline void rc_mtv(const double M[9], const double v[3], double o[3])
-{
-    o[0] = M[0] * v[0] + M[3] * v[1] + M[6] * v[2];
-    o[1] = M[1] * v[0] + M[4] * v[1] + M[7] * v[2];
-    o[2] = M[2] * v[0] + M[5] * v[1] + M[8] * v[2];
 }
 
 #endif

@@ -33,8 +33,8 @@ static void batch_add(rr_cpu_mesh *b, const rr_cpu_mesh *tpl, const double R[9],
         const float *v = tpl->v + 6 * i;
         double ps[3] = {v[0] * sc[0], v[1] * sc[1], v[2] * sc[2]};
         double ns[3] = {v[3] / sc[0], v[4] / sc[1], v[5] / sc[2]}, p[3], n[3];
-        rr_m3_vec(R, ps, p);
-        rr_m3_vec(R, ns, n);
+        rc_mv(R, ps, p);
+        rc_mv(R, ns, n);
         rr_v3_normalize(n);
         for (int k = 0; k < 3; k++)
             p[k] += t[k];

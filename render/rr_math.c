@@ -55,21 +55,9 @@ void rr_v3_sub(const double a[3], const double b[3], double o[3])
     for (int i = 0; i < 3; i++)
         o[i] = a[i] - b[i];
 }
-void rr_v3_cross(const double a[3], const double b[3], double o[3])
-{
-    double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2],
-           z = a[0] * b[1] - a[1] * b[0];
-    o[0] = x;
-    o[1] = y;
-    o[2] = z;
-}
-double rr_v3_dot(const double a[3], const double b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 double rr_v3_norm(const double a[3])
 {
-    return sqrt(rr_v3_dot(a, a));
+    return sqrt(rc_dot(a, a));
 }
 void rr_v3_normalize(double a[3])
 {
@@ -84,13 +72,13 @@ rr_mat4 rr_mat4_lookat(const double eye[3], const double at[3], const double up[
     double f[3], s[3], u[3];
     rr_v3_sub(at, eye, f);
     rr_v3_normalize(f);
-    rr_v3_cross(f, up, s);
+    rc_cross(f, up, s);
     if (rr_v3_norm(s) < 1e-9) { /* looking along up: pick another */
         const double alt[3] = {1, 0, 0};
-        rr_v3_cross(f, alt, s);
+        rc_cross(f, alt, s);
     }
     rr_v3_normalize(s);
-    rr_v3_cross(s, f, u);
+    rc_cross(s, f, u);
     rr_mat4 r = rr_mat4_identity();
     r.m[0] = (float)s[0];
     r.m[4] = (float)s[1];
@@ -101,9 +89,9 @@ rr_mat4 rr_mat4_lookat(const double eye[3], const double at[3], const double up[
     r.m[2] = (float)-f[0];
     r.m[6] = (float)-f[1];
     r.m[10] = (float)-f[2];
-    r.m[12] = (float)-rr_v3_dot(s, eye);
-    r.m[13] = (float)-rr_v3_dot(u, eye);
-    r.m[14] = (float)rr_v3_dot(f, eye);
+    r.m[12] = (float)-rc_dot(s, eye);
+    r.m[13] = (float)-rc_dot(u, eye);
+    r.m[14] = (float)rc_dot(f, eye);
     return r;
 }
 
@@ -144,9 +132,9 @@ void rr_basis_from_z(const double dir[3], double R[9])
         a[1] = 1;
     }
     double x[3], y[3];
-    rr_v3_cross(a, z, x);
+    rc_cross(a, z, x);
     rr_v3_normalize(x);
-    rr_v3_cross(z, x, y);
+    rc_cross(z, x, y);
     for (int i = 0; i < 3; i++) {
         R[i * 3 + 0] = x[i];
         R[i * 3 + 1] = y[i];
@@ -159,12 +147,6 @@ void rr_m3_mul(const double A[9], const double B[9], double C[9])
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             C[i * 3 + j] = A[i * 3] * B[j] + A[i * 3 + 1] * B[3 + j] + A[i * 3 + 2] * B[6 + j];
-}
-
-void rr_m3_vec(const double A[9], const double v[3], double o[3])
-{
-    for (int i = 0; i < 3; i++)
-        o[i] = A[i * 3] * v[0] + A[i * 3 + 1] * v[1] + A[i * 3 + 2] * v[2];
 }
 
 void rr_m3_rot_z(double a, double R[9])

@@ -1,7 +1,10 @@
 /* rr_math.h - small column-major 4x4 float matrices for GL; double 3-vectors
- * and row-major 3x3 matrices (the renderer's one copy of each). */
+ * and row-major 3x3 matrices; the cross, dot and matrix-vector products
+ * are base/rc_vec.h's, shared with the engine. */
 #ifndef RR_MATH_H
 #define RR_MATH_H
+
+#include "rc_vec.h" /* rc_cross, rc_dot, rc_mv (A*v): the engine's, one copy */
 
 typedef struct {
     float m[16];
@@ -19,13 +22,10 @@ rr_mat4 rr_mat4_model(const double R[9], const double t[3], const double s[3]);
 double rr_mat4_apply(rr_mat4 M, const double p[3], double out[3]);
 
 void rr_v3_sub(const double a[3], const double b[3], double o[3]);
-void rr_v3_cross(const double a[3], const double b[3], double o[3]);
-double rr_v3_dot(const double a[3], const double b[3]);
 double rr_v3_norm(const double a[3]);
 void rr_v3_normalize(double a[3]);
-/* Row-major 3x3: C = A*B, o = A*v (o may not alias v). */
+/* Row-major 3x3: C = A*B. */
 void rr_m3_mul(const double A[9], const double B[9], double C[9]);
-void rr_m3_vec(const double A[9], const double v[3], double o[3]);
 /* Rotation by angle a about z. */
 void rr_m3_rot_z(double a, double R[9]);
 /* Orthonormal basis (R row-major: columns e1, e2, dir) with third column = dir. */

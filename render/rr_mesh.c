@@ -72,7 +72,7 @@ void rr_cpu_smooth_normals(rr_cpu_mesh *m)
             e1[i] = (double)b[i] - (double)a[i];
             e2[i] = (double)c[i] - (double)a[i];
         }
-        rr_v3_cross(e1, e2, n);
+        rc_cross(e1, e2, n);
         for (int k = 0; k < 3; k++)
             for (int i = 0; i < 3; i++)
                 acc[3 * m->idx[t + (size_t)k] + (size_t)i] += n[i];
@@ -219,7 +219,7 @@ void rr_prim_tube(rr_cpu_mesh *m, const double *pts, size_t n, double r, int seg
         rr_basis_from_z(t, R);
         double x[3] = {R[0], R[3], R[6]};
         if (k > 0) { /* parallel transport: keep the frame from twisting */
-            double d = rr_v3_dot(prev_x, t);
+            double d = rc_dot(prev_x, t);
             for (int i = 0; i < 3; i++)
                 x[i] = prev_x[i] - d * t[i];
             if (rr_v3_norm(x) < 1e-6) {
@@ -230,7 +230,7 @@ void rr_prim_tube(rr_cpu_mesh *m, const double *pts, size_t n, double r, int seg
             rr_v3_normalize(x);
         }
         double y[3];
-        rr_v3_cross(t, x, y);
+        rc_cross(t, x, y);
         memcpy(prev_x, x, sizeof x);
         for (int i = 0; i <= seg; i++) {
             double a2 = 2 * M_PI * i / seg, c = cos(a2), s = sin(a2);

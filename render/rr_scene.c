@@ -53,7 +53,7 @@ static void draw_body(draw_ctx *c, const rr_mesh *g, const double Rl[9], const d
         memcpy(R, c->s->R, sizeof R);
     double tb[3] = {0, 0, 0};
     if (tl)
-        rr_m3_vec(c->s->R, tl, tb);
+        rc_mv(c->s->R, tl, tb);
     for (int i = 0; i < 3; i++)
         t[i] = c->s->t[i] + tb[i];
     draw(c, g, R, t, sc, rgba, RR_M_LIT);
@@ -151,8 +151,8 @@ static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
     double a[3], b[3];
     const double scm[3] = {0.013, 0.013, 0.013};
     draw_body(c, &c->s->sphere, NULL, f->im_F_m, scm, C_IM);
-    rr_m3_vec(c->s->R, h->im_pivot_F_m, a);
-    rr_m3_vec(c->s->R, f->im_F_m, b);
+    rc_mv(c->s->R, h->im_pivot_F_m, a);
+    rc_mv(c->s->R, f->im_F_m, b);
     for (int i = 0; i < 3; i++) {
         a[i] += c->s->t[i];
         b[i] += c->s->t[i];
@@ -177,7 +177,7 @@ static void draw_vehicle(draw_ctx *c, const rc_snap_frame *f)
             rr_m3_rot_z(f->blade_angle_rad[j], Rz);
             rr_m3_mul(rt, Rz, Rb);
             const double local[3] = {0, 0, j == 0 ? -0.011 : 0.011};
-            rr_m3_vec(rt, local, off);
+            rc_mv(rt, local, off);
             for (int i = 0; i < 3; i++)
                 hp[i] = hub[i] + off[i];
             const double sb[3] = {h->rotor_radius_m, 0.010, 0.0012};
@@ -204,7 +204,7 @@ static void draw_translucent_rotors(draw_ctx *c, const rc_snap_frame *f)
     for (int j = 0; j < 2; j++) {
         double Rz[9], Rb[9], off[3], hp[3];
         const double local[3] = {0, 0, j == 0 ? -0.011 : 0.011};
-        rr_m3_vec(rt, local, off);
+        rc_mv(rt, local, off);
         for (int i = 0; i < 3; i++)
             hp[i] = h->rotor_hub_F_m[i] + off[i];
         rr_m3_rot_z(f->blade_angle_rad[j], Rz);
@@ -241,7 +241,7 @@ static void set_pose(rr_scene *s, const rc_snap_frame *f)
 {
     rc_quat_to_dcm(f->quat, s->R);
     double off[3];
-    rr_m3_vec(s->R, f->cg_F_m, off);
+    rc_mv(s->R, f->cg_F_m, off);
     for (int i = 0; i < 3; i++)
         s->t[i] = f->cg_m[i] - off[i];
 }
@@ -406,13 +406,13 @@ static void draw_sky(rr_scene *s, const rr_view *v)
     double fw[3], rt[3], up[3];
     rr_v3_sub(v->at, v->eye, fw);
     rr_v3_normalize(fw);
-    rr_v3_cross(fw, v->up, rt);
+    rc_cross(fw, v->up, rt);
     if (rr_v3_norm(rt) < 1e-9) {
         const double alt[3] = {1, 0, 0};
-        rr_v3_cross(fw, alt, rt);
+        rc_cross(fw, alt, rt);
     }
     rr_v3_normalize(rt);
-    rr_v3_cross(rt, fw, up);
+    rc_cross(rt, fw, up);
     double ty = tan(v->fovy / 2), tx = ty * v->w / (double)v->h;
     glUniform3f(s->sky_f, (float)fw[0], (float)fw[1], (float)fw[2]);
     glUniform3f(s->sky_r, (float)rt[0], (float)rt[1], (float)rt[2]);

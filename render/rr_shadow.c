@@ -80,9 +80,9 @@ void rr_shadow_footprint(const double ldir[3], const double ctr[3], double E, do
     hi[0] = hi[1] = -INFINITY;
     double f[3] = {-ldir[0], -ldir[1], -ldir[2]}, sx[3], u[3];
     const double up[3] = {1, 0, 0};
-    rr_v3_cross(f, up, sx);
+    rc_cross(f, up, sx);
     rr_v3_normalize(sx);
-    rr_v3_cross(sx, f, u);
+    rc_cross(sx, f, u);
     for (int k = 0; k < 4; k++) {
         double a = (k & 1 ? 1.04 : -1.04) * E, b = (k & 2 ? 1.04 : -1.04) * E, p[3];
         for (int i = 0; i < 3; i++)

@@ -14,3 +14,8 @@ add_executable(test_csv test_csv.c)
 target_compile_options(test_csv PRIVATE ${RC_WARNINGS} -Wno-missing-prototypes)
 target_link_libraries(test_csv PRIVATE rc_base PkgConfig::CMOCKA)
 add_test(NAME base_csv COMMAND test_csv)
+# The vector helpers (base/rc_vec.h, header only): exact products, in-place cross.
+add_executable(test_vec test_vec.c)
+target_compile_options(test_vec PRIVATE ${RC_WARNINGS} -Wno-missing-prototypes)
+target_link_libraries(test_vec PRIVATE rc_base PkgConfig::CMOCKA)
+add_test(NAME base_vec COMMAND test_vec)

@@ -60,8 +60,8 @@ static void test_scene_keys_fail(void **state)
             if (i < 0 && !k)
                 fail_msg("%s: NULL without a failed allocation", name);
             if (i >= 0 && k)
-                fail_msg("%s: allocation %ld of %ld failed, yet a key (%.40s)", name, i + 1,
-                         total, k);
+                fail_msg("%s: allocation %ld of %ld failed, yet a key (%.40s)", name, i + 1, total,
+                         k);
             free(k);
             if (i + 1 >= total)
                 break;
