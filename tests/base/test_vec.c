@@ -20,7 +20,8 @@ static void test_cross_dot(void **state)
     const double b[3] = {-4, 5, 0.5};
     double ref[3];
     rc_cross(a, b, ref);
-    assert_true(ref[0] == 2 * 0.5 - 3 * 5 && ref[1] == 3 * -4 - 1 * 0.5 && ref[2] == 1 * 5 - 2 * -4);
+    assert_true(ref[0] == 2 * 0.5 - 3 * 5 && ref[1] == 3 * -4 - 1 * 0.5 &&
+                ref[2] == 1 * 5 - 2 * -4);
     assert_true(rc_dot(ref, a) == 0 && rc_dot(ref, b) == 0); /* small integers: exact */
     rc_cross(a, b, a); /* in place: the same as into another array */
     assert_memory_equal(a, ref, sizeof ref);

@@ -9,12 +9,7 @@
 
 char *rc_scene_params_json(const rc_scene *s, const char *indent); /* engine/scene.c */
 
-void *__real_malloc(size_t n);
-void *__real_calloc(size_t k, size_t n);
-void *__real_realloc(void *p, size_t n);
-void *__wrap_malloc(size_t n);
-void *__wrap_calloc(size_t k, size_t n);
-void *__wrap_realloc(void *p, size_t n);
+#include "../oom_each.h" /* the wrappers' prototypes, oom_each */
 
 static long fail_at = -1; /* the index of the allocation that fails, -1 none */
 static size_t fail_size;  /* or every allocation of this many bytes, 0 none */
@@ -144,39 +139,47 @@ static void test_run_buffers_fail_with_files(void **state)
     rc_scene_free(s);
 }
 
-/* The scene's copies and texts, and the summary's: each allocation fails in
- * turn and the function returns NULL (never a crash, never a partial text);
- * with no failure, the same call succeeds. */
+static void oom_arm(long at)
+{
+    arm(at, 0);
+}
+
+static long oom_count(void)
+{
+    return n_alloc;
+}
+
+static rc_summary texts_sum; /* one null (no obstacle) for rc_summary_nulls */
+
+static void *text(int which, void *s)
+{
+    switch (which) {
+    case 0:
+        return rc_scene_clone(s);
+    case 1:
+        return rc_scene_canonical(s);
+    case 2:
+        return rc_scene_params_json(s, "  ");
+    case 3:
+        return rc_summary_json(s, &texts_sum);
+    default:
+        return rc_summary_nulls(&texts_sum);
+    }
+}
+
+/* The scene's copy and texts, and the summary's: each allocation fails in
+ * turn and the function returns NULL. */
 static void test_scene_and_summary_texts_fail(void **state)
 {
     (void)state;
     rc_scene *s = system1();
-    rc_summary sum;
-    memset(&sum, 0, sizeof sum);
-    sum.n_hops = 1;
-    sum.min_obstacle_clearance_m = INFINITY; /* one line for rc_summary_nulls */
-    for (int f = 0; f < 5; f++) {
-        static const char *const names[] = {"rc_scene_clone", "rc_scene_canonical",
-                                            "rc_scene_params_json", "rc_summary_json",
-                                            "rc_summary_nulls"};
-        for (long i = -1;; i++) {
-            arm(i, 0);
-            void *r = f == 0   ? (void *)rc_scene_clone(s)
-                      : f == 1 ? (void *)rc_scene_canonical(s)
-                      : f == 2 ? (void *)rc_scene_params_json(s, "  ")
-                      : f == 3 ? (void *)rc_summary_json(s, &sum)
-                               : (void *)rc_summary_nulls(&sum);
-            long total = n_alloc;
-            disarm();
-            free(r);
-            if (i < 0 && !r)
-                fail_msg("%s: NULL without a failed allocation", names[f]);
-            if (i >= 0 && r)
-                fail_msg("%s: allocation %ld failed, yet a result", names[f], i + 1);
-            if (i + 1 >= total)
-                break;
-        }
-    }
+    texts_sum.n_hops = 1;
+    texts_sum.min_obstacle_clearance_m = INFINITY;
+    static const char *const names[] = {"rc_scene_clone", "rc_scene_canonical",
+                                        "rc_scene_params_json", "rc_summary_json",
+                                        "rc_summary_nulls"};
+    for (int f = 0; f < 5; f++)
+        oom_each(names[f], text, f, s);
     rc_scene_free(s);
 }
 

@@ -13,12 +13,7 @@
 
 #include "studies.h"
 
-void *__real_malloc(size_t n);
-void *__real_calloc(size_t k, size_t n);
-void *__real_realloc(void *p, size_t n);
-void *__wrap_malloc(size_t n);
-void *__wrap_calloc(size_t k, size_t n);
-void *__wrap_realloc(void *p, size_t n);
+#include "../oom_each.h" /* the wrappers' prototypes, oom_each */
 
 static long fail_at = -1, n_alloc; /* the allocation that fails, -1 none */
 
@@ -42,6 +37,22 @@ void *__wrap_realloc(void *p, size_t n)
     return fails() ? NULL : __real_realloc(p, n);
 }
 
+static void oom_arm(long at)
+{
+    n_alloc = 0;
+    fail_at = at;
+}
+
+static long oom_count(void)
+{
+    return n_alloc;
+}
+
+static void *key(int which, void *s)
+{
+    return which ? rc_run_identity(s) : rc_hash_scene(s);
+}
+
 static void test_scene_keys_fail(void **state)
 {
     (void)state;
@@ -49,24 +60,8 @@ static void test_scene_keys_fail(void **state)
     rc_scene *s = rc_scene_load(RC_SOURCE_DIR "/scenes/system1.yaml", &err);
     if (!s)
         fail_msg("%s", err.msg);
-    for (int f = 0; f < 2; f++) {
-        const char *name = f ? "rc_run_identity" : "rc_hash_scene";
-        for (long i = -1;; i++) {
-            n_alloc = 0;
-            fail_at = i;
-            char *k = f ? rc_run_identity(s) : rc_hash_scene(s);
-            long total = n_alloc;
-            fail_at = -1;
-            if (i < 0 && !k)
-                fail_msg("%s: NULL without a failed allocation", name);
-            if (i >= 0 && k)
-                fail_msg("%s: allocation %ld of %ld failed, yet a key (%.40s)", name, i + 1, total,
-                         k);
-            free(k);
-            if (i + 1 >= total)
-                break;
-        }
-    }
+    oom_each("rc_hash_scene", key, 0, s);
+    oom_each("rc_run_identity", key, 1, s);
     rc_scene_free(s);
 }
 
