@@ -1,9 +1,9 @@
 /* cmd_calibrate.c - `rotochute calibrate`: fit the rotor, power and current
  * curves, the base-vehicle mass properties and the unpublished 2009 pulse
  * (calib/, docs/calibration.md) and write the parameter files. */
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "calib.h"
 #include "cli.h"
@@ -25,57 +25,90 @@ static void usage(FILE *f)
         "--dt: integration step inside the fit (default: the engine's, 0.002 s).\n");
 }
 
+enum { O_OUT = 256, O_SCENES, O_QUICK, O_QUIET, O_DT, O_PULSE, O_GE, O_AERO };
+
+static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                         {"out", required_argument, NULL, O_OUT},
+                                         {"scenes", required_argument, NULL, O_SCENES},
+                                         {"quick", no_argument, NULL, O_QUICK},
+                                         {"quiet", no_argument, NULL, O_QUIET},
+                                         {"dt", required_argument, NULL, O_DT},
+                                         {"pulse-definition", required_argument, NULL, O_PULSE},
+                                         {"ge-model", required_argument, NULL, O_GE},
+                                         {"aero-state", required_argument, NULL, O_AERO},
+                                         {NULL, 0, NULL, 0}};
+
+/* One of CHOICES (NULL-terminated) for option OPT into *out: 0 or -1 (printed). */
+static int calibrate_choice(const char *opt, const char *v, const char *const *choices,
+                            const char **out)
+{
+    int k;
+    if (opt_choice("calibrate", opt, v, choices, &k))
+        return -1;
+    *out = choices[k];
+    return 0;
+}
+
+/* One option into o and *out: 0, 1 after --help, or 2 (bad, one line printed). */
+static int calibrate_option(int c, const char *v, rc_calib_fit_options *o, const char **out)
+{
+    static const char *const defs[] = {"profile", "powered", NULL};
+    static const char *const forms[] = {"exp", "capped", NULL};
+    static const char *const srcs[] = {"power", "rotor", NULL};
+    int bad = 0;
+    switch (c) {
+    case 'h':
+        usage(stdout);
+        return 1;
+    case O_OUT:
+        *out = v;
+        break;
+    case O_SCENES:
+        o->scene_dir = v;
+        break;
+    case O_QUICK:
+        o->quick = 1;
+        break;
+    case O_QUIET:
+        o->log = NULL;
+        break;
+    case O_DT:
+        bad = opt_scene_number("calibrate", "--dt", v, "sim.dt_s", &o->dt_s);
+        break;
+    case O_PULSE:
+        bad = calibrate_choice("--pulse-definition", v, defs, &o->pulse_definition);
+        break;
+    case O_GE:
+        bad = calibrate_choice("--ge-model", v, forms, &o->ge_model);
+        break;
+    case O_AERO:
+        bad = calibrate_choice("--aero-state", v, srcs, &o->aero_state_source);
+        break;
+    default:
+        return 2;
+    }
+    return bad ? 2 : 0;
+}
+
 int cmd_calibrate(int argc, char **argv)
 {
-    const char *out = "scenes/params/fitted.yaml";
+    const char *out = "scenes/params/fitted.yaml", *v;
     rc_calib_fit_options o = {0};
     o.scene_dir = "scenes";
     o.assets_dir = getenv("ROTOCHUTE_ASSETS"); /* the libraries read no environment */
     o.log = stderr;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v;
-        int m;
-        if ((m = opt_arg("calibrate", argc, argv, &i, "--out", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            out = v;
-        } else if ((m = opt_arg("calibrate", argc, argv, &i, "--scenes", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            o.scene_dir = v;
-        } else if (!strcmp(a, "--quick")) {
-            o.quick = 1;
-        } else if (!strcmp(a, "--quiet")) {
-            o.log = NULL;
-        } else if ((m = opt_arg("calibrate", argc, argv, &i, "--dt", NULL, &v))) {
-            if (m < 0 || opt_scene_number("calibrate", "--dt", v, "sim.dt_s", &o.dt_s))
-                return 2;
-        } else if ((m = opt_arg("calibrate", argc, argv, &i, "--pulse-definition", NULL, &v))) {
-            static const char *const defs[] = {"profile", "powered", NULL};
-            int k;
-            if (m < 0 || opt_choice("calibrate", "--pulse-definition", v, defs, &k))
-                return 2;
-            o.pulse_definition = defs[k];
-        } else if ((m = opt_arg("calibrate", argc, argv, &i, "--ge-model", NULL, &v))) {
-            static const char *const forms[] = {"exp", "capped", NULL};
-            int k;
-            if (m < 0 || opt_choice("calibrate", "--ge-model", v, forms, &k))
-                return 2;
-            o.ge_model = forms[k];
-        } else if ((m = opt_arg("calibrate", argc, argv, &i, "--aero-state", NULL, &v))) {
-            static const char *const srcs[] = {"power", "rotor", NULL};
-            int k;
-            if (m < 0 || opt_choice("calibrate", "--aero-state", v, srcs, &k))
-                return 2;
-            o.aero_state_source = srcs[k];
-        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            usage(stdout);
-            return 0;
-        } else {
-            fprintf(stderr, "rotochute calibrate: unknown argument '%s'\n", a);
-            usage(stderr);
-            return 2;
-        }
+    int c, state = 0;
+    while ((c = opt_next("calibrate", argc, argv, "h", longopts, &state, &v)) != -1) {
+        int r = calibrate_option(c, v, &o, &out);
+        if (r)
+            return r == 1 ? 0 : 2;
+    }
+    if (state < argc) {
+        fprintf(stderr,
+                "rotochute calibrate: unexpected argument '%s'; expected options only (--out "
+                "FILE names the output)\n",
+                argv[state]);
+        return 2;
     }
     rc_calib_params p;
     rc_error err = {0};

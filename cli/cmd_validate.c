@@ -1,8 +1,8 @@
 /* cmd_validate.c - `rotochute validate`: the model against every published
  * number of docs/data.md B1-B4 it predicts (calib/, docs/calibration.md). */
+#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "calib.h"
 #include "cli.h"
@@ -20,31 +20,42 @@ static void usage(FILE *f)
             "each fitted parameter (DIR/sensitivity.csv) and the fit's residual per target.\n");
 }
 
+enum { O_OUT = 256, O_SCENES, O_SENS };
+
+static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                         {"out", required_argument, NULL, O_OUT},
+                                         {"scenes", required_argument, NULL, O_SCENES},
+                                         {"sensitivity", no_argument, NULL, O_SENS},
+                                         {NULL, 0, NULL, 0}};
+
 int cmd_validate(int argc, char **argv)
 {
-    const char *out = "out/validation", *scenes = "scenes";
-    int sensitivity = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *v;
-        int m;
-        if ((m = opt_arg("validate", argc, argv, &i, "--out", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            out = v;
-        } else if ((m = opt_arg("validate", argc, argv, &i, "--scenes", NULL, &v))) {
-            if (m < 0)
-                return 2;
-            scenes = v;
-        } else if (!strcmp(argv[i], "--sensitivity")) {
-            sensitivity = 1;
-        } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+    const char *out = "out/validation", *scenes = "scenes", *v;
+    int sensitivity = 0, c, state = 0;
+    while ((c = opt_next("validate", argc, argv, "h", longopts, &state, &v)) != -1) {
+        switch (c) {
+        case 'h':
             usage(stdout);
             return 0;
-        } else {
-            fprintf(stderr, "rotochute validate: unknown argument '%s'\n", argv[i]);
-            usage(stderr);
+        case O_OUT:
+            out = v;
+            break;
+        case O_SCENES:
+            scenes = v;
+            break;
+        case O_SENS:
+            sensitivity = 1;
+            break;
+        default:
             return 2;
         }
+    }
+    if (state < argc) {
+        fprintf(stderr,
+                "rotochute validate: unexpected argument '%s'; expected options only (--scenes "
+                "DIR names the scenes)\n",
+                argv[state]);
+        return 2;
     }
     rc_calib_table t = {0};
     rc_error err = {0};

@@ -33,34 +33,6 @@ int opt_refuse(const char *cmd, const char *opt, const char *text, const char *f
     return -1;
 }
 
-int opt_arg(const char *cmd, int argc, char **argv, int *i, const char *name, const char *alias,
-            const char **val)
-{
-    const char *a = argv[*i];
-    const char *names[2] = {name, alias};
-    for (int k = 0; k < 2; k++) {
-        const char *nm = names[k];
-        if (!nm)
-            continue;
-        size_t n = strlen(nm);
-        if (strncmp(a, nm, n))
-            continue;
-        if (a[n] == '=') {
-            *val = a + n + 1;
-            return 1;
-        }
-        if (a[n])
-            continue;
-        if (*i + 1 >= argc) {
-            opt_refuse(cmd, nm, NULL, "no value; expected %s VALUE", nm);
-            return -1;
-        }
-        *val = argv[++*i];
-        return 1;
-    }
-    return 0;
-}
-
 /* The option's name, "--name" (or "-c" for a short one only), by its val. */
 static void opt_name(const struct option *lo, int v, char *out, size_t n)
 {

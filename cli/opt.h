@@ -15,12 +15,6 @@
 int opt_refuse(const char *cmd, const char *opt, const char *text, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 
-/* Is argv[*i] the option name (or alias, may be NULL), as "--name VALUE" or
- * "--name=VALUE"?  1: yes, *val is the value and *i is on the last argument
- * used; 0: another argument; -1: yes but the value is missing (printed). */
-int opt_arg(const char *cmd, int argc, char **argv, int *i, const char *name, const char *alias,
-            const char **val);
-
 /* The option scanner of every command: getopt_long over argv[1..argc-1]
  * (argv[0] is the command's name) with LONGOPTS (flag NULL, val what is
  * returned; the table ends with a zero entry) and SHORTOPTS (getopt syntax,

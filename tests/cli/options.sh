@@ -4,7 +4,8 @@
 # docs/cli.md): an unknown option and an option without its value are one
 # line naming the option, exit status 2, nothing written; options and the
 # positional argument in any order; --name=VALUE; what follows
-# `run --video FILE` belongs to the renderer.
+# `run --video FILE` belongs to the renderer; calibrate and validate take no
+# positional argument.
 set -u
 RC=$1 SRC=$2 WORK=$3
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -38,6 +39,15 @@ refuse regress_unknown "rotochute regress: unknown option '--scen'" regress --sc
 refuse render_noval  "rotochute render: --fps: no value"         render s.rcs --out o.mp4 --fps
 refuse render_unknown "rotochute render: unknown option '--size2'" render s.rcs --size2 64x64
 
+refuse calib_unknown "rotochute calibrate: unknown option '--quik'; expected one of --help, --out" calibrate --quik
+refuse calib_noval   "rotochute calibrate: --scenes: no value; expected --scenes VALUE" calibrate --quick --scenes
+refuse calib_bad_dt  "rotochute calibrate: --dt 'abc': not a finite number; expected" calibrate --dt abc --out f.yaml
+refuse calib_bad_ge  "rotochute calibrate: --ge-model 'exp2': unknown value; expected one of exp, capped" calibrate --ge-model=exp2
+refuse calib_extra   "rotochute calibrate: unexpected argument 'f.yaml'" calibrate --quick f.yaml
+refuse valid_unknown "rotochute validate: unknown option '--sensitive'; expected one of --help, --out, --scenes, --sensitivity" validate --sensitive
+refuse valid_noval   "rotochute validate: --out: no value; expected --out VALUE" validate --scenes "$SRC/scenes" --out
+refuse valid_extra   "rotochute validate: unexpected argument 'scenes'" validate scenes
+
 # the same study, options before and after it, --name=VALUE, -j N
 "$RC" sweep --dry-run "$T/tiny.yaml" >a.txt 2>&1 || fail "sweep --dry-run STUDY"
 "$RC" sweep "$T/tiny.yaml" --dry-run --jobs=2 >b.txt 2>&1 || fail "sweep STUDY --dry-run --jobs=2"
@@ -47,4 +57,9 @@ grep -q "^tiny: 6 cases" a.txt || fail "dry run: $(cat a.txt)"
 # run: the scene after its options; --no-snap is --no-snapshots
 "$RC" run --out r1 --no-history --no-snap "$SRC/scenes/system1.yaml" 2>/dev/null || fail "run OPTIONS SCENE"
 [ -f r1/summary.json ] && [ ! -e r1/history.csv ] && [ ! -e r1/snapshots.rcs ] || fail "run r1: $(ls r1)"
+# validate and calibrate: a good option still works (--out=DIR, the scenes after it)
+"$RC" validate --out=v --scenes "$SRC/scenes" >v.txt 2>&1 || fail "validate --out=v --scenes: $(tail -3 v.txt)"
+[ -s v/validation.csv ] && grep -q "^wrote v/validation.csv" v.txt || fail "validate --out v: $(ls v)"
+"$RC" calibrate --help >h.txt 2>&1 && grep -q "^usage: rotochute calibrate" h.txt || fail "calibrate --help"
+"$RC" validate -h >h.txt 2>&1 && grep -q "^usage: rotochute validate" h.txt || fail "validate -h"
 echo "options: all checks passed"
