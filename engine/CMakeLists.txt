@@ -15,8 +15,9 @@ target_compile_options(rc_engine PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # stay stores in the vectorised loop: made into memset calls (rep stos, tens
 # of cycles to start for a few dozen contacts) they took a twentieth of the
 # kernel's time; the option changes no arithmetic.
+# (A GCC option: clang, which builds the fuzzers, has no such pass.)
 set_source_files_properties(contact.c PROPERTIES COMPILE_OPTIONS
-    "-fno-math-errno;-fno-trapping-math;-fno-tree-loop-distribute-patterns")
+    "-fno-math-errno;-fno-trapping-math;$<$<C_COMPILER_ID:GNU>:-fno-tree-loop-distribute-patterns>")
 # Only the C library, libm, libyaml and the snapshot module: no graphics,
 # video or PDF library may appear here (test engine_links_no_graphics checks).
 target_link_libraries(rc_engine PUBLIC rc_snapshot rc_base m PRIVATE PkgConfig::YAML)
