@@ -117,17 +117,25 @@ static void test_bad_studies(void **state)
         expect_load_error(bad[i][0], bad[i][1]);
 }
 
+/* The study run twice from scratch, into RC_WORK_DIR/NA with JA jobs and
+ * RC_WORK_DIR/NB with JB jobs (A and B: 2048 bytes each). */
+static void run_pair(const rc_study *st, const char *na, int ja, char *a, const char *nb, int jb,
+                     char *b)
+{
+    snprintf(a, 2048, "%s/%s", RC_WORK_DIR, na);
+    snprintf(b, 2048, "%s/%s", RC_WORK_DIR, nb);
+    rm_rf(a);
+    rm_rf(b);
+    assert_int_equal(run(st, a, ja, 0, 0), RC_OK);
+    assert_int_equal(run(st, b, jb, 0, 0), RC_OK);
+}
+
 static void test_jobs_identical_and_errors(void **state)
 {
     (void)state;
     rc_study *st = load("tiny.yaml");
     char a[2048], b[2048];
-    snprintf(a, sizeof a, "%s/sweep_j1", RC_WORK_DIR);
-    snprintf(b, sizeof b, "%s/sweep_j2", RC_WORK_DIR);
-    rm_rf(a);
-    rm_rf(b);
-    assert_int_equal(run(st, a, 1, 0, 0), RC_OK);
-    assert_int_equal(run(st, b, 2, 0, 0), RC_OK);
+    run_pair(st, "sweep_j1", 1, a, "sweep_j2", 2, b);
     const char *files[] = {"results.csv", "derived.csv"};
     for (int i = 0; i < 2; i++) {
         char *ta = slurp_in(a, files[i]), *tb = slurp_in(b, files[i]);
@@ -258,12 +266,7 @@ static void test_settle_order(void **state)
     assert_int_equal(part[0], 1);
     assert_int_equal(part[2], 5);
     char a[2048], b[2048];
-    snprintf(a, sizeof a, "%s/order_j1", RC_WORK_DIR);
-    snprintf(b, sizeof b, "%s/order_j3", RC_WORK_DIR);
-    rm_rf(a);
-    rm_rf(b);
-    assert_int_equal(run(st, a, 1, 0, 0), RC_OK);
-    assert_int_equal(run(st, b, 3, 0, 0), RC_OK);
+    run_pair(st, "order_j1", 1, a, "order_j3", 3, b);
     char *ta = slurp_in(a, "results.csv"), *tb = slurp_in(b, "results.csv");
     assert_string_equal(ta, tb);
     assert_int_equal(count(ta, ",ok,"), 6);
