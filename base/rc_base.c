@@ -108,6 +108,8 @@ struct rc_out {
     int err_no; /* first write error (errno), kept for the message */
     int synced; /* rc_out_sync done: fp and fd closed, only the rename left
                     * (1), or failed (-1) */
+    int recycled; /* the old file, moved to tmp, is written over */
+    off_t old_size;
     FILE *fp;
 };
 
@@ -165,6 +167,54 @@ static void out_free(rc_out *o)
     free(o);
 }
 
+/* RC_OUT_RECYCLE: the old file under o->path moved to o->tmp and opened for
+ * writing over, when that is safe (rc_base.h); else o->fd stays -1. The
+ * write lease, granted only when no other descriptor or mapping of the file
+ * exists, is held across the rename, so no reader can open the old file in
+ * between; once it has left the final name only our temporary's name reaches
+ * it. */
+static void recycle_old(rc_out *o)
+{
+    int fd = open(o->path, O_WRONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    struct stat st, moved;
+    if (fd < 0) {
+        if (errno != ENOENT) /* a symlink, a file we cannot write... */
+            (void)unlink(o->path);
+        return;
+    }
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1 ||
+        st.st_uid != geteuid() || !(st.st_mode & S_IWUSR) ||
+        fcntl(fd, F_SETLEASE, F_WRLCK) != 0) {
+        close(fd);
+        (void)unlink(o->path); /* withdrawn all the same; its readers keep it */
+        return;
+    }
+    o->slot = registry_add(o->tmp); /* before the name exists, as below */
+    int ok = renameat2(AT_FDCWD, o->path, AT_FDCWD, o->tmp, RENAME_NOREPLACE) == 0;
+    if (ok && (lstat(o->tmp, &moved) != 0 || moved.st_dev != st.st_dev ||
+               moved.st_ino != st.st_ino)) {
+        /* not the file we hold: put it back (cannot happen under the lease) */
+        (void)renameat2(AT_FDCWD, o->tmp, AT_FDCWD, o->path, RENAME_NOREPLACE);
+        ok = 0;
+    }
+    (void)fcntl(fd, F_SETLEASE, F_UNLCK);
+    if (!ok) {
+        registry_drop(o->slot);
+        o->slot = -1;
+        close(fd);
+        (void)unlink(o->path);
+        return;
+    }
+    o->fd = fd;
+    o->recycled = 1;
+    o->old_size = st.st_size;
+}
+
+int rc_out_recycled(const rc_out *o)
+{
+    return o && o->recycled;
+}
+
 rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
 {
     static unsigned counter;
@@ -196,6 +246,11 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
         out_free(o);
         rc_set_err(err, errlen, "%s: out of memory", path);
         return NULL;
+    }
+    if (flags & RC_OUT_RECYCLE) {
+        unsigned k = __atomic_fetch_add(&counter, 1, __ATOMIC_RELAXED);
+        snprintf(o->tmp, n + 40, "%s.%ld-%u.part", path, (long)getpid(), k);
+        recycle_old(o);
     }
     for (int tries = 0; tries < 100 && o->fd < 0; tries++) {
         unsigned k = __atomic_fetch_add(&counter, 1, __ATOMIC_RELAXED);
@@ -284,6 +339,13 @@ int rc_out_sync(rc_out *o, char *err, size_t errlen)
         e = o->err_no;
     fclose(o->fp); /* the cookie: nothing left to write */
     o->fp = NULL;
+    if (!e && o->recycled) { /* the old file's bytes past the new end */
+        off_t end = lseek(o->fd, 0, SEEK_CUR);
+        if (end < 0 || (end < o->old_size && ftruncate(o->fd, end) != 0)) {
+            e = errno;
+            what = "cannot cut to its length";
+        }
+    }
     if (!e && !(o->flags & RC_OUT_NOSYNC) && fsync(o->fd) != 0) {
         e = errno;
         what = "cannot sync";

@@ -20,6 +20,19 @@ enum {
     /* A cache entry that its reader validates (a lost entry is only
      * recomputed): skip the fsyncs, which cost a disk flush per entry. */
     RC_OUT_NOSYNC = 1,
+    /* A large output rewritten run after run (snapshots.rcs, history.csv),
+     * whose old copy leaves its final name at once: when the old file under
+     * PATH is a regular file of ours with one link that no process has open
+     * (a write lease is granted), it is moved to the temporary's name and
+     * written over, its blocks and cached pages reused, then cut to the new
+     * length before its sync (freeing 5 MB and allocating 5 MB anew cost
+     * more than the simulation that fills it); otherwise (a symlink,
+     * hard-linked, someone else's, open elsewhere, a file system without
+     * RENAME_NOREPLACE or leases) the old name is removed (its readers keep
+     * their copy) and a new temporary made as usual. Either way the final
+     * name is never a mixture, and a failed write leaves neither the old
+     * file nor the new one. */
+    RC_OUT_RECYCLE = 2,
 };
 
 /* Creates the temporary PATH.<pid>-<n>.part in PATH's folder. NULL with err
@@ -37,6 +50,8 @@ void rc_out_fail(rc_out *o, int errnum);
 /* The final name; the first write error's errno, or 0 (NULL: 0). */
 const char *rc_out_path(const rc_out *o);
 int rc_out_errno(const rc_out *o);
+/* 1 when O writes over the old file's blocks (RC_OUT_RECYCLE took it). */
+int rc_out_recycled(const rc_out *o);
 /* Flush, fsync, close and rename into place (then fsync the folder). Frees
  * O. Returns 0, or -1 with err set and the temporary removed. */
 int rc_out_commit(rc_out *o, char *err, size_t errlen);

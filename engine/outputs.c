@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "rc_base.h"
@@ -123,10 +124,23 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
     snprintf(marker, sizeof marker, "%s/summary.json", o->dir);
     if (unlink(marker) != 0 && errno != ENOENT)
         return rc_set_error(err, RC_ERR_RUNTIME, "%s: cannot replace: %s", marker, strerror(errno));
+    /* and the old set's files this run does not write, which the new
+     * summary.json would otherwise seem to vouch for (the ones it writes
+     * leave their names as their temporaries are made: RC_OUT_RECYCLE) */
+    static const char *const set_files[2] = {"history.csv", "snapshots.rcs"};
+    const int writes[2] = {opt->write_history, opt->write_snapshots};
+    for (int k = 0; k < 2; k++) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/%s", o->dir, set_files[k]);
+        struct stat st;
+        if (!writes[k] && lstat(path, &st) == 0 && !S_ISDIR(st.st_mode) && unlink(path) != 0)
+            return rc_set_error(err, RC_ERR_RUNTIME, "%s: cannot withdraw: %s", path,
+                                strerror(errno));
+    }
     if (opt->write_history) {
         char path[1100];
         snprintf(path, sizeof path, "%s/history.csv", o->dir);
-        o->hist_out = rc_out_open(path, 0, e2, sizeof e2);
+        o->hist_out = rc_out_open(path, RC_OUT_RECYCLE, e2, sizeof e2);
         if (!o->hist_out)
             return rc_set_error(err, RC_ERR_RUNTIME, "%s", e2);
         o->hist = rc_out_fp(o->hist_out);

@@ -462,11 +462,14 @@ static const char *check_frame(const rc_snap_header *h, const rc_snap_frame *f, 
  * writer without it (which this one becomes when the thread cannot be
  * started). At most NSLOT blocks (4 MB) are in flight, allocated as needed;
  * a written block's buffer is reused first (the last freed: its pages are
- * in memory already).
- * (Starting each block's write-back with sync_file_range, so that the
- * commit's fsync has less left, was tried: on the loaded test machine it
- * made the run slower, 44 -> 66 ms median for system 1 with snapshots.) */
+ * in memory already). The stream's file is the old one written over where
+ * it can be (RC_OUT_RECYCLE). */
 #define NSLOT 64
+/* Blocks handed over before the thread is woken: a wake-up costs the
+ * simulation's thread tens of microseconds on a virtual machine, so the
+ * thread takes them 8 at a time (512 kB), then starts their write-back, so
+ * that the commit's fsync finds the stream on its way to the disk. */
+#define BATCH 8
 
 typedef struct wslot {
     unsigned char *buf; /* BLOCK_HEAD_BYTES, then frames, then room for the CRC */
@@ -489,6 +492,7 @@ struct rc_snap_writer {
     wslot *spare[NSLOT];
     int n_spare;
     int threaded, closing;
+    int waiting; /* the simulation's thread waits for a free buffer */
     int finish;    /* closing with a commit: the trailer, then the write-back */
     int write_err; /* errno of the first failed write (atomic) */
     pthread_t th;
@@ -566,37 +570,29 @@ static void write_end(rc_snap_writer *w)
     rc_out_writeback(w->out);
 }
 
-/* The old stream this one will replace: its cached pages dropped now, while
- * the simulation runs, rather than when the rename over it frees the file
- * (the file itself untouched). */
-static void drop_old_pages(const char *path)
-{
-    int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
-    struct stat st;
-    if (fd < 0)
-        return;
-    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode))
-        (void)posix_fadvise(fd, 0, 0, POSIX_FADV_DONTNEED);
-    close(fd);
-}
-
 static void *writing_thread(void *arg)
 {
     rc_snap_writer *w = arg;
-    drop_old_pages(rc_out_path(w->out));
     pthread_mutex_lock(&w->mu);
     for (;;) {
-        while (w->head == w->tail && !w->closing)
+        while (w->tail - w->head < BATCH && !w->closing)
             pthread_cond_wait(&w->cv, &w->mu);
         if (w->head == w->tail)
             break;
-        wslot *b = w->queue[w->head % NSLOT];
+        unsigned last = w->tail;
+        while (w->head != last) {
+            wslot *b = w->queue[w->head % NSLOT];
+            pthread_mutex_unlock(&w->mu);
+            write_block(w, b);
+            pthread_mutex_lock(&w->mu);
+            w->head++;
+            w->spare[w->n_spare++] = b;
+            if (w->waiting)
+                pthread_cond_broadcast(&w->cv);
+        }
         pthread_mutex_unlock(&w->mu);
-        write_block(w, b);
+        rc_out_writeback(w->out); /* the batch on its way to the disk */
         pthread_mutex_lock(&w->mu);
-        w->head++;
-        w->spare[w->n_spare++] = b;
-        pthread_cond_broadcast(&w->cv);
     }
     int finish = w->finish;
     pthread_mutex_unlock(&w->mu);
@@ -616,9 +612,14 @@ static void flush_block(rc_snap_writer *w)
     if (w->threaded) {
         pthread_mutex_lock(&w->mu);
         w->queue[w->tail++ % NSLOT] = b;
-        pthread_cond_broadcast(&w->cv);
-        while (w->n_spare == 0 && w->n_used == NSLOT)
+        if (w->tail - w->head == BATCH)
+            pthread_cond_broadcast(&w->cv);
+        while (w->n_spare == 0 && w->n_used == NSLOT) {
+            w->waiting = 1;
+            pthread_cond_broadcast(&w->cv);
             pthread_cond_wait(&w->cv, &w->mu);
+            w->waiting = 0;
+        }
         w->open = w->n_spare ? w->spare[--w->n_spare] : &w->slot[w->n_used++];
         pthread_mutex_unlock(&w->mu);
     } else
@@ -670,7 +671,7 @@ rc_snap_writer *rc_snap_writer_open(const char *path, const rc_snap_header *h, c
     }
     w->open = &w->slot[0];
     w->n_used = 1;
-    if (!(w->out = rc_out_open(path, 0, err, errlen))) {
+    if (!(w->out = rc_out_open(path, RC_OUT_RECYCLE, err, errlen))) {
         free_writer(w);
         return NULL;
     }

@@ -99,16 +99,27 @@ expect 1 "cannot sync" "run with a failing fsync"
 for f in summary.json history.csv snapshots.rcs; do
   [ ! -e "$W/srun/$f" ] || fail "$f after a failed fsync"
 done
-# over a complete folder: the files are committed as a set (rc_out_commit_set),
-# so a failing sync renames none of them; the old ones stay, the marker goes
+# over a complete folder: the old set leaves its names when the run starts
+# (its files written over where they can be, RC_OUT_RECYCLE), so a failing
+# sync leaves none of the old set and none of the new: nothing that looks
+# like the new run's, nothing of the old run's that a new summary.json would
+# seem to vouch for
 "$RC" run "$S" --out "$W/srun2" >/dev/null 2>&1 || fail "run for the failing-fsync case"
-cp "$W/srun2/history.csv" "$W/srun2.h" && cp "$W/srun2/snapshots.rcs" "$W/srun2.s"
 st=$(status env LD_PRELOAD="$SHIM" RC_FAULT_FSYNC=1 "$RC" run "$S" --set sim.t_end_s=8 --out "$W/srun2")
 expect 1 "cannot sync" "run over a complete folder with a failing fsync"
-[ ! -e "$W/srun2/summary.json" ] || fail "summary.json kept after a failed fsync"
-cmp -s "$W/srun2/history.csv" "$W/srun2.h" || fail "history.csv replaced although a sync failed"
-cmp -s "$W/srun2/snapshots.rcs" "$W/srun2.s" || fail "snapshots.rcs replaced although a sync failed"
+for f in summary.json history.csv snapshots.rcs; do
+  [ ! -e "$W/srun2/$f" ] || fail "$f left after a failed fsync over a complete folder"
+done
 no_parts "$W"
+# a run without history over a complete folder: the old history.csv goes,
+# not left beside a summary.json that is not its own
+"$RC" run "$S" --out "$W/srun3" >/dev/null 2>&1 || fail "run for the --no-history case"
+"$RC" run "$S" --no-history --no-snapshots --set sim.t_end_s=3 --out "$W/srun3" >/dev/null 2>&1 ||
+  fail "run --no-history over a complete folder"
+[ -e "$W/srun3/summary.json" ] || fail "no summary.json after run --no-history"
+for f in history.csv snapshots.rcs; do
+  [ ! -e "$W/srun3/$f" ] || fail "the old $f left beside a new summary.json"
+done
 
 # a real full file system, when this machine lets us mount one
 mkdir -p "$W/tiny"

@@ -212,6 +212,115 @@ static void test_planted_symlink(void **state)
     assert_int_equal(entries(dir), 5); /* victim, h.csv, the 3 links */
 }
 
+/* NAME in dir, holding N bytes of pattern C; returns its inode */
+static ino_t put(const char *name, size_t n, int c)
+{
+    char path[700];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *fp = fopen(path, "wb");
+    assert_non_null(fp);
+    for (size_t i = 0; i < n; i++)
+        fputc(c, fp);
+    assert_int_equal(fclose(fp), 0);
+    struct stat st;
+    assert_int_equal(stat(path, &st), 0);
+    return st.st_ino;
+}
+
+/* opens PATH with RC_OUT_RECYCLE, writes N bytes of C, commits; returns
+ * whether the old file was taken */
+static int rewrite(const char *path, size_t n, int c)
+{
+    char err[1024];
+    rc_out *o = rc_out_open(path, RC_OUT_RECYCLE, err, sizeof err);
+    assert_non_null(o);
+    int took = rc_out_recycled(o);
+    assert_int_equal(access(path, F_OK), -1); /* the old one left its name at once */
+    for (size_t i = 0; i < n; i++)
+        fputc(c, rc_out_fp(o));
+    assert_int_equal(rc_out_commit(o, err, sizeof err), 0);
+    return took;
+}
+
+/* PATH holds exactly N bytes, all C */
+static void holds(const char *path, size_t n, int c)
+{
+    FILE *fp = fopen(path, "rb");
+    assert_non_null(fp);
+    size_t k = 0;
+    int ch;
+    while ((ch = fgetc(fp)) != EOF) {
+        assert_int_equal(ch, c);
+        k++;
+    }
+    fclose(fp);
+    assert_int_equal(k, n);
+}
+
+static void test_recycle(void **state)
+{
+    (void)state;
+    fresh("recycle");
+    char path[700], err[1024];
+    snprintf(path, sizeof path, "%s/big.bin", dir);
+    ino_t ino = put("big.bin", 100000, 'a');
+    /* shorter than the old file: written over and cut to its length */
+    assert_int_equal(rewrite(path, 30000, 'b'), 1);
+    holds(path, 30000, 'b');
+    struct stat st;
+    assert_int_equal(stat(path, &st), 0);
+    assert_true(st.st_ino == ino); /* the same file, its blocks reused */
+    /* longer */
+    assert_int_equal(rewrite(path, 70001, 'c'), 1);
+    holds(path, 70001, 'c');
+    assert_int_equal(entries(dir), 1);
+    /* none there: a new file */
+    assert_int_equal(unlink(path), 0);
+    assert_int_equal(rewrite(path, 10, 'd'), 0);
+    holds(path, 10, 'd');
+    /* a failed write after the old file was taken: neither is left */
+    rc_out *o = rc_out_open(path, RC_OUT_RECYCLE, err, sizeof err);
+    assert_non_null(o);
+    assert_int_equal(rc_out_recycled(o), 1);
+    rc_out_abort(o);
+    assert_int_equal(entries(dir), 0);
+}
+
+static void test_recycle_refused(void **state)
+{
+    (void)state;
+    fresh("recycle_refused");
+    char path[700], other[700];
+    snprintf(path, sizeof path, "%s/out.bin", dir);
+    /* hard-linked: the other name keeps the old bytes */
+    put("out.bin", 5000, 'a');
+    snprintf(other, sizeof other, "%s/archive.bin", dir);
+    assert_int_equal(link(path, other), 0);
+    assert_int_equal(rewrite(path, 100, 'b'), 0);
+    holds(path, 100, 'b');
+    holds(other, 5000, 'a');
+    /* open elsewhere (a reader, a mapping): the reader keeps reading the old bytes */
+    int fd = open(path, O_RDONLY);
+    assert_true(fd >= 0);
+    assert_int_equal(rewrite(path, 300, 'c'), 0);
+    holds(path, 300, 'c');
+    char buf[200];
+    assert_int_equal(read(fd, buf, sizeof buf), 100);
+    assert_int_equal(buf[0], 'b');
+    assert_int_equal(buf[99], 'b');
+    close(fd);
+    /* a symlink: never written through; the target keeps its bytes */
+    assert_int_equal(unlink(path), 0);
+    assert_int_equal(symlink("archive.bin", path), 0);
+    assert_int_equal(rewrite(path, 7, 'd'), 0);
+    struct stat st;
+    assert_int_equal(lstat(path, &st), 0);
+    assert_true(S_ISREG(st.st_mode));
+    holds(path, 7, 'd');
+    holds(other, 5000, 'a');
+    assert_int_equal(entries(dir), 2);
+}
+
 static void test_mkdir_p(void **state)
 {
     (void)state;
@@ -346,7 +455,8 @@ int main(void)
         cmocka_unit_test(test_open_errors),      cmocka_unit_test(test_planted_symlink),
         cmocka_unit_test(test_mkdir_p),          cmocka_unit_test(test_same_file),
         cmocka_unit_test(test_folder_name),      cmocka_unit_test(test_signal_removes_temporaries),
-        cmocka_unit_test(test_lock_waits),
+        cmocka_unit_test(test_lock_waits),        cmocka_unit_test(test_recycle),
+        cmocka_unit_test(test_recycle_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
