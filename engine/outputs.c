@@ -13,17 +13,27 @@
 #include <unistd.h>
 
 #include "rc_base.h"
+#include "rc_rows.h"
 #include "run.h"
 
-/* The sample at d->t, to on_sample and history.csv. */
-static void emit_sample(const rc_outputs *o, const rc_model *m, const rc_data *d)
+/* The sample at d->t, to on_sample and history.csv: its row is formatted
+ * on the rows' own thread (rc_rows), here only without one. */
+static void emit_sample(rc_outputs *o, const rc_model *m, const rc_data *d)
 {
-    rc_sample s;
-    rc_history_sample(m, d, &s);
+    rc_sample here, *s = o->rows ? rc_rows_next(o->rows) : &here;
+    rc_history_sample(m, d, s);
     if (o->on_sample)
-        o->on_sample(&s, o->user);
-    if (o->hist)
-        rc_history_row(o->hist, &s);
+        o->on_sample(s, o->user);
+    if (o->rows)
+        rc_rows_push(o->rows);
+    else if (o->hist)
+        rc_history_row(o->hist, s);
+}
+
+static void history_row(FILE *fp, const void *sample, void *ctx)
+{
+    (void)ctx;
+    rc_history_row(fp, sample);
 }
 
 /* sc NULL: the frame without its contacts (only a sample's own frame needs
@@ -146,6 +156,7 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
         o->hist = rc_out_fp(o->hist_out);
         setvbuf(o->hist, o->hist_buf, _IOFBF, sizeof o->hist_buf); /* few, large writes */
         rc_history_header(o->hist);
+        o->rows = rc_rows_open(o->hist, sizeof(rc_sample), history_row, NULL);
         o->samples = 1;
     }
     if (opt->write_snapshots) {
@@ -182,6 +193,8 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
 
 void rc_outputs_abort(rc_outputs *o)
 {
+    rc_rows_close(o->rows);
+    o->rows = NULL;
     rc_out_abort(o->hist_out);
     o->hist_out = NULL;
     o->hist = NULL;
@@ -232,7 +245,10 @@ void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long st
             snap_frame(o, &fi);
             o->next_snap_t += o->snap_dt;
         }
-    } else if (o->snap) {
+    } else if (o->snap && (double)(step + 1) * m->p->dt_s >= o->next_snap_t - 1e-9) {
+        /* the next step (ending at (step + 1) dt, integrate.c) may hold a
+         * frame: this one lends it its start; a step with none due has no
+         * use for the frame it starts from (the margin only builds more) */
         make_frame(d, &o->fcur, NULL);
     }
 }
@@ -287,6 +303,8 @@ int rc_outputs_commit(rc_outputs *o, const rc_scene *s, const rc_summary *sum, r
         rc_out *group[2], *marker;
         int n = 0;
         rc_snap_writer_finish(o->snap);
+        rc_rows_close(o->rows); /* every row written */
+        o->rows = NULL;
         o->hist = NULL;
         if (o->hist_out)
             group[n++] = o->hist_out;

@@ -21,6 +21,7 @@ typedef struct rc_outputs {
     char dir[1024];
     FILE *hist;
     rc_out *hist_out;
+    struct rc_rows *rows; /* history.csv's rows, formatted on their own thread */
     rc_snap_writer *snap;
     double next_snap_t;
     double snap_dt;
