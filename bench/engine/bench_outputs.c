@@ -1,15 +1,19 @@
 /*
  * bench_outputs - what each output of `rotochute run` costs: the system-1
  * hop in-process with no files, with summary.json only, with history.csv,
- * with snapshots.rcs, and with all three (the four configurations take turns
- * run by run, so the shared machine's drift falls on all alike); then the
- * number formatting of history.csv alone (rc_fmt_g9 against snprintf
- * "%.9g" on the values of the hop's rows); then the commit floor: each
- * file's bytes written again through rc_out (write, fsync, rename, folder
- * fsync) without any formatting, what the file system alone costs, and the
- * three committed as one set, as rc_run does (rc_out_commit_set). Each
- * configuration also shows the CPU time of the simulating thread (cpu_ms):
- * the writer thread's work and the disk waits are not in it.
+ * with snapshots.rcs, and with all three, each configuration writing over
+ * its own folder's previous run (as a user re-running a scene does), and
+ * all three into a new folder each time (the old one removed and the disk
+ * synced before the clock starts). The configurations take turns run by
+ * run, so the shared machine's drift falls on all alike. Then the number
+ * formatting of history.csv alone (rc_fmt_g9 against snprintf "%.9g" on
+ * the values of the hop's rows); then the commit floor: each file's bytes
+ * written again through rc_out (write, fsync, rename, folder fsync) without
+ * any formatting, what the file system alone costs, renamed over the old
+ * copy and written over it (RC_OUT_RECYCLE), and the three committed as
+ * one set, as rc_run does (rc_out_commit_set). Each configuration also
+ * shows the CPU time of the simulating thread (cpu_ms): the writer and
+ * formatting threads' work and the disk waits are not in it.
  * Medians and ranges.
  *
  *   bench_outputs [--runs N] [--out DIR] [SCENE]   (default scenes/system1.yaml, /tmp)
@@ -25,6 +29,8 @@
 #include "model.h"
 #include "rc_base.h"
 #include "rotochute.h"
+
+enum { NCFG_MAX = 8 };
 
 /* CPU time of the calling thread (s): what the simulation's own thread
  * spends, the writer's thread and the waits for the disk left out, so less
@@ -69,7 +75,7 @@ static double commit_set_once(const char *out, const char *const files[3], char 
     double t0 = bench_now();
     for (int i = 0; i < 3; i++) {
         snprintf(path, sizeof path, "%s/floor.%s", out, files[i]);
-        o[i] = rc_out_open(path, 0, e2, sizeof e2);
+        o[i] = rc_out_open(path, i < 2 ? RC_OUT_RECYCLE : 0, e2, sizeof e2); /* as rc_run */
         if (!o[i])
             return -1;
         fwrite(data[i], 1, n[i], rc_out_fp(o[i]));
@@ -78,34 +84,52 @@ static double commit_set_once(const char *out, const char *const files[3], char 
     return rc_out_commit_set(o, 2, o[2], e2, sizeof e2) ? -1 : bench_now() - t0;
 }
 
+/* A run folder's files and the folder (what bench_outputs wrote). */
+static void remove_run(const char *d)
+{
+    static const char *const names[3] = {"history.csv", "snapshots.rcs", "summary.json"};
+    char path[4400];
+    for (int i = 0; i < 3; i++) {
+        snprintf(path, sizeof path, "%s/%s", d, names[i]);
+        remove(path);
+    }
+    remove(d);
+}
+
 /* The floor the file system sets: each file's bytes written again through
  * rc_out (write, fsync, rename over the old copy, fsync of the folder), one
  * file after the other, with no formatting at all; then the three as the
  * set rc_run commits. */
 static void commit_floor(const char *out, const char *const files[3])
 {
-    char path[1100], copy[1200], e2[1300];
+    char path[1300], copy[1300], e2[1400];
     char *data[3];
     size_t n[3];
-    printf("%-18s %9s %9s %9s %9s   (write + fsync + rename + folder fsync, 5 runs)\n",
+    printf("%-28s %9s %9s %9s %9s   (write + fsync + rename + folder fsync, 5 runs)\n",
            "commit floor", "median_ms", "min_ms", "max_ms", "bytes");
     int ok = 1;
     for (int i = 0; i < 3; i++) {
         snprintf(path, sizeof path, "%s/%s", out, files[i]);
         data[i] = slurp(path, &n[i]);
-        snprintf(copy, sizeof copy, "%s/floor.%s", out, files[i]);
+        ok &= data[i] != NULL;
+    }
+    for (int i = 0; ok && i < 6; i++) {
+        int f = i % 3, flags = i < 3 ? 0 : RC_OUT_RECYCLE;
+        snprintf(copy, sizeof copy, "%s/floor.%s", out, files[f]);
         double tw[5];
-        int fok = data[i] &&
-                  rc_out_write_file(copy, data[i], n[i], 0, e2, sizeof e2) == 0; /* the old copy */
+        int fok = rc_out_write_file(copy, data[f], n[f], flags, e2, sizeof e2) == 0; /* the old copy */
         for (int r = 0; fok && r < 5; r++) {
             double t0 = bench_now();
-            fok = rc_out_write_file(copy, data[i], n[i], 0, e2, sizeof e2) == 0;
+            fok = rc_out_write_file(copy, data[f], n[f], flags, e2, sizeof e2) == 0;
             tw[r] = bench_now() - t0;
         }
         if (fok) {
+            char label[64];
+            snprintf(label, sizeof label, "%s, %s", files[f],
+                     flags ? "written over" : "renamed over");
             double med = bench_median(tw, 5);
-            printf("%-18s %9.2f %9.2f %9.2f %9zu\n", files[i], med * 1e3, tw[0] * 1e3, tw[4] * 1e3,
-                   n[i]);
+            printf("%-28s %9.2f %9.2f %9.2f %9zu\n", label, med * 1e3, tw[0] * 1e3, tw[4] * 1e3,
+                   n[f]);
         }
         ok &= fok;
     }
@@ -114,8 +138,8 @@ static void commit_floor(const char *out, const char *const files[3])
         ok = (ts[r] = commit_set_once(out, files, data, n)) >= 0;
     if (ok) {
         double med = bench_median(ts, 5);
-        printf("%-18s %9.2f %9.2f %9.2f   (the three as one set: 3 file syncs sharing commits, 2 "
-               "folder syncs)\n",
+        printf("%-28s %9.2f %9.2f %9.2f   (the three as one set, as rc_run: 3 file syncs "
+               "sharing commits, 2 folder syncs)\n",
                "as a set", med * 1e3, ts[0] * 1e3, ts[4] * 1e3);
     }
     for (int i = 0; i < 3; i++) {
@@ -145,12 +169,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_outputs: %s\n", err.msg);
         return 2;
     }
-    char out[1024];
+    char out[1024], cdir[NCFG_MAX][1100];
     snprintf(out, sizeof out, "%s/bench_outputs.%d", dir, (int)getpid());
-    enum { NCFG = 5 };
-    static const char *names[NCFG] = {"simulation only", "summary.json", "+ history.csv",
-                                      "+ snapshots.rcs", "all three"};
-    const int hist[NCFG] = {0, 0, 1, 0, 1}, snap[NCFG] = {0, 0, 0, 1, 1};
+    enum { NCFG = 6 };
+    static const char *names[NCFG] = {"simulation only", "summary.json",   "+ history.csv",
+                                      "+ snapshots.rcs", "all three",      "all three, new folder"};
+    const int hist[NCFG] = {0, 0, 1, 0, 1, 1}, snap[NCFG] = {0, 0, 0, 1, 1, 1};
+    for (int c = 0; c < NCFG; c++) /* each its own folder; the last is made anew each run */
+        snprintf(cdir[c], sizeof cdir[c], "%s/c%d", out, c);
     double *t = malloc((size_t)runs * NCFG * sizeof *t),
            *cpu = malloc((size_t)runs * NCFG * sizeof *cpu);
     if (!t || !cpu)
@@ -159,7 +185,11 @@ int main(int argc, char **argv)
     for (int r = -1; r < runs; r++) /* one warm-up round */
         for (int c = 0; c < NCFG; c++) {
             rc_run_options opt = {
-                .out_dir = c ? out : NULL, .write_history = hist[c], .write_snapshots = snap[c]};
+                .out_dir = c ? cdir[c] : NULL, .write_history = hist[c], .write_snapshots = snap[c]};
+            if (c == NCFG - 1) {
+                remove_run(cdir[c]);
+                sync(); /* the removal's frees committed before the clock starts */
+            }
             double t0 = bench_now(), c0 = thread_cpu();
             if (rc_run(s, &opt, &sum, &err)) {
                 fprintf(stderr, "bench_outputs: %s\n", err.msg);
@@ -170,7 +200,7 @@ int main(int argc, char **argv)
                 cpu[c * runs + r] = thread_cpu() - c0;
             }
         }
-    printf("%-18s %9s %9s %9s %8s %9s %8s   (%d interleaved runs, %s)\n", "outputs", "median_ms",
+    printf("%-22s %9s %9s %9s %8s %9s %8s   (%d interleaved runs, %s)\n", "outputs", "median_ms",
            "min_ms", "max_ms", "vs_sim", "cpu_ms", "vs_sim", runs, rc_scene_name(s));
     double base = 0, cbase = 0;
     for (int c = 0; c < NCFG; c++) {
@@ -179,13 +209,13 @@ int main(int argc, char **argv)
             base = med;
             cbase = cmed;
         }
-        printf("%-18s %9.2f %9.2f %9.2f %+7.0f%% %9.2f %+7.0f%%\n", names[c], med * 1e3,
+        printf("%-22s %9.2f %9.2f %9.2f %+7.0f%% %9.2f %+7.0f%%\n", names[c], med * 1e3,
                t[c * runs] * 1e3, t[c * runs + runs - 1] * 1e3, (med / base - 1) * 100, cmed * 1e3,
                (cmed / cbase - 1) * 100);
     }
     /* the formatting alone, on the hop's own numbers */
-    char path[1100];
-    snprintf(path, sizeof path, "%s/history.csv", out);
+    char path[1200];
+    snprintf(path, sizeof path, "%s/history.csv", cdir[4]);
     FILE *fp = fopen(path, "r");
     size_t nv = 0, cap = 1 << 20;
     double *v = malloc(cap * sizeof *v);
@@ -218,11 +248,9 @@ int main(int argc, char **argv)
     printf("formatting %zu history values: rc_fmt_g9 %.2f ms, snprintf %.2f ms (%.1fx)\n", nv,
            a * 1e3, b * 1e3, b / a);
     const char *files[] = {"history.csv", "snapshots.rcs", "summary.json"};
-    commit_floor(out, files);
-    for (int i = 0; i < 3; i++) {
-        snprintf(path, sizeof path, "%s/%s", out, files[i]);
-        remove(path);
-    }
+    commit_floor(cdir[4], files);
+    for (int c = 1; c < NCFG; c++)
+        remove_run(cdir[c]);
     remove(out);
     free(v);
     free(t);
