@@ -6,7 +6,8 @@
 
 enum {
     CHUNK = 128, /* records per hand-over: one wake-up per chunk */
-    NCHUNK = 8,  /* chunks in flight before the producer waits */
+    NCHUNK = 4,  /* chunks in flight before the producer waits (few: each
+                  * new page costs its first touch a fault) */
 };
 
 struct rc_rows {

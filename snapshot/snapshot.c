@@ -460,16 +460,18 @@ static const char *check_frame(const rc_snap_header *h, const rc_snap_frame *f, 
  * block, computes its CRC and writes it while the simulation goes on.
  * Blocks are written in order by that one thread: the bytes are those of a
  * writer without it (which this one becomes when the thread cannot be
- * started). At most NSLOT blocks (4 MB) are in flight, allocated as needed;
+ * started). At most NSLOT blocks (512 kB) are in flight, allocated as needed;
  * a written block's buffer is reused first (the last freed: its pages are
  * in memory already). The stream's file is the old one written over where
  * it can be (RC_OUT_RECYCLE). */
-#define NSLOT 64
+#define NSLOT 8
 /* Blocks handed over before the thread is woken: a wake-up costs the
- * simulation's thread tens of microseconds on a virtual machine, so the
- * thread takes them 8 at a time (512 kB), then starts their write-back, so
- * that the commit's fsync finds the stream on its way to the disk. */
-#define BATCH 8
+ * simulation's thread microseconds on a virtual machine, so the thread takes
+ * them 4 at a time (256 kB), then starts their write-back, so that the
+ * commit's fsync finds the stream on its way to the disk. Few slots: each
+ * new buffer costs its first touch a page fault per 4 kB (1.2 us here),
+ * which at 64 slots cost a system-1 run 0.4 ms (783 faults against 542). */
+#define BATCH 4
 
 typedef struct wslot {
     unsigned char *buf; /* BLOCK_HEAD_BYTES, then frames, then room for the CRC */
