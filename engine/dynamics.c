@@ -30,8 +30,9 @@ static void disc_tilt(const double kb[3], double tilt[2])
 }
 
 RC_HOT void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
-                          rc_contact *out)
+                          unsigned want)
 {
+    rc_contact *out = want & RC_WANT_CONTACTS ? d->contact : NULL;
     const rc_params *p = m->p;
     const rc_mass *ms = &d->mass;
     double q[4] = {x[3], x[4], x[5], x[6]};
@@ -56,7 +57,7 @@ RC_HOT void rc_derivative(const rc_model *m, rc_data *d, double t, const double 
     rc_mv(T, r_hub, hub_i);
     double h = -(x[2] + hub_i[2]);
     double thrust = 0, power = 0, current = 0, ge = 1;
-    if (d->omega_rpm != 0 || out) /* the curves' exp and pow calls, only when they count */
+    if (d->omega_rpm != 0 || want) /* the curves' exp and pow calls, only when they count */
         rc_rotor_curves(m, d->omega_rpm, h, &thrust, &power, &current, &ge);
     if (!d->powered) {
         power = 0;
@@ -89,7 +90,7 @@ RC_HOT void rc_derivative(const rc_model *m, rc_data *d, double t, const double 
     f->power = power;
     f->current = current;
     f->ge = ge;
-    if (out)
+    if (want)
         disc_tilt(kb, f->rotor_tilt); /* an output only */
 
     /* body aerodynamics: drag at the CP with wind, damping moments */
@@ -151,16 +152,16 @@ RC_HOT void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready)
     double *x = d->x, *xt = d->xt;
     double t = d->t;
     if (!k1_ready)
-        rc_derivative(m, d, t, x, d->k1, NULL);
+        rc_derivative(m, d, t, x, d->k1, 0);
     for (int i = 0; i < n; i++)
         xt[i] = x[i] + 0.5 * dt * d->k1[i];
-    rc_derivative(m, d, t + 0.5 * dt, xt, d->k2, NULL);
+    rc_derivative(m, d, t + 0.5 * dt, xt, d->k2, 0);
     for (int i = 0; i < n; i++)
         xt[i] = x[i] + 0.5 * dt * d->k2[i];
-    rc_derivative(m, d, t + 0.5 * dt, xt, d->k3, NULL);
+    rc_derivative(m, d, t + 0.5 * dt, xt, d->k3, 0);
     for (int i = 0; i < n; i++)
         xt[i] = x[i] + dt * d->k3[i];
-    rc_derivative(m, d, t + dt, xt, d->k4, NULL);
+    rc_derivative(m, d, t + dt, xt, d->k4, 0);
     for (int i = 0; i < n; i++)
         x[i] += dt / 6.0 * (d->k1[i] + 2 * d->k2[i] + 2 * d->k3[i] + d->k4[i]);
     rc_quat_normalize(x + 3);

@@ -298,11 +298,14 @@ void rc_rotor_curves(const rc_model *m, double omega_rpm, double h_m, double *th
                      double *current, double *ge);
 
 /* dynamics.c */
-/* dx = f(t, x).  With out != NULL also the outputs: each contact's point,
- * forces and state into out, and the rotor tilt into d->f (the integrator's
- * own evaluations skip them). */
+/* What an evaluation writes beside dx (the integrator's own evaluations
+ * want none): RC_WANT_FORCES the rotor tilt into d->f, and the rotor's
+ * thrust, power and current while it stands still; RC_WANT_CONTACTS each
+ * contact's point, forces and state into d->contact. */
+enum { RC_WANT_FORCES = 1, RC_WANT_CONTACTS = 2, RC_WANT_ALL = 3 };
+/* dx = f(t, x), with the outputs WANT asks for. */
 void rc_derivative(const rc_model *m, rc_data *d, double t, const double *x, double *dx,
-                   rc_contact *out);
+                   unsigned want);
 /* k1_ready: d->k1 already holds the derivative at (t, x) with this contact set */
 void rc_step(const rc_model *m, rc_data *d, double dt, int k1_ready);
 /* After rc_step from x0 (n states) over dt: the state at t + th dt, 0 <= th <= 1,

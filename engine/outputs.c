@@ -38,7 +38,19 @@ static void history_row(FILE *fp, const void *sample, void *ctx)
 
 /* sc NULL: the frame without its contacts (only a sample's own frame needs
  * them: the one before it lends only its kinematics to the interpolation) */
-static void make_frame(const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
+/* fmod(a, 2 pi), remembered: once the rotor stops the angle stays, and
+ * fmod is a long division (about 70 instructions, twice a frame). */
+static double blade_mod(rc_outputs *o, double a)
+{
+    if (!o->blade_known || memcmp(&a, &o->blade_in, sizeof a) != 0) { /* bits: -0 is not 0 */
+        o->blade_in = a;
+        o->blade_out = fmod(a, 2 * M_PI);
+        o->blade_known = 1;
+    }
+    return o->blade_out;
+}
+
+static void make_frame(rc_outputs *o, const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
 {
     const double *x = d->x;
     memset(f, 0, sizeof *f);
@@ -52,8 +64,9 @@ static void make_frame(const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
     memcpy(f->omega_rps, x + RC_X_RATE, 3 * sizeof(double));
     f->rotor_tilt_rad[0] = d->f.rotor_tilt[0];
     f->rotor_tilt_rad[1] = d->f.rotor_tilt[1];
-    f->blade_angle_rad[0] = fmod(d->blade_angle, 2 * M_PI);
-    f->blade_angle_rad[1] = fmod(-d->blade_angle, 2 * M_PI);
+    /* fmod(-a, y) is -fmod(a, y) exactly (fmod is exact and odd in a) */
+    f->blade_angle_rad[0] = blade_mod(o, d->blade_angle);
+    f->blade_angle_rad[1] = -f->blade_angle_rad[0];
     f->rotor_speed_rpm = d->omega_rpm;
     f->thrust_N = d->f.thrust;
     f->power_W = d->f.power;
@@ -218,7 +231,7 @@ void rc_outputs_start(rc_outputs *o, const rc_model *m, const rc_data *d)
     if (o->samples)
         emit_sample(o, m, d);
     if (o->snap) {
-        make_frame(d, &o->fcur, o->sc);
+        make_frame(o, d, &o->fcur, o->sc);
         snap_frame(o, &o->fcur);
         o->next_snap_t = o->snap_dt;
     }
@@ -238,7 +251,7 @@ void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long st
     if (o->samples && step % o->hist_every == 0)
         emit_sample(o, m, d);
     if (o->snap && d->t >= o->next_snap_t - 1e-12) {
-        make_frame(d, &o->fcur, o->sc);
+        make_frame(o, d, &o->fcur, o->sc);
         while (d->t >= o->next_snap_t - 1e-12) {
             rc_snap_frame fi = o->fcur;
             lerp_frame(&o->fprev, &fi, o->next_snap_t);
@@ -249,14 +262,14 @@ void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long st
         /* the next step (ending at (step + 1) dt, integrate.c) may hold a
          * frame: this one lends it its start; a step with none due has no
          * use for the frame it starts from (the margin only builds more) */
-        make_frame(d, &o->fcur, NULL);
+        make_frame(o, d, &o->fcur, NULL);
     }
 }
 
 void rc_outputs_hold_begin(rc_outputs *o, const rc_data *d)
 {
     if (o->snap)
-        make_frame(d, &o->fcur, o->sc);
+        make_frame(o, d, &o->fcur, o->sc);
 }
 
 void rc_outputs_hold_step(rc_outputs *o, const rc_model *m, const rc_data *d, long step)

@@ -17,7 +17,7 @@ void rc_hold(rc_loop *r, long until)
     const rc_model *m = r->m;
     rc_data *d = &r->d;
     double dt = m->p->dt_s;
-    rc_evaluate(m, d, rc_outputs_want(&r->o));
+    rc_evaluate(m, d, rc_outputs_want(&r->o) ? RC_WANT_ALL : 0);
     rc_outputs_hold_begin(&r->o, d);
     while (r->step < until) {
         ++r->step;

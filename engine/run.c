@@ -68,7 +68,7 @@ static int run_start(rc_loop *r, const rc_run_options *opt, rc_error *err)
     }
     rc_initial_state(r->m, d);
     d->t = 0;
-    rc_evaluate(r->m, d, rc_outputs_want(&r->o) || r->clog);
+    rc_evaluate(r->m, d, rc_outputs_want(&r->o) || r->clog ? RC_WANT_ALL : 0);
     if (r->clog)
         rc_contact_log_step(r->clog, r->m, d);
     rc_outputs_start(&r->o, r->m, d);
@@ -110,7 +110,8 @@ static int step_prepare(rc_loop *r)
  * next step's k1) and written. */
 static void step_outputs(rc_loop *r)
 {
-    rc_evaluate(r->m, &r->d, rc_outputs_want(&r->o) || r->clog);
+    rc_evaluate(r->m, &r->d,
+                r->clog ? RC_WANT_ALL : rc_outputs_want_at(&r->o, r->d.t, r->step, r->p->dt_s));
     if (r->clog)
         rc_contact_log_step(r->clog, r->m, &r->d);
     rc_obstacles_update(r);

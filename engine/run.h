@@ -31,6 +31,8 @@ typedef struct rc_outputs {
     void *user;
     rc_snap_contact *sc;       /* the contacts of fcur */
     rc_snap_frame fprev, fcur; /* the frames at the start and the end of the step */
+    double blade_in, blade_out; /* the last blade angle and its fmod (make_frame) */
+    int blade_known;
     char hist_buf[1 << 16];
 } rc_outputs;
 
@@ -40,6 +42,20 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
 static inline int rc_outputs_want(const rc_outputs *o)
 {
     return o->samples || o->snap;
+}
+/* What rc_outputs_step wants of the evaluation after grid step `step`
+ * (d->t = step dt), RC_WANT_*: the forces for a history sample and for
+ * the frame a step lends the next (ending at (step + 1) dt) as its start,
+ * the contacts too only for a frame written there. The same tests as
+ * rc_outputs_step's; the margin of the lent frame's only asks for more. */
+static inline unsigned rc_outputs_want_at(const rc_outputs *o, double t, long step, double dt)
+{
+    unsigned want = o->samples && step % o->hist_every == 0 ? RC_WANT_FORCES : 0;
+    if (o->snap && t >= o->next_snap_t - 1e-12)
+        want = RC_WANT_ALL;
+    else if (o->snap && (double)(step + 1) * dt >= o->next_snap_t - 1e-9)
+        want |= RC_WANT_FORCES;
+    return want;
 }
 /* The sample and the frame of the initial state (d evaluated). */
 void rc_outputs_start(rc_outputs *o, const rc_model *m, const rc_data *d);
@@ -81,10 +97,10 @@ typedef struct rc_loop {
 } rc_loop;
 
 /* Into k1, which the next step reuses when neither contacts nor mass change;
- * want_out: also the contacts' points, forces and states, and the rotor tilt. */
-static inline void rc_evaluate(const rc_model *m, rc_data *d, int want_out)
+ * want: the outputs beside it (RC_WANT_*). */
+static inline void rc_evaluate(const rc_model *m, rc_data *d, unsigned want)
 {
-    rc_derivative(m, d, d->t, d->x, d->k1, want_out ? d->contact : NULL);
+    rc_derivative(m, d, d->t, d->x, d->k1, want);
 }
 
 /* ---- initial.c ---------------------------------------------------------- */

@@ -112,7 +112,7 @@ static void test_rotor_lag_small_angles(void **state)
         sim_steps(k, dt, 1);
         if (i % 100)
             continue;
-        rc_derivative(&k->m, &k->d, k->d.t, x, k->d.k1, k->d.contact); /* outputs wanted */
+        rc_derivative(&k->m, &k->d, k->d.t, x, k->d.k1, RC_WANT_ALL); /* outputs wanted */
         double t = i * dt;
         /* small-angle filters: relative tilt decays from -theta0, -phi0 */
         assert_near(k->d.f.rotor_tilt[1], -th0 * exp(-t / tau), 2e-4 * th0);
@@ -135,7 +135,7 @@ static void test_rotor_lag_zero_tau_follows_shaft(void **state)
     x[13] = 0;
     x[14] = 0;
     x[15] = 1;
-    rc_derivative(&k->m, &k->d, 0, x, k->d.k1, k->d.contact);
+    rc_derivative(&k->m, &k->d, 0, x, k->d.k1, RC_WANT_ALL);
     assert_near(k->d.f.rotor_tilt[0], 0, 1e-15);
     assert_near(k->d.f.rotor_tilt[1], 0, 1e-15);
     sim_free(k);

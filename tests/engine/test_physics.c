@@ -335,7 +335,7 @@ static void contact_case(const rc_model *m, rc_data *d, double zlow, double alt_
     d->x[2] = -zlow - alt_mm * 1e-3;
     d->x[9] = w;
     rc_contact_detect(m, d);
-    rc_derivative(m, d, 0, d->x, d->k1, NULL);
+    rc_derivative(m, d, 0, d->x, d->k1, 0);
 }
 
 static void test_separated_contact_reloads_in_face(void **state)
@@ -544,7 +544,7 @@ static void test_aero_state_source(void **state)
         d->t_on = 0;
         double dx[RC_NX_BODY];
         /* profile pulse: power off at 0.75 s, rotor stopped at 1.0 s */
-        rc_derivative(&k->m, d, 0.9, d->x, dx, NULL);
+        rc_derivative(&k->m, d, 0.9, d->x, dx, 0);
         assert_true(!d->powered && d->omega_rpm > 0);
         double m = d->mass.m, qS = 0.5 * s->p.rho * k->m.S;
         double cd = src ? s->p.cd_powered : s->p.cd_unpowered;
