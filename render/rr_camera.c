@@ -22,6 +22,116 @@ const char *rr_cam_name(rr_cam_kind k)
     return (k >= 0 && k < RR_CAM_COUNT) ? names[k] : "?";
 }
 
+int rr_cam_inset(const rr_view *v, rr_view *in)
+{
+    if (v->kind != RR_CAM_SIDE || v->w < 1.3 * v->h || v->h < 150)
+        return 0;
+    memset(in, 0, sizeof *in);
+    in->w = (int)lround(0.27 * v->w);
+    in->h = (int)lround(0.75 * in->w);
+    in->x = v->x + v->w - in->w - 10;
+    in->y = v->y + v->h - in->h - 10;
+    return 1;
+}
+
+/* The side view's vertical framing: metres a pixel such that the view (h
+ * pixels) holds altitudes alt_lo..alt_hi, the ground at least P pixels
+ * above its bottom edge and, with Rt > 0, the apex at least Rt pixels
+ * below its top edge (0 if that cannot be had); the altitude of the top
+ * edge into *top. Each bound is one pair of the top (alt_hi, or the apex
+ * Rt pixels down) and the bottom (alt_lo, or the ground P pixels up). */
+static double side_mpp(double h, double apex, double alt_lo, double alt_hi, double P, double Rt,
+                       double *top)
+{
+    double mpp = (alt_hi - alt_lo) / h;
+    if (h > 2 * P)
+        mpp = fmax(mpp, alt_hi / (h - P));
+    if (Rt > 0) {
+        if (h - Rt - (h > 2 * P ? P : 0) < 0.3 * h)
+            return 0;
+        mpp = fmax(mpp, (apex - alt_lo) / (h - Rt));
+        if (h > 2 * P)
+            mpp = fmax(mpp, apex / (h - Rt - P));
+    }
+    *top = fmax(alt_hi, apex + Rt * mpp);
+    return mpp;
+}
+
+/* The papers' range-altitude view: fixed, framing the whole hop tightly
+ * (the CG's range and altitude, the vehicle's size, the altitude ruler
+ * 0.35 m left of the path with its labels, the range ruler under the
+ * ground), the path a little right of centre.  Where the overlay's box at
+ * the top left (v->clear_w x v->clear_h) would cover the ruler, the view
+ * either keeps the rows above the apex free for it (the ruler's top under
+ * the box) or moves the path right until the ruler's labels clear the box,
+ * whichever frames the hop larger.  Returns the far plane. */
+static double side_setup(rr_view *v, const rr_track *tr, double aspect)
+{
+    v->fovy = 30 * M_PI / 180;
+    double w = v->w, h = v->h;
+    double xc = 0.5 * (tr->lo[0] + tr->hi[0]), yc = 0.5 * (tr->lo[1] + tr->hi[1]);
+    double apex = fmax(0, -tr->lo[2]);
+    double alt_hi = apex + 0.32 + 0.03 * apex, alt_lo = -0.16 - 0.05 * apex;
+    double tv = tan(v->fovy / 2), th = tv * aspect;
+    /* room below the ground for the range ruler (rr_hud_ruler_depth), left
+     * of the altitude ruler for its labels (rr_hud_ruler_width) */
+    double P = rr_hud_ruler_depth(h), Q = rr_hud_ruler_width(h), range = tr->hi[0] - tr->lo[0];
+    double top, mpp = side_mpp(h, apex, alt_lo, alt_hi, P, 0, &top);
+    double wx = range + 1.5, hz = h * mpp;
+    double D = fmax(wx / (2 * th), hz / (2 * tv));
+    /* with the view's width Wv = 2 D th and its centre 0.06 Wv left of the
+     * path's, the room left of the ruler is (0.56 Wv - 0.35 - range / 2) w / Wv */
+    if (Q < 0.5 * w)
+        D = fmax(D, (0.35 + range / 2) / (0.56 - Q / w) / (2 * th));
+    D = fmax(D, 1.5);
+    xc -= 0.06 * 2 * D * th;
+    double xr = fmin(tr->lo[0], tr->launch_xyz[0]) - 0.35, Rw = v->clear_w;
+    /* the ruler's labels start (xr - left edge) w / Wv - Q pixels in */
+    if (v->clear_w > 0 && v->clear_h > 0 && (xr - (xc - D * th)) * w / (2 * D * th) - Q < Rw) {
+        /* A: the apex Rt pixels under the top (the box, the top tick's
+         * label and the title above it) */
+        double fs = rr_hud_label_font(h, 0), topA = top;
+        double mA = side_mpp(h, apex, alt_lo, alt_hi, P, v->clear_h + 1.8 * fs + 5, &topA);
+        double DA = mA > 0 ? fmax(fmax(wx / (2 * th), h * mA / (2 * tv)), 1.5) : 1e30;
+        /* B: the ruler's labels right of the box, the path 0.66 m from the
+         * right edge, or with the inset close-up 0.45 m left of it, at least */
+        rr_view in;
+        int inset = rr_cam_inset(v, &in);
+        double Rp = inset ? v->x + v->w - in.x + 6 : 0;
+        double k = (Q + Rw + Rp) / w, need = tr->hi[0] + (inset ? 0.45 : 0.66) - xr;
+        double DB = k < 0.9 ? fmax(fmax(need / (1 - k) / (2 * th), hz / (2 * tv)), 1.5) : 1e30;
+        /* and the range ruler's first step with its label (half a label,
+         * 2.5 font sizes, past it), whose length depends on the scale */
+        double x0 = tr->launch_xyz[0], rr = fmax(tr->hi[0] - x0, 0.2);
+        for (int it = 0; DB < 1e30; it++) {
+            double ppm = w / (2 * DB * th), rs = rr_hud_range_step(rr, ppm, fs);
+            double end = x0 + rs + 2.5 * fs / ppm;
+            if (end - xr <= need)
+                break;
+            need = end - xr;
+            DB = it < 4 ? fmax(DB, need / (1 - k) / (2 * th)) : 1e30; /* no room */
+        }
+        if (DA <= DB && DA < 1e30) {
+            D = fmax(DA, D);
+            xc = 0.5 * (tr->lo[0] + tr->hi[0]) - 0.06 * 2 * D * th;
+            hz = h * mA;
+            top = topA;
+        } else if (DB < 1e30) {
+            D = DB;
+            double Wv = 2 * D * th, spare = Wv * (1 - k) - need;
+            xc = xr - (Q + Rw) / w * Wv - 0.5 * spare + 0.5 * Wv;
+        }
+    }
+    double zc = -(top - hz / 2);
+    v->at[0] = xc;
+    v->at[1] = yc;
+    v->at[2] = zc;
+    v->eye[0] = xc;
+    v->eye[1] = yc + D;
+    v->eye[2] = zc;
+    return D + 100;
+}
+
 void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg[3], double t)
 {
     double aspect = (double)v->w / (double)(v->h > 0 ? v->h : 1);
@@ -57,43 +167,9 @@ void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg
         v->fovy = (45 + 8 * w) * M_PI / 180;
         break;
     }
-    case RR_CAM_SIDE: {
-        /* the papers' range-altitude view: fixed, framing the whole hop
-         * tightly (the CG's range and altitude, the vehicle's size, the
-         * altitude ruler at the left), the path a little right of centre */
-        v->fovy = 30 * M_PI / 180;
-        double xc = 0.5 * (tr->lo[0] + tr->hi[0]), yc = 0.5 * (tr->lo[1] + tr->hi[1]);
-        double apex = fmax(0, -tr->lo[2]);
-        double alt_hi = apex + 0.32 + 0.03 * apex, alt_lo = -0.16 - 0.05 * apex;
-        /* room below the ground for the range ruler (rr_hud_ruler_depth
-         * pixels): where the height frames the view, the ground lies
-         * -alt_lo h / (alt_hi - alt_lo) pixels above its bottom edge (and
-         * higher where the width does) */
-        double P = rr_hud_ruler_depth(v->h);
-        if (v->h > 2 * P)
-            alt_lo = fmin(alt_lo, -P * alt_hi / (v->h - P));
-        double wx = (tr->hi[0] - tr->lo[0]) + 1.5, hz = alt_hi - alt_lo;
-        double tv = tan(v->fovy / 2), th = tv * aspect;
-        double D = fmax(wx / (2 * th), hz / (2 * tv));
-        /* room left of the altitude ruler (0.35 m left of the path) for its
-         * labels, rr_hud_ruler_width pixels: with the view's width Wv =
-         * 2 D th and its centre 0.06 Wv left of the path's, that room is
-         * (0.56 Wv - 0.35 - range / 2) w / Wv */
-        double Q = rr_hud_ruler_width(v->h), range = tr->hi[0] - tr->lo[0];
-        if (Q < 0.5 * v->w)
-            D = fmax(D, (0.35 + range / 2) / (0.56 - Q / v->w) / (2 * th));
-        D = fmax(D, 1.5);
-        double zc = -(alt_lo + alt_hi) / 2;
-        xc -= 0.06 * 2 * D * th;
-        v->at[0] = xc;
-        v->at[1] = yc;
-        v->at[2] = zc;
-        v->eye[0] = xc;
-        v->eye[1] = yc + D;
-        v->eye[2] = zc;
-        zfar = D + 100;
+    case RR_CAM_SIDE:
+        zfar = side_setup(v, tr, aspect);
         break;
-    }
     case RR_CAM_TOP: {
         v->fovy = 35 * M_PI / 180;
         double xc = 0.5 * (tr->lo[0] + tr->hi[0]), yc = 0.5 * (tr->lo[1] + tr->hi[1]);

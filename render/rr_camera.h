@@ -14,9 +14,13 @@ typedef enum rr_cam_kind {
     RR_CAM_COUNT
 } rr_cam_kind;
 
-/* A view: a viewport in image pixels (top-left origin) and its matrices. */
+/* A view: a viewport in image pixels (top-left origin) and its matrices.
+ * clear_w x clear_h: the box at the viewport's top-left corner that the
+ * overlay covers (rr_hud_keep_clear; 0 x 0: none), which the side camera
+ * keeps its altitude ruler out of. */
 typedef struct rr_view {
     int x, y, w, h;
+    int clear_w, clear_h;
     rr_cam_kind kind;
     double eye[3], at[3], up[3];
     double fovy; /* rad */
@@ -38,5 +42,9 @@ void rr_cam_setup(rr_view *v, rr_cam_kind k, const rr_track *tr, const double cg
 /* The side view's inset close-up: the same direction, following the CG,
  * 0.6 m of altitude high. */
 void rr_cam_closeup(rr_view *v, const rr_track *tr, const double cg[3]);
+/* The side view's inset close-up in a landscape view v at least 150 px
+ * tall: a quarter of its width at its bottom right (viewport into in);
+ * 0 if none. */
+int rr_cam_inset(const rr_view *v, rr_view *in);
 
 #endif

@@ -117,18 +117,42 @@ static int meets(const double a[4], const double b[4], double pad)
     return a[0] < b[2] + pad && b[0] < a[2] + pad && a[1] < b[3] + pad && b[1] < a[3] + pad;
 }
 
-/* A label with a dark box centred on (sx, sy) (below it with below = 1),
- * unless its box meets the vehicle's or an inset, or (with `within`) is
- * not wholly inside that view; 1 if drawn. */
-static int label_in(cairo_t *cr, const char *txt, double sx, double sy, int below,
-                    const rr_hud_view *hv, label_log *log, const rr_view *within)
+/* The box of a label centred on (sx, sy) (below it with below = 1): the
+ * text at (*tx, *ty), a dark box 3 px around it. */
+static void label_box(cairo_t *cr, const char *txt, double sx, double sy, int below, double *tx,
+                      double *ty, double box[4])
 {
     cairo_text_extents_t te;
     cairo_text_extents(cr, txt, &te);
-    double tx = sx - te.width / 2, ty = below ? sy + te.height + 4 : sy + te.height / 2;
-    double box[4] = {tx - 3, ty - te.height - 2, tx + te.width + 3, ty + 3};
-    if (within && (box[0] < within->x || box[1] < within->y || box[2] > within->x + within->w ||
-                   box[3] > within->y + within->h))
+    *tx = sx - te.width / 2;
+    *ty = below ? sy + te.height + 4 : sy + te.height / 2;
+    box[0] = *tx - 3;
+    box[1] = *ty - te.height - 2;
+    box[2] = *tx + te.width + 3;
+    box[3] = *ty + 3;
+}
+
+/* Does a box fit view `within` whole, clear of the box at its top left
+ * that the overlay covers? */
+static int fits_view(const double box[4], const rr_view *within)
+{
+    if (box[0] < within->x || box[1] < within->y || box[2] > within->x + within->w ||
+        box[3] > within->y + within->h)
+        return 0;
+    const double r[4] = {within->x, within->y, within->x + within->clear_w,
+                         within->y + within->clear_h};
+    return !(within->clear_w > 0 && within->clear_h > 0 && meets(box, r, 0));
+}
+
+/* A label with a dark box centred on (sx, sy) (below it with below = 1),
+ * unless its box meets the vehicle's or an inset, or (with `within`) is
+ * not wholly inside that view clear of its overlay; 1 if drawn. */
+static int label_in(cairo_t *cr, const char *txt, double sx, double sy, int below,
+                    const rr_hud_view *hv, label_log *log, const rr_view *within)
+{
+    double tx, ty, box[4];
+    label_box(cr, txt, sx, sy, below, &tx, &ty, box);
+    if (within && !fits_view(box, within))
         return 0;
     if (hv) {
         if (meets(box, hv->vehicle, 3))
@@ -240,10 +264,167 @@ double rr_hud_ruler_width(double h)
     return (0.6 + 6 * 0.602) * fs + 4 + 3 + 2;
 }
 
+double rr_hud_range_step(double range, double ppm, double fs)
+{
+    double rs = nice_step(range, 4);
+    while (rs * ppm < 5.5 * fs && rs < 100)
+        rs = nice_step(rs * 2.01, 1);
+    return rs;
+}
+
+double rr_hud_tick_step(double span, double ppm, double min_px)
+{
+    span = fmax(span, 1e-3);
+    double p = pow(10, floor(log10(span / 7)));
+    for (int k = 0; k < 40; k++, p *= 10) {
+        static const double m[3] = {1, 2, 5};
+        for (int i = 0; i < 3; i++)
+            if (span / (m[i] * p) <= 7 + 1e-9 && m[i] * p * ppm >= min_px)
+                return m[i] * p;
+    }
+    return p;
+}
+
+/* Pixels a metre in the side view's plane of the hop (the camera looks
+ * along y, so the scale is the same all over it): from 1 cm at the point
+ * it looks at, which is always in view. */
+static double plane_ppm(const rr_view *v)
+{
+    const double p1[3] = {v->at[0], v->at[1], v->at[2] - 0.01};
+    double a[2], b[2];
+    if (!project(v, v->at, &a[0], &a[1]) || !project(v, p1, &b[0], &b[1]))
+        return 0;
+    return fabs(b[1] - a[1]) / 0.01;
+}
+
+/* The altitude ruler's label of the tick at (sx, sy), left of the tick. */
+static double alt_label_x(cairo_t *cr, const char *txt, double sx, double fs)
+{
+    cairo_text_extents_t te;
+    cairo_text_extents(cr, txt, &te);
+    return sx - fs * 0.6 - 4 - te.width / 2 - 3;
+}
+
+/* Do the label of the tick at altitude z and, with title, the ruler's
+ * title above it fit the view clear of its overlay? */
+static int alt_tick_fits(cairo_t *cr, const rr_view *v, double xr, double yc, double z, double as,
+                         double fs, int title)
+{
+    double sx, sy, tx, ty, box[4];
+    const double p[3] = {xr, yc, -z};
+    if (!project(v, p, &sx, &sy))
+        return 0;
+    char txt[32];
+    fmt_m(txt, sizeof txt, z, as);
+    label_box(cr, txt, alt_label_x(cr, txt, sx, fs), sy, 0, &tx, &ty, box);
+    if (!fits_view(box, v))
+        return 0;
+    label_box(cr, "altitude", sx, sy - 1.4 * fs, 0, &tx, &ty, box);
+    return !title || fits_view(box, v);
+}
+
+/* The altitude ruler 0.35 m left of the path: its step from the span in
+ * view (up to the apex, rr_hud_tick_step), ending at the highest tick whose
+ * label and the title above it fit the view clear of its overlay. */
+static void alt_ruler(cairo_t *cr, const rr_view *v, const rr_track *tr, double fs, double ppm,
+                      const rr_hud_view *hv, label_log *log)
+{
+    double yc = 0.5 * (tr->lo[1] + tr->hi[1]);
+    double apex = fmax(-tr->lo[2], 0.3);
+    double xr = fmin(tr->lo[0], tr->launch_xyz[0]) - 0.35;
+    const double pa[3] = {xr, yc, 0};
+    double a[2], b[2];
+    if (ppm <= 0 || !project(v, pa, &a[0], &a[1]))
+        return;
+    double span = fmin(apex, (a[1] - v->y) / ppm);
+    double as = rr_hud_tick_step(span, ppm, 1.8 * fs);
+    double top = fmax(ceil(apex / as - 1e-9), 1) * as;
+    while (top > as + 1e-9 && !alt_tick_fits(cr, v, xr, yc, top, as, fs, 1))
+        top -= as;
+    const double pb[3] = {xr, yc, -top};
+    if (!project(v, pb, &b[0], &b[1]))
+        return;
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_move_to(cr, a[0], a[1]);
+    cairo_line_to(cr, b[0], b[1]);
+    cairo_stroke(cr);
+    for (int k = 0; k * as <= top + 1e-9; k++) {
+        for (int half = 0; half < 2; half++) {
+            double z = (k + 0.5 * half) * as, sx, sy;
+            if (z > top + 1e-9)
+                break;
+            const double p[3] = {xr, yc, -z};
+            if (!project(v, p, &sx, &sy))
+                continue;
+            double len = half ? fs * 0.3 : fs * 0.6;
+            cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+            cairo_move_to(cr, sx - len, sy);
+            cairo_line_to(cr, sx, sy);
+            cairo_stroke(cr);
+            if (!half) {
+                char txt[32];
+                fmt_m(txt, sizeof txt, z, as);
+                label_in(cr, txt, alt_label_x(cr, txt, sx, fs), sy, 0, hv, log, v);
+            }
+        }
+    }
+    label_in(cr, "altitude", b[0], b[1] - 1.4 * fs, 0, hv, log, v);
+}
+
+/* The range ruler from the launch point along the ground, just under the
+ * ground line (the camera keeps room for it): steps of 1, 2 or 5 x 10^k
+ * with room for the labels between ticks, ending at the first tick at or
+ * past the hop's range, or before it at the last whose label fits. */
+static void range_ruler(cairo_t *cr, const rr_view *v, const rr_track *tr, double fs, double ppm,
+                        const rr_hud_view *hv, label_log *log)
+{
+    double yc = 0.5 * (tr->lo[1] + tr->hi[1]);
+    double x0 = tr->launch_xyz[0], range = fmax(tr->hi[0] - x0, 0.2);
+    double rs = rr_hud_range_step(range, ppm, fs);
+    double rend = ceil(range / rs - 1e-9) * rs, a[2], b[2], off = fs * RULER_OFF;
+    const double ra[3] = {x0, yc, 0};
+    if (!project(v, ra, &a[0], &a[1]))
+        return;
+    /* a last tick past the view's edge would take the whole ruler out: end
+     * it at the last tick whose label fits */
+    for (; rend > rs + 1e-9; rend -= rs) {
+        double sx, sy, tx, ty, box[4];
+        const double p[3] = {x0 + rend, yc, 0};
+        char txt[32];
+        fmt_m(txt, sizeof txt, rend, rs);
+        if (!project(v, p, &sx, &sy))
+            continue;
+        label_box(cr, txt, sx, sy + off + fs * RULER_TICK, 1, &tx, &ty, box);
+        if (fits_view(box, v))
+            break;
+    }
+    const double rb[3] = {x0 + rend, yc, 0};
+    if (!project(v, rb, &b[0], &b[1]))
+        return;
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_move_to(cr, a[0], a[1] + off);
+    cairo_line_to(cr, b[0], b[1] + off);
+    cairo_stroke(cr);
+    for (int k = 0; k * rs <= rend + 1e-9; k++) {
+        double sx, sy;
+        const double p[3] = {x0 + k * rs, yc, 0};
+        if (!project(v, p, &sx, &sy))
+            continue;
+        cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+        cairo_move_to(cr, sx, sy + off);
+        cairo_line_to(cr, sx, sy + off + fs * RULER_TICK);
+        cairo_stroke(cr);
+        char txt[32];
+        fmt_m(txt, sizeof txt, k * rs, rs);
+        label_in(cr, txt, sx, sy + off + fs * RULER_TICK, 1, hv, log, v);
+    }
+    label_in(cr, "range", b[0] + 5 * fs, b[1] + off + fs * RULER_TICK, 1, hv, log, v);
+}
+
 /* The side view's rulers in the plane of the hop: altitude (left of the
  * path) and range from the launch point (along the ground); a ruler label
- * that would not fit in the view whole is left out (the camera keeps room
- * for the range ruler below the ground). */
+ * that would not fit in the view whole, or would meet the overlay's box at
+ * its top left, is left out. */
 static void side_rulers(cairo_t *cr, const rr_view *v, const rr_track *tr, double fs,
                         const rr_hud_view *hv, label_log *log)
 {
@@ -251,87 +432,10 @@ static void side_rulers(cairo_t *cr, const rr_view *v, const rr_track *tr, doubl
     cairo_rectangle(cr, v->x, v->y, v->w, v->h);
     cairo_clip(cr);
     cairo_set_font_size(cr, fs);
-    double yc = 0.5 * (tr->lo[1] + tr->hi[1]);
-    double apex = fmax(-tr->lo[2], 0.3);
-    double xr = fmin(tr->lo[0], tr->launch_xyz[0]) - 0.35;
-    double x0 = tr->launch_xyz[0], range = fmax(tr->hi[0] - x0, 0.2);
-    /* steps of 1, 2 or 5 x 10^k, with room for the labels between ticks */
-    double a[2], b[2], ppm_z = 0, ppm_x = 0;
-    const double q0[3] = {xr, yc, 0}, qz[3] = {xr, yc, -1}, qx[3] = {xr + 1, yc, 0};
-    if (project(v, q0, &a[0], &a[1]) && project(v, qz, &b[0], &b[1]))
-        ppm_z = fabs(b[1] - a[1]);
-    if (project(v, q0, &a[0], &a[1]) && project(v, qx, &b[0], &b[1]))
-        ppm_x = fabs(b[0] - a[0]);
-    double as = nice_step(apex, 5), rs = nice_step(range, 4);
-    while (as * ppm_z < 2.2 * fs && as < 100)
-        as = nice_step(as * 2.01, 1);
-    while (rs * ppm_x < 5.5 * fs && rs < 100)
-        rs = nice_step(rs * 2.01, 1);
-    double top = ceil(apex / as) * as, rend = ceil(range / rs) * rs;
-    /* a top tick far above the view (a tall hop framed with little room)
-     * would take the whole ruler out: end it at the highest tick in view */
-    for (double px_, py_; top > as;) {
-        const double pt[3] = {xr, yc, -top};
-        if (project(v, pt, &px_, &py_))
-            break;
-        top -= as;
-    }
-    const double pa[3] = {xr, yc, 0}, pb[3] = {xr, yc, -top};
     cairo_set_line_width(cr, fmax(1.0, fs / 8));
-    if (project(v, pa, &a[0], &a[1]) && project(v, pb, &b[0], &b[1])) {
-        cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
-        cairo_move_to(cr, a[0], a[1]);
-        cairo_line_to(cr, b[0], b[1]);
-        cairo_stroke(cr);
-        for (int k = 0; k * as <= top + 1e-9; k++) {
-            for (int half = 0; half < 2; half++) {
-                double z = (k + 0.5 * half) * as, sx, sy;
-                if (z > top + 1e-9)
-                    break;
-                const double p[3] = {xr, yc, -z};
-                if (!project(v, p, &sx, &sy))
-                    continue;
-                double len = half ? fs * 0.3 : fs * 0.6;
-                cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
-                cairo_move_to(cr, sx - len, sy);
-                cairo_line_to(cr, sx, sy);
-                cairo_stroke(cr);
-                if (!half) {
-                    char txt[32];
-                    fmt_m(txt, sizeof txt, z, as);
-                    cairo_text_extents_t te;
-                    cairo_text_extents(cr, txt, &te);
-                    label_in(cr, txt, sx - len - 4 - te.width / 2 - 3, sy, 0, hv, log, v);
-                }
-            }
-        }
-        const double ptop[3] = {xr, yc, -top};
-        double sx, sy;
-        if (project(v, ptop, &sx, &sy))
-            label_in(cr, "altitude", sx, sy - 1.4 * fs, 0, hv, log, v);
-    }
-    const double ra[3] = {x0, yc, 0}, rb[3] = {x0 + rend, yc, 0};
-    if (project(v, ra, &a[0], &a[1]) && project(v, rb, &b[0], &b[1])) {
-        double off = fs * RULER_OFF; /* just below the ground line */
-        cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
-        cairo_move_to(cr, a[0], a[1] + off);
-        cairo_line_to(cr, b[0], b[1] + off);
-        cairo_stroke(cr);
-        for (int k = 0; k * rs <= rend + 1e-9; k++) {
-            double sx, sy;
-            const double p[3] = {x0 + k * rs, yc, 0};
-            if (!project(v, p, &sx, &sy))
-                continue;
-            cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
-            cairo_move_to(cr, sx, sy + off);
-            cairo_line_to(cr, sx, sy + off + fs * RULER_TICK);
-            cairo_stroke(cr);
-            char txt[32];
-            fmt_m(txt, sizeof txt, k * rs, rs);
-            label_in(cr, txt, sx, sy + off + fs * RULER_TICK, 1, hv, log, v);
-        }
-        label_in(cr, "range", b[0] + 5 * fs, b[1] + off + fs * RULER_TICK, 1, hv, log, v);
-    }
+    double ppm = plane_ppm(v);
+    alt_ruler(cr, v, tr, fs, ppm, hv, log);
+    range_ruler(cr, v, tr, fs, ppm, hv, log);
     cairo_restore(cr);
 }
 
@@ -366,6 +470,80 @@ static void text_at(cairo_t *cr, double x, double y, const char *s, int title)
     cairo_show_text(cr, s);
 }
 
+/* The main panel of one view (two columns, or below 300 px one of five
+ * rows) for `rows` rows of readouts at font size fs. */
+static void panel_size(int h, double fs, int rows, double *pw, double *ph)
+{
+    double cw = fs * 0.602, lh = fs * 1.3;
+    *pw = h < 300 ? cw * 17 + 16 : cw * 19 + cw * 25 + 16;
+    *ph = lh * ((h < 300 ? 5 : rows) + 1) + 10;
+}
+
+/* Text advance at font size fs as the overlay draws it. */
+static double advance(const char *txt, double fs)
+{
+    uint8_t px[4] = {0};
+    cairo_surface_t *surf;
+    cairo_t *cr = begin(px, 1, 1, 4, &surf);
+    cairo_set_font_size(cr, fs);
+    cairo_text_extents_t te;
+    cairo_text_extents(cr, txt, &te);
+    end(cr, surf);
+    return te.x_advance;
+}
+
+/* The playback tag's box for font size fs: its longest text. */
+#define TAG_LONGEST ">> fast-forward 88.8x"
+#define TAG_H 1.8
+static double tag_w(double fs)
+{
+    return advance(TAG_LONGEST, fs * 1.15) + 16;
+}
+
+/* A split screen tile's label font; a contact sheet caption's. */
+static double tile_font(double fs, double vh)
+{
+    return fmax(9.0, fmin(fs, vh / 24.0));
+}
+/* The caption's font beside a tile label lw wide: 1/18 of the tile's
+ * height, at least 9 px, smaller where it would not fit the tile's width
+ * (down to 6 px: a 320x180 sheet's 160 px tiles). */
+static double caption_font(const rr_view *v, double lw, const char *text)
+{
+    double fs = fmax(9.0, v->h / 18.0), room = v->w - 8 - lw - 6 - 16 - 4;
+    while (fs > 6 && advance(text, fs) > room)
+        fs -= 0.5;
+    return fs;
+}
+
+void rr_hud_keep_clear(int w, int h, int nviews, int i, const rr_view *v, rr_cam_kind kind,
+                       int hud, const char *caption, int out[2])
+{
+    (void)w;
+    double fs = fmax(9.0, h / 48.0), bw = 0, bh = 0;
+    if (nviews <= 1 && hud) {
+        double pw, ph;
+        panel_size(h, fs, 7, &pw, &ph);
+        bw = 8 + fmax(pw, tag_w(fs));
+        bh = 8 + ph + 6 + TAG_H * fs;
+    } else if (nviews > 1) {
+        double tfs = tile_font(fs, v->h), lw = advance(rr_cam_name(kind), tfs) + 12;
+        bw = 8 + lw;
+        bh = 6 + tfs * 1.5;
+        if (hud && i == 0) {
+            bw = fmax(bw, 8 + tag_w(tfs));
+            bh += 4 + TAG_H * tfs;
+        }
+        if (caption) {
+            double cfs = caption_font(v, lw, caption);
+            bw = fmax(bw, 8 + lw + 6 + advance(caption, cfs) + 16);
+            bh = fmax(bh, 6 + cfs * 1.6);
+        }
+    }
+    out[0] = bw > 0 ? (int)ceil(bw + 4) : 0;
+    out[1] = bh > 0 ? (int)ceil(bh + 4) : 0;
+}
+
 /* The playback tag: slow motion or fast-forward, in a bright box. */
 static void tag(cairo_t *cr, double x, double y, double fs, double f)
 {
@@ -378,7 +556,7 @@ static void tag(cairo_t *cr, double x, double y, double fs, double f)
     cairo_text_extents_t te;
     cairo_text_extents(cr, txt, &te);
     cairo_new_sub_path(cr);
-    cairo_rectangle(cr, x, y, te.x_advance + 16, fs * 1.8);
+    cairo_rectangle(cr, x, y, te.x_advance + 16, fs * TAG_H);
     if (f < 1)
         cairo_set_source_rgba(cr, 0.75, 0.15, 0.10, 0.85);
     else
@@ -417,7 +595,8 @@ static void main_hud(cairo_t *cr, int w, int h, int nviews, const rr_hud_info *h
     if (nviews <= 1 && h < 300) {
         /* small pictures (the preview): one column of the essentials */
         int rows = 5;
-        double pw = cw * 17 + 16, ph = lh * (rows + 1) + 10;
+        double pw, ph;
+        panel_size(h, fs, rows, &pw, &ph);
         panel(cr, 8, 8, pw, ph);
         text_at(cr, 16, 8 + 5 + lh - fs * 0.3, hi->scene, 1);
         for (int i = 0; i < rows; i++)
@@ -425,9 +604,8 @@ static void main_hud(cairo_t *cr, int w, int h, int nviews, const rr_hud_info *h
         tag(cr, 8, 8 + ph + 6, fs, hi->factor);
     } else if (nviews <= 1) {
         /* a two-column panel at the top left */
-        double colw = cw * 19, pw = colw + cw * 25 + 16;
-        int rows = nl > nr ? nl : nr;
-        double ph = lh * (rows + 1) + 10;
+        double colw = cw * 19, pw, ph;
+        panel_size(h, fs, nl > nr ? nl : nr, &pw, &ph);
         panel(cr, 8, 8, pw, ph);
         text_at(cr, 16, 8 + 5 + lh - fs * 0.3, title, 1);
         for (int i = 0; i < nl; i++)
@@ -465,6 +643,40 @@ static void main_hud(cairo_t *cr, int w, int h, int nviews, const rr_hud_info *h
     }
 }
 
+/* A split screen tile's label at its top left, the playback tag under it
+ * (factor f; none at 1), its caption (hv's) beside it, and its border. */
+static void tile_label(cairo_t *cr, const rr_view *v, const rr_hud_view *vh, double fs, double f)
+{
+    double tfs = tile_font(fs, v->h);
+    cairo_set_font_size(cr, tfs);
+    cairo_text_extents_t te;
+    const char *nm = rr_cam_name(v->kind);
+    cairo_text_extents(cr, nm, &te);
+    double x = v->x + 8, y = v->y + 6, lw = te.x_advance + 12;
+    panel(cr, x, y, lw, tfs * 1.5);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_move_to(cr, x + 6, y + tfs * 1.1);
+    cairo_show_text(cr, nm);
+    tag(cr, x, y + tfs * 1.5 + 4, tfs, f);
+    if (vh && vh->caption) {
+        double cfs = caption_font(v, lw, vh->caption), cx = x + lw + 6;
+        cairo_save(cr); /* a caption too long even at 6 px stays in its tile */
+        cairo_rectangle(cr, v->x, v->y, v->w, v->h);
+        cairo_clip(cr);
+        cairo_set_font_size(cr, cfs);
+        cairo_text_extents(cr, vh->caption, &te);
+        panel(cr, cx, y, te.x_advance + 16, cfs * 1.6);
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        cairo_move_to(cr, cx + 8, y + cfs * 1.15);
+        cairo_show_text(cr, vh->caption);
+        cairo_restore(cr);
+    }
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.8);
+    cairo_set_line_width(cr, 2);
+    cairo_rectangle(cr, v->x, v->y, v->w, v->h);
+    cairo_stroke(cr);
+}
+
 void rr_hud_draw(uint8_t *bgra, int w, int h, int stride, const rr_hud_info *hi,
                  const rr_view *views, const rr_hud_view *hv, int nviews, const rr_track *tr,
                  const rc_snap_header *hdr, double *labels, int cap, int *n_labels)
@@ -494,50 +706,12 @@ void rr_hud_draw(uint8_t *bgra, int w, int h, int stride, const rr_hud_info *hi,
             cairo_move_to(cr, vh->inset[0] + 9, vh->inset[1] + 4 + lfs * 1.1);
             cairo_show_text(cr, "close-up");
         }
-        if (nviews > 1) {
-            /* the tile's own label, top left, and in slow motion or
-             * fast-forward the tag under it */
-            double tfs = fmax(9.0, fmin(fs, v->h / 24.0));
-            cairo_set_font_size(cr, tfs);
-            cairo_text_extents_t te;
-            const char *nm = rr_cam_name(v->kind);
-            cairo_text_extents(cr, nm, &te);
-            double x = v->x + 8, y = v->y + 6;
-            panel(cr, x, y, te.x_advance + 12, tfs * 1.5);
-            cairo_set_source_rgb(cr, 1, 1, 1);
-            cairo_move_to(cr, x + 6, y + tfs * 1.1);
-            cairo_show_text(cr, nm);
-            if (hi && i == 0)
-                tag(cr, x, y + tfs * 1.5 + 4, tfs, hi->factor);
-            cairo_set_source_rgba(cr, 0, 0, 0, 0.8);
-            cairo_set_line_width(cr, 2);
-            cairo_rectangle(cr, v->x, v->y, v->w, v->h);
-            cairo_stroke(cr);
-        }
+        if (nviews > 1)
+            tile_label(cr, v, vh, fs, hi && i == 0 ? hi->factor : 1);
     }
     if (hi)
         main_hud(cr, w, h, nviews, hi);
     if (n_labels)
         *n_labels = log.n;
-    end(cr, surf);
-}
-
-void rr_hud_caption(uint8_t *bgra, int w, int h, int stride, int x, int y, int rw, int rh,
-                    const char *text)
-{
-    cairo_surface_t *surf;
-    cairo_t *cr = begin(bgra, w, h, stride, &surf);
-    double fs = fmax(9.0, rh / 18.0);
-    cairo_set_font_size(cr, fs);
-    cairo_text_extents_t te;
-    cairo_text_extents(cr, text, &te);
-    panel(cr, x + 6, y + 6, te.x_advance + 16, fs * 1.6);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_move_to(cr, x + 14, y + 6 + fs * 1.15);
-    cairo_show_text(cr, text);
-    cairo_set_source_rgba(cr, 0, 0, 0, 0.9);
-    cairo_set_line_width(cr, 2);
-    cairo_rectangle(cr, x, y, rw, rh);
-    cairo_stroke(cr);
     end(cr, surf);
 }

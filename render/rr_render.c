@@ -138,6 +138,23 @@ static void layout(int n, int W, int H, int hud, rr_view *v)
     }
 }
 
+/* Each tile's box that the overlay covers (rr_hud_keep_clear), for the
+ * side camera; the tiles are laid out at ss times the W x H image the
+ * overlay is drawn on. */
+static void keep_clear(int n, int W, int H, int ss, int hud, const int *cams,
+                       const char *const *captions, rr_view *v)
+{
+    for (int i = 0; i < n; i++) {
+        rr_view v1 = v[i];
+        v1.h /= ss;
+        int box[2];
+        rr_hud_keep_clear(W, H, n, i, &v1, (rr_cam_kind)cams[i], hud, captions ? captions[i] : NULL,
+                          box);
+        v[i].clear_w = ss * box[0];
+        v[i].clear_h = ss * box[1];
+    }
+}
+
 typedef struct pool pool;
 
 /* One worker: its context, scene and reader; the header and the track are
@@ -225,20 +242,6 @@ static void downsample(const uint8_t *src, int stride, int ss, uint8_t *dst, int
             }
 }
 
-/* The side view's inset close-up (landscape tiles only): a quarter of the
- * tile's width at its bottom right. */
-static int inset_for(const rr_view *v, rr_view *in)
-{
-    if (v->kind != RR_CAM_SIDE || v->w < 1.3 * v->h || v->h < 150)
-        return 0;
-    memset(in, 0, sizeof *in);
-    in->w = (int)lround(0.27 * v->w);
-    in->h = (int)lround(0.75 * in->w);
-    in->x = v->x + v->w - in->w - 10;
-    in->y = v->y + v->h - in->h - 10;
-    return 1;
-}
-
 /* Camera cam's view v (viewport set) of the sampled and prepared frame at
  * time t, with the side view's inset close-up; the vehicle's box and the
  * inset for the HUD into hv. */
@@ -248,7 +251,7 @@ static void draw_view(job *j, rr_view *v, rr_cam_kind cam, double t, rr_hud_view
     rr_scene_draw_view(j->sc, &j->f, v);
     rr_scene_vehicle_rect(j->sc, &j->f, v, hv->vehicle);
     rr_view in;
-    if (inset_for(v, &in)) {
+    if (rr_cam_inset(v, &in)) {
         rr_cam_closeup(&in, j->tr, j->f.cg_m);
         rr_scene_draw_view(j->sc, &j->f, &in);
         hv->inset[0] = in.x;
@@ -271,6 +274,8 @@ static int render_at(job *j, double t, uint64_t i, uint8_t **px, int *stride, ch
     memset(hv, 0, sizeof hv);
     int ss = o->supersample > 1 ? o->supersample : 1;
     layout(o->n_cameras, ss * o->width, ss * o->height, o->hud, views);
+    if (o->hud)
+        keep_clear(o->n_cameras, o->width, o->height, ss, 1, o->cameras, NULL, views);
     rr_scene_prepare(j->sc, &j->f);
     for (int k = 0; k < o->n_cameras; k++)
         draw_view(j, &views[k], (rr_cam_kind)o->cameras[k], t, &hv[k]);
@@ -317,26 +322,31 @@ static int contact_sheet(job *j, char *err, size_t errlen)
     rr_view v[4];
     rr_hud_view hv[4];
     memset(hv, 0, sizeof hv);
+    char cap[4][160];
+    const char *caps[4];
+    for (int k = 0; k < 4; k++) {
+        if (tr->t_power >= 0)
+            snprintf(cap[k], sizeof cap[k], "%s  %.3f s, power-on %+.3f s", names[k], times[k],
+                     times[k] - tr->t_power);
+        else
+            snprintf(cap[k], sizeof cap[k], "%s  t = %.3f s  (%s)", names[k], times[k],
+                     j->h->scene_name);
+        caps[k] = cap[k];
+    }
     layout(4, o->width, o->height, 0, v);
+    const int cams[4] = {o->cameras[0], o->cameras[0], o->cameras[0], o->cameras[0]};
+    keep_clear(4, o->width, o->height, 1, 0, cams, caps, v);
     rr_cam_kind cam = (rr_cam_kind)o->cameras[0];
     for (int k = 0; k < 4; k++) {
         if (rc_snap_reader_sample(j->rd, times[k], &j->f, err, errlen) != 0)
             return 2;
         rr_scene_prepare(j->sc, &j->f);
         draw_view(j, &v[k], cam, times[k], &hv[k]);
+        hv[k].caption = caps[k];
     }
     int stride;
     uint8_t *px = rr_scene_finish(j->sc, &stride);
     rr_hud_draw(px, o->width, o->height, stride, NULL, v, hv, 4, tr, j->h, NULL, 0, NULL);
-    for (int k = 0; k < 4; k++) {
-        char cap[160];
-        if (tr->t_power >= 0)
-            snprintf(cap, sizeof cap, "%s  %.3f s, power-on %+.3f s", names[k], times[k],
-                     times[k] - tr->t_power);
-        else
-            snprintf(cap, sizeof cap, "%s  t = %.3f s  (%s)", names[k], times[k], j->h->scene_name);
-        rr_hud_caption(px, o->width, o->height, stride, v[k].x, v[k].y, v[k].w, v[k].h, cap);
-    }
     return rr_png_write(o->contact_sheet, px, o->width, o->height, stride, err, errlen) ? 1 : 0;
 }
 

@@ -305,81 +305,253 @@ static void test_timemap(void **state)
     rr_timemap_free(&a);
 }
 
-/* The side view's rulers fit in their view: for hops of several shapes
- * (system 1's tall one, a long low one, a drop) and views from the
- * 480x270 split screen's tiles to 720p, every ruler label drawn lies
- * inside the view, and the range ruler's are there (at least two). */
+/* A track of a hop as the side camera sees it: apex (m), range (m). */
+static void hop_track(rr_track *tr, double *pos, double apex, double range)
+{
+    memset(tr, 0, sizeof *tr);
+    const double p0[3] = {0, 0, -0.12}, p1[3] = {range, 0.01, -0.12};
+    memcpy(pos, p0, sizeof p0);
+    memcpy(pos + 3, p1, sizeof p1);
+    tr->t0 = 0;
+    tr->t1 = tr->dt = 1;
+    tr->n = 2;
+    tr->pos = pos;
+    tr->smooth = pos;
+    tr->lo[1] = -0.01;
+    tr->lo[2] = -apex;
+    tr->hi[0] = range;
+    tr->hi[1] = 0.01;
+    tr->hi[2] = -0.12;
+    tr->dir[0] = 1;
+    tr->launch_xyz[2] = -0.12;
+}
+
+/* Tiles as the renderer lays them out (1, 2 side by side, 4 in a 2x2 grid
+ * above the HUD's band), side cameras, their overlay boxes. */
+static void side_tiles(int W, int H, int n, int hud, const rr_track *tr, rr_view *v)
+{
+    int band = hud ? rr_hud_band(W, H, n) : 0, hh = (H - band) / 2;
+    memset(v, 0, sizeof(rr_view) * (size_t)n);
+    for (int i = 0; i < n; i++) {
+        v[i].x = n == 1 ? 0 : (i % 2) * (W / 2);
+        v[i].y = n == 4 ? (i / 2) * hh : 0;
+        v[i].w = n == 1 ? W : (i % 2) ? W - W / 2 : W / 2;
+        v[i].h = n == 1 ? H : n == 2 ? H - band : (i / 2) ? H - band - hh : hh;
+        int box[2];
+        rr_hud_keep_clear(W, H, n, i, &v[i], RR_CAM_SIDE, hud, NULL, box);
+        v[i].clear_w = box[0];
+        v[i].clear_h = box[1];
+        const double cg[3] = {tr->hi[0], 0, -0.12};
+        rr_cam_setup(&v[i], RR_CAM_SIDE, tr, cg, 0.5);
+    }
+}
+
+/* The side view's rulers fit in their view, clear of the HUD: for hops of
+ * several shapes (system 1's tall one, a long low one, a 25 cm drop) and
+ * views from the 480x270 split screen's tiles to 720p, every ruler label
+ * drawn lies inside its view and on no pixel of the overlay (the main
+ * panel or the band, with wind and the slow-motion tag: where the image
+ * drawn with the HUD differs from the one without; a tile's label: its
+ * box), the range ruler's labels are there (at least two) and so is the
+ * altitude ruler: at least three ticks labelled and its title. */
 static void test_side_ruler(void **state)
 {
     (void)state;
     /* apex (m), range (m) */
-    static const double hops[3][2] = {{3.38, 0.55}, {1.5, 3.0}, {0.3, 0.0}};
-    /* image W x H, view w x h (the 4- and 2-tile splits of 480x270 and
-     * 1280x720 above their HUD bands, single views) */
-    static const int sizes[6][4] = {{480, 270, 240, 118},  {480, 270, 240, 236},
-                                    {480, 270, 480, 270},  {640, 360, 640, 360},
-                                    {1280, 720, 640, 335}, {1280, 720, 1280, 720}};
-    double pos[6], smooth[6];
-    uint8_t *buf = calloc(1280 * 720, 4);
-    assert_non_null(buf);
+    static const double hops[3][2] = {{3.38, 0.55}, {1.5, 3.0}, {0.25, 0.0}};
+    /* image W x H, tiles */
+    static const int sizes[7][3] = {{480, 270, 4},  {480, 270, 2},  {480, 270, 1}, {640, 360, 1},
+                                    {1280, 720, 2}, {1280, 720, 4}, {1280, 720, 1}};
+    double pos[6];
+    uint8_t *a = calloc(1280 * 720, 4), *b = calloc(1280 * 720, 4);
+    assert_non_null(a);
+    assert_non_null(b);
     rc_snap_header hdr;
     memset(&hdr, 0, sizeof hdr);
+    rr_hud_info hi;
+    memset(&hi, 0, sizeof hi);
+    hi.scene = "system1_landing";
+    hi.phase = "contact";
+    hi.factor = 0.125;
+    hi.wind_mps = 1.5;
     for (int k = 0; k < 3; k++)
-        for (int z = 0; z < 6; z++) {
+        for (int z = 0; z < 7; z++) {
+            int W = sizes[z][0], H = sizes[z][1], n = sizes[z][2];
             rr_track tr;
-            memset(&tr, 0, sizeof tr);
-            const double p0[3] = {0, 0, -0.12}, p1[3] = {hops[k][1], 0.01, -0.12};
-            memcpy(pos, p0, sizeof p0);
-            memcpy(pos + 3, p1, sizeof p1);
-            memcpy(smooth, pos, sizeof pos);
-            tr.t0 = 0;
-            tr.t1 = tr.dt = 1;
-            tr.n = 2;
-            tr.pos = pos;
-            tr.smooth = smooth;
-            tr.lo[0] = 0;
-            tr.lo[1] = -0.01;
-            tr.lo[2] = -hops[k][0];
-            tr.hi[0] = hops[k][1];
-            tr.hi[1] = 0.01;
-            tr.hi[2] = -0.12;
-            tr.dir[0] = 1;
-            tr.launch_xyz[2] = -0.12;
-            rr_view v;
-            memset(&v, 0, sizeof v);
-            v.w = sizes[z][2];
-            v.h = sizes[z][3];
-            rr_cam_setup(&v, RR_CAM_SIDE, &tr, p1, 0.5);
+            hop_track(&tr, pos, hops[k][0], hops[k][1]);
+            rr_view v[4];
+            side_tiles(W, H, n, 1, &tr, v);
             double box[4 * 64];
-            int n = 0;
-            int W = sizes[z][0], H = sizes[z][1];
-            rr_hud_draw(buf, W, H, 4 * W, NULL, &v, NULL, 1, &tr, &hdr, box, 64, &n);
-            assert_true(n <= 64);
-            /* the ground line at the launch point, in pixels */
-            double c[3];
-            const double g0[3] = {0, 0, 0};
-            double w = rr_mat4_apply(v.vp, g0, c), yg = (c[1] / w + 1) * 0.5 * v.h;
-            int below = 0;
-            for (int i = 0; i < n; i++) {
-                const double *b = box + 4 * i;
-                if (!(b[0] >= v.x && b[1] >= v.y && b[2] <= v.x + v.w && b[3] <= v.y + v.h))
-                    fail_msg(
-                        "hop %d, view %dx%d: label %d (%.1f, %.1f)-(%.1f, %.1f) leaves the view", k,
-                        v.w, v.h, i, b[0], b[1], b[2], b[3]);
-                below += b[1] > yg; /* the range ruler's */
+            int nb = 0;
+            memset(a, 0, (size_t)(W * H * 4));
+            memset(b, 0, (size_t)(W * H * 4));
+            rr_hud_draw(a, W, H, 4 * W, &hi, v, NULL, n, &tr, &hdr, NULL, 0, NULL);
+            rr_hud_draw(b, W, H, 4 * W, NULL, v, NULL, n, &tr, &hdr, box, 64, &nb);
+            assert_true(nb <= 64);
+            for (int t = 0; t < n; t++) {
+                /* the ground line at the launch point, in pixels */
+                double c[3];
+                const double g0[3] = {0, 0, 0};
+                double w = rr_mat4_apply(v[t].vp, g0, c), yg = v[t].y + (c[1] / w + 1) * 0.5 * v[t].h;
+                /* the tile's label ("side", 4 characters of < 0.7 font sizes) */
+                double tfs = fmax(9.0, fmin(fmax(9.0, H / 48.0), v[t].h / 24.0));
+                const double tl[4] = {v[t].x + 8, v[t].y + 6, v[t].x + 8 + 12 + 4 * 0.7 * tfs,
+                                      v[t].y + 6 + 1.5 * tfs};
+                int below = 0, above = 0;
+                for (int i = 0; i < nb; i++) {
+                    const double *q = box + 4 * i;
+                    if (q[2] <= v[t].x || q[0] >= v[t].x + v[t].w || q[3] <= v[t].y ||
+                        q[1] >= v[t].y + v[t].h)
+                        continue; /* another tile's */
+                    if (!(q[0] >= v[t].x && q[1] >= v[t].y && q[2] <= v[t].x + v[t].w &&
+                          q[3] <= v[t].y + v[t].h))
+                        fail_msg("hop %d, %dx%d/%d: label (%.1f, %.1f)-(%.1f, %.1f) leaves the "
+                                 "view",
+                                 k, W, H, n, q[0], q[1], q[2], q[3]);
+                    if (n > 1 && q[0] < tl[2] && q[2] > tl[0] && q[1] < tl[3] && q[3] > tl[1])
+                        fail_msg("hop %d, %dx%d/%d: label (%.1f, %.1f)-(%.1f, %.1f) under the "
+                                 "tile's label",
+                                 k, W, H, n, q[0], q[1], q[2], q[3]);
+                    for (int y = (int)q[1]; y < (int)ceil(q[3]); y++)
+                        for (int x = (int)q[0]; x < (int)ceil(q[2]); x++)
+                            if (memcmp(a + 4 * (size_t)(y * W + x), b + 4 * (size_t)(y * W + x), 4))
+                                fail_msg("hop %d, %dx%d/%d: label (%.1f, %.1f)-(%.1f, %.1f) under "
+                                         "the HUD at (%d, %d)",
+                                         k, W, H, n, q[0], q[1], q[2], q[3], x, y);
+                    below += q[1] > yg; /* the range ruler's */
+                    above += q[1] < yg;
+                }
+                if (below < 2)
+                    fail_msg("hop %d, %dx%d/%d: %d range ruler labels; expected at least 2", k, W, H,
+                             n, below);
+                /* the first 240x118 tile of the 480x270 split carries the
+                 * playback tag under its label, 159 x 44 px: no layout
+                 * keeps a 3.4 m ruler's three ticks and the range ruler
+                 * clear of it, the ruler ends under it with two */
+                int want = (n == 4 && W == 480 && t == 0) ? 3 : 4;
+                if (above < want)
+                    fail_msg("hop %d, %dx%d/%d: %d altitude ruler labels; expected at least %d "
+                             "(ticks and the title)",
+                             k, W, H, n, above, want);
             }
-            if (below < 2)
-                fail_msg("hop %d, view %dx%d: %d range ruler labels; expected at least 2", k, v.w,
-                         v.h, below);
         }
-    free(buf);
+    free(a);
+    free(b);
+}
+
+/* A contact sheet's captions (the longest the renderer writes) cover
+ * neither the tiles' labels nor the side view's ruler labels: in sheets of
+ * 640x360 to 1280x720 (the CLI's default) of a 3.4 m hop and a 39 m climb, the pixels the
+ * captions change (the sheet drawn with them against without) lie outside
+ * each tile's label box ("side", 4 characters of < 0.7 font sizes) and
+ * outside every ruler label drawn, and inside the box the camera keeps
+ * clear (rr_hud_keep_clear). */
+static void test_sheet_caption(void **state)
+{
+    (void)state;
+    static const int sizes[3][2] = {{640, 360}, {960, 540}, {1280, 720}};
+    static const double hops[2][2] = {{3.38, 0.55}, {39.0, 13.5}};
+    static const char *const caps[4] = {
+        "launch  2.183 s, power-on +0.179 s", "apex  11.354 s, power-on +9.350 s",
+        "touchdown  18.062 s, power-on +16.058 s", "rest  27.437 s, power-on +25.433 s"};
+    double pos[6];
+    uint8_t *a = calloc(1280 * 720, 4), *b = calloc(1280 * 720, 4);
+    assert_non_null(a);
+    assert_non_null(b);
+    rc_snap_header hdr;
+    memset(&hdr, 0, sizeof hdr);
+    for (int k = 0; k < 2; k++)
+        for (int z = 0; z < 3; z++) {
+            int W = sizes[z][0], H = sizes[z][1];
+            rr_track tr;
+            hop_track(&tr, pos, hops[k][0], hops[k][1]);
+            rr_view v[4];
+            rr_hud_view hv[4];
+            memset(hv, 0, sizeof hv);
+            side_tiles(W, H, 4, 0, &tr, v);
+            for (int i = 0; i < 4; i++) {
+                int box[2];
+                rr_hud_keep_clear(W, H, 4, i, &v[i], RR_CAM_SIDE, 0, caps[i], box);
+                v[i].clear_w = box[0];
+                v[i].clear_h = box[1];
+                const double cg[3] = {tr.hi[0], 0, -0.12};
+                rr_cam_setup(&v[i], RR_CAM_SIDE, &tr, cg, 0.5);
+                hv[i].vehicle[0] = hv[i].vehicle[1] = -10; /* off the picture */
+                hv[i].vehicle[2] = hv[i].vehicle[3] = -9;
+            }
+            double box[4 * 64];
+            int nb = 0;
+            memset(a, 0, (size_t)(W * H * 4));
+            memset(b, 0, (size_t)(W * H * 4));
+            rr_hud_draw(b, W, H, 4 * W, NULL, v, hv, 4, &tr, &hdr, NULL, 0, NULL);
+            for (int i = 0; i < 4; i++)
+                hv[i].caption = caps[i];
+            rr_hud_draw(a, W, H, 4 * W, NULL, v, hv, 4, &tr, &hdr, box, 64, &nb);
+            assert_true(nb > 8 && nb <= 64);
+            long changed = 0;
+            for (int y = 0; y < H; y++)
+                for (int x = 0; x < W; x++) {
+                    if (!memcmp(a + 4 * (size_t)(y * W + x), b + 4 * (size_t)(y * W + x), 4))
+                        continue;
+                    changed++;
+                    const rr_view *t = &v[(y >= v[2].y) * 2 + (x >= v[1].x)];
+                    double tfs = fmax(9.0, fmin(fmax(9.0, H / 48.0), t->h / 24.0));
+                    int lx = x - t->x, ly = y - t->y;
+                    if (lx < 8 + 12 + 4 * 0.7 * tfs && ly < 6 + 1.5 * tfs)
+                        fail_msg("%dx%d, hop %d: caption pixel (%d, %d) on the tile's label", W,
+                                 H, k, x, y);
+                    if (lx >= t->clear_w || ly >= t->clear_h)
+                        fail_msg("%dx%d, hop %d: caption pixel (%d, %d) outside the box kept "
+                                 "clear, %d x %d",
+                                 W, H, k, x, y, t->clear_w, t->clear_h);
+                    for (int i = 0; i < nb && i < 64; i++) {
+                        const double *q = box + 4 * i;
+                        if (x >= q[0] && x < q[2] && y >= q[1] && y < q[3])
+                            fail_msg("%dx%d, hop %d: caption pixel (%d, %d) on a ruler label", W,
+                                     H, k, x, y);
+                    }
+                }
+            assert_true(changed > 200);
+        }
+    free(a);
+    free(b);
+}
+
+/* The ruler's step: 1, 2 or 5 x 10^k, labels at least min_px apart, and
+ * the smallest such with at most 7 steps over the span (3 to 8 ticks where
+ * the labels leave room, 5 spacings fit the span): 30 cm of drop at
+ * 424 px/m, a 3.4 m hop at 87 px/m, a 39 m climb at 8 px/m, spans from
+ * 1 cm to 200 m. */
+static void test_ruler_step(void **state)
+{
+    (void)state;
+    assert_true(fabs(rr_hud_tick_step(0.3, 424, 17.6) - 0.05) < 1e-12);
+    assert_true(fabs(rr_hud_tick_step(3.38, 87, 17.6) - 0.5) < 1e-12);
+    assert_true(fabs(rr_hud_tick_step(39, 8, 17.6) - 10) < 1e-12);
+    for (double span = 0.011; span < 200; span *= 1.37)
+        for (double ppm = 2; ppm < 3000; ppm *= 1.9) {
+            double s = rr_hud_tick_step(span, ppm, 17.6);
+            double e = pow(10, floor(log10(s) + 1e-9)), m = s / e;
+            if (!(fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 || fabs(m - 5) < 1e-9))
+                fail_msg("span %g, %g px/m: step %g", span, ppm, s);
+            assert_true(s * ppm >= 17.6 - 1e-9);
+            /* the next smaller step: too close, or too many */
+            double prev = fabs(m - 1) < 1e-9 ? 0.5 * e : fabs(m - 2) < 1e-9 ? e : 2 * e;
+            assert_true(prev * ppm < 17.6 || span / prev > 7);
+            if (span / s > 7 + 1e-9)
+                fail_msg("span %g, %g px/m: step %g gives %g steps", span, ppm, s, span / s);
+            if (17.6 / ppm <= span / 5 && span / s < 2 - 1e-9)
+                fail_msg("span %g, %g px/m: step %g gives under 3 ticks", span, ppm, s);
+        }
 }
 
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_rings), cmocka_unit_test(test_yuv),
                                        cmocka_unit_test(test_timemap),
-                                       cmocka_unit_test(test_side_ruler)};
+                                       cmocka_unit_test(test_side_ruler),
+                                       cmocka_unit_test(test_ruler_step),
+                                       cmocka_unit_test(test_sheet_caption)};
     if (argc > 1)
         cmocka_set_test_filter(argv[1]);
     return cmocka_run_group_tests(tests, NULL, NULL);
