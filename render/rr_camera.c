@@ -250,3 +250,9 @@ static void rr_cam_matrices(rr_view *v, double aspect, double znear, double zfar
     v->proj = P;
     v->vp = rr_mat4_mul(P, v->view);
 }
+
+double rr_fog_start(const rr_view *v)
+{
+    double d[3] = {v->at[0] - v->eye[0], v->at[1] - v->eye[1], v->at[2] - v->eye[2]};
+    return fmax(25.0, sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + 10.0);
+}

@@ -47,4 +47,10 @@ void rr_cam_closeup(rr_view *v, const rr_track *tr, const double cg[3]);
  * 0 if none. */
 int rr_cam_inset(const rr_view *v, rr_view *in);
 
+/* Where the distance fog begins (m from the eye; it is full 100 m
+ * further): 25 m, or 10 m beyond the point a view looks at when that is
+ * farther (a side or top view framing a tall climb from far away), so the
+ * ground it frames stays clear. */
+double rr_fog_start(const rr_view *v);
+
 #endif

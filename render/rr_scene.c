@@ -317,6 +317,7 @@ static void ground_uniforms(rr_scene *s, const rr_view *v, const prog_lit *g, GL
     glUniform4fv(g->color, 1, C_GROUND);
     glUniform1f(g->px, (float)(s->o.px_scale > 1 ? s->o.px_scale : 1));
     glUniform3f(g->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
+    glUniform1f(g->fog, (float)rr_fog_start(v));
     glUniform1i(g->shadow, 0);
     /* up normal (0,0,-1): hemisphere term 1 -> sky ambient */
     glUniform3f(amb, 0.42f, 0.46f, 0.54f);
@@ -507,6 +508,7 @@ static void view_uniforms(const rr_scene *s, const prog_lit *p, const rr_view *v
     glUniformMatrix4fv(p->light, 1, GL_FALSE, s->light_tex.m);
     glUniform3f(p->ldir, (float)s->ldir[0], (float)s->ldir[1], (float)s->ldir[2]);
     glUniform3f(p->eye, (float)v->eye[0], (float)v->eye[1], (float)v->eye[2]);
+    glUniform1f(p->fog, (float)rr_fog_start(v));
     glUniform1i(p->shadow, 0);
 }
 

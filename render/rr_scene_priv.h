@@ -20,7 +20,7 @@ enum { LOD_PIXELS = 400 };
 
 typedef struct prog_lit {
     GLuint id;
-    GLint model, nmat, vp, light, color, ldir, eye, mode, shadow, fade, px;
+    GLint model, nmat, vp, light, color, ldir, eye, mode, shadow, fade, px, fog;
 } prog_lit;
 
 /* Where a shadow can fall on the ground: one convex polygon per caster (the

@@ -25,6 +25,7 @@ static void lit_locs(prog_lit *p)
     p->color = glGetUniformLocation(p->id, "u_color");
     p->ldir = glGetUniformLocation(p->id, "u_ldir");
     p->eye = glGetUniformLocation(p->id, "u_eye");
+    p->fog = glGetUniformLocation(p->id, "u_fog");
     p->mode = glGetUniformLocation(p->id, "u_mode");
     p->shadow = glGetUniformLocation(p->id, "u_shadow");
 }

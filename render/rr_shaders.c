@@ -20,6 +20,7 @@ const char *const RR_VS_LIT =
 const char *const RR_FS_LIT =
     "in vec3 v_w; in vec3 v_n; in vec4 v_l;\n"
     "uniform vec4 u_color; uniform vec3 u_ldir; uniform vec3 u_eye; uniform int u_mode;\n"
+    "uniform float u_fog;\n"
     "uniform sampler2DShadow u_shadow; uniform vec2 u_fade;\n"
     "out vec4 o;\n"
     "const vec3 HORIZON = vec3(0.80, 0.86, 0.93);\n"
@@ -52,7 +53,7 @@ const char *const RR_FS_LIT =
     "  float hemi = 0.5 - 0.5 * n.z;\n"
     "  vec3 amb = mix(vec3(0.30, 0.28, 0.25), vec3(0.42, 0.46, 0.54), hemi);\n"
     "  vec3 c = base * (amb + vec3(1.0, 0.97, 0.90) * (0.80 * diff * sh)) + vec3(spec * sh);\n"
-    "  float fog = clamp((length(u_eye - v_w) - 25.0) * 0.01, 0.0, 1.0);\n"
+    "  float fog = clamp((length(u_eye - v_w) - u_fog) * 0.01, 0.0, 1.0);\n"
     "  o = vec4(mix(c, HORIZON, fog), u_color.a);\n"
     "}\n";
 
@@ -74,6 +75,7 @@ const char *const RR_VS_GROUND =
 const char *const RR_FS_GROUND =
     "in vec2 v_g;\n"
     "uniform vec4 u_color; uniform vec3 u_eye; uniform vec3 u_amb; uniform float u_diff;\n"
+    "uniform float u_fog;\n"
     "uniform mat4 u_light; uniform sampler2DShadow u_shadow; uniform float u_px;\n"
     "out vec4 o;\n"
     "void main(){\n"
@@ -95,7 +97,7 @@ const char *const RR_FS_GROUND =
     "  sh = texture(u_shadow, vec3(p.xy, min(p.z, 1.0) - 0.0008));\n"
     "#endif\n"
     "  vec3 c = base * (u_amb + vec3(1.0, 0.97, 0.90) * (u_diff * sh));\n"
-    "  float fog = clamp((length(u_eye - vec3(g, 0.0)) - 25.0) * 0.01, 0.0, 1.0);\n"
+    "  float fog = clamp((length(u_eye - vec3(g, 0.0)) - u_fog) * 0.01, 0.0, 1.0);\n"
     "  o = vec4(mix(c, vec3(0.80, 0.86, 0.93), fog), 1.0);\n"
     "}\n";
 

@@ -43,6 +43,16 @@ foreach(t system1_hop system1_labels system1_preview)
     FIXTURES_REQUIRED rt_system1 ENVIRONMENT "RT_SYSTEM1=${RT_S1}")
 endforeach()
 
+# The shaping_over climb (about 40 m): the side view frames it from far away
+set(RT_SHAPING ${CMAKE_CURRENT_BINARY_DIR}/shaping_over)
+add_test(NAME render_shaping_setup
+  COMMAND $<TARGET_FILE:rotochute> run ${PROJECT_SOURCE_DIR}/scenes/shaping_over.yaml --out ${RT_SHAPING})
+set_tests_properties(render_shaping_setup PROPERTIES FIXTURES_SETUP rt_shaping TIMEOUT 120
+  LABELS render)
+add_test(NAME render_wide_fog COMMAND test_render test_wide_fog)
+set_tests_properties(render_wide_fog PROPERTIES TIMEOUT 120 LABELS render
+  FIXTURES_REQUIRED rt_shaping ENVIRONMENT "RT_SHAPING=${RT_SHAPING}")
+
 add_executable(test_units test_units.c)
 target_link_libraries(test_units PRIVATE rc_render rt_synth PkgConfig::CMOCKA m)
 target_compile_options(test_units PRIVATE ${RC_WARNINGS})

@@ -429,6 +429,50 @@ static void test_contact_sheet(void **state)
     free(px);
 }
 
+/* The shaping_over climb (about 40 m) in a side contact sheet, framed from
+ * some 80 m away: the ground in view stays green, not washed out to the
+ * fog's blue-grey.  Per tile, the mean colour of a patch of ground at the
+ * bottom left (clear of the rulers and the inset) has green above blue by
+ * more than 30 levels: near ground is about (137, 168, 118), the fog
+ * (204, 219, 237), and before the fog followed the framing this patch was
+ * (184, 204, 204). */
+static void test_wide_fog(void **state)
+{
+    (void)state;
+    const char *d = getenv("RT_SHAPING");
+    if (!d)
+        fail_msg("RT_SHAPING is not set (run through ctest)");
+    char snap[600], png[600], err[512];
+    snprintf(snap, sizeof snap, "%s/snapshots.rcs", d);
+    tpath(png, sizeof png, "wide_sheet.png");
+    rc_render_opts o;
+    rc_render_opts_init(&o);
+    o.contact_sheet = png;
+    o.workers = 1;
+    rc_render_parse_cameras("side", &o);
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    uint8_t *px;
+    int w, h;
+    assert_int_equal(rr_png_read_rgb(png, &px, &w, &h, err, sizeof err), 0);
+    assert_int_equal(w, 1280);
+    assert_int_equal(h, 720);
+    for (int t = 0; t < 4; t++) {
+        int x0 = (t % 2) * 640, y0 = (t / 2) * 360;
+        double sum[3] = {0, 0, 0};
+        int n = 0;
+        for (int y = y0 + 306; y < y0 + 346; y++)
+            for (int x = x0 + 20; x < x0 + 160; x++, n++)
+                for (int c = 0; c < 3; c++)
+                    sum[c] += px[3 * ((size_t)y * 1280 + (size_t)x) + (size_t)c];
+        double r = sum[0] / n, g = sum[1] / n, b = sum[2] / n;
+        fprintf(stderr, "tile %d: ground (%.0f, %.0f, %.0f)\n", t, r, g, b);
+        if (!(g - b > 30 && g > r))
+            fail_msg("tile %d: the ground at the bottom left is (%.0f, %.0f, %.0f), fogged", t, r,
+                     g, b);
+    }
+    free(px);
+}
+
 /* ---- FXAA on the CPU (--aa fxaa) ---------------------------------------- */
 static void fill(uint8_t *img, int w, int h, int (*dark)(int x, int y))
 {
@@ -1102,6 +1146,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_system1_hop),
         cmocka_unit_test(test_system1_labels),
         cmocka_unit_test(test_system1_preview),
+        cmocka_unit_test(test_wide_fog),
         cmocka_unit_test(test_progress),
     };
     if (argc > 1)
