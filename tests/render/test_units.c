@@ -326,9 +326,21 @@ static void hop_track(rr_track *tr, double *pos, double apex, double range)
     tr->launch_xyz[2] = -0.12;
 }
 
+/* Two 1280x720 BGRA images to draw the overlay into, and an empty header. */
+static void two_images(uint8_t **a, uint8_t **b, rc_snap_header *hdr)
+{
+    *a = calloc(1280 * 720, 4);
+    *b = calloc(1280 * 720, 4);
+    assert_non_null(*a);
+    assert_non_null(*b);
+    memset(hdr, 0, sizeof *hdr);
+}
+
 /* Tiles as the renderer lays them out (1, 2 side by side, 4 in a 2x2 grid
- * above the HUD's band), side cameras, their overlay boxes. */
-static void side_tiles(int W, int H, int n, int hud, const rr_track *tr, rr_view *v)
+ * above the HUD's band), side cameras, their overlay boxes (with the
+ * contact sheet's captions caps, or NULL). */
+static void side_tiles(int W, int H, int n, int hud, const char *const *caps, const rr_track *tr,
+                       rr_view *v)
 {
     int band = hud ? rr_hud_band(W, H, n) : 0, hh = (H - band) / 2;
     memset(v, 0, sizeof(rr_view) * (size_t)n);
@@ -338,7 +350,7 @@ static void side_tiles(int W, int H, int n, int hud, const rr_track *tr, rr_view
         v[i].w = n == 1 ? W : (i % 2) ? W - W / 2 : W / 2;
         v[i].h = n == 1 ? H : n == 2 ? H - band : (i / 2) ? H - band - hh : hh;
         int box[2];
-        rr_hud_keep_clear(W, H, n, i, &v[i], RR_CAM_SIDE, hud, NULL, box);
+        rr_hud_keep_clear(W, H, n, i, &v[i], RR_CAM_SIDE, hud, caps ? caps[i] : NULL, box);
         v[i].clear_w = box[0];
         v[i].clear_h = box[1];
         const double cg[3] = {tr->hi[0], 0, -0.12};
@@ -363,11 +375,9 @@ static void test_side_ruler(void **state)
     static const int sizes[7][3] = {{480, 270, 4},  {480, 270, 2},  {480, 270, 1}, {640, 360, 1},
                                     {1280, 720, 2}, {1280, 720, 4}, {1280, 720, 1}};
     double pos[6];
-    uint8_t *a = calloc(1280 * 720, 4), *b = calloc(1280 * 720, 4);
-    assert_non_null(a);
-    assert_non_null(b);
+    uint8_t *a, *b;
     rc_snap_header hdr;
-    memset(&hdr, 0, sizeof hdr);
+    two_images(&a, &b, &hdr);
     rr_hud_info hi;
     memset(&hi, 0, sizeof hi);
     hi.scene = "system1_landing";
@@ -380,7 +390,7 @@ static void test_side_ruler(void **state)
             rr_track tr;
             hop_track(&tr, pos, hops[k][0], hops[k][1]);
             rr_view v[4];
-            side_tiles(W, H, n, 1, &tr, v);
+            side_tiles(W, H, n, 1, NULL, &tr, v);
             double box[4 * 64];
             int nb = 0;
             memset(a, 0, (size_t)(W * H * 4));
@@ -455,11 +465,9 @@ static void test_sheet_caption(void **state)
         "launch  2.183 s, power-on +0.179 s", "apex  11.354 s, power-on +9.350 s",
         "touchdown  18.062 s, power-on +16.058 s", "rest  27.437 s, power-on +25.433 s"};
     double pos[6];
-    uint8_t *a = calloc(1280 * 720, 4), *b = calloc(1280 * 720, 4);
-    assert_non_null(a);
-    assert_non_null(b);
+    uint8_t *a, *b;
     rc_snap_header hdr;
-    memset(&hdr, 0, sizeof hdr);
+    two_images(&a, &b, &hdr);
     for (int k = 0; k < 2; k++)
         for (int z = 0; z < 3; z++) {
             int W = sizes[z][0], H = sizes[z][1];
@@ -468,14 +476,8 @@ static void test_sheet_caption(void **state)
             rr_view v[4];
             rr_hud_view hv[4];
             memset(hv, 0, sizeof hv);
-            side_tiles(W, H, 4, 0, &tr, v);
+            side_tiles(W, H, 4, 0, caps, &tr, v);
             for (int i = 0; i < 4; i++) {
-                int box[2];
-                rr_hud_keep_clear(W, H, 4, i, &v[i], RR_CAM_SIDE, 0, caps[i], box);
-                v[i].clear_w = box[0];
-                v[i].clear_h = box[1];
-                const double cg[3] = {tr.hi[0], 0, -0.12};
-                rr_cam_setup(&v[i], RR_CAM_SIDE, &tr, cg, 0.5);
                 hv[i].vehicle[0] = hv[i].vehicle[1] = -10; /* off the picture */
                 hv[i].vehicle[2] = hv[i].vehicle[3] = -9;
             }
