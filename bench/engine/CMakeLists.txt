@@ -11,3 +11,6 @@ target_compile_definitions(bench_outputs PRIVATE RC_BENCH_SOURCE="${CMAKE_SOURCE
 
 # instruction counts (callgrind) of whole runs, for builds given on the command line:
 #   sh bench/engine/bench_instr.sh build/rotochute OTHER/rotochute
+
+# bench_outputs of two builds in interleaved rounds (the previous build against this one):
+#   sh bench/engine/bench_outputs_ab.sh OLD/build/bench/engine/bench_outputs build/bench/engine/bench_outputs 8
