@@ -115,12 +115,17 @@ void rc_rows_push(rc_rows *r)
         hand_over(r);
 }
 
+void rc_rows_finish(rc_rows *r)
+{
+    if (r && r->fill)
+        hand_over(r);
+}
+
 void rc_rows_close(rc_rows *r)
 {
     if (!r)
         return;
-    if (r->fill)
-        hand_over(r);
+    rc_rows_finish(r);
     if (r->threaded) {
         pthread_mutex_lock(&r->mu);
         r->closing = 1;

@@ -23,6 +23,10 @@ rc_rows *rc_rows_open(FILE *fp, size_t record_bytes, rc_rows_fmt fmt, void *ctx)
 /* The slot of the next record: the caller's until rc_rows_push. */
 void *rc_rows_next(rc_rows *r);
 void rc_rows_push(rc_rows *r);
+/* The records pushed so far handed to the thread without waiting for them
+ * (the caller's other work overlaps theirs); then only rc_rows_close. NULL
+ * is fine. */
+void rc_rows_finish(rc_rows *r);
 /* Every record pushed formatted (FP not flushed), the thread stopped, R
  * freed. NULL is fine. */
 void rc_rows_close(rc_rows *r);

@@ -126,6 +126,8 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
 {
     const rc_params *p = m->p;
     memset(o, 0, sizeof *o);
+    o->fcur = &o->frame[0];
+    o->fprev = &o->frame[1];
     if (!opt)
         return 0;
     double hz = opt->history_hz > 0 ? opt->history_hz : p->history_hz;
@@ -231,19 +233,21 @@ void rc_outputs_start(rc_outputs *o, const rc_model *m, const rc_data *d)
     if (o->samples)
         emit_sample(o, m, d);
     if (o->snap) {
-        make_frame(o, d, &o->fcur, o->sc);
-        snap_frame(o, &o->fcur);
+        make_frame(o, d, o->fcur, o->sc);
+        snap_frame(o, o->fcur);
         o->next_snap_t = o->snap_dt;
     }
 }
 
 void rc_outputs_keep_frame(rc_outputs *o)
 {
-    if (o->snap) {
-        o->fprev = o->fcur; /* lerp_frame keeps the contacts of the later frame */
-        o->fprev.n_contacts = 0;
-        o->fprev.contacts = NULL;
-    }
+    /* the two swap places (lerp_frame keeps the contacts of the later
+     * frame, so the earlier one's are never read); a step that builds no
+     * frame leaves the later one stale, and no frame falls due in the step
+     * after it (rc_outputs_step) */
+    rc_snap_frame *t = o->fprev;
+    o->fprev = o->fcur;
+    o->fcur = t;
 }
 
 void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long step)
@@ -251,10 +255,10 @@ void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long st
     if (o->samples && step % o->hist_every == 0)
         emit_sample(o, m, d);
     if (o->snap && d->t >= o->next_snap_t - 1e-12) {
-        make_frame(o, d, &o->fcur, o->sc);
+        make_frame(o, d, o->fcur, o->sc);
         while (d->t >= o->next_snap_t - 1e-12) {
-            rc_snap_frame fi = o->fcur;
-            lerp_frame(&o->fprev, &fi, o->next_snap_t);
+            rc_snap_frame fi = *o->fcur;
+            lerp_frame(o->fprev, &fi, o->next_snap_t);
             snap_frame(o, &fi);
             o->next_snap_t += o->snap_dt;
         }
@@ -262,14 +266,14 @@ void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long st
         /* the next step (ending at (step + 1) dt, integrate.c) may hold a
          * frame: this one lends it its start; a step with none due has no
          * use for the frame it starts from (the margin only builds more) */
-        make_frame(o, d, &o->fcur, NULL);
+        make_frame(o, d, o->fcur, NULL);
     }
 }
 
 void rc_outputs_hold_begin(rc_outputs *o, const rc_data *d)
 {
     if (o->snap)
-        make_frame(o, d, &o->fcur, o->sc);
+        make_frame(o, d, o->fcur, o->sc);
 }
 
 void rc_outputs_hold_step(rc_outputs *o, const rc_model *m, const rc_data *d, long step)
@@ -278,12 +282,12 @@ void rc_outputs_hold_step(rc_outputs *o, const rc_model *m, const rc_data *d, lo
         emit_sample(o, m, d);
     if (o->snap) {
         while (d->t >= o->next_snap_t - 1e-12) {
-            rc_snap_frame fi = o->fcur;
+            rc_snap_frame fi = *o->fcur;
             fi.t_s = o->next_snap_t;
             snap_frame(o, &fi);
             o->next_snap_t += o->snap_dt;
         }
-        o->fcur.t_s = d->t;
+        o->fcur->t_s = d->t;
     }
 }
 
@@ -316,14 +320,16 @@ int rc_outputs_commit(rc_outputs *o, const rc_scene *s, const rc_summary *sum, r
         rc_out *group[2], *marker;
         int n = 0;
         rc_snap_writer_finish(o->snap);
+        rc_rows_finish(o->rows);
+        /* summary.json while the rows' and the stream's threads finish */
+        marker = summary_written(o, s, sum, e2, sizeof e2);
+        int bad = !marker;
         rc_rows_close(o->rows); /* every row written */
         o->rows = NULL;
         o->hist = NULL;
         if (o->hist_out)
             group[n++] = o->hist_out;
         o->hist_out = NULL;
-        marker = summary_written(o, s, sum, e2, sizeof e2);
-        int bad = !marker;
         if (n)
             rc_out_writeback(group[0]);
         rc_out_writeback(marker);

@@ -30,7 +30,8 @@ typedef struct rc_outputs {
     void (*on_sample)(const rc_sample *, void *);
     void *user;
     rc_snap_contact *sc;       /* the contacts of fcur */
-    rc_snap_frame fprev, fcur; /* the frames at the start and the end of the step */
+    rc_snap_frame frame[2];
+    rc_snap_frame *fprev, *fcur; /* frame[]: the frames at the start and the end of the step */
     double blade_in, blade_out; /* the last blade angle and its fmod (make_frame) */
     int blade_known;
     char hist_buf[1 << 16];

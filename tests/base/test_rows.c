@@ -55,6 +55,8 @@ static void compare(long n)
         fill(rc_rows_next(rows), i);
         rc_rows_push(rows);
     }
+    if (n % 2)
+        rc_rows_finish(rows); /* handed over early, then closed */
     rc_rows_close(rows);
     fclose(fa);
     FILE *fb = open_memstream(&b, &nb);
