@@ -123,6 +123,17 @@ void rc_calib_table_print(const rc_calib_table *t, FILE *f);
 int rc_calib_validate(const char *scene_dir, const char *assets_dir, const char *out_dir,
                       rc_calib_table *t, rc_error *err);
 
+/* Case i of rc_calib_validate (0, 1, ...): its scene file in scene_dir
+ * ("system1.yaml"), and in *label its name in the table and its folder
+ * under out_dir ("system1"); NULL past the last case. */
+const char *rc_calib_case(int i, const char **label);
+
+/* The version of the table itself: bump it when what validate measures
+ * changes (a quantity, a published number, a tolerance, a window), since the
+ * table then differs with the same engine and scenes. `rotochute report`
+ * recomputes a cached table of another version (cli/cmd_report.c). */
+#define RC_CALIB_TABLE_VERSION 1
+
 /* `validate --sensitivity`: the table again with each fitted parameter
  * (k_T, ground effect a and b, k_P, n_P, k_I, n_I, a_I, the 2009 pulse width)
  * raised by 1 % (a_I by +0.01), printed to f as the % change of every quantity and written to

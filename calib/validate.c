@@ -25,6 +25,15 @@ static const char *case_file[4] = {"system1.yaml", "system2.yaml", "jgcd_validat
                                    "hop_sequence.yaml"};
 static const char *case_label[4] = {"system1", "system2", "jgcd2009", "hop_sequence"};
 
+const char *rc_calib_case(int i, const char **label)
+{
+    if (i < 0 || i >= 4)
+        return NULL;
+    if (label)
+        *label = case_label[i];
+    return case_file[i];
+}
+
 #define ADD rc_calib_table_add
 
 /* rc_calib_validate with key scaled by factor in every scene that has it

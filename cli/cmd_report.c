@@ -63,7 +63,8 @@ static void usage(FILE *fp)
             "summary.json and history.csv) is used as is. `paper` gathers systems 1 and 2,\n"
             "the 2009 validation hop and hop sequence, the shaped trajectories, every study\n"
             "of scenes/studies/ (WORK/studies/NAME/results.csv, swept when missing) and the\n"
-            "validation table (WORK/validation/validation.csv).\n"
+            "validation table (WORK/validation/validation.csv, made again when its key,\n"
+            "validation.key, does not match the engine, the scenes and the hull now).\n"
             "options:\n"
             "  --out FILE          the PDF (written to a temporary, renamed when complete)\n"
             "  --figures DIR       also export every figure on its own\n"
@@ -73,7 +74,7 @@ static void usage(FILE *fp)
             "                      numbers of a scene report (default: ./, then\n"
             "                      the installed or built program's data folder)\n"
             "  --set KEY=VALUE     override a scene key for every scene run\n"
-            "  --rerun             run the scenes even when cached\n"
+            "  --rerun             run the scenes and the validation even when cached\n"
             "  --no-render         do not call the renderer for key frames\n"
             "  --no-keyframes      leave key-frame images out of the report\n"
             "  --jobs N            passed to `rotochute sweep` in paper mode\n"
@@ -616,24 +617,243 @@ static void data_assets(report_args *pa, const char *data, char *assets, size_t 
     }
 }
 
-/* WORK/validation/validation.csv, from `rotochute validate` through the
- * calibration library when it is not there yet: 0 when the file exists. */
+/* ---- the validation table's key ------------------------------------------ */
+/* WORK/validation/validation.key: what the table was made from, one
+ * "WHAT VALUE" line each after the format line: the engine's and the
+ * table's versions; per case, the hash of its scene's run identity (the
+ * resolved parameters, includes and all, as WORK/NAME/scene.canonical) and
+ * of the hull file it flies (the assets); then the hashes of the files the
+ * report reads (validation.csv, each case's summary.json), so that a table
+ * written over by hand is not taken for the one the key describes. The
+ * table is reused when every line is the same, made again otherwise. */
+#define VKEY_FORMAT "rotochute-validation-key 1"
+#define VKEY_MAX 24
+#ifndef RC_ASSET_DIR
+#define RC_ASSET_DIR "assets"
+#endif
+
+enum { VK_HASH, VK_SHOWN, VK_OUTPUT };
+typedef struct vkey_line {
+    char what[64], val[48];
+    char desc[640]; /* for the message: "the resolved parameters of PATH" */
+    int kind;       /* VK_HASH, VK_SHOWN (values a reader knows), VK_OUTPUT (a file read) */
+} vkey_line;
+
+typedef struct vkey {
+    vkey_line l[VKEY_MAX];
+    int n;
+} vkey;
+
+static vkey_line *vkey_add(vkey *k, int kind, const char *what, const char *desc)
+{
+    static vkey_line spare; /* past VKEY_MAX (not reached: 3 + 3 per case) */
+    vkey_line *l = k->n < VKEY_MAX ? &k->l[k->n++] : &spare;
+    pcopy(l->what, sizeof l->what, what);
+    pcopy(l->desc, sizeof l->desc, desc);
+    pcopy(l->val, sizeof l->val, "unknown");
+    l->kind = kind;
+    return l;
+}
+
+/* "HASH-LENGTH" of a file's bytes, or "missing" */
+static void file_hash(const char *path, char *val, size_t cap)
+{
+    rp_error e;
+    size_t n = 0;
+    char *t = rp_read_file(path, &n, &e);
+    char h[33];
+    if (!t) {
+        pcopy(val, cap, "missing");
+        return;
+    }
+    rc_hash_text(t, "", h); /* text files: a NUL ends the hash, the length still counts */
+    pfmt(val, cap, "%s-%zu", h, n);
+    free(t);
+}
+
+/* The hull file a scene flies, found as rc_model_build finds it
+ * (engine/setup.c): vehicle.hull beside the scene file (or absolute), else
+ * ASSETS/hull_contact.csv, else the build's RC_ASSET_DIR. 0, or -1 when the
+ * key cannot be read from the canonical text. */
+static int scene_hull(const rc_scene *s, const char *canon, const char *assets, char *path,
+                      size_t cap)
+{
+    static const char key[] = "\nvehicle.hull = ";
+    const char *k = strstr(canon, key), *v = k ? k + sizeof key - 1 : NULL;
+    const char *e = v ? strchr(v, '\n') : NULL;
+    char q[PATHMAX];
+    if (!e || e - v >= (long)sizeof q)
+        return -1;
+    pfmt(q, sizeof q, "%.*s", (int)(e - v), v);
+    rp_error err;
+    rp_json *j = rp_json_parse(q, "vehicle.hull", &err); /* a JSON string */
+    const char *h = j && j->type == RP_JSTR ? j->str : NULL, *sp = rc_scene_path(s);
+    const char *slash = sp ? strrchr(sp, '/') : NULL;
+    int rc = h ? 0 : -1;
+    if (h && !*h)
+        pfmt(path, cap, "%s/hull_contact.csv", assets && *assets ? assets : RC_ASSET_DIR);
+    else if (h && h[0] != '/' && slash)
+        pfmt(path, cap, "%.*s/%s", (int)(slash - sp), sp, h);
+    else if (h)
+        pcopy(path, cap, h);
+    rp_json_free(j);
+    return rc;
+}
+
+/* The versions and, per case, its scene and its hull. */
+static void vkey_inputs(vkey *k, const char *sdir, const char *assets)
+{
+    char what[64], desc[PATHMAX + 64];
+    pfmt(vkey_add(k, VK_SHOWN, "engine_version", "the engine version (RC_ENGINE_VERSION)")->val,
+         sizeof k->l[0].val, "%d", RC_ENGINE_VERSION);
+    pfmt(vkey_add(k, VK_SHOWN, "table_version", "the table's version (RC_CALIB_TABLE_VERSION)")->val,
+         sizeof k->l[0].val, "%d", RC_CALIB_TABLE_VERSION);
+    const char *label, *file;
+    for (int i = 0; (file = rc_calib_case(i, &label)); i++) {
+        char scene[PATHMAX], hull[PATHMAX];
+        pfmt(scene, sizeof scene, "%s/%s", sdir, file);
+        pfmt(what, sizeof what, "scene %s", label);
+        pfmt(desc, sizeof desc, "the resolved parameters of %s", scene);
+        vkey_line *ls = vkey_add(k, VK_HASH, what, desc);
+        pfmt(what, sizeof what, "hull %s", label);
+        pfmt(desc, sizeof desc, "the hull file of %s", scene);
+        vkey_line *lh = vkey_add(k, VK_HASH, what, desc);
+        rc_error err;
+        rc_scene *s = rc_scene_load(scene, &err);
+        char *id = s ? rc_run_identity(s) : NULL, *canon = s ? rc_scene_canonical(s) : NULL, h[33];
+        if (id) {
+            rc_hash_text(id, "", h);
+            pcopy(ls->val, sizeof ls->val, h);
+        }
+        if (canon && scene_hull(s, canon, assets, hull, sizeof hull) == 0) {
+            file_hash(hull, lh->val, sizeof lh->val);
+            pfmt(lh->desc, sizeof lh->desc, "the hull file %s (of %s)", hull, scene);
+        }
+        free(id);
+        free(canon);
+        rc_scene_free(s);
+    }
+}
+
+/* What the report reads of the table: validation.csv and each case's summary.json. */
+static void vkey_outputs(vkey *k, const char *vdir)
+{
+    char what[64], path[PATHMAX];
+    pjoin(path, sizeof path, vdir, "validation.csv");
+    file_hash(path, vkey_add(k, VK_OUTPUT, "table validation.csv", path)->val, sizeof k->l[0].val);
+    const char *label;
+    for (int i = 0; rc_calib_case(i, &label); i++) {
+        pfmt(what, sizeof what, "case %s/summary.json", label);
+        pfmt(path, sizeof path, "%s/%s/summary.json", vdir, label);
+        file_hash(path, vkey_add(k, VK_OUTPUT, what, path)->val, sizeof k->l[0].val);
+    }
+}
+
+/* The key file's text (malloc'd). */
+static char *vkey_text(const vkey *k)
+{
+    size_t cap = sizeof VKEY_FORMAT + 1 + (size_t)k->n * (64 + 48 + 2), used = 0;
+    char *t = malloc(cap);
+    if (t) {
+        used = (size_t)pfmt(t, cap, "%s\n", VKEY_FORMAT);
+        for (int i = 0; i < k->n; i++)
+            used += (size_t)pfmt(t + used, cap - used, "%s %s\n", k->l[i].what, k->l[i].val);
+    }
+    return t;
+}
+
+/* Why the table is to be made again (into why), or 0 when the key file old
+ * (NULL: none) is the one these inputs and files give. */
+static int vkey_stale(const vkey *k, const char *old, char *why, size_t cap)
+{
+    if (!old || strncmp(old, VKEY_FORMAT "\n", sizeof VKEY_FORMAT)) {
+        pfmt(why, cap, "%s", old ? "its key file is of another format, an older rotochute's"
+                                 : "it has no key file: made by an older rotochute, or by hand");
+        return 1;
+    }
+    for (int i = 0; i < k->n; i++) {
+        const vkey_line *l = &k->l[i];
+        char pat[80], was[48] = "";
+        pfmt(pat, sizeof pat, "\n%s ", l->what);
+        const char *o = strstr(old, pat);
+        if (o)
+            pfmt(was, sizeof was, "%.*s", (int)strcspn(o + strlen(pat), "\n"), o + strlen(pat));
+        if (!strcmp(l->val, "unknown"))
+            pfmt(why, cap, "%s cannot be read", l->desc);
+        else if (!strcmp(l->val, "missing"))
+            pfmt(why, cap, "%s is missing", l->desc);
+        else if (!o)
+            pfmt(why, cap, "its key file does not give %s", l->desc);
+        else if (strcmp(was, l->val) && l->kind == VK_SHOWN)
+            pfmt(why, cap, "%s changed: %s in its key file, %s now", l->desc, was, l->val);
+        else if (strcmp(was, l->val))
+            pfmt(why, cap, "%s changed%s", l->desc,
+                 l->kind == VK_OUTPUT ? " since its key was written" : "");
+        else
+            continue;
+        return 1;
+    }
+    char *now = vkey_text(k);
+    int same = now && !strcmp(now, old);
+    free(now);
+    if (!same)
+        pfmt(why, cap, "its key file has lines of no input of this rotochute");
+    return !same;
+}
+
+/* WORK/validation/validation.csv, made through the calibration library
+ * (`rotochute validate`) unless its key (above) says the one there is
+ * current: 0 when the file exists. A table that is made again is removed
+ * first, with its key: a failed run leaves none rather than a stale one. */
 static int ensure_validation(const report_args *a, const char *data, char *vcsv, size_t cap,
                              int *rc)
 {
-    char vdir[PATHMAX];
+    char vdir[PATHMAX], kf[PATHMAX], sdir[PATHMAX], why[PATHMAX + 128], e[1024];
     pfmt(vdir, sizeof vdir, "%s/validation", a->work);
     pjoin(vcsv, cap, vdir, "validation.csv");
-    *rc = 0;
-    if (is_file(vcsv))
-        return 0;
-    char sdir[PATHMAX];
+    pjoin(kf, sizeof kf, vdir, "validation.key");
     pfmt(sdir, sizeof sdir, "%s/scenes", data);
-    fprintf(stderr, "rotochute report: running rotochute validate --out %s --scenes %s\n", vdir,
-            sdir);
-    *rc = validate_into(sdir, a->assets, vdir, vcsv);
-    if (is_file(vcsv))
+    *rc = 0;
+    vkey k = {.n = 0};
+    vkey_inputs(&k, sdir, a->assets);
+    int ninputs = k.n;
+    vkey_outputs(&k, vdir);
+    rp_error re;
+    char *old = is_file(kf) ? rp_read_file(kf, NULL, &re) : NULL;
+    int stale = 1;
+    if (!is_file(vcsv))
+        pfmt(why, sizeof why, "there is none in %s", vdir);
+    else if (a->rerun)
+        pfmt(why, sizeof why, "--rerun");
+    else
+        stale = vkey_stale(&k, old, why, sizeof why);
+    free(old);
+    if (!stale) {
+        fprintf(stderr,
+                "rotochute report: using the validation table in %s: its key validation.key "
+                "matches (engine %d, table version %d, the same resolved scenes, hulls and "
+                "files)\n",
+                vdir, RC_ENGINE_VERSION, RC_CALIB_TABLE_VERSION);
         return 0;
+    }
+    fprintf(stderr,
+            "rotochute report: making the validation table (%s): rotochute validate --out %s "
+            "--scenes %s\n",
+            why, vdir, sdir);
+    remove(kf);
+    remove(vcsv);
+    *rc = validate_into(sdir, a->assets, vdir, vcsv);
+    if (*rc == 0 && is_file(vcsv)) {
+        k.n = ninputs;
+        vkey_outputs(&k, vdir);
+        char *text = vkey_text(&k);
+        /* the key last: without it the table is made again next time */
+        if (!text || rc_out_write_file(kf, text, strlen(text), 0, e, sizeof e) != 0)
+            fprintf(stderr, "rotochute report: %s: %s (the table is made again next time)\n",
+                    kf, text ? e : "out of memory");
+        free(text);
+        return 0;
+    }
     fprintf(stderr,
             "rotochute report: %s: missing and `rotochute validate --out %s` failed (status "
             "%d); run it and retry\n",

@@ -80,6 +80,10 @@ void rc_studies_finalize(void);
 /* Small helpers shared with the tests. */
 void rc_csv_write_field(FILE *f, const char *s); /* quoted when it must be */
 char *rc_hash_scene(const rc_scene *sc);         /* 32 hex digits, malloc'd; NULL: no memory */
+/* The 128-bit hash of the text a then the text b (32 hex digits and a NUL
+ * into out): the sweep cache's names; `rotochute report` keys its
+ * validation table with it. */
+void rc_hash_text(const char *a, const char *b, char out[33]);
 /* What a run's outputs depend on: the engine version line, then the
  * canonical scene (rc_scene_canonical). Two scenes with the same identity
  * give the same bytes: the sweep's cache entries (named by its hash) and the

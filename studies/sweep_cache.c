@@ -19,7 +19,7 @@
 
 /* 128-bit content hash (two independent 64-bit FNV-1a/mix streams); 33
  * bytes of out. */
-static void hash_text(const char *a, const char *b, char out[33])
+void rc_hash_text(const char *a, const char *b, char out[33])
 {
     uint64_t h1 = 0xcbf29ce484222325ULL, h2 = 0x84222325cbf29ce4ULL;
     const char *parts[2] = {a, b};
@@ -49,7 +49,7 @@ char *rc_hash_scene(const rc_scene *sc)
     char *canon = rc_scene_canonical(sc), ver[96], *h = canon ? malloc(33) : NULL;
     engine_tag(ver, sizeof ver);
     if (h)
-        hash_text(ver, canon, h);
+        rc_hash_text(ver, canon, h);
     free(canon);
     return h;
 }
@@ -271,7 +271,7 @@ int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_
         return rc_case_result_nomem(res);
     char ver[96], h[33], file[4200];
     engine_tag(ver, sizeof ver);
-    hash_text(ver, canon, h);
+    rc_hash_text(ver, canon, h);
     snprintf(file, sizeof file, "%s/%s.sum", cache_dir, h);
     if (cache_read(file, canon, res) == 0) {
         free(canon);

@@ -31,3 +31,8 @@ add_test(NAME report_json_names
 add_test(NAME report_pub_scene
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pub_scene.sh $<TARGET_FILE:rotochute>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pub_scene)
+# The scene report's validation table is reused while its key matches and
+# made again, saying why, when an input changed (docs/reports.md, "Cache").
+add_test(NAME report_validation_cache
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validation_cache.sh $<TARGET_FILE:rotochute>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation_cache)
