@@ -24,10 +24,12 @@ typedef struct rp_pub {
 } rp_pub;
 int rpi_pub_init(rp_pub *p, const rc_csv *val, const char *val_csv);
 void rpi_pub_free(rp_pub *p);
-/* The validation case a run is: the same scene name and, where the case's
- * summary.json gives them, the same parameters (a --set or an edited copy of
- * the scene is not the paper's configuration). -1: none, and why says why
- * ("no published counterpart: ..."; why may be NULL). */
+/* The validation case a run is: the one whose summary.json gives the same
+ * parameters (every resolved key but the scene's name: the same run
+ * physically, under any name), else the one of the run's scene name when its
+ * folder gives no parameters (a --set or an edited copy of the scene is not
+ * the paper's configuration). -1: none, and why says why ("no published
+ * counterpart: ..."; why may be NULL). */
 int rpi_pub_counterpart(const rp_pub *p, const rp_run *r, char *why, size_t cap);
 const char *rpi_pub_case(const rp_pub *p, const rp_run *r); /* NULL: no case */
 /* "3.2 m", "228", "yes" */
@@ -78,8 +80,8 @@ void rpi_flag(rp_ctx *c, const char *area, int level, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 /* Case k of c->pub against the papers, for the Findings page: how many
  * quantities are outside their tolerance and the worst deviation (area: the
- * Findings row's area). */
-void rpi_pub_case_flag(rp_ctx *c, int k, const char *area);
+ * Findings row's area; lead: NULL, or words before the text). */
+void rpi_pub_case_flag(rp_ctx *c, int k, const char *area, const char *lead);
 /* The Findings page (one page, from the layout pass). */
 void rpi_findings_page(rp_ctx *c, const char *intro);
 

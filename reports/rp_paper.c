@@ -1081,7 +1081,7 @@ static void validation_section(rp_ctx *c, const rc_csv *t)
     for (int k = 0; k < p->ncase; k++) {
         char area[96];
         snprintf(area, sizeof area, "%s (validation)", p->scenes[k]);
-        rpi_pub_case_flag(c, k, area);
+        rpi_pub_case_flag(c, k, area, NULL);
     }
     vctx v = {p};
     static const char *const shown[NC] = {"case",    "quantity",          "paper", "model", "error",

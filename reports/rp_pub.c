@@ -85,29 +85,47 @@ static int param_diff(const rp_json *mine, const rp_json *theirs, char *buf, siz
     return 0;
 }
 
+/* The parameters of case k (NULL when its folder gives none). */
+static const rp_json *case_params(const rp_pub *p, int k)
+{
+    const rp_json *o = p->sums[k] ? rp_json_get(p->sums[k], "parameters") : NULL;
+    return o && o->type == RP_JOBJ ? o : NULL;
+}
+
 int rpi_pub_counterpart(const rp_pub *p, const rp_run *r, char *why, size_t cap)
 {
-    char tmp[8];
+    char tmp[8], d[600];
     if (!why) {
         why = tmp;
         cap = sizeof tmp;
     }
     snprintf(why, cap, "no published counterpart: %s is none of the validated configurations",
              r->name);
+    const rp_json *mine = rp_json_get(r->summary, "parameters");
+    if (mine && mine->type != RP_JOBJ)
+        mine = NULL;
+    /* every resolved parameter the same (the name aside): that case, physically,
+     * under any name */
+    for (int k = 0; p && mine && k < p->ncase; k++) {
+        if (case_params(p, k) && !param_diff(mine, case_params(p, k), d, sizeof d)) {
+            why[0] = '\0';
+            return k;
+        }
+    }
+    /* the case of the run's name: why it is not that one, or (a case folder
+     * without parameters) that one by the name alone */
     for (int k = 0; p && k < p->ncase; k++) {
         if (strcmp(p->scenes[k], r->name))
             continue;
-        const rp_json *theirs = p->sums[k] ? rp_json_get(p->sums[k], "parameters") : NULL;
-        const rp_json *mine = rp_json_get(r->summary, "parameters");
-        char d[600];
-        if (theirs && theirs->type == RP_JOBJ && (!mine || mine->type != RP_JOBJ)) {
+        const rp_json *theirs = case_params(p, k);
+        if (theirs && !mine) {
             snprintf(why, cap,
                      "no published counterpart: the run's summary.json gives no "
                      "parameters to compare with the paper's %s",
                      r->name);
             return -1;
         }
-        if (theirs && theirs->type == RP_JOBJ && param_diff(mine, theirs, d, sizeof d)) {
+        if (theirs && param_diff(mine, theirs, d, sizeof d)) {
             snprintf(why, cap,
                      "no published counterpart: parameters differ from the paper's %s "
                      "(%s)",
@@ -228,7 +246,7 @@ void rpi_with_unit(char *buf, size_t cap, double v, const char *unit)
         snprintf(buf, cap, "%.4g %s", v, unit);
 }
 
-void rpi_pub_case_flag(rp_ctx *c, int k, const char *area)
+void rpi_pub_case_flag(rp_ctx *c, int k, const char *area, const char *lead)
 {
     const rp_pub *p = c->pub;
     const rc_csv *t = p->t;
@@ -261,10 +279,11 @@ void rpi_pub_case_flag(rp_ctx *c, int k, const char *area)
     char inf_s[96] = "";
     if (ninf)
         snprintf(inf_s, sizeof inf_s, "; %zu informational outside (tensions in the papers)", ninf);
+    lead = lead ? lead : "";
     if (nout)
-        rpi_flag(c, area, RP_FIND_FLAG, "%zu of %zu quantities outside tolerance; %s%s.", nout,
-                 nrow, what, inf_s);
+        rpi_flag(c, area, RP_FIND_FLAG, "%s%zu of %zu quantities outside tolerance; %s%s.", lead,
+                 nout, nrow, what, inf_s);
     else
         rpi_flag(c, area, ninf ? RP_FIND_NOTE : RP_FIND_OK,
-                 "all %zu compared quantities within tolerance; %s%s.", nrow, what, inf_s);
+                 "%sall %zu compared quantities within tolerance; %s%s.", lead, nrow, what, inf_s);
 }

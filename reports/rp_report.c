@@ -710,7 +710,12 @@ void rpi_summary_table(rp_ctx *c, rp_run *const *runs, size_t n)
         hdr[1 + i * per] = hdr_buf[i * per];
         wid[1 + i * per] = 1.0;
         if (pub) {
-            snprintf(hdr_buf[i * per + 1], sizeof hdr_buf[0], "%s: paper", runs[i]->name);
+            /* a run of another name that is a published case: which one */
+            int k = rpi_pub_counterpart(c->pub, runs[i], NULL, 0);
+            if (k >= 0 && strcmp(c->pub->scenes[k], runs[i]->name))
+                snprintf(hdr_buf[i * per + 1], sizeof hdr_buf[0], "paper (%s)", c->pub->cases[k]);
+            else
+                snprintf(hdr_buf[i * per + 1], sizeof hdr_buf[0], "%s: paper", runs[i]->name);
             hdr[2 + i * per] = hdr_buf[i * per + 1];
             wid[2 + i * per] = 1.15;
         }
@@ -1264,8 +1269,15 @@ static void pub_finding(rp_ctx *c, const rp_run *r)
     char why[400], area[96];
     int k = rpi_pub_counterpart(c->pub, r, why, sizeof why);
     snprintf(area, sizeof area, "%s vs the papers", r->name);
+    char lead[160];
+    /* a run of another name with the case's parameters: say which it is */
+    const char *cs = k >= 0 ? c->pub->cases[k] : "", *sc = k >= 0 ? c->pub->scenes[k] : "";
+    if (strcmp(cs, sc))
+        snprintf(lead, sizeof lead, "matches %s (published, case %s): ", sc, cs);
+    else
+        snprintf(lead, sizeof lead, "matches %s (published): ", sc);
     if (k >= 0)
-        rpi_pub_case_flag(c, k, area);
+        rpi_pub_case_flag(c, k, area, strcmp(c->pub->scenes[k], r->name) ? lead : NULL);
     else
         rpi_flag(c, area, RP_FIND_NOTE, "%s.", why);
 }

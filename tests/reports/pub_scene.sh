@@ -3,7 +3,9 @@
 # numbers beside the model's: the figures-of-merit table's paper column and a
 # Findings row with the worst deviation, both from the work folder's
 # validation table (made by the report, never in the run folder). The same
-# scene with --set rotor.speed_rpm=3000 says it has no published counterpart.
+# scene with --set rotor.speed_rpm=3000 says it has no published counterpart;
+# under another name (--set name=mycopy) it is still system 1, every resolved
+# parameter being the same, and its Findings row says which case it matches.
 # usage: pub_scene.sh ROTOCHUTE SOURCE_DIR WORK_DIR
 set -eu
 bin=$1 src=$2 work=$3
@@ -13,9 +15,13 @@ cd "$work"
 fail() { echo "pub_scene: $*" >&2; exit 1; }
 "$bin" run "$src/scenes/system1.yaml" --out s1 --no-snapshots >/dev/null
 "$bin" run "$src/scenes/system1.yaml" --set rotor.speed_rpm=3000 --out s3k --no-snapshots >/dev/null
+"$bin" run "$src/scenes/system1.yaml" --set name=mycopy --out mc --no-snapshots >/dev/null
+"$bin" run "$src/scenes/system1.yaml" --set name=mycopy --set rotor.speed_rpm=3000 --out mc3k --no-snapshots >/dev/null
 ls -R s1 > s1.before
 "$bin" report s1 --out s1.pdf --work w --data "$src" --no-keyframes >/dev/null 2>&1
 "$bin" report s3k --out s3k.pdf --work w --data "$src" --no-keyframes >/dev/null 2>&1
+"$bin" report mc --out mc.pdf --work w --data "$src" --no-keyframes >/dev/null 2>&1
+"$bin" report mc3k --out mc3k.pdf --work w --data "$src" --no-keyframes >/dev/null 2>&1
 ls -R s1 | cmp -s - s1.before || fail "the report wrote into the run folder s1"
 test -s w/validation/validation.csv || fail "no validation table in the work folder"
 qpdf --check s1.pdf >/dev/null || fail "s1.pdf fails qpdf --check"
@@ -41,4 +47,17 @@ grep -q "system1: paper" s3k.txt && fail "s3k shows the paper's column"
 grep -q "Black diamonds" s3k.txt && fail "s3k shows the paper's markers"
 pdftotext -f 2 -l 2 s3k.pdf - | tr '\n' ' ' | grep -q "no published counterpart: parameters differ from the paper's system1 (rotor.speed_rpm = 3000 here" ||
     fail "s3k: the Findings do not say it has no published counterpart"
+# system 1 under another name: the case by its parameters, named on the Findings page
+pdftotext -layout mc.pdf mc.txt
+grep -q "paper (system1)" mc.txt || fail "mc: no paper (system1) column in the figures-of-merit table"
+grep -E "^ *peak thrust \(N\) +[-0-9.e+]+ +$(fmt "$thrust")\$" mc.txt >/dev/null ||
+    fail "mc: peak thrust row lacks the published $(fmt "$thrust")"
+pdftotext -f 2 -l 2 mc.pdf - | tr '\n' ' ' | grep -q "mycopy vs the papers *matches system1 (published): all [0-9]* compared quantities within tolerance; worst: " ||
+    fail "mc: the Findings do not say it matches system1 (published)"
+grep -q "published counterpart" mc.txt && fail "mc claims it has no published counterpart"
+# another name and other parameters: none of the cases
+pdftotext -f 2 -l 2 mc3k.pdf - | tr '\n' ' ' | grep -q "no published counterpart: mycopy is none of the validated configurations" ||
+    fail "mc3k: the Findings do not say it is none of the validated configurations"
+pdftotext -layout mc3k.pdf mc3k.txt
+grep -q "paper (system1)\|mycopy: paper\|Black diamonds" mc3k.txt && fail "mc3k shows the paper's column"
 echo "pub_scene: system1 shows the papers' numbers; the 3000 r/min variant says it has no counterpart"
