@@ -62,9 +62,9 @@ static void usage(FILE *fp)
             "same resolved parameters and engine version is there; a RUNDIR (holding\n"
             "summary.json and history.csv) is used as is. `paper` gathers systems 1 and 2,\n"
             "the 2009 validation hop and hop sequence, the shaped trajectories, every study\n"
-            "of scenes/studies/ (WORK/studies/NAME/results.csv, swept when missing) and the\n"
-            "validation table (WORK/validation/validation.csv, made again when its key,\n"
-            "validation.key, does not match the engine, the scenes and the hull now).\n"
+            "of scenes/studies/ (WORK/studies/NAME/results.csv) and the validation table\n"
+            "(WORK/validation/validation.csv), each made again when its key (study.key,\n"
+            "validation.key) does not match the engine and the inputs now.\n"
             "options:\n"
             "  --out FILE          the PDF (written to a temporary, renamed when complete)\n"
             "  --figures DIR       also export every figure on its own\n"
@@ -74,7 +74,7 @@ static void usage(FILE *fp)
             "                      numbers of a scene report (default: ./, then\n"
             "                      the installed or built program's data folder)\n"
             "  --set KEY=VALUE     override a scene key for every scene run\n"
-            "  --rerun             run the scenes and the validation even when cached\n"
+            "  --rerun             run the scenes, studies and validation even when cached\n"
             "  --no-render         do not call the renderer for key frames\n"
             "  --no-keyframes      leave key-frame images out of the report\n"
             "  --jobs N            passed to `rotochute sweep` in paper mode\n"
@@ -436,6 +436,180 @@ static void command_line(int argc, char **argv, char *buf, size_t cap)
     }
 }
 
+/* ---- the keys of the validation table and the studies ---------------------- */
+/* WORK/validation/validation.key and WORK/studies/NAME/study.key: what the
+ * table or the study's results were made from, one "WHAT VALUE" line each
+ * after the format line (the engine version, hashes of the inputs), then the
+ * hashes of the files the report reads, so that a file written over by hand
+ * is not taken for the one the key describes. Reused when every line is the
+ * same, made again otherwise (ensure_validation, ensure_study). */
+#define VKEY_MAX 24
+#ifndef RC_ASSET_DIR
+#define RC_ASSET_DIR "assets"
+#endif
+
+enum { VK_HASH, VK_SHOWN, VK_OUTPUT, VK_OPTIONAL /* an output some inputs do not give */ };
+typedef struct vkey_line {
+    char what[64], val[48];
+    char desc[640]; /* for the message: "the resolved parameters of PATH" */
+    int kind;       /* VK_HASH, VK_SHOWN (values a reader knows), VK_OUTPUT (a file read), ... */
+} vkey_line;
+
+typedef struct vkey {
+    const char *format; /* the first line: "rotochute-validation-key 1" */
+    vkey_line l[VKEY_MAX];
+    int n;
+} vkey;
+
+static vkey_line *vkey_add(vkey *k, int kind, const char *what, const char *desc)
+{
+    static vkey_line spare; /* past VKEY_MAX (not reached: 3 + 3 per case) */
+    vkey_line *l = k->n < VKEY_MAX ? &k->l[k->n++] : &spare;
+    pcopy(l->what, sizeof l->what, what);
+    pcopy(l->desc, sizeof l->desc, desc);
+    pcopy(l->val, sizeof l->val, "unknown");
+    l->kind = kind;
+    return l;
+}
+
+static void vkey_engine(vkey *k)
+{
+    pfmt(vkey_add(k, VK_SHOWN, "engine_version", "the engine version (RC_ENGINE_VERSION)")->val,
+         sizeof k->l[0].val, "%d", RC_ENGINE_VERSION);
+}
+
+/* "HASH-LENGTH" of a file's bytes, or "missing" */
+static void file_hash(const char *path, char *val, size_t cap)
+{
+    rp_error e;
+    size_t n = 0;
+    char *t = rp_read_file(path, &n, &e);
+    char h[33];
+    if (!t) {
+        pcopy(val, cap, "missing");
+        return;
+    }
+    rc_hash_text(t, "", h); /* text files: a NUL ends the hash, the length still counts */
+    pfmt(val, cap, "%s-%zu", h, n);
+    free(t);
+}
+
+/* The hull file a scene flies, found as rc_model_build finds it
+ * (engine/setup.c): vehicle.hull beside the scene file (or absolute), else
+ * ASSETS/hull_contact.csv, else the build's RC_ASSET_DIR. 0, or -1 when the
+ * key cannot be read from the canonical text. */
+static int scene_hull(const rc_scene *s, const char *canon, const char *assets, char *path,
+                      size_t cap)
+{
+    static const char key[] = "\nvehicle.hull = ";
+    const char *k = strstr(canon, key), *v = k ? k + sizeof key - 1 : NULL;
+    const char *e = v ? strchr(v, '\n') : NULL;
+    char q[PATHMAX];
+    if (!e || e - v >= (long)sizeof q)
+        return -1;
+    pfmt(q, sizeof q, "%.*s", (int)(e - v), v);
+    rp_error err;
+    rp_json *j = rp_json_parse(q, "vehicle.hull", &err); /* a JSON string */
+    const char *h = j && j->type == RP_JSTR ? j->str : NULL, *sp = rc_scene_path(s);
+    const char *slash = sp ? strrchr(sp, '/') : NULL;
+    int rc = h ? 0 : -1;
+    if (h && !*h)
+        pfmt(path, cap, "%s/hull_contact.csv", assets && *assets ? assets : RC_ASSET_DIR);
+    else if (h && h[0] != '/' && slash)
+        pfmt(path, cap, "%.*s/%s", (int)(slash - sp), sp, h);
+    else if (h)
+        pcopy(path, cap, h);
+    rp_json_free(j);
+    return rc;
+}
+
+/* The key file's text (malloc'd). */
+static char *vkey_text(const vkey *k)
+{
+    size_t cap = strlen(k->format) + 2 + (size_t)k->n * (64 + 48 + 2), used = 0;
+    char *t = malloc(cap);
+    if (t) {
+        used = (size_t)pfmt(t, cap, "%s\n", k->format);
+        for (int i = 0; i < k->n; i++)
+            used += (size_t)pfmt(t + used, cap - used, "%s %s\n", k->l[i].what, k->l[i].val);
+    }
+    return t;
+}
+
+/* Why the file is to be made again (into why), or 0 when the key file old
+ * (NULL: none) is the one these inputs and files give. */
+static int vkey_stale(const vkey *k, const char *old, char *why, size_t cap)
+{
+    size_t nf = strlen(k->format);
+    if (!old || strncmp(old, k->format, nf) || old[nf] != '\n') {
+        pfmt(why, cap, "%s", old ? "its key file is of another format, an older rotochute's"
+                                 : "it has no key file: made by an older rotochute, or by hand");
+        return 1;
+    }
+    for (int i = 0; i < k->n; i++) {
+        const vkey_line *l = &k->l[i];
+        char pat[80], was[48] = "";
+        pfmt(pat, sizeof pat, "\n%s ", l->what);
+        const char *o = strstr(old, pat);
+        if (o)
+            pfmt(was, sizeof was, "%.*s", (int)strcspn(o + strlen(pat), "\n"), o + strlen(pat));
+        if (l->kind == VK_OPTIONAL && !strcmp(was, l->val))
+            continue;
+        if (!strcmp(l->val, "unknown"))
+            pfmt(why, cap, "%s cannot be read", l->desc);
+        else if (!strcmp(l->val, "missing"))
+            pfmt(why, cap, "%s is missing", l->desc);
+        else if (!o)
+            pfmt(why, cap, "its key file does not give %s", l->desc);
+        else if (strcmp(was, l->val) && l->kind == VK_SHOWN)
+            pfmt(why, cap, "%s changed: %s in its key file, %s now", l->desc, was, l->val);
+        else if (strcmp(was, l->val))
+            pfmt(why, cap, "%s changed%s", l->desc,
+                 l->kind == VK_OUTPUT ? " since its key was written" : "");
+        else
+            continue;
+        return 1;
+    }
+    char *now = vkey_text(k);
+    int same = now && !strcmp(now, old);
+    free(now);
+    if (!same)
+        pfmt(why, cap, "its key file has lines of no input of this rotochute");
+    return !same;
+}
+
+/* Whether the file main (its folder's key file kf) is to be made again: 1
+ * and why, or 0. */
+static int vkey_check(const vkey *k, const char *kf, const char *main, int rerun, char *why,
+                      size_t cap)
+{
+    if (!is_file(main)) {
+        pfmt(why, cap, "there is no %s", main);
+        return 1;
+    }
+    if (rerun) {
+        pfmt(why, cap, "--rerun");
+        return 1;
+    }
+    rp_error re;
+    char *old = is_file(kf) ? rp_read_file(kf, NULL, &re) : NULL;
+    int stale = vkey_stale(k, old, why, cap);
+    free(old);
+    return stale;
+}
+
+/* The key file, last (rc_out: complete or absent); a failure is only
+ * said: the file is then made again next time. */
+static void vkey_write(const vkey *k, const char *kf)
+{
+    char e[1024];
+    char *text = vkey_text(k);
+    if (!text || rc_out_write_file(kf, text, strlen(text), 0, e, sizeof e) != 0)
+        fprintf(stderr, "rotochute report: %s: %s (made again next time)\n", kf,
+                text ? e : "out of memory");
+    free(text);
+}
+
 /* ---- paper mode ------------------------------------------------------------ */
 /* The study file of a docs/data.md section C study: scenes/studies/<prefix>*.yaml */
 static int find_study(const char *data, const char *prefix, char *name, size_t cap)
@@ -499,6 +673,47 @@ static int validate_into(const char *sdir, const char *assets, const char *vdir,
     return rc;
 }
 
+/* A study's key (WORK/studies/NAME/study.key): the engine version, the
+ * hash of the study file's bytes and of its first case's run identity (the
+ * base scene with the study's settings, includes and all: every other case
+ * and break-even evaluation differs from it only by values the study file
+ * gives); then the files the report reads. */
+#define STUDY_KEY "rotochute-study-key 1"
+
+static void study_key_inputs(vkey *k, const char *study)
+{
+    char desc[PATHMAX + 64], h[33];
+    vkey_engine(k);
+    pfmt(desc, sizeof desc, "the study file %s", study);
+    file_hash(study, vkey_add(k, VK_HASH, "study", desc)->val, sizeof k->l[0].val);
+    pfmt(desc, sizeof desc, "the resolved parameters of its base scene (%s, first case)", study);
+    vkey_line *lb = vkey_add(k, VK_HASH, "base", desc);
+    rc_error err = {0};
+    rc_study *st = rc_study_load(study, &err);
+    rc_scene *sc = st && rc_study_n_cases(st) ? rc_study_case_scene(st, 0, &err) : NULL;
+    char *id = sc ? rc_run_identity(sc) : NULL;
+    if (id) {
+        rc_hash_text(id, "", h);
+        pcopy(lb->val, sizeof lb->val, h);
+    }
+    free(id);
+    rc_scene_free(sc);
+    rc_study_free(st);
+}
+
+static void study_key_outputs(vkey *k, const char *outdir)
+{
+    static const char *const files[4] = {"results.csv", "derived.csv", "ellipses.csv",
+                                         "breakeven.csv"};
+    for (int i = 0; i < 4; i++) {
+        char path[PATHMAX], what[64];
+        pjoin(path, sizeof path, outdir, files[i]);
+        pfmt(what, sizeof what, "output %s", files[i]);
+        file_hash(path, vkey_add(k, i ? VK_OPTIONAL : VK_OUTPUT, what, path)->val,
+                  sizeof k->l[0].val);
+    }
+}
+
 static int ensure_study(const report_args *a, const char *data, const char *prefix, char *results,
                         size_t cap, char *outdir, size_t ocap, char *notes, size_t ncap)
 {
@@ -512,22 +727,41 @@ static int ensure_study(const report_args *a, const char *data, const char *pref
     }
     pfmt(outdir, ocap, "%s/studies/%s", a->work, name);
     pjoin(results, cap, outdir, "results.csv");
-    if (is_file(results))
-        return 0;
     char study[PATHMAX];
     pfmt(study, sizeof study, "%s/scenes/studies/%s.yaml", data, name);
     int jobs = a->jobs > 0 ? a->jobs : 2;
-    fprintf(stderr, "rotochute report: %s missing; running rotochute sweep %s --out %s --jobs %d\n",
-            results, study, outdir, jobs);
+    vkey k = {.format = STUDY_KEY};
+    study_key_inputs(&k, study);
+    int ninputs = k.n;
+    study_key_outputs(&k, outdir);
+    char kf[PATHMAX], why[PATHMAX + 128];
+    pjoin(kf, sizeof kf, outdir, "study.key");
+    if (!vkey_check(&k, kf, results, a->rerun, why, sizeof why)) {
+        fprintf(stderr,
+                "rotochute report: using the results of %s in %s: its key study.key matches "
+                "(engine %d, the same study file and base scene)\n",
+                name, outdir, RC_ENGINE_VERSION);
+        return 0;
+    }
+    fprintf(stderr,
+            "rotochute report: sweeping %s (%s): rotochute sweep %s --out %s --jobs %d (the "
+            "cases in its cache are not run again)\n",
+            name, why, study, outdir, jobs);
+    remove(kf);
     int rc = sweep_study(study, outdir, jobs, a->assets);
+    if (rc == 0 && is_file(results)) {
+        k.n = ninputs;
+        study_key_outputs(&k, outdir);
+        vkey_write(&k, kf);
+    }
     if (rc != 0 || !is_file(results)) {
         fprintf(stderr,
-                "rotochute report: %s: missing and the sweep failed (status %d); run "
+                "rotochute report: %s: the sweep failed (status %d); run "
                 "`rotochute sweep %s --out %s` and retry\n",
                 results, rc, study, outdir);
         if (a->partial) {
             size_t used = strlen(notes);
-            pfmt(notes + used, ncap - used, "%s: missing (sweep failed): skipped.\n", results);
+            pfmt(notes + used, ncap - used, "%s: the sweep failed: skipped.\n", results);
             results[0] = '\0';
             return 0;
         }
@@ -617,95 +851,18 @@ static void data_assets(report_args *pa, const char *data, char *assets, size_t 
     }
 }
 
-/* ---- the validation table's key ------------------------------------------ */
-/* WORK/validation/validation.key: what the table was made from, one
- * "WHAT VALUE" line each after the format line: the engine's and the
- * table's versions; per case, the hash of its scene's run identity (the
- * resolved parameters, includes and all, as WORK/NAME/scene.canonical) and
- * of the hull file it flies (the assets); then the hashes of the files the
- * report reads (validation.csv, each case's summary.json), so that a table
- * written over by hand is not taken for the one the key describes. The
- * table is reused when every line is the same, made again otherwise. */
-#define VKEY_FORMAT "rotochute-validation-key 1"
-#define VKEY_MAX 24
-#ifndef RC_ASSET_DIR
-#define RC_ASSET_DIR "assets"
-#endif
-
-enum { VK_HASH, VK_SHOWN, VK_OUTPUT };
-typedef struct vkey_line {
-    char what[64], val[48];
-    char desc[640]; /* for the message: "the resolved parameters of PATH" */
-    int kind;       /* VK_HASH, VK_SHOWN (values a reader knows), VK_OUTPUT (a file read) */
-} vkey_line;
-
-typedef struct vkey {
-    vkey_line l[VKEY_MAX];
-    int n;
-} vkey;
-
-static vkey_line *vkey_add(vkey *k, int kind, const char *what, const char *desc)
-{
-    static vkey_line spare; /* past VKEY_MAX (not reached: 3 + 3 per case) */
-    vkey_line *l = k->n < VKEY_MAX ? &k->l[k->n++] : &spare;
-    pcopy(l->what, sizeof l->what, what);
-    pcopy(l->desc, sizeof l->desc, desc);
-    pcopy(l->val, sizeof l->val, "unknown");
-    l->kind = kind;
-    return l;
-}
-
-/* "HASH-LENGTH" of a file's bytes, or "missing" */
-static void file_hash(const char *path, char *val, size_t cap)
-{
-    rp_error e;
-    size_t n = 0;
-    char *t = rp_read_file(path, &n, &e);
-    char h[33];
-    if (!t) {
-        pcopy(val, cap, "missing");
-        return;
-    }
-    rc_hash_text(t, "", h); /* text files: a NUL ends the hash, the length still counts */
-    pfmt(val, cap, "%s-%zu", h, n);
-    free(t);
-}
-
-/* The hull file a scene flies, found as rc_model_build finds it
- * (engine/setup.c): vehicle.hull beside the scene file (or absolute), else
- * ASSETS/hull_contact.csv, else the build's RC_ASSET_DIR. 0, or -1 when the
- * key cannot be read from the canonical text. */
-static int scene_hull(const rc_scene *s, const char *canon, const char *assets, char *path,
-                      size_t cap)
-{
-    static const char key[] = "\nvehicle.hull = ";
-    const char *k = strstr(canon, key), *v = k ? k + sizeof key - 1 : NULL;
-    const char *e = v ? strchr(v, '\n') : NULL;
-    char q[PATHMAX];
-    if (!e || e - v >= (long)sizeof q)
-        return -1;
-    pfmt(q, sizeof q, "%.*s", (int)(e - v), v);
-    rp_error err;
-    rp_json *j = rp_json_parse(q, "vehicle.hull", &err); /* a JSON string */
-    const char *h = j && j->type == RP_JSTR ? j->str : NULL, *sp = rc_scene_path(s);
-    const char *slash = sp ? strrchr(sp, '/') : NULL;
-    int rc = h ? 0 : -1;
-    if (h && !*h)
-        pfmt(path, cap, "%s/hull_contact.csv", assets && *assets ? assets : RC_ASSET_DIR);
-    else if (h && h[0] != '/' && slash)
-        pfmt(path, cap, "%.*s/%s", (int)(slash - sp), sp, h);
-    else if (h)
-        pcopy(path, cap, h);
-    rp_json_free(j);
-    return rc;
-}
+/* The validation table's key (WORK/validation/validation.key): the engine's
+ * and the table's versions; per case, the hash of its scene's run identity
+ * (the resolved parameters, includes and all, as WORK/NAME/scene.canonical)
+ * and of the hull file it flies (the assets); then validation.csv and each
+ * case's summary.json. */
+#define VALIDATION_KEY "rotochute-validation-key 1"
 
 /* The versions and, per case, its scene and its hull. */
 static void vkey_inputs(vkey *k, const char *sdir, const char *assets)
 {
     char what[64], desc[PATHMAX + 64];
-    pfmt(vkey_add(k, VK_SHOWN, "engine_version", "the engine version (RC_ENGINE_VERSION)")->val,
-         sizeof k->l[0].val, "%d", RC_ENGINE_VERSION);
+    vkey_engine(k);
     pfmt(vkey_add(k, VK_SHOWN, "table_version", "the table's version (RC_CALIB_TABLE_VERSION)")->val,
          sizeof k->l[0].val, "%d", RC_CALIB_TABLE_VERSION);
     const char *label, *file;
@@ -749,58 +906,6 @@ static void vkey_outputs(vkey *k, const char *vdir)
     }
 }
 
-/* The key file's text (malloc'd). */
-static char *vkey_text(const vkey *k)
-{
-    size_t cap = sizeof VKEY_FORMAT + 1 + (size_t)k->n * (64 + 48 + 2), used = 0;
-    char *t = malloc(cap);
-    if (t) {
-        used = (size_t)pfmt(t, cap, "%s\n", VKEY_FORMAT);
-        for (int i = 0; i < k->n; i++)
-            used += (size_t)pfmt(t + used, cap - used, "%s %s\n", k->l[i].what, k->l[i].val);
-    }
-    return t;
-}
-
-/* Why the table is to be made again (into why), or 0 when the key file old
- * (NULL: none) is the one these inputs and files give. */
-static int vkey_stale(const vkey *k, const char *old, char *why, size_t cap)
-{
-    if (!old || strncmp(old, VKEY_FORMAT "\n", sizeof VKEY_FORMAT)) {
-        pfmt(why, cap, "%s", old ? "its key file is of another format, an older rotochute's"
-                                 : "it has no key file: made by an older rotochute, or by hand");
-        return 1;
-    }
-    for (int i = 0; i < k->n; i++) {
-        const vkey_line *l = &k->l[i];
-        char pat[80], was[48] = "";
-        pfmt(pat, sizeof pat, "\n%s ", l->what);
-        const char *o = strstr(old, pat);
-        if (o)
-            pfmt(was, sizeof was, "%.*s", (int)strcspn(o + strlen(pat), "\n"), o + strlen(pat));
-        if (!strcmp(l->val, "unknown"))
-            pfmt(why, cap, "%s cannot be read", l->desc);
-        else if (!strcmp(l->val, "missing"))
-            pfmt(why, cap, "%s is missing", l->desc);
-        else if (!o)
-            pfmt(why, cap, "its key file does not give %s", l->desc);
-        else if (strcmp(was, l->val) && l->kind == VK_SHOWN)
-            pfmt(why, cap, "%s changed: %s in its key file, %s now", l->desc, was, l->val);
-        else if (strcmp(was, l->val))
-            pfmt(why, cap, "%s changed%s", l->desc,
-                 l->kind == VK_OUTPUT ? " since its key was written" : "");
-        else
-            continue;
-        return 1;
-    }
-    char *now = vkey_text(k);
-    int same = now && !strcmp(now, old);
-    free(now);
-    if (!same)
-        pfmt(why, cap, "its key file has lines of no input of this rotochute");
-    return !same;
-}
-
 /* WORK/validation/validation.csv, made through the calibration library
  * (`rotochute validate`) unless its key (above) says the one there is
  * current: 0 when the file exists. A table that is made again is removed
@@ -808,27 +913,17 @@ static int vkey_stale(const vkey *k, const char *old, char *why, size_t cap)
 static int ensure_validation(const report_args *a, const char *data, char *vcsv, size_t cap,
                              int *rc)
 {
-    char vdir[PATHMAX], kf[PATHMAX], sdir[PATHMAX], why[PATHMAX + 128], e[1024];
+    char vdir[PATHMAX], kf[PATHMAX], sdir[PATHMAX], why[PATHMAX + 128];
     pfmt(vdir, sizeof vdir, "%s/validation", a->work);
     pjoin(vcsv, cap, vdir, "validation.csv");
     pjoin(kf, sizeof kf, vdir, "validation.key");
     pfmt(sdir, sizeof sdir, "%s/scenes", data);
     *rc = 0;
-    vkey k = {.n = 0};
+    vkey k = {.format = VALIDATION_KEY};
     vkey_inputs(&k, sdir, a->assets);
     int ninputs = k.n;
     vkey_outputs(&k, vdir);
-    rp_error re;
-    char *old = is_file(kf) ? rp_read_file(kf, NULL, &re) : NULL;
-    int stale = 1;
-    if (!is_file(vcsv))
-        pfmt(why, sizeof why, "there is none in %s", vdir);
-    else if (a->rerun)
-        pfmt(why, sizeof why, "--rerun");
-    else
-        stale = vkey_stale(&k, old, why, sizeof why);
-    free(old);
-    if (!stale) {
+    if (!vkey_check(&k, kf, vcsv, a->rerun, why, sizeof why)) {
         fprintf(stderr,
                 "rotochute report: using the validation table in %s: its key validation.key "
                 "matches (engine %d, table version %d, the same resolved scenes, hulls and "
@@ -846,12 +941,7 @@ static int ensure_validation(const report_args *a, const char *data, char *vcsv,
     if (*rc == 0 && is_file(vcsv)) {
         k.n = ninputs;
         vkey_outputs(&k, vdir);
-        char *text = vkey_text(&k);
-        /* the key last: without it the table is made again next time */
-        if (!text || rc_out_write_file(kf, text, strlen(text), 0, e, sizeof e) != 0)
-            fprintf(stderr, "rotochute report: %s: %s (the table is made again next time)\n",
-                    kf, text ? e : "out of memory");
-        free(text);
+        vkey_write(&k, kf);
         return 0;
     }
     fprintf(stderr,

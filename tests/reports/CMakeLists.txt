@@ -36,3 +36,7 @@ add_test(NAME report_pub_scene
 add_test(NAME report_validation_cache
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validation_cache.sh $<TARGET_FILE:rotochute>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation_cache)
+# Paper mode's study results likewise (study.key).
+add_test(NAME report_study_cache
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study_cache.sh $<TARGET_FILE:rotochute>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/study_cache)

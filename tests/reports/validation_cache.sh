@@ -43,7 +43,7 @@ remade() { # WHAT WHY: the table was made again, stderr saying WHY
 }
 before=none
 report
-remade "first report" "there is none in w/validation"
+remade "first report" "there is no w/validation/validation.csv"
 head -n 1 "$key" | grep -qx "rotochute-validation-key 1" || fail "the key file's first line is not its format"
 grep -qx "engine_version $("$bin" --version | sed 's/.*(engine \([0-9]*\)).*/\1/')" "$key" ||
     fail "the key file does not name the engine version of rotochute --version"

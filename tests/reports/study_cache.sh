@@ -1,0 +1,93 @@
+#!/bin/sh
+# The studies of `rotochute report paper` (WORK/studies/NAME/results.csv) are
+# reused exactly while their key (study.key: the engine version, the study
+# file's bytes, its base scene's resolved parameters, the files the report
+# reads) matches, and swept again, with the reason on stderr, when any of them
+# changed: the study file, its base scene, the engine version (faked in the
+# key), a key of an older format, a results file written over. A small C3
+# study (8 cases) stands for the papers'; the other studies and the shaping
+# scenes are absent (notes in the report).
+# usage: study_cache.sh ROTOCHUTE SOURCE_DIR WORK_DIR
+set -eu
+bin=$1 src=$2 work=$3
+rm -rf "$work"
+mkdir -p "$work/data/scenes/studies"
+cd "$work"
+fail() { echo "study_cache: $*" >&2; exit 1; }
+for s in system1 system2 jgcd_validation hop_sequence; do
+    cp "$src/scenes/$s.yaml" data/scenes/
+done
+cp -R "$src/scenes/params" data/scenes/
+cp data/scenes/system2.yaml system2.orig
+# the C3 study of the papers on a 2 x 2 x 2 grid
+sed -e 's/^  vehicle.mass_scale: .*/  vehicle.mass_scale: [0.8, 1.0]/' \
+    -e 's/^  vehicle.im_offset_cm: .*/  vehicle.im_offset_cm: [2, 4]/' \
+    -e 's/^  rotor.speed_rpm: .*/  rotor.speed_rpm: [3000, 3500]/' \
+    "$src/scenes/studies/c3_mass.yaml" >study.orig
+grep -q '^  rotor.speed_rpm: \[3000, 3500\]$' study.orig || fail "the test's C3 study was not made"
+cp study.orig data/scenes/studies/c3_mass.yaml
+unset ROTOCHUTE_ASSETS
+n=0
+report() {
+    n=$((n + 1))
+    "$bin" report paper --out "r$n.pdf" --work w --data data --no-render --jobs 2 2>err.txt >/dev/null ||
+        { cat err.txt >&2; fail "report $n failed"; }
+}
+res=w/studies/c3_mass/results.csv key=w/studies/c3_mass/study.key
+ident() { stat -c '%i %y' "$res"; }
+reused() {
+    grep -q "using the results of c3_mass in w/studies/c3_mass: its key study.key matches" err.txt ||
+        { cat err.txt >&2; fail "$1: the results were not reused"; }
+    grep -q "sweeping c3_mass" err.txt && fail "$1: the study was swept again"
+    [ "$(ident)" = "$before" ] || fail "$1: results.csv was rewritten"
+}
+swept() {
+    grep -F "sweeping c3_mass ($2" err.txt >/dev/null ||
+        { cat err.txt >&2; fail "$1: not swept again with the reason '$2'"; }
+    test -s "$key" || fail "$1: no key file after the sweep"
+    before=$(ident)
+}
+report
+swept "first report" "there is no w/studies/c3_mass/results.csv"
+head -n 1 "$key" | grep -qx "rotochute-study-key 1" || fail "the key file's first line is not its format"
+report
+reused "nothing changed"
+touch data/scenes/studies/c3_mass.yaml data/scenes/system2.yaml
+report
+reused "touched files"
+# the study file: another rotor speed, and its rows are there
+sed 's/^  rotor.speed_rpm: .*/  rotor.speed_rpm: [3000, 3600]/' study.orig >data/scenes/studies/c3_mass.yaml
+report
+swept "3600 r/min" "the study file data/scenes/studies/c3_mass.yaml changed"
+grep -q ',3600,' "$res" || fail "results.csv has no 3600 r/min rows after the study changed"
+grep -q ',3500,' "$res" && fail "results.csv still has the 3500 r/min rows"
+cp "$res" res.3600
+# the base scene: a key the study does not set or sweep
+sed 's/^  izz_gcm2: 1075$/  izz_gcm2: 1200/' system2.orig >data/scenes/system2.yaml
+cmp -s data/scenes/system2.yaml system2.orig && fail "the test's edit of system2.yaml did nothing"
+report
+swept "system2's izz" "the resolved parameters of its base scene"
+cmp -s "$res" res.3600 && fail "results.csv did not change with the base scene"
+cp system2.orig data/scenes/system2.yaml
+report
+swept "system2 back" "the resolved parameters of its base scene"
+cmp -s "$res" res.3600 || fail "the original base scene does not give the same results again"
+# the engine version, faked in the key; a key of an older format; none
+sed 's/^engine_version .*/engine_version 0/' "$key" >key.tmp && mv key.tmp "$key"
+report
+swept "engine version 0 in the key" "the engine version (RC_ENGINE_VERSION) changed: 0 in its key file,"
+sed '1s/.*/rotochute-study-key 0/' "$key" >key.tmp && mv key.tmp "$key"
+report
+swept "a key of format 0" "its key file is of another format"
+rm "$key"
+report
+swept "no key" "it has no key file"
+# results written over after the key
+printf '\n' >>"$res"
+before=$(ident)
+report
+swept "results written over" "w/studies/c3_mass/results.csv changed since its key was written"
+cmp -s "$res" res.3600 || fail "the re-sweep does not give the same results"
+report
+reused "after the re-sweep"
+echo "study_cache: reused while its key matches; swept again after each change, saying why"
