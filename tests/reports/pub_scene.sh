@@ -60,4 +60,12 @@ pdftotext -f 2 -l 2 mc3k.pdf - | tr '\n' ' ' | grep -q "no published counterpart
     fail "mc3k: the Findings do not say it is none of the validated configurations"
 pdftotext -layout mc3k.pdf mc3k.txt
 grep -q "paper (system1)\|mycopy: paper\|Black diamonds" mc3k.txt && fail "mc3k shows the paper's column"
+# a run folder of another engine version beside the table: said on the Findings page
+cp -R s1 s1old
+sed 's/^  "engine_version": [0-9]*,$/  "engine_version": 1,/' s1/summary.json >s1old/summary.json
+grep -q '"engine_version": 1,' s1old/summary.json || fail "the test's edit of summary.json did nothing"
+"$bin" report s1old --out s1old.pdf --work w --data "$src" --no-keyframes >/dev/null 2>&1
+pdftotext -f 2 -l 2 s1old.pdf - | tr '\n' ' ' | grep -q "run made by engine version 1, the validation table by version [0-9]*: the model" ||
+    fail "s1old: the Findings do not say the run is of another engine version"
+pdftotext -f 2 -l 2 s1.pdf - | grep -q "run made by engine version" && fail "s1: an engine-version note for a current run"
 echo "pub_scene: system1 shows the papers' numbers; the 3000 r/min variant says it has no counterpart"
