@@ -22,21 +22,15 @@ set_tests_properties(report_ticks report_json report_golden report_ellipse repor
                      report_pages
                      report_cli_errors PROPERTIES
                      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
-# Scene names that need JSON escaping survive summary.json and the report.
-add_test(NAME report_json_names
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/json_names.sh $<TARGET_FILE:rotochute>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/json_names)
-# A validated configuration's scene report shows the papers' numbers; a
-# changed scene says it has none.
-add_test(NAME report_pub_scene
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pub_scene.sh $<TARGET_FILE:rotochute>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pub_scene)
-# The scene report's validation table is reused while its key matches and
-# made again, saying why, when an input changed (docs/reports.md, "Cache").
-add_test(NAME report_validation_cache
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/validation_cache.sh $<TARGET_FILE:rotochute>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation_cache)
-# Paper mode's study results likewise (study.key).
-add_test(NAME report_study_cache
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study_cache.sh $<TARGET_FILE:rotochute>
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/study_cache)
+# The command-line tests, each a script run as SCRIPT ROTOCHUTE SOURCE_DIR WORK_DIR:
+#  json_names: scene names that need JSON escaping survive summary.json and the report;
+#  pub_scene: a validated configuration's scene report shows the papers'
+#    numbers (under any name), a changed scene says it has none;
+#  validation_cache, study_cache: the validation table and paper mode's study
+#    results are reused while their keys match and made again, saying why,
+#    when an input changed (docs/reports.md, "Cache").
+foreach(t json_names pub_scene validation_cache study_cache)
+  add_test(NAME report_${t}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:rotochute>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${t})
+endforeach()

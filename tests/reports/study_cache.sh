@@ -2,18 +2,17 @@
 # The studies of `rotochute report paper` (WORK/studies/NAME/results.csv) are
 # reused exactly while their key (study.key: the engine version, the study
 # file's bytes, its base scene's resolved parameters, the files the report
-# reads) matches, and swept again, with the reason on stderr, when any of them
+# reads) matches, and remade again, with the reason on stderr, when any of them
 # changed: the study file, its base scene, the engine version (faked in the
 # key), a key of an older format, a results file written over. A small C3
 # study (8 cases) stands for the papers'; the other studies and the shaping
 # scenes are absent (notes in the report).
 # usage: study_cache.sh ROTOCHUTE SOURCE_DIR WORK_DIR
 set -eu
-bin=$1 src=$2 work=$3
-rm -rf "$work"
-mkdir -p "$work/data/scenes/studies"
-cd "$work"
-fail() { echo "study_cache: $*" >&2; exit 1; }
+bin=$1 src=$2 work=$3 here=$(cd "$(dirname "$0")" && pwd)
+name=study_cache
+. "$here/cache_common.sh"
+mkdir -p data/scenes/studies
 for s in system1 system2 jgcd_validation hop_sequence; do
     cp "$src/scenes/$s.yaml" data/scenes/
 done
@@ -27,28 +26,13 @@ sed -e 's/^  vehicle.mass_scale: .*/  vehicle.mass_scale: [0.8, 1.0]/' \
 grep -q '^  rotor.speed_rpm: \[3000, 3500\]$' study.orig || fail "the test's C3 study was not made"
 cp study.orig data/scenes/studies/c3_mass.yaml
 unset ROTOCHUTE_ASSETS
-n=0
-report() {
-    n=$((n + 1))
-    "$bin" report paper --out "r$n.pdf" --work w --data data --no-render --jobs 2 2>err.txt >/dev/null ||
-        { cat err.txt >&2; fail "report $n failed"; }
-}
-res=w/studies/c3_mass/results.csv key=w/studies/c3_mass/study.key
-ident() { stat -c '%i %y' "$res"; }
-reused() {
-    grep -q "using the results of c3_mass in w/studies/c3_mass: its key study.key matches" err.txt ||
-        { cat err.txt >&2; fail "$1: the results were not reused"; }
-    grep -q "sweeping c3_mass" err.txt && fail "$1: the study was swept again"
-    [ "$(ident)" = "$before" ] || fail "$1: results.csv was rewritten"
-}
-swept() {
-    grep -F "sweeping c3_mass ($2" err.txt >/dev/null ||
-        { cat err.txt >&2; fail "$1: not swept again with the reason '$2'"; }
-    test -s "$key" || fail "$1: no key file after the sweep"
-    before=$(ident)
-}
+report() { rep -- paper --no-render --jobs 2; }
+res=w/studies/c3_mass/results.csv
+file=$res key=w/studies/c3_mass/study.key
+reuse="using the results of c3_mass in w/studies/c3_mass: its key study.key matches"
+remake="sweeping c3_mass"
 report
-swept "first report" "there is no w/studies/c3_mass/results.csv"
+remade "first report" "there is no w/studies/c3_mass/results.csv"
 head -n 1 "$key" | grep -qx "rotochute-study-key 1" || fail "the key file's first line is not its format"
 report
 reused "nothing changed"
@@ -58,7 +42,7 @@ reused "touched files"
 # the study file: another rotor speed, and its rows are there
 sed 's/^  rotor.speed_rpm: .*/  rotor.speed_rpm: [3000, 3600]/' study.orig >data/scenes/studies/c3_mass.yaml
 report
-swept "3600 r/min" "the study file data/scenes/studies/c3_mass.yaml changed"
+remade "3600 r/min" "the study file data/scenes/studies/c3_mass.yaml changed"
 grep -q ',3600,' "$res" || fail "results.csv has no 3600 r/min rows after the study changed"
 grep -q ',3500,' "$res" && fail "results.csv still has the 3500 r/min rows"
 cp "$res" res.3600
@@ -66,28 +50,20 @@ cp "$res" res.3600
 sed 's/^  izz_gcm2: 1075$/  izz_gcm2: 1200/' system2.orig >data/scenes/system2.yaml
 cmp -s data/scenes/system2.yaml system2.orig && fail "the test's edit of system2.yaml did nothing"
 report
-swept "system2's izz" "the resolved parameters of its base scene"
+remade "system2's izz" "the resolved parameters of its base scene"
 cmp -s "$res" res.3600 && fail "results.csv did not change with the base scene"
 cp system2.orig data/scenes/system2.yaml
 report
-swept "system2 back" "the resolved parameters of its base scene"
+remade "system2 back" "the resolved parameters of its base scene"
 cmp -s "$res" res.3600 || fail "the original base scene does not give the same results again"
 # the engine version, faked in the key; a key of an older format; none
-sed 's/^engine_version .*/engine_version 0/' "$key" >key.tmp && mv key.tmp "$key"
-report
-swept "engine version 0 in the key" "the engine version (RC_ENGINE_VERSION) changed: 0 in its key file,"
-sed '1s/.*/rotochute-study-key 0/' "$key" >key.tmp && mv key.tmp "$key"
-report
-swept "a key of format 0" "its key file is of another format"
-rm "$key"
-report
-swept "no key" "it has no key file"
+key_checks rotochute-study-key
 # results written over after the key
 printf '\n' >>"$res"
 before=$(ident)
 report
-swept "results written over" "w/studies/c3_mass/results.csv changed since its key was written"
+remade "results written over" "w/studies/c3_mass/results.csv changed since its key was written"
 cmp -s "$res" res.3600 || fail "the re-sweep does not give the same results"
 report
 reused "after the re-sweep"
-echo "study_cache: reused while its key matches; swept again after each change, saying why"
+echo "study_cache: reused while its key matches; remade again after each change, saying why"

@@ -8,40 +8,21 @@
 # format, no key, a table written over. A failed re-make leaves no table.
 # usage: validation_cache.sh ROTOCHUTE SOURCE_DIR WORK_DIR
 set -eu
-bin=$1 src=$2 work=$3
-rm -rf "$work"
-mkdir -p "$work"
-cd "$work"
-fail() { echo "validation_cache: $*" >&2; exit 1; }
+bin=$1 src=$2 work=$3 here=$(cd "$(dirname "$0")" && pwd)
+name=validation_cache
+. "$here/cache_common.sh"
 cp -R "$src/scenes" scenes.orig
 mkdir data
 cp -R scenes.orig data/scenes
 cp -R "$src/assets" data/assets # the report's hull folder: DATA/assets
 "$bin" run data/scenes/system1.yaml --out s1 --no-snapshots >/dev/null 2>&1
 unset ROTOCHUTE_ASSETS
-n=0
-# report [ENV=VALUE...]: one scene report on w; its stderr in err.txt
-report() {
-    n=$((n + 1))
-    env "$@" "$bin" report s1 --out "r$n.pdf" --work w --data data --no-keyframes 2>err.txt >/dev/null ||
-        { cat err.txt >&2; fail "report $n failed"; }
-}
-v=w/validation/validation.csv key=w/validation/validation.key
-ident() { stat -c '%i %y' "$v"; }
-reused() { # WHAT: the table was taken as it is
-    grep -q "using the validation table in w/validation: its key validation.key matches" err.txt ||
-        { cat err.txt >&2; fail "$1: the table was not reused"; }
-    grep -q "making the validation table" err.txt && fail "$1: the table was made again"
-    [ "$(ident)" = "$before" ] || fail "$1: validation.csv was rewritten"
-}
-remade() { # WHAT WHY: the table was made again, stderr saying WHY
-    grep -F "making the validation table ($2" err.txt >/dev/null ||
-        { cat err.txt >&2; fail "$1: not made again with the reason '$2'"; }
-    [ "$(ident)" != "$before" ] || fail "$1: validation.csv is the old file"
-    test -s "$key" || fail "$1: no key file after the table was made"
-    before=$(ident)
-}
-before=none
+# report [VAR=VALUE...]: the scene report of s1
+report() { rep "$@" -- s1 --no-keyframes; }
+v=w/validation/validation.csv
+file=$v key=w/validation/validation.key
+reuse="using the validation table in w/validation: its key validation.key matches"
+remake="making the validation table"
 report
 remade "first report" "there is no w/validation/validation.csv"
 head -n 1 "$key" | grep -qx "rotochute-validation-key 1" || fail "the key file's first line is not its format"
@@ -90,17 +71,9 @@ report ROTOCHUTE_ASSETS=other_assets
 remade "another hull" "the hull file other_assets/hull_contact.csv (of data/scenes/system1.yaml) changed"
 report
 remade "the hull of DATA/assets again" "the hull file data/assets/hull_contact.csv"
-# the engine version, faked in the key
-sed 's/^engine_version .*/engine_version 0/' "$key" >key.tmp && mv key.tmp "$key"
-report
-remade "engine version 0 in the key" "the engine version (RC_ENGINE_VERSION) changed: 0 in its key file,"
-# a key of an older format, and none at all (a table made before keys existed)
-sed '1s/.*/rotochute-validation-key 0/' "$key" >key.tmp && mv key.tmp "$key"
-report
-remade "a key of format 0" "its key file is of another format"
-rm "$key"
-report
-remade "no key" "it has no key file"
+# the engine version, faked in the key; a key of an older format; none at
+# all (a table made before keys existed)
+key_checks rotochute-validation-key
 # a table written over after its key (by hand, `rotochute validate --out w/validation`)
 printf 'system1,extra,-,1,1,0,1,1,x\n' >>"$v"
 before=$(ident)
@@ -109,7 +82,7 @@ remade "a table written over" "w/validation/validation.csv changed since its key
 rm w/validation/system2/summary.json
 report
 remade "a case folder removed" "w/validation/system2/summary.json is missing"
-"$bin" report s1 --out rerun.pdf --work w --data data --no-keyframes --rerun 2>err.txt >/dev/null
+rep -- s1 --no-keyframes --rerun
 remade "--rerun" "--rerun"
 # a re-make that fails leaves no table: the report then has no papers' numbers
 printf 'rotor: [\n' >>data/scenes/system2.yaml
