@@ -33,4 +33,7 @@ foreach(t json_names pub_scene validation_cache study_cache)
   add_test(NAME report_${t}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh $<TARGET_FILE:rotochute>
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${t})
+  # the report's fontconfig caches, as above
+  set_tests_properties(report_${t} PROPERTIES
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
 endforeach()
