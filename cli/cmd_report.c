@@ -463,7 +463,7 @@ typedef struct vkey {
 
 static vkey_line *vkey_add(vkey *k, int kind, const char *what, const char *desc)
 {
-    static vkey_line spare; /* past VKEY_MAX (not reached: 3 + 3 per case) */
+    static vkey_line spare; /* past VKEY_MAX (not reached: 15 lines at most) */
     vkey_line *l = k->n < VKEY_MAX ? &k->l[k->n++] : &spare;
     pcopy(l->what, sizeof l->what, what);
     pcopy(l->desc, sizeof l->desc, desc);
@@ -542,8 +542,9 @@ static int vkey_stale(const vkey *k, const char *old, char *why, size_t cap)
 {
     size_t nf = strlen(k->format);
     if (!old || strncmp(old, k->format, nf) || old[nf] != '\n') {
-        pfmt(why, cap, "%s", old ? "its key file is of another format, an older rotochute's"
-                                 : "it has no key file: made by an older rotochute, or by hand");
+        pfmt(why, cap, "%s",
+             old ? "its key file is of another format, an older rotochute's"
+                 : "it has no key file: made by an older rotochute, or by hand");
         return 1;
     }
     for (int i = 0; i < k->n; i++) {
@@ -859,12 +860,13 @@ static void data_assets(report_args *pa, const char *data, char *assets, size_t 
 #define VALIDATION_KEY "rotochute-validation-key 1"
 
 /* The versions and, per case, its scene and its hull. */
-static void vkey_inputs(vkey *k, const char *sdir, const char *assets)
+static void validation_key_inputs(vkey *k, const char *sdir, const char *assets)
 {
     char what[64], desc[PATHMAX + 64];
     vkey_engine(k);
-    pfmt(vkey_add(k, VK_SHOWN, "table_version", "the table's version (RC_CALIB_TABLE_VERSION)")->val,
-         sizeof k->l[0].val, "%d", RC_CALIB_TABLE_VERSION);
+    pfmt(
+        vkey_add(k, VK_SHOWN, "table_version", "the table's version (RC_CALIB_TABLE_VERSION)")->val,
+        sizeof k->l[0].val, "%d", RC_CALIB_TABLE_VERSION);
     const char *label, *file;
     for (int i = 0; (file = rc_calib_case(i, &label)); i++) {
         char scene[PATHMAX], hull[PATHMAX];
@@ -893,7 +895,7 @@ static void vkey_inputs(vkey *k, const char *sdir, const char *assets)
 }
 
 /* What the report reads of the table: validation.csv and each case's summary.json. */
-static void vkey_outputs(vkey *k, const char *vdir)
+static void validation_key_outputs(vkey *k, const char *vdir)
 {
     char what[64], path[PATHMAX];
     pjoin(path, sizeof path, vdir, "validation.csv");
@@ -920,9 +922,9 @@ static int ensure_validation(const report_args *a, const char *data, char *vcsv,
     pfmt(sdir, sizeof sdir, "%s/scenes", data);
     *rc = 0;
     vkey k = {.format = VALIDATION_KEY};
-    vkey_inputs(&k, sdir, a->assets);
+    validation_key_inputs(&k, sdir, a->assets);
     int ninputs = k.n;
-    vkey_outputs(&k, vdir);
+    validation_key_outputs(&k, vdir);
     if (!vkey_check(&k, kf, vcsv, a->rerun, why, sizeof why)) {
         fprintf(stderr,
                 "rotochute report: using the validation table in %s: its key validation.key "
@@ -940,7 +942,7 @@ static int ensure_validation(const report_args *a, const char *data, char *vcsv,
     *rc = validate_into(sdir, a->assets, vdir, vcsv);
     if (*rc == 0 && is_file(vcsv)) {
         k.n = ninputs;
-        vkey_outputs(&k, vdir);
+        validation_key_outputs(&k, vdir);
         vkey_write(&k, kf);
         return 0;
     }

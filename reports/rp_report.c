@@ -1282,7 +1282,8 @@ static void pub_finding(rp_ctx *c, const rp_run *r)
         rpi_flag(c, area, RP_FIND_NOTE, "%s.", why);
     /* a run folder of an older engine beside a table of this one */
     double ve = rp_json_num(r->summary, "engine_version", NAN),
-           vc = k >= 0 && c->pub->sums[k] ? rp_json_num(c->pub->sums[k], "engine_version", NAN) : NAN;
+           vc = k >= 0 && c->pub->sums[k] ? rp_json_num(c->pub->sums[k], "engine_version", NAN)
+                                          : NAN;
     if (k >= 0 && !isnan(vc) && !isnan(ve) && ve != vc)
         rpi_flag(c, area, RP_FIND_NOTE,
                  "run made by engine version %.0f, the validation table by version %.0f: the "
