@@ -9,25 +9,48 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "rc_base.h"
+#include "rc_rows.h"
 #include "run.h"
 
-/* The sample at d->t, to on_sample and history.csv. */
-static void emit_sample(const rc_outputs *o, const rc_model *m, const rc_data *d)
+/* The sample at d->t, to on_sample and history.csv: its row is formatted
+ * on the rows' own thread (rc_rows), here only without one. */
+static void emit_sample(rc_outputs *o, const rc_model *m, const rc_data *d)
 {
-    rc_sample s;
-    rc_history_sample(m, d, &s);
+    rc_sample here, *s = o->rows ? rc_rows_next(o->rows) : &here;
+    rc_history_sample(m, d, s);
     if (o->on_sample)
-        o->on_sample(&s, o->user);
-    if (o->hist)
-        rc_history_row(o->hist, &s);
+        o->on_sample(s, o->user);
+    if (o->rows)
+        rc_rows_push(o->rows);
+    else if (o->hist)
+        rc_history_row(o->hist, s);
+}
+
+static void history_row(FILE *fp, const void *sample, void *ctx)
+{
+    (void)ctx;
+    rc_history_row(fp, sample);
 }
 
 /* sc NULL: the frame without its contacts (only a sample's own frame needs
  * them: the one before it lends only its kinematics to the interpolation) */
-static void make_frame(const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
+/* fmod(a, 2 pi), remembered: once the rotor stops the angle stays, and
+ * fmod is a long division (about 70 instructions, twice a frame). */
+static double blade_mod(rc_outputs *o, double a)
+{
+    if (!o->blade_known || memcmp(&a, &o->blade_in, sizeof a) != 0) { /* bits: -0 is not 0 */
+        o->blade_in = a;
+        o->blade_out = fmod(a, 2 * M_PI);
+        o->blade_known = 1;
+    }
+    return o->blade_out;
+}
+
+static void make_frame(rc_outputs *o, const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
 {
     const double *x = d->x;
     memset(f, 0, sizeof *f);
@@ -41,8 +64,9 @@ static void make_frame(const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
     memcpy(f->omega_rps, x + RC_X_RATE, 3 * sizeof(double));
     f->rotor_tilt_rad[0] = d->f.rotor_tilt[0];
     f->rotor_tilt_rad[1] = d->f.rotor_tilt[1];
-    f->blade_angle_rad[0] = fmod(d->blade_angle, 2 * M_PI);
-    f->blade_angle_rad[1] = fmod(-d->blade_angle, 2 * M_PI);
+    /* fmod(-a, y) is -fmod(a, y) exactly (fmod is exact and odd in a) */
+    f->blade_angle_rad[0] = blade_mod(o, d->blade_angle);
+    f->blade_angle_rad[1] = -f->blade_angle_rad[0];
     f->rotor_speed_rpm = d->omega_rpm;
     f->thrust_N = d->f.thrust;
     f->power_W = d->f.power;
@@ -123,15 +147,29 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
     snprintf(marker, sizeof marker, "%s/summary.json", o->dir);
     if (unlink(marker) != 0 && errno != ENOENT)
         return rc_set_error(err, RC_ERR_RUNTIME, "%s: cannot replace: %s", marker, strerror(errno));
+    /* and the old set's files this run does not write, which the new
+     * summary.json would otherwise seem to vouch for (the ones it writes
+     * leave their names as their temporaries are made: RC_OUT_RECYCLE) */
+    static const char *const set_files[2] = {"history.csv", "snapshots.rcs"};
+    const int writes[2] = {opt->write_history, opt->write_snapshots};
+    for (int k = 0; k < 2; k++) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/%s", o->dir, set_files[k]);
+        struct stat st;
+        if (!writes[k] && lstat(path, &st) == 0 && !S_ISDIR(st.st_mode) && unlink(path) != 0)
+            return rc_set_error(err, RC_ERR_RUNTIME, "%s: cannot withdraw: %s", path,
+                                strerror(errno));
+    }
     if (opt->write_history) {
         char path[1100];
         snprintf(path, sizeof path, "%s/history.csv", o->dir);
-        o->hist_out = rc_out_open(path, 0, e2, sizeof e2);
+        o->hist_out = rc_out_open(path, RC_OUT_RECYCLE, e2, sizeof e2);
         if (!o->hist_out)
             return rc_set_error(err, RC_ERR_RUNTIME, "%s", e2);
         o->hist = rc_out_fp(o->hist_out);
         setvbuf(o->hist, o->hist_buf, _IOFBF, sizeof o->hist_buf); /* few, large writes */
         rc_history_header(o->hist);
+        o->rows = rc_rows_open(o->hist, sizeof(rc_sample), history_row, NULL);
         o->samples = 1;
     }
     if (opt->write_snapshots) {
@@ -168,6 +206,8 @@ int rc_outputs_open(rc_outputs *o, const rc_model *m, const rc_run_options *opt,
 
 void rc_outputs_abort(rc_outputs *o)
 {
+    rc_rows_close(o->rows);
+    o->rows = NULL;
     rc_out_abort(o->hist_out);
     o->hist_out = NULL;
     o->hist = NULL;
@@ -191,7 +231,7 @@ void rc_outputs_start(rc_outputs *o, const rc_model *m, const rc_data *d)
     if (o->samples)
         emit_sample(o, m, d);
     if (o->snap) {
-        make_frame(d, &o->fcur, o->sc);
+        make_frame(o, d, &o->fcur, o->sc);
         snap_frame(o, &o->fcur);
         o->next_snap_t = o->snap_dt;
     }
@@ -211,22 +251,25 @@ void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long st
     if (o->samples && step % o->hist_every == 0)
         emit_sample(o, m, d);
     if (o->snap && d->t >= o->next_snap_t - 1e-12) {
-        make_frame(d, &o->fcur, o->sc);
+        make_frame(o, d, &o->fcur, o->sc);
         while (d->t >= o->next_snap_t - 1e-12) {
             rc_snap_frame fi = o->fcur;
             lerp_frame(&o->fprev, &fi, o->next_snap_t);
             snap_frame(o, &fi);
             o->next_snap_t += o->snap_dt;
         }
-    } else if (o->snap) {
-        make_frame(d, &o->fcur, NULL);
+    } else if (o->snap && (double)(step + 1) * m->p->dt_s >= o->next_snap_t - 1e-9) {
+        /* the next step (ending at (step + 1) dt, integrate.c) may hold a
+         * frame: this one lends it its start; a step with none due has no
+         * use for the frame it starts from (the margin only builds more) */
+        make_frame(o, d, &o->fcur, NULL);
     }
 }
 
 void rc_outputs_hold_begin(rc_outputs *o, const rc_data *d)
 {
     if (o->snap)
-        make_frame(d, &o->fcur, o->sc);
+        make_frame(o, d, &o->fcur, o->sc);
 }
 
 void rc_outputs_hold_step(rc_outputs *o, const rc_model *m, const rc_data *d, long step)
@@ -273,6 +316,8 @@ int rc_outputs_commit(rc_outputs *o, const rc_scene *s, const rc_summary *sum, r
         rc_out *group[2], *marker;
         int n = 0;
         rc_snap_writer_finish(o->snap);
+        rc_rows_close(o->rows); /* every row written */
+        o->rows = NULL;
         o->hist = NULL;
         if (o->hist_out)
             group[n++] = o->hist_out;
