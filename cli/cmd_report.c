@@ -110,16 +110,68 @@ static int is_file(const char *p)
     return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
+#ifndef RC_ASSET_DIR
+#define RC_ASSET_DIR "assets"
+#endif
+
+/* "HASH-LENGTH" of a file's bytes, or "missing" */
+static void file_hash(const char *path, char *val, size_t cap)
+{
+    rp_error e;
+    size_t n = 0;
+    char *t = rp_read_file(path, &n, &e);
+    char h[33];
+    if (!t) {
+        pcopy(val, cap, "missing");
+        return;
+    }
+    rc_hash_text(t, "", h); /* text files: a NUL ends the hash, the length still counts */
+    pfmt(val, cap, "%s-%zu", h, n);
+    free(t);
+}
+
+/* The hull file a scene flies, found as rc_model_build finds it
+ * (engine/setup.c): vehicle.hull beside the scene file (or absolute), else
+ * ASSETS/hull_contact.csv, else the build's RC_ASSET_DIR. 0, or -1 when the
+ * key cannot be read from the canonical text. */
+static int scene_hull(const rc_scene *s, const char *canon, const char *assets, char *path,
+                      size_t cap)
+{
+    static const char key[] = "\nvehicle.hull = ";
+    const char *k = strstr(canon, key), *v = k ? k + sizeof key - 1 : NULL;
+    const char *e = v ? strchr(v, '\n') : NULL;
+    char q[PATHMAX];
+    if (!e || e - v >= (long)sizeof q)
+        return -1;
+    pfmt(q, sizeof q, "%.*s", (int)(e - v), v);
+    rp_error err;
+    rp_json *j = rp_json_parse(q, "vehicle.hull", &err); /* a JSON string */
+    const char *h = j && j->type == RP_JSTR ? j->str : NULL, *sp = rc_scene_path(s);
+    const char *slash = sp ? strrchr(sp, '/') : NULL;
+    int rc = h ? 0 : -1;
+    if (h && !*h)
+        pfmt(path, cap, "%s/hull_contact.csv", assets && *assets ? assets : RC_ASSET_DIR);
+    else if (h && h[0] != '/' && slash)
+        pfmt(path, cap, "%.*s/%s", (int)(slash - sp), sp, h);
+    else if (h)
+        pcopy(path, cap, h);
+    rp_json_free(j);
+    return rc;
+}
+
 /* A cached run is usable when both files are there and the scene has the
  * same run identity as when it ran (WORK/NAME/scene.canonical holds
  * rc_run_identity: the engine version and the resolved parameters, so
- * includes and --set count), the key of the sweep's cache too. */
-static int cached(const char *dir, const char *identity)
+ * includes and --set count, the key of the sweep's cache too; then a line
+ * "hull HASH-LENGTH" of the hull file it flew, as the validation key's:
+ * run_marker). */
+static int cached(const char *dir, const char *identity, const char **why)
 {
     char sj[PATHMAX], hc[PATHMAX], cf[PATHMAX];
     pfmt(sj, sizeof sj, "%s/summary.json", dir);
     pfmt(hc, sizeof hc, "%s/history.csv", dir);
     pfmt(cf, sizeof cf, "%s/scene.canonical", dir);
+    *why = "no complete run there";
     if (!is_file(sj) || !is_file(hc) || !is_file(cf))
         return 0;
     rp_error e;
@@ -127,6 +179,7 @@ static int cached(const char *dir, const char *identity)
     char *old = rp_read_file(cf, &n, &e);
     int same = old && identity && !strcmp(old, identity);
     free(old);
+    *why = "its scene.canonical differs: the parameters, the engine version or the hull changed";
     return same;
 }
 
@@ -143,6 +196,23 @@ static int has_suffix(const char *s, const char *suf)
 {
     size_t n = strlen(s), k = strlen(suf);
     return n > k && !strcmp(s + n - k, suf);
+}
+
+/* scene.canonical's text: the run identity, then the hull line (malloc'd;
+ * NULL when memory is short). */
+static char *run_marker(const rc_scene *s, const char *assets)
+{
+    char *id = rc_run_identity(s), *canon = rc_scene_canonical(s), hull[PATHMAX], val[48];
+    pcopy(val, sizeof val, "unknown");
+    if (canon && scene_hull(s, canon, assets, hull, sizeof hull) == 0)
+        file_hash(hull, val, sizeof val);
+    size_t n = id ? strlen(id) + sizeof val + 8 : 0;
+    char *m = id ? malloc(n) : NULL;
+    if (m)
+        pfmt(m, n, "%shull %s\n", id, val);
+    free(id);
+    free(canon);
+    return m;
 }
 
 /* Run SCENE into WORK/NAME (or reuse it); dir receives the directory. */
@@ -163,8 +233,9 @@ static int run_scene(const report_args *a, const char *scene_path, char *dir, si
     }
     char name[256];
     pfmt(dir, cap, "%s/%s", a->work, rc_folder_name(rc_scene_name(s), name, sizeof name));
-    char *canonical = rc_run_identity(s);
-    if (!a->rerun && cached(dir, canonical)) {
+    char *canonical = run_marker(s, a->assets);
+    const char *why = "--rerun";
+    if (!a->rerun && cached(dir, canonical, &why)) {
         fprintf(stderr, "rotochute report: %s: using the cached run in %s\n", scene_path, dir);
         free(canonical);
         rc_scene_free(s);
@@ -180,7 +251,7 @@ static int run_scene(const report_args *a, const char *scene_path, char *dir, si
         rc_scene_free(s);
         return 1;
     }
-    fprintf(stderr, "rotochute report: running %s into %s\n", scene_path, dir);
+    fprintf(stderr, "rotochute report: running %s into %s (%s)\n", scene_path, dir, why);
     rc_run_options opt;
     memset(&opt, 0, sizeof opt);
     opt.out_dir = dir;
@@ -444,9 +515,6 @@ static void command_line(int argc, char **argv, char *buf, size_t cap)
  * is not taken for the one the key describes. Reused when every line is the
  * same, made again otherwise (ensure_validation, ensure_study). */
 #define VKEY_MAX 24
-#ifndef RC_ASSET_DIR
-#define RC_ASSET_DIR "assets"
-#endif
 
 enum { VK_HASH, VK_SHOWN, VK_OUTPUT, VK_OPTIONAL /* an output some inputs do not give */ };
 typedef struct vkey_line {
@@ -476,51 +544,6 @@ static void vkey_engine(vkey *k)
 {
     pfmt(vkey_add(k, VK_SHOWN, "engine_version", "the engine version (RC_ENGINE_VERSION)")->val,
          sizeof k->l[0].val, "%d", RC_ENGINE_VERSION);
-}
-
-/* "HASH-LENGTH" of a file's bytes, or "missing" */
-static void file_hash(const char *path, char *val, size_t cap)
-{
-    rp_error e;
-    size_t n = 0;
-    char *t = rp_read_file(path, &n, &e);
-    char h[33];
-    if (!t) {
-        pcopy(val, cap, "missing");
-        return;
-    }
-    rc_hash_text(t, "", h); /* text files: a NUL ends the hash, the length still counts */
-    pfmt(val, cap, "%s-%zu", h, n);
-    free(t);
-}
-
-/* The hull file a scene flies, found as rc_model_build finds it
- * (engine/setup.c): vehicle.hull beside the scene file (or absolute), else
- * ASSETS/hull_contact.csv, else the build's RC_ASSET_DIR. 0, or -1 when the
- * key cannot be read from the canonical text. */
-static int scene_hull(const rc_scene *s, const char *canon, const char *assets, char *path,
-                      size_t cap)
-{
-    static const char key[] = "\nvehicle.hull = ";
-    const char *k = strstr(canon, key), *v = k ? k + sizeof key - 1 : NULL;
-    const char *e = v ? strchr(v, '\n') : NULL;
-    char q[PATHMAX];
-    if (!e || e - v >= (long)sizeof q)
-        return -1;
-    pfmt(q, sizeof q, "%.*s", (int)(e - v), v);
-    rp_error err;
-    rp_json *j = rp_json_parse(q, "vehicle.hull", &err); /* a JSON string */
-    const char *h = j && j->type == RP_JSTR ? j->str : NULL, *sp = rc_scene_path(s);
-    const char *slash = sp ? strrchr(sp, '/') : NULL;
-    int rc = h ? 0 : -1;
-    if (h && !*h)
-        pfmt(path, cap, "%s/hull_contact.csv", assets && *assets ? assets : RC_ASSET_DIR);
-    else if (h && h[0] != '/' && slash)
-        pfmt(path, cap, "%.*s/%s", (int)(slash - sp), sp, h);
-    else if (h)
-        pcopy(path, cap, h);
-    rp_json_free(j);
-    return rc;
 }
 
 /* The key file's text (malloc'd). */

@@ -5,7 +5,8 @@
 # reads) matches, and made again, with the reason on stderr, when any of them
 # changed: a parameter of a scene or of a file it includes, the hull of the
 # assets folder, the engine version (faked in the key), a key of an older
-# format, no key, a table written over. A failed re-make leaves no table.
+# format, no key, a table written over. A failed re-make leaves no table. A
+# scene's cached run (WORK/NAME/scene.canonical) follows the hull as well.
 # usage: validation_cache.sh ROTOCHUTE SOURCE_DIR WORK_DIR
 set -eu
 bin=$1 src=$2 work=$3 here=$(cd "$(dirname "$0")" && pwd)
@@ -71,6 +72,19 @@ report ROTOCHUTE_ASSETS=other_assets
 remade "another hull" "the hull file other_assets/hull_contact.csv (of data/scenes/system1.yaml) changed"
 report
 remade "the hull of DATA/assets again" "the hull file data/assets/hull_contact.csv"
+# a scene run into WORK (the run's cache, scene.canonical) follows the hull too
+run() { rep "$@" -- data/scenes/system1.yaml --no-keyframes --no-render; }
+run
+grep -q "running data/scenes/system1.yaml into w/system1 (no complete run there)" err.txt ||
+    { cat err.txt >&2; fail "the scene was not run into w/system1"; }
+run ROTOCHUTE_ASSETS=same_assets
+grep -q "data/scenes/system1.yaml: using the cached run in w/system1" err.txt ||
+    { cat err.txt >&2; fail "the cached run was not reused with the same hull in another folder"; }
+run ROTOCHUTE_ASSETS=other_assets
+grep -q "running data/scenes/system1.yaml into w/system1 (its scene.canonical differs" err.txt ||
+    { cat err.txt >&2; fail "the cached run was reused with another hull"; }
+tail -n 1 w/system1/scene.canonical | grep -q "^hull [0-9a-f]*-[0-9]*$" ||
+    fail "scene.canonical does not end with the hull's line"
 # the engine version, faked in the key; a key of an older format; none at
 # all (a table made before keys existed)
 key_checks rotochute-validation-key
