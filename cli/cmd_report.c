@@ -1081,6 +1081,8 @@ static int paper_mode(const report_args *args, const rp_options *base)
     return 0;
 }
 
+static int check_inputs(const report_args *a);
+
 int cmd_report(int argc, char **argv)
 {
     char cmdline[1024]; /* as typed: the parse below reorders argv */
@@ -1110,6 +1112,8 @@ int cmd_report(int argc, char **argv)
         opt.fixed_time = 1;
         opt.time_s = sde_v;
     }
+    if (!a.paper && (rc = check_inputs(&a)) != 0)
+        return rc; /* before anything is written, the work folder too */
     char e[1024];
     /* one report at a time in a work folder: a second one waits, then
      * finds the runs cached, and both write the same bytes */
@@ -1149,12 +1153,57 @@ static int clobbers(const report_args *a, const char *input, int is_dir)
     return 0;
 }
 
+/* Every input of a scene report before any work (a run, a render, validate,
+ * the work folder): a scene file, or a run folder the report can read (its
+ * summary.json and history.csv, loaded as the report loads them); 0, or 2
+ * after one message. */
+static int check_inputs(const report_args *a)
+{
+    for (int i = 0; i < a->ninputs; i++) {
+        const char *in = a->inputs[i];
+        char sj[PATHMAX], hc[PATHMAX];
+        pfmt(sj, sizeof sj, "%s/summary.json", in);
+        pfmt(hc, sizeof hc, "%s/history.csv", in);
+        if (clobbers(a, in, is_dir(in)))
+            return 2;
+        if (is_file(in))
+            continue;
+        if (!is_dir(in)) {
+            fprintf(stderr,
+                    "rotochute report: %s: neither a scene file nor a run directory "
+                    "with summary.json\n",
+                    in);
+            return 2;
+        }
+        if (!is_file(sj)) {
+            /* docs/formats.md: summary.json, written last, marks a complete run folder */
+            fprintf(stderr,
+                    "rotochute report: %s: no summary.json, so not a complete run folder "
+                    "(its run failed or was stopped); run the scene again\n",
+                    in);
+            return 2;
+        }
+        if (!is_file(hc)) {
+            fprintf(stderr,
+                    "rotochute report: %s: missing: a run made with --no-history writes none, "
+                    "and the report draws its time histories from it; run the scene again "
+                    "without --no-history\n",
+                    hc);
+            return 2;
+        }
+        rp_error err;
+        memset(&err, 0, sizeof err);
+        if (rp_run_check(in, &err) < 0) {
+            fprintf(stderr, "rotochute report: %s\n", err.msg);
+            return err.runtime ? 1 : 2;
+        }
+    }
+    return 0;
+}
+
 static int scenes_mode(const report_args *a, rp_options *opt)
 {
     int rc;
-    for (int i = 0; i < a->ninputs; i++) /* before any work */
-        if (clobbers(a, a->inputs[i], is_dir(a->inputs[i])))
-            return 2;
     static char dirs[64][PATHMAX], kdirs[64][PATHMAX];
     const char *dirp[64], *kdp[64];
     for (int i = 0; i < a->ninputs; i++) {
@@ -1170,26 +1219,13 @@ static int scenes_mode(const report_args *a, rp_options *opt)
                 base = base && base[1] ? base + 1 : dirs[i];
                 pfmt(kdirs[i], sizeof kdirs[i], "%s/inputs/%d_%s/keyframes", a->work, i + 1, base);
             }
-        } else if (is_dir(a->inputs[i])) {
-            /* docs/formats.md: summary.json, written last, marks a complete run folder */
-            fprintf(stderr,
-                    "rotochute report: %s: no summary.json, so not a complete run folder "
-                    "(its run failed or was stopped); run the scene again\n",
-                    a->inputs[i]);
-            return 2;
-        } else if (is_file(a->inputs[i])) {
+        } else { /* a scene file (check_inputs) */
             rc = run_scene(a, a->inputs[i], dirs[i], sizeof dirs[i]);
             if (rc)
                 return rc;
             if (clobbers(a, dirs[i], 1))
                 return 2;
             pfmt(kdirs[i], sizeof kdirs[i], "%s/keyframes", dirs[i]);
-        } else {
-            fprintf(stderr,
-                    "rotochute report: %s: neither a scene file nor a run directory "
-                    "with summary.json\n",
-                    a->inputs[i]);
-            return 2;
         }
         ensure_keyframes(a, dirs[i], kdirs[i]);
         dirp[i] = dirs[i];

@@ -40,6 +40,10 @@ typedef struct rp_options {
 /* `rotochute report SCENE...`: one report over the given run directories
  * (system 1 solid, system 2 dashed, ... in the order given). */
 int rp_report_scenes(const rp_options *opt, const char *const *run_dirs, size_t n, rp_error *err);
+/* A run directory read as rp_report_scenes reads it (summary.json,
+ * history.csv and its columns, the snapshot header), then let go: 0, or -1
+ * with *err, so that a bad one is refused before any work. */
+int rp_run_check(const char *dir, rp_error *err);
 
 /* `rotochute report paper`: every input optional (NULL: the section says so
  * and names the note); a path that is given must exist and parse. */

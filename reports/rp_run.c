@@ -1,5 +1,6 @@
 /* rp_run.c - load a run directory for the report. */
 #include "rp_run.h"
+#include "rp_report.h"
 
 #include <dirent.h>
 #include <math.h>
@@ -149,4 +150,13 @@ double *rp_run_col(const rp_run *r, const char *name, size_t *n)
     for (size_t i = 0; i < r->hist.nrows; i++)
         v[i] = rc_csv_num(&r->hist, i, c);
     return v;
+}
+
+int rp_run_check(const char *dir, rp_error *err)
+{
+    rp_run r;
+    if (rp_run_load(&r, dir, err) < 0)
+        return -1;
+    rp_run_free(&r);
+    return 0;
 }

@@ -6,6 +6,7 @@ bin=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work/run"
+printf 'name: tiny\nsim:\n  t_end_s: 0.5\n' > "$work/tiny.yaml"
 fail() { echo "FAIL: $*"; exit 1; }
 
 # a run directory whose history.csv is malformed
@@ -22,6 +23,22 @@ grep -q "history.csv:3: expected 4 fields" "$work/err.txt" || fail "message: $(c
 rc=$?
 [ $rc -eq 2 ] || fail "exit $rc for a missing input, expected 2"
 grep -q "nothing: neither a scene file nor a run directory" "$work/err.txt" || fail "message: $(cat "$work/err.txt")"
+[ ! -e "$work/r.pdf" ] || fail "a PDF was left behind"
+
+# a run folder made with --no-history, after a scene: refused before the
+# scene runs, before validate and the renderer, before the work folder exists
+mkdir -p "$work/nohist"
+"$bin" run "$work/tiny.yaml" --out "$work/nohist" --no-history >/dev/null 2>&1 ||
+    fail "the --no-history run failed"
+test -e "$work/nohist/history.csv" && fail "a --no-history run wrote history.csv"
+"$bin" report "$work/tiny.yaml" "$work/nohist" --out "$work/r.pdf" --work "$work/wn" \
+    2> "$work/err.txt"
+rc=$?
+[ $rc -eq 2 ] || fail "exit $rc for a run folder without history.csv, expected 2"
+grep -q "nohist/history.csv: missing: a run made with --no-history writes none" "$work/err.txt" ||
+    fail "message: $(cat "$work/err.txt")"
+[ "$(wc -l < "$work/err.txt")" -eq 1 ] || fail "more than one message: $(cat "$work/err.txt")"
+[ ! -e "$work/wn" ] || fail "the work folder was made: $(ls -R "$work/wn")"
 [ ! -e "$work/r.pdf" ] || fail "a PDF was left behind"
 
 # no --out
