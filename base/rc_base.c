@@ -105,8 +105,8 @@ static void join_cleanup(void)
 struct rc_out {
     char *path, *tmp;
     int fd, flags, slot;
-    int err_no; /* first write error (errno), kept for the message */
-    int synced; /* rc_out_sync done: fp and fd closed, only the rename left
+    int err_no;   /* first write error (errno), kept for the message */
+    int synced;   /* rc_out_sync done: fp and fd closed, only the rename left
                     * (1), or failed (-1) */
     int recycled; /* the old file, moved to tmp, is written over */
     off_t old_size;
@@ -182,17 +182,16 @@ static void recycle_old(rc_out *o)
             (void)unlink(o->path);
         return;
     }
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1 ||
-        st.st_uid != geteuid() || !(st.st_mode & S_IWUSR) ||
-        fcntl(fd, F_SETLEASE, F_WRLCK) != 0) {
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1 || st.st_uid != geteuid() ||
+        !(st.st_mode & S_IWUSR) || fcntl(fd, F_SETLEASE, F_WRLCK) != 0) {
         close(fd);
         (void)unlink(o->path); /* withdrawn all the same; its readers keep it */
         return;
     }
     o->slot = registry_add(o->tmp); /* before the name exists, as below */
     int ok = renameat2(AT_FDCWD, o->path, AT_FDCWD, o->tmp, RENAME_NOREPLACE) == 0;
-    if (ok && (lstat(o->tmp, &moved) != 0 || moved.st_dev != st.st_dev ||
-               moved.st_ino != st.st_ino)) {
+    if (ok &&
+        (lstat(o->tmp, &moved) != 0 || moved.st_dev != st.st_dev || moved.st_ino != st.st_ino)) {
         /* not the file we hold: put it back (cannot happen under the lease) */
         (void)renameat2(AT_FDCWD, o->tmp, AT_FDCWD, o->path, RENAME_NOREPLACE);
         ok = 0;

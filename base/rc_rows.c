@@ -15,9 +15,9 @@ struct rc_rows {
     size_t bytes;
     rc_rows_fmt fmt;
     void *ctx;
-    unsigned char *buf;  /* NCHUNK chunks of CHUNK records */
+    unsigned char *buf;   /* NCHUNK chunks of CHUNK records */
     size_t count[NCHUNK]; /* records in each chunk */
-    size_t fill;         /* records in the chunk being filled, tail % NCHUNK */
+    size_t fill;          /* records in the chunk being filled, tail % NCHUNK */
     /* under mu: chunks [head, tail) are the thread's */
     unsigned head, tail;
     int closing, waiting, threaded;

@@ -29,10 +29,10 @@ typedef struct rc_outputs {
     int samples; /* history rows or on_sample: the sample's forces are needed */
     void (*on_sample)(const rc_sample *, void *);
     void *user;
-    rc_snap_contact *sc;       /* the contacts of fcur */
+    rc_snap_contact *sc; /* the contacts of fcur */
     rc_snap_frame frame[2];
     rc_snap_frame *fprev, *fcur; /* frame[]: the frames at the start and the end of the step */
-    double blade_in, blade_out; /* the last blade angle and its fmod (make_frame) */
+    double blade_in, blade_out;  /* the last blade angle and its fmod (make_frame) */
     int blade_known;
     char hist_buf[1 << 16];
 } rc_outputs;

@@ -4,7 +4,7 @@
  *       dictionaries: every scene key, section and leaf name, the study
  *       schema, the result columns, YAML / CSV / JSON tokens)
  *   DIR/snapshot/ *.rcs  (small valid streams: no contacts, contacts and
- *       obstacles, several blocks) */
+ *       obstacles, several blocks, contacts repeated frame after frame) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -81,7 +81,10 @@ static void result_words(FILE *fp)
         word(fp, rc_result_column(i));
 }
 
-static void write_stream(const char *path, int frames, int contacts, int obstacles)
+/* FRAMES frames of up to CONTACTS contacts (all of them in each frame when
+ * REPEAT: the contacts then repeat the previous frame's, the writer's
+ * RC_SNAP_SAME_CONTACTS) before OBSTACLES obstacles' header. */
+static void write_stream(const char *path, int frames, int contacts, int obstacles, int repeat)
 {
     rc_snap_header h;
     memset(&h, 0, sizeof h);
@@ -136,7 +139,7 @@ static void write_stream(const char *path, int frames, int contacts, int obstacl
         f.rotor_speed_rpm = 3000;
         f.flags = (uint32_t)(i % 4);
         f.hop = (uint32_t)(i / 100);
-        f.n_contacts = (uint32_t)(i % (contacts + 1));
+        f.n_contacts = (uint32_t)(repeat ? contacts : i % (contacts + 1));
         f.contacts = c;
         rc_snap_writer_frame(w, &f);
     }
@@ -214,10 +217,12 @@ int main(int argc, char **argv)
     snprintf(sd, sizeof sd, "%s/snapshot", dir);
     mkdir(sd, 0777);
     snprintf(path, sizeof path, "%s/plain.rcs", sd);
-    write_stream(path, 3, 0, 0);
+    write_stream(path, 3, 0, 0, 0);
     snprintf(path, sizeof path, "%s/contacts.rcs", sd);
-    write_stream(path, 6, 3, 3);
+    write_stream(path, 6, 3, 3, 0);
     snprintf(path, sizeof path, "%s/blocks.rcs", sd);
-    write_stream(path, 300, 1, 1);
+    write_stream(path, 300, 1, 1, 0);
+    snprintf(path, sizeof path, "%s/same.rcs", sd);
+    write_stream(path, 40, 3, 1, 1);
     return 0;
 }

@@ -516,8 +516,8 @@ static double caption_font(const rr_view *v, double lw, const char *text)
     return fs;
 }
 
-void rr_hud_keep_clear(int w, int h, int nviews, int i, const rr_view *v, rr_cam_kind kind,
-                       int hud, const char *caption, int out[2])
+void rr_hud_keep_clear(int w, int h, int nviews, int i, const rr_view *v, rr_cam_kind kind, int hud,
+                       const char *caption, int out[2])
 {
     (void)w;
     double fs = fmax(9.0, h / 48.0), bw = 0, bh = 0;

@@ -34,8 +34,8 @@ typedef struct rr_hud_view {
  * panel, with wind, and the longest tag); a split screen's tile, its
  * label, on the first tile with the HUD the tag under it, and beside the
  * label the tile's caption (NULL: none). */
-void rr_hud_keep_clear(int w, int h, int nviews, int i, const rr_view *v, rr_cam_kind kind,
-                       int hud, const char *caption, int out[2]);
+void rr_hud_keep_clear(int w, int h, int nviews, int i, const rr_view *v, rr_cam_kind kind, int hud,
+                       const char *caption, int out[2]);
 
 /* The range ruler's step for `range` metres at ppm pixels a metre and
  * label font fs: 1, 2 or 5 x 10^k, about 4 steps, labels 5.5 fs apart. */

@@ -212,21 +212,34 @@ _Static_assert(sizeof(rc_snap_contact) == CONTACT_BYTES, "rc_snap_contact has ho
 
 /* A frame's record and its contacts into p (room for FRAME_BYTES +
  * n_contacts * CONTACT_BYTES); returns the end. */
-static unsigned char *put_frame(unsigned char *p, const rc_snap_frame *f)
+/* The frame's record (without its contacts) at p. */
+static void put_frame_record(unsigned char *p, const rc_snap_frame *f)
 {
 #if COPY_WHOLE
     memcpy(p, f, FRAME_COPY_BYTES);
     memset(p + FRAME_COPY_BYTES, 0, 4);
-    p += FRAME_BYTES;
+#else
+    put_fields(p, f, frame_d, NDESC(frame_d));
+#endif
+}
+
+/* The frame's contact records at p unless they equal the n bytes at prev
+ * (NULL: none to compare with); returns whether they did (then nothing is
+ * written to keep, whatever p holds). */
+static int put_contacts_or_same(unsigned char *p, const rc_snap_frame *f, const unsigned char *prev)
+{
     size_t n = (size_t)f->n_contacts * CONTACT_BYTES;
+#if COPY_WHOLE
+    if (prev && memcmp(prev, f->contacts, n) == 0)
+        return 1;
     if (n)
         memcpy(p, f->contacts, n);
-    return p + n;
+    return 0;
 #else
-    p = put_fields(p, f, frame_d, NDESC(frame_d));
+    unsigned char *q = p;
     for (uint32_t i = 0; i < f->n_contacts; i++)
-        p = put_fields(p, &f->contacts[i], cont_d, NDESC(cont_d));
-    return p;
+        q = put_fields(q, &f->contacts[i], cont_d, NDESC(cont_d));
+    return prev && memcmp(prev, p, n) == 0;
 #endif
 }
 
@@ -477,6 +490,8 @@ typedef struct wslot {
     unsigned char *buf; /* BLOCK_HEAD_BYTES, then frames, then room for the CRC */
     size_t len, cap;    /* bytes in buf (head included), allocated */
     uint32_t frames;
+    size_t prev_off; /* where the previous frame's contact records are (frames > 0) */
+    uint32_t prev_n; /* and how many */
 } wslot;
 
 struct rc_snap_writer {
@@ -494,7 +509,7 @@ struct rc_snap_writer {
     wslot *spare[NSLOT];
     int n_spare;
     int threaded, closing;
-    int waiting; /* the simulation's thread waits for a free buffer */
+    int waiting;   /* the simulation's thread waits for a free buffer */
     int finish;    /* closing with a commit: the trailer, then the write-back */
     int write_err; /* errno of the first failed write (atomic) */
     pthread_t th;
@@ -726,14 +741,32 @@ int rc_snap_writer_frame(rc_snap_writer *w, const rc_snap_frame *f)
         return -1;
     }
     wslot *b = w->open;
-    size_t need = FRAME_BYTES + (size_t)f->n_contacts * CONTACT_BYTES;
+    size_t cbytes = (size_t)f->n_contacts * CONTACT_BYTES;
     /* head, the frame and the CRC's 4 bytes */
-    if (reserve(w, b, (b->len ? 0 : BLOCK_HEAD_BYTES) + need + 4))
+    if (reserve(w, b, (b->len ? 0 : BLOCK_HEAD_BYTES) + FRAME_BYTES + cbytes + 4))
         return -1;
     if (b->len == 0)
         b->len = BLOCK_HEAD_BYTES;
-    put_frame(b->buf + b->len, f);
-    b->len += need;
+    /* contacts the same as the previous frame's in this block (a body at
+     * rest, asleep) are not written again: RC_SNAP_SAME_CONTACTS */
+    unsigned char *rec = b->buf + b->len, *cp = rec + FRAME_BYTES;
+    const unsigned char *prev = b->frames > 0 && f->n_contacts > 0 && f->n_contacts == b->prev_n
+                                    ? b->buf + b->prev_off
+                                    : NULL;
+    int same = put_contacts_or_same(cp, f, prev);
+    if (same || (f->flags & RC_SNAP_SAME_CONTACTS)) {
+        rc_snap_frame g = *f;
+        g.flags = same ? f->flags | RC_SNAP_SAME_CONTACTS : f->flags & ~RC_SNAP_SAME_CONTACTS;
+        put_frame_record(rec, &g);
+    } else
+        put_frame_record(rec, f);
+    if (same)
+        cbytes = 0;
+    else {
+        b->prev_off = (size_t)(cp - b->buf);
+        b->prev_n = f->n_contacts;
+    }
+    b->len += FRAME_BYTES + cbytes;
     b->frames++;
     w->n_frames++;
     if (b->len >= BLOCK_TARGET_BYTES)
@@ -804,7 +837,8 @@ struct rc_snap_reader {
     double t0;        /* time of frame 0 */
     uint32_t *fblock; /* block of each frame */
     uint32_t *foff;   /* offset of each frame inside its block's payload */
-    size_t fcap;      /* entries allocated in fblock and foff */
+    uint32_t *coff;   /* ... and of its contact records (an earlier frame's: SAME_CONTACTS) */
+    size_t fcap;      /* entries allocated in fblock, foff and coff */
     uint64_t n_blocks;
     size_t bcap;      /* entries allocated in bpos, blen and bfirst */
     long *bpos;       /* file offset of each block (its magic) */
@@ -825,16 +859,39 @@ static int read_exact(FILE *fp, void *buf, size_t n)
 
 #define DECODE_OOM SIZE_MAX
 
-/* Decodes the frame at p (bytes left: avail) into *f, its contacts into
- * *buf; returns the bytes used, 0 if the frame does not fit, or DECODE_OOM. */
-static size_t decode_frame(const unsigned char *p, size_t avail, rc_snap_frame *f,
-                           rc_snap_contact **buf, uint32_t *cap)
+/* Where a frame's contacts are in its block's payload: the previous
+ * frame's (RC_SNAP_SAME_CONTACTS) or right after its record. */
+#define ANY_COUNT UINT32_MAX
+typedef struct contacts_at {
+    size_t off; /* of the contact records a repeating frame takes */
+    uint32_t n; /* and their count (ANY_COUNT: checked when indexed) */
+    int none;   /* none to take: the block's first frame */
+    int v3;     /* the stream may say RC_SNAP_SAME_CONTACTS */
+} contacts_at;
+
+/* Decodes the frame at pl + off (a payload of len bytes) into *f, its
+ * contacts into *buf; at->off and at->n say where the frame before kept
+ * its contacts, and become this frame's. Returns the bytes of the frame's
+ * record and own contacts, 0 if it does not fit (or says it repeats
+ * contacts that are not there), or DECODE_OOM. A v2 stream's flag 4 is
+ * left for check_frame to refuse. */
+static size_t decode_frame(const unsigned char *pl, size_t len, size_t off, contacts_at *at,
+                           rc_snap_frame *f, rc_snap_contact **buf, uint32_t *cap)
 {
-    if (avail < FRAME_BYTES)
+    if (off > len || len - off < FRAME_BYTES)
         return 0;
-    get_frame(p, f);
-    if (f->n_contacts > RC_SNAP_MAX_CONTACTS ||
-        (size_t)f->n_contacts * CONTACT_BYTES > avail - FRAME_BYTES)
+    get_frame(pl + off, f);
+    size_t own = (size_t)f->n_contacts * CONTACT_BYTES, coff = off + FRAME_BYTES;
+    if (f->n_contacts > RC_SNAP_MAX_CONTACTS)
+        return 0;
+    if (at->v3 && (f->flags & RC_SNAP_SAME_CONTACTS)) {
+        if (at->none || f->n_contacts == 0 || (at->n != ANY_COUNT && f->n_contacts != at->n) ||
+            at->off > off || (size_t)f->n_contacts * CONTACT_BYTES > off - at->off)
+            return 0;
+        f->flags &= ~RC_SNAP_SAME_CONTACTS;
+        coff = at->off;
+        own = 0;
+    } else if (own > len - off - FRAME_BYTES)
         return 0;
     if (f->n_contacts > *cap) {
         rc_snap_contact *nb = realloc(*buf, f->n_contacts * sizeof **buf);
@@ -844,8 +901,11 @@ static size_t decode_frame(const unsigned char *p, size_t avail, rc_snap_frame *
         *cap = f->n_contacts;
     }
     f->contacts = *buf;
-    get_contacts(p + FRAME_BYTES, f->contacts, f->n_contacts);
-    return FRAME_BYTES + (size_t)f->n_contacts * CONTACT_BYTES;
+    get_contacts(pl + coff, f->contacts, f->n_contacts);
+    at->off = coff;
+    at->n = f->n_contacts;
+    at->none = 0;
+    return FRAME_BYTES + own;
 }
 
 /* Reads block b (at file offset pos, payload len) into a slot and checks its
@@ -936,9 +996,11 @@ static int read_header(rc_snap_reader *r, char *err, size_t errlen)
         set_err(err, errlen, "%s: not a rotochute snapshot stream (bad magic number)", path);
         return -1;
     }
-    if (pre.version != RC_SNAP_VERSION) {
-        set_err(err, errlen, "%s: snapshot stream version %u, this build reads version %u only",
-                path, pre.version, RC_SNAP_VERSION);
+    if (pre.version < RC_SNAP_MIN_VERSION || pre.version > RC_SNAP_VERSION) {
+        set_err(err, errlen,
+                "%s: snapshot stream version %u, this build reads versions %u to %u; run the "
+                "scene again",
+                path, pre.version, RC_SNAP_MIN_VERSION, RC_SNAP_VERSION);
         return -1;
     }
     uint32_t hbytes = pre.header_bytes;
@@ -1052,9 +1114,10 @@ static int index_block(rc_snap_reader *r, long pos, const unsigned char *tag, ch
     r->bfirst[b] = r->n;
     size_t off = 0;
     char why[300];
+    contacts_at at = {0, 0, 1, r->h.version >= 3};
     for (uint32_t k = 0; k < nf; k++) {
         rc_snap_frame f;
-        size_t used = decode_frame(pl + off, len - off, &f, &r->contacts, &r->cap);
+        size_t used = decode_frame(pl, len, off, &at, &f, &r->contacts, &r->cap);
         if (used == DECODE_OOM)
             return reader_oom(r, err, errlen);
         if (!used) {
@@ -1072,12 +1135,14 @@ static int index_block(rc_snap_reader *r, long pos, const unsigned char *tag, ch
         if (r->n == r->fcap) {
             size_t c = r->fcap ? 2 * r->fcap : 1024;
             if (grow((void **)&r->fblock, c, sizeof *r->fblock) ||
-                grow((void **)&r->foff, c, sizeof *r->foff))
+                grow((void **)&r->foff, c, sizeof *r->foff) ||
+                grow((void **)&r->coff, c, sizeof *r->coff))
                 return reader_oom(r, err, errlen);
             r->fcap = c;
         }
         r->fblock[r->n] = (uint32_t)b;
         r->foff[r->n] = (uint32_t)off;
+        r->coff[r->n] = (uint32_t)at.off;
         r->n++;
         off += used;
     }
@@ -1169,7 +1234,11 @@ static int read_frame(rc_snap_reader *r, uint64_t i, rc_snap_frame *f, rc_snap_c
     if (!pl)
         return -1;
     char why[300];
-    size_t used = decode_frame(pl + r->foff[i], r->blen[b] - r->foff[i], f, buf, cap);
+    /* the contacts where indexing found them: a frame's own, or for one
+     * that repeats them an earlier frame's (their count checked then) */
+    int repeats = r->coff[i] != r->foff[i] + FRAME_BYTES;
+    contacts_at at = {r->coff[i], ANY_COUNT, !repeats, r->h.version >= 3};
+    size_t used = decode_frame(pl, r->blen[b], r->foff[i], &at, f, buf, cap);
     if (used == DECODE_OOM) {
         set_err(err, errlen, "%s: out of memory for the contacts of frame %llu", r->path,
                 (unsigned long long)i + 1);
@@ -1248,6 +1317,7 @@ void rc_snap_reader_close(rc_snap_reader *r)
     free(r->path);
     free(r->fblock);
     free(r->foff);
+    free(r->coff);
     free(r->bpos);
     free(r->blen);
     free(r->bfirst);

@@ -16,7 +16,9 @@
 #include <stdio.h>
 
 #define RC_SNAP_MAGIC "RCSNAP\r\n" /* 8 bytes; the CR LF catches text-mode mangling */
-#define RC_SNAP_VERSION 2u
+#define RC_SNAP_VERSION 3u
+/* the oldest version the reader reads (2: no RC_SNAP_SAME_CONTACTS) */
+#define RC_SNAP_MIN_VERSION 2u
 #define RC_SNAP_END_MAGIC "RCSNEND\n" /* trailer: a stream without it is truncated */
 #define RC_SNAP_NAME_LEN 64
 #define RC_SNAP_MAX_OBSTACLES 64
@@ -78,6 +80,10 @@ typedef struct rc_snap_contact {
 /* Frame flags */
 #define RC_SNAP_POWERED 1u  /* motor powered */
 #define RC_SNAP_AIRBORNE 2u /* no contact point carries load */
+/* In the file only (version 3 on; the writer sets it, the reader clears it):
+ * the frame's contacts are the previous frame's, byte for byte, and no
+ * records follow it; never on the first frame of a block. */
+#define RC_SNAP_SAME_CONTACTS 4u
 
 typedef struct rc_snap_frame {
     double t_s;

@@ -54,23 +54,23 @@ typedef struct rc_snap_preamble {
     Z(U32, reserved, 1, "0")                               \
     X(F64, p, 10, "parameters by kind (`snapshot.h`, inertial frame, m)")
 
-#define RC_SNAP_FRAME_FIELDS(X, Z)                                                    \
-    X(F64, t_s, 1, "time (s)")                                                        \
-    X(F64, cg_m, 3, "CG position, inertial (m)")                                      \
-    X(F64, quat, 4, "attitude quaternion body->inertial (w, x, y, z)")                \
-    X(F64, cg_F_m, 3, "CG from F, body axes (m)")                                     \
-    X(F64, vel_mps, 3, "inertial CG velocity (m/s)")                                  \
-    X(F64, omega_rps, 3, "body rates p, q, r (rad/s)")                                \
-    X(F64, rotor_tilt_rad, 2, "rotor tilt phi_R, theta_R relative to the body (rad)") \
-    X(F64, blade_angle_rad, 2, "blade azimuth, upper and lower rotor (rad)")          \
-    X(F64, rotor_speed_rpm, 1, "rotor speed (r/min)")                                 \
-    X(F64, thrust_N, 1, "thrust (N)")                                                 \
-    X(F64, power_W, 1, "power (W)")                                                   \
-    X(F64, charge_mAh, 1, "charge drawn so far (mAh)")                                \
-    X(F64, im_F_m, 3, "IM position from F, body axes (m)")                            \
-    X(U32, flags, 1, "1 motor powered, 2 airborne (no contact carries load)")         \
-    X(U32, hop, 1, "0-based hop index")                                               \
-    X(U32, n_contacts, 1, "contact records that follow the frame")                    \
+#define RC_SNAP_FRAME_FIELDS(X, Z)                                                                \
+    X(F64, t_s, 1, "time (s)")                                                                    \
+    X(F64, cg_m, 3, "CG position, inertial (m)")                                                  \
+    X(F64, quat, 4, "attitude quaternion body->inertial (w, x, y, z)")                            \
+    X(F64, cg_F_m, 3, "CG from F, body axes (m)")                                                 \
+    X(F64, vel_mps, 3, "inertial CG velocity (m/s)")                                              \
+    X(F64, omega_rps, 3, "body rates p, q, r (rad/s)")                                            \
+    X(F64, rotor_tilt_rad, 2, "rotor tilt phi_R, theta_R relative to the body (rad)")             \
+    X(F64, blade_angle_rad, 2, "blade azimuth, upper and lower rotor (rad)")                      \
+    X(F64, rotor_speed_rpm, 1, "rotor speed (r/min)")                                             \
+    X(F64, thrust_N, 1, "thrust (N)")                                                             \
+    X(F64, power_W, 1, "power (W)")                                                               \
+    X(F64, charge_mAh, 1, "charge drawn so far (mAh)")                                            \
+    X(F64, im_F_m, 3, "IM position from F, body axes (m)")                                        \
+    X(U32, flags, 1, "1 powered, 2 airborne (no contact loaded), 4 contacts as the last frame's") \
+    X(U32, hop, 1, "0-based hop index")                                                           \
+    X(U32, n_contacts, 1, "its contacts (records that follow it, unless flag 4)")                 \
     Z(U32, reserved, 1, "0")
 
 #define RC_SNAP_CONTACT_FIELDS(X, Z)                                  \

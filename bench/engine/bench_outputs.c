@@ -117,7 +117,8 @@ static void commit_floor(const char *out, const char *const files[3])
         int f = i % 3, flags = i < 3 ? 0 : RC_OUT_RECYCLE;
         snprintf(copy, sizeof copy, "%s/floor.%s", out, files[f]);
         double tw[5];
-        int fok = rc_out_write_file(copy, data[f], n[f], flags, e2, sizeof e2) == 0; /* the old copy */
+        int fok =
+            rc_out_write_file(copy, data[f], n[f], flags, e2, sizeof e2) == 0; /* the old copy */
         for (int r = 0; fok && r < 5; r++) {
             double t0 = bench_now();
             fok = rc_out_write_file(copy, data[f], n[f], flags, e2, sizeof e2) == 0;
@@ -172,8 +173,8 @@ int main(int argc, char **argv)
     char out[1024], cdir[NCFG_MAX][1100];
     snprintf(out, sizeof out, "%s/bench_outputs.%d", dir, (int)getpid());
     enum { NCFG = 6 };
-    static const char *names[NCFG] = {"simulation only", "summary.json",   "+ history.csv",
-                                      "+ snapshots.rcs", "all three",      "all three, new folder"};
+    static const char *names[NCFG] = {"simulation only", "summary.json", "+ history.csv",
+                                      "+ snapshots.rcs", "all three",    "all three, new folder"};
     const int hist[NCFG] = {0, 0, 1, 0, 1, 1}, snap[NCFG] = {0, 0, 0, 1, 1, 1};
     for (int c = 0; c < NCFG; c++) /* each its own folder; the last is made anew each run */
         snprintf(cdir[c], sizeof cdir[c], "%s/c%d", out, c);
@@ -184,8 +185,9 @@ int main(int argc, char **argv)
     rc_summary sum;
     for (int r = -1; r < runs; r++) /* one warm-up round */
         for (int c = 0; c < NCFG; c++) {
-            rc_run_options opt = {
-                .out_dir = c ? cdir[c] : NULL, .write_history = hist[c], .write_snapshots = snap[c]};
+            rc_run_options opt = {.out_dir = c ? cdir[c] : NULL,
+                                  .write_history = hist[c],
+                                  .write_snapshots = snap[c]};
             if (c == NCFG - 1) {
                 remove_run(cdir[c]);
                 sync(); /* the removal's frees committed before the clock starts */

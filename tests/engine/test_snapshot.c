@@ -22,7 +22,9 @@ static void unit_header(rc_snap_header *h)
     h->obstacles[0].p[3] = 2;
 }
 
-static void make_stream(const char *path, int n, int n_contacts)
+/* N frames of N_CONTACTS contacts each; from frame SAME_FROM on (-1:
+ * never) the contacts stay as they are, as a body asleep keeps them. */
+static void make_stream_same(const char *path, int n, int n_contacts, int same_from)
 {
     rc_snap_header h;
     unit_header(&h);
@@ -43,12 +45,20 @@ static void make_stream(const char *path, int n, int n_contacts)
         f.n_contacts = (uint32_t)n_contacts;
         for (int k = 0; k < n_contacts; k++) {
             c[k].point_m[0] = k;
+            c[k].point_m[1] = same_from >= 0 && i >= same_from ? same_from : i; /* moves */
+            c[k].normal_N[2] = -0.3 * k;
             c[k].state = (uint32_t)(k & 1);
         }
         f.contacts = c;
         assert_int_equal(rc_snap_writer_frame(w, &f), 0);
     }
     assert_int_equal(rc_snap_writer_close(w, 1, err, sizeof err), 0);
+}
+
+/* contacts that move every frame: every frame carries its own */
+static void make_stream(const char *path, int n, int n_contacts)
+{
+    make_stream_same(path, n, n_contacts, -1);
 }
 
 static void test_round_trip_and_sample(void **state)
@@ -95,6 +105,19 @@ static void patch(const char *path, long off, const void *bytes, size_t n)
     fseek(fp, off, SEEK_SET);
     fwrite(bytes, 1, n, fp);
     fclose(fp);
+}
+
+/* The header's CRC made to match its bytes again after a patch. */
+static void fix_header_crc(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    unsigned char hb[212 + 88];
+    assert_int_equal(fread(hb, 1, sizeof hb, fp), sizeof hb);
+    fclose(fp);
+    uint32_t c = (uint32_t)crc32(0, hb, sizeof hb);
+    unsigned char cb[4] = {(unsigned char)c, (unsigned char)(c >> 8), (unsigned char)(c >> 16),
+                           (unsigned char)(c >> 24)};
+    patch(path, sizeof hb, cb, 4);
 }
 
 static void test_rejects_bad_streams(void **state)
@@ -174,6 +197,97 @@ static void test_rejects_any_flipped_byte(void **state)
     remove(path);
 }
 
+/* ... also in a stream whose frames repeat their contacts */
+static void test_rejects_any_flipped_byte_same(void **state)
+{
+    (void)state;
+    const char *path = test_path("snap_flip_same.rcs");
+    make_stream_same(path, 3000, 3, 1000);
+    long n = file_size(path);
+    assert_true(n > 3 * 65536);
+    FILE *fp = fopen(path, "rb");
+    unsigned char *orig = malloc((size_t)n);
+    assert_int_equal(fread(orig, 1, (size_t)n, fp), (size_t)n);
+    fclose(fp);
+    for (long off = 0; off < n; off += off < 400 ? 1 : 499) {
+        unsigned char b = (unsigned char)(orig[off] ^ (1u << (off % 8)));
+        patch(path, off, &b, 1);
+        char err[512] = "";
+        rc_snap_reader *r = rc_snap_reader_open(path, err, sizeof err);
+        if (r)
+            fail_msg("a flipped bit at offset %ld was not detected", off);
+        patch(path, off, &orig[off], 1);
+    }
+    free(orig);
+    remove(path);
+}
+
+/* Contacts that repeat the previous frame's are stored once per block
+ * (RC_SNAP_SAME_CONTACTS, version 3): every frame reads back as written, in
+ * any order; each block's first frame carries its own; the stream is
+ * smaller by the records left out; a version-2 stream (which cannot say
+ * it) is still read, and one that says it is refused. */
+static void test_same_contacts(void **state)
+{
+    (void)state;
+    const char *path = test_path("snap_same.rcs"), *moving = test_path("snap_moving.rcs");
+    enum { N = 900, NC = 3, FROM = 300 };
+    make_stream_same(path, N, NC, FROM);
+    make_stream(moving, N, NC);
+    char err[512];
+    rc_snap_reader *r = rc_snap_reader_open(path, err, sizeof err);
+    if (!r)
+        fail_msg("%s", err);
+    static const int order[] = {899, 300, 301, 0, 450, 299, 898, 600, 302};
+    for (size_t j = 0; j < sizeof order / sizeof *order; j++) {
+        int i = order[j];
+        rc_snap_frame f;
+        assert_int_equal(rc_snap_reader_frame(r, (uint64_t)i, &f, err, sizeof err), 0);
+        assert_int_equal(f.n_contacts, NC);
+        assert_int_equal(f.flags & ~(RC_SNAP_POWERED | RC_SNAP_AIRBORNE), 0);
+        for (int k = 0; k < NC; k++) {
+            assert_true(f.contacts[k].point_m[0] == k);
+            assert_true(f.contacts[k].point_m[1] == (i >= FROM ? FROM : i));
+            assert_true(f.contacts[k].normal_N[2] == -0.3 * k);
+            assert_int_equal(f.contacts[k].state, (uint32_t)(k & 1));
+        }
+    }
+    rc_snap_reader_close(r);
+    /* 599 frames repeat, less one per block that begins among them */
+    long saved = file_size(moving) - file_size(path);
+    assert_true(saved > (N - FROM - 1 - 8) * NC * 80);
+    assert_true(saved <= (N - FROM - 1) * NC * 80);
+    /* each block's first frame holds its contacts (flags at byte 224 of a frame) */
+    FILE *fp = fopen(path, "rb");
+    long n = file_size(path);
+    unsigned char *b = malloc((size_t)n);
+    assert_int_equal(fread(b, 1, (size_t)n, fp), (size_t)n);
+    fclose(fp);
+    int blocks = 0;
+    for (long off = 212 + 88 + 4; off + 12 <= n && !memcmp(b + off, "RCSB", 4); blocks++) {
+        uint32_t len = (uint32_t)b[off + 8] | (uint32_t)b[off + 9] << 8 |
+                       (uint32_t)b[off + 10] << 16 | (uint32_t)b[off + 11] << 24;
+        assert_int_equal(b[off + 12 + 224] & RC_SNAP_SAME_CONTACTS, 0);
+        off += 12 + len + 4;
+    }
+    assert_true(blocks >= 2);
+    free(b);
+    /* version 2: read when it does not use the flag ... */
+    unsigned char v2[4] = {2, 0, 0, 0};
+    patch(moving, 8, v2, 4);
+    fix_header_crc(moving);
+    r = rc_snap_reader_open(moving, err, sizeof err);
+    if (!r)
+        fail_msg("%s", err);
+    rc_snap_reader_close(r);
+    /* ... and refused when a frame says it */
+    patch(path, 8, v2, 4);
+    fix_header_crc(path);
+    expect_reject(path, "flags 0x4");
+    remove(path);
+    remove(moving);
+}
+
 /* Frames out of bounds (the writer does not check them) are refused by
  * name; so are headers, by the writer and, with a valid CRC, the reader. */
 static void test_rejects_out_of_bounds_fields(void **state)
@@ -245,18 +359,11 @@ static void test_rejects_out_of_bounds_fields(void **state)
     make_stream(path, 5, 0);
     double inf = INFINITY;
     patch(path, 8 + 16 + RC_SNAP_NAME_LEN, &inf, 8); /* rate_hz (little-endian host) */
-    FILE *fp = fopen(path, "rb");
-    unsigned char hb[212 + 88];
-    assert_int_equal(fread(hb, 1, sizeof hb, fp), sizeof hb);
-    fclose(fp);
-    uint32_t c = (uint32_t)crc32(0, hb, sizeof hb);
-    unsigned char cb[4] = {(unsigned char)c, (unsigned char)(c >> 8), (unsigned char)(c >> 16),
-                           (unsigned char)(c >> 24)};
-    patch(path, sizeof hb, cb, 4);
+    fix_header_crc(path);
     expect_reject(path, "rate_hz inf");
     /* and junk after the trailer */
     make_stream(path, 5, 0);
-    fp = fopen(path, "ab");
+    FILE *fp = fopen(path, "ab");
     fputs("junk", fp);
     fclose(fp);
     expect_reject(path, "after the snapshot trailer");
@@ -326,6 +433,8 @@ int main(void)
         cmocka_unit_test(test_round_trip_and_sample),
         cmocka_unit_test(test_rejects_bad_streams),
         cmocka_unit_test(test_rejects_any_flipped_byte),
+        cmocka_unit_test(test_same_contacts),
+        cmocka_unit_test(test_rejects_any_flipped_byte_same),
         cmocka_unit_test(test_rejects_out_of_bounds_fields),
         cmocka_unit_test(test_crc_is_zlibs),
         cmocka_unit_test(test_writer_refuses_a_stream_with_a_frame_missing),

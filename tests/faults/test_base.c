@@ -455,7 +455,7 @@ int main(void)
         cmocka_unit_test(test_open_errors),      cmocka_unit_test(test_planted_symlink),
         cmocka_unit_test(test_mkdir_p),          cmocka_unit_test(test_same_file),
         cmocka_unit_test(test_folder_name),      cmocka_unit_test(test_signal_removes_temporaries),
-        cmocka_unit_test(test_lock_waits),        cmocka_unit_test(test_recycle),
+        cmocka_unit_test(test_lock_waits),       cmocka_unit_test(test_recycle),
         cmocka_unit_test(test_recycle_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

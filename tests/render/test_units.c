@@ -402,7 +402,8 @@ static void test_side_ruler(void **state)
                 /* the ground line at the launch point, in pixels */
                 double c[3];
                 const double g0[3] = {0, 0, 0};
-                double w = rr_mat4_apply(v[t].vp, g0, c), yg = v[t].y + (c[1] / w + 1) * 0.5 * v[t].h;
+                double w = rr_mat4_apply(v[t].vp, g0, c),
+                       yg = v[t].y + (c[1] / w + 1) * 0.5 * v[t].h;
                 /* the tile's label ("side", 4 characters of < 0.7 font sizes) */
                 double tfs = fmax(9.0, fmin(fmax(9.0, H / 48.0), v[t].h / 24.0));
                 const double tl[4] = {v[t].x + 8, v[t].y + 6, v[t].x + 8 + 12 + 4 * 0.7 * tfs,
@@ -432,8 +433,8 @@ static void test_side_ruler(void **state)
                     above += q[1] < yg;
                 }
                 if (below < 2)
-                    fail_msg("hop %d, %dx%d/%d: %d range ruler labels; expected at least 2", k, W, H,
-                             n, below);
+                    fail_msg("hop %d, %dx%d/%d: %d range ruler labels; expected at least 2", k, W,
+                             H, n, below);
                 /* the first 240x118 tile of the 480x270 split carries the
                  * playback tag under its label, 159 x 44 px: no layout
                  * keeps a 3.4 m ruler's three ticks and the range ruler
@@ -500,8 +501,8 @@ static void test_sheet_caption(void **state)
                     double tfs = fmax(9.0, fmin(fmax(9.0, H / 48.0), t->h / 24.0));
                     int lx = x - t->x, ly = y - t->y;
                     if (lx < 8 + 12 + 4 * 0.7 * tfs && ly < 6 + 1.5 * tfs)
-                        fail_msg("%dx%d, hop %d: caption pixel (%d, %d) on the tile's label", W,
-                                 H, k, x, y);
+                        fail_msg("%dx%d, hop %d: caption pixel (%d, %d) on the tile's label", W, H,
+                                 k, x, y);
                     if (lx >= t->clear_w || ly >= t->clear_h)
                         fail_msg("%dx%d, hop %d: caption pixel (%d, %d) outside the box kept "
                                  "clear, %d x %d",
@@ -509,8 +510,8 @@ static void test_sheet_caption(void **state)
                     for (int i = 0; i < nb && i < 64; i++) {
                         const double *q = box + 4 * i;
                         if (x >= q[0] && x < q[2] && y >= q[1] && y < q[3])
-                            fail_msg("%dx%d, hop %d: caption pixel (%d, %d) on a ruler label", W,
-                                     H, k, x, y);
+                            fail_msg("%dx%d, hop %d: caption pixel (%d, %d) on a ruler label", W, H,
+                                     k, x, y);
                     }
                 }
             assert_true(changed > 200);
@@ -549,11 +550,10 @@ static void test_ruler_step(void **state)
 
 int main(int argc, char **argv)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_rings), cmocka_unit_test(test_yuv),
-                                       cmocka_unit_test(test_timemap),
-                                       cmocka_unit_test(test_side_ruler),
-                                       cmocka_unit_test(test_ruler_step),
-                                       cmocka_unit_test(test_sheet_caption)};
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_rings),      cmocka_unit_test(test_yuv),
+        cmocka_unit_test(test_timemap),    cmocka_unit_test(test_side_ruler),
+        cmocka_unit_test(test_ruler_step), cmocka_unit_test(test_sheet_caption)};
     if (argc > 1)
         cmocka_set_test_filter(argv[1]);
     return cmocka_run_group_tests(tests, NULL, NULL);
