@@ -167,21 +167,18 @@ static long file_size(const char *path)
     return n;
 }
 
-/* Every single-byte change anywhere in the file is caught (CRC32 per block,
- * on the header and on the trailer), never read as data. */
-static void test_rejects_any_flipped_byte(void **state)
+/* Every single-byte change anywhere in the stream at PATH (the first 400
+ * bytes each, then every STEP-th) is caught, never read as data. */
+static void flip_each_byte(const char *path, long step)
 {
-    (void)state;
-    const char *path = test_path("snap_flip.rcs");
-    make_stream(path, 600, 3); /* several blocks */
     long n = file_size(path);
-    assert_true(n > 3 * 65536);
+    assert_true(n > 3 * 65536); /* several blocks */
     FILE *fp = fopen(path, "rb");
     unsigned char *orig = malloc((size_t)n);
     assert_int_equal(fread(orig, 1, (size_t)n, fp), (size_t)n);
     fclose(fp);
     int tried = 0;
-    for (long off = 0; off < n; off += off < 400 ? 1 : 997) {
+    for (long off = 0; off < n; off += off < 400 ? 1 : step) {
         unsigned char b = (unsigned char)(orig[off] ^ (1u << (off % 8)));
         patch(path, off, &b, 1);
         char err[512] = "";
@@ -197,29 +194,22 @@ static void test_rejects_any_flipped_byte(void **state)
     remove(path);
 }
 
+/* (CRC32 per block, on the header and on the trailer) */
+static void test_rejects_any_flipped_byte(void **state)
+{
+    (void)state;
+    const char *path = test_path("snap_flip.rcs");
+    make_stream(path, 600, 3);
+    flip_each_byte(path, 997);
+}
+
 /* ... also in a stream whose frames repeat their contacts */
 static void test_rejects_any_flipped_byte_same(void **state)
 {
     (void)state;
     const char *path = test_path("snap_flip_same.rcs");
     make_stream_same(path, 3000, 3, 1000);
-    long n = file_size(path);
-    assert_true(n > 3 * 65536);
-    FILE *fp = fopen(path, "rb");
-    unsigned char *orig = malloc((size_t)n);
-    assert_int_equal(fread(orig, 1, (size_t)n, fp), (size_t)n);
-    fclose(fp);
-    for (long off = 0; off < n; off += off < 400 ? 1 : 499) {
-        unsigned char b = (unsigned char)(orig[off] ^ (1u << (off % 8)));
-        patch(path, off, &b, 1);
-        char err[512] = "";
-        rc_snap_reader *r = rc_snap_reader_open(path, err, sizeof err);
-        if (r)
-            fail_msg("a flipped bit at offset %ld was not detected", off);
-        patch(path, off, &orig[off], 1);
-    }
-    free(orig);
-    remove(path);
+    flip_each_byte(path, 499);
 }
 
 /* Contacts that repeat the previous frame's are stored once per block
