@@ -698,24 +698,25 @@ static int validate_into(const char *sdir, const char *assets, const char *vdir,
 }
 
 /* A study's key (WORK/studies/NAME/study.key): the engine version, the
- * hash of the study file's bytes and of its first case's run identity (the
- * base scene with the study's settings, includes and all: every other case
- * and break-even evaluation differs from it only by values the study file
- * gives); then the files the report reads. */
+ * hash of the study file's bytes and of its first case's run identity and
+ * hull (run_marker: the base scene with the study's settings, includes and
+ * all: every other case and break-even evaluation differs from it only by
+ * values the study file gives); then the files the report reads. */
 #define STUDY_KEY "rotochute-study-key 1"
 
-static void study_key_inputs(vkey *k, const char *study)
+static void study_key_inputs(vkey *k, const char *study, const char *assets)
 {
     char desc[PATHMAX + 64], h[33];
     vkey_engine(k);
     pfmt(desc, sizeof desc, "the study file %s", study);
     file_hash(study, vkey_add(k, VK_HASH, "study", desc)->val, sizeof k->l[0].val);
-    pfmt(desc, sizeof desc, "the resolved parameters of its base scene (%s, first case)", study);
+    pfmt(desc, sizeof desc, "the resolved parameters and hull of its base scene (%s, first case)",
+         study);
     vkey_line *lb = vkey_add(k, VK_HASH, "base", desc);
     rc_error err = {0};
     rc_study *st = rc_study_load(study, &err);
     rc_scene *sc = st && rc_study_n_cases(st) ? rc_study_case_scene(st, 0, &err) : NULL;
-    char *id = sc ? rc_run_identity(sc) : NULL;
+    char *id = sc ? run_marker(sc, assets) : NULL; /* the hull's bytes too */
     if (id) {
         rc_hash_text(id, "", h);
         pcopy(lb->val, sizeof lb->val, h);
@@ -755,7 +756,7 @@ static int ensure_study(const report_args *a, const char *data, const char *pref
     pfmt(study, sizeof study, "%s/scenes/studies/%s.yaml", data, name);
     int jobs = a->jobs > 0 ? a->jobs : 2;
     vkey k = {.format = STUDY_KEY};
-    study_key_inputs(&k, study);
+    study_key_inputs(&k, study, a->assets);
     int ninputs = k.n;
     study_key_outputs(&k, outdir);
     char kf[PATHMAX], why[PATHMAX + 128];

@@ -52,6 +52,10 @@ const char *rc_scene_name(const rc_scene *s);
  * NAN for an unknown key, a string or a table. */
 double rc_scene_get_number(const rc_scene *s, const char *key);
 const char *rc_scene_path(const rc_scene *s); /* NULL for string scenes */
+/* The contact hull file a run of S flies, with rc_run_options.assets_dir
+ * ASSETS_DIR (NULL: the build's): vehicle.hull beside the scene file (or
+ * absolute), else ASSETS_DIR/hull_contact.csv. */
+void rc_scene_hull_path(const rc_scene *s, const char *assets_dir, char *path, size_t cap);
 /* The rows of a table key ("rotor.speed_table", "vehicle.im_pitch_deg" given
  * as [[t_s, deg], ...]): the row count, the first max rows copied to a[] and
  * b[] (the two columns); 0 for a key given as a constant or not at all; -1

@@ -29,26 +29,34 @@ int rc_model_setup(rc_model *m, const rc_params *p, const char *scene_file, rc_e
     return rc_model_build(m, p, scene_file, NULL, err);
 }
 
+/* The hull file of P: vehicle.hull beside the scene file (or absolute),
+ * else ASSETS/hull_contact.csv, else the build's assets folder. */
+static void hull_path(const rc_params *p, const char *scene_file, const char *assets_dir,
+                      char *path, size_t cap)
+{
+    if (p->hull[0]) {
+        const char *slash = p->hull[0] == '/' || !scene_file ? NULL : strrchr(scene_file, '/');
+        if (slash)
+            snprintf(path, cap, "%.*s/%s", (int)(slash - scene_file), scene_file, p->hull);
+        else
+            snprintf(path, cap, "%s", p->hull);
+    } else
+        snprintf(path, cap, "%s/hull_contact.csv",
+                 assets_dir && *assets_dir ? assets_dir : RC_ASSET_DIR);
+}
+
+void rc_scene_hull_path(const rc_scene *s, const char *assets_dir, char *path, size_t cap)
+{
+    hull_path(&s->p, s->path[0] ? s->path : NULL, assets_dir, path, cap);
+}
+
 int rc_model_build(rc_model *m, const rc_params *p, const char *scene_file, const char *assets_dir,
                    rc_error *err)
 {
     memset(m, 0, sizeof *m);
     m->p = p;
     char path[2048];
-    if (p->hull[0]) {
-        if (p->hull[0] == '/' || !scene_file)
-            snprintf(path, sizeof path, "%s", p->hull);
-        else {
-            const char *slash = strrchr(scene_file, '/');
-            if (slash)
-                snprintf(path, sizeof path, "%.*s/%s", (int)(slash - scene_file), scene_file,
-                         p->hull);
-            else
-                snprintf(path, sizeof path, "%s", p->hull);
-        }
-    } else
-        snprintf(path, sizeof path, "%s/hull_contact.csv",
-                 assets_dir && *assets_dir ? assets_dir : RC_ASSET_DIR);
+    hull_path(p, scene_file, assets_dir, path, sizeof path);
     if (rc_hull_load(m, path, err))
         return err->code; /* RC_ERR_INPUT, or RC_ERR_RUNTIME when out of memory */
     for (int i = 0; i < m->nv; i++)

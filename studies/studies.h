@@ -79,7 +79,10 @@ void rc_studies_finalize(void);
 
 /* Small helpers shared with the tests. */
 void rc_csv_write_field(FILE *f, const char *s); /* quoted when it must be */
-char *rc_hash_scene(const rc_scene *sc);         /* 32 hex digits, malloc'd; NULL: no memory */
+/* The hash of the engine version and the resolved parameters (32 hex
+ * digits, malloc'd; NULL: no memory); the cache's key adds the hull file's
+ * bytes (docs/studies.md "Cache and resume"). */
+char *rc_hash_scene(const rc_scene *sc);
 /* The 128-bit hash of the text a then the text b (32 hex digits and a NUL
  * into out): the sweep cache's names; `rotochute report` keys its
  * validation table with it. */

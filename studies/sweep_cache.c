@@ -3,8 +3,9 @@
  *
  * A result is the row of rc_result_column() values of a finished run (or its
  * error). The cache keeps one file per scene under DIR/cache, named by a
- * hash of the engine version and the canonical scene; the file ends with the
- * canonical scene itself, so a hash collision reads as a miss.
+ * hash of the engine version, the canonical scene and the hull file's bytes
+ * (keyed_text); the file ends with that text itself, so a hash collision
+ * reads as a miss.
  */
 #include "sweep_internal.h"
 #include "rc_base.h"
@@ -260,13 +261,40 @@ static int run_case(const rc_scene *sc, const char *assets_dir, rc_case_result *
     return RC_OK;
 }
 
+/* What an entry is keyed on: the canonical scene, then "hull HASH-LENGTH"
+ * of the contact hull file the case flies (or "hull missing"), so that
+ * another hull (vehicle.hull's file edited, another assets folder) is
+ * another entry. malloc'd; NULL when memory is short. */
+static char *keyed_text(const rc_scene *sc, const char *assets_dir)
+{
+    char *canon = rc_scene_canonical(sc), path[2048], h[33], line[80];
+    if (!canon)
+        return NULL;
+    rc_scene_hull_path(sc, assets_dir, path, sizeof path);
+    char *hull = slurp(path);
+    if (hull) {
+        rc_hash_text(hull, "", h); /* text: a NUL would end it, the length still counts */
+        snprintf(line, sizeof line, "hull %s-%zu\n", h, strlen(hull));
+    } else
+        snprintf(line, sizeof line, "hull missing\n");
+    free(hull);
+    size_t nc = strlen(canon), nl = strlen(line);
+    char *t = realloc(canon, nc + nl + 1);
+    if (!t) {
+        free(canon);
+        return NULL;
+    }
+    memcpy(t + nc, line, nl + 1);
+    return t;
+}
+
 int rc_eval_scene(const rc_scene *sc, const char *cache_dir, const char *assets_dir,
                   rc_case_result *res)
 {
     memset(res, 0, sizeof *res);
     if (!cache_dir) /* no canonical text and no hash: they only name the entry */
         return run_case(sc, assets_dir, res);
-    char *canon = rc_scene_canonical(sc);
+    char *canon = keyed_text(sc, assets_dir);
     if (!canon)
         return rc_case_result_nomem(res);
     char ver[96], h[33], file[4200];

@@ -1,10 +1,11 @@
 #!/bin/sh
 # The studies of `rotochute report paper` (WORK/studies/NAME/results.csv) are
 # reused exactly while their key (study.key: the engine version, the study
-# file's bytes, its base scene's resolved parameters, the files the report
-# reads) matches, and remade again, with the reason on stderr, when any of them
-# changed: the study file, its base scene, the engine version (faked in the
-# key), a key of an older format, a results file written over. A small C3
+# file's bytes, its base scene's resolved parameters and hull, the files the
+# report reads) matches, and remade again, with the reason on stderr, when any
+# of them changed: the study file, its base scene, the hull, the engine
+# version (faked in the key), a key of an older format, a results file
+# written over. A small C3
 # study (8 cases) stands for the papers'; the other studies and the shaping
 # scenes are absent (notes in the report).
 # usage: study_cache.sh ROTOCHUTE SOURCE_DIR WORK_DIR
@@ -50,12 +51,23 @@ cp "$res" res.3600
 sed 's/^  izz_gcm2: 1075$/  izz_gcm2: 1200/' system2.orig >data/scenes/system2.yaml
 cmp -s data/scenes/system2.yaml system2.orig && fail "the test's edit of system2.yaml did nothing"
 report
-remade "system2's izz" "the resolved parameters of its base scene"
+remade "system2's izz" "the resolved parameters and hull of its base scene"
 cmp -s "$res" res.3600 && fail "results.csv did not change with the base scene"
 cp system2.orig data/scenes/system2.yaml
 report
-remade "system2 back" "the resolved parameters of its base scene"
+remade "system2 back" "the resolved parameters and hull of its base scene"
 cmp -s "$res" res.3600 || fail "the original base scene does not give the same results again"
+# another contact hull (ROTOCHUTE_ASSETS): 2 % larger
+mkdir -p assets2
+awk -F, -v OFS=, '/^[-0-9]/ { $1 = sprintf("%.9f", $1 * 1.02); $2 = sprintf("%.9f", $2 * 1.02)
+    $3 = sprintf("%.9f", $3 * 1.02) } { print }' "$src/assets/hull_contact.csv" >assets2/hull_contact.csv
+cmp -s assets2/hull_contact.csv "$src/assets/hull_contact.csv" && fail "the test's hull edit did nothing"
+rep ROTOCHUTE_ASSETS="$PWD/assets2" -- paper --no-render --jobs 2
+remade "another hull" "the resolved parameters and hull of its base scene"
+cmp -s "$res" res.3600 && fail "results.csv did not change with the hull"
+report
+remade "the hull back" "the resolved parameters and hull of its base scene"
+cmp -s "$res" res.3600 || fail "the original hull does not give the same results again"
 # the engine version, faked in the key; a key of an older format; none
 key_checks rotochute-study-key
 # results written over after the key

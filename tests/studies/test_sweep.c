@@ -194,6 +194,31 @@ static void test_cache_and_resume(void **state)
     assert_int_equal(hit.code, miss.code);
     if (hit.code == RC_OK)
         assert_memory_equal(hit.vals, miss.vals, rc_result_n_columns() * sizeof(double));
+    /* another hull file is another entry: the same vertices with another
+     * comment (the same numbers), then one vertex moved (others) */
+    char assets[2100], cmd[8800];
+    snprintf(assets, sizeof assets, "%s/sweep_assets", RC_WORK_DIR);
+    snprintf(cmd, sizeof cmd,
+             "rm -rf '%s' && mkdir -p '%s' && (echo '# another copy'; cat "
+             "'%s/assets/hull_contact.csv') > '%s/hull_contact.csv'",
+             assets, assets, RC_SOURCE_DIR, assets);
+    assert_int_equal(system(cmd), 0);
+    rc_case_result copy, moved;
+    rc_eval_scene(sc, cache, assets, &copy);
+    assert_false(copy.cached);
+    assert_int_equal(copy.code, miss.code);
+    if (copy.code == RC_OK)
+        assert_memory_equal(copy.vals, miss.vals, rc_result_n_columns() * sizeof(double));
+    rc_case_result_clear(&copy);
+    rc_eval_scene(sc, cache, assets, &copy); /* now cached under that hull */
+    assert_true(copy.cached);
+    snprintf(cmd, sizeof cmd, "sed -i 's/^0\\.048047617,/0.058047617,/' '%s/hull_contact.csv'",
+             assets);
+    assert_int_equal(system(cmd), 0);
+    rc_eval_scene(sc, cache, assets, &moved);
+    assert_false(moved.cached);
+    rc_case_result_clear(&copy);
+    rc_case_result_clear(&moved);
     /* another parameter value is another cache entry */
     assert_int_equal(rc_scene_set(sc, "rotor.speed_rpm", "2550", &err), RC_OK);
     rc_case_result other;
