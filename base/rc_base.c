@@ -167,6 +167,13 @@ static void out_free(rc_out *o)
     free(o);
 }
 
+/* The next temporary name for o->path: PATH.<pid>-<n>.part. */
+static void tmp_name(rc_out *o, size_t cap, unsigned *counter)
+{
+    unsigned k = __atomic_fetch_add(counter, 1, __ATOMIC_RELAXED);
+    snprintf(o->tmp, cap, "%s.%ld-%u.part", o->path, (long)getpid(), k);
+}
+
 /* RC_OUT_RECYCLE: the old file under o->path moved to o->tmp and opened for
  * writing over, when that is safe (rc_base.h); else o->fd stays -1. The
  * write lease, granted only when no other descriptor or mapping of the file
@@ -192,7 +199,8 @@ static void recycle_old(rc_out *o)
     int ok = renameat2(AT_FDCWD, o->path, AT_FDCWD, o->tmp, RENAME_NOREPLACE) == 0;
     if (ok &&
         (lstat(o->tmp, &moved) != 0 || moved.st_dev != st.st_dev || moved.st_ino != st.st_ino)) {
-        /* not the file we hold: put it back (cannot happen under the lease) */
+        /* not the file we hold (another process renamed one into its
+         * place meanwhile: the lease stops openers, not renames): put it back */
         (void)renameat2(AT_FDCWD, o->tmp, AT_FDCWD, o->path, RENAME_NOREPLACE);
         ok = 0;
     }
@@ -247,13 +255,11 @@ rc_out *rc_out_open(const char *path, int flags, char *err, size_t errlen)
         return NULL;
     }
     if (flags & RC_OUT_RECYCLE) {
-        unsigned k = __atomic_fetch_add(&counter, 1, __ATOMIC_RELAXED);
-        snprintf(o->tmp, n + 40, "%s.%ld-%u.part", path, (long)getpid(), k);
+        tmp_name(o, n + 40, &counter);
         recycle_old(o);
     }
     for (int tries = 0; tries < 100 && o->fd < 0; tries++) {
-        unsigned k = __atomic_fetch_add(&counter, 1, __ATOMIC_RELAXED);
-        snprintf(o->tmp, n + 40, "%s.%ld-%u.part", path, (long)getpid(), k);
+        tmp_name(o, n + 40, &counter);
         /* claim the slot before the file exists: a signal in between then
          * finds at worst a name that is not there yet */
         o->slot = registry_add(o->tmp);

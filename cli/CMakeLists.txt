@@ -65,6 +65,5 @@ if(TARGET rotochute-gfx)
   add_dependencies(rotochute-gfx rc_buildinfo)
   target_include_directories(rotochute-gfx PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/cmd_report.c APPEND PROPERTY COMPILE_DEFINITIONS
-    RC_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rotochute" RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    RC_ASSET_DIR="${RC_ASSET_DIR}")
+    RC_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rotochute" RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

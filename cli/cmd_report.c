@@ -110,55 +110,6 @@ static int is_file(const char *p)
     return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-#ifndef RC_ASSET_DIR
-#define RC_ASSET_DIR "assets"
-#endif
-
-/* "HASH-LENGTH" of a file's bytes, or "missing" */
-static void file_hash(const char *path, char *val, size_t cap)
-{
-    rp_error e;
-    size_t n = 0;
-    char *t = rp_read_file(path, &n, &e);
-    char h[33];
-    if (!t) {
-        pcopy(val, cap, "missing");
-        return;
-    }
-    rc_hash_text(t, "", h); /* text files: a NUL ends the hash, the length still counts */
-    pfmt(val, cap, "%s-%zu", h, n);
-    free(t);
-}
-
-/* The hull file a scene flies, found as rc_model_build finds it
- * (engine/setup.c): vehicle.hull beside the scene file (or absolute), else
- * ASSETS/hull_contact.csv, else the build's RC_ASSET_DIR. 0, or -1 when the
- * key cannot be read from the canonical text. */
-static int scene_hull(const rc_scene *s, const char *canon, const char *assets, char *path,
-                      size_t cap)
-{
-    static const char key[] = "\nvehicle.hull = ";
-    const char *k = strstr(canon, key), *v = k ? k + sizeof key - 1 : NULL;
-    const char *e = v ? strchr(v, '\n') : NULL;
-    char q[PATHMAX];
-    if (!e || e - v >= (long)sizeof q)
-        return -1;
-    pfmt(q, sizeof q, "%.*s", (int)(e - v), v);
-    rp_error err;
-    rp_json *j = rp_json_parse(q, "vehicle.hull", &err); /* a JSON string */
-    const char *h = j && j->type == RP_JSTR ? j->str : NULL, *sp = rc_scene_path(s);
-    const char *slash = sp ? strrchr(sp, '/') : NULL;
-    int rc = h ? 0 : -1;
-    if (h && !*h)
-        pfmt(path, cap, "%s/hull_contact.csv", assets && *assets ? assets : RC_ASSET_DIR);
-    else if (h && h[0] != '/' && slash)
-        pfmt(path, cap, "%.*s/%s", (int)(slash - sp), sp, h);
-    else if (h)
-        pcopy(path, cap, h);
-    rp_json_free(j);
-    return rc;
-}
-
 /* A cached run is usable when both files are there and the scene has the
  * same run identity as when it ran (WORK/NAME/scene.canonical holds
  * rc_run_identity: the engine version and the resolved parameters, so
@@ -202,16 +153,14 @@ static int has_suffix(const char *s, const char *suf)
  * NULL when memory is short). */
 static char *run_marker(const rc_scene *s, const char *assets)
 {
-    char *id = rc_run_identity(s), *canon = rc_scene_canonical(s), hull[PATHMAX], val[48];
-    pcopy(val, sizeof val, "unknown");
-    if (canon && scene_hull(s, canon, assets, hull, sizeof hull) == 0)
-        file_hash(hull, val, sizeof val);
+    char *id = rc_run_identity(s), hull[PATHMAX], val[48];
+    rc_scene_hull_path(s, assets, hull, sizeof hull);
+    rc_hash_file(hull, val, sizeof val);
     size_t n = id ? strlen(id) + sizeof val + 8 : 0;
     char *m = id ? malloc(n) : NULL;
     if (m)
         pfmt(m, n, "%shull %s\n", id, val);
     free(id);
-    free(canon);
     return m;
 }
 
@@ -709,7 +658,7 @@ static void study_key_inputs(vkey *k, const char *study, const char *assets)
     char desc[PATHMAX + 64], h[33];
     vkey_engine(k);
     pfmt(desc, sizeof desc, "the study file %s", study);
-    file_hash(study, vkey_add(k, VK_HASH, "study", desc)->val, sizeof k->l[0].val);
+    rc_hash_file(study, vkey_add(k, VK_HASH, "study", desc)->val, sizeof k->l[0].val);
     pfmt(desc, sizeof desc, "the resolved parameters and hull of its base scene (%s, first case)",
          study);
     vkey_line *lb = vkey_add(k, VK_HASH, "base", desc);
@@ -734,8 +683,8 @@ static void study_key_outputs(vkey *k, const char *outdir)
         char path[PATHMAX], what[64];
         pjoin(path, sizeof path, outdir, files[i]);
         pfmt(what, sizeof what, "output %s", files[i]);
-        file_hash(path, vkey_add(k, i ? VK_OPTIONAL : VK_OUTPUT, what, path)->val,
-                  sizeof k->l[0].val);
+        rc_hash_file(path, vkey_add(k, i ? VK_OPTIONAL : VK_OUTPUT, what, path)->val,
+                     sizeof k->l[0].val);
     }
 }
 
@@ -903,17 +852,17 @@ static void validation_key_inputs(vkey *k, const char *sdir, const char *assets)
         vkey_line *lh = vkey_add(k, VK_HASH, what, desc);
         rc_error err;
         rc_scene *s = rc_scene_load(scene, &err);
-        char *id = s ? rc_run_identity(s) : NULL, *canon = s ? rc_scene_canonical(s) : NULL, h[33];
+        char *id = s ? rc_run_identity(s) : NULL, h[33];
         if (id) {
             rc_hash_text(id, "", h);
             pcopy(ls->val, sizeof ls->val, h);
         }
-        if (canon && scene_hull(s, canon, assets, hull, sizeof hull) == 0) {
-            file_hash(hull, lh->val, sizeof lh->val);
+        if (s) {
+            rc_scene_hull_path(s, assets, hull, sizeof hull);
+            rc_hash_file(hull, lh->val, sizeof lh->val);
             pfmt(lh->desc, sizeof lh->desc, "the hull file %s (of %s)", hull, scene);
         }
         free(id);
-        free(canon);
         rc_scene_free(s);
     }
 }
@@ -923,12 +872,13 @@ static void validation_key_outputs(vkey *k, const char *vdir)
 {
     char what[64], path[PATHMAX];
     pjoin(path, sizeof path, vdir, "validation.csv");
-    file_hash(path, vkey_add(k, VK_OUTPUT, "table validation.csv", path)->val, sizeof k->l[0].val);
+    rc_hash_file(path, vkey_add(k, VK_OUTPUT, "table validation.csv", path)->val,
+                 sizeof k->l[0].val);
     const char *label;
     for (int i = 0; rc_calib_case(i, &label); i++) {
         pfmt(what, sizeof what, "case %s/summary.json", label);
         pfmt(path, sizeof path, "%s/%s/summary.json", vdir, label);
-        file_hash(path, vkey_add(k, VK_OUTPUT, what, path)->val, sizeof k->l[0].val);
+        rc_hash_file(path, vkey_add(k, VK_OUTPUT, what, path)->val, sizeof k->l[0].val);
     }
 }
 

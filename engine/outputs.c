@@ -36,8 +36,6 @@ static void history_row(FILE *fp, const void *sample, void *ctx)
     rc_history_row(fp, sample);
 }
 
-/* sc NULL: the frame without its contacts (only a sample's own frame needs
- * them: the one before it lends only its kinematics to the interpolation) */
 /* fmod(a, 2 pi), remembered: once the rotor stops the angle stays, and
  * fmod is a long division (about 70 instructions, twice a frame). */
 static double blade_mod(rc_outputs *o, double a)
@@ -50,6 +48,8 @@ static double blade_mod(rc_outputs *o, double a)
     return o->blade_out;
 }
 
+/* sc NULL: the frame without its contacts (only a sample's own frame needs
+ * them: the one before it lends only its kinematics to the interpolation) */
 static void make_frame(rc_outputs *o, const rc_data *d, rc_snap_frame *f, rc_snap_contact *sc)
 {
     const double *x = d->x;
@@ -252,20 +252,18 @@ void rc_outputs_keep_frame(rc_outputs *o)
 
 void rc_outputs_step(rc_outputs *o, const rc_model *m, const rc_data *d, long step)
 {
-    if (o->samples && step % o->hist_every == 0)
+    if (rc_outputs_sample_due(o, step))
         emit_sample(o, m, d);
-    if (o->snap && d->t >= o->next_snap_t - 1e-12) {
+    if (rc_outputs_frame_due(o, d->t)) {
         make_frame(o, d, o->fcur, o->sc);
-        while (d->t >= o->next_snap_t - 1e-12) {
+        while (rc_outputs_frame_due(o, d->t)) {
             rc_snap_frame fi = *o->fcur;
             lerp_frame(o->fprev, &fi, o->next_snap_t);
             snap_frame(o, &fi);
             o->next_snap_t += o->snap_dt;
         }
-    } else if (o->snap && (double)(step + 1) * m->p->dt_s >= o->next_snap_t - 1e-9) {
-        /* the next step (ending at (step + 1) dt, integrate.c) may hold a
-         * frame: this one lends it its start; a step with none due has no
-         * use for the frame it starts from (the margin only builds more) */
+    } else if (rc_outputs_frame_lent(o, step, m->p->dt_s)) {
+        /* a step with no frame due has no use for the frame it starts from */
         make_frame(o, d, o->fcur, NULL);
     }
 }
@@ -278,10 +276,10 @@ void rc_outputs_hold_begin(rc_outputs *o, const rc_data *d)
 
 void rc_outputs_hold_step(rc_outputs *o, const rc_model *m, const rc_data *d, long step)
 {
-    if (o->samples && step % o->hist_every == 0)
+    if (rc_outputs_sample_due(o, step))
         emit_sample(o, m, d);
     if (o->snap) {
-        while (d->t >= o->next_snap_t - 1e-12) {
+        while (rc_outputs_frame_due(o, d->t)) {
             rc_snap_frame fi = *o->fcur;
             fi.t_s = o->next_snap_t;
             snap_frame(o, &fi);

@@ -44,19 +44,31 @@ static inline int rc_outputs_want(const rc_outputs *o)
 {
     return o->samples || o->snap;
 }
-/* What rc_outputs_step wants of the evaluation after grid step `step`
- * (d->t = step dt), RC_WANT_*: the forces for a history sample and for
- * the frame a step lends the next (ending at (step + 1) dt) as its start,
- * the contacts too only for a frame written there. The same tests as
- * rc_outputs_step's; the margin of the lent frame's only asks for more. */
+/* After grid step `step` (d->t = t = step dt): a history sample falls due;
+ * a snapshot frame falls due (one or more, interpolated inside the step);
+ * the next step (ending at (step + 1) dt, integrate.c) may hold a frame, so
+ * this one lends it its start frame (the margin only builds more). */
+static inline int rc_outputs_sample_due(const rc_outputs *o, long step)
+{
+    return o->samples && step % o->hist_every == 0;
+}
+static inline int rc_outputs_frame_due(const rc_outputs *o, double t)
+{
+    return o->snap && t >= o->next_snap_t - 1e-12;
+}
+static inline int rc_outputs_frame_lent(const rc_outputs *o, long step, double dt)
+{
+    return o->snap && (double)(step + 1) * dt >= o->next_snap_t - 1e-9;
+}
+/* What rc_outputs_step wants of the evaluation after grid step `step`,
+ * RC_WANT_*: the forces for a sample and for a lent frame, the contacts too
+ * only for a frame written there. */
 static inline unsigned rc_outputs_want_at(const rc_outputs *o, double t, long step, double dt)
 {
-    unsigned want = o->samples && step % o->hist_every == 0 ? RC_WANT_FORCES : 0;
-    if (o->snap && t >= o->next_snap_t - 1e-12)
-        want = RC_WANT_ALL;
-    else if (o->snap && (double)(step + 1) * dt >= o->next_snap_t - 1e-9)
-        want |= RC_WANT_FORCES;
-    return want;
+    if (rc_outputs_frame_due(o, t))
+        return RC_WANT_ALL;
+    return rc_outputs_sample_due(o, step) || rc_outputs_frame_lent(o, step, dt) ? RC_WANT_FORCES
+                                                                                : 0;
 }
 /* The sample and the frame of the initial state (d evaluated). */
 void rc_outputs_start(rc_outputs *o, const rc_model *m, const rc_data *d);

@@ -210,8 +210,6 @@ _Static_assert(sizeof(rc_snap_contact) == CONTACT_BYTES, "rc_snap_contact has ho
 #define COPY_WHOLE 0
 #endif
 
-/* A frame's record and its contacts into p (room for FRAME_BYTES +
- * n_contacts * CONTACT_BYTES); returns the end. */
 /* The frame's record (without its contacts) at p. */
 static void put_frame_record(unsigned char *p, const rc_snap_frame *f)
 {

@@ -87,6 +87,10 @@ char *rc_hash_scene(const rc_scene *sc);
  * into out): the sweep cache's names; `rotochute report` keys its
  * validation table with it. */
 void rc_hash_text(const char *a, const char *b, char out[33]);
+/* "HASH-LENGTH" of the bytes of the file PATH (rc_hash_text of its text and
+ * its length in bytes), or "missing" when it cannot be read: how the sweep
+ * cache and the report's keys name an input file's contents. */
+void rc_hash_file(const char *path, char *val, size_t cap);
 /* What a run's outputs depend on: the engine version line, then the
  * canonical scene (rc_scene_canonical). Two scenes with the same identity
  * give the same bytes: the sweep's cache entries (named by its hash) and the

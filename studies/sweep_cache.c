@@ -261,23 +261,36 @@ static int run_case(const rc_scene *sc, const char *assets_dir, rc_case_result *
     return RC_OK;
 }
 
+void rc_hash_file(const char *path, char *val, size_t cap)
+{
+    FILE *f = fopen(path, "rb");
+    rc_sb b = {0};
+    char h[33];
+    int bad = !f || rc_sb_read(&b, f) < 0;
+    if (f)
+        fclose(f);
+    if (bad)
+        snprintf(val, cap, "missing");
+    else {
+        rc_hash_text(b.s ? b.s : "", "", h); /* text: a NUL would end it, the length counts */
+        snprintf(val, cap, "%s-%zu", h, b.n);
+    }
+    rc_sb_free(&b);
+}
+
 /* What an entry is keyed on: the canonical scene, then "hull HASH-LENGTH"
  * of the contact hull file the case flies (or "hull missing"), so that
  * another hull (vehicle.hull's file edited, another assets folder) is
  * another entry. malloc'd; NULL when memory is short. */
 static char *keyed_text(const rc_scene *sc, const char *assets_dir)
 {
-    char *canon = rc_scene_canonical(sc), path[2048], h[33], line[80];
+    char *canon = rc_scene_canonical(sc), path[2048], line[80];
     if (!canon)
         return NULL;
     rc_scene_hull_path(sc, assets_dir, path, sizeof path);
-    char *hull = slurp(path);
-    if (hull) {
-        rc_hash_text(hull, "", h); /* text: a NUL would end it, the length still counts */
-        snprintf(line, sizeof line, "hull %s-%zu\n", h, strlen(hull));
-    } else
-        snprintf(line, sizeof line, "hull missing\n");
-    free(hull);
+    int k = snprintf(line, sizeof line, "hull ");
+    rc_hash_file(path, line + k, sizeof line - (size_t)k - 1);
+    strcat(line, "\n");
     size_t nc = strlen(canon), nl = strlen(line);
     char *t = realloc(canon, nc + nl + 1);
     if (!t) {
