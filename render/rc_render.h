@@ -51,10 +51,11 @@ typedef struct rc_render_opts {
      * from a render worker's thread, one call at a time, in frame order */
     void (*on_frame)(void *user, uint64_t i, uint64_t n);
     void *user;
-    /* tests: for every video frame and view, the vehicle's projected box
-     * and the boxes of the ground labels drawn in the frame, in image pixels
-     * (x0, y0, x1, y1); called from the worker that drew the frame, possibly
-     * while other workers call it too (use one worker) */
+    /* tests: for every video frame (i its index) or still (i UINT64_MAX) and
+     * view, the vehicle's projected box and the boxes of the ground labels
+     * drawn in the frame, in image pixels (x0, y0, x1, y1); called from the
+     * worker that drew the frame, possibly while other workers call it too
+     * (use one worker) */
     void (*on_boxes)(void *user, uint64_t i, const double vehicle[4], const double *labels,
                      int n_labels);
 } rc_render_opts;

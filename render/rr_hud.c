@@ -207,17 +207,26 @@ static void ground_labels(cairo_t *cr, const rr_view *v, const rr_track *tr, dou
     cairo_set_font_size(cr, fs);
     long k0 = (long)floor(fmin(tr->lo[0], tr->launch_xyz[0])) - 2;
     long k1 = (long)ceil(tr->hi[0]) + 3;
-    double yl = tr->launch_xyz[1];
+    double yl = tr->launch_xyz[1], last[4];
+    int have_last = 0;
     for (long k = k0; k <= k1; k++) {
         const double p[3] = {(double)k, yl, -0.005};
         if (occluded(h, v->eye, p))
             continue;
-        double sx, sy;
+        double sx, sy, tx, ty, box[4];
         if (!project(v, p, &sx, &sy))
             continue;
         char txt[32];
         snprintf(txt, sizeof txt, "%ld m", k - (long)floor(tr->launch_xyz[0] + 0.5));
-        label(cr, txt, sx, sy, 1, hv, log);
+        /* seen end-on the metres crowd together: a label that would cover
+         * the last one drawn is left out, not piled on it */
+        label_box(cr, txt, sx, sy, 1, &tx, &ty, box);
+        if (have_last && meets(box, last, -1)) /* touching is fine */
+            continue;
+        if (label(cr, txt, sx, sy, 1, hv, log)) {
+            memcpy(last, box, sizeof box);
+            have_last = 1;
+        }
     }
     cairo_restore(cr);
 }

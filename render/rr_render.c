@@ -302,7 +302,7 @@ static int render_at(job *j, double t, uint64_t i, uint8_t **px, int *stride, ch
         int nb = 0;
         rr_hud_draw(*px, o->width, o->height, *stride, &hi, views, hv, o->n_cameras, j->tr, j->h,
                     boxes, 64, &nb);
-        if (o->on_boxes && i != UINT64_MAX)
+        if (o->on_boxes)
             for (int k = 0; k < o->n_cameras; k++)
                 o->on_boxes(o->user, i, hv[k].vehicle, boxes, nb < 64 ? nb : 64);
     }

@@ -49,9 +49,11 @@ add_test(NAME render_shaping_setup
   COMMAND $<TARGET_FILE:rotochute> run ${PROJECT_SOURCE_DIR}/scenes/shaping_over.yaml --out ${RT_SHAPING})
 set_tests_properties(render_shaping_setup PROPERTIES FIXTURES_SETUP rt_shaping TIMEOUT 120
   LABELS render)
-add_test(NAME render_wide_fog COMMAND test_render test_wide_fog)
-set_tests_properties(render_wide_fog PROPERTIES TIMEOUT 120 LABELS render
-  FIXTURES_REQUIRED rt_shaping ENVIRONMENT "RT_SHAPING=${RT_SHAPING}")
+foreach(t wide_fog wide_labels)
+  add_test(NAME render_${t} COMMAND test_render test_${t})
+  set_tests_properties(render_${t} PROPERTIES TIMEOUT 120 LABELS render
+    FIXTURES_REQUIRED rt_shaping ENVIRONMENT "RT_SHAPING=${RT_SHAPING}")
+endforeach()
 
 add_executable(test_units test_units.c)
 target_link_libraries(test_units PRIVATE rc_render rt_synth PkgConfig::CMOCKA m)

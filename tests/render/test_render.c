@@ -473,6 +473,53 @@ static void test_wide_fog(void **state)
     free(px);
 }
 
+/* Label boxes of one still that overlap one another (touching is fine). */
+typedef struct {
+    long labels, overlaps;
+} pile_check;
+
+static void on_pile(void *user, uint64_t i, const double veh[4], const double *lab, int n)
+{
+    (void)i;
+    (void)veh;
+    pile_check *c = user;
+    c->labels += n;
+    for (int a = 0; a < n; a++)
+        for (int b = a + 1; b < n; b++) {
+            const double *p = lab + 4 * a, *q = lab + 4 * b;
+            c->overlaps += p[0] < q[2] - 1 && q[0] < p[2] - 1 && p[1] < q[3] - 1 && q[1] < p[3] - 1;
+        }
+}
+
+/* The follow camera under shaping_over's apex looks along the range labels
+ * end-on: they used to pile up on one another (17 labels in a 30 px
+ * staircase); now a label that would cover the last one drawn is left out,
+ * and several still show. */
+static void test_wide_labels(void **state)
+{
+    (void)state;
+    const char *d = getenv("RT_SHAPING");
+    if (!d)
+        fail_msg("RT_SHAPING is not set (run through ctest)");
+    char snap[600], dir[600], err[512];
+    snprintf(snap, sizeof snap, "%s/snapshots.rcs", d);
+    tpath(dir, sizeof dir, "wide_labels");
+    static const double apex[1] = {11.354};
+    rc_render_opts o;
+    rc_render_opts_init(&o);
+    o.frames_dir = dir;
+    o.frame_times = apex;
+    o.n_frame_times = 1;
+    o.workers = 1;
+    pile_check c = {0, 0};
+    o.on_boxes = on_pile;
+    o.user = &c;
+    assert_int_equal(rc_render(snap, &o, err, sizeof err), 0);
+    fprintf(stderr, "apex: %ld labels, %ld overlapping pairs\n", c.labels, c.overlaps);
+    assert_true(c.labels >= 4);
+    assert_int_equal(c.overlaps, 0);
+}
+
 /* ---- FXAA on the CPU (--aa fxaa) ---------------------------------------- */
 static void fill(uint8_t *img, int w, int h, int (*dark)(int x, int y))
 {
@@ -1147,6 +1194,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_system1_labels),
         cmocka_unit_test(test_system1_preview),
         cmocka_unit_test(test_wide_fog),
+        cmocka_unit_test(test_wide_labels),
         cmocka_unit_test(test_progress),
     };
     if (argc > 1)
